@@ -1,0 +1,31 @@
+// The test command (`npm test`): type-checks, runs every vitest suite, then prints the plain
+// closing line `N passed, N failed[, N skipped]` that CI reads (vitest's own summary is not
+// recognised there). Exit code: 0 only if the type-check and every test passed.
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const run = (cmd, args) => spawnSync(cmd, args, { stdio: 'inherit', shell: false });
+
+const tsc = run('npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']);
+const typecheckOk = tsc.status === 0;
+if (!typecheckOk) console.error('type-check failed');
+
+const out = join(mkdtempSync(join(tmpdir(), 'shapeblend-test-')), 'results.json');
+const vt = run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${out}`, ...process.argv.slice(2)]);
+
+let passed = 0, failed = 0, skipped = 0;
+if (existsSync(out)) {
+  const r = JSON.parse(readFileSync(out, 'utf8'));
+  passed = r.numPassedTests;
+  failed = r.numFailedTests;
+  skipped = r.numPendingTests + r.numTodoTests;
+  // A suite that fails to load has no test results of its own: count it as a failure.
+  for (const f of r.testResults) if (f.status === 'failed' && f.assertionResults.length === 0) failed++;
+} else {
+  failed++;
+}
+if (!typecheckOk) failed++;
+console.log(`${passed} passed, ${failed} failed${skipped ? `, ${skipped} skipped` : ''}`);
+process.exit(vt.status === 0 && typecheckOk && failed === 0 ? 0 : 1);

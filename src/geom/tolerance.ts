@@ -1,0 +1,36 @@
+// Named tolerances of the package, in one place, each with its unit and reason.
+
+/**
+ * Default absolute accuracy for numerical routines (arc length, parameter at length), in the
+ * shape's own units. 1e-6 of a unit is far below any visible difference at typical SVG scales
+ * (icons 16–1000 units, font glyphs 1000–2048 units per em). Same default as kurbo.
+ */
+export const DEFAULT_ACCURACY = 1e-6;
+
+/**
+ * Angular tolerance (radians) for deciding that two tangent directions are collinear at a
+ * Bézier joint (algorithm.md §3.2, "use an angular tolerance"). 1e-6 rad ≈ 0.00006°: only joints
+ * that were written as smooth (S/T commands, font curves with aligned handles) qualify.
+ */
+export const COLLINEAR_ANGLE_TOLERANCE = 1e-6;
+
+/**
+ * Relative tolerance for the C1/C2/C3 tests of the Bézier-append procedure (algorithm.md §3.2),
+ * multiplied by the contour's bounding-box extent to give a distance in world units.
+ */
+export const CONTINUITY_RELATIVE_TOLERANCE = 1e-9;
+
+/**
+ * Relative length under which a segment counts as zero-length and is dropped (times the
+ * path's bounding-box extent).
+ */
+export const ZERO_LENGTH_RELATIVE_TOLERANCE = 1e-12;
+
+/**
+ * Soft-knot spacing (algorithm.md §3.5): L_max as a fraction of the larger bounding-box extent
+ * of the two shapes. The paper suggests 3–10% of the width; we default to 5%.
+ */
+export const DEFAULT_SOFT_KNOT_FRACTION = 0.05;
+
+/** Number of significant decimal digits kept by default when a document is encoded. */
+export const DEFAULT_DIGITS = 3;
