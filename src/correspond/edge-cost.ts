@@ -1,0 +1,136 @@
+// The work of one edge of the correspondence graph: every term depends only on the edge, so
+// the dynamic programme over the lattice is exact for its move set (algorithm.md §3.8).
+
+import type { SpanTable } from '../bspline/span-table.js';
+import type { WorkParams } from '../work/work-params.js';
+import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
+import type { Move } from './moves.js';
+
+/** Work split into the paper's three terms; `total` is their sum. */
+export interface WorkBreakdown {
+  stretch: number;
+  bend: number;
+  kink: number;
+  total: number;
+}
+
+/** The two curves of one correspondence problem, in normalised length units. */
+export interface EdgeCostContext {
+  readonly a: SpanTable;
+  readonly b: SpanTable;
+  readonly params: WorkParams;
+  /** Lengths are divided by this before any work is computed (the blend's common scale). */
+  readonly scale: number;
+}
+
+/** Number of spans of a table. */
+export function spanCount(t: SpanTable): number {
+  return t.length.length;
+}
+
+/**
+ * Cumulative smooth turning Φ at arc length `s` (same units as the table), by linear
+ * interpolation in the table's dense samples. Clamped to the table's range.
+ */
+export function turningAtArcLength(t: SpanTable, s: number): number {
+  const ss = t.samples.s;
+  const phi = t.samples.phi;
+  const n = ss.length;
+  if (s <= ss[0]) return phi[0];
+  if (s >= ss[n - 1]) return phi[n - 1];
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (ss[mid] <= s) lo = mid;
+    else hi = mid;
+  }
+  const ds = ss[hi] - ss[lo];
+  if (!(ds > 0)) return phi[hi];
+  return phi[lo] + ((s - ss[lo]) / ds) * (phi[hi] - phi[lo]);
+}
+
+/**
+ * Work of the spans covered by a move leaving node (r, c): rows r…r+dr−1 of curve a and columns
+ * c…c+dc−1 of curve b (indices taken modulo the span count for closed curves). Excludes the
+ * kink at the node the move arrives at (see `arrivalKink`), includes the kinks at knots strictly
+ * inside a multi-span run (the other curve is smooth there).
+ *
+ * Unit moves: W_s(L1, L2) + W_b(α1, α2; L1, L2) with a collapsed side L = α = 0.
+ * (1,k): the one span of a is mapped onto the k spans of b by proportional arc length; the
+ * stretch is W_s of the run lengths (equal to the sum over the pieces, W_s being 1-homogeneous),
+ * the bending is summed over the pieces with each piece's turning read from a's Φ table, and
+ * each interior knot of b adds W_k(0, θ). (k,1) is the mirror image.
+ */
+export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move): WorkBreakdown {
+  const { a, b, params, scale } = ctx;
+  const out: WorkBreakdown = { stretch: 0, bend: 0, kink: 0, total: 0 };
+  if (move.dr <= 1 && move.dc <= 1) {
+    const l1 = move.dr ? a.length[wrap(r, a)] / scale : 0;
+    const l2 = move.dc ? b.length[wrap(c, b)] / scale : 0;
+    const t1 = move.dr ? a.turning[wrap(r, a)] : 0;
+    const t2 = move.dc ? b.turning[wrap(c, b)] : 0;
+    out.stretch = stretchWork(l1, l2, params);
+    out.bend = bendWork(t1, t2, l1, l2, params);
+  } else if (move.dr === 1) {
+    runWork(a, r, b, c, move.dc, params, scale, out);
+  } else if (move.dc === 1) {
+    runWork(b, c, a, r, move.dr, params, scale, out);
+  } else {
+    throw new RangeError(`unsupported move (${move.dr},${move.dc})`);
+  }
+  out.total = out.stretch + out.bend + out.kink;
+  return out;
+}
+
+/** One span `r` of `one` mapped onto `k` spans of `many` starting at `c`; symmetric in roles. */
+function runWork(
+  one: SpanTable, r: number, many: SpanTable, c: number, k: number,
+  params: WorkParams, scale: number, out: WorkBreakdown,
+): void {
+  const ri = wrap(r, one);
+  const l1 = one.length[ri];
+  let l2 = 0;
+  for (let j = 0; j < k; j++) l2 += many.length[wrap(c + j, many)];
+  out.stretch = stretchWork(l1 / scale, l2 / scale, params);
+  const s0 = one.cumLength[ri];
+  let sigmaPrev = 0;
+  let phiPrev = one.cumTurning[ri];
+  let acc = 0;
+  for (let j = 0; j < k; j++) {
+    const cj = wrap(c + j, many);
+    const lj = many.length[cj];
+    acc += lj;
+    // Fraction of the run reached after piece j; equal division when the run has no length.
+    const last = j === k - 1;
+    const sigma = last ? 1 : l2 > 0 ? acc / l2 : (j + 1) / k;
+    const phi = last ? one.cumTurning[ri] + one.turning[ri] : turningAtArcLength(one, s0 + sigma * l1);
+    out.bend += bendWork(phi - phiPrev, many.turning[cj], ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
+    if (j > 0) out.kink += kinkWork(0, many.kink[cj], params);
+    sigmaPrev = sigma;
+    phiPrev = phi;
+  }
+}
+
+/**
+ * Kink work charged at the node a move arrives at (algorithm.md §3.8): W_k(θ1, θ2) where θ1 is
+ * the kink of a's knot if the move advanced in a (a row's kink counts on its first visit only)
+ * and 0 otherwise, and likewise θ2.
+ */
+export function arrivalKink(ctx: EdgeCostContext, r: number, c: number, move: Move): number {
+  const t1 = move.dr ? ctx.a.kink[wrapKnot(r, ctx.a)] : 0;
+  const t2 = move.dc ? ctx.b.kink[wrapKnot(c, ctx.b)] : 0;
+  return kinkWork(t1, t2, ctx.params);
+}
+
+/** Span index modulo the span count (closed curves) or unchanged (open). */
+export function wrap(i: number, t: SpanTable): number {
+  const n = t.length.length;
+  return t.closed ? ((i % n) + n) % n : i;
+}
+
+/** Distinct-knot index modulo the span count for closed curves (knot R ≡ knot 0). */
+export function wrapKnot(i: number, t: SpanTable): number {
+  const n = t.length.length;
+  return t.closed ? ((i % n) + n) % n : i;
+}

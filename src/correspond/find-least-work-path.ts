@@ -1,0 +1,305 @@
+// The least-work correspondence of two curves: a dynamic programme over the lattice of their
+// distinct knots (Sederberg & Greenwood 1995, §5; SG92 §4), with an exact search over all
+// starting correspondences of closed curves (algorithm.md §3.8, §6).
+
+import type { SpanTable } from '../bspline/span-table.js';
+import type { WorkParams } from '../work/work-params.js';
+import { kinkWork } from '../work/work-terms.js';
+import { buildCostTables, type CostTables } from './cost-tables.js';
+import { arrivalKink, type EdgeCostContext, moveWork, spanCount, type WorkBreakdown } from './edge-cost.js';
+import { type Move, moveSet } from './moves.js';
+
+/** Options of the search. */
+export interface SearchOptions {
+  /** Longest run K of the multi-span moves (1,k), (k,1); 1 = the paper's unit moves only. Default 3. */
+  readonly maxRun?: number;
+  /**
+   * Optional band (paper §7.1): only nodes whose normalised arc-length positions differ by at
+   * most this fraction are searched. Faster, no longer exact. Default: no band.
+   */
+  readonly band?: number;
+  /**
+   * Closed curves: the order in which starting knots of curve a are tried (a good start first
+   * makes the bound prune the rest sooner). Every start not listed is tried afterwards, so the
+   * result stays the exact optimum whatever the order. Ignored for open curves.
+   */
+  readonly startOrder?: readonly number[];
+  /**
+   * Closed curves: restrict the search to these starting knots of curve a (e.g. a user anchor).
+   * Default: all starts, which gives the exact optimum.
+   */
+  readonly starts?: readonly number[];
+}
+
+/** The least-work path through the lattice. */
+export interface LeastWorkPath {
+  /** Distinct-knot index of curve a at which the path starts (0 for open curves). */
+  readonly start: number;
+  /**
+   * Path nodes as pairs (i, j) relative to the start: node (i, j) pairs knot (start + i) mod R of
+   * curve a with knot j of curve b. First (0, 0), last (R, C).
+   */
+  readonly nodes: ReadonlyArray<readonly [number, number]>;
+  /** The move taken by each edge (nodes.length − 1 entries). */
+  readonly moves: readonly Move[];
+  /** Total work of the path, split into its terms. */
+  readonly work: WorkBreakdown;
+  /** Search statistics: starts tried, starts abandoned by the bound, node relaxations. */
+  readonly stats: { readonly starts: number; readonly pruned: number; readonly nodes: number };
+}
+
+/**
+ * Finds the correspondence of least total work between curve `a` (rows) and curve `b`
+ * (columns).
+ *
+ * Path cost = W_k at the start node + Σ over edges (span work of the move + kink work at the
+ * node it arrives at). The start node of a closed pair pairs the two seams and costs
+ * W_k(θa(u_start), θb(v_0)); its end node is the same seam again and is not charged twice.
+ * Open curves: the ends correspond (start 0, end (R, C)).
+ *
+ * Closed curves: curve b is cut at its seam v_0 and every starting knot of curve a is tried
+ * (brute force, O(R²·C·|moves|) in the worst case), with branch and bound: a start is abandoned
+ * as soon as every node of the last K rows (K = the longest row step of a move, so any path has
+ * a node among them) costs at least the best complete path so far. All work terms are ≥ 0, so
+ * this never discards the optimum: the result is exact for the move set (without `band`).
+ *
+ * Tie-break (deterministic): on equal cost the earlier start in trial order wins, and at a node
+ * the moves are preferred in the order (1,1), (1,k)/(k,1) by k, (1,0), (0,1).
+ *
+ * Memory: one cost and one move byte per node for the current start and for the best one.
+ */
+export function findLeastWorkPath(
+  a: SpanTable, b: SpanTable, params: WorkParams, scale: number, options: SearchOptions = {},
+): LeastWorkPath {
+  if (a.closed !== b.closed) throw new RangeError('both curves must be closed, or both open');
+  if (!(scale > 0) || !Number.isFinite(scale)) throw new RangeError(`scale must be a positive finite number, got ${scale}`);
+  const moves = moveSet(options.maxRun ?? 3);
+  const ctx: EdgeCostContext = { a, b, params, scale };
+  const tables = buildCostTables(ctx, moves);
+  const R = tables.R;
+  const starts = a.closed ? startSequence(R, options) : [0];
+  const solver = new LatticeSolver(tables, a, b, a.closed, options.band);
+  let best = Infinity;
+  let bestStart = -1;
+  let pruned = 0;
+  for (const k of starts) {
+    const cost = solver.solve(k, best);
+    if (cost < best) {
+      best = cost;
+      bestStart = k;
+      solver.keepCurrentAsBest();
+    } else if (cost === Infinity && solver.lastAborted) {
+      pruned++;
+    }
+  }
+  if (bestStart < 0) throw new Error('no path through the correspondence lattice (band too narrow?)');
+  const { nodes, moveList } = solver.tracePath(moves);
+  const work = pathWork(ctx, bestStart, nodes, moveList, a.closed);
+  return { start: bestStart, nodes, moves: moveList, work, stats: { starts: starts.length, pruned, nodes: solver.relaxed } };
+}
+
+/** Every start once: the requested order first, then the rest ascending. */
+function startSequence(R: number, options: SearchOptions): number[] {
+  const allowed = options.starts ? new Set(options.starts.map((s) => ((s % R) + R) % R)) : null;
+  const seen = new Set<number>();
+  const out: number[] = [];
+  const add = (k: number) => {
+    const m = ((k % R) + R) % R;
+    if (seen.has(m) || (allowed && !allowed.has(m))) return;
+    seen.add(m);
+    out.push(m);
+  };
+  for (const k of options.startOrder ?? []) add(k);
+  for (const k of allowed ?? []) add(k);
+  if (!allowed) for (let k = 0; k < R; k++) add(k);
+  return out;
+}
+
+/**
+ * Work of a given path, term by term, recomputed edge by edge (the DP only keeps totals).
+ * Also the oracle for the DP's total in tests.
+ */
+export function pathWork(
+  ctx: EdgeCostContext, start: number, nodes: ReadonlyArray<readonly [number, number]>,
+  moves: readonly Move[], closed: boolean,
+): WorkBreakdown {
+  const R = spanCount(ctx.a);
+  const w: WorkBreakdown = { stretch: 0, bend: 0, kink: 0, total: 0 };
+  w.kink += kinkWork(ctx.a.kink[closed ? start % R : 0], ctx.b.kink[0], ctx.params);
+  for (let e = 0; e < moves.length; e++) {
+    const [i, j] = nodes[e];
+    const m = moves[e];
+    const r = closed ? (start + i) % R : i;
+    const mw = moveWork(ctx, r, j, m);
+    w.stretch += mw.stretch;
+    w.bend += mw.bend;
+    w.kink += mw.kink;
+    const last = e === moves.length - 1;
+    if (!(closed && last)) w.kink += arrivalKink(ctx, r + m.dr, j + m.dc, m);
+  }
+  w.total = w.stretch + w.bend + w.kink;
+  return w;
+}
+
+/** The DP over the lattice of one start; buffers are reused across starts. */
+class LatticeSolver {
+  private readonly t: CostTables;
+  private readonly closed: boolean;
+  private readonly band: number | undefined;
+  private readonly sA: readonly number[];
+  private readonly sB: readonly number[];
+  private readonly totalA: number;
+  private readonly totalB: number;
+  private cost: Float64Array;
+  private back: Uint8Array;
+  private bestBack: Uint8Array;
+  private bestStart = -1;
+  private readonly rowSpan: Int32Array;
+  private readonly rowKnot: Int32Array;
+  private readonly rowMin: Float64Array;
+  private readonly maxDr: number;
+  lastAborted = false;
+  relaxed = 0;
+
+  constructor(t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, band: number | undefined) {
+    this.t = t;
+    this.closed = closed;
+    this.band = band;
+    this.sA = a.cumLength;
+    this.sB = b.cumLength;
+    this.totalA = a.cumLength[t.R];
+    this.totalB = b.cumLength[t.C];
+    const size = (t.R + 1) * t.W;
+    this.cost = new Float64Array(size);
+    this.back = new Uint8Array(size);
+    this.bestBack = new Uint8Array(size);
+    this.rowSpan = new Int32Array(t.R + 1);
+    this.rowKnot = new Int32Array(t.R + 1);
+    this.rowMin = new Float64Array(t.R + 1);
+    this.maxDr = Math.max(1, ...t.diagMoves.map((m) => m.dr));
+  }
+
+  keepCurrentAsBest(): void {
+    const tmp = this.bestBack;
+    this.bestBack = this.back;
+    this.back = tmp;
+    this.bestStart = this.currentStart;
+  }
+
+  private currentStart = 0;
+
+  /** Least cost from (0,0) to (R,C) for start k, or +∞ if it cannot beat `bound`. */
+  solve(k: number, bound: number): number {
+    const { R, C, W, diag, diagMoves, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
+    const closed = this.closed;
+    this.currentStart = k;
+    this.lastAborted = false;
+    for (let i = 0; i <= R; i++) {
+      this.rowSpan[i] = closed ? (k + i) % R : i;
+      this.rowKnot[i] = closed ? (k + i) % R : i;
+    }
+    const D = this.cost;
+    const B = this.back;
+    const rowSpan = this.rowSpan;
+    const nd = diag.length;
+    const band = this.band;
+    const startCost = kinkBoth[this.rowKnot[0] * W + 0];
+    for (let i = 0; i <= R; i++) {
+      const rk = this.rowKnot[i];
+      const kRow = kinkRow[rk];
+      const kBothRow = rk * W;
+      const prevSpan = i > 0 ? rowSpan[i - 1] * W : 0;
+      const down1 = i > 0 ? down[rowSpan[i - 1]] : 0;
+      let rowMin = Infinity;
+      let posA = 0;
+      if (band !== undefined) {
+        const s = this.sA[rk] - this.sA[k];
+        posA = i === R ? 1 : (s < 0 ? s + this.totalA : s) / this.totalA;
+      }
+      for (let j = 0; j <= C; j++) {
+        const idx = i * W + j;
+        if (i === 0 && j === 0) {
+          D[0] = startCost;
+          B[0] = 255;
+          rowMin = startCost;
+          continue;
+        }
+        if (band !== undefined && Math.abs(posA - this.sB[j] / this.totalB) > band && !(i === R && j === C)) {
+          D[idx] = Infinity;
+          B[idx] = 255;
+          continue;
+        }
+        const final = closed && i === R && j === C;
+        let best = Infinity;
+        let bm = 255;
+        if (i > 0 && j > 0) {
+          let dBest = D[idx - W - 1] + diag[0][prevSpan + j - 1];
+          let dm = 0;
+          for (let m = 1; m < nd; m++) {
+            const mv = diagMoves[m];
+            if (i < mv.dr || j < mv.dc) continue;
+            const v = D[(i - mv.dr) * W + j - mv.dc] + diag[m][rowSpan[i - mv.dr] * W + j - mv.dc];
+            if (v < dBest) {
+              dBest = v;
+              dm = m;
+            }
+          }
+          best = dBest + (final ? 0 : kinkBoth[kBothRow + j]);
+          bm = dm;
+        }
+        if (i > 0) {
+          const v = D[idx - W] + down1 + (final ? 0 : kRow);
+          if (v < best) {
+            best = v;
+            bm = nd;
+          }
+        }
+        if (j > 0) {
+          const v = D[idx - 1] + right[j - 1] + (final ? 0 : kinkCol[j]);
+          if (v < best) {
+            best = v;
+            bm = nd + 1;
+          }
+        }
+        D[idx] = best;
+        B[idx] = bm;
+        if (best < rowMin) rowMin = best;
+      }
+      this.relaxed += C + 1;
+      this.rowMin[i] = rowMin;
+      if (i < R) {
+        // Every path has a node in any maxDr consecutive rows and all costs are ≥ 0.
+        let windowMin = Infinity;
+        for (let q = Math.max(0, i - this.maxDr + 1); q <= i; q++) windowMin = Math.min(windowMin, this.rowMin[q]);
+        if (windowMin >= bound) {
+          this.lastAborted = true;
+          return Infinity;
+        }
+      }
+    }
+    return D[R * W + C];
+  }
+
+  /** Walks the best start's back-pointers from (R, C) to (0, 0). */
+  tracePath(moves: readonly Move[]): { nodes: Array<readonly [number, number]>; moveList: Move[] } {
+    const { R, C, W, diagMoves } = this.t;
+    const nd = diagMoves.length;
+    const nodes: Array<readonly [number, number]> = [];
+    const moveList: Move[] = [];
+    let i = R;
+    let j = C;
+    nodes.push([i, j]);
+    while (i > 0 || j > 0) {
+      const bm = this.bestBack[i * W + j];
+      const mv = bm < nd ? diagMoves[bm] : bm === nd ? moves[1] : moves[2];
+      if (bm === 255 || mv === undefined) throw new Error(`broken back-pointer at (${i}, ${j})`);
+      i -= mv.dr;
+      j -= mv.dc;
+      nodes.push([i, j]);
+      moveList.push(mv);
+    }
+    nodes.reverse();
+    moveList.reverse();
+    return { nodes, moveList };
+  }
+}

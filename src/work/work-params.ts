@@ -1,0 +1,48 @@
+// The coefficients of the work model: how stiff the wire is against stretching, bending and
+// kinking (Sederberg & Greenwood 1995, §4, eqs. 18–20).
+
+/**
+ * Coefficients of the three work terms. All are dimensionless, because lengths are divided by
+ * the blend's common scale before any work is computed (algorithm.md §3.1, step 3): the same
+ * values mean the same thing for a 16-unit icon and a 2048-unit glyph.
+ */
+export interface WorkParams {
+  /** Stretching stiffness c_s in W_s = c_s·(L2 − L1)²/(L1 + L2). Paper's good range 0.01–16. */
+  readonly stretch: number;
+  /** Bending stiffness c_b in W_b = c_b·(α2 − α1)²/(L1 + L2). */
+  readonly bend: number;
+  /** Kinking stiffness c_k in W_k = c_k·|θ2 − θ1|^e_k. */
+  readonly kink: number;
+  /** Kinking exponent e_k. The paper reports good results for 1e-5 ≤ e_k ≤ 10. */
+  readonly kinkExponent: number;
+}
+
+/**
+ * Defaults: c_s = 1, c_b = 1, c_k = 4, e_k = 1, the settings the paper reports as working well
+ * (§7: "c_b = 1, c_k = 4, e_k = 1 with 0.01 ≤ c_s ≤ 16").
+ */
+export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend: 1, kink: 4, kinkExponent: 1 });
+
+/**
+ * Fills in defaults and checks every coefficient is a finite number ≥ 0 (the exponent > 0).
+ * @throws RangeError naming the offending coefficient and its value.
+ */
+export function resolveWorkParams(p: Partial<WorkParams> = {}): WorkParams {
+  const r = { ...DEFAULT_WORK_PARAMS, ...stripUndefined(p) };
+  for (const key of ['stretch', 'bend', 'kink'] as const) {
+    const v = r[key];
+    if (typeof v !== 'number' || !Number.isFinite(v) || v < 0) {
+      throw new RangeError(`work coefficient "${key}" must be a finite number ≥ 0, got ${String(v)}`);
+    }
+  }
+  if (typeof r.kinkExponent !== 'number' || !Number.isFinite(r.kinkExponent) || r.kinkExponent <= 0) {
+    throw new RangeError(`work coefficient "kinkExponent" must be a finite number > 0, got ${String(r.kinkExponent)}`);
+  }
+  return r;
+}
+
+function stripUndefined<T extends object>(o: T): Partial<T> {
+  const out: Partial<T> = {};
+  for (const [k, v] of Object.entries(o)) if (v !== undefined) (out as Record<string, unknown>)[k] = v;
+  return out;
+}
