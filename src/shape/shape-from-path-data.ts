@@ -1,0 +1,21 @@
+// A shape straight from SVG path data: parse to cubic contours, then nest them.
+
+import type { FillRule, Shape } from './types.js';
+import { parsePath } from '../svg/parse-path.js';
+import { buildShape } from './build-shape.js';
+
+/**
+ * Parse SVG path data and build its {@link Shape}: `buildShape(parsePath(d), fillRule)`.
+ *
+ * Every subpath becomes one contour; subpaths closed with `Z` are closed contours, the others
+ * are open (area 0, depth 0, see `buildShape`).
+ *
+ * @param d - SVG path data (M L H V C S Q T A Z, absolute or relative)
+ * @param fillRule - the fill rule the path is drawn with ('nonzero' by default, as in SVG)
+ * @returns a new shape
+ * @throws SvgPathError (from `parsePath`) if `d` is not valid path data
+ * @see W3C, Scalable Vector Graphics (SVG) 2, §9.3 "Path data".
+ */
+export function shapeFromPathData(d: string, fillRule: FillRule = 'nonzero'): Shape {
+  return buildShape(parsePath(d), fillRule);
+}

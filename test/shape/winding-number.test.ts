@@ -1,0 +1,45 @@
+// Tests of windingNumber: orientation sign, multiple windings, rays through vertices.
+import { describe, expect, test } from 'vitest';
+import { windingNumber } from '../../src/shape/winding-number.js';
+import type { Polyline } from '../../src/shape/polyline.js';
+
+const square: Polyline = { closed: true, vertices: [0, 0, 10, 0, 10, 10, 0, 10, 0, 0] };
+const cwSquare: Polyline = { closed: true, vertices: [0, 0, 0, 10, 10, 10, 10, 0] };
+
+describe('windingNumber', () => {
+  test('windingNumber is +1 inside a counter-clockwise (y-up) square, −1 inside a clockwise one, 0 outside', () => {
+    expect(windingNumber(square, 5, 5)).toBe(1);
+    expect(windingNumber(cwSquare, 5, 5)).toBe(-1);
+    expect(windingNumber(square, 15, 5)).toBe(0);
+    expect(windingNumber(square, -1, 5)).toBe(0);
+    expect(windingNumber(square, 5, 11)).toBe(0);
+  });
+
+  test('windingNumber counts a polygon wound twice as 2', () => {
+    const twice: Polyline = { closed: true, vertices: [0, 0, 10, 0, 10, 10, 0, 10, 0, 0, 10, 0, 10, 10, 0, 10] };
+    expect(windingNumber(twice, 5, 5)).toBe(2);
+  });
+
+  test('windingNumber counts a ray through a vertex once (half-open edges)', () => {
+    const diamond: Polyline = { closed: true, vertices: [5, 0, 10, 5, 5, 10, 0, 5] };
+    expect(windingNumber(diamond, 5, 5)).toBe(1);
+    expect(windingNumber(diamond, 2, 5)).toBe(1);
+    expect(windingNumber(diamond, -2, 5)).toBe(0);
+    expect(windingNumber(diamond, 12, 5)).toBe(0);
+  });
+
+  test('windingNumber of the pentagram is 2 at the centre and 1 in the points', () => {
+    const v: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      const a = Math.PI / 2 + (i * 4 * Math.PI) / 5;
+      v.push(Math.cos(a), Math.sin(a));
+    }
+    const star: Polyline = { closed: true, vertices: v };
+    expect(windingNumber(star, 0, 0)).toBe(2);
+    expect(windingNumber(star, 0, 0.8)).toBe(1);
+  });
+
+  test('windingNumber of an open polyline is 0', () => {
+    expect(windingNumber({ closed: false, vertices: square.vertices }, 5, 5)).toBe(0);
+  });
+});
