@@ -8,9 +8,23 @@ import { join } from 'node:path';
 
 const run = (cmd, args) => spawnSync(cmd, args, { stdio: 'inherit', shell: false });
 
+// A fresh clone has no node_modules: install exactly what the lock file says first.
+if (!existsSync('node_modules/.bin/vitest')) {
+  const ci = run('npm', ['ci', '--no-audit', '--no-fund']);
+  if (ci.status !== 0) {
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+}
+
 const tsc = run('npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']);
 const typecheckOk = tsc.status === 0;
 if (!typecheckOk) console.error('type-check failed');
+
+// The built dist/ is what the packaging and CLI tests exercise under plain Node.
+const build = run('npm', ['run', 'build', '--silent']);
+const buildOk = build.status === 0;
+if (!buildOk) console.error('build failed');
 
 const out = join(mkdtempSync(join(tmpdir(), 'shapeblend-test-')), 'results.json');
 const vt = run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${out}`, ...process.argv.slice(2)]);
@@ -27,5 +41,6 @@ if (existsSync(out)) {
   failed++;
 }
 if (!typecheckOk) failed++;
+if (!buildOk) failed++;
 console.log(`${passed} passed, ${failed} failed${skipped ? `, ${skipped} skipped` : ''}`);
-process.exit(vt.status === 0 && typecheckOk && failed === 0 ? 0 : 1);
+process.exit(vt.status === 0 && typecheckOk && buildOk && failed === 0 ? 0 : 1);

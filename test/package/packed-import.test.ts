@@ -1,0 +1,47 @@
+// The built package, packed as npm would publish it and installed into a fresh project, must
+// import under plain Node ESM (catches CommonJS named-import traps that tsc and vitest miss).
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync, readdirSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { beforeAll, describe, expect, test } from 'vitest';
+
+const root = resolve(import.meta.dirname, '../..');
+let project = '';
+
+beforeAll(() => {
+  if (!existsSync(join(root, 'dist/index.js'))) {
+    execFileSync('npm', ['run', 'build'], { cwd: root, stdio: 'pipe' });
+  }
+  const work = mkdtempSync(join(tmpdir(), 'shapeblend-pack-'));
+  execFileSync('npm', ['pack', '--pack-destination', work], { cwd: root, stdio: 'pipe' });
+  const tgz = readdirSync(work).find((f) => f.endsWith('.tgz'));
+  if (!tgz) throw new Error('npm pack produced no tarball');
+  project = join(work, 'consumer');
+  execFileSync('mkdir', ['-p', project]);
+  writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', join(work, tgz)], { cwd: project, stdio: 'pipe' });
+}, 180_000);
+
+function runNode(code: string): string {
+  return execFileSync(process.execPath, ['--input-type=module', '-e', code], { cwd: project, encoding: 'utf8' });
+}
+
+describe('packed package under plain Node ESM', () => {
+  test('the core entry point imports and parses, converts and searches', () => {
+    const out = runNode(`
+      import * as sb from 'shapeblend';
+      const contours = sb.parsePath('M0 0 H10 V10 H0 Z M2 2 A3 3 0 0 1 8 2 Q 5 5 2 2 Z');
+      const { spline } = sb.splineFromCubics(contours[0]);
+      console.log(JSON.stringify({ n: contours.length, knots: spline.knots.length, kink: sb.kinkWork(0, 1, sb.DEFAULT_WORK_PARAMS) }));
+    `);
+    const r = JSON.parse(out);
+    expect(r.n).toBe(2);
+    expect(r.knots).toBeGreaterThan(8);
+    expect(r.kink).toBe(4);
+  });
+
+  test('the tarball ships type declarations for the core', () => {
+    expect(existsSync(join(project, 'node_modules/shapeblend/dist/index.d.ts'))).toBe(true);
+  });
+});
