@@ -68,8 +68,8 @@ export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move)
   if (move.dr <= 1 && move.dc <= 1) {
     const l1 = move.dr ? a.length[wrap(r, a)] / scale : 0;
     const l2 = move.dc ? b.length[wrap(c, b)] / scale : 0;
-    const t1 = move.dr ? a.turning[wrap(r, a)] : 0;
-    const t2 = move.dc ? b.turning[wrap(c, b)] : 0;
+    const t1 = move.dr ? spanTurning(a, wrap(r, a)) : 0;
+    const t2 = move.dc ? spanTurning(b, wrap(c, b)) : 0;
     out.stretch = stretchWork(l1, l2, params);
     out.bend = bendWork(t1, t2, l1, l2, params);
   } else if (move.dr === 1) {
@@ -104,8 +104,12 @@ function runWork(
     // Fraction of the run reached after piece j; equal division when the run has no length.
     const last = j === k - 1;
     const sigma = last ? 1 : l2 > 0 ? acc / l2 : (j + 1) / k;
-    const phi = last ? one.cumTurning[ri] + one.turning[ri] : turningAtArcLength(one, s0 + sigma * l1);
-    out.bend += bendWork(phi - phiPrev, many.turning[cj], ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
+    // Φ inside span ri only: its ends are taken from the span itself, so a neighbouring
+    // zero-length span (several samples at the same arc length) cannot leak into a piece.
+    const phi = !(l1 > 0) || sigma <= 0 ? phiPrev
+      : last || sigma >= 1 ? one.cumTurning[ri] + one.turning[ri]
+      : turningAtArcLength(one, s0 + sigma * l1);
+    out.bend += bendWork(phi - phiPrev, spanTurning(many, cj), ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
     if (j > 0) out.kink += kinkWork(0, many.kink[cj], params);
     sigmaPrev = sigma;
     phiPrev = phi;
@@ -121,6 +125,15 @@ export function arrivalKink(ctx: EdgeCostContext, r: number, c: number, move: Mo
   const t1 = move.dr ? ctx.a.kink[wrapKnot(r, ctx.a)] : 0;
   const t2 = move.dc ? ctx.b.kink[wrapKnot(c, ctx.b)] : 0;
   return kinkWork(t1, t2, ctx.params);
+}
+
+/**
+ * Net turning of span r, taken as 0 for a span of zero length: ∫κ ds over no length is 0. This
+ * keeps W_b the convex closure of its formula (its 0/0 guard is then only met with α = 0), on
+ * which the search's lower bound relies.
+ */
+export function spanTurning(t: SpanTable, r: number): number {
+  return t.length[r] > 0 ? t.turning[r] : 0;
 }
 
 /** Span index modulo the span count (closed curves) or unchanged (open). */

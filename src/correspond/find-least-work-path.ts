@@ -6,7 +6,7 @@ import type { SpanTable } from '../bspline/span-table.js';
 import type { WorkParams } from '../work/work-params.js';
 import { kinkWork } from '../work/work-terms.js';
 import { buildCostTables, type CostTables } from './cost-tables.js';
-import { arrivalKink, type EdgeCostContext, moveWork, spanCount, type WorkBreakdown } from './edge-cost.js';
+import { arrivalKink, type EdgeCostContext, moveWork, spanCount, spanTurning, type WorkBreakdown } from './edge-cost.js';
 import { type Move, moveSet } from './moves.js';
 
 /** Options of the search. */
@@ -78,7 +78,7 @@ export function findLeastWorkPath(
   const tables = buildCostTables(ctx, moves);
   const R = tables.R;
   const starts = a.closed ? startSequence(R, options) : [0];
-  const solver = new LatticeSolver(tables, a, b, a.closed, options.band);
+  const solver = new LatticeSolver(tables, a, b, a.closed, options.band, params, scale);
   let best = Infinity;
   let bestStart = -1;
   let pruned = 0;
@@ -158,11 +158,39 @@ class LatticeSolver {
   private readonly rowKnot: Int32Array;
   private readonly rowMin: Float64Array;
   private readonly maxDr: number;
+  // Lower bound of the cost-to-go (see `solve`): remaining length, turning and kink sums.
+  private readonly params: WorkParams;
+  private readonly scale: number;
+  private readonly colL: Float64Array;
+  private readonly colA: Float64Array;
+  private readonly colK: Float64Array;
+  private readonly rowL: Float64Array;
+  private readonly rowA: Float64Array;
+  private readonly rowK: Float64Array;
+  private readonly a: SpanTable;
+  private readonly seamB: number;
   lastAborted = false;
   relaxed = 0;
 
-  constructor(t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, band: number | undefined) {
+  constructor(t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, band: number | undefined, params: WorkParams, scale: number) {
     this.t = t;
+    this.a = a;
+    this.params = params;
+    this.scale = scale;
+    // Column suffix sums: spans j…C−1 and the kinks of knots j+1…C−1 (knot C is the seam of a
+    // closed curve, never charged at the end; 0 at the end of an open one).
+    this.colL = new Float64Array(t.C + 1);
+    this.colA = new Float64Array(t.C + 1);
+    this.colK = new Float64Array(t.C + 1);
+    for (let j = t.C - 1; j >= 0; j--) {
+      this.colL[j] = this.colL[j + 1] + b.length[j] / scale;
+      this.colA[j] = this.colA[j + 1] + spanTurning(b, j);
+      this.colK[j] = this.colK[j + 1] + (j + 1 < t.C ? b.kink[j + 1] : 0);
+    }
+    this.seamB = b.kink[t.C];
+    this.rowL = new Float64Array(t.R + 1);
+    this.rowA = new Float64Array(t.R + 1);
+    this.rowK = new Float64Array(t.R + 1);
     this.closed = closed;
     this.band = band;
     this.sA = a.cumLength;
@@ -198,6 +226,21 @@ class LatticeSolver {
       this.rowSpan[i] = closed ? (k + i) % R : i;
       this.rowKnot[i] = closed ? (k + i) % R : i;
     }
+    const a = this.a;
+    const rowL = this.rowL, rowA = this.rowA, rowK = this.rowK;
+    rowL[R] = rowA[R] = rowK[R] = 0;
+    for (let i = R - 1; i >= 0; i--) {
+      const r = this.rowSpan[i];
+      rowL[i] = rowL[i + 1] + a.length[r] / this.scale;
+      rowA[i] = rowA[i + 1] + spanTurning(a, r);
+      rowK[i] = rowK[i + 1] + (i + 1 < R ? a.kink[this.rowKnot[i + 1]] : 0);
+    }
+    const colL = this.colL, colA = this.colA, colK = this.colK;
+    const cs = this.params.stretch, cb = this.params.bend;
+    const ck = this.params.kinkExponent === 1 ? this.params.kink : 0;
+    const prune = bound < Infinity;
+    const seamA = a.kink[this.rowKnot[R]];
+    const seamB = this.seamB;
     const D = this.cost;
     const B = this.back;
     const rowSpan = this.rowSpan;
@@ -260,6 +303,27 @@ class LatticeSolver {
             best = v;
             bm = nd + 1;
           }
+        }
+        if (prune && best < Infinity) {
+          // Admissible bound on the cost-to-go: W_s and W_b are jointly convex and
+          // 1-homogeneous, hence subadditive, so the remaining stretch is at least W_s of the
+          // remaining lengths (likewise bending); the remaining kink work is at least
+          // c_k·|Σθ2 − Σθ1| (e_k = 1) by the triangle inequality. A node that cannot beat the
+          // bound is dropped.
+          const l1 = rowL[i], l2 = colL[j];
+          const sum = l1 + l2;
+          // The seam knots' kinks (knot R of a, knot C of b) are charged only if reached before
+          // the end node, and then only one of them: take the least of the three cases.
+          const dk = colK[j] - rowK[i];
+          let kb = Math.abs(dk);
+          if (j < C) kb = Math.min(kb, Math.abs(dk + seamB));
+          if (i < R) kb = Math.min(kb, Math.abs(dk - seamA));
+          let h = ck * kb;
+          if (sum > 0) {
+            const dl = l2 - l1, da = colA[j] - rowA[i];
+            h += (cs * dl * dl + cb * da * da) / sum;
+          }
+          if (best + h >= bound) best = Infinity;
         }
         D[idx] = best;
         B[idx] = bm;

@@ -65,7 +65,7 @@ describe('findLeastWorkPath', () => {
           expect(got.nodes[got.nodes.length - 1]).toEqual([R, C]);
         },
       ),
-      { numRuns: 300 },
+      { numRuns: 1000 },
     );
   });
 
@@ -79,6 +79,20 @@ describe('findLeastWorkPath', () => {
       expect(r.work.total).toBeCloseTo(plain.work.total, 12);
     }
     expect(plain.stats.starts).toBe(9);
+  });
+
+  test('pruned search over all starts equals the minimum of unpruned single-start searches (medium sizes)', () => {
+    for (let seed = 1; seed <= 12; seed++) {
+      const rand = rng(seed * 977);
+      const R = 8 + Math.floor(rand() * 14);
+      const C = 8 + Math.floor(rand() * 14);
+      const a = spanTableFrom(randomSpec(rand, R, true), true);
+      const b = spanTableFrom(randomSpec(rand, C, true), true);
+      const maxRun = 1 + (seed % 3);
+      let best = Infinity;
+      for (let k = 0; k < R; k++) best = Math.min(best, findLeastWorkPath(a, b, P, 1, { maxRun, starts: [k] }).work.total);
+      expect(findLeastWorkPath(a, b, P, 1, { maxRun }).work.total).toBeCloseTo(best, 9);
+    }
   });
 
   test('identical curves correspond with zero work along the diagonal', () => {
