@@ -34,3 +34,28 @@ export const DEFAULT_SOFT_KNOT_FRACTION = 0.05;
 
 /** Number of significant decimal digits kept by default when a document is encoded. */
 export const DEFAULT_DIGITS = 3;
+
+/**
+ * Relative size (times the hodograph scale M = max|Q_{i+1} − Q_i| of one cubic) under which the
+ * derivative of a cubic counts as zero when its tangent direction is taken, so the direction comes
+ * from the next non-vanishing derivative instead (a retracted handle Q1 = Q0 gives the direction
+ * of Q2 − Q0). The same bound, squared, decides that a cubic is straight (B′ × B″ ≡ 0), in which
+ * case its smooth turning is exactly 0. 1e-10 is far above the rounding of coordinates (≈1e-16)
+ * and far below any handle a designer draws.
+ */
+export const TANGENT_RELATIVE_TOLERANCE = 1e-10;
+
+/**
+ * Relative distance (times the hodograph scale M) within which the hodograph of a cubic must pass
+ * the origin for a zero of B′ × B″ to count as a cusp. The tangent reverses there; the reversal
+ * (a jump of ±π whose sign is undefined) is excluded from the smooth turning α. 1e-7 ≈ √ε: the
+ * precision to which a double root of B′ × B″ is located before refinement.
+ */
+export const CUSP_RELATIVE_TOLERANCE = 1e-7;
+
+/**
+ * Samples per span of the dense table of (parameter, arc length, smooth turning) in a SpanTable
+ * (algorithm.md §3.6: "about 24 samples per span"). Linear interpolation between them is accurate
+ * to ≈ (1/24)²/8 ≈ 2e-4 of a span's length variation, well inside the soft-knot resolution.
+ */
+export const DEFAULT_SAMPLES_PER_SPAN = 24;

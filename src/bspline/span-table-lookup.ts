@@ -1,0 +1,92 @@
+// Queries on a SpanTable's dense sample table: arc length, parameter and smooth turning of any
+// sub-interval, by monotone piecewise-linear interpolation (algorithm.md §3.6, §3.8–3.9).
+
+import type { SpanTable } from './span-table.js';
+
+/** First index k ≥ 1 with arr[k] ≥ x (arr non-decreasing, arr[0] < x ≤ arr[last]). */
+function firstAtLeast(arr: readonly number[], x: number): number {
+  let lo = 0;
+  let hi = arr.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (arr[mid] >= x) hi = mid;
+    else lo = mid;
+  }
+  return hi;
+}
+
+function interpolate(xs: readonly number[], ys: readonly number[], x: number): number {
+  const last = xs.length - 1;
+  if (!(x > xs[0])) return ys[0];
+  if (x >= xs[last]) return ys[firstAtLeast(xs, xs[last])];
+  const hi = firstAtLeast(xs, x);
+  const lo = hi - 1;
+  const dx = xs[hi] - xs[lo];
+  if (!(dx > 0)) return ys[hi];
+  return ys[lo] + ((x - xs[lo]) / dx) * (ys[hi] - ys[lo]);
+}
+
+/**
+ * Cumulative arc length s(u) from the domain start to parameter u.
+ *
+ *   linear interpolation of (samples.u, samples.s); clamped to [u_0, u_R]
+ *
+ * Exact at every knot (cumLength), accurate to ≈ 2e-4 of a span's length variation in between
+ * (24 samples per span). The exact inverse of `tableParamAtLength` wherever the length grows.
+ *
+ * @param table - the span table
+ * @param u - parameter
+ * @returns arc length in the curve's units
+ * @see algorithm.md §3.6 (the cumulative table).
+ */
+export function tableLengthAtParam(table: SpanTable, u: number): number {
+  return interpolate(table.samples.u, table.samples.s, u);
+}
+
+/**
+ * The parameter u at which the cumulative arc length reaches s.
+ *
+ *   linear interpolation of (samples.s, samples.u); where a zero-length piece makes s flat, the
+ *   smallest such u; clamped to [0, total length]
+ *
+ * Used to place the new knot v* = s₂⁻¹(s₂(v_c) + σ·L_run) of the block rule (algorithm.md §3.9).
+ *
+ * @param table - the span table
+ * @param s - arc length from the domain start
+ * @returns parameter in [u_0, u_R]
+ * @see algorithm.md §3.9.
+ */
+export function tableParamAtLength(table: SpanTable, s: number): number {
+  return interpolate(table.samples.s, table.samples.u, s);
+}
+
+/**
+ * Cumulative smooth turning Φ at arc length s (radians; kinks excluded).
+ *
+ *   linear interpolation of (samples.s, samples.phi); clamped to the table's range
+ *
+ * Φ(s₂) − Φ(s₁) is the net smooth turning α of the sub-interval [s₁, s₂] (algorithm.md §3.8,
+ * multi-span moves).
+ *
+ * @param table - the span table
+ * @param s - arc length from the domain start
+ * @returns radians
+ * @see algorithm.md §3.6, §3.8.
+ */
+export function tableTurningAtLength(table: SpanTable, s: number): number {
+  return interpolate(table.samples.s, table.samples.phi, s);
+}
+
+/**
+ * Cumulative smooth turning Φ at parameter u (radians; kinks excluded).
+ *
+ *   linear interpolation of (samples.u, samples.phi); clamped to [u_0, u_R]
+ *
+ * @param table - the span table
+ * @param u - parameter
+ * @returns radians
+ * @see algorithm.md §3.6.
+ */
+export function tableTurningAtParam(table: SpanTable, u: number): number {
+  return interpolate(table.samples.u, table.samples.phi, u);
+}

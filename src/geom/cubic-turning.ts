@@ -1,0 +1,230 @@
+// Tangent directions and net smooth turning of one cubic Bézier segment (the unwrapped change of
+// its tangent angle, ∫κ ds), robust to retracted handles, inflections and cusps.
+// Reference: the hodograph view of G. Farin, Curves and Surfaces for CAGD, 5th ed., 2002, §4.3;
+// α as in T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, eq. 19.
+
+import { cubicHodograph, type CubicPoints, type Hodograph } from './cubic.js';
+import { CUSP_RELATIVE_TOLERANCE, TANGENT_RELATIVE_TOLERANCE } from './tolerance.js';
+
+/** Which one-sided limit to take at a parameter: from smaller t (`'left'`) or larger t (`'right'`). */
+export type Side = 'left' | 'right';
+
+/** A zero of B′ × B″ inside (0, 1). */
+interface Break {
+  readonly t: number;
+  /** The hodograph passes through the origin here: the tangent reverses. */
+  readonly cusp: boolean;
+  /** A simple root: the curvature changes sign (an inflection). */
+  readonly simple: boolean;
+}
+
+interface Analysis {
+  readonly h: Hodograph;
+  /** B′ × B″ ≡ 0 within tolerance: a straight (or point-like) cubic, turning 0. */
+  readonly straight: boolean;
+  /** Power-form coefficients of c(t) = H(t) × H′(t) = A t² + B t + C. */
+  readonly A: number;
+  readonly B: number;
+  readonly C: number;
+  readonly breaks: readonly Break[];
+}
+
+function hx(h: Hodograph, t: number): number {
+  return (h.ax * t + h.bx) * t + h.cx;
+}
+function hy(h: Hodograph, t: number): number {
+  return (h.ay * t + h.by) * t + h.cy;
+}
+
+/** Zeros of c(t) = H × H′ in (0, 1), refined and classified. */
+function analyse(c: CubicPoints): Analysis {
+  const h = cubicHodograph(c);
+  const M = h.scale;
+  // c(t) = −(a×b) t² + 2(h0×a) t + (h0×b)
+  const A = -(h.ax * h.by - h.ay * h.bx);
+  const B = 2 * (h.cx * h.ay - h.cy * h.ax);
+  const C = h.cx * h.by - h.cy * h.bx;
+  const cs = Math.max(Math.abs(A), Math.abs(B), Math.abs(C));
+  if (M === 0 || cs <= TANGENT_RELATIVE_TOLERANCE * M * M) {
+    return { h, straight: true, A, B, C, breaks: [] };
+  }
+  const a = A / cs, b = B / cs, k = C / cs;
+  const candidates: { t: number; simple: boolean }[] = [];
+  if (Math.abs(a) <= 1e-14) {
+    if (b !== 0) candidates.push({ t: -k / b, simple: true });
+  } else {
+    const disc = b * b - 4 * a * k;
+    const scale = b * b + Math.abs(4 * a * k);
+    if (Math.abs(disc) <= 1e-12 * scale) {
+      candidates.push({ t: -b / (2 * a), simple: false });
+    } else if (disc > 0) {
+      const q = -0.5 * (b + (b >= 0 ? 1 : -1) * Math.sqrt(disc));
+      candidates.push({ t: q / a, simple: true });
+      if (q !== 0) candidates.push({ t: k / q, simple: true });
+    }
+  }
+  const breaks: Break[] = [];
+  for (const cand of candidates) {
+    if (!(cand.t > 0 && cand.t < 1)) continue;
+    let t = cand.t;
+    let cusp = false;
+    if (Math.hypot(hx(h, t), hy(h, t)) <= 1e-3 * M) {
+      // Refine the closest approach of H to the origin: Newton on g(t) = H·H′ (= ½ d|H|²/dt).
+      let r = t;
+      for (let i = 0; i < 8; i++) {
+        const x = hx(h, r), y = hy(h, r);
+        const dx = 2 * h.ax * r + h.bx, dy = 2 * h.ay * r + h.by;
+        const g = x * dx + y * dy;
+        const dg = dx * dx + dy * dy + 2 * (x * h.ax + y * h.ay);
+        if (!(dg > 0)) break;
+        const step = g / dg;
+        r -= step;
+        if (Math.abs(step) <= 1e-16) break;
+      }
+      if (r > 0 && r < 1 && Math.abs(r - t) < 1e-2 && Math.hypot(hx(h, r), hy(h, r)) <= CUSP_RELATIVE_TOLERANCE * M) {
+        t = r;
+        cusp = true;
+      }
+    }
+    if (cusp && breaks.some((q) => q.cusp && Math.abs(q.t - t) <= 1e-9)) continue;
+    breaks.push({ t, cusp, simple: cand.simple && !cusp });
+  }
+  breaks.sort((p, q) => p.t - q.t);
+  return { h, straight: false, A, B, C, breaks };
+}
+
+/** One-sided direction; `cusp` forces the reversal rule (skip H itself). */
+function direction(h: Hodograph, t: number, side: Side, cusp: boolean): [number, number] | null {
+  const tol = TANGENT_RELATIVE_TOLERANCE * h.scale;
+  if (h.scale === 0) return null;
+  if (!cusp) {
+    const x = hx(h, t), y = hy(h, t);
+    if (Math.hypot(x, y) > tol) return [x, y];
+  }
+  const dx = 2 * h.ax * t + h.bx, dy = 2 * h.ay * t + h.by;
+  if (Math.hypot(dx, dy) > tol) return side === 'left' ? [-dx, -dy] : [dx, dy];
+  if (Math.hypot(h.ax, h.ay) > tol) return [h.ax, h.ay];
+  return null;
+}
+
+/**
+ * Tangent direction of the cubic at t, as the one-sided limit from `side`.
+ *
+ *   B′(t) if |B′(t)| > TANGENT_RELATIVE_TOLERANCE·M, else ±B″(t) (− from the left), else B‴,
+ *
+ * where M = max|Q_{i+1} − Q_i|. So a retracted handle (Q1 = Q0) gives the direction of Q2 − Q0 at
+ * t = 0, and at a cusp the two sides give opposite directions.
+ *
+ * @param c - the cubic (8 numbers)
+ * @param t - parameter in [0, 1]
+ * @param side - one-sided limit to take; use 'right' at t = 0 and 'left' at t = 1
+ * @returns a new, not normalised, direction vector; null only if all four points coincide
+ * @see G. Farin, Curves and Surfaces for CAGD, 5th ed., 2002, §4.3.
+ */
+export function cubicTangent(c: CubicPoints, t: number, side: Side = 'right'): [number, number] | null {
+  return direction(cubicHodograph(c), t, side, false);
+}
+
+/**
+ * Parameters in (0, 1) where the signed curvature of the cubic changes sign (inflections).
+ *
+ *   B′(t) × B″(t) = 0,  written as c(t) = −(a×b)t² + 2(h0×a)t + (h0×b) for the hodograph
+ *   H = B′/3 = a t² + b t + h0,
+ *
+ * keeping simple roots only (a double root is a flat point or a cusp, where the sign does not
+ * change). A straight cubic has none.
+ *
+ * @param c - the cubic (8 numbers)
+ * @returns new array, ascending
+ * @see M. C. Stone & T. D. DeRose, "A geometric characterization of parametric cubic curves",
+ *      ACM Transactions on Graphics 8(3):147–163, 1989 (inflections as roots of B′ × B″).
+ */
+export function cubicInflections(c: CubicPoints): number[] {
+  return analyse(c)
+    .breaks.filter((b) => b.simple)
+    .map((b) => b.t);
+}
+
+/**
+ * Cumulative net smooth turning of the cubic at the ascending parameters `ts`, relative to ts[0].
+ *
+ *   Φ(t) − Φ(ts[0]) = ∫ κ ds = ∫ (B′ × B″)/|B′|² dt      (radians, + = counter-clockwise)
+ *
+ * computed exactly, without quadrature: between consecutive zeros of B′ × B″ the tangent angle is
+ * monotone, so each piece's change is atan2(d₀ × d₁, d₀ · d₁) of its end directions, moved by 2π
+ * when its sign disagrees with that of B′ × B″ (a piece turning by more than π). Pieces are at most
+ * 1/8 wide. The result is unwrapped: a semicircle gives π, a loop more than π.
+ *
+ * Degenerate input: a straight cubic (including a line that reverses) turns 0; at a cusp the
+ * tangent's reversal is excluded (it is not smooth turning; its sign is undefined), which is the
+ * mean of the two one-sided limits and equals the integral above (finite at a cusp). A point-like
+ * cubic turns 0. Never NaN for finite input.
+ *
+ * @param c - the cubic (8 numbers)
+ * @param ts - ascending parameters in [0, 1]
+ * @returns a new array, same length as ts, starting with 0
+ * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", Mathematical
+ *      Methods in CAGD III, 1995, eq. 19 (α, the bending angle), read as ∫κ ds (algorithm.md §3.6).
+ */
+export function cubicTurningProfile(c: CubicPoints, ts: readonly number[]): number[] {
+  const out = new Array<number>(ts.length).fill(0);
+  if (ts.length < 2) return out;
+  const an = analyse(c);
+  if (an.straight) return out;
+  const { h, A, B, C } = an;
+  const cuspNear = (t: number): number | null => {
+    for (const b of an.breaks) if (b.cusp && Math.abs(b.t - t) <= 1e-9) return b.t;
+    return null;
+  };
+  // Events: the samples (each with its output slot) and the interior breaks not within 1e-9 of a
+  // sample, ascending. A sample at a cusp takes the cusp's one-sided directions.
+  interface Ev { t: number; slot: number; cuspAt: number | null }
+  const events: Ev[] = ts.map((t, slot) => ({ t, slot, cuspAt: cuspNear(t) }));
+  const first = ts[0], last = ts[ts.length - 1];
+  for (const br of an.breaks) {
+    if (!(br.t > first && br.t < last)) continue;
+    if (ts.some((t) => Math.abs(t - br.t) <= 1e-9)) continue;
+    events.push({ t: br.t, slot: -1, cuspAt: br.cusp ? br.t : null });
+  }
+  events.sort((p, q) => p.t - q.t || p.slot - q.slot);
+  let phi = 0;
+  for (let e = 1; e < events.length; e++) {
+    const p = events[e - 1], q = events[e];
+    if (q.t > p.t) {
+      const pieces = Math.max(1, Math.ceil((q.t - p.t) * 8));
+      let t0 = p.cuspAt ?? p.t;
+      let d0 = direction(h, t0, 'right', p.cuspAt !== null);
+      for (let j = 1; j <= pieces; j++) {
+        const endsAtQ = j === pieces;
+        const t1 = endsAtQ ? q.cuspAt ?? q.t : p.t + ((q.t - p.t) * j) / pieces;
+        const d1 = direction(h, t1, 'left', endsAtQ && q.cuspAt !== null);
+        if (d0 && d1) {
+          let delta = Math.atan2(d0[0] * d1[1] - d0[1] * d1[0], d0[0] * d1[0] + d0[1] * d1[1]);
+          const tm = 0.5 * (t0 + t1);
+          const sgn = Math.sign((A * tm + B) * tm + C);
+          if (sgn !== 0 && sgn * delta < 0 && Math.abs(delta) > Math.PI / 2) delta += 2 * Math.PI * sgn;
+          phi += delta;
+        }
+        t0 = t1;
+        if (!endsAtQ) d0 = direction(h, t1, 'right', false);
+      }
+    }
+    if (q.slot >= 0) out[q.slot] = phi;
+  }
+  return out;
+}
+
+/**
+ * Net smooth turning of the cubic between t0 and t1 (see `cubicTurningProfile`).
+ *
+ *   α = ∫_{t0}^{t1} κ ds,  unwrapped, cusp reversals excluded
+ *
+ * @param c - the cubic (8 numbers)
+ * @param t0 - start parameter in [0, 1]
+ * @param t1 - end parameter in [t0, 1]
+ * @returns radians, positive counter-clockwise (from +x towards +y)
+ * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, eq. 19.
+ */
+export function cubicTurning(c: CubicPoints, t0 = 0, t1 = 1): number {
+  return cubicTurningProfile(c, [t0, t1])[1];
+}
