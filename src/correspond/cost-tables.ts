@@ -13,7 +13,8 @@ import type { Move } from './moves.js';
  * - `diag[m]` (moves with dr > 0 and dc > 0, in move-set order): span work of move m leaving
  *   node (r, c) at `r·W + c`; +∞ where the move would leave the lattice (open curves, or
  *   columns past C, since curve b is never rotated).
- * - `down[r]` = work of (1,0) leaving row r; `right[c]` = work of (0,1) leaving column c.
+ * - `down[r·W + c]` = work of (1,0) leaving node (r, c), r a span; `right[r·W + c]` = work of
+ *   (0,1) leaving node (r, c), r a knot (≤ R), c a span.
  * - `kinkBoth[r·W + c]` = W_k(θa_r, θb_c), `kinkRow[r]` = W_k(θa_r, 0), `kinkCol[c]` = W_k(0, θb_c),
  *   indexed by distinct-knot index (r ≤ R, c ≤ C).
  */
@@ -45,10 +46,20 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
     }
     return t;
   });
-  const down = new Float64Array(R);
-  for (let r = 0; r < R; r++) down[r] = moveWork(ctx, r, 0, { dr: 1, dc: 0 }).total;
-  const right = new Float64Array(C);
-  for (let c = 0; c < C; c++) right[c] = moveWork(ctx, 0, c, { dr: 0, dc: 1 }).total;
+  // Without the travel term (1,0) and (0,1) depend on one index only; compute once and copy.
+  const travel = ctx.positions !== undefined && ctx.params.travel > 0;
+  const down = new Float64Array(R * W);
+  for (let r = 0; r < R; r++) {
+    for (let c = 0; c <= C; c++) {
+      down[r * W + c] = travel || c === 0 ? moveWork(ctx, r, c, { dr: 1, dc: 0 }).total : down[r * W];
+    }
+  }
+  const right = new Float64Array((R + 1) * W);
+  for (let r = 0; r <= R; r++) {
+    for (let c = 0; c < C; c++) {
+      right[r * W + c] = travel || r === 0 ? moveWork(ctx, r, c, { dr: 0, dc: 1 }).total : right[c];
+    }
+  }
   const kinkBoth = new Float64Array((R + 1) * W);
   const kinkRow = new Float64Array(R + 1);
   const kinkCol = new Float64Array(C + 1);

@@ -6,12 +6,18 @@ import type { WorkParams } from '../work/work-params.js';
 import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
 import type { Move } from './moves.js';
 
-/** Work split into the paper's three terms; `total` is their sum. */
+/** Work split into the paper's three terms and our travel term; `total` is their sum. */
 export interface WorkBreakdown {
   stretch: number;
   bend: number;
   kink: number;
+  travel: number;
   total: number;
+}
+
+/** A zero work breakdown, to accumulate into. */
+export function zeroWork(): WorkBreakdown {
+  return { stretch: 0, bend: 0, kink: 0, travel: 0, total: 0 };
 }
 
 /** The two curves of one correspondence problem, in normalised length units. */
@@ -21,6 +27,11 @@ export interface EdgeCostContext {
   readonly params: WorkParams;
   /** Lengths are divided by this before any work is computed (the blend's common scale). */
   readonly scale: number;
+  /**
+   * Normalised positions of the distinct knots of each curve, interleaved x,y (R + 1 and C + 1
+   * points), for the travel term; without them the travel work is 0.
+   */
+  readonly positions?: { readonly a: ArrayLike<number>; readonly b: ArrayLike<number> };
 }
 
 /** Number of spans of a table. */
@@ -64,7 +75,7 @@ export function turningAtArcLength(t: SpanTable, s: number): number {
  */
 export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move): WorkBreakdown {
   const { a, b, params, scale } = ctx;
-  const out: WorkBreakdown = { stretch: 0, bend: 0, kink: 0, total: 0 };
+  const out = zeroWork();
   if (move.dr <= 1 && move.dc <= 1) {
     const l1 = move.dr ? a.length[wrap(r, a)] / scale : 0;
     const l2 = move.dc ? b.length[wrap(c, b)] / scale : 0;
@@ -79,8 +90,32 @@ export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move)
   } else {
     throw new RangeError(`unsupported move (${move.dr},${move.dc})`);
   }
-  out.total = out.stretch + out.bend + out.kink;
+  if (ctx.positions && params.travel > 0) out.travel = travelWork(ctx, r, c, move);
+  out.total = out.stretch + out.bend + out.kink + out.travel;
   return out;
+}
+
+/**
+ * Travel work of an edge: c_t·(d²(start) + d²(end))/2·(L1 + L2)/2, with d the distance between
+ * the normalised positions of the paired knots at each end of the edge (trapezoid rule along
+ * the edge).
+ */
+function travelWork(ctx: EdgeCostContext, r: number, c: number, move: Move): number {
+  const { a, b, positions, params, scale } = ctx;
+  let l1 = 0;
+  for (let q = 0; q < move.dr; q++) l1 += a.length[wrap(r + q, a)];
+  let l2 = 0;
+  for (let q = 0; q < move.dc; q++) l2 += b.length[wrap(c + q, b)];
+  const d2 = (i: number, j: number) => {
+    const pa = positions!.a;
+    const pb = positions!.b;
+    const ii = wrapKnot(i, a);
+    const jj = wrapKnot(j, b);
+    const dx = pa[2 * ii] - pb[2 * jj];
+    const dy = pa[2 * ii + 1] - pb[2 * jj + 1];
+    return dx * dx + dy * dy;
+  };
+  return (params.travel * (d2(r, c) + d2(r + move.dr, c + move.dc)) * (l1 + l2)) / (4 * scale);
 }
 
 /** One span `r` of `one` mapped onto `k` spans of `many` starting at `c`; symmetric in roles. */

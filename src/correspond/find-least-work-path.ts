@@ -6,7 +6,7 @@ import type { SpanTable } from '../bspline/span-table.js';
 import type { WorkParams } from '../work/work-params.js';
 import { kinkWork } from '../work/work-terms.js';
 import { buildCostTables, type CostTables } from './cost-tables.js';
-import { arrivalKink, type EdgeCostContext, moveWork, spanCount, spanTurning, type WorkBreakdown } from './edge-cost.js';
+import { arrivalKink, type EdgeCostContext, moveWork, spanCount, spanTurning, type WorkBreakdown, zeroWork } from './edge-cost.js';
 import { type Move, moveSet } from './moves.js';
 
 /** Options of the search. */
@@ -29,6 +29,8 @@ export interface SearchOptions {
    * Default: all starts, which gives the exact optimum.
    */
   readonly starts?: readonly number[];
+  /** Normalised knot positions for the travel term (see EdgeCostContext). */
+  readonly positions?: EdgeCostContext['positions'];
 }
 
 /** The least-work path through the lattice. */
@@ -74,7 +76,7 @@ export function findLeastWorkPath(
   if (a.closed !== b.closed) throw new RangeError('both curves must be closed, or both open');
   if (!(scale > 0) || !Number.isFinite(scale)) throw new RangeError(`scale must be a positive finite number, got ${scale}`);
   const moves = moveSet(options.maxRun ?? 3);
-  const ctx: EdgeCostContext = { a, b, params, scale };
+  const ctx: EdgeCostContext = { a, b, params, scale, positions: options.positions };
   const tables = buildCostTables(ctx, moves);
   const R = tables.R;
   const starts = a.closed ? startSequence(R, options) : [0];
@@ -124,7 +126,7 @@ export function pathWork(
   moves: readonly Move[], closed: boolean,
 ): WorkBreakdown {
   const R = spanCount(ctx.a);
-  const w: WorkBreakdown = { stretch: 0, bend: 0, kink: 0, total: 0 };
+  const w = zeroWork();
   w.kink += kinkWork(ctx.a.kink[closed ? start % R : 0], ctx.b.kink[0], ctx.params);
   for (let e = 0; e < moves.length; e++) {
     const [i, j] = nodes[e];
@@ -134,10 +136,11 @@ export function pathWork(
     w.stretch += mw.stretch;
     w.bend += mw.bend;
     w.kink += mw.kink;
+    w.travel += mw.travel;
     const last = e === moves.length - 1;
     if (!(closed && last)) w.kink += arrivalKink(ctx, r + m.dr, j + m.dc, m);
   }
-  w.total = w.stretch + w.bend + w.kink;
+  w.total = w.stretch + w.bend + w.kink + w.travel;
   return w;
 }
 
@@ -252,7 +255,7 @@ class LatticeSolver {
       const kRow = kinkRow[rk];
       const kBothRow = rk * W;
       const prevSpan = i > 0 ? rowSpan[i - 1] * W : 0;
-      const down1 = i > 0 ? down[rowSpan[i - 1]] : 0;
+      const rightRow = rk * W;
       let rowMin = Infinity;
       let posA = 0;
       if (band !== undefined) {
@@ -291,14 +294,14 @@ class LatticeSolver {
           bm = dm;
         }
         if (i > 0) {
-          const v = D[idx - W] + down1 + (final ? 0 : kRow);
+          const v = D[idx - W] + down[prevSpan + j] + (final ? 0 : kRow);
           if (v < best) {
             best = v;
             bm = nd;
           }
         }
         if (j > 0) {
-          const v = D[idx - 1] + right[j - 1] + (final ? 0 : kinkCol[j]);
+          const v = D[idx - 1] + right[rightRow + j - 1] + (final ? 0 : kinkCol[j]);
           if (v < best) {
             best = v;
             bm = nd + 1;

@@ -15,13 +15,22 @@ export interface WorkParams {
   readonly kink: number;
   /** Kinking exponent e_k. The paper reports good results for 1e-5 ≤ e_k ≤ 10. */
   readonly kinkExponent: number;
+  /**
+   * Travel stiffness c_t (ours, not the paper's): W_t = c_t·d̄²·(L1 + L2)/2 for an edge whose
+   * end points lie d̄ apart on average, positions taken relative to each contour's centroid and
+   * divided by its RMS radius. The paper's three terms are intrinsic (blind to where a point
+   * is), so a nearly symmetric contour (I, O, 8, S) matches itself upside down at almost no
+   * cost and the linear blend then collapses through a point; this term prefers the
+   * correspondence that moves points least. 0 gives the paper's model.
+   */
+  readonly travel: number;
 }
 
 /**
  * Defaults: c_s = 1, c_b = 1, c_k = 4, e_k = 1, the settings the paper reports as working well
- * (§7: "c_b = 1, c_k = 4, e_k = 1 with 0.01 ≤ c_s ≤ 16").
+ * (§7: "c_b = 1, c_k = 4, e_k = 1 with 0.01 ≤ c_s ≤ 16"), and c_t = 0.5.
  */
-export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend: 1, kink: 4, kinkExponent: 1 });
+export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend: 1, kink: 4, kinkExponent: 1, travel: 0.5 });
 
 /**
  * Fills in defaults and checks every coefficient is a finite number ≥ 0 (the exponent > 0).
@@ -29,7 +38,7 @@ export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend:
  */
 export function resolveWorkParams(p: Partial<WorkParams> = {}): WorkParams {
   const r = { ...DEFAULT_WORK_PARAMS, ...stripUndefined(p) };
-  for (const key of ['stretch', 'bend', 'kink'] as const) {
+  for (const key of ['stretch', 'bend', 'kink', 'travel'] as const) {
     const v = r[key];
     if (typeof v !== 'number' || !Number.isFinite(v) || v < 0) {
       throw new RangeError(`work coefficient "${key}" must be a finite number ≥ 0, got ${String(v)}`);

@@ -1,0 +1,89 @@
+// The options of `blend()`, their defaults and their validation.
+
+import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
+import type { FillRule } from '../shape/types.js';
+import { DEFAULT_WORK_PARAMS, resolveWorkParams, type WorkParams } from '../work/work-params.js';
+import type { VertexPathV1 } from '../format/types.js';
+
+/** An anchor: a point of the first shape that must correspond to a point of the second. */
+export interface Anchor {
+  readonly from: readonly [number, number];
+  readonly to: readonly [number, number];
+}
+
+/** Options of {@link blend}. Every field is optional; defaults in brackets. */
+export interface BlendOptions extends Partial<WorkParams> {
+  /**
+   * Soft-knot spacing L_max as a fraction of the larger bounding-box extent of the two shapes
+   * (paper §5: 3–10 % of the width) [0.05]. 0 disables soft knots.
+   */
+  readonly softKnots?: number;
+  /** Longest run K of the multi-span moves (1,k), (k,1); 1 = the paper's unit moves [3]. */
+  readonly maxRun?: number;
+  /** Band (paper §7.1) as a fraction of arc length: faster, not exact [none]. */
+  readonly band?: number | null;
+  /** Vertex path recorded for the player: 'linear' (the paper's) or 'intrinsic' (SG93) ['linear']. */
+  readonly path?: VertexPathV1;
+  /**
+   * Decimal places kept in the document's coordinates [chosen from the shapes' size: 6 minus
+   * the digits of the extent, so a 1000-unit shape keeps 3 decimals, an error under 1/2000 of
+   * a unit].
+   */
+  readonly precision?: number;
+  /** Points of the first shape pinned to points of the second [none]. */
+  readonly anchors?: readonly Anchor[];
+  /** Fill rule of path-data inputs ['nonzero']. */
+  readonly fillRule?: FillRule;
+}
+
+/** Options with every default filled in (precision still possibly undefined = automatic). */
+export interface ResolvedBlendOptions {
+  readonly work: WorkParams;
+  readonly softKnots: number;
+  readonly maxRun: number;
+  readonly band: number | null;
+  readonly path: VertexPathV1;
+  readonly precision: number | undefined;
+  readonly anchors: readonly Anchor[];
+  readonly fillRule: FillRule;
+}
+
+/**
+ * Checks and completes the options.
+ * @throws RangeError naming the option and the bad value
+ */
+export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions {
+  if (o === null || typeof o !== 'object') throw new TypeError('blend options must be an object');
+  const work = resolveWorkParams({ stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent });
+  const softKnots = o.softKnots ?? DEFAULT_SOFT_KNOT_FRACTION;
+  if (typeof softKnots !== 'number' || !Number.isFinite(softKnots) || softKnots < 0) {
+    throw new RangeError(`option "softKnots" must be a finite number ≥ 0, got ${String(softKnots)}`);
+  }
+  const maxRun = o.maxRun ?? 3;
+  if (!Number.isInteger(maxRun) || maxRun < 1 || maxRun > 8) throw new RangeError(`option "maxRun" must be an integer from 1 to 8, got ${String(maxRun)}`);
+  const band = o.band ?? null;
+  if (band !== null && (typeof band !== 'number' || !(band > 0) || !Number.isFinite(band))) {
+    throw new RangeError(`option "band" must be a positive number or null, got ${String(band)}`);
+  }
+  const path = o.path ?? 'linear';
+  if (path !== 'linear' && path !== 'intrinsic') throw new RangeError(`option "path" must be "linear" or "intrinsic", got ${String(path)}`);
+  const precision = o.precision;
+  if (precision !== undefined && (!Number.isInteger(precision) || precision < 0 || precision > 15)) {
+    throw new RangeError(`option "precision" must be an integer from 0 to 15, got ${String(precision)}`);
+  }
+  const anchors = o.anchors ?? [];
+  if (!Array.isArray(anchors)) throw new RangeError('option "anchors" must be an array of { from: [x, y], to: [x, y] }');
+  anchors.forEach((an, i) => {
+    for (const end of ['from', 'to'] as const) {
+      const p = an?.[end];
+      if (!Array.isArray(p) || p.length !== 2 || !p.every((x) => typeof x === 'number' && Number.isFinite(x))) {
+        throw new RangeError(`option "anchors[${i}].${end}" must be a point [x, y] of finite numbers`);
+      }
+    }
+  });
+  const fillRule = o.fillRule ?? 'nonzero';
+  if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule };
+}
+
+export { DEFAULT_WORK_PARAMS };

@@ -1,0 +1,82 @@
+// The blend document, format version 1: what `blend()` produces and the player draws.
+// Type-only module (the player imports it with `import type`). Kept in sync with
+// schema/blend-v1.schema.json by test/format/schema-sync.test.ts.
+
+/** A clamped cubic B-spline as stored in a document. */
+export interface SplineV1 {
+  /** n + 4 non-decreasing knots (index conventions as in the package's BSpline type). */
+  knots: number[];
+  /** n control points interleaved x, y (2n numbers). */
+  points: number[];
+}
+
+/**
+ * Work of a blend or of one contour pair: the paper's three terms (stretching, bending,
+ * kinking) and the travel term that keeps corresponding points near each other.
+ */
+export interface WorkV1 {
+  stretch: number;
+  bend: number;
+  kink: number;
+  travel: number;
+  total: number;
+}
+
+/** How the control points travel from one end to the other. */
+export type VertexPathV1 = 'linear' | 'intrinsic';
+
+/**
+ * One contour of the blend: the same contour at both ends as two B-splines with identical
+ * knot structure (equal lengths; the i-th knot of one is paired with the i-th knot of the other).
+ * A contour that appears or vanishes has one end collapsed to a point (all control points equal).
+ */
+export interface ContourPairV1 {
+  closed: boolean;
+  /** Nesting depth in the shape: 0 outline, 1 hole, 2 island in a hole, … */
+  depth: number;
+  /** Vertex path the player should use for this contour. */
+  path: VertexPathV1;
+  from: SplineV1;
+  to: SplineV1;
+  /** Index of the source contour in each input shape, or null for the collapsed end. */
+  source: { from: number | null; to: number | null };
+  work: WorkV1;
+}
+
+/** The options that produced a document, recorded so the document is reproducible. */
+export interface BlendOptionsV1 {
+  stretch: number;
+  bend: number;
+  kink: number;
+  kinkExponent: number;
+  travel: number;
+  /** Soft-knot spacing L_max as a fraction of the larger bounding-box extent of the two shapes. */
+  softKnots: number;
+  /** Longest run of the multi-span moves. */
+  maxRun: number;
+  /** Band width as a fraction of arc length, or null for the exact search. */
+  band: number | null;
+  /** Vertex path of every contour. */
+  path: VertexPathV1;
+  /** Decimal places kept in coordinates and knots. */
+  precision: number;
+  /** Anchor pairs: a point of the first shape pinned to a point of the second. */
+  anchors: Array<{ from: [number, number]; to: [number, number] }>;
+}
+
+/** A blend document, format version 1. */
+export interface BlendDocumentV1 {
+  format: 'shapeblend';
+  version: 1;
+  /** Package name and version that wrote the document, e.g. "shapeblend 0.1.0". */
+  generator: string;
+  options: BlendOptionsV1;
+  /** Fill rule to draw every frame with. */
+  fillRule: 'nonzero' | 'evenodd';
+  /** Total work of the blend (sum over contour pairs). */
+  work: WorkV1;
+  contours: ContourPairV1[];
+}
+
+/** The current document type. */
+export type BlendDocument = BlendDocumentV1;
