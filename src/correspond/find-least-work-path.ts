@@ -31,6 +31,12 @@ export interface SearchOptions {
   readonly starts?: readonly number[];
   /** Normalised knot positions for the travel term (see EdgeCostContext). */
   readonly positions?: EdgeCostContext['positions'];
+  /**
+   * Whether the end node's kinks go uncharged on the final arrival (it is the closed pair's seam,
+   * charged at the start). Default: the curves are closed. The anchored search sets it for the
+   * last segment of a closed pair.
+   */
+  readonly exemptEnd?: boolean;
 }
 
 /** The least-work path through the lattice. */
@@ -80,7 +86,8 @@ export function findLeastWorkPath(
   const tables = buildCostTables(ctx, moves);
   const R = tables.R;
   const starts = a.closed ? startSequence(R, options) : [0];
-  const solver = new LatticeSolver(tables, a, b, a.closed, options.band, params, scale);
+  const exemptEnd = options.exemptEnd ?? a.closed;
+  const solver = new LatticeSolver(tables, a, b, a.closed, exemptEnd, options.band, params, scale);
   let best = Infinity;
   let bestStart = -1;
   let pruned = 0;
@@ -96,7 +103,7 @@ export function findLeastWorkPath(
   }
   if (bestStart < 0) throw new Error('no path through the correspondence lattice (band too narrow?)');
   const { nodes, moveList } = solver.tracePath(moves);
-  const work = pathWork(ctx, bestStart, nodes, moveList, a.closed);
+  const work = pathWork(ctx, bestStart, nodes, moveList, a.closed, exemptEnd);
   return { start: bestStart, nodes, moves: moveList, work, stats: { starts: starts.length, pruned, nodes: solver.relaxed } };
 }
 
@@ -123,7 +130,7 @@ function startSequence(R: number, options: SearchOptions): number[] {
  */
 export function pathWork(
   ctx: EdgeCostContext, start: number, nodes: ReadonlyArray<readonly [number, number]>,
-  moves: readonly Move[], closed: boolean,
+  moves: readonly Move[], closed: boolean, exemptEnd = closed,
 ): WorkBreakdown {
   const R = spanCount(ctx.a);
   const w = zeroWork();
@@ -138,7 +145,7 @@ export function pathWork(
     w.kink += mw.kink;
     w.travel += mw.travel;
     const last = e === moves.length - 1;
-    if (!(closed && last)) w.kink += arrivalKink(ctx, r + m.dr, j + m.dc, m);
+    if (!(exemptEnd && last)) w.kink += arrivalKink(ctx, r + m.dr, j + m.dc, m);
   }
   w.total = w.stretch + w.bend + w.kink + w.travel;
   return w;
@@ -148,6 +155,7 @@ export function pathWork(
 class LatticeSolver {
   private readonly t: CostTables;
   private readonly closed: boolean;
+  private readonly exemptEnd: boolean;
   private readonly band: number | undefined;
   private readonly sA: readonly number[];
   private readonly sB: readonly number[];
@@ -175,7 +183,11 @@ class LatticeSolver {
   lastAborted = false;
   relaxed = 0;
 
-  constructor(t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, band: number | undefined, params: WorkParams, scale: number) {
+  constructor(
+    t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, exemptEnd: boolean, band: number | undefined,
+    params: WorkParams, scale: number,
+  ) {
+    this.exemptEnd = exemptEnd;
     this.t = t;
     this.a = a;
     this.params = params;
@@ -198,8 +210,9 @@ class LatticeSolver {
     this.band = band;
     this.sA = a.cumLength;
     this.sB = b.cumLength;
-    this.totalA = a.cumLength[t.R];
-    this.totalB = b.cumLength[t.C];
+    // Tables may be slices of longer ones (anchored search): measure from their own first knot.
+    this.totalA = a.cumLength[t.R] - a.cumLength[0] || 1;
+    this.totalB = b.cumLength[t.C] - b.cumLength[0] || 1;
     const size = (t.R + 1) * t.W;
     this.cost = new Float64Array(size);
     this.back = new Uint8Array(size);
@@ -223,6 +236,7 @@ class LatticeSolver {
   solve(k: number, bound: number): number {
     const { R, C, W, diag, diagMoves, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
     const closed = this.closed;
+    const exemptEnd = this.exemptEnd;
     this.currentStart = k;
     this.lastAborted = false;
     for (let i = 0; i <= R; i++) {
@@ -270,12 +284,12 @@ class LatticeSolver {
           rowMin = startCost;
           continue;
         }
-        if (band !== undefined && Math.abs(posA - this.sB[j] / this.totalB) > band && !(i === R && j === C)) {
+        if (band !== undefined && Math.abs(posA - (this.sB[j] - this.sB[0]) / this.totalB) > band && !(i === R && j === C)) {
           D[idx] = Infinity;
           B[idx] = 255;
           continue;
         }
-        const final = closed && i === R && j === C;
+        const final = exemptEnd && i === R && j === C;
         let best = Infinity;
         let bm = 255;
         if (i > 0 && j > 0) {
@@ -317,10 +331,16 @@ class LatticeSolver {
           const sum = l1 + l2;
           // The seam knots' kinks (knot R of a, knot C of b) are charged only if reached before
           // the end node, and then only one of them: take the least of the three cases.
+          // With a charged end both end kinks are charged (first visits of row R and column C).
           const dk = colK[j] - rowK[i];
-          let kb = Math.abs(dk);
-          if (j < C) kb = Math.min(kb, Math.abs(dk + seamB));
-          if (i < R) kb = Math.min(kb, Math.abs(dk - seamA));
+          let kb: number;
+          if (exemptEnd) {
+            kb = Math.abs(dk);
+            if (j < C) kb = Math.min(kb, Math.abs(dk + seamB));
+            if (i < R) kb = Math.min(kb, Math.abs(dk - seamA));
+          } else {
+            kb = Math.abs(dk + (j < C ? seamB : 0) - (i < R ? seamA : 0));
+          }
           let h = ck * kb;
           if (sum > 0) {
             const dl = l2 - l1, da = colA[j] - rowA[i];
