@@ -39,6 +39,10 @@ export interface SplineFromCubicsResult {
   readonly spline: BSpline;
   /** Kind of each interior joint: joints[s] is between segments s and s + 1 (segments − 1 entries). */
   readonly joints: JointKind[];
+  /** Parameter of every segment end (segments + 1 entries, ascending from 0): segment s of the
+   * input is the curve on [params[s], params[s+1]]. At a C3 joint this value is no knot any more;
+   * `insertKnots(spline, [p, p, p])` there restores the segment boundary. */
+  readonly params: number[];
 }
 
 const ORDER: Record<JointKind, number> = { C0: 0, C1: 1, C2: 2, C3: 3 };
@@ -77,7 +81,7 @@ const ORDER: Record<JointKind, number> = { C0: 0, C1: 1, C2: 2, C3: 3 };
  *
  * @param contour - the Bézier string (`points`: start, then c1, c2, end per segment); not modified
  * @param options - tolerances, highest merged continuity, knot spacing
- * @returns a new spline and the joint kinds
+ * @returns a new spline, the joint kinds and the parameter of every segment end
  * @throws RangeError if `contour.points` does not have length 2 + 6·segments
  * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", Mathematical
  *      Methods in CAGD III, 1995, §3.4 (table of appended knots and control points).
@@ -107,7 +111,7 @@ export function splineFromCubics(contour: CubicContour, options: SplineFromCubic
 
   if (segments === 0) {
     const [x, y] = [src[0], src[1]];
-    return { spline: { knots: [0, 0, 0, 0, 1, 1, 1, 1], points: [x, y, x, y, x, y, x, y] }, joints: [] };
+    return { spline: { knots: [0, 0, 0, 0, 1, 1, 1, 1], points: [x, y, x, y, x, y, x, y] }, joints: [], params: [0] };
   }
 
   /** Knot e after b for a segment starting a new C0 piece (offset o into src). */
@@ -126,6 +130,7 @@ export function splineFromCubics(contour: CubicContour, options: SplineFromCubic
   const b0 = c0Knot(0, 0);
   K.push(0, 0, 0, 0, b0, b0, b0, b0);
   const joints: JointKind[] = [];
+  const params: number[] = [0, b0];
 
   for (let s = 1; s < segments; s++) {
     const o = 6 * s; // Q0 at src[o], Q1 at src[o+2], Q2 at src[o+4], Q3 at src[o+6]
@@ -203,6 +208,7 @@ export function splineFromCubics(contour: CubicContour, options: SplineFromCubic
         break;
     }
     joints.push(kind);
+    params.push(e);
   }
-  return { spline: { knots: K, points: P }, joints };
+  return { spline: { knots: K, points: P }, joints, params };
 }

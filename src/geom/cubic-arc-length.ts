@@ -5,6 +5,7 @@
 
 import { cubicHodograph, type CubicPoints, type Hodograph } from './cubic.js';
 import { gaussLegendre } from './gauss-legendre.js';
+import { solveQuadratic } from './roots.js';
 import { DEFAULT_ACCURACY } from './tolerance.js';
 
 /** Order of the base rule. 16 points integrate |B′| of a smooth cubic piece to ~1e-15 relative. */
@@ -41,10 +42,48 @@ function adapt(h: Hodograph, a: number, b: number, whole: number, tol: number, d
   return adapt(h, a, m, left, tol / 2, depth + 1) + adapt(h, m, b, right, tol / 2, depth + 1);
 }
 
+/**
+ * Parameters in (t0, t1) where the speed has a local minimum: sign changes − → + of
+ * p(t) = H·H′ = ½ d|H|²/dt = 2|a|²t³ + 3(a·b)t² + (|b|² + 2a·c)t + b·c.
+ * Splitting there makes |B′| monotone on every piece, so a zero of the speed (a cusp, a reversal
+ * of a straight cubic: a kink of the integrand) or a near-zero (a sharp dip) only ever sits at a
+ * piece's end, where Gauss–Legendre converges and the bisection error estimate is reliable.
+ */
+function speedMinima(h: Hodograph, t0: number, t1: number): number[] {
+  const c3 = 2 * (h.ax * h.ax + h.ay * h.ay);
+  const c2 = 3 * (h.ax * h.bx + h.ay * h.by);
+  const c1 = h.bx * h.bx + h.by * h.by + 2 * (h.ax * h.cx + h.ay * h.cy);
+  const c0 = h.bx * h.cx + h.by * h.cy;
+  const p = (t: number) => ((c3 * t + c2) * t + c1) * t + c0;
+  const cuts = [t0];
+  for (const r of solveQuadratic(3 * c3, 2 * c2, c1)) if (r > t0 && r < t1) cuts.push(r);
+  cuts.push(t1);
+  cuts.sort((x, y) => x - y);
+  const out: number[] = [];
+  for (let i = 0; i + 1 < cuts.length; i++) {
+    let lo = cuts[i], hi = cuts[i + 1];
+    if (!(p(lo) < 0 && p(hi) > 0)) continue; // p is monotone on [lo, hi]
+    for (let k = 0; k < 100 && hi - lo > 1e-16; k++) {
+      const mid = 0.5 * (lo + hi);
+      if (p(mid) < 0) lo = mid;
+      else hi = mid;
+    }
+    out.push(0.5 * (lo + hi));
+  }
+  return out;
+}
+
 /** Arc length between t0 ≤ t1 on a prepared hodograph. */
 function lengthOn(h: Hodograph, t0: number, t1: number, accuracy: number): number {
   if (!(t1 > t0) || h.scale === 0) return 0;
-  return adapt(h, t0, t1, rule(h, t0, t1), accuracy, 0);
+  const cuts = [t0, ...speedMinima(h, t0, t1), t1];
+  const share = accuracy / (cuts.length - 1);
+  let total = 0;
+  for (let i = 0; i + 1 < cuts.length; i++) {
+    const a = cuts[i], b = cuts[i + 1];
+    if (b > a) total += adapt(h, a, b, rule(h, a, b), share, 0);
+  }
+  return total;
 }
 
 /**
@@ -52,10 +91,11 @@ function lengthOn(h: Hodograph, t0: number, t1: number, accuracy: number): numbe
  *
  *   L = ∫_{t0}^{t1} |B′(t)| dt
  *
- * by adaptive 16-point Gauss–Legendre quadrature: an interval is bisected while the sum over its
+ by adaptive 16-point Gauss–Legendre quadrature. [t0, t1] is first cut at the local minima of the
+ * speed (roots of H·H′, a cubic), so that cusps and reversals (B′ = 0, a kink of |B′|) and sharp
+ * dips of the speed lie only at piece ends; then each piece is bisected while the sum over its
  * halves differs from its own estimate by more than its share of `accuracy` (the share halves with
- * each bisection), and the finer sum is returned. Cusps (B′ = 0, where |B′| has a kink) are
- * resolved by the bisection. A single point gives exactly 0.
+ * each bisection), and the finer sum is returned. A single point gives exactly 0.
  *
  * Accuracy contract: |L − exact| < accuracy, down to the rounding floor of about 1e-15·L.
  * Cost: 32 evaluations per accepted interval; a smooth segment needs 1–3 intervals.
