@@ -1,0 +1,9 @@
+// SVG path input and output: path data ⇄ cubic Bézier contours.
+// Reference: architecture.md §11.2 (area `svg`); W3C SVG 1.1 (Second Edition), §8.3.
+
+// Parsing
+export { parsePath } from './parse-path.js';
+export { SvgPathError, type SvgPathErrorCode } from './svg-path-error.js';
+
+// Writing
+export { contoursToPathData } from './serialize.js';

@@ -1,0 +1,97 @@
+// Character offsets of the commands and numbers of SVG path data, for error messages only.
+// Reference: W3C SVG 1.1 (Second Edition), §8.3.9 "The grammar for path data".
+
+/** One argument token of a command: its text and where it starts. */
+export interface LocatedArgument {
+  /** 0-based character offset of the token's first character. */
+  readonly offset: number;
+  /** The token exactly as written (a number, or `0` / `1` for an arc flag). */
+  readonly text: string;
+}
+
+/**
+ * One command as svg-path-parser reports it: implicit repeats (`L 1 2 3 4`, the pairs after
+ * an `M`) are separate commands, each starting at its first argument.
+ */
+export interface LocatedCommand {
+  /** Offset of the command letter, or of the first argument for an implicit repeat. */
+  readonly offset: number;
+  /** The command's arguments in written order (empty for `Z`). */
+  readonly args: readonly LocatedArgument[];
+}
+
+/** Number of arguments per command letter (lower case), SVG 1.1 §8.3.2–8.3.8. */
+const ARITY: Readonly<Record<string, number>> = {
+  m: 2, l: 2, t: 2, h: 1, v: 1, c: 6, s: 4, q: 4, a: 7, z: 0,
+};
+
+/** A number per the SVG 1.1 grammar (`1.`, `.5`, `1e5`, `-.5e-3`; an exponent has no fraction). */
+const NUMBER = /[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?/y;
+
+/** Separators: the grammar's `wsp` (space, tab, LF, CR) and commas. */
+const SEPARATOR = /[ \t\n\r,]*/y;
+
+/**
+ * Splits path data into commands with the offsets of their letters and arguments, in the same
+ * order and granularity as svg-path-parser's `parseSVG` output, so `result[i]` locates the
+ * parser's command `i`.
+ *
+ * This is a scanner, not a validator: call it only on text the parser accepted. On invalid
+ * text it stops at the first token it cannot read and returns what it found so far.
+ * Arc flags (arguments 4 and 5 of `A`) are read as single characters, so `a1 1 0 1110 10`
+ * gives the flags `1`, `1` and the number `10`, as the grammar requires.
+ *
+ * Cost: O(d.length).
+ *
+ * @param d - SVG path data
+ * @returns a new array, one entry per parsed command
+ * @see W3C, "Scalable Vector Graphics (SVG) 1.1 (Second Edition)", 2011, §8.3.9.
+ * @internal
+ */
+export function locateCommands(d: string): LocatedCommand[] {
+  const out: LocatedCommand[] = [];
+  let i = 0;
+  let letter = '';
+  let arity = 0;
+  let letterOffset = 0;
+  let repeat = 0;
+  let args: LocatedArgument[] = [];
+  for (;;) {
+    SEPARATOR.lastIndex = i;
+    SEPARATOR.test(d);
+    i = SEPARATOR.lastIndex;
+    if (i >= d.length) break;
+    const ch = d[i];
+    const lower = ch.toLowerCase();
+    if (Object.hasOwn(ARITY, lower)) {
+      letter = lower;
+      arity = ARITY[lower];
+      letterOffset = i;
+      repeat = 0;
+      args = [];
+      if (arity === 0) out.push({ offset: i, args: [] });
+      i += 1;
+      continue;
+    }
+    if (arity === 0) break; // numbers after Z, or before any command: not path data
+    let text: string;
+    const position = args.length;
+    if (letter === 'a' && (position === 3 || position === 4)) {
+      if (ch !== '0' && ch !== '1') break;
+      text = ch;
+    } else {
+      NUMBER.lastIndex = i;
+      const m = NUMBER.exec(d);
+      if (m === null) break;
+      text = m[0];
+    }
+    args.push({ offset: i, text });
+    i += text.length;
+    if (args.length === arity) {
+      out.push({ offset: repeat === 0 ? letterOffset : args[0].offset, args });
+      repeat += 1;
+      args = [];
+    }
+  }
+  return out;
+}

@@ -1,0 +1,117 @@
+// SVG path data → cubic Bézier contours: the package's SVG input.
+// Reference: W3C SVG 1.1 (Second Edition), §8.3 "Path data" and Appendix F.6; algorithm.md §3.1.
+
+import type { Command } from 'svg-path-parser';
+import type { CubicContour } from '../shape/types.js';
+import { absolutize } from './absolutize.js';
+import { dropDegenerateSegments } from './drop-degenerate-segments.js';
+import { locateCommands } from './locate-commands.js';
+import { normalizeToCubics, type RawSubpath } from './normalize-to-cubics.js';
+import { parseCommands } from './parse-commands.js';
+import { SvgPathError } from './svg-path-error.js';
+
+/**
+ * Parses SVG path data (the `d` attribute) into cubic Bézier contours, one per drawn subpath.
+ *
+ * Every SVG 1.1 command is accepted, absolute and relative: M L H V C S Q T A Z, with implicit
+ * repeats (extra coordinates repeat the command; after `M`/`m` they are `L`/`l`) and any
+ * number of subpaths. The conversion (algorithm.md §3.1) is:
+ *
+ *   L, H, V  → exact cubic: c1 = p0 + (p3 − p0)/3, c2 = p0 + 2(p3 − p0)/3
+ *   Q, T     → exact degree elevation: c1 = p0 + 2(q − p0)/3, c2 = p3 + 2(q − p3)/3
+ *   C, S     → as written
+ *   A        → cubic pieces of ≤ 90° (svg-arc-to-cubic-bezier), per SVG 1.1 App. F.6:
+ *              rx = 0 or ry = 0 draws a line, radii too small are scaled up, an arc ending
+ *              where it starts is omitted; radial error ≤ about 2.7e-4 of the radius
+ *   Z        → explicit straight closing segment if the current point is not the start;
+ *              the last end point is then the start point exactly (bit for bit)
+ *
+ * `S` and `T` reflect the previous control point only when the previous command is `C`/`S`
+ * (resp. `Q`/`T`); otherwise the first control point is the current point. After `Z`, a
+ * following drawing command starts at the closed subpath's start point.
+ *
+ * Clean-up: segments whose four points coincide within `ZERO_LENGTH_RELATIVE_TOLERANCE` × the
+ * path's bounding-box extent are dropped (so are duplicate points), and so are subpaths left
+ * without segments, since they draw nothing (`"M 5 5"`, `"M 0 0 Z"`). An open subpath whose
+ * last point equals its first is still open (`closed: false`): SVG draws it with line caps,
+ * not a join.
+ *
+ * Empty or whitespace-only data returns `[]`: the SVG grammar allows it and it draws nothing.
+ *
+ * Limitations: the grammar is SVG 1.1's as implemented by svg-path-parser 1.1.0 (negative arc
+ * radii and SVG 2 extensions such as numbers after `Z` are syntax errors); SVG's error
+ * recovery ("render up to the first error") is not attempted, the whole input is rejected.
+ *
+ * Cost: O(d.length).
+ *
+ * @param d - SVG path data, e.g. `"M 10 10 L 90 10 Q 90 90 50 90 Z"`
+ * @returns new contours in document order; `points` are interleaved x,y: the start point,
+ *   then (c1, c2, end) per segment, in the input's user units
+ * @throws TypeError if `d` is not a string
+ * @throws {@link SvgPathError} with code `'syntax'` for text that is not path data (offset
+ *   from svg-path-parser), or `'non-finite'` for a number that overflows to ±Infinity (offset
+ *   of that number) or a coordinate that does so once made absolute (offset of the command)
+ * @see W3C, "Scalable Vector Graphics (SVG) 1.1 (Second Edition)", 2011, §8.3 and Appendix
+ *      F.6; T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", in
+ *      Mathematical Methods for Curves and Surfaces, 1995 (input as cubic Béziers).
+ */
+export function parsePath(d: string): CubicContour[] {
+  if (typeof d !== 'string') {
+    throw new TypeError(`parsePath expects SVG path data as a string, got ${describe(d)}`);
+  }
+  const commands = parseCommands(d);
+  if (commands.length === 0) return [];
+  checkNumbers(d, commands);
+  const raw = normalizeToCubics(absolutize(commands));
+  checkOverflow(d, raw);
+  return dropDegenerateSegments(raw);
+}
+
+/** Throws 'non-finite' at the first number token that overflows (e.g. `1e400`). */
+function checkNumbers(d: string, commands: readonly Command[]): void {
+  const allFinite = commands.every((c) =>
+    Object.values(c).every((v) => typeof v !== 'number' || Number.isFinite(v)),
+  );
+  if (allFinite) return;
+  for (const located of locateCommands(d)) {
+    for (const arg of located.args) {
+      if (!Number.isFinite(Number(arg.text))) {
+        throw new SvgPathError('non-finite', arg.offset, d,
+          `The number "${arg.text}" is too large for a 64-bit float (|x| ≤ 1.8e308).`);
+      }
+    }
+  }
+  // Unreachable if the scanner agrees with the parser; keep a sound error anyway.
+  throw new SvgPathError('non-finite', 0, d, 'A number is too large for a 64-bit float.');
+}
+
+/** Throws 'non-finite' at the first command whose absolute coordinates overflow. */
+function checkOverflow(d: string, raw: readonly RawSubpath[]): void {
+  let bad = -1;
+  for (const sub of raw) {
+    const p = sub.points;
+    if (!Number.isFinite(p[0]) || !Number.isFinite(p[1])) {
+      bad = minIndex(bad, sub.startCommand);
+    }
+    for (let k = 2; k < p.length; k++) {
+      if (!Number.isFinite(p[k])) {
+        bad = minIndex(bad, sub.segmentCommands[Math.floor((k - 2) / 6)]);
+        break;
+      }
+    }
+  }
+  if (bad < 0) return;
+  const offset = locateCommands(d)[bad]?.offset ?? 0;
+  throw new SvgPathError('non-finite', offset, d,
+    'This command takes a coordinate beyond the 64-bit float range (|x| ≤ 1.8e308).');
+}
+
+function minIndex(a: number, b: number): number {
+  return a < 0 ? b : Math.min(a, b);
+}
+
+function describe(v: unknown): string {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return 'an array';
+  return typeof v;
+}
