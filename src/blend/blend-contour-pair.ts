@@ -6,13 +6,14 @@ import { buildSpanTable } from '../bspline/build-span-table.js';
 import { evaluateAt } from '../bspline/evaluate-at.js';
 import { rotateClosedSpline } from '../bspline/rotate-closed-spline.js';
 import { type WorkBreakdown, zeroWork } from '../correspond/edge-cost.js';
+import { findAnchoredPath } from '../correspond/find-anchored-path.js';
 import { findLeastWorkPath, type LeastWorkPath } from '../correspond/find-least-work-path.js';
 import type { Move } from '../correspond/moves.js';
 import type { WorkParams } from '../work/work-params.js';
 import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
 import { equalizeSplines } from './equalize-splines.js';
 import { pathToBlocks } from './path-to-blocks.js';
-import type { PreparedContour } from './prepare-contour.js';
+import { normalizedKnotPositions, type PreparedContour } from './prepare-contour.js';
 
 /** What the search needs besides the two contours. */
 export interface PairSearchSettings {
@@ -21,8 +22,11 @@ export interface PairSearchSettings {
   readonly scale: number;
   readonly maxRun: number;
   readonly band: number | null;
-  /** Closed pairs: force the correspondence to start at these distinct-knot indices. */
-  readonly fixedStart?: { readonly a: number; readonly b: number };
+  /**
+   * Anchors of this pair: parameter values (knots of the prepared splines) that must
+   * correspond, one on each contour.
+   */
+  readonly anchors?: ReadonlyArray<{ readonly a: number; readonly b: number }>;
 }
 
 /** The correspondence of a pair, in the first contour's and second contour's own indices. */
@@ -46,32 +50,18 @@ export interface PairCorrespondence {
  * contours' centroids and sizes: a good first bound lets the exact search prune the rest.
  */
 export function correspondPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): PairCorrespondence {
-  const transposed = a.closed && !s.fixedStart && b.table.length.length < a.table.length.length;
+  if (s.anchors && s.anchors.length > 0) return correspondAnchored(a, b, s, s.anchors);
+  const transposed = a.closed && b.table.length.length < a.table.length.length;
   const rows = transposed ? b : a;
   const cols = transposed ? a : b;
-  let rowsTable = rows.table;
-  let colsTable = cols.table;
-  let colShift = 0;
-  let starts: number[] | undefined;
-  let colPositions: ArrayLike<number> = cols.knotPositions;
-  if (s.fixedStart) {
-    // Anchored: the columns are cut at their anchor knot by re-indexing, the rows start at theirs.
-    colShift = s.fixedStart.b;
-    if (colShift > 0) {
-      colsTable = buildSpanTable(rotateClosedSpline(cols.spline, cols.table.u[colShift]), true);
-      colPositions = rotatePositions(cols.knotPositions, colShift);
-    }
-    starts = [s.fixedStart.a];
-  }
-  const path = findLeastWorkPath(rowsTable, colsTable, s.work, s.scale, {
+  const path = findLeastWorkPath(rows.table, cols.table, s.work, s.scale, {
     maxRun: s.maxRun,
     band: s.band ?? undefined,
-    starts,
-    startOrder: rows.closed && !starts ? startOrder(rows, cols) : undefined,
-    positions: { a: rows.knotPositions, b: colPositions },
+    startOrder: rows.closed ? startOrder(rows, cols) : undefined,
+    positions: { a: rows.knotPositions, b: cols.knotPositions },
   });
   if (!transposed) {
-    return { startA: path.start, startB: colShift, nodes: path.nodes, moves: path.moves, work: path.work, stats: path.stats };
+    return { startA: path.start, startB: 0, nodes: path.nodes, moves: path.moves, work: path.work, stats: path.stats };
   }
   return {
     startA: 0,
@@ -83,16 +73,52 @@ export function correspondPair(a: PreparedContour, b: PreparedContour, s: PairSe
   };
 }
 
-/** Knot positions of a closed contour re-indexed to start at knot k (the last equals the first). */
-function rotatePositions(p: Float64Array, k: number): Float64Array {
-  const n = p.length / 2 - 1;
-  const out = new Float64Array(p.length);
-  for (let i = 0; i <= n; i++) {
-    const j = (k + i) % n;
-    out[2 * i] = p[2 * j];
-    out[2 * i + 1] = p[2 * j + 1];
+/**
+ * Anchored pairs: closed contours are cut at the anchor that comes first along `a`, so both
+ * seams are anchored; the search then passes through every other anchor (findAnchoredPath).
+ * @throws RangeError if the anchors do not follow each other in the same order on both contours
+ */
+function correspondAnchored(
+  a: PreparedContour, b: PreparedContour, s: PairSearchSettings, anchors: ReadonlyArray<{ readonly a: number; readonly b: number }>,
+): PairCorrespondence {
+  const sorted = [...anchors].sort((x, y) => x.a - y.a);
+  let ta = a.table;
+  let tb = b.table;
+  let pa: ArrayLike<number> = a.knotPositions;
+  let pb: ArrayLike<number> = b.knotPositions;
+  let startA = 0;
+  let startB = 0;
+  const unwrap = (c: PreparedContour, u0: number) => {
+    const lo = c.table.u[0];
+    const hi = c.table.u[c.table.u.length - 1];
+    return (u: number) => (u >= u0 ? u : u + (hi - lo));
+  };
+  let mapA = (u: number) => u;
+  let mapB = (u: number) => u;
+  if (a.closed) {
+    startA = a.table.u.indexOf(sorted[0].a);
+    startB = b.table.u.indexOf(sorted[0].b);
+    if (startA > 0) {
+      const sp = rotateClosedSpline(a.spline, sorted[0].a);
+      ta = buildSpanTable(sp, true);
+      pa = normalizedKnotPositions(sp, ta, a.centroid);
+      mapA = unwrap(a, sorted[0].a);
+    }
+    if (startB > 0) {
+      const sp = rotateClosedSpline(b.spline, sorted[0].b);
+      tb = buildSpanTable(sp, true);
+      pb = normalizedKnotPositions(sp, tb, b.centroid);
+      mapB = unwrap(b, sorted[0].b);
+    }
   }
-  return out;
+  const nodes = sorted.map((an) => [ta.u.indexOf(mapA(an.a)), tb.u.indexOf(mapB(an.b))] as const);
+  if (nodes.some(([i, j]) => i < 0 || j < 0)) throw new Error('anchor is not a knot of its prepared contour (a bug)');
+  const path = findAnchoredPath(ta, tb, s.work, s.scale, nodes, {
+    maxRun: s.maxRun,
+    band: s.band ?? undefined,
+    positions: { a: pa, b: pb },
+  });
+  return { startA, startB, nodes: path.nodes, moves: path.moves, work: path.work, stats: path.stats };
 }
 
 /** Starts of `rows` ordered by how close their point is to `cols`' seam, in normalised coordinates. */

@@ -14,6 +14,8 @@ import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } fro
 import {
   collapsedSpline, collapseWork, correspondPair, equalizePair, type PairCorrespondence, type PairSearchSettings,
 } from './blend-contour-pair.js';
+import { locatePoint } from './locate-point.js';
+import { vanishingPoint } from './vanishing-point.js';
 import { prepareContour, type PreparedContour } from './prepare-contour.js';
 
 /**
@@ -51,12 +53,26 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
   // WIRE_UNIT_FRACTION).
   const scale = ((diag(boxA) + diag(boxB)) / 2 || 1) * WIRE_UNIT_FRACTION;
   const softLength = opts.softKnots * extent;
-  const prepA = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
-  const prepB = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
+  let prepA = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
+  let prepB = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
   const settings: PairSearchSettings = { work: opts.work, scale, maxRun: opts.maxRun, band: opts.band };
   const decimals = opts.precision ?? defaultPrecision(extent);
 
-  const pairs = pairContours(prepA, prepB, settings, boxA, boxB, (diag(boxA) + diag(boxB)) / 2 || 1);
+  // Anchors: each pins a point of the first shape to a point of the second; their contours
+  // must pair, and the anchor points become knots the correspondence passes through.
+  const forced = locateAnchors(prepA, prepB, opts);
+  if (forced.size > 0) {
+    const knotsA = new Map<number, number[]>();
+    const knotsB = new Map<number, number[]>();
+    for (const [ia, f] of forced) {
+      knotsA.set(ia, f.anchors.map((x) => x.a));
+      knotsB.set(f.b, f.anchors.map((x) => x.b));
+    }
+    prepA = shapeA.contours.map((c, i) => (knotsA.has(i) ? prepareContour(c, i, softLength, knotsA.get(i)) : prepA[i]));
+    prepB = shapeB.contours.map((c, i) => (knotsB.has(i) ? prepareContour(c, i, softLength, knotsB.get(i)) : prepB[i]));
+  }
+
+  const pairs = pairContours(prepA, prepB, settings, boxA, boxB, (diag(boxA) + diag(boxB)) / 2 || 1, forced);
   const contours: ContourPairV1[] = [];
   const total = zeroWork();
   for (const p of pairs) {
@@ -137,7 +153,9 @@ interface PlannedPair {
  */
 function pairContours(
   A: readonly PreparedContour[], B: readonly PreparedContour[], s: PairSearchSettings, boxA: Bounds, boxB: Bounds, diag: number,
+  forced: ReadonlyMap<number, ForcedPair>,
 ): PlannedPair[] {
+  const forcedB = new Set([...forced.values()].map((f) => f.b));
   const groups = new Map<string, { a: PreparedContour[]; b: PreparedContour[] }>();
   const key = (c: PreparedContour) => `${c.depth}:${c.closed ? 'c' : 'o'}`;
   for (const c of A) (groups.get(key(c)) ?? groups.set(key(c), { a: [], b: [] }).get(key(c))!).a.push(c);
@@ -155,15 +173,18 @@ function pairContours(
     const corr: (PairCorrespondence | undefined)[][] = g.a.map(() => g.b.map(() => undefined));
     const cost: number[][] = Array.from({ length: n }, () => new Array<number>(n).fill(Infinity));
     for (let i = 0; i < na; i++) {
+      const f = forced.get(g.a[i].index);
       for (let j = 0; j < nb; j++) {
-        const c = correspondPair(g.a[i], g.b[j], s);
+        // An anchored contour pairs only with its anchor's partner.
+        if (f ? f.b !== g.b[j].index : forcedB.has(g.b[j].index)) continue;
+        const c = correspondPair(g.a[i], g.b[j], f ? { ...s, anchors: f.anchors } : s);
         corr[i][j] = c;
         cost[i][j] = c.work.total + moveWork(g.a[i], g.b[j], s, diag);
       }
-      cost[i][nb + i] = collapseWork(g.a[i], s.work, s.scale).total;
+      if (!f) cost[i][nb + i] = collapseWork(g.a[i], s.work, s.scale).total;
     }
     for (let j = 0; j < nb; j++) {
-      cost[na + j][j] = collapseWork(g.b[j], s.work, s.scale).total;
+      if (!forcedB.has(g.b[j].index)) cost[na + j][j] = collapseWork(g.b[j], s.work, s.scale).total;
       for (let i = 0; i < na; i++) cost[na + j][nb + i] = 0;
     }
     const p = solveAssignment(cost);
@@ -190,9 +211,15 @@ function pairContours(
     const fromA = v.a !== undefined;
     const parent = c.parent >= 0 ? (fromA ? byIndexA : byIndexB).get(c.parent) : undefined;
     const partner = parent ? (fromA ? partnerOfA : partnerOfB).get(parent.index) : undefined;
-    v.point = parent && partner
-      ? mapPoint(c.centroid, parent.bounds, partner.bounds)
-      : mapPoint(c.centroid, fromA ? boxA : boxB, fromA ? boxB : boxA);
+    const other = fromA ? B : A;
+    if (parent && partner) {
+      // Inside the parent's partner, clear of that partner's own holes (the shrinking hole must
+      // not sink into another hole).
+      const candidate = mapPoint(c.centroid, parent.bounds, partner.bounds);
+      v.point = vanishingPoint(candidate, partner, other.filter((h) => h.parent === partner.index));
+    } else {
+      v.point = mapPoint(c.centroid, fromA ? boxA : boxB, fromA ? boxB : boxA);
+    }
   }
   const all = [...planned, ...vanishing];
   // Deterministic order: by depth, then by the first shape's index, then the second's.
@@ -202,6 +229,44 @@ function pairContours(
     return cx.depth - cy.depth || (x.a?.index ?? Infinity) - (y.a?.index ?? Infinity) || (x.b?.index ?? Infinity) - (y.b?.index ?? Infinity);
   });
   return all;
+}
+
+/** An anchored pair: contour `b` of the second shape, and the anchors' parameters on both. */
+interface ForcedPair {
+  readonly b: number;
+  readonly anchors: Array<{ a: number; b: number }>;
+}
+
+/**
+ * Finds each anchor's contour and parameter on both shapes (nearest point) and groups them by
+ * contour pair, keyed by the first shape's contour index.
+ * @throws RangeError if an anchor joins contours that cannot pair (outline with hole, open with
+ *   closed) or one contour with two different partners
+ */
+function locateAnchors(A: readonly PreparedContour[], B: readonly PreparedContour[], opts: ResolvedBlendOptions): Map<number, ForcedPair> {
+  const out = new Map<number, ForcedPair>();
+  const partnerOfB = new Map<number, number>();
+  opts.anchors.forEach((an, k) => {
+    const la = locatePoint(A, an.from[0], an.from[1]);
+    const lb = locatePoint(B, an.to[0], an.to[1]);
+    const ca = A[la.contour];
+    const cb = B[lb.contour];
+    if (ca.depth !== cb.depth || ca.closed !== cb.closed) {
+      const kind = (c: PreparedContour) => `${c.closed ? 'closed' : 'open'} ${c.depth % 2 ? 'hole' : 'outline'} (depth ${c.depth})`;
+      throw new RangeError(`anchors[${k}] joins contour ${la.contour} of "from", a ${kind(ca)}, to contour ${lb.contour} of "to", a ${kind(cb)}: they cannot correspond`);
+    }
+    const prev = out.get(la.contour);
+    if ((prev && prev.b !== lb.contour) || (partnerOfB.has(lb.contour) && partnerOfB.get(lb.contour) !== la.contour)) {
+      throw new RangeError(`anchors[${k}] pairs contour ${la.contour} of "from" with contour ${lb.contour} of "to", but another anchor pairs one of them differently`);
+    }
+    partnerOfB.set(lb.contour, la.contour);
+    // On a closed contour the domain's end is its start.
+    const seam = (c: PreparedContour, u: number) => (c.closed && u === c.table.u[c.table.u.length - 1] ? c.table.u[0] : u);
+    const f = prev ?? { b: lb.contour, anchors: [] };
+    f.anchors.push({ a: seam(ca, la.u), b: seam(cb, lb.u) });
+    out.set(la.contour, f);
+  });
+  return out;
 }
 
 /** Work of carrying a contour from one place to another (for pairing only). */

@@ -5,6 +5,7 @@ import type { BSpline } from '../bspline/bspline.js';
 import { evaluateAt } from '../bspline/evaluate-at.js';
 import { buildSpanTable } from '../bspline/build-span-table.js';
 import { insertSoftKnots } from '../bspline/insert-soft-knots.js';
+import { insertKnots } from '../bspline/insert-knot.js';
 import type { SpanTable } from '../bspline/span-table.js';
 import { splineFromCubics } from '../bspline/spline-from-cubics.js';
 import type { Contour, CubicContour } from '../shape/types.js';
@@ -49,13 +50,16 @@ export interface PreparedContour {
  * rule (for contours that do not cross), so the blend is drawn with 'nonzero'.
  *
  * @param softKnotLength L_max in the contour's units (0: none)
+ * @param extraKnots parameters (of the spline after soft knots) to make knots as well, e.g. anchors
  */
-export function prepareContour(c: Contour, index: number, softKnotLength: number): PreparedContour {
+export function prepareContour(c: Contour, index: number, softKnotLength: number, extraKnots: readonly number[] = []): PreparedContour {
   const wantPositive = c.depth % 2 === 0;
   const reversed = c.closed && c.area !== 0 && (c.area > 0) !== wantPositive;
   const cubics = reversed ? reverseContour(c) : { closed: c.closed, points: c.points };
   const base = splineFromCubics(cubics).spline;
-  const spline = softKnotLength > 0 ? insertSoftKnots(base, softKnotLength) : base;
+  const soft = softKnotLength > 0 ? insertSoftKnots(base, softKnotLength) : base;
+  const fresh = extraKnots.filter((u) => !soft.knots.includes(u));
+  const spline = fresh.length ? insertKnots(soft, fresh) : soft;
   const table = buildSpanTable(spline, c.closed);
   const length = table.cumLength[table.cumLength.length - 1];
   const centroid = centroidOf(cubics, c.area);
@@ -66,7 +70,8 @@ export function prepareContour(c: Contour, index: number, softKnotLength: number
   };
 }
 
-function normalizedKnotPositions(spline: BSpline, table: SpanTable, centroid: readonly [number, number]): Float64Array {
+/** Knot positions relative to the centroid, divided by the RMS radius (see PreparedContour). */
+export function normalizedKnotPositions(spline: BSpline, table: SpanTable, centroid: readonly [number, number]): Float64Array {
   const n = table.u.length;
   const out = new Float64Array(2 * n);
   let sum = 0;

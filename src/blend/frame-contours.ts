@@ -1,0 +1,29 @@
+// The contours of a blend document at time t, on the core side (the player has its own,
+// allocation-free version): for analysis, tests and contact sheets.
+
+import type { BSpline } from '../bspline/bspline.js';
+import { splineToCubics } from '../bspline/spline-to-cubics.js';
+import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
+import type { CubicContour } from '../shape/types.js';
+
+/**
+ * The B-spline of one contour pair at time t: control points and knots interpolated linearly,
+ * P(t) = (1 − t)·P⁰ + t·P¹, k(t) = (1 − t)·k⁰ + t·k¹ (paper §6, the linear vertex path).
+ * t is clamped to [0, 1]; t = 0 and t = 1 return the stored ends themselves.
+ */
+export function splineAt(pair: ContourPairV1, t: number): BSpline {
+  if (!(t > 0)) return pair.from;
+  if (t >= 1) return pair.to;
+  const a = pair.from;
+  const b = pair.to;
+  const s = 1 - t;
+  return {
+    knots: a.knots.map((k, i) => s * k + t * b.knots[i]),
+    points: a.points.map((p, i) => s * p + t * b.points[i]),
+  };
+}
+
+/** Every contour of the blend at time t, as cubic contours (degenerate spans skipped). */
+export function frameContours(doc: BlendDocumentV1, t: number): CubicContour[] {
+  return doc.contours.map((c) => splineToCubics(splineAt(c, t), c.closed));
+}
