@@ -41,7 +41,28 @@ describe('packed package under plain Node ESM', () => {
     expect(r.kink).toBe(4);
   });
 
-  test('the tarball ships type declarations for the core', () => {
+  test('the tarball ships type declarations that a strict TypeScript consumer compiles against', () => {
     expect(existsSync(join(project, 'node_modules/shapeblend/dist/index.d.ts'))).toBe(true);
+    writeFileSync(join(project, 'main.ts'), [
+      "import { blend, type BlendDocument, type BlendOptions } from 'shapeblend';",
+      "const options: BlendOptions = { stretch: 2, path: 'linear' };",
+      "const doc: BlendDocument = blend('M0 0H10V10H0Z', 'M0 0H20V5H0Z', options);",
+      'const n: number = doc.contours[0].from.knots.length;',
+      'console.log(n);',
+    ].join('\n'));
+    writeFileSync(join(project, 'tsconfig.json'), JSON.stringify({
+      compilerOptions: { strict: true, module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', noEmit: true, skipLibCheck: false, types: [] },
+      files: ['main.ts'],
+    }));
+    // The repository's own compiler; the consumer has no @types packages of our dependencies.
+    const tsc = join(root, 'node_modules/typescript/bin/tsc');
+    const out = (() => {
+      try {
+        return execFileSync(process.execPath, [tsc, '-p', project], { cwd: project, encoding: 'utf8' });
+      } catch (e) {
+        return String((e as { stdout?: string }).stdout ?? e);
+      }
+    })();
+    expect(out).toBe('');
   });
 });
