@@ -3,7 +3,7 @@
 // Reference: T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §4–5
 // (eqs. 18–20 use L, α and θ per span and per knot).
 
-import { cubicArcLength } from '../geom/cubic-arc-length.js';
+import { cubicArcLengthProfile } from '../geom/cubic-arc-length.js';
 import { cubicHodograph } from '../geom/cubic.js';
 import { cubicTangent, cubicTurningProfile } from '../geom/cubic-turning.js';
 import { DEFAULT_ACCURACY, DEFAULT_SAMPLES_PER_SPAN, ZERO_LENGTH_RELATIVE_TOLERANCE } from '../geom/tolerance.js';
@@ -80,7 +80,7 @@ export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTa
 
   const ts: number[] = [];
   for (let k = 0; k <= N; k++) ts.push(k / N);
-  const stepAccuracy = accuracy / (N * R);
+  const spanAccuracy = accuracy / R;
 
   const length: number[] = [];
   const turning: number[] = [];
@@ -110,12 +110,13 @@ export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTa
       end.push(null);
     } else {
       const profile = cubicTurningProfile(cubic, ts);
+      const lengths = cubicArcLengthProfile(cubic, ts, spanAccuracy);
       for (let k = 0; k < N; k++) {
-        sampleU.push(k === 0 ? u[r] : u[r] + ((u[r + 1] - u[r]) * k) / N);
-        sampleS.push(s0 + len);
+        sampleU.push(u[r] + ((u[r + 1] - u[r]) * k) / N);
+        sampleS.push(s0 + lengths[k]);
         samplePhi.push(p0 + profile[k]);
-        len += cubicArcLength(cubic, ts[k], ts[k + 1], stepAccuracy);
       }
+      len = lengths[N];
       alpha = profile[N];
       const d0 = cubicTangent(cubic, 0, 'right');
       const d1 = cubicTangent(cubic, 1, 'left');

@@ -22,6 +22,9 @@ export interface SoftKnotOptions {
   readonly accuracy?: number;
 }
 
+/** Relative slack of the ratio L/L_max before ⌊·⌋ (see insertSoftKnots). */
+const RATIO_SLACK = 1e-12;
+
 /**
  * Parameter margin (of a span's [0, 1]) inside which an inflection is not made a soft knot: an
  * inflection that close to an existing knot would only create a sliver span.
@@ -36,8 +39,11 @@ const INFLECTION_END_MARGIN = 1e-6;
  *   L > lMax: insert m = ⌊L / lMax⌋ knots at the arc-length fractions 1/(m+1), …, m/(m+1)
  *   (or at k_i + (k_{i+1} − k_i)·q/(m+1) with placement 'parameter')
  *
- * The resulting pieces are at most L/(m+1) < lMax long. Insertion is Boehm's (eqs. 6–8), so the
- * curve is unchanged; existing knots keep their multiplicities.
+ * With arc-length placement the pieces are L/(m+1) < lMax long; with the paper's parameter
+ * placement they can be longer where the speed varies along the span. The ratio L/lMax is rounded down by 1e-12
+ * relative first, so a span of exactly k·lMax gets k − 1 knots (k pieces of exactly lMax) rather
+ * than a count that depends on the last bit of its measured length. Insertion is Boehm's (eqs.
+ * 6–8), so the curve is unchanged; existing knots keep their multiplicities.
  *
  * @param spline - the B-spline; not modified
  * @param lMax - the longest allowed span, > 0 (see defaultSoftKnotLength)
@@ -71,8 +77,10 @@ export function insertSoftKnots(spline: BSpline, lMax: number, options: SoftKnot
     for (let c = 0; c + 1 < cuts.length; c++) {
       const t0 = cuts[c], t1 = cuts[c + 1];
       const len = cubicArcLength(cubic, t0, t1, accuracy);
-      if (!(len > lMax)) continue;
-      const m = Math.floor(len / lMax);
+      // ratio rounded down by 1e-12 relative: an exact multiple k·lMax gives k − 1 knots (k pieces
+      // of exactly lMax) instead of depending on the last bit of the measured length
+      const m = Math.floor((len / lMax) * (1 - RATIO_SLACK));
+      if (m < 1) continue;
       const s0 = byLength ? cubicArcLength(cubic, 0, t0, accuracy) : 0;
       for (let q = 1; q <= m; q++) {
         const t = byLength ? cubicParamAtLength(cubic, s0 + (len * q) / (m + 1), accuracy) : t0 + ((t1 - t0) * q) / (m + 1);

@@ -99,10 +99,10 @@ function direction(h: Hodograph, t: number, side: Side, cusp: boolean): [number,
   if (h.scale === 0) return null;
   if (!cusp) {
     const x = hx(h, t), y = hy(h, t);
-    if (Math.hypot(x, y) > tol) return [x, y];
+    if (Math.sqrt(x * x + y * y) > tol) return [x, y];
   }
   const dx = 2 * h.ax * t + h.bx, dy = 2 * h.ay * t + h.by;
-  if (Math.hypot(dx, dy) > tol) return side === 'left' ? [-dx, -dy] : [dx, dy];
+  if (Math.sqrt(dx * dx + dy * dy) > tol) return side === 'left' ? [-dx, -dy] : [dx, dy];
   if (Math.hypot(h.ax, h.ay) > tol) return [h.ax, h.ay];
   return null;
 }
