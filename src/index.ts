@@ -11,6 +11,8 @@ export type {
   BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1,
 } from './format/types.js';
 export { FORMAT_NAME, FORMAT_VERSION } from './format/version.js';
+export { decodeDocument, FormatError } from './format/index.js';
+export type { FormatErrorCode } from './format/index.js';
 
 // SVG path data
 export { parsePath, contoursToPathData, SvgPathError } from './svg/index.js';

@@ -43,13 +43,16 @@ describe('import layering', () => {
         const isRelative = imp.spec.startsWith('.');
         const target = isRelative ? area(resolve(dirname(file), imp.spec)) : `pkg:${imp.spec}`;
         if (from === 'player') {
-          // Only the player itself, and type-only imports of the document format.
-          const ok = target === 'player' || (target === 'format' && imp.typeOnly);
+          // Only the player itself and the (dependency-free) document format.
+          const ok = target === 'player' || target === 'format';
           expect(ok, `player imports ${imp.spec}`).toBe(true);
+        } else if (from === 'format') {
+          // The format is dependency-free at run time, so the player may use its decoder.
+          expect(target === 'format' || imp.typeOnly, `format imports ${imp.spec} at run time`).toBe(true);
         } else if (from === 'react') {
-          expect(['react', 'player', 'pkg:react', 'pkg:react/jsx-runtime', 'format'].includes(target) && (target !== 'format' || imp.typeOnly), `react imports ${imp.spec}`).toBe(true);
+          expect(['react', 'player', 'pkg:react', 'pkg:react/jsx-runtime', 'format'].includes(target), `react imports ${imp.spec}`).toBe(true);
         } else if (from === 'vue') {
-          expect(['vue', 'player', 'pkg:vue', 'format'].includes(target) && (target !== 'format' || imp.typeOnly), `vue imports ${imp.spec}`).toBe(true);
+          expect(['vue', 'player', 'pkg:vue', 'format'].includes(target), `vue imports ${imp.spec}`).toBe(true);
         } else if (CORE.has(from)) {
           expect(['player', 'react', 'vue', 'cli'].includes(target), `core module imports ${imp.spec}`).toBe(false);
           expect(target.startsWith('pkg:react') || target.startsWith('pkg:vue') || target === 'pkg:opentype.js', `core imports ${imp.spec}`).toBe(false);

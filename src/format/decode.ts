@@ -1,0 +1,122 @@
+// Validating decoder of blend documents: untrusted JSON in, a document the player can draw at
+// every t (no NaN, no crash), or a FormatError naming what is wrong and where.
+// Dependency-free: the player uses it.
+
+import { FormatError } from './format-error.js';
+import type { BlendDocumentV1, ContourPairV1, SplineV1, WorkV1 } from './types.js';
+import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
+
+/**
+ * Checks a parsed (or string) blend document and returns it typed.
+ *
+ * Checked, beyond the JSON shape of format version 1: every number finite; knot vectors
+ * non-decreasing, n + 4 knots for n ≥ 4 control points, a non-empty domain; both ends of a
+ * contour with equal lengths; closed contours closed exactly at both ends. These make every
+ * frame drawable: the interpolated knots of any t are a convex combination of two
+ * non-decreasing vectors with non-empty domains, so they are non-decreasing with a non-empty
+ * domain too, and every Bézier extraction divides by a positive span width.
+ *
+ * @param input a JSON string or the value JSON.parse returned
+ * @throws FormatError with `code` and a JSON `path`
+ */
+export function decodeDocument(input: unknown): BlendDocumentV1 {
+  let doc = input;
+  if (typeof input === 'string') {
+    try {
+      doc = JSON.parse(input);
+    } catch (e) {
+      throw new FormatError('not-json', '$', `not valid JSON (${(e as Error).message})`);
+    }
+  }
+  if (!isObject(doc)) throw new FormatError('not-a-document', '$', 'a blend document is a JSON object');
+  if (doc.format !== FORMAT_NAME) {
+    throw new FormatError('not-a-document', '$.format', `expected "${FORMAT_NAME}", got ${show(doc.format)}`);
+  }
+  if (doc.version !== FORMAT_VERSION) {
+    throw new FormatError('unsupported-version', '$.version', `this reader knows format version ${FORMAT_VERSION}, got ${show(doc.version)}`);
+  }
+  str(doc.generator, '$.generator');
+  if (!isObject(doc.options)) throw new FormatError('bad-structure', '$.options', 'expected an object');
+  if (doc.fillRule !== 'nonzero' && doc.fillRule !== 'evenodd') {
+    throw new FormatError('bad-value', '$.fillRule', `expected "nonzero" or "evenodd", got ${show(doc.fillRule)}`);
+  }
+  work(doc.work, '$.work');
+  if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
+  doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
+  return doc as unknown as BlendDocumentV1;
+}
+
+function contour(c: unknown, path: string): asserts c is ContourPairV1 {
+  if (!isObject(c)) throw new FormatError('bad-structure', path, 'expected a contour object');
+  if (typeof c.closed !== 'boolean') throw new FormatError('bad-value', `${path}.closed`, `expected true or false, got ${show(c.closed)}`);
+  if (!Number.isInteger(c.depth) || (c.depth as number) < 0) throw new FormatError('bad-value', `${path}.depth`, `expected an integer ≥ 0, got ${show(c.depth)}`);
+  if (c.path !== 'linear' && c.path !== 'intrinsic') throw new FormatError('bad-value', `${path}.path`, `expected "linear" or "intrinsic", got ${show(c.path)}`);
+  const from = spline(c.from, `${path}.from`, c.closed);
+  const to = spline(c.to, `${path}.to`, c.closed);
+  if (from.knots.length !== to.knots.length) {
+    throw new FormatError('bad-structure', `${path}.to.knots`, `both ends need as many knots (${from.knots.length} vs ${to.knots.length})`);
+  }
+  if (!isObject(c.source)) throw new FormatError('bad-structure', `${path}.source`, 'expected { from, to }');
+  for (const end of ['from', 'to'] as const) {
+    const v = c.source[end];
+    if (v !== null && !(Number.isInteger(v) && (v as number) >= 0)) throw new FormatError('bad-value', `${path}.source.${end}`, `expected an index or null, got ${show(v)}`);
+  }
+  work(c.work, `${path}.work`);
+}
+
+
+function spline(s: unknown, path: string, closed: boolean): SplineV1 {
+  if (!isObject(s)) throw new FormatError('bad-structure', path, 'expected { knots, points }');
+  const knots = numbers(s.knots, `${path}.knots`);
+  const points = numbers(s.points, `${path}.points`);
+  if (points.length % 2 !== 0) throw new FormatError('bad-structure', `${path}.points`, `expected x, y pairs, got ${points.length} numbers`);
+  const n = points.length / 2;
+  if (n < 4) throw new FormatError('bad-structure', `${path}.points`, `a cubic B-spline needs at least 4 control points, got ${n}`);
+  if (knots.length !== n + 4) throw new FormatError('bad-structure', `${path}.knots`, `expected ${n + 4} knots for ${n} control points, got ${knots.length}`);
+  for (let i = 1; i < knots.length; i++) {
+    if (knots[i] < knots[i - 1]) throw new FormatError('bad-value', `${path}.knots[${i}]`, `knots must not decrease (${knots[i - 1]} then ${knots[i]})`);
+  }
+  if (!(knots[n] > knots[3])) throw new FormatError('bad-value', `${path}.knots`, 'the domain [knots[3], knots[n]] is empty');
+  if (closed && (points[0] !== points[2 * n - 2] || points[1] !== points[2 * n - 1])) {
+    throw new FormatError('bad-value', `${path}.points`, 'a closed contour must end where it starts');
+  }
+  return s as unknown as SplineV1;
+}
+
+function work(w: unknown, path: string): asserts w is WorkV1 {
+  if (!isObject(w)) throw new FormatError('bad-structure', path, 'expected { stretch, bend, kink, travel, total }');
+  for (const k of ['stretch', 'bend', 'kink', 'travel', 'total'] as const) {
+    if (typeof w[k] !== 'number' || !Number.isFinite(w[k])) throw new FormatError('bad-value', `${path}.${k}`, `expected a finite number, got ${show(w[k])}`);
+  }
+}
+
+/**
+ * Largest coordinate or knot magnitude accepted: far beyond any real drawing, and small enough
+ * that the sums and differences of frame evaluation can never overflow to ±Infinity.
+ */
+const MAX_MAGNITUDE = 1e15;
+
+function numbers(v: unknown, path: string): number[] {
+  if (!Array.isArray(v)) throw new FormatError('bad-structure', path, 'expected an array of numbers');
+  for (let i = 0; i < v.length; i++) {
+    if (typeof v[i] !== 'number' || !Number.isFinite(v[i])) throw new FormatError('bad-value', `${path}[${i}]`, `expected a finite number, got ${show(v[i])}`);
+    if (Math.abs(v[i]) > MAX_MAGNITUDE) throw new FormatError('bad-value', `${path}[${i}]`, `${v[i]} is beyond ±${MAX_MAGNITUDE}`);
+  }
+  return v as number[];
+}
+
+function str(v: unknown, path: string): void {
+  if (typeof v !== 'string') throw new FormatError('bad-value', path, `expected a string, got ${show(v)}`);
+}
+
+function isObject(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+function show(v: unknown): string {
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
+  if (Array.isArray(v)) return 'an array';
+  if (v === null) return 'null';
+  if (typeof v === 'object') return 'an object';
+  return String(v);
+}

@@ -1,0 +1,87 @@
+// decodeDocument: untrusted JSON in; a drawable document or a FormatError that says where.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { frameContours } from '../../src/blend/frame-contours.js';
+import { decodeDocument } from '../../src/format/decode.js';
+import { FormatError } from '../../src/format/format-error.js';
+
+const golden = JSON.parse(readFileSync(resolve(import.meta.dirname, '../fixtures/format/v1/glyph-o.json'), 'utf8'));
+const clone = () => JSON.parse(JSON.stringify(golden));
+
+function failure(doc: unknown): FormatError {
+  try {
+    decodeDocument(doc);
+  } catch (e) {
+    if (e instanceof FormatError) return e;
+    throw e;
+  }
+  throw new Error('decoded without error');
+}
+
+describe('decodeDocument', () => {
+  test('accepts a golden document, as a string or as a value', () => {
+    expect(decodeDocument(JSON.stringify(golden))).toEqual(golden);
+    expect(decodeDocument(clone())).toEqual(golden);
+  });
+
+  const cases: Array<[string, (d: any) => unknown, string, string]> = [
+    ['not JSON', () => '{"format": ', 'not-json', '$'],
+    ['an array', () => [], 'not-a-document', '$'],
+    ['another format', (d) => ({ ...d, format: 'lottie' }), 'not-a-document', '$.format'],
+    ['a newer version', (d) => ({ ...d, version: 2 }), 'unsupported-version', '$.version'],
+    ['a bad fill rule', (d) => ({ ...d, fillRule: 'winding' }), 'bad-value', '$.fillRule'],
+    ['NaN in points', (d) => { d.contours[1].to.points[5] = Number.NaN; return d; }, 'bad-value', '$.contours[1].to.points[5]'],
+    ['a string in knots', (d) => { d.contours[0].from.knots[3] = '0'; return d; }, 'bad-value', '$.contours[0].from.knots[3]'],
+    ['decreasing knots', (d) => { d.contours[0].to.knots[9] = -5; return d; }, 'bad-value', '$.contours[0].to.knots[9]'],
+    ['an odd number of coordinates', (d) => { d.contours[0].from.points.push(1); return d; }, 'bad-structure', '$.contours[0].from.points'],
+    ['knots not matching the points', (d) => { d.contours[0].from.knots.push(1e9); return d; }, 'bad-structure', '$.contours[0].from.knots'],
+    ['ends of unequal length', (d) => { const c = d.contours[0]; c.to.points.push(c.to.points[0], c.to.points[1]); c.to.knots.push(c.to.knots[c.to.knots.length - 1]); c.to.points.splice(-4, 2); return d; }, 'bad-structure', '$.contours[0].to.knots'],
+    ['an open end on a closed contour', (d) => { d.contours[0].to.points[0] += 1; return d; }, 'bad-value', '$.contours[0].to.points'],
+    ['an empty domain', (d) => { const k = d.contours[0].from.knots; k.fill(0); return d; }, 'bad-value', '$.contours[0].from.knots'],
+    ['too few points', (d) => { d.contours[0].from = { knots: [0, 0, 0, 0, 1, 1, 1], points: [0, 0, 1, 1, 2, 2] }; return d; }, 'bad-structure', '$.contours[0].from.points'],
+    ['a coordinate too large to draw', (d) => { d.contours[0].from.points[2] = 1e300; return d; }, 'bad-value', '$.contours[0].from.points[2]'],
+    ['missing contours', (d) => { delete d.contours; return d; }, 'bad-structure', '$.contours'],
+    ['a bad depth', (d) => { d.contours[1].depth = -1; return d; }, 'bad-value', '$.contours[1].depth'],
+    ['a bad vertex path', (d) => { d.contours[1].path = 'spiral'; return d; }, 'bad-value', '$.contours[1].path'],
+    ['missing work', (d) => { delete d.contours[0].work.travel; return d; }, 'bad-value', '$.contours[0].work.travel'],
+  ];
+  for (const [what, mutate, code, path] of cases) {
+    test(`rejects ${what} with code ${code} at ${path}`, () => {
+      const e = failure(mutate(clone()));
+      expect(e.code).toBe(code);
+      expect(e.path).toBe(path);
+      expect(e.message).toContain(path);
+    });
+  }
+
+  test('any document it accepts draws finite frames at every t (random corruptions)', () => {
+    const numbers: Array<[number, string, number]> = [];
+    golden.contours.forEach((c: any, i: number) => {
+      for (const end of ['from', 'to']) {
+        c[end].knots.forEach((_: number, j: number) => numbers.push([i, `${end}.knots`, j]));
+        c[end].points.forEach((_: number, j: number) => numbers.push([i, `${end}.points`, j]));
+      }
+    });
+    const value = fc.oneof(fc.double(), fc.constant(0), fc.constant(-1e308), fc.constant(1e15), fc.constant(-1e15), fc.constant(Number.NaN), fc.constant(null), fc.string(), fc.double({ min: -1000, max: 1000 }));
+    fc.assert(
+      fc.property(fc.array(fc.tuple(fc.constantFrom(...numbers), value), { minLength: 1, maxLength: 4 }), fc.double({ min: 0, max: 1, noNaN: true }), (edits, t) => {
+        const d = clone();
+        for (const [[i, field, j], v] of edits) {
+          const [end, key] = field.split('.');
+          d.contours[i][end][key][j] = v;
+        }
+        let doc;
+        try {
+          doc = decodeDocument(d);
+        } catch (e) {
+          expect(e).toBeInstanceOf(FormatError);
+          return;
+        }
+        for (const c of frameContours(doc, t)) for (const x of c.points) expect(Number.isFinite(x)).toBe(true);
+      }),
+      { numRuns: 300 },
+    );
+  });
+});
