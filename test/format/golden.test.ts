@@ -3,7 +3,7 @@
 // when a change of output is intended, and say why in the commit).
 import { readFileSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
-import Ajv2020 from 'ajv/dist/2020.js';
+import { Ajv2020 } from 'ajv/dist/2020.js';
 import { describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
 import { decodeDocument } from '../../src/format/decode.js';
