@@ -3,18 +3,21 @@
 
 import type { SpanTable } from '../bspline/span-table.js';
 import { kinkWork } from '../work/work-terms.js';
-import { type EdgeCostContext, moveWork, spanCount } from './edge-cost.js';
+import { type EdgeCostContext, runWork, spanCount, spanTurning, zeroWork } from './edge-cost.js';
 import type { Move } from './moves.js';
 
 /**
  * Costs indexed by actual span/knot indices. Row r is span r of curve a, column c span c of
- * curve b; W = C + 1 is the row stride.
+ * curve b; W = C + 1 is the row stride. Each entry equals `moveWork(ctx, r, c, move).total`
+ * (the reference definition; test/correspond/cost-tables.test.ts checks it), computed here
+ * without allocation.
  *
- * - `diag[m]` (moves with dr > 0 and dc > 0, in move-set order): span work of move m leaving
- *   node (r, c) at `r·W + c`; +∞ where the move would leave the lattice (open curves, or
- *   columns past C, since curve b is never rotated).
- * - `down[r·W + c]` = work of (1,0) leaving node (r, c), r a span; `right[r·W + c]` = work of
- *   (0,1) leaving node (r, c), r a knot (≤ R), c a span.
+ * - `diag[(r·W + c)·nd + m]` for the nd moves with dr > 0 and dc > 0 (`dr[m]`, `dc[m]`, move-set
+ *   order): work of move m ARRIVING at node (r, c), r a knot (< R for closed curves, ≤ R for
+ *   open), i.e. leaving (r − dr, c − dc) (rows modulo R when closed); +∞ where no such move
+ *   exists. Indexed by destination so that the DP reads one contiguous cache line per node.
+ * - `down[r·W + c]`: (1,0) leaving node (r, c), r a span; `right[r·W + c]`: (0,1) leaving node
+ *   (r, c), r a knot (≤ R), c a span.
  * - `kinkBoth[r·W + c]` = W_k(θa_r, θb_c), `kinkRow[r]` = W_k(θa_r, 0), `kinkCol[c]` = W_k(0, θb_c),
  *   indexed by distinct-knot index (r ≤ R, c ≤ C).
  */
@@ -23,7 +26,9 @@ export interface CostTables {
   readonly C: number;
   readonly W: number;
   readonly diagMoves: readonly Move[];
-  readonly diag: readonly Float64Array[];
+  readonly dr: Int32Array;
+  readonly dc: Int32Array;
+  readonly diag: Float64Array;
   readonly down: Float64Array;
   readonly right: Float64Array;
   readonly kinkBoth: Float64Array;
@@ -33,43 +38,108 @@ export interface CostTables {
 
 /** Builds the tables for a move set containing (1,1), (1,0), (0,1) and any (1,k)/(k,1). */
 export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): CostTables {
-  const { a, b } = ctx;
+  const { a, b, params, scale } = ctx;
   const R = spanCount(a);
   const C = spanCount(b);
   const W = C + 1;
-  const diagMoves = moves.filter((m) => m.dr > 0 && m.dc > 0);
-  const diag = diagMoves.map((m) => {
-    const t = new Float64Array(R * W).fill(Infinity);
-    for (let r = 0; r < R; r++) {
-      if (!a.closed && r + m.dr > R) continue;
-      for (let c = 0; c + m.dc <= C; c++) t[r * W + c] = moveWork(ctx, r, c, m).total;
+  const cs = params.stretch;
+  const cb = params.bend;
+  const ct = ctx.positions ? params.travel : 0;
+  const knotA = (r: number) => (a.closed && R > 0 ? r % R : r);
+  const knotB = (c: number) => (b.closed && C > 0 ? c % C : c);
+  // Squared distance between the normalised positions of knot r of a and knot c of b.
+  const d2 = new Float64Array((R + 1) * W);
+  if (ct > 0) {
+    const pa = ctx.positions!.a;
+    const pb = ctx.positions!.b;
+    for (let r = 0; r <= R; r++) {
+      const ra = knotA(r);
+      for (let c = 0; c <= C; c++) {
+        const cb2 = knotB(c);
+        const dx = pa[2 * ra] - pb[2 * cb2];
+        const dy = pa[2 * ra + 1] - pb[2 * cb2 + 1];
+        d2[r * W + c] = dx * dx + dy * dy;
+      }
     }
-    return t;
-  });
-  // Without the travel term (1,0) and (0,1) depend on one index only; compute once and copy.
-  const travel = ctx.positions !== undefined && ctx.params.travel > 0;
+  }
+  const la = new Float64Array(R);
+  const ta = new Float64Array(R);
+  for (let r = 0; r < R; r++) {
+    la[r] = a.length[r] / scale;
+    ta[r] = spanTurning(a, r);
+  }
+  const lb = new Float64Array(C);
+  const tb = new Float64Array(C);
+  for (let c = 0; c < C; c++) {
+    lb[c] = b.length[c] / scale;
+    tb[c] = spanTurning(b, c);
+  }
+  const diagMoves = moves.filter((m) => m.dr > 0 && m.dc > 0);
+  const nd = diagMoves.length;
+  const dr = Int32Array.from(diagMoves, (m) => m.dr);
+  const dc = Int32Array.from(diagMoves, (m) => m.dc);
+  const rowsIn = a.closed ? R : R + 1;
+  const diag = new Float64Array(Math.max(1, rowsIn) * W * nd).fill(Infinity);
+  const scratch = zeroWork();
+  for (let m = 0; m < nd; m++) {
+    const mr = dr[m];
+    const mc = dc[m];
+    for (let r = 0; r < R; r++) {
+      if (!a.closed && r + mr > R) continue;
+      const rEnd = r + mr <= R ? r + mr : (r + mr) % R;
+      const dest = a.closed ? rEnd % R : rEnd;
+      for (let c = 0; c + mc <= C; c++) {
+        let shape: number;
+        let l1: number;
+        let l2: number;
+        if (mr === 1 && mc === 1) {
+          l1 = la[r];
+          l2 = lb[c];
+          const sum = l1 + l2;
+          const dl = l2 - l1;
+          const dt = tb[c] - ta[r];
+          shape = sum > 0 ? (cs * dl * dl + cb * dt * dt) / sum : 0;
+        } else {
+          scratch.stretch = scratch.bend = scratch.kink = 0;
+          if (mr === 1) runWork(a, r, b, c, mc, params, scale, scratch);
+          else runWork(b, c, a, r, mr, params, scale, scratch);
+          shape = scratch.stretch + scratch.bend + scratch.kink;
+          l1 = 0;
+          for (let q = 0; q < mr; q++) l1 += la[knotA(r + q)];
+          l2 = 0;
+          for (let q = 0; q < mc; q++) l2 += lb[c + q];
+        }
+        const v = ct > 0 ? shape + (ct * (d2[r * W + c] + d2[rEnd * W + c + mc]) * (l1 + l2)) / 4 : shape;
+        diag[(dest * W + c + mc) * nd + m] = v;
+      }
+    }
+  }
   const down = new Float64Array(R * W);
   for (let r = 0; r < R; r++) {
+    const l1 = la[r];
+    const shape = cs * l1 + (l1 > 0 ? (cb * ta[r] * ta[r]) / l1 : 0);
     for (let c = 0; c <= C; c++) {
-      down[r * W + c] = travel || c === 0 ? moveWork(ctx, r, c, { dr: 1, dc: 0 }).total : down[r * W];
+      down[r * W + c] = ct > 0 ? shape + (ct * (d2[r * W + c] + d2[(r + 1) * W + c]) * l1) / 4 : shape;
     }
   }
   const right = new Float64Array((R + 1) * W);
-  for (let r = 0; r <= R; r++) {
-    for (let c = 0; c < C; c++) {
-      right[r * W + c] = travel || r === 0 ? moveWork(ctx, r, c, { dr: 0, dc: 1 }).total : right[c];
+  for (let c = 0; c < C; c++) {
+    const l2 = lb[c];
+    const shape = cs * l2 + (l2 > 0 ? (cb * tb[c] * tb[c]) / l2 : 0);
+    for (let r = 0; r <= R; r++) {
+      right[r * W + c] = ct > 0 ? shape + (ct * (d2[r * W + c] + d2[r * W + c + 1]) * l2) / 4 : shape;
     }
   }
   const kinkBoth = new Float64Array((R + 1) * W);
   const kinkRow = new Float64Array(R + 1);
   const kinkCol = new Float64Array(C + 1);
-  for (let r = 0; r <= R; r++) kinkRow[r] = kinkWork(knotKink(a, r), 0, ctx.params);
-  for (let c = 0; c <= C; c++) kinkCol[c] = kinkWork(0, knotKink(b, c), ctx.params);
+  for (let r = 0; r <= R; r++) kinkRow[r] = kinkWork(knotKink(a, r), 0, params);
+  for (let c = 0; c <= C; c++) kinkCol[c] = kinkWork(0, knotKink(b, c), params);
   for (let r = 0; r <= R; r++) {
     const t1 = knotKink(a, r);
-    for (let c = 0; c <= C; c++) kinkBoth[r * W + c] = kinkWork(t1, knotKink(b, c), ctx.params);
+    for (let c = 0; c <= C; c++) kinkBoth[r * W + c] = kinkWork(t1, knotKink(b, c), params);
   }
-  return { R, C, W, diagMoves, diag, down, right, kinkBoth, kinkRow, kinkCol };
+  return { R, C, W, diagMoves, dr, dc, diag, down, right, kinkBoth, kinkRow, kinkCol };
 }
 
 function knotKink(t: SpanTable, i: number): number {

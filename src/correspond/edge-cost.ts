@@ -118,23 +118,34 @@ function travelWork(ctx: EdgeCostContext, r: number, c: number, move: Move): num
   return (params.travel * (d2(r, c) + d2(r + move.dr, c + move.dc)) * (l1 + l2)) / (4 * scale);
 }
 
-/** One span `r` of `one` mapped onto `k` spans of `many` starting at `c`; symmetric in roles. */
-function runWork(
+/**
+ * One span `r` of `one` mapped onto `k` spans of `many` starting at `c` (symmetric in roles):
+ * adds its stretch, bend and interior-kink work to `out` (travel excluded).
+ */
+export function runWork(
   one: SpanTable, r: number, many: SpanTable, c: number, k: number,
   params: WorkParams, scale: number, out: WorkBreakdown,
 ): void {
-  const ri = wrap(r, one);
+  // Indices come in below twice the span count (a run never wraps more than once).
+  const nOne = one.length.length;
+  const nMany = many.length.length;
+  const ri = one.closed && r >= nOne ? r - nOne : r;
+  const lengths = many.length;
   const l1 = one.length[ri];
   let l2 = 0;
-  for (let j = 0; j < k; j++) l2 += many.length[wrap(c + j, many)];
-  out.stretch = stretchWork(l1 / scale, l2 / scale, params);
+  for (let j = 0; j < k; j++) {
+    const cj = c + j;
+    l2 += lengths[many.closed && cj >= nMany ? cj - nMany : cj];
+  }
+  out.stretch += stretchWork(l1 / scale, l2 / scale, params);
   const s0 = one.cumLength[ri];
   let sigmaPrev = 0;
   let phiPrev = one.cumTurning[ri];
   let acc = 0;
   for (let j = 0; j < k; j++) {
-    const cj = wrap(c + j, many);
-    const lj = many.length[cj];
+    const cj0 = c + j;
+    const cj = many.closed && cj0 >= nMany ? cj0 - nMany : cj0;
+    const lj = lengths[cj];
     acc += lj;
     // Fraction of the run reached after piece j; equal division when the run has no length.
     const last = j === k - 1;
@@ -144,7 +155,7 @@ function runWork(
     const phi = !(l1 > 0) || sigma <= 0 ? phiPrev
       : last || sigma >= 1 ? one.cumTurning[ri] + one.turning[ri]
       : turningAtArcLength(one, s0 + sigma * l1);
-    out.bend += bendWork(phi - phiPrev, spanTurning(many, cj), ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
+    out.bend += bendWork(phi - phiPrev, lj > 0 ? many.turning[cj] : 0, ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
     if (j > 0) out.kink += kinkWork(0, many.kink[cj], params);
     sigmaPrev = sigma;
     phiPrev = phi;

@@ -6,6 +6,7 @@ import type { SpanTable } from '../bspline/span-table.js';
 import type { WorkParams } from '../work/work-params.js';
 import { kinkWork } from '../work/work-terms.js';
 import { buildCostTables, type CostTables } from './cost-tables.js';
+import { relaxedCostToGo } from './relaxed-cost-to-go.js';
 import { arrivalKink, type EdgeCostContext, moveWork, spanCount, spanTurning, type WorkBreakdown, zeroWork } from './edge-cost.js';
 import { type Move, moveSet } from './moves.js';
 
@@ -85,13 +86,25 @@ export function findLeastWorkPath(
   const ctx: EdgeCostContext = { a, b, params, scale, positions: options.positions };
   const tables = buildCostTables(ctx, moves);
   const R = tables.R;
-  const starts = a.closed ? startSequence(R, options) : [0];
+  let starts = a.closed ? startSequence(R, options) : [0];
   const exemptEnd = options.exemptEnd ?? a.closed;
-  const solver = new LatticeSolver(tables, a, b, a.closed, exemptEnd, options.band, params, scale);
+  // Closed pairs with several starts: a lower bound of every start's remaining work, used to
+  // try the most promising starts first, to skip hopeless ones and to prune nodes.
+  const H = a.closed && exemptEnd && starts.length > 1 && R > 0 ? relaxedCostToGo(tables) : undefined;
+  const startBound = (k: number) => (H ? tables.kinkBoth[k * tables.W] + H[k * tables.W] : 0);
+  if (H) {
+    const rank = new Map(starts.map((k, i) => [k, i]));
+    starts = [...starts].sort((x, y) => startBound(x) - startBound(y) || rank.get(x)! - rank.get(y)!);
+  }
+  const solver = new LatticeSolver(tables, a, b, a.closed, exemptEnd, options.band, params, scale, H);
   let best = Infinity;
   let bestStart = -1;
   let pruned = 0;
   for (const k of starts) {
+    if (startBound(k) >= best) {
+      pruned++;
+      continue;
+    }
     const cost = solver.solve(k, best);
     if (cost < best) {
       best = cost;
@@ -156,6 +169,7 @@ class LatticeSolver {
   private readonly t: CostTables;
   private readonly closed: boolean;
   private readonly exemptEnd: boolean;
+  private readonly costToGo: Float64Array | undefined;
   private readonly band: number | undefined;
   private readonly sA: readonly number[];
   private readonly sB: readonly number[];
@@ -185,9 +199,10 @@ class LatticeSolver {
 
   constructor(
     t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, exemptEnd: boolean, band: number | undefined,
-    params: WorkParams, scale: number,
+    params: WorkParams, scale: number, costToGo?: Float64Array,
   ) {
     this.exemptEnd = exemptEnd;
+    this.costToGo = costToGo;
     this.t = t;
     this.a = a;
     this.params = params;
@@ -234,7 +249,7 @@ class LatticeSolver {
 
   /** Least cost from (0,0) to (R,C) for start k, or +∞ if it cannot beat `bound`. */
   solve(k: number, bound: number): number {
-    const { R, C, W, diag, diagMoves, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
+    const { R, C, W, diag, dr, dc, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
     const closed = this.closed;
     const exemptEnd = this.exemptEnd;
     this.currentStart = k;
@@ -256,12 +271,13 @@ class LatticeSolver {
     const cs = this.params.stretch, cb = this.params.bend;
     const ck = this.params.kinkExponent === 1 ? this.params.kink : 0;
     const prune = bound < Infinity;
+    const H = this.costToGo;
     const seamA = a.kink[this.rowKnot[R]];
     const seamB = this.seamB;
     const D = this.cost;
     const B = this.back;
     const rowSpan = this.rowSpan;
-    const nd = diag.length;
+    const nd = dr.length;
     const band = this.band;
     const startCost = kinkBoth[this.rowKnot[0] * W + 0];
     for (let i = 0; i <= R; i++) {
@@ -293,12 +309,14 @@ class LatticeSolver {
         let best = Infinity;
         let bm = 255;
         if (i > 0 && j > 0) {
-          let dBest = D[idx - W - 1] + diag[0][prevSpan + j - 1];
+          const din = (kBothRow + j) * nd;
+          let dBest = D[idx - W - 1] + diag[din];
           let dm = 0;
           for (let m = 1; m < nd; m++) {
-            const mv = diagMoves[m];
-            if (i < mv.dr || j < mv.dc) continue;
-            const v = D[(i - mv.dr) * W + j - mv.dc] + diag[m][rowSpan[i - mv.dr] * W + j - mv.dc];
+            const mr = dr[m];
+            const mc = dc[m];
+            if (i < mr || j < mc) continue;
+            const v = D[idx - mr * W - mc] + diag[din + m];
             if (v < dBest) {
               dBest = v;
               dm = m;
@@ -345,6 +363,10 @@ class LatticeSolver {
           if (sum > 0) {
             const dl = l2 - l1, da = colA[j] - rowA[i];
             h += (cs * dl * dl + cb * da * da) / sum;
+          }
+          if (H !== undefined) {
+            const hh = H[(k + i) * W + j];
+            if (hh > h) h = hh;
           }
           if (best + h >= bound) best = Infinity;
         }
