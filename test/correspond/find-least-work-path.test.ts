@@ -82,16 +82,24 @@ describe('findLeastWorkPath', () => {
   });
 
   test('pruned search over all starts equals the minimum of unpruned single-start searches (medium sizes)', () => {
-    for (let seed = 1; seed <= 12; seed++) {
+    for (let seed = 1; seed <= 16; seed++) {
       const rand = rng(seed * 977);
       const R = 8 + Math.floor(rand() * 14);
       const C = 8 + Math.floor(rand() * 14);
       const a = spanTableFrom(randomSpec(rand, R, true), true);
       const b = spanTableFrom(randomSpec(rand, C, true), true);
       const maxRun = 1 + (seed % 3);
+      // Half the cases with the travel term (random knot positions, closed: last = first).
+      const pos = (n: number) => {
+        const p = Array.from({ length: 2 * (n + 1) }, () => rand() * 2 - 1);
+        p[2 * n] = p[0];
+        p[2 * n + 1] = p[1];
+        return p;
+      };
+      const positions = seed % 2 ? { a: pos(R), b: pos(C) } : undefined;
       let best = Infinity;
-      for (let k = 0; k < R; k++) best = Math.min(best, findLeastWorkPath(a, b, P, 1, { maxRun, starts: [k] }).work.total);
-      expect(findLeastWorkPath(a, b, P, 1, { maxRun }).work.total).toBeCloseTo(best, 9);
+      for (let k = 0; k < R; k++) best = Math.min(best, findLeastWorkPath(a, b, P, 1, { maxRun, starts: [k], positions }).work.total);
+      expect(findLeastWorkPath(a, b, P, 1, { maxRun, positions }).work.total).toBeCloseTo(best, 9);
     }
   });
 
