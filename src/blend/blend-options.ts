@@ -54,7 +54,7 @@ export interface ResolvedBlendOptions {
  */
 export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions {
   if (o === null || typeof o !== 'object') throw new TypeError('blend options must be an object');
-  const work = resolveWorkParams({ stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent });
+  const work = resolveWorkParams({ stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent, travel: o.travel });
   const softKnots = o.softKnots ?? DEFAULT_SOFT_KNOT_FRACTION;
   if (typeof softKnots !== 'number' || !Number.isFinite(softKnots) || softKnots < 0) {
     throw new RangeError(`option "softKnots" must be a finite number ≥ 0, got ${String(softKnots)}`);

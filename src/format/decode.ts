@@ -3,7 +3,8 @@
 // Dependency-free: the player uses it.
 
 import { FormatError } from './format-error.js';
-import type { BlendDocumentV1, ContourPairV1, SplineV1, WorkV1 } from './types.js';
+import { checkDrawable } from './check-drawable.js';
+import type { BlendDocumentV1, ContourPairV1, WorkV1 } from './types.js';
 import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
 
 /**
@@ -43,7 +44,17 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
   work(doc.work, '$.work');
   if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
   doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
-  return doc as unknown as BlendDocumentV1;
+  // The drawing-critical checks (numbers, knot order, lengths) are the player's own.
+  checkDrawable(doc);
+  doc.contours.forEach((c, i) => {
+    for (const end of ['from', 'to'] as const) {
+      const p = c[end].points;
+      if (c.closed && (p[0] !== p[p.length - 2] || p[1] !== p[p.length - 1])) {
+        throw new FormatError('bad-value', `$.contours[${i}].${end}.points`, 'a closed contour must end where it starts');
+      }
+    }
+  });
+  return doc;
 }
 
 function contour(c: unknown, path: string): asserts c is ContourPairV1 {
@@ -51,11 +62,6 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
   if (typeof c.closed !== 'boolean') throw new FormatError('bad-value', `${path}.closed`, `expected true or false, got ${show(c.closed)}`);
   if (!Number.isInteger(c.depth) || (c.depth as number) < 0) throw new FormatError('bad-value', `${path}.depth`, `expected an integer ≥ 0, got ${show(c.depth)}`);
   if (c.path !== 'linear' && c.path !== 'intrinsic') throw new FormatError('bad-value', `${path}.path`, `expected "linear" or "intrinsic", got ${show(c.path)}`);
-  const from = spline(c.from, `${path}.from`, c.closed);
-  const to = spline(c.to, `${path}.to`, c.closed);
-  if (from.knots.length !== to.knots.length) {
-    throw new FormatError('bad-structure', `${path}.to.knots`, `both ends need as many knots (${from.knots.length} vs ${to.knots.length})`);
-  }
   if (!isObject(c.source)) throw new FormatError('bad-structure', `${path}.source`, 'expected { from, to }');
   for (const end of ['from', 'to'] as const) {
     const v = c.source[end];
@@ -64,45 +70,11 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
   work(c.work, `${path}.work`);
 }
 
-
-function spline(s: unknown, path: string, closed: boolean): SplineV1 {
-  if (!isObject(s)) throw new FormatError('bad-structure', path, 'expected { knots, points }');
-  const knots = numbers(s.knots, `${path}.knots`);
-  const points = numbers(s.points, `${path}.points`);
-  if (points.length % 2 !== 0) throw new FormatError('bad-structure', `${path}.points`, `expected x, y pairs, got ${points.length} numbers`);
-  const n = points.length / 2;
-  if (n < 4) throw new FormatError('bad-structure', `${path}.points`, `a cubic B-spline needs at least 4 control points, got ${n}`);
-  if (knots.length !== n + 4) throw new FormatError('bad-structure', `${path}.knots`, `expected ${n + 4} knots for ${n} control points, got ${knots.length}`);
-  for (let i = 1; i < knots.length; i++) {
-    if (knots[i] < knots[i - 1]) throw new FormatError('bad-value', `${path}.knots[${i}]`, `knots must not decrease (${knots[i - 1]} then ${knots[i]})`);
-  }
-  if (!(knots[n] > knots[3])) throw new FormatError('bad-value', `${path}.knots`, 'the domain [knots[3], knots[n]] is empty');
-  if (closed && (points[0] !== points[2 * n - 2] || points[1] !== points[2 * n - 1])) {
-    throw new FormatError('bad-value', `${path}.points`, 'a closed contour must end where it starts');
-  }
-  return s as unknown as SplineV1;
-}
-
 function work(w: unknown, path: string): asserts w is WorkV1 {
   if (!isObject(w)) throw new FormatError('bad-structure', path, 'expected { stretch, bend, kink, travel, total }');
   for (const k of ['stretch', 'bend', 'kink', 'travel', 'total'] as const) {
     if (typeof w[k] !== 'number' || !Number.isFinite(w[k])) throw new FormatError('bad-value', `${path}.${k}`, `expected a finite number, got ${show(w[k])}`);
   }
-}
-
-/**
- * Largest coordinate or knot magnitude accepted: far beyond any real drawing, and small enough
- * that the sums and differences of frame evaluation can never overflow to ±Infinity.
- */
-const MAX_MAGNITUDE = 1e15;
-
-function numbers(v: unknown, path: string): number[] {
-  if (!Array.isArray(v)) throw new FormatError('bad-structure', path, 'expected an array of numbers');
-  for (let i = 0; i < v.length; i++) {
-    if (typeof v[i] !== 'number' || !Number.isFinite(v[i])) throw new FormatError('bad-value', `${path}[${i}]`, `expected a finite number, got ${show(v[i])}`);
-    if (Math.abs(v[i]) > MAX_MAGNITUDE) throw new FormatError('bad-value', `${path}[${i}]`, `${v[i]} is beyond ±${MAX_MAGNITUDE}`);
-  }
-  return v as number[];
 }
 
 function str(v: unknown, path: string): void {

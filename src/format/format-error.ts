@@ -1,22 +1,20 @@
-// The typed error of the blend document decoder.
+// The typed error of the blend document decoders.
 
 /** Stable codes of FormatError. */
-export type FormatErrorCode =
-  | 'not-json'
-  | 'not-a-document'
-  | 'unsupported-version'
-  | 'bad-value'
-  | 'bad-structure';
+export type FormatErrorCode = 'not-json' | 'not-a-document' | 'unsupported-version' | 'bad-value' | 'bad-structure';
 
 /**
  * A blend document that cannot be read or drawn. `path` is a JSON path to the offending value
- * (e.g. `$.contours[2].to.knots[7]`), `code` a stable machine-readable reason.
+ * (e.g. `$.contours[2].to.knots[7]`), `code` a stable machine-readable reason. The message
+ * starts with the path, then says what is wrong (the code itself, in the player's compact
+ * checks: 'bad-value' = not a finite number within ±1e15, knots out of order, an empty domain
+ * or an open end on a closed contour; 'bad-structure' = a missing or mis-sized array).
  */
 export class FormatError extends Error {
   readonly code: FormatErrorCode;
   readonly path: string;
-  constructor(code: FormatErrorCode, path: string, message: string) {
-    super(`${path}: ${message}`);
+  constructor(code: FormatErrorCode, path: string, detail?: string) {
+    super(`${path}: ${detail ?? code}`);
     this.name = 'FormatError';
     this.code = code;
     this.path = path;

@@ -306,6 +306,17 @@ describe('blend() oracles', () => {
     expect(doc.work.total).toBeGreaterThan(blend(from, to).work.total);
   });
 
+  test('every work coefficient option reaches the search and the document', () => {
+    const B = glyph(tinos, 'a');
+    const base = blend(A, B);
+    for (const [key, value] of [['stretch', 3], ['bend', 0.2], ['kink', 9], ['kinkExponent', 2], ['travel', 0]] as const) {
+      const doc = blend(A, B, { [key]: value });
+      expect(doc.options[key]).toBe(value);
+      expect(doc.work.total, key).not.toBeCloseTo(base.work.total, 3);
+    }
+    expect(blend(A, B, { travel: 0 }).work.travel).toBe(0);
+  });
+
   test('bad input is a typed error that says where', () => {
     expect(() => blend('M 0 0 L 10', A)).toThrow(SvgPathError);
     expect(() => blend('', A)).toThrow(RangeError);

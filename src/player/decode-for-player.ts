@@ -1,0 +1,23 @@
+// The player's validating decoder: untrusted JSON to a drawable document, or a FormatError.
+
+import { checkDrawable } from '../format/check-drawable.js';
+import { FormatError } from '../format/format-error.js';
+import type { BlendDocumentV1 } from '../format/types.js';
+
+/**
+ * Parses (if given a string) and checks a blend document for drawing: the checks that keep
+ * every frame finite (see checkDrawable). The core's `decodeDocument` checks the metadata too.
+ * @throws FormatError with `code` and JSON `path`
+ */
+export function decodeForPlayer(input: unknown): BlendDocumentV1 {
+  let d = input;
+  if (typeof d === 'string') {
+    try {
+      d = JSON.parse(d);
+    } catch {
+      throw new FormatError('not-json', '$', 'not valid JSON');
+    }
+  }
+  checkDrawable(d);
+  return d;
+}

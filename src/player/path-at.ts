@@ -1,0 +1,24 @@
+// SVG path data of a frame.
+
+import type { BlendDocumentV1 } from '../format/types.js';
+import { drawAt } from './draw-at.js';
+import type { PathSink } from './path-sink.js';
+import { prepare } from './prepare.js';
+import type { VertexPathOptions } from './vertex-path.js';
+
+/**
+ * SVG path data of the blend at time t ∈ [0, 1] (clamped), e.g. for a `<path d>`. Numbers are
+ * rounded to the document's precision. pathAt(doc, 0) and pathAt(doc, 1) draw the two input
+ * outlines exactly as stored. Works on a document that went through JSON.stringify/parse.
+ * @throws FormatError if the document cannot be drawn (see drawAt)
+ */
+export function pathAt(doc: BlendDocumentV1, t: number, o?: VertexPathOptions): string {
+  const f = 10 ** prepare(doc).digits;
+  const r = (x: number) => Math.round(x * f) / f;
+  let d = '';
+  // Each command letter followed by its rounded numbers, e.g. "M1 2C3 4 5 6 7 8Z".
+  const w = (c: string) => (...a: number[]) => (d += c + a.map(r).join(' '));
+  const sink: PathSink = { moveTo: w('M'), bezierCurveTo: w('C'), closePath: w('Z') };
+  drawAt(sink, doc, t, o);
+  return d;
+}

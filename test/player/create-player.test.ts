@@ -1,0 +1,175 @@
+// Animation control with an injected clock: play, pause, seek, reverse, loop, alternate,
+// chaining, targets, reduced motion, destroy.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { afterEach, describe, expect, test, vi } from 'vitest';
+import type { BlendDocumentV1 } from '../../src/format/types.js';
+import { createPlayer, easings, pathAt, type Scheduler } from '../../src/player/index.js';
+
+const load = (f: string): BlendDocumentV1 => JSON.parse(readFileSync(resolve(import.meta.dirname, '../fixtures/format/v1', f), 'utf8'));
+const doc = load('glyph-o.json');
+const other = load('square-to-circle.json');
+
+/** A manual clock: `advance(ms)` runs the pending frame callbacks. */
+function clock() {
+  let now = 0;
+  let next = 1;
+  const pending = new Map<number, (t: number) => void>();
+  const sch: Scheduler = {
+    request: (cb) => (pending.set(next, cb), next++),
+    cancel: (id) => void pending.delete(id),
+    now: () => now,
+  };
+  const advance = (ms: number, steps = 1) => {
+    for (let s = 0; s < steps; s++) {
+      now += ms / steps;
+      const cbs = [...pending.values()];
+      pending.clear();
+      for (const cb of cbs) cb(now);
+    }
+  };
+  return { sch, advance, pending };
+}
+
+afterEach(() => vi.unstubAllGlobals());
+
+describe('createPlayer', () => {
+  test('draws the first frame at once, then follows the clock with the easing', () => {
+    const c = clock();
+    const frames: Array<[string, number]> = [];
+    createPlayer(doc, (d, t) => frames.push([d, t]), { scheduler: c.sch, duration: 1000, easing: 'linear' });
+    expect(frames).toHaveLength(1);
+    expect(frames[0][0]).toBe(pathAt(doc, 0));
+    c.advance(250);
+    expect(frames.at(-1)![1]).toBeCloseTo(0.25, 12);
+    expect(frames.at(-1)![0]).toBe(pathAt(doc, 0.25));
+    c.advance(1000);
+    expect(frames.at(-1)![0]).toBe(pathAt(doc, 1));
+    expect(c.pending.size).toBe(0);
+  });
+
+  test('named easings and a custom easing shape the progress', () => {
+    for (const [name, f] of Object.entries(easings)) {
+      expect(f(0)).toBeCloseTo(0, 12);
+      expect(f(1)).toBeCloseTo(1, 12);
+      if (name !== 'linear') expect(f(0.25)).not.toBeCloseTo(0.25, 3);
+    }
+    const c = clock();
+    const ts: number[] = [];
+    createPlayer(doc, () => {}, { scheduler: c.sch, easing: (x) => x * x, onFrame: (t) => ts.push(t) });
+    c.advance(500);
+    expect(ts.at(-1)).toBeCloseTo(0.25, 12);
+  });
+
+  test('pause stops the clock, play resumes from there, seek jumps, reverse runs back', () => {
+    const c = clock();
+    const ts: number[] = [];
+    const p = createPlayer(doc, () => {}, { scheduler: c.sch, easing: 'linear', onFrame: (t) => ts.push(t) });
+    c.advance(300);
+    p.pause();
+    expect(p.playing).toBe(false);
+    c.advance(300);
+    expect(p.progress).toBeCloseTo(0.3, 12);
+    p.play();
+    c.advance(200);
+    expect(p.progress).toBeCloseTo(0.5, 12);
+    p.seek(0.9);
+    expect(ts.at(-1)).toBeCloseTo(0.9, 12);
+    p.reverse();
+    c.advance(400);
+    expect(p.progress).toBeCloseTo(0.5, 12);
+  });
+
+  test('onEnd once at the end; play again restarts; loop repeats; alternate runs back and forth', () => {
+    const c = clock();
+    const end = vi.fn();
+    const p = createPlayer(doc, () => {}, { scheduler: c.sch, onEnd: end, easing: 'linear' });
+    c.advance(1500, 3);
+    expect(end).toHaveBeenCalledTimes(1);
+    expect(p.playing).toBe(false);
+    p.play();
+    c.advance(100);
+    expect(p.progress).toBeCloseTo(0.1, 12);
+
+    const c2 = clock();
+    const ts: number[] = [];
+    createPlayer(doc, () => {}, { scheduler: c2.sch, loop: 3, alternate: true, easing: 'linear', onFrame: (t) => ts.push(t), onEnd: end });
+    c2.advance(1250);
+    expect(ts.at(-1)).toBeCloseTo(0.75, 12); // second run goes backwards
+    c2.advance(1000);
+    expect(ts.at(-1)).toBeCloseTo(0.25, 12); // third forwards again
+    c2.advance(5000);
+    expect(ts.at(-1)).toBeCloseTo(1, 12);
+    expect(end).toHaveBeenCalledTimes(2);
+
+    const c3 = clock();
+    const p3 = createPlayer(doc, () => {}, { scheduler: c3.sch, loop: true });
+    c3.advance(10_000, 10);
+    expect(p3.playing).toBe(true);
+  });
+
+  test('several documents play as one timeline', () => {
+    const c = clock();
+    const frames: string[] = [];
+    createPlayer([doc, other], (d) => frames.push(d), { scheduler: c.sch, easing: 'linear', duration: 2000 });
+    c.advance(500);
+    expect(frames.at(-1)).toBe(pathAt(doc, 0.5));
+    c.advance(1000);
+    expect(frames.at(-1)).toBe(pathAt(other, 0.5));
+    c.advance(1000);
+    expect(frames.at(-1)).toBe(pathAt(other, 1));
+  });
+
+  test('targets: an SVG path element gets d; a canvas context is cleared, drawn and filled', () => {
+    const c = clock();
+    const el = { d: '', setAttribute(name: string, v: string) { if (name === 'd') this.d = v; } };
+    createPlayer(doc, el, { scheduler: c.sch, autoplay: false });
+    expect(el.d).toBe(pathAt(doc, 0));
+    const calls: string[] = [];
+    const ctx = {
+      canvas: { width: 100, height: 50 },
+      clearRect: (...a: number[]) => calls.push(`clear ${a.join(',')}`),
+      beginPath: () => calls.push('begin'),
+      moveTo: () => calls.push('M'),
+      bezierCurveTo: () => calls.push('C'),
+      closePath: () => calls.push('Z'),
+      fill: (rule: string) => calls.push(`fill ${rule}`),
+    };
+    createPlayer(doc, ctx as unknown as CanvasRenderingContext2D, { scheduler: c.sch, autoplay: false });
+    expect(calls[0]).toBe('clear 0,0,100,50');
+    expect(calls[1]).toBe('begin');
+    expect(calls.at(-1)).toBe(`fill ${doc.fillRule}`);
+    expect(calls.filter((x) => x === 'M')).toHaveLength(doc.contours.length);
+  });
+
+  test('prefers-reduced-motion shows the last frame without animating, unless told otherwise', () => {
+    vi.stubGlobal('matchMedia', (q: string) => ({ matches: q.includes('reduce') }));
+    const c = clock();
+    const frames: string[] = [];
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch });
+    expect(frames).toEqual([pathAt(doc, 1)]);
+    expect(p.playing).toBe(false);
+    const q = createPlayer(doc, () => {}, { scheduler: c.sch, reducedMotion: false });
+    expect(q.playing).toBe(true);
+  });
+
+  test('destroy stops for good', () => {
+    const c = clock();
+    const frames: string[] = [];
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch });
+    p.destroy();
+    const n = frames.length;
+    c.advance(500);
+    p.play();
+    p.seek(0.5);
+    c.advance(500);
+    expect(frames.length).toBe(n);
+    expect(c.pending.size).toBe(0);
+  });
+
+  test('a bad document is rejected when the player is made, not in a frame', () => {
+    const bad = JSON.parse(JSON.stringify(doc));
+    bad.contours[0].from.points[3] = 'x';
+    expect(() => createPlayer(bad, () => {}, { autoplay: false })).toThrow(/contours\[0\]\.from\.points\[3\]/);
+  });
+});

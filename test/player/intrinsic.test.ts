@@ -1,0 +1,83 @@
+// The intrinsic vertex path (SG93) on the control polygon.
+import { describe, expect, test } from 'vitest';
+import { blend } from '../../src/blend/blend.js';
+import { FormatError, pathAt, createPlayer } from '../../src/player/index.js';
+import { intrinsic } from '../../src/player/intrinsic.js';
+import { parsePath } from '../../src/svg/parse-path.js';
+import { courier, glyph, tinos } from '../helpers/fixtures.js';
+
+/** Vertices (segment end points) of a polygonal frame. */
+function vertices(d: string): Array<[number, number]> {
+  const p = parsePath(d)[0].points;
+  const out: Array<[number, number]> = [];
+  for (let i = 0; i + 7 < p.length; i += 6) out.push([p[i], p[i + 1]]);
+  return out;
+}
+
+describe('intrinsic vertex path', () => {
+  // A 200 × 50 rectangle and the same rectangle turned a quarter turn about its centre.
+  const square = 'M-100 -25L100 -25L100 25L-100 25Z';
+  const turned = 'M25 -100L25 100L-25 100L-25 -100Z';
+  /** Side lengths between the polygon's corners (vertices where the direction turns). */
+  const sides = (v: Array<[number, number]>) => {
+    const n = v.length;
+    const dir = (i: number) => Math.atan2(v[(i + 1) % n][1] - v[i][1], v[(i + 1) % n][0] - v[i][0]);
+    const corners = v.filter((_, i) => {
+      const turn = dir(i) - dir((i - 1 + n) % n);
+      return Math.abs(Math.atan2(Math.sin(turn), Math.cos(turn))) > 1e-3;
+    });
+    return corners.map((p, i) => Math.hypot(corners[(i + 1) % corners.length][0] - p[0], corners[(i + 1) % corners.length][1] - p[1]));
+  };
+
+  test('a rectangle turning a quarter turn keeps its sides (the linear path shrinks it)', () => {
+    const doc = blend(square, turned, { softKnots: 0, path: 'intrinsic', travel: 0 });
+    expect(doc.work.total).toBeLessThan(1e-9);
+    for (const t of [0.25, 0.5, 0.75]) {
+      const s = sides(vertices(pathAt(doc, t, { intrinsic }))).sort((a, b) => a - b);
+      expect(s[0]).toBeCloseTo(50, 3);
+      expect(s[1]).toBeCloseTo(50, 3);
+      expect(s[2]).toBeCloseTo(200, 3);
+      expect(s[3]).toBeCloseTo(200, 3);
+    }
+    const lin = sides(vertices(pathAt(doc, 0.5, { path: 'linear' })));
+    expect(Math.max(...lin)).toBeLessThan(150);
+  });
+
+  test('the ends are exact and every frame closes (first point = last point) with finite numbers', () => {
+    const doc = blend(glyph(courier, 'g'), glyph(tinos, 'g'), { path: 'intrinsic' });
+    expect(pathAt(doc, 0, { intrinsic })).toBe(pathAt(doc, 0, { path: 'linear' }));
+    expect(pathAt(doc, 1, { intrinsic })).toBe(pathAt(doc, 1, { path: 'linear' }));
+    for (const t of [0.1, 0.3, 0.5, 0.7, 0.9]) {
+      const d = pathAt(doc, t, { intrinsic });
+      expect(d).not.toMatch(/NaN|Infinity/);
+      for (const c of parsePath(d)) {
+        expect(c.closed).toBe(true);
+        const p = c.points;
+        expect([p[p.length - 2], p[p.length - 1]]).toEqual([p[0], p[1]]);
+      }
+    }
+  });
+
+  test('the closing tweak closes the polygon: the last edge keeps its interpolated direction', () => {
+    // Two different rectangles: without the SG93 length tweak the laid-out polygon would not
+    // return to its start, and the forced closing edge would bend.
+    const doc = blend('M0 0L200 0L200 50L0 50Z', 'M0 0L60 0L60 160L0 160Z', { softKnots: 0, path: 'intrinsic', travel: 0 });
+    const v = vertices(pathAt(doc, 0.5, { intrinsic }));
+    const dirs = v.map((p, i) => Math.atan2(v[(i + 1) % v.length][1] - p[1], v[(i + 1) % v.length][0] - p[0]));
+    // Right angles between the sides of the in-between rectangle.
+    const corners = v.length / 3;
+    for (let c = 0; c < corners; c++) {
+      const turn = dirs[((c + 1) * 3) % v.length] - dirs[c * 3];
+      const wrapped = Math.atan2(Math.sin(turn), Math.cos(turn));
+      expect(Math.abs(Math.abs(wrapped) - Math.PI / 2)).toBeLessThan(1e-6);
+    }
+  });
+
+  test('a document asking for intrinsic without the implementation fails at first use, naming the contour', () => {
+    const doc = blend(square, turned, { path: 'intrinsic' });
+    expect(() => pathAt(doc, 0.5)).toThrow(FormatError);
+    expect(() => pathAt(doc, 0.5)).toThrow(/contours\[0\]\.path/);
+    expect(() => createPlayer(doc, () => {}, { autoplay: false })).toThrow(FormatError);
+    expect(pathAt(doc, 0.5, { path: 'linear' })).toMatch(/^M/);
+  });
+});

@@ -1,0 +1,34 @@
+// The player's size budget: 2 KB minified and gzipped (esbuild --minify, gzip -9), the number
+// the project promises; and it must import nothing at run time.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { build } from 'esbuild';
+import { expect, test } from 'vitest';
+
+const root = resolve(import.meta.dirname, '../..');
+
+async function gzipped(entry: string): Promise<{ bytes: number; imports: string[] }> {
+  const r = await build({ entryPoints: [resolve(root, entry)], bundle: true, minify: true, format: 'esm', target: 'es2022', write: false, metafile: true, logLevel: 'error' });
+  const imports = Object.values(r.metafile.outputs).flatMap((o) => o.imports.map((i) => i.path));
+  return { bytes: gzipSync(Buffer.from(r.outputFiles[0].contents), { level: 9 }).length, imports };
+}
+
+test('shapeblend/player stays within 2048 bytes gzipped and has no dependencies', async () => {
+  const { bytes, imports } = await gzipped('src/player/index.ts');
+  console.log(`player: ${bytes} bytes gzipped`);
+  expect(imports).toEqual([]);
+  expect(bytes).toBeLessThanOrEqual(2048);
+});
+
+test('shapeblend/player/intrinsic stays within 1024 bytes gzipped', async () => {
+  const { bytes, imports } = await gzipped('src/player/intrinsic.ts');
+  expect(imports).toEqual([]);
+  expect(bytes).toBeLessThanOrEqual(1024);
+});
+
+test('the package exports the player and its intrinsic path', () => {
+  const pkg = JSON.parse(readFileSync(resolve(root, 'package.json'), 'utf8'));
+  expect(pkg.exports['./player'].import).toBe('./dist/player/index.js');
+  expect(pkg.exports['./player/intrinsic'].import).toBe('./dist/player/intrinsic.js');
+});
