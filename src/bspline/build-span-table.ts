@@ -102,7 +102,7 @@ export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTa
     let alpha = 0;
     if (degenerate) {
       for (let k = 0; k < N; k++) {
-        sampleU.push(u[r] + ((u[r + 1] - u[r]) * k) / N);
+        sampleU.push(k === 0 ? u[r] : u[r] + ((u[r + 1] - u[r]) * k) / N); // the knot itself, bit for bit
         sampleS.push(s0);
         samplePhi.push(p0);
       }
@@ -112,7 +112,7 @@ export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTa
       const profile = cubicTurningProfile(cubic, ts);
       const lengths = cubicArcLengthProfile(cubic, ts, spanAccuracy);
       for (let k = 0; k < N; k++) {
-        sampleU.push(u[r] + ((u[r + 1] - u[r]) * k) / N);
+        sampleU.push(k === 0 ? u[r] : u[r] + ((u[r + 1] - u[r]) * k) / N); // the knot itself, bit for bit
         sampleS.push(s0 + lengths[k]);
         samplePhi.push(p0 + profile[k]);
       }

@@ -17,7 +17,8 @@ import { spanToCubic } from './spline-to-cubics.js';
  * a shrinking bracket) is solved to accuracy/2, and mapped back by u = K[j] + t·(K[j+1] − K[j]).
  * Where several parameters have the same length (zero-length pieces) the smallest is returned.
  *
- * Accuracy contract: |L(K[3], u) − s| ≤ accuracy.
+ * Accuracy contract: |L(K[3], u) − s| ≤ accuracy, or u is within an ulp or two of the exact
+ * answer (a tiny span traversed fast can have |dL/du|·ulp(u) > accuracy).
  *
  * @param spline - the B-spline
  * @param s - arc length from the domain start, clamped to [0, total length]

@@ -20,6 +20,7 @@ function interpolate(xs: readonly number[], ys: readonly number[], x: number): n
   if (!(x > xs[0])) return ys[0];
   if (x >= xs[last]) return ys[firstAtLeast(xs, xs[last])];
   const hi = firstAtLeast(xs, x);
+  if (xs[hi] === x) return ys[hi]; // exact at samples (knots included)
   const lo = hi - 1;
   const dx = xs[hi] - xs[lo];
   if (!(dx > 0)) return ys[hi];

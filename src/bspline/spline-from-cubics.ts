@@ -55,7 +55,8 @@ const ORDER: Record<JointKind, number> = { C0: 0, C1: 1, C2: 2, C3: 3 };
  * Bézier P_n, Q1, Q2, Q3 (d0 = P_n − P_{n−1}, d1 = Q1 − P_n):
  *
  *   C0  if d0 or d1 is zero (≤ ZERO_LENGTH_RELATIVE_TOLERANCE·extent), or their angle exceeds the
- *       angle tolerance, or they point in opposite directions:
+ *       angle tolerance, or they point in opposite directions, or (after e below) the C1 joint
+ *       ((e − b)·P_{n−1} + (b − k_i)·Q1)/(e − k_i) misses P_n by more than TOL:
  *       knots […, b, b, b, e, e, e, e], points […, P_n, Q1, Q2, Q3]; e − b from `spacing`.
  *   else e = b + (b − k_i)·|d1|/|d0|                                       (corrected C1 condition)
  *       Pα(old) = ((b − e)·P_{n−2} + (e − k_{i−1})·P_{n−1}) / (b − k_{i−1})
@@ -70,8 +71,9 @@ const ORDER: Record<JointKind, number> = { C0: 0, C1: 1, C2: 2, C3: 3 };
  *
  * All denominators are positive (k_{i−2} ≤ k_{i−1} ≤ k_i < b < e). TOL is in world units (the
  * paper's printed C2 test carries a parameter-squared factor, so |Pα(old) − Pα(new)| is compared
- * directly). A joint accepted as C1 with handles collinear only within the angle tolerance moves
- * by at most ≈ angle·|d0||d1|/(|d0| + |d1|); exactly collinear handles are reproduced to rounding.
+ * directly). The joint-position check [ours] bounds the round-trip error at merged joints by
+ * about TOL: handles collinear within the angle tolerance but long enough that the dropped P_n
+ * would move by more than TOL stay C0.
  *
  * Degenerate input is kept, never dropped: a zero-length segment becomes a span of parameter
  * length ZERO_LENGTH_RELATIVE_TOLERANCE·extent whose control points coincide. A contour without
@@ -154,7 +156,12 @@ export function splineFromCubics(contour: CubicContour, options: SplineFromCubic
       const angle = Math.atan2(Math.abs(d0x * d1y - d0y * d1x), d0x * d1x + d0y * d1y);
       if (angle <= angleTol) {
         e = b + ((b - ki) * l1) / l0;
-        if (e > b && Number.isFinite(e)) {
+        // The C1 spline drops P_n: its joint becomes ((e − b)·P_{n−1} + (b − k_i)·Q1)/(e − k_i),
+        // on the segment P_{n−1}Q1. Accept only if that is P_n within TOL (handles collinear to
+        // within the angle tolerance can still move a long joint visibly).
+        const jx = ((e - b) * P[pn1] + (b - ki) * q1x) / (e - ki);
+        const jy = ((e - b) * P[pn1 + 1] + (b - ki) * q1y) / (e - ki);
+        if (e > b && Number.isFinite(e) && Math.hypot(jx - P[pn], jy - P[pn + 1]) <= tol) {
           kind = 'C1';
           if (maxOrder >= 2) {
             const wOld = b - ki1;

@@ -39,7 +39,11 @@ function adapt(h: Hodograph, a: number, b: number, whole: number, tol: number, d
   const right = rule(h, m, b);
   const sum = left + right;
   const err = Math.abs(sum - whole);
-  if (err <= tol || err <= 8 * Number.EPSILON * sum || depth >= MAX_DEPTH) return sum;
+  // Stop at the tolerance, or at the rounding floor: relative to the sum, and absolute from the
+  // evaluation of the speed itself (≈ ε·3M per point), which no bisection can beat (near a cusp the
+  // speed is tiny and noisy; without this floor the recursion would double to MAX_DEPTH).
+  const floor = 8 * Number.EPSILON * (sum + 12 * h.scale * (b - a));
+  if (err <= tol || err <= floor || depth >= MAX_DEPTH) return sum;
   return adapt(h, a, m, left, tol / 2, depth + 1) + adapt(h, m, b, right, tol / 2, depth + 1);
 }
 

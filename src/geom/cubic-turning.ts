@@ -36,70 +36,107 @@ function hy(h: Hodograph, t: number): number {
   return (h.ay * t + h.by) * t + h.cy;
 }
 
-/** Zeros of c(t) = H × H′ in (0, 1), refined and classified. */
-function analyse(c: CubicPoints): Analysis {
-  const h = cubicHodograph(c);
+/** The hodograph scaled to M = 1 (angles are scale-free; tiny cubics would underflow in the
+ * cross products otherwise). A point (M = 0) stays as it is. */
+function normalise(h: Hodograph): Hodograph {
   const M = h.scale;
-  // c(t) = −(a×b) t² + 2(h0×a) t + (h0×b)
-  const A = -(h.ax * h.by - h.ay * h.bx);
-  const B = 2 * (h.cx * h.ay - h.cy * h.ax);
-  const C = h.cx * h.by - h.cy * h.bx;
+  if (!(M > 0)) return h;
+  return { ax: h.ax / M, ay: h.ay / M, bx: h.bx / M, by: h.by / M, cx: h.cx / M, cy: h.cy / M, scale: 1 };
+}
+
+/** c(t) = H(t) × H′(t) = A t² + B t + C for the hodograph h: −(a×b), 2(h0×a), h0×b. */
+function crossCoefficients(h: Hodograph): [number, number, number] {
+  return [-(h.ax * h.by - h.ay * h.bx), 2 * (h.cx * h.ay - h.cy * h.ax), h.cx * h.by - h.cy * h.bx];
+}
+
+/** Real roots of A t² + B t + C in (0, 1), each flagged simple (a sign change) or double. */
+function crossRoots(A: number, B: number, C: number): { t: number; simple: boolean }[] {
   const cs = Math.max(Math.abs(A), Math.abs(B), Math.abs(C));
-  if (M === 0 || cs <= TANGENT_RELATIVE_TOLERANCE * M * M) {
-    return { h, straight: true, A, B, C, breaks: [] };
-  }
   const a = A / cs, b = B / cs, k = C / cs;
-  const candidates: { t: number; simple: boolean }[] = [];
+  const out: { t: number; simple: boolean }[] = [];
   if (Math.abs(a) <= 1e-14) {
-    if (b !== 0) candidates.push({ t: -k / b, simple: true });
+    if (b !== 0) out.push({ t: -k / b, simple: true });
   } else {
     const disc = b * b - 4 * a * k;
     const scale = b * b + Math.abs(4 * a * k);
     if (Math.abs(disc) <= 1e-12 * scale) {
-      candidates.push({ t: -b / (2 * a), simple: false });
+      out.push({ t: -b / (2 * a), simple: false });
     } else if (disc > 0) {
       const q = -0.5 * (b + (b >= 0 ? 1 : -1) * Math.sqrt(disc));
-      candidates.push({ t: q / a, simple: true });
-      if (q !== 0) candidates.push({ t: k / q, simple: true });
+      out.push({ t: q / a, simple: true });
+      if (q !== 0) out.push({ t: k / q, simple: true });
     }
   }
-  const breaks: Break[] = [];
-  for (const cand of candidates) {
-    if (!(cand.t > 0 && cand.t < 1)) continue;
-    let t = cand.t;
-    let cusp = false;
-    if (Math.hypot(hx(h, t), hy(h, t)) <= 1e-3 * M) {
-      // Refine the closest approach of H to the origin: Newton on g(t) = H·H′ (= ½ d|H|²/dt).
-      let r = t;
-      for (let i = 0; i < 8; i++) {
-        const x = hx(h, r), y = hy(h, r);
-        const dx = 2 * h.ax * r + h.bx, dy = 2 * h.ay * r + h.by;
-        const g = x * dx + y * dy;
-        const dg = dx * dx + dy * dy + 2 * (x * h.ax + y * h.ay);
-        if (!(dg > 0)) break;
-        const step = g / dg;
-        r -= step;
-        if (Math.abs(step) <= 1e-16) break;
-      }
-      if (r > 0 && r < 1 && Math.abs(r - t) < 1e-2 && Math.hypot(hx(h, r), hy(h, r)) <= CUSP_RELATIVE_TOLERANCE * M) {
-        t = r;
-        cusp = true;
-      }
-    }
-    if (cusp && breaks.some((q) => q.cusp && Math.abs(q.t - t) <= 1e-9)) continue;
-    breaks.push({ t, cusp, simple: cand.simple && !cusp });
-  }
-  breaks.sort((p, q) => p.t - q.t);
-  return { h, straight: false, A, B, C, breaks };
+  return out.filter((r) => r.t > 0 && r.t < 1);
 }
 
-/** One-sided direction; `cusp` forces the reversal rule (skip H itself). */
+/** The parameter near t where |H| is smallest (Newton on g = H·H′ = ½ d|H|²/dt), or t itself. */
+function closestApproach(h: Hodograph, t: number): number {
+  let r = t;
+  for (let i = 0; i < 8; i++) {
+    const x = hx(h, r), y = hy(h, r);
+    const dx = 2 * h.ax * r + h.bx, dy = 2 * h.ay * r + h.by;
+    const g = x * dx + y * dy;
+    const dg = dx * dx + dy * dy + 2 * (x * h.ax + y * h.ay);
+    if (!(dg > 0)) break;
+    const step = g / dg;
+    r -= step;
+    if (Math.abs(step) <= 1e-16) break;
+  }
+  return Math.abs(r - t) < 1e-2 ? r : t;
+}
+
+/**
+ * Zeros of c(t) = H × H′ in (0, 1), refined and classified.
+ *
+ * A zero where the hodograph passes within CUSP_RELATIVE_TOLERANCE·M of the origin is a cusp. The
+ * hodograph is then shifted by −H(t*) so that the cusp is exact (a change of ≤ 1e-7·M, which moves
+ * tangent angles by ≤ ~1e-7 rad elsewhere): B′ × B″ becomes (t − t*)²·(H′(t*) × a), of one sign on
+ * both sides, and every tangent direction near t* follows ±H′(t*). Every sampling of a near-cusp
+ * then gives the same turning, with the reversal excluded. (Without the shift a sweep of almost π
+ * through the near-cusp is counted or not depending on where samples fall.)
+ */
+function analyse(c: CubicPoints): Analysis {
+  let h = normalise(cubicHodograph(c));
+  const M = h.scale;
+  let [A, B, C] = crossCoefficients(h);
+  const straight = (p: number, q: number, r: number) => Math.max(Math.abs(p), Math.abs(q), Math.abs(r)) <= TANGENT_RELATIVE_TOLERANCE * M * M;
+  if (M === 0 || straight(A, B, C)) return { h, straight: true, A, B, C, breaks: [] };
+  const roots = crossRoots(A, B, C);
+  let cuspAt: number | null = null;
+  let best = Infinity;
+  for (const root of roots) {
+    if (Math.hypot(hx(h, root.t), hy(h, root.t)) > 1e-3 * M) continue;
+    const r = closestApproach(h, root.t);
+    const v = Math.hypot(hx(h, r), hy(h, r));
+    if (r > 0 && r < 1 && v <= CUSP_RELATIVE_TOLERANCE * M && v < best) {
+      best = v;
+      cuspAt = r;
+    }
+  }
+  if (cuspAt === null) {
+    return { h, straight: false, A, B, C, breaks: roots.map((r) => ({ t: r.t, cusp: false, simple: r.simple })) };
+  }
+  const t = cuspAt;
+  h = { ...h, cx: h.cx - hx(h, t), cy: h.cy - hy(h, t) };
+  [A, B, C] = crossCoefficients(h);
+  if (straight(A, B, C)) return { h, straight: true, A, B, C, breaks: [] };
+  return { h, straight: false, A, B, C, breaks: [{ t, cusp: true, simple: false }] };
+}
+
+/**
+ * One-sided direction at t. `cusp`: at a detected cusp, skip H itself (±H′). Otherwise H is used
+ * unless it is below TANGENT_RELATIVE_TOLERANCE·M — but that test only at the cubic's ends t = 0,
+ * 1 (retracted handles); at an interior point only an exactly zero H falls through, so a sample that
+ * happens to land in a tiny loop does not cut the loop's turning out.
+ */
 function direction(h: Hodograph, t: number, side: Side, cusp: boolean): [number, number] | null {
   const tol = TANGENT_RELATIVE_TOLERANCE * h.scale;
   if (h.scale === 0) return null;
   if (!cusp) {
     const x = hx(h, t), y = hy(h, t);
-    if (Math.sqrt(x * x + y * y) > tol) return [x, y];
+    const len = Math.sqrt(x * x + y * y);
+    if (len > ((t === 0 || t === 1) ? tol : 0)) return [x, y];
   }
   const dx = 2 * h.ax * t + h.bx, dy = 2 * h.ay * t + h.by;
   if (Math.sqrt(dx * dx + dy * dy) > tol) return side === 'left' ? [-dx, -dy] : [dx, dy];
@@ -110,7 +147,8 @@ function direction(h: Hodograph, t: number, side: Side, cusp: boolean): [number,
 /**
  * Tangent direction of the cubic at t, as the one-sided limit from `side`.
  *
- *   B′(t) if |B′(t)| > TANGENT_RELATIVE_TOLERANCE·M, else ±B″(t) (− from the left), else B‴,
+ *   B′(t) if |B′(t)| > TANGENT_RELATIVE_TOLERANCE·M (at t = 0 or 1; elsewhere if B′(t) ≠ 0),
+ *   else ±B″(t) (− from the left), else B‴,
  *
  * where M = max|Q_{i+1} − Q_i|. So a retracted handle (Q1 = Q0) gives the direction of Q2 − Q0 at
  * t = 0, and at a cusp the two sides give opposite directions.

@@ -14,7 +14,8 @@ const DOUBLE_ROOT_RELATIVE_TOLERANCE = 1e-12;
  *
  *   q = −(b + sign(b)·√(b² − 4ac)) / 2,   x₁ = q / a,   x₂ = c / q
  *
- * (the cancellation-free form). A discriminant within DOUBLE_ROOT_RELATIVE_TOLERANCE of zero gives
+ * (the cancellation-free form), after scaling the coefficients to a largest magnitude of 1 (so
+ * the result does not depend on the overall scale). A discriminant within DOUBLE_ROOT_RELATIVE_TOLERANCE of zero gives
  * the double root −b/(2a). If a = 0 the equation is linear; if a = b = 0 there is no root (also
  * when c = 0: the caller must detect an identically zero polynomial itself).
  *
@@ -22,7 +23,11 @@ const DOUBLE_ROOT_RELATIVE_TOLERANCE = 1e-12;
  * @see W. H. Press, S. A. Teukolsky, W. T. Vetterling, B. P. Flannery, Numerical Recipes, 3rd ed.,
  *      Cambridge University Press 2007, §5.6, eqs. 5.6.4–5.6.5.
  */
-export function solveQuadratic(a: number, b: number, c: number): number[] {
+export function solveQuadratic(a0: number, b0: number, c0: number): number[] {
+  // scale to max |coefficient| = 1: the discriminant neither underflows nor overflows
+  const m = Math.max(Math.abs(a0), Math.abs(b0), Math.abs(c0));
+  if (!(m > 0) || !Number.isFinite(m)) return [];
+  const a = a0 / m, b = b0 / m, c = c0 / m;
   if (a === 0) {
     if (b === 0) return [];
     return [-c / b];

@@ -11,7 +11,10 @@ import { insertSoftKnots } from '../../src/bspline/insert-soft-knots.js';
 import { splineArcLength } from '../../src/bspline/span-arc-length.js';
 import type { SpanTable } from '../../src/bspline/span-table.js';
 import { splineFromCubics } from '../../src/bspline/spline-from-cubics.js';
+import { findSpan } from '../../src/bspline/find-span.js';
+import { spanToCubic } from '../../src/bspline/spline-to-cubics.js';
 import { cubicArcLength } from '../../src/geom/cubic-arc-length.js';
+import { cubicTurning } from '../../src/geom/cubic-turning.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { arbBSpline } from '../helpers/arbitraries.js';
 import { expectClose } from '../helpers/expect-close.js';
@@ -168,12 +171,18 @@ describe('buildSpanTable(spline, closed)', () => {
     expectClose(t.kink[1], Math.PI / 4, { abs: 1e-15 });
   });
 
-  test('α_r equals ∫κ ds of the span and cumulative samples are additive, on random splines', () => {
+  test('random splines (degenerate-biased): well formed, L_r and α_r are the span Bézier\'s length and turning', () => {
     fc.assert(
-      fc.property(arbBSpline(), fc.boolean(), (s, closed) => {
-        const t = buildSpanTable(s, closed, { samplesPerSpan: 8 });
+      fc.property(arbBSpline(), fc.boolean(), fc.integer({ min: 1, max: 30 }), (s, closed, N) => {
+        const t = buildSpanTable(s, closed, { samplesPerSpan: N });
         expectWellFormed(t);
         expectClose(t.cumLength[t.u.length - 1], splineArcLength(s, 1e-10), { abs: 2e-6 });
+        for (let r = 0; r + 1 < t.u.length; r++) {
+          const c = spanToCubic(s, findSpan(s.knots, s.points.length / 2, t.u[r]));
+          if (t.length[r] === 0) continue; // a zero-length span (within 1e-12 of the extent)
+          expectClose(t.length[r], cubicArcLength(c, 0, 1, 1e-12), { abs: 2e-6 });
+          expectClose(t.turning[r], cubicTurning(c), { abs: 1e-9 });
+        }
       }),
       { numRuns: 200 },
     );

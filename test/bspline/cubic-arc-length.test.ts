@@ -86,9 +86,9 @@ describe('cubicArcLength(c, t0, t1, accuracy)', () => {
     const rel: number[] = [];
     fc.assert(
       fc.property(fc.array(arbGenericCoord(), { minLength: 8, maxLength: 8 }), (c) => {
-        const ref = composite(c, 2048); // uniform pieces: its own error near a (near-)cusp is ~1e-9
+        const ref = composite(c, 2048); // uniform pieces: its own error near a (near-)cusp reaches 1e-8
         const mine = cubicArcLength(c, 0, 1, 1e-10);
-        expectClose(mine, ref, { abs: 1e-8 });
+        expectClose(mine, ref, { abs: 1e-7 });
         // bezier-js uses one fixed 24-point rule: fine for smooth curves, not at (near-)cusps
         const minSpeed = Math.min(...Array.from({ length: 101 }, (_, i) => new Bezier(c).derivative(i / 100)).map((d) => Math.hypot(d.x, d.y)));
         // (measured over all random cubics: bezier-js median relative error 5e-7, worst 2.5e-3; on these

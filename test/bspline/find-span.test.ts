@@ -53,3 +53,13 @@ describe('findSpan(knots, n, u)', () => {
     expect(() => findSpan([1, 1, 1, 1, 1, 1, 1, 1], 4, 1)).toThrow(RangeError);
   });
 });
+
+import { distinctKnots } from '../../src/bspline/distinct-knots.js';
+
+describe('distinctKnots(spline)', () => {
+  test('lists the distinct domain knots with multiplicities, the ends counting 3', () => {
+    const s = { knots: [0, 0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 4, 4], points: new Array(24).fill(0) };
+    expect(distinctKnots(s)).toEqual({ u: [0, 1, 2, 3, 4], mult: [3, 1, 2, 3, 3] });
+    expect(() => distinctKnots({ knots: [1, 1, 1, 1, 1, 1, 1, 1], points: new Array(8).fill(0) })).toThrow(RangeError);
+  });
+});

@@ -3,6 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { BSpline } from '../../src/bspline/bspline.js';
+import { derivativeAt } from '../../src/bspline/evaluate-at.js';
 import { insertKnots } from '../../src/bspline/insert-knot.js';
 import { paramAtLength } from '../../src/bspline/param-at-length.js';
 import { spanArcLength, splineArcLength } from '../../src/bspline/span-arc-length.js';
@@ -70,7 +71,10 @@ describe('paramAtLength(spline, s, accuracy)', () => {
         const L = splineArcLength(s, 1e-12);
         const u = paramAtLength(s, w * L, accuracy);
         expect(u >= s.knots[3] && u <= s.knots[n]).toBe(true);
-        expect(Math.abs(spanArcLength(s, s.knots[3], u, 1e-12) - w * L)).toBeLessThanOrEqual(accuracy + 1e-11);
+        // where a tiny span is traversed fast, u's own rounding (an ulp) can be worth more than accuracy
+        const [dx, dy] = derivativeAt(s, u);
+        const quantum = 4 * Math.hypot(dx, dy) * Number.EPSILON * Math.max(Math.abs(u), 1e-300);
+        expect(Math.abs(spanArcLength(s, s.knots[3], u, 1e-12) - w * L)).toBeLessThanOrEqual(accuracy + 1e-11 + quantum);
       }),
       { numRuns: 200 },
     );

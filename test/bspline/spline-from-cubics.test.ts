@@ -136,11 +136,23 @@ describe('splineFromCubics(contour)', () => {
     expect(splineFromCubics(hairpin).joints).toEqual(['C0']);
   });
 
-  test('handles off by more than the angle tolerance are C0, within it C1', () => {
-    const make = (a: number): CubicContour => ({ closed: false, points: [0, 0, 1, 1, 2, 1, 3, 1, 3 + Math.cos(a), 1 + Math.sin(a), 5, 0, 6, 0] });
-    expect(splineFromCubics(make(2e-6)).joints).toEqual(['C0']);
-    expect(splineFromCubics(make(5e-7)).joints).toEqual(['C1']);
-    expect(splineFromCubics(make(2e-6), { angleTolerance: 1e-5 }).joints).toEqual(['C1']);
+  test('C1 needs collinear handles within the angle tolerance and a dropped joint that moves ≤ TOL', () => {
+    // the second segment's first handle at angle a from the first segment's last handle
+    const make = (a: number, len = 1): CubicContour => ({
+      closed: false,
+      points: [0, 0, 1, 1, 2, 1, 3, 1, 3 + len * Math.cos(a), 1 + len * Math.sin(a), 5, 0, 6, 0],
+    });
+    expect(splineFromCubics(make(0)).joints).toEqual(['C1']);
+    expect(splineFromCubics(make(0, 0.25)).joints).toEqual(['C1']);
+    expect(splineFromCubics(make(2e-6)).joints).toEqual(['C0']); // beyond the angle tolerance
+    // within the angle tolerance, but dropping P_n would move the joint by ≈ 2.5e-7 > 1e-9·extent
+    expect(splineFromCubics(make(5e-7)).joints).toEqual(['C0']);
+    expect(splineFromCubics(make(5e-7), { tolerance: 1e-6 }).joints).toEqual(['C1']);
+    expect(splineFromCubics(make(2e-6), { angleTolerance: 1e-5, tolerance: 1e-5 }).joints).toEqual(['C1']);
+    // a joint off by 1e-12 rad (rounding-level) merges and is reproduced to rounding
+    const r = splineFromCubics(make(1e-12));
+    expect(r.joints).toEqual(['C1']);
+    expect(maxAbsDiff(splineToCubics(r.spline).points, make(1e-12).points)).toBeLessThan(1e-11);
   });
 
   test('a contour without segments becomes a point spline on [0, 1]', () => {
