@@ -1,0 +1,119 @@
+// The measurable parts of how a blend looks (api.md, "How blends will be judged"), over sampled
+// frames: crossings, collapse of the filled area, holes keeping their winding.
+
+import { frameContours } from '../blend/frame-contours.js';
+import { checkDrawable } from '../format/check-drawable.js';
+import type { BlendDocumentV1 } from '../format/types.js';
+import { signedArea } from '../shape/signed-area.js';
+import type { CubicContour } from '../shape/types.js';
+import { analyzeFrame } from './analyze-frame.js';
+import { resolveTimes, resolveTolerance, type AnalyzeBlendOptions } from './analyze-options.js';
+import { documentExtent } from './document-extent.js';
+import type { BlendAnalysis, BlendFrameAnalysis, FirstCrossing } from './types.js';
+
+/**
+ * Analyses a blend document at sampled frames (by default t = 0.05, 0.10, …, 0.95) and at its
+ * two ends, with {@link analyzeFrame} on `frameContours(doc, t)` (the linear vertex path):
+ *
+ * - clean: no contour crosses itself and no two contours cross in any sampled frame; the ends
+ *   are analysed too (`endsClean`), because a blend can only be asked to be clean when its
+ *   inputs are;
+ * - no collapse: minAreaRatio = min over the frames of |area(t)| / min(|area(0)|, |area(1)|),
+ *   area being the filled area Σ signed areas, oriented so that the ends are positive;
+ * - holes stay holes: every closed contour of odd depth keeps the orientation opposite to the
+ *   outlines' in every frame, where the outline orientation is read from the document at t = 0
+ *   (the depth-0 contours' summed area; at t = 1 if that is 0; `blend()` makes outlines
+ *   positive). Contours collapsed to a point (|area| ≤ τ², e.g. at the degenerate end of a
+ *   contour that grows from nothing) are not flips.
+ *
+ * Every frame is judged at the same resolution τ = tolerance × extent, the extent being that
+ * of the whole document (`documentExtent`); see `findCrossings` for the tolerance policy.
+ *
+ * Cost: one `analyzeFrame` per time plus two; a 19-frame analysis of a glyph blend takes a few
+ * milliseconds.
+ *
+ * @param doc - a blend document (format 1), e.g. from `blend()`; not modified
+ * @param options - frames or times, and the resolution (see {@link AnalyzeBlendOptions})
+ * @returns a new analysis
+ * @throws FormatError if `doc` is not a drawable format-1 document
+ * @throws RangeError for bad options
+ */
+export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions = {}): BlendAnalysis {
+  checkDrawable(doc);
+  if (options === null || typeof options !== 'object') throw new TypeError('analyzeBlend options must be an object');
+  const times = resolveTimes(options);
+  const tolerance = resolveTolerance(options.tolerance);
+  const extent = documentExtent(doc) || 1;
+  const depths = doc.contours.map((c) => c.depth);
+
+  const start = frameContours(doc, 0);
+  const end = frameContours(doc, 1);
+  const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
+  const frameOptions = { tolerance, extent, orientation } as const;
+  const from = analyzeFrame(start, depths, frameOptions);
+  const to = analyzeFrame(end, depths, frameOptions);
+  const reference = Math.min(Math.abs(from.area), Math.abs(to.area));
+
+  const frames: BlendFrameAnalysis[] = [];
+  let selfCrossingFrames = 0, mutualCrossingFrames = 0, selfCrossings = 0, mutualCrossings = 0;
+  let firstCrossing: FirstCrossing | null = null;
+  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
+  let holesKeepWinding = true, flips = 0;
+  let firstFlip: { t: number; contour: number } | null = null;
+  for (const t of times) {
+    const a = analyzeFrame(frameContours(doc, t), depths, frameOptions);
+    const areaRatio = reference > 0 ? Math.abs(a.area) / reference : NaN;
+    frames.push({ t, areaRatio, ...a });
+    if (a.selfCrossings > 0) selfCrossingFrames++;
+    if (a.mutualCrossings > 0) mutualCrossingFrames++;
+    selfCrossings += a.selfCrossings;
+    mutualCrossings += a.mutualCrossings;
+    if (a.crossings.length > 0 && (firstCrossing === null || t < firstCrossing.t)) {
+      const c = a.crossings[0];
+      firstCrossing = { t, contours: c.contours, point: c.point, kind: c.contours[0] === c.contours[1] ? 'self' : 'mutual' };
+    }
+    if (areaRatio < minAreaRatio) {
+      minAreaRatio = areaRatio;
+      minAreaRatioAt = t;
+    }
+    flips += a.flipped.length;
+    for (const i of a.flipped) {
+      if (depths[i] % 2 === 1) holesKeepWinding = false;
+      if (firstFlip === null || t < firstFlip.t) firstFlip = { t, contour: i };
+    }
+  }
+  if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
+    minAreaRatio = NaN;
+    minAreaRatioAt = NaN;
+  }
+  return {
+    clean: selfCrossingFrames === 0 && mutualCrossingFrames === 0,
+    endsClean: from.clean && to.clean,
+    ends: { from, to },
+    frames,
+    selfCrossingFrames,
+    mutualCrossingFrames,
+    selfCrossings,
+    mutualCrossings,
+    firstCrossing,
+    areaFrom: from.area,
+    areaTo: to.area,
+    minAreaRatio,
+    minAreaRatioAt,
+    holesKeepWinding,
+    flips,
+    firstFlip,
+    orientation,
+    tolerance: tolerance * extent,
+    extent,
+  };
+}
+
+/** Sign of the summed area of the closed depth-0 contours (0 when it is 0). */
+function outlineSign(contours: readonly CubicContour[], depths: readonly number[]): -1 | 0 | 1 {
+  let sum = 0;
+  contours.forEach((c, i) => {
+    if (c.closed && depths[i] % 2 === 0) sum += signedArea(c);
+  });
+  return sum > 0 ? 1 : sum < 0 ? -1 : 0;
+}
