@@ -15,7 +15,7 @@ export function decodeForPlayer(input: unknown): BlendDocumentV1 {
     try {
       d = JSON.parse(d);
     } catch {
-      throw new FormatError('not-json', '$', 'not valid JSON');
+      throw new FormatError('not-json', '$');
     }
   }
   checkDrawable(d);

@@ -16,9 +16,13 @@ export function pathAt(doc: BlendDocumentV1, t: number, o?: VertexPathOptions): 
   const f = 10 ** prepare(doc).digits;
   const r = (x: number) => Math.round(x * f) / f;
   let d = '';
-  // Each command letter followed by its rounded numbers, e.g. "M1 2C3 4 5 6 7 8Z".
-  const w = (c: string) => (...a: number[]) => (d += c + a.map(r).join(' '));
-  const sink: PathSink = { moveTo: w('M'), bezierCurveTo: w('C'), closePath: w('Z') };
+  // Plain concatenation: number-to-string conversion is the cost of a frame (about 60 ns per
+  // number), so no intermediate arrays.
+  const sink: PathSink = {
+    moveTo: (x, y) => (d += 'M' + r(x) + ' ' + r(y)),
+    bezierCurveTo: (a, b, c, e, x, y) => (d += 'C' + r(a) + ' ' + r(b) + ' ' + r(c) + ' ' + r(e) + ' ' + r(x) + ' ' + r(y)),
+    closePath: () => (d += 'Z'),
+  };
   drawAt(sink, doc, t, o);
   return d;
 }

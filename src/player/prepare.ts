@@ -29,7 +29,7 @@ export function prepare(doc: BlendDocumentV1): Prepared {
     checkDrawable(doc);
     const d = doc.options?.precision;
     p = {
-      digits: d >= 0 && d <= 15 ? Math.round(d) : 3,
+      digits: d >= 0 && d < 16 ? d | 0 : 3,
       pairs: doc.contours.map((c) => ({ c, k: new Float64Array(c.from.knots.length), p: new Float64Array(c.from.points.length) })),
     };
     cache.set(doc, p);
