@@ -1,0 +1,89 @@
+// One batch entry: skip it when its output is up to date, else load, blend and write atomically.
+// Reference: `shapeblend batch --help` (src/cli/usage.ts).
+
+import { readFileSync, statSync } from 'node:fs';
+import { resolveBlendOptions } from '../../blend/blend-options.js';
+import { decodeDocument } from '../../format/decode.js';
+import { GENERATOR } from '../../format/generator.js';
+import type { BlendOptionsV1 } from '../../format/types.js';
+import { blendInputs, blendMeta } from '../blend-inputs.js';
+import { CliError } from '../cli-error.js';
+import { loadInput, parseInputSpec, type InputSpec } from '../input/load-input.js';
+import { writeFileAtomic } from '../io.js';
+import type { BatchJob } from './manifest.js';
+
+/** What became of one entry (structured-cloneable: it crosses the worker boundary). */
+export type PairResult =
+  | { readonly index: number; readonly status: 'written' | 'skipped'; readonly ms: number; readonly warnings: readonly string[] }
+  | {
+    readonly index: number; readonly status: 'failed'; readonly ms: number; readonly warnings: readonly string[];
+    readonly exitCode: 2 | 3; readonly code: string; readonly message: string; readonly stack?: string;
+  };
+
+/**
+ * Runs one entry. Never throws: a failure is a result naming the file and the reason.
+ * @param force rebuild even when the output is up to date
+ * @param debug keep the stack of failures
+ */
+export async function runPair(job: BatchJob, force: boolean, debug: boolean): Promise<PairResult> {
+  const start = Date.now();
+  const warnings: string[] = [];
+  try {
+    const specs = [parseInputSpec(job.from, job.baseDir), parseInputSpec(job.to, job.baseDir)];
+    if (!force && isUpToDate(job, specs)) return { index: job.index, status: 'skipped', ms: Date.now() - start, warnings };
+    const noStdin = () => Promise.reject(new Error('no stdin in batch'));
+    const from = await loadInput(specs[0], job.from, noStdin);
+    const to = await loadInput(specs[1], job.to, noStdin);
+    warnings.push(...from.warnings, ...to.warnings);
+    const doc = blendInputs(from, to, job.options);
+    writeFileAtomic(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
+    if (job.metaPath) writeFileAtomic(job.metaPath, `${JSON.stringify(blendMeta(from, to, doc, job.out), null, 2)}\n`, job.meta ?? job.metaPath);
+    return { index: job.index, status: 'written', ms: Date.now() - start, warnings };
+  } catch (e) {
+    const ms = Date.now() - start;
+    if (e instanceof CliError) {
+      return { index: job.index, status: 'failed', ms, warnings, exitCode: e.exitCode === 3 ? 3 : 2, code: e.code, message: e.message, stack: debug ? e.stack : undefined };
+    }
+    const err = e instanceof Error ? e : new Error(String(e));
+    return { index: job.index, status: 'failed', ms, warnings, exitCode: 3, code: 'internal', message: `internal error: ${err.message}`, stack: debug ? err.stack : undefined };
+  }
+}
+
+/**
+ * Up to date: the output (and the meta file, if asked for) is newer than every input file, and
+ * the document was written by this version with the same options (so editing an entry's
+ * options or upgrading shapeblend rebuilds it).
+ */
+function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
+  const mtime = (p: string) => {
+    try {
+      return statSync(p).mtimeMs;
+    } catch {
+      return NaN;
+    }
+  };
+  const outputs = [job.outPath, ...(job.metaPath ? [job.metaPath] : [])].map(mtime);
+  const oldest = Math.min(...outputs);
+  if (!Number.isFinite(oldest)) return false;
+  for (const s of specs) {
+    if (s.kind !== 'svg' && s.kind !== 'glyph') return false;
+    const t = mtime(s.file);
+    if (!Number.isFinite(t) || !(oldest > t)) return false;
+  }
+  try {
+    const doc = decodeDocument(readFileSync(job.outPath, 'utf8'));
+    return doc.generator === GENERATOR && sameOptions(doc.options, job);
+  } catch {
+    return false;
+  }
+}
+
+function sameOptions(have: BlendOptionsV1, job: BatchJob): boolean {
+  const want = resolveBlendOptions(job.options);
+  const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
+  return have.stretch === want.work.stretch && have.bend === want.work.bend && have.kink === want.work.kink
+    && have.kinkExponent === want.work.kinkExponent && have.travel === want.work.travel
+    && have.softKnots === want.softKnots && have.maxRun === want.maxRun && have.band === want.band && have.path === want.path
+    && (want.precision === undefined || have.precision === want.precision)
+    && same(have.anchors, want.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })));
+}

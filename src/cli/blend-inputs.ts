@@ -1,0 +1,65 @@
+// One blend from two loaded inputs, and the meta sidecar that records where they came from.
+// Reference: src/blend/blend.ts (blend), schema/blend-v1.schema.json (the document has no room for
+// a viewBox: the sidecar carries it).
+
+import { blend } from '../blend/blend.js';
+import type { BlendOptions } from '../blend/blend-options.js';
+import type { BlendDocumentV1 } from '../format/types.js';
+import { InputError } from './cli-error.js';
+import type { LoadedInput } from './input/load-input.js';
+
+/**
+ * Blends two inputs.
+ * @throws InputError `blend` for what the core refuses about the shapes (anchors joining contours
+ *   that cannot correspond, …); a bad option is the caller's to check first
+ */
+export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions): BlendDocumentV1 {
+  try {
+    return blend(from.shape, to.shape, options);
+  } catch (e) {
+    if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
+    throw e;
+  }
+}
+
+/** The sidecar written by `--meta` (and a manifest entry's `meta`). */
+export interface BlendMetaV1 {
+  format: 'shapeblend-meta';
+  version: 1;
+  /** The document it describes (as given on the command line or in the manifest), or null for stdout. */
+  document: string | null;
+  from: { input: string; viewBox: [number, number, number, number] | null };
+  to: { input: string; viewBox: [number, number, number, number] | null };
+  /**
+   * [minX, minY, width, height] of every control point of both ends: a viewBox that contains
+   * every frame drawn with the linear vertex path (each frame's control points are convex
+   * combinations of the ends').
+   */
+  bounds: [number, number, number, number];
+}
+
+/** The meta sidecar of a blend. */
+export function blendMeta(from: LoadedInput, to: LoadedInput, doc: BlendDocumentV1, document: string | null): BlendMetaV1 {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const c of doc.contours) {
+    for (const s of [c.from, c.to]) {
+      for (let k = 0; k < s.points.length; k += 2) {
+        minX = Math.min(minX, s.points[k]); maxX = Math.max(maxX, s.points[k]);
+        minY = Math.min(minY, s.points[k + 1]); maxY = Math.max(maxY, s.points[k + 1]);
+      }
+    }
+  }
+  // Outward to the document's precision, so the box still contains every point.
+  const q = 10 ** doc.options.precision;
+  const lo = (x: number) => Math.floor(x * q) / q;
+  const hi = (x: number) => Math.ceil(x * q) / q;
+  const vb = (v: LoadedInput['viewBox']) => (v ? [v[0], v[1], v[2], v[3]] as [number, number, number, number] : null);
+  return {
+    format: 'shapeblend-meta',
+    version: 1,
+    document,
+    from: { input: from.label, viewBox: vb(from.viewBox) },
+    to: { input: to.label, viewBox: vb(to.viewBox) },
+    bounds: [lo(minX), lo(minY), Number((hi(maxX) - lo(minX)).toFixed(doc.options.precision)), Number((hi(maxY) - lo(minY)).toFixed(doc.options.precision))],
+  };
+}

@@ -1,0 +1,130 @@
+// `shapeblend batch MANIFEST.json`: many blends in parallel worker threads, each written
+// atomically, up-to-date outputs skipped, failures reported without stopping the others.
+// Reference: Node.js worker_threads; `shapeblend batch --help` (src/cli/usage.ts).
+
+import { availableParallelism } from 'node:os';
+import { Worker } from 'node:worker_threads';
+import { UsageError } from '../cli-error.js';
+import { integerFlag, parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { readInputFile } from '../input/load-input.js';
+import type { WorkerSettings } from '../batch/batch-worker.js';
+import { parseManifest, type BatchJob } from '../batch/manifest.js';
+import { Progress, type ProgressMode } from '../batch/progress.js';
+import type { PairResult } from '../batch/run-pair.js';
+import { printUsage } from '../usage.js';
+
+/** Runs `batch`; see `shapeblend batch --help`. */
+export const runBatch: Command = async (argv, ctx) => {
+  const { values, positionals } = parseCommandArgs('batch', argv, {
+    jobs: { type: 'string', short: 'j' },
+    force: { type: 'boolean', short: 'f' },
+    progress: { type: 'string' },
+  });
+  if (values.help) {
+    printUsage('batch');
+    return 0;
+  }
+  if (positionals.length !== 1) {
+    throw new UsageError(positionals.length === 0 ? 'missing MANIFEST.json (see "shapeblend batch --help")' : `unexpected argument "${positionals[1]}" (batch takes one MANIFEST.json)`);
+  }
+  const cpus = availableParallelism();
+  const jobsFlag = integerFlag('jobs', stringFlag(values, 'jobs'), cpus, 1, 256);
+  const progressFlag = stringFlag(values, 'progress') ?? 'auto';
+  if (!['auto', 'bar', 'lines'].includes(progressFlag)) throw new UsageError(`--progress "${progressFlag}": expected auto, bar or lines`);
+  const mode: ProgressMode = progressFlag === 'auto' ? (process.stderr.isTTY ? 'bar' : 'lines') : (progressFlag as ProgressMode);
+  const force = values.force === true;
+
+  const shown = positionals[0];
+  const { jobs, bad } = parseManifest(readInputFile(shown, shown).toString('utf8'), shown, shown);
+  const total = jobs.length + bad.length;
+  const start = Date.now();
+  const progress = new Progress(total, mode, process.stdout, process.stderr, ctx.warn);
+  const failures: Array<{ index: number; text: string; exitCode: 2 | 3 }> = [];
+  const entryName = (index: number, out: string | null) => `${out ?? '(no out)'} (entry ${index + 1}, $[${index}])`;
+
+  for (const b of bad) {
+    const text = `${entryName(b.index, b.out)}: [${b.error.code}] ${b.error.message}`;
+    failures.push({ index: b.index, text, exitCode: 2 });
+    progress.report({ index: b.index, status: 'failed', ms: 0, warnings: [], exitCode: 2, code: b.error.code, message: b.error.message }, b.out ?? '(no out)', text);
+  }
+
+  const results = await runPool(jobs, Math.max(1, Math.min(jobsFlag, jobs.length)), { force, debug: ctx.debug }, (job, r) => {
+    let text: string | undefined;
+    if (r.status === 'failed') {
+      text = `${entryName(job.index, job.out)}: [${r.code}] ${r.message}${r.stack ? `\n${r.stack}` : ''}`;
+      failures.push({ index: job.index, text, exitCode: r.exitCode });
+    }
+    progress.report(r, job.out, text);
+  });
+  progress.finish();
+
+  const written = results.filter((r) => r.status === 'written').length;
+  const skipped = results.filter((r) => r.status === 'skipped').length;
+  const secs = ((Date.now() - start) / 1000).toFixed(1);
+  process.stdout.write(`batch: ${total} ${total === 1 ? 'entry' : 'entries'}: ${written} written, ${skipped} up to date, ${failures.length} failed (${secs} s)\n`);
+  if (failures.length > 0) {
+    failures.sort((a, b) => a.index - b.index);
+    process.stderr.write(`failed:\n${failures.map((f) => `  ${f.text}`).join('\n')}\n`);
+    return failures.some((f) => f.exitCode === 3) ? 3 : 2;
+  }
+  return 0;
+};
+
+/**
+ * Runs the jobs on `size` worker threads, each taking the next job when it is done. A worker that
+ * dies fails its job (internal error) and is replaced.
+ * @returns the results, in completion order
+ */
+function runPool(
+  jobs: readonly BatchJob[], size: number, settings: WorkerSettings, onResult: (job: BatchJob, r: PairResult) => void,
+): Promise<PairResult[]> {
+  const results: PairResult[] = [];
+  if (jobs.length === 0) return Promise.resolve(results);
+  const workerUrl = new URL('../batch/batch-worker.js', import.meta.url);
+  let next = 0;
+  let running = 0;
+  return new Promise((resolve) => {
+    const finish = (job: BatchJob, r: PairResult) => {
+      results.push(r);
+      onResult(job, r);
+    };
+    const startWorker = () => {
+      if (next >= jobs.length) return;
+      const worker = new Worker(workerUrl, { workerData: settings });
+      running++;
+      let current: BatchJob | undefined;
+      let settled = false;
+      const feed = () => {
+        if (next < jobs.length) {
+          current = jobs[next++];
+          worker.postMessage(current);
+        } else {
+          current = undefined;
+          settled = true;
+          void worker.terminate();
+        }
+      };
+      const died = (reason: string) => {
+        if (settled) return;
+        settled = true;
+        if (current) {
+          finish(current, { index: current.index, status: 'failed', ms: 0, warnings: [], exitCode: 3, code: 'internal', message: `internal error: the worker thread ${reason}` });
+          current = undefined;
+        }
+        startWorker();
+      };
+      worker.on('message', (r: PairResult) => {
+        if (current) finish(current, r);
+        feed();
+      });
+      worker.on('error', (e) => died(`failed: ${e.message}`));
+      worker.on('exit', (code) => {
+        died(`exited with code ${code}`);
+        running--;
+        if (running === 0 && next >= jobs.length) resolve(results);
+      });
+      feed();
+    };
+    for (let i = 0; i < size; i++) startWorker();
+  });
+}

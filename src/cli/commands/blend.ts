@@ -1,0 +1,49 @@
+// `shapeblend blend FROM TO [-o OUT.json]`: one blend document from two inputs.
+// Reference: architecture.md §11.9; src/blend/blend.ts.
+
+import { blendFlagOptions, blendOptionsFromFlags } from '../blend-flags.js';
+import { blendInputs, blendMeta } from '../blend-inputs.js';
+import { UsageError } from '../cli-error.js';
+import { parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { type InputArg, loadInputArgs } from '../input-args.js';
+import { writeFileAtomic, writeOutput } from '../io.js';
+import { printUsage } from '../usage.js';
+
+/** Runs `blend`; see `shapeblend blend --help`. */
+export const runBlend: Command = async (argv, ctx) => {
+  const { values, positionals } = parseCommandArgs('blend', argv, {
+    output: { type: 'string', short: 'o' },
+    'from-d': { type: 'string' },
+    'to-d': { type: 'string' },
+    meta: { type: 'string' },
+    pretty: { type: 'boolean' },
+    ...blendFlagOptions(),
+  });
+  if (values.help) {
+    printUsage('blend');
+    return 0;
+  }
+  const options = blendOptionsFromFlags(values);
+  const rest = [...positionals];
+  const take = (flag: 'from-d' | 'to-d', name: string): InputArg => {
+    const d = stringFlag(values, flag);
+    if (d !== undefined) return { d, flag: `--${flag}` };
+    const arg = rest.shift();
+    if (arg === undefined) throw new UsageError(`missing ${name} (usage: shapeblend blend FROM TO [-o OUT.json]; see --help)`);
+    return { arg };
+  };
+  const args = [take('from-d', 'FROM'), take('to-d', 'TO')];
+  if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}" (blend takes FROM and TO; see "shapeblend blend --help")`);
+  const [from, to] = await loadInputArgs(args, options.fillRule ?? 'nonzero');
+  for (const w of [...from.warnings, ...to.warnings]) ctx.warn(w);
+
+  const doc = blendInputs(from, to, options);
+  const out = stringFlag(values, 'output');
+  const metaFile = stringFlag(values, 'meta');
+  await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
+  if (metaFile !== undefined) {
+    const meta = blendMeta(from, to, doc, out === undefined || out === '-' ? null : out);
+    writeFileAtomic(metaFile, `${JSON.stringify(meta, null, 2)}\n`);
+  }
+  return 0;
+};

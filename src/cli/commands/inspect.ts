@@ -1,0 +1,140 @@
+// `shapeblend inspect DOC.json`: what a blend document holds and how its frames look.
+// Reference: api.md "How blends will be judged"; src/analyze (analyzeBlend).
+
+import { analyzeBlend } from '../../analyze/index.js';
+import type { BlendAnalysis } from '../../analyze/index.js';
+import type { BlendDocumentV1, ContourPairV1, SplineV1, WorkV1 } from '../../format/types.js';
+import { UsageError } from '../cli-error.js';
+import { integerFlag, parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { writeStdout } from '../io.js';
+import { readDocument } from '../read-document.js';
+import { printUsage } from '../usage.js';
+
+/** How a contour pair came about. */
+export type PairEvent = 'matched' | 'vanishes' | 'appears';
+
+/** One contour pair as `inspect --json` reports it. */
+export interface ContourReport {
+  index: number;
+  /** 'outline' for even depth, 'hole' for odd. */
+  kind: 'outline' | 'hole';
+  depth: number;
+  closed: boolean;
+  source: { from: number | null; to: number | null };
+  /** matched: both ends real; vanishes: shrinks to a point at t = 1; appears: grows from a point. */
+  event: PairEvent;
+  knots: number;
+  controlPoints: number;
+  /** Non-empty knot spans of the domain (Bézier segments of a frame). */
+  spans: number;
+  path: ContourPairV1['path'];
+  work: WorkV1;
+}
+
+/** Runs `inspect`; see `shapeblend inspect --help`. */
+export const runInspect: Command = async (argv) => {
+  const { values, positionals } = parseCommandArgs('inspect', argv, {
+    json: { type: 'boolean' },
+    frames: { type: 'string' },
+  });
+  if (values.help) {
+    printUsage('inspect');
+    return 0;
+  }
+  if (positionals.length !== 1) {
+    throw new UsageError(positionals.length === 0 ? 'missing DOC.json (see "shapeblend inspect --help")' : `unexpected argument "${positionals[1]}" (inspect takes one DOC.json)`);
+  }
+  const frames = integerFlag('frames', stringFlag(values, 'frames'), 19, 1, 10000);
+  const { doc, name } = await readDocument(positionals[0]);
+  const contours = doc.contours.map(contourReport);
+  const quality = analyzeBlend(doc, { frames });
+  if (values.json) {
+    await writeStdout(`${JSON.stringify(jsonReport(name, doc, contours, quality), (_, v) => (typeof v === 'number' && !Number.isFinite(v) ? null : v), 2)}\n`);
+  } else {
+    await writeStdout(textReport(name, doc, contours, quality));
+  }
+  return 0;
+};
+
+function contourReport(c: ContourPairV1, index: number): ContourReport {
+  const event: PairEvent = c.source.from === null || isPoint(c.from) ? 'appears' : c.source.to === null || isPoint(c.to) ? 'vanishes' : 'matched';
+  return {
+    index, kind: c.depth % 2 === 0 ? 'outline' : 'hole', depth: c.depth, closed: c.closed,
+    source: { from: c.source.from, to: c.source.to }, event,
+    knots: c.from.knots.length, controlPoints: c.from.points.length / 2, spans: spanCount(c.from), path: c.path, work: c.work,
+  };
+}
+
+function isPoint(s: SplineV1): boolean {
+  for (let k = 2; k < s.points.length; k += 2) if (s.points[k] !== s.points[0] || s.points[k + 1] !== s.points[1]) return false;
+  return true;
+}
+
+function spanCount(s: SplineV1): number {
+  const n = s.points.length / 2;
+  let spans = 0;
+  for (let i = 3; i < n; i++) if (s.knots[i + 1] > s.knots[i]) spans++;
+  return spans;
+}
+
+function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[], q: BlendAnalysis) {
+  const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
+  return {
+    file: name, format: doc.format, version: doc.version, generator: doc.generator, fillRule: doc.fillRule,
+    options: doc.options, work: doc.work,
+    counts: { pairs: contours.length, matched: count('matched'), vanishes: count('vanishes'), appears: count('appears') },
+    contours,
+    quality: {
+      frames: q.frames.length, clean: q.clean, endsClean: q.endsClean,
+      selfCrossingFrames: q.selfCrossingFrames, mutualCrossingFrames: q.mutualCrossingFrames,
+      selfCrossings: q.selfCrossings, mutualCrossings: q.mutualCrossings, firstCrossing: q.firstCrossing,
+      minAreaRatio: q.minAreaRatio, minAreaRatioAt: q.minAreaRatioAt, areaFrom: q.areaFrom, areaTo: q.areaTo,
+      holesKeepWinding: q.holesKeepWinding, flips: q.flips, firstFlip: q.firstFlip, tolerance: q.tolerance,
+      perFrame: q.frames.map((f) => ({
+        t: f.t, clean: f.clean, selfCrossings: f.selfCrossings, mutualCrossings: f.mutualCrossings, areaRatio: f.areaRatio, flipped: f.flipped,
+      })),
+    },
+  };
+}
+
+const num = (x: number, digits = 4) => (Number.isFinite(x) ? String(Number(x.toPrecision(digits))) : 'n/a');
+const t2 = (t: number) => (Number.isFinite(t) ? t.toFixed(t * 100 === Math.round(t * 100) ? 2 : 3) : 'n/a');
+
+function workText(w: WorkV1): string {
+  return `${num(w.total)} = stretch ${num(w.stretch)} + bend ${num(w.bend)} + kink ${num(w.kink)} + travel ${num(w.travel)}`;
+}
+
+function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[], q: BlendAnalysis): string {
+  const o = doc.options;
+  const lines: string[] = [];
+  lines.push(`${name}: format ${doc.format} ${doc.version}, written by ${doc.generator}, fill rule ${doc.fillRule}`);
+  lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
+  lines.push(`work: ${workText(doc.work)}`);
+  const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
+  lines.push('');
+  lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear)`);
+  const header = ['#', 'kind', 'depth', 'closed', 'from → to', 'event', 'knots', 'points', 'spans', 'work'];
+  const rows = contours.map((c) => [
+    String(c.index), c.kind, String(c.depth), c.closed ? 'closed' : 'open',
+    `${c.source.from ?? '·'} → ${c.source.to ?? '·'}`, c.event, String(c.knots), String(c.controlPoints), String(c.spans), workText(c.work),
+  ]);
+  const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
+  const fmt = (r: string[]) => `  ${r.map((x, i) => (i === r.length - 1 ? x : x.padEnd(widths[i]))).join('  ')}`.trimEnd();
+  lines.push(fmt(header));
+  for (const r of rows) lines.push(fmt(r));
+  lines.push('');
+  const first = q.frames[0]?.t, last = q.frames[q.frames.length - 1]?.t;
+  lines.push(`quality: ${q.frames.length} frame${q.frames.length === 1 ? '' : 's'}, t = ${t2(first)} … ${t2(last)}, resolution ${num(q.tolerance, 3)} units${doc.contours.some((c) => c.path === 'intrinsic') ? ' (frames sampled on the linear vertex path)' : ''}`);
+  const crossings = q.clean
+    ? 'yes: no contour crosses itself or another'
+    : `no: ${q.selfCrossingFrames} frame${q.selfCrossingFrames === 1 ? '' : 's'} with self-crossings (${q.selfCrossings}), ${q.mutualCrossingFrames} with crossings between contours (${q.mutualCrossings})`;
+  lines.push(`  clean:            ${crossings}${q.endsClean ? '' : ' — the ends themselves have crossings'}`);
+  if (q.firstCrossing) {
+    const c = q.firstCrossing;
+    const who = c.kind === 'self' ? `contour ${c.contours[0]} crosses itself` : `contours ${c.contours[0]} and ${c.contours[1]} cross`;
+    lines.push(`  first crossing:   ${who} at t = ${t2(c.t)} near (${num(c.point[0], 6)}, ${num(c.point[1], 6)})`);
+  }
+  lines.push(`  smallest area:    ${num(q.minAreaRatio, 3)} of the smaller end's${Number.isFinite(q.minAreaRatioAt) ? ` at t = ${t2(q.minAreaRatioAt)}` : ''} (ends: ${num(q.areaFrom, 6)}, ${num(q.areaTo, 6)})`);
+  lines.push(`  holes stay holes: ${q.holesKeepWinding ? 'yes' : `no: ${q.flips} flipped contour-frames${q.firstFlip ? `, first contour ${q.firstFlip.contour} at t = ${t2(q.firstFlip.t)}` : ''}`}`);
+  return `${lines.join('\n')}\n`;
+}

@@ -1,0 +1,173 @@
+// The CLI's shape inputs: an SVG file (or one element of it), a font glyph, or raw path data.
+// Reference: architecture.md §11.9 (the CLI reads files or stdin and calls the public API).
+
+import { readFileSync, statSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { buildShape } from '../../shape/build-shape.js';
+import { shapeFromPathData } from '../../shape/shape-from-path-data.js';
+import type { FillRule, Shape } from '../../shape/types.js';
+import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
+import { describe, readSvg, type SvgContour } from './read-svg.js';
+
+/** What an input argument names. */
+export type InputSpec =
+  | { readonly kind: 'svg'; readonly file: string; readonly id?: string }
+  | { readonly kind: 'svg-stdin' }
+  | { readonly kind: 'glyph'; readonly file: string; readonly glyph: string }
+  | { readonly kind: 'path-data'; readonly d: string; readonly label: string; readonly fillRule: FillRule };
+
+/** A loaded input, ready for `blend()`. */
+export interface LoadedInput {
+  /** How messages and the meta sidecar name it, e.g. `a.svg#star`, `font.woff:G`, `--from-d`. */
+  readonly label: string;
+  readonly shape: Shape;
+  /** viewBox of an SVG file's root (or [0, 0, w, h] from width/height), else null. */
+  readonly viewBox: readonly [number, number, number, number] | null;
+  /** Files it was read from (for up-to-date checks). */
+  readonly files: readonly string[];
+  /** Non-fatal observations, each a full sentence naming the file. */
+  readonly warnings: readonly string[];
+}
+
+const FONT = /^(.*\.(?:otf|ttf|woff2?|ttc|otc))(?::(.*))?$/is;
+
+/**
+ * Classifies an input argument:
+ *
+ *   FONT.(otf|ttf|woff|woff2):G | :U+0047 | :glyphname   a glyph
+ *   FILE.svg#id                                          one element (and its children)
+ *   FILE.svg, any other file                             the whole SVG file
+ *   -                                                    an SVG document on stdin
+ *
+ * A `#` is taken literally when a file with the whole name exists. Relative names resolve
+ * against `baseDir` (the manifest's folder in `batch`).
+ *
+ * @throws UsageError for a font without a glyph
+ */
+export function parseInputSpec(arg: string, baseDir = '.'): InputSpec {
+  if (arg === '-') return { kind: 'svg-stdin' };
+  const font = FONT.exec(arg);
+  if (font) {
+    if (font[2] === undefined || font[2] === '') {
+      throw new UsageError(`${arg}: a font input names a glyph after a colon: ${font[1]}:G or ${font[1]}:U+0047`);
+    }
+    return { kind: 'glyph', file: resolve(baseDir, font[1]), glyph: font[2] };
+  }
+  const hash = arg.lastIndexOf('#');
+  if (hash > 0 && !exists(resolve(baseDir, arg))) {
+    const id = arg.slice(hash + 1);
+    if (id === '') throw new UsageError(`${arg}: an element id follows the "#"`);
+    return { kind: 'svg', file: resolve(baseDir, arg.slice(0, hash)), id };
+  }
+  return { kind: 'svg', file: resolve(baseDir, arg) };
+}
+
+function exists(p: string): boolean {
+  try {
+    statSync(p);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/**
+ * Reads a file.
+ * @throws InputError `file-unreadable`, naming the file and the reason
+ */
+export function readInputFile(file: string, shown: string): Buffer {
+  try {
+    return readFileSync(file);
+  } catch (e) {
+    throw new InputError('file-unreadable', `${shown}: cannot read: ${fileErrorReason(e)}`, { cause: e });
+  }
+}
+
+/**
+ * Loads an input as a Shape.
+ *
+ * SVG: all contours of the filled elements form one shape (see `readSvg`), nested by containment
+ * (`buildShape`); the shape's fill rule is the elements' when they agree, else 'nonzero' (the
+ * blend does not depend on it: it makes every contour nested an odd number of times a hole, and
+ * draws with 'nonzero' after orienting holes against their outlines). Contours that the SVG
+ * paints but the blend would turn into holes get a warning (see `holeWarnings`).
+ *
+ * @param spec from `parseInputSpec`, or path data
+ * @param shown the argument as the user wrote it (for messages)
+ * @param stdin reads standard input (called at most once per command)
+ * @throws InputError naming the file and the place in it
+ */
+export async function loadInput(spec: InputSpec, shown: string, stdin: () => Promise<string>): Promise<LoadedInput> {
+  switch (spec.kind) {
+    case 'path-data': {
+      let shape: Shape;
+      try {
+        shape = shapeFromPathData(spec.d, spec.fillRule);
+      } catch (e) {
+        throw locateError(e, spec.label);
+      }
+      if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
+      return { label: spec.label, shape, viewBox: null, files: [], warnings: [] };
+    }
+    case 'glyph': {
+      const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
+      const bytes = readInputFile(spec.file, fontFile);
+      const mtime = statSync(spec.file).mtimeMs;
+      // opentype.js is large: loaded only when a glyph is asked for.
+      const { parseFont, readGlyph } = await import('./read-glyph.js');
+      const font = parseFont(bytes, fontFile, `${spec.file}@${mtime}`);
+      const g = readGlyph(font, spec.glyph, fontFile);
+      let shape: Shape;
+      try {
+        shape = shapeFromPathData(g.d, 'nonzero');
+      } catch (e) {
+        throw locateError(e, `${shown}: the glyph's outline`);
+      }
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: [] };
+    }
+    case 'svg':
+    case 'svg-stdin': {
+      const name = spec.kind === 'svg' ? shown.slice(0, spec.id !== undefined ? shown.length - spec.id.length - 1 : undefined) : '<stdin>';
+      const text = spec.kind === 'svg' ? readInputFile(spec.file, name).toString('utf8') : await stdin();
+      const r = readSvg(text, name, spec.kind === 'svg' ? spec.id : undefined);
+      const rules = new Set(r.contours.map((c) => c.fillRule));
+      const fillRule: FillRule = rules.size === 1 ? [...rules][0] : 'nonzero';
+      const shape = buildShape(r.contours.map((c) => c.contour), fillRule);
+      return {
+        label: spec.kind === 'svg' ? shown : '<stdin>',
+        shape,
+        viewBox: r.viewBox,
+        files: spec.kind === 'svg' ? [spec.file] : [],
+        warnings: [...r.warnings, ...holeWarnings(shape, r.contours, name)],
+      };
+    }
+  }
+}
+
+/**
+ * Contours that the blend makes holes (odd nesting depth) but the SVG paints: one inside a
+ * contour of another element (separate elements paint on top of each other), or, under
+ * fill-rule nonzero, one winding the same way as the contour around it.
+ */
+function holeWarnings(shape: Shape, sources: readonly SvgContour[], file: string): string[] {
+  const out: string[] = [];
+  shape.contours.forEach((c, i) => {
+    if (c.depth % 2 === 0 || c.parent < 0) return;
+    const p = shape.contours[c.parent];
+    const own = sources[i];
+    const outer = sources[c.parent];
+    const at = `${file}:${own.element.line}:${own.element.column}: ${describe(own.element)}`;
+    if (own.element.index !== outer.element.index) {
+      out.push(`${at}: a contour lies inside ${describe(outer.element)}; the SVG paints it over that shape, but the blend makes it a hole (contours nested an odd number of times are holes): merge the two into one path with the intended holes, or pick one with #id`);
+    } else if (own.fillRule === 'nonzero' && Math.sign(c.area) === Math.sign(p.area)) {
+      out.push(`${at}: contour ${subpathIndex(sources, i)} winds the same way as the contour around it, so with fill-rule nonzero the SVG paints it, but the blend makes it a hole (reverse it, or use fill-rule="evenodd" if a hole is meant)`);
+    }
+  });
+  return out;
+}
+
+function subpathIndex(sources: readonly SvgContour[], i: number): number {
+  let k = 0;
+  for (let j = 0; j < i; j++) if (sources[j].element.index === sources[i].element.index) k++;
+  return k;
+}

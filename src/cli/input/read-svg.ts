@@ -1,0 +1,420 @@
+// An SVG file as cubic contours: the filled geometry of its elements, transforms applied.
+// Reference: W3C, SVG 1.1 (Second Edition), 2011, §5 (document structure), §7 (coordinate systems,
+// transforms, viewBox), §11.3 (fill, fill-rule), §14 (display, visibility); SVG 2 §10 (basic shapes).
+
+import { XMLParser, XMLValidator } from 'fast-xml-parser';
+import type { CubicContour, FillRule } from '../../shape/types.js';
+import { signedArea } from '../../shape/signed-area.js';
+import { parsePath } from '../../svg/parse-path.js';
+import { InputError, locateError } from '../cli-error.js';
+import { IDENTITY, multiply, parseTransform, TransformSyntaxError, transformContours, type Matrix } from './parse-transform.js';
+import { AttributeError, parseLength, shapeElementPath } from './shape-element-path.js';
+
+/** Where an element is in its file. */
+export interface SvgElementRef {
+  /** Local tag name, e.g. `path`. */
+  readonly tag: string;
+  readonly id: string | null;
+  /** 1-based position among all elements of the file, in document order. */
+  readonly index: number;
+  /** 1-based line and column of its start tag. */
+  readonly line: number;
+  readonly column: number;
+}
+
+/** One contour read from the file and the element it came from. */
+export interface SvgContour {
+  readonly contour: CubicContour;
+  readonly element: SvgElementRef;
+  /** The element's fill rule (attribute, style or inherited). */
+  readonly fillRule: FillRule;
+}
+
+/** What `readSvg` found. */
+export interface SvgReadResult {
+  /** Contours in document order, in the root's user units (the viewBox coordinates). */
+  readonly contours: readonly SvgContour[];
+  /** The root `<svg>`'s viewBox [minX, minY, width, height], or [0, 0, width, height] from its
+   * width/height when it has none, or null. */
+  readonly viewBox: readonly [number, number, number, number] | null;
+  /** Things that were skipped or may not look as in a browser. */
+  readonly warnings: readonly string[];
+}
+
+/** Elements whose content is never rendered directly. */
+const NON_RENDERING = new Set([
+  'defs', 'symbol', 'clipPath', 'mask', 'pattern', 'marker', 'linearGradient', 'radialGradient',
+  'filter', 'title', 'desc', 'metadata', 'script', 'style', 'font', 'font-face', 'cursor', 'view',
+]);
+/** Rendered elements this reader does not draw: warned about. */
+const UNSUPPORTED = new Set(['use', 'text', 'image', 'foreignObject', 'textPath', 'tspan']);
+const CONTAINERS = new Set(['g', 'a', 'svg', 'switch']);
+const SHAPES = new Set(['path', 'rect', 'circle', 'ellipse', 'line', 'polyline', 'polygon']);
+
+/** An XML element as fast-xml-parser's `preserveOrder` mode gives it. */
+type XmlNode = Record<string, unknown>;
+
+interface Context {
+  readonly m: Matrix;
+  /** Inherited `fill` paint (only whether it is "none" matters). */
+  readonly fill: string;
+  readonly fillRule: FillRule;
+  /** Inherited visibility: false for hidden/collapse. */
+  readonly visible: boolean;
+  /** False inside display:none subtrees and non-rendering containers. */
+  readonly rendered: boolean;
+  /** Viewport size for nested <svg> percentages (width, height). */
+  readonly viewport: readonly [number, number] | null;
+}
+
+/**
+ * Reads the filled geometry of an SVG document, or of one element (`pick` = its id).
+ *
+ * Whole file (or a picked group): every rendered `path`, `rect`, `circle`, `ellipse`, `polyline`
+ * and `polygon` whose fill is not `none`, in document order. Open subpaths of a filled element
+ * are closed with a straight segment (SVG fills them that way); contours of zero area paint
+ * nothing and are dropped (so `<line>` never counts). A picked shape element whose fill is
+ * `none` is read as the curve its stroke draws: open subpaths stay open.
+ *
+ * Applied: `transform` on every element, composed through nested groups (parent·child); nested
+ * `<svg>` viewports (x, y, viewBox with preserveAspectRatio); `display="none"`, `visibility`,
+ * non-rendering containers (`defs`, `clipPath`, …; a pick inside them is honoured). Properties
+ * come from attributes and from `style="…"` (which wins); CSS in `<style>` sheets is not
+ * applied (warned). `<use>`, `<text>` and `<image>` are skipped with a warning.
+ *
+ * @param text the file's content
+ * @param file the name used in messages
+ * @param pick an element id, or undefined for the whole file
+ * @throws InputError (codes `xml`, `svg-not-svg`, `svg-id-not-found`, `svg-attribute`,
+ *   `svg-transform`, `svg-path-syntax`, `svg-path-non-finite`, `svg-no-shapes`), each naming
+ *   the file, line:column and element
+ */
+export function readSvg(text: string, file: string, pick?: string): SvgReadResult {
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+  const valid = XMLValidator.validate(text, { allowBooleanAttributes: false });
+  if (valid !== true) {
+    const { line, col, msg } = valid.err;
+    throw new InputError('xml', `${file}:${line}:${col}: not well-formed XML: ${msg}`);
+  }
+  const parser = new XMLParser({
+    preserveOrder: true, ignoreAttributes: false, attributeNamePrefix: '', captureMetaData: true,
+    parseAttributeValue: false, parseTagValue: false, trimValues: false, processEntities: true,
+    maxNestedTags: 1000,
+  });
+  let tree: XmlNode[];
+  try {
+    tree = parser.parse(text) as XmlNode[];
+  } catch (e) {
+    throw new InputError('xml', `${file}: cannot parse XML: ${(e as Error).message}`, { cause: e });
+  }
+  const meta = XMLParser.getMetaDataSymbol() as unknown as symbol;
+  const lineStarts = [0];
+  for (let i = 0; i < text.length; i++) if (text.charCodeAt(i) === 10) lineStarts.push(i + 1);
+  const position = (index: number | undefined): [number, number] => {
+    if (index === undefined) return [0, 0];
+    let lo = 0, hi = lineStarts.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (lineStarts[mid] <= index) lo = mid; else hi = mid - 1;
+    }
+    return [lo + 1, index - lineStarts[lo] + 1];
+  };
+
+  const root = tree.find((n) => tagOf(n) !== null && !tagOf(n)!.startsWith('?') && !tagOf(n)!.startsWith('#'));
+  if (!root || localName(tagOf(root)!) !== 'svg') {
+    throw new InputError('svg-not-svg', `${file}: not an SVG document (the root element is ${root ? `<${tagOf(root)}>` : 'missing'}, not <svg>)`);
+  }
+
+  const warnings: string[] = [];
+  const warned = new Set<string>();
+  const warnOnce = (key: string, message: string) => {
+    if (!warned.has(key)) {
+      warned.add(key);
+      warnings.push(message);
+    }
+  };
+  const out: SvgContour[] = [];
+  let elementCount = 0;
+  let found: SvgElementRef | null = null;
+  const ids: string[] = [];
+  let unfilled = 0;
+  let shapesSeen = 0;
+
+  const rootAttrs = attrsOf(root);
+  const viewBox = rootViewBox(rootAttrs, file);
+
+  const place = (ref: SvgElementRef) => `${file}:${ref.line}:${ref.column}: ${describe(ref)}`;
+
+  /** Visits `node` with its parent's context; `active` = inside the part being read. */
+  const visit = (node: XmlNode, parent: Context, active: boolean, isRoot: boolean): void => {
+    const rawTag = tagOf(node);
+    if (rawTag === null || rawTag.startsWith('#') || rawTag.startsWith('?')) return;
+    elementCount++;
+    if (rawTag.includes(':') && !rawTag.startsWith('svg:')) return; // another namespace (sodipodi:, inkscape:)
+    const tag = localName(rawTag);
+    const attrs = attrsOf(node);
+    const [line, column] = position(((node as Record<symbol, unknown>)[meta] as { startIndex?: number } | undefined)?.startIndex);
+    const ref: SvgElementRef = { tag, id: attrs.id ?? null, index: elementCount, line, column };
+    if (ref.id !== null) ids.push(ref.id);
+    const isPick = pick !== undefined && ref.id === pick && found === null;
+    if (isPick) found = ref;
+    const nowActive = active || isPick;
+
+    const props = { ...attrs, ...parseStyle(attrs.style) };
+    const ctx = childContext(parent, props, tag, isRoot, ref);
+    // An explicit pick is read even where it would not render.
+    const effective: Context = isPick ? { ...ctx, rendered: true, visible: true } : ctx;
+
+    if (tag === 'style') {
+      if (nowActive && textOf(node).trim() !== '') warnOnce('style', `${place(ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
+      return;
+    }
+    if (NON_RENDERING.has(tag) && !isPick) {
+      for (const child of childrenOf(node)) visit(child, { ...effective, rendered: false }, nowActive, false);
+      return;
+    }
+    if (UNSUPPORTED.has(tag)) {
+      if (nowActive && effective.rendered) warnOnce(`unsupported:${tag}`, `${place(ref)}: <${tag}> is not supported and was skipped`);
+      return;
+    }
+    if (CONTAINERS.has(tag) || NON_RENDERING.has(tag)) {
+      if (tag === 'switch') {
+        // Renders its first direct child element only (conditional attributes are not evaluated).
+        const first = childrenOf(node).find((c) => { const t = tagOf(c); return t !== null && !t.startsWith('#') && !t.startsWith('?'); });
+        for (const child of childrenOf(node)) visit(child, child === first ? effective : { ...effective, rendered: false }, nowActive, false);
+        return;
+      }
+      for (const child of childrenOf(node)) visit(child, effective, nowActive, false);
+      return;
+    }
+    if (!SHAPES.has(tag)) {
+      for (const child of childrenOf(node)) visit(child, { ...effective, rendered: false }, nowActive, false);
+      return;
+    }
+    if (!nowActive) return;
+    if (!effective.rendered || !effective.visible) return;
+    shapesSeen++;
+    const filled = !isNoPaint(effective.fill);
+    if (!filled && !isPick) {
+      unfilled++;
+      return;
+    }
+    let elementPath;
+    try {
+      elementPath = shapeElementPath(tag, attrs);
+    } catch (e) {
+      if (e instanceof AttributeError) throw new InputError('svg-attribute', `${place(ref)}: ${e.message}`, { cause: e });
+      throw e;
+    }
+    if (elementPath.d === null) {
+      warnings.push(`${place(ref)}: draws nothing (${elementPath.reason}), skipped`);
+      return;
+    }
+    let contours: CubicContour[];
+    try {
+      contours = parsePath(elementPath.d);
+    } catch (e) {
+      throw locateError(e, tag === 'path' ? `${place(ref)}, attribute d` : `${place(ref)}, its equivalent path "${elementPath.d}"`);
+    }
+    contours = transformContours(contours, effective.m);
+    let dropped = 0;
+    for (let c of contours) {
+      if (filled) {
+        c = closeContour(c);
+        if (isNegligibleArea(c)) {
+          dropped++;
+          continue;
+        }
+      }
+      out.push({ contour: c, element: ref, fillRule: effective.fillRule });
+    }
+    if (dropped > 0) {
+      warnings.push(`${place(ref)}: ${dropped === contours.length ? 'paints' : `${dropped} of its ${contours.length} subpaths paint`} no area, skipped`);
+    }
+  };
+
+  const initial: Context = { m: IDENTITY, fill: 'black', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
+  visit(root, initial, pick === undefined, true);
+
+  if (pick !== undefined && found === null) {
+    const known = ids.length ? ` (ids in the file: ${ids.slice(0, 12).join(', ')}${ids.length > 12 ? ', …' : ''})` : ' (it has no ids)';
+    throw new InputError('svg-id-not-found', `${file}: no element with id="${pick}"${known}`);
+  }
+  if (out.length === 0) {
+    const what = found ? `${file}:${(found as SvgElementRef).line}:${(found as SvgElementRef).column}: ${describe(found)}` : file;
+    const why = unfilled > 0
+      ? `: ${unfilled} shape element${unfilled > 1 ? 's have' : ' has'} fill="none" (strokes are not outlines; pick one with FILE.svg#id to blend its curve)`
+      : shapesSeen > 0 ? ': every shape draws nothing' : ': no path, rect, circle, ellipse, polyline or polygon';
+    throw new InputError('svg-no-shapes', `${what}: no filled shape to blend${why}`);
+  }
+  return { contours: out, viewBox, warnings };
+
+  function childContext(parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef): Context {
+    let m = parent.m;
+    let viewport = parent.viewport;
+    if (tag === 'svg' && !isRoot) {
+      // A nested viewport: translate(x, y), then its viewBox mapped onto width × height.
+      const [nm, vp] = nestedViewport(props, parent.viewport, (e) => new InputError('svg-attribute', `${place(ref)}: ${e.message}`, { cause: e }));
+      m = multiply(m, nm);
+      viewport = vp;
+    }
+    if (props.transform !== undefined && tag !== 'svg') {
+      try {
+        m = multiply(m, parseTransform(props.transform));
+      } catch (e) {
+        if (e instanceof TransformSyntaxError) {
+          throw new InputError('svg-transform', `${place(ref)}, attribute transform="${props.transform}": ${e.message}`, { cause: e });
+        }
+        throw e;
+      }
+    }
+    const fill = props.fill === undefined || props.fill.trim() === 'inherit' ? parent.fill : props.fill.trim();
+    let fillRule = parent.fillRule;
+    const fr = props['fill-rule']?.trim();
+    if (fr === 'evenodd' || fr === 'nonzero') fillRule = fr;
+    else if (fr !== undefined && fr !== 'inherit') {
+      throw new InputError('svg-attribute', `${place(ref)}: fill-rule="${fr}" is not "nonzero" or "evenodd"`);
+    }
+    const vis = props.visibility?.trim();
+    const visible = vis === 'hidden' || vis === 'collapse' ? false : vis === 'visible' ? true : parent.visible;
+    const rendered = parent.rendered && props.display?.trim() !== 'none';
+    return { m, fill, fillRule, visible, rendered, viewport };
+  }
+}
+
+/** `<path id="a">` or `<rect>`, with the element's position: "(element 4)". */
+export function describe(ref: SvgElementRef): string {
+  return `<${ref.tag}${ref.id !== null ? ` id="${ref.id}"` : ''}> (element ${ref.index})`;
+}
+
+function tagOf(node: XmlNode): string | null {
+  for (const k of Object.keys(node)) if (k !== ':@') return k;
+  return null;
+}
+
+function localName(tag: string): string {
+  return tag.startsWith('svg:') ? tag.slice(4) : tag;
+}
+
+function attrsOf(node: XmlNode): Record<string, string> {
+  const a = node[':@'];
+  if (!a || typeof a !== 'object') return {};
+  const out: Record<string, string> = {};
+  for (const [k, v] of Object.entries(a as Record<string, unknown>)) out[k] = String(v);
+  return out;
+}
+
+function childrenOf(node: XmlNode): XmlNode[] {
+  const tag = tagOf(node);
+  const c = tag === null ? undefined : node[tag];
+  return Array.isArray(c) ? (c as XmlNode[]) : [];
+}
+
+function textOf(node: XmlNode): string {
+  return childrenOf(node).map((c) => (typeof c['#text'] === 'string' ? c['#text'] : '')).join('');
+}
+
+/** CSS declarations of a `style` attribute ("fill: none; fill-rule: evenodd"). */
+function parseStyle(style: string | undefined): Record<string, string> {
+  const out: Record<string, string> = {};
+  if (!style) return out;
+  for (const decl of style.split(';')) {
+    const i = decl.indexOf(':');
+    if (i < 0) continue;
+    const name = decl.slice(0, i).trim().toLowerCase();
+    const value = decl.slice(i + 1).replace(/!important\s*$/i, '').trim();
+    if (name) out[name] = value;
+  }
+  return out;
+}
+
+/** Whether a fill paint paints nothing. */
+function isNoPaint(fill: string): boolean {
+  const f = fill.trim().toLowerCase();
+  return f === 'none' || f === 'transparent';
+}
+
+/** Closes an open contour with a straight segment back to its start (as SVG fills it). */
+function closeContour(c: CubicContour): CubicContour {
+  if (c.closed) return c;
+  const p = c.points;
+  const n = p.length;
+  const x0 = p[0], y0 = p[1], x1 = p[n - 2], y1 = p[n - 1];
+  if (x0 === x1 && y0 === y1) return { closed: true, points: p.slice() };
+  return {
+    closed: true,
+    points: [...p, x1 + (x0 - x1) / 3, y1 + (y0 - y1) / 3, x1 + (2 * (x0 - x1)) / 3, y1 + (2 * (y0 - y1)) / 3, x0, y0],
+  };
+}
+
+/** Zero area (to rounding): a closed contour that paints nothing. */
+function isNegligibleArea(c: CubicContour): boolean {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (let k = 0; k < c.points.length; k += 2) {
+    minX = Math.min(minX, c.points[k]); maxX = Math.max(maxX, c.points[k]);
+    minY = Math.min(minY, c.points[k + 1]); maxY = Math.max(maxY, c.points[k + 1]);
+  }
+  const extent = Math.max(maxX - minX, maxY - minY);
+  return !(Math.abs(signedArea(c)) > 1e-12 * extent * extent);
+}
+
+const NUMBER_LIST = /[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/g;
+
+function parseViewBox(raw: string | undefined): [number, number, number, number] | null | 'bad' {
+  if (raw === undefined) return null;
+  const nums = raw.match(NUMBER_LIST)?.map(Number) ?? [];
+  if (nums.length !== 4 || !nums.every(Number.isFinite) || raw.replace(NUMBER_LIST, '').replace(/[\s,]/g, '') !== '' || nums[2] < 0 || nums[3] < 0) return 'bad';
+  return [nums[0], nums[1], nums[2], nums[3]];
+}
+
+function rootViewBox(attrs: Readonly<Record<string, string>>, file: string): [number, number, number, number] | null {
+  const vb = parseViewBox(attrs.viewBox);
+  if (vb === 'bad') throw new InputError('svg-attribute', `${file}: <svg> (element 1): viewBox="${attrs.viewBox}" is not four numbers "min-x min-y width height" (width and height ≥ 0)`);
+  if (vb) return vb;
+  try {
+    const w = attrs.width !== undefined && !attrs.width.includes('%') ? parseLength(attrs, 'width', 0) : undefined;
+    const h = attrs.height !== undefined && !attrs.height.includes('%') ? parseLength(attrs, 'height', 0) : undefined;
+    return w !== undefined && h !== undefined ? [0, 0, w, h] : null;
+  } catch {
+    return null; // width/height in other units: no user-unit box to record
+  }
+}
+
+/** translate(x, y)·(viewBox → width × height, preserveAspectRatio) of a nested <svg>. */
+function nestedViewport(
+  props: Readonly<Record<string, string>>, parent: readonly [number, number] | null, fail: (e: Error) => Error,
+): [Matrix, readonly [number, number] | null] {
+  try {
+    const length = (name: string, fallback: number) => {
+      const raw = props[name]?.trim();
+      if (raw?.endsWith('%') && parent) {
+        const v = Number(raw.slice(0, -1));
+        if (Number.isFinite(v)) return (v / 100) * (name === 'width' || name === 'x' ? parent[0] : parent[1]);
+      }
+      return parseLength(props, name, fallback);
+    };
+    const x = length('x', 0);
+    const y = length('y', 0);
+    const vb = parseViewBox(props.viewBox);
+    if (vb === 'bad') throw new AttributeError('viewBox', `viewBox="${props.viewBox}" is not four numbers`);
+    const w = length('width', parent ? parent[0] : vb ? vb[2] : 0);
+    const h = length('height', parent ? parent[1] : vb ? vb[3] : 0);
+    const t: Matrix = [1, 0, 0, 1, x, y];
+    if (!vb || vb[2] === 0 || vb[3] === 0) return [t, [w, h]];
+    const par = (props.preserveAspectRatio ?? 'xMidYMid meet').trim().split(/\s+/);
+    let sx = w / vb[2], sy = h / vb[3];
+    let tx = -vb[0] * sx, ty = -vb[1] * sy;
+    if (par[0] !== 'none') {
+      const s = par[1] === 'slice' ? Math.max(sx, sy) : Math.min(sx, sy);
+      sx = sy = s;
+      const align = par[0] ?? 'xMidYMid';
+      const fx = align.startsWith('xMid') ? 0.5 : align.startsWith('xMax') ? 1 : 0;
+      const fy = align.endsWith('YMid') ? 0.5 : align.endsWith('YMax') ? 1 : 0;
+      tx = -vb[0] * s + fx * (w - vb[2] * s);
+      ty = -vb[1] * s + fy * (h - vb[3] * s);
+    }
+    return [multiply(t, [sx, 0, 0, sy, tx, ty]), [vb[2], vb[3]]];
+  } catch (e) {
+    throw e instanceof AttributeError ? fail(e) : e;
+  }
+}

@@ -1,0 +1,136 @@
+// Every usage text of the CLI, in one place (architecture.md §11.9: one printUsage(), as in
+// opentype.js's bin/ot).
+// Reference: architecture.md §11.9.
+
+import { GENERATOR } from '../format/generator.js';
+import { blendFlagHelp } from './blend-flags.js';
+
+/** The package version, e.g. "0.1.0" (GENERATOR is kept equal to package.json's by a test). */
+export const VERSION = GENERATOR.replace(/^shapeblend /, '');
+
+const INPUTS = `Inputs (FROM, TO, and "from"/"to" in a manifest):
+  FILE.svg            every filled shape of the file, as one shape: path, rect (rx/ry), circle,
+                      ellipse, polyline, polygon, with transform attributes (nested groups
+                      composed) applied; fill="none" elements and <line> are skipped
+  FILE.svg#ID         one element, or a group and its children; a picked shape with fill="none"
+                      gives its (possibly open) curve
+  FONT.woff:G         glyph of character G from a .woff, .ttf or .otf font (opentype.js); also
+  FONT.ttf:U+0047     by code point, or FONT.otf:name by glyph name. Frame: y down, 1 em = 1000,
+                      baseline at y = 800, pen origin at x = 0
+  -                   an SVG document on standard input
+  --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)`;
+
+const COMMON = `  --quiet             no warnings on stderr
+  --debug             print the stack of any error
+  -h, --help          this help`;
+
+const TEXTS: Record<string, string> = {
+  main: `shapeblend ${VERSION} — least-work shape blending (Sederberg & Greenwood 1995)
+
+Usage:
+  shapeblend blend FROM TO [-o OUT.json] [options]   blend two shapes into a document
+  shapeblend batch MANIFEST.json [--jobs N] [--force]  many blends, in parallel
+  shapeblend inspect DOC.json [--json]               contours, pairing, work, quality
+  shapeblend render DOC.json -o SHEET.svg|.png       contact sheet of frames
+  shapeblend outline INPUT [--digits N]              the path data shapeblend reads from an input
+  shapeblend help COMMAND | COMMAND --help           help on one command
+  shapeblend --version
+
+Exit codes: 0 ok, 1 usage error, 2 bad input (the message names the file, the place in it and a
+code), 3 internal error. Stack traces only with --debug.`,
+
+  blend: `Usage: shapeblend blend FROM TO [-o OUT.json] [options]
+       shapeblend blend --from-d "M0 0H10V10H0Z" TO …
+
+Finds the least-work correspondence between two outlines and writes the blend document
+(format "shapeblend" version 1, schema/blend-v1.schema.json) as JSON.
+
+${INPUTS}
+
+Output:
+  -o, --output FILE   where to write the document; "-" or omitted: stdout. Written atomically
+  --meta FILE         also write a sidecar JSON with each input's viewBox and a box containing
+                      every frame (the document format has no place for a viewBox)
+  --pretty            indent the JSON
+
+Blend options (see the README and algorithm.md for the model):
+${blendFlagHelp()}
+
+${COMMON}`,
+
+  batch: `Usage: shapeblend batch MANIFEST.json [--jobs N] [--force]
+
+Runs many blends in parallel worker threads. MANIFEST.json is a JSON array of
+  { "from": INPUT, "to": INPUT, "out": "out/a-b.json", "options": { … }, "meta": "out/a-b.meta.json" }
+with paths relative to the manifest's folder; INPUT as for "shapeblend blend" (FILE.svg,
+FILE.svg#ID, FONT.woff:G). "options" uses blend()'s names: stretch, bend, kink, kinkExponent,
+travel, softKnots, maxRun, band (number or null), path, precision, anchors
+([{"from": [x, y], "to": [x, y]}] or ["x1,y1:x2,y2"]), fillRule. "meta" is optional.
+
+Each output is written atomically (a temporary file renamed over it). An output is skipped when
+it is newer than its inputs and was written by this version with the same options, unless
+--force. A failing entry is reported with its file and the reason and does not stop the others.
+Progress: a bar on a terminal (stderr), else one line per entry; a summary at the end.
+
+  -j, --jobs N        worker threads [default: the number of CPUs, at most the entries]
+  -f, --force         rebuild every output
+${COMMON}
+
+Exit code: 0 if every entry was written or up to date; 2 if any entry failed on its input (or
+the manifest is unreadable); 3 if any failed internally.`,
+
+  inspect: `Usage: shapeblend inspect DOC.json [--json] [--frames N]
+
+Describes a blend document ("-" reads it from stdin): every contour pair with its source
+contours, depth (outline or hole), open/closed, whether it appears or vanishes, its knot and
+control point counts and its work; the total work by term; and a quality check of sampled
+frames (self-crossings, crossings between contours, smallest area relative to the ends, holes
+keeping their winding).
+
+  --json              machine-readable output
+  --frames N          frames sampled by the quality check, t = 1/(N+1) … N/(N+1)
+                      [default: 19, i.e. t = 0.05, 0.10, …, 0.95]
+${COMMON}`,
+
+  render: `Usage: shapeblend render DOC.json -o SHEET.svg [--frames 5] [--lines]
+
+Draws a contact sheet: frames t = 0, 1/(N−1), …, 1 side by side, each labelled with its t.
+DOC.json may be "-" (stdin). The output is SVG, or PNG when OUT ends in .png (rasterised by the
+optional dependency @resvg/resvg-js).
+
+  -o, --output FILE   SHEET.svg, SHEET.png, or "-" for SVG on stdout
+  --frames N          number of frames, 2–60 [default: 5]
+  --lines             add a first panel with both ends outlined and a line joining each pair
+                      of corresponding knots (the correspondence)
+  --size PX           size of one panel [default: 200]
+  --columns C         panels per row [default: all in one row]
+  --fill COLOR        fill of the frames [default: #1f2937]
+  --background COLOR  sheet background, or "none" [default: white]
+  --scale S           PNG pixels per SVG unit [default: 1]
+${COMMON}`,
+
+  outline: `Usage: shapeblend outline INPUT [--digits N]
+       shapeblend outline --d "M…" [--fill-rule R]
+
+Prints the outline shapeblend reads from INPUT (see "shapeblend blend --help" for INPUT) as
+SVG path data made of cubic segments, transforms applied, one contour per subpath — to check
+what an SVG file or a glyph gives before blending it.
+
+  --digits N          decimal places [default: full precision]
+  --d D               raw path data ("-": stdin) instead of INPUT
+  --fill-rule R       fill rule of --d: nonzero or evenodd [default: nonzero]
+${COMMON}`,
+};
+
+/** The usage text of a command, or of the program when `command` is undefined. */
+export function usageText(command?: string): string {
+  return `${TEXTS[command ?? 'main'] ?? TEXTS.main}\n`;
+}
+
+/** Prints a usage text to stdout. */
+export function printUsage(command?: string): void {
+  process.stdout.write(usageText(command));
+}
+
+/** Names of the commands. */
+export const COMMANDS = ['blend', 'batch', 'inspect', 'render', 'outline'] as const;

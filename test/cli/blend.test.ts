@@ -1,0 +1,209 @@
+// `shapeblend blend`, run as the built CLI: SVG files (transforms, nested groups, basic shapes, an
+// id pick), font glyphs, raw path data, stdin/stdout, and the oracles that tie them together.
+import { readFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, test } from 'vitest';
+import { decodeDocument } from '../../src/format/decode.js';
+import { frameContours } from '../../src/blend/frame-contours.js';
+import type { BlendDocumentV1 } from '../../src/format/types.js';
+import { parsePath } from '../../src/svg/parse-path.js';
+import { contoursToPathData } from '../../src/svg/serialize.js';
+import { blend } from '../../src/blend/blend.js';
+import { cli, courierWoff, ensureBuilt, fixtures, tempDir, tinosWoff } from './run-cli.js';
+
+beforeAll(ensureBuilt, 120_000);
+
+const TRIANGLE = 'M12 2L22 21L2 21Z';
+
+function doc(stdout: string): BlendDocumentV1 {
+  return decodeDocument(stdout);
+}
+
+/** Every number of two documents within `tol` of each other, and the same structure. */
+function expectSameDocument(a: unknown, b: unknown, tol: number, path = '$'): void {
+  if (typeof a === 'number' && typeof b === 'number') {
+    if (!(Math.abs(a - b) <= tol * Math.max(1, Math.abs(b)))) throw new Error(`${path}: ${a} vs ${b}`);
+    return;
+  }
+  if (Array.isArray(a) && Array.isArray(b)) {
+    expect(a.length, `${path}.length`).toBe(b.length);
+    a.forEach((x, i) => expectSameDocument(x, b[i], tol, `${path}[${i}]`));
+    return;
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object') {
+    expect(Object.keys(a).sort(), path).toEqual(Object.keys(b).sort());
+    for (const k of Object.keys(a)) expectSameDocument((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], tol, `${path}.${k}`);
+    return;
+  }
+  expect(a, path).toEqual(b);
+}
+
+describe('shapeblend blend FROM TO', () => {
+  test('a rect under transform="translate(10,20) scale(2)" blends like the equivalent path data', () => {
+    const fromSvg = cli(['blend', 'rect-transform.svg', '--to-d', TRIANGLE]);
+    expect(fromSvg.stderr).toBe('');
+    expect(fromSvg.status).toBe(0);
+    const fromD = cli(['blend', '--from-d', 'M20 30H40V70H20Z', '--to-d', TRIANGLE]);
+    expect(fromD.status).toBe(0);
+    expectSameDocument(doc(fromSvg.stdout), doc(fromD.stdout), 1e-12);
+  });
+
+  test('nested group transforms compose parent·child: translate(100 0)·rotate(90)·rotate(180 10 20) on a rect', () => {
+    // (x, y) ↦ rotate(180 10 20) ↦ (20 − x, 40 − y) ↦ rotate(90) ↦ (y − 40, 20 − x) ↦ translate ↦ (60 + y, 20 − x)
+    const a = cli(['blend', 'nested-groups.svg', '--to-d', TRIANGLE]);
+    expect(a.status).toBe(0);
+    const b = cli(['blend', '--from-d', 'M80 10L80 -50L110 -50L110 10Z', '--to-d', TRIANGLE]);
+    expect(a.stdout).toBe(b.stdout); // exact: quarter turns map integers to integers
+    const out = cli(['outline', 'nested-groups.svg']);
+    expect(out.stdout.trim()).toBe(contoursToPathData(parsePath('M80 10L80 -50L110 -50L110 10Z')));
+  });
+
+  test('a circle\'s outline lies on the circle (within the arc approximation, 2.7e-4 of r)', () => {
+    const r = cli(['blend', 'circle.svg', 'circle.svg']);
+    expect(r.status).toBe(0);
+    const d = doc(r.stdout);
+    for (const t of [0, 1]) {
+      for (const c of frameContours(d, t)) {
+        const p = c.points;
+        for (let k = 0; k + 7 < p.length; k += 6) {
+          for (const s of [0, 0.25, 0.5, 0.75]) {
+            const u = 1 - s;
+            const x = u * u * u * p[k] + 3 * u * u * s * p[k + 2] + 3 * u * s * s * p[k + 4] + s * s * s * p[k + 6];
+            const y = u * u * u * p[k + 1] + 3 * u * u * s * p[k + 3] + 3 * u * s * s * p[k + 5] + s * s * s * p[k + 7];
+            expect(Math.abs(Math.hypot(x - 50, y - 40) - 30)).toBeLessThan(30 * 2.7e-4 + 10 ** -d.options.precision);
+          }
+        }
+      }
+    }
+  });
+
+  test('basic shapes: rect rx/ry, circle, ellipse, polygon, polyline; <line> and fill="none" are skipped', () => {
+    const out = cli(['outline', 'shapes.svg']);
+    expect(out.status).toBe(0);
+    const contours = parsePath(out.stdout);
+    // rounded, ry-only, dot, oval, tri, wedge (closed: SVG fills a polyline as if closed).
+    expect(contours.length).toBe(6);
+    expect(contours.every((c) => c.closed)).toBe(true);
+    const blended = cli(['blend', 'shapes.svg', 'shapes.svg']);
+    expect(blended.status).toBe(0);
+    expect(doc(blended.stdout).contours.length).toBe(6);
+  });
+
+  test('rect rx/ry: a missing radius equals the other, both clamped to half the size', () => {
+    // ry="30" on a 40 × 40 rect: rx = ry = 30, clamped to 20: a circle of radius 20 about (100, 30).
+    const out = cli(['outline', 'shapes.svg#ry-only']);
+    expect(out.status).toBe(0);
+    const [c] = parsePath(out.stdout);
+    for (let k = 0; k < c.points.length; k += 6) {
+      expect(Math.hypot(c.points[k] - 100, c.points[k + 1] - 30)).toBeCloseTo(20, 9);
+    }
+  });
+
+  test('an ellipse under skewX(10) inside a translated group', () => {
+    const out = cli(['outline', 'shapes.svg#oval']);
+    const [c] = parsePath(out.stdout);
+    const tan = Math.tan((10 * Math.PI) / 180);
+    // The ellipse's rightmost point (70, 30) goes to (70 + tan·30, 30) under skewX, then + (0, 60).
+    expect(c.points[0]).toBeCloseTo(70 + tan * 30, 9);
+    expect(c.points[1]).toBeCloseTo(90, 9);
+  });
+
+  test('FILE.svg#id picks one element; a group pick takes its children; a stroke-only pick is its open curve', () => {
+    const one = cli(['outline', 'shapes.svg#dot']);
+    expect(parsePath(one.stdout).length).toBe(1);
+    const group = cli(['outline', 'shapes.svg#all']);
+    expect(parsePath(group.stdout).length).toBe(6);
+    const stroke = cli(['outline', 'strokes-only.svg#check']);
+    expect(stroke.status).toBe(0);
+    const [c] = parsePath(stroke.stdout);
+    expect(c.closed).toBe(false);
+    const inDefs = cli(['outline', 'nested-groups.svg#template']);
+    expect(inDefs.status).toBe(0);
+    expect(parsePath(inDefs.stdout).length).toBe(1);
+  });
+
+  test('a font glyph is the fixture\'s glyph: font.woff:G, U+0047, Tinos and Courier Prime', () => {
+    const tinos = JSON.parse(readFileSync(join(fixtures, '../glyphs/tinos.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
+    const courier = JSON.parse(readFileSync(join(fixtures, '../glyphs/courier-prime.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
+    for (const [font, data, spec, ch] of [[tinosWoff, tinos, 'G', 'G'], [tinosWoff, tinos, 'U+0067', 'g'], [courierWoff, courier, 'u+41', 'A'], [courierWoff, courier, '8', '8']] as const) {
+      const out = cli(['outline', `${font}:${spec}`]);
+      expect(out.stderr).toBe('');
+      expect(out.status).toBe(0);
+      const expected = data.glyphs.find((g) => g.char === ch)!.d;
+      expect(out.stdout.trim()).toBe(contoursToPathData(parsePath(expected)));
+    }
+    const b = cli(['blend', `${tinosWoff}:O`, `${courierWoff}:O`]);
+    expect(b.status).toBe(0);
+    const o = (font: { glyphs: { char: string; d: string }[] }) => font.glyphs.find((g) => g.char === 'O')!.d;
+    expect(b.stdout).toBe(`${JSON.stringify(blend(o(tinos), o(courier)))}\n`);
+  });
+
+  test('raw path data from stdin (--from-d -) and the document on stdout, or -o FILE', () => {
+    const r = cli(['blend', '--from-d', '-', '--to-d', TRIANGLE], { input: 'M0 0H10V10H0Z' });
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(`${JSON.stringify(blend('M0 0H10V10H0Z', TRIANGLE))}\n`);
+    const dir = tempDir();
+    const file = join(dir, 'sub/out.json');
+    const w = cli(['blend', 'square.svg', 'triangle.svg', '-o', file]);
+    expect(w.status).toBe(0);
+    expect(w.stdout).toBe('');
+    expect(decodeDocument(readFileSync(file, 'utf8')).contours.length).toBe(1);
+    const dash = cli(['blend', 'square.svg', 'triangle.svg', '-o', '-']);
+    expect(dash.stdout).toBe(readFileSync(file, 'utf8'));
+  });
+
+  test('an SVG document on stdin ("-")', () => {
+    const r = cli(['blend', '-', 'triangle.svg'], { input: readFileSync(join(fixtures, 'square.svg'), 'utf8') });
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(cli(['blend', 'square.svg', 'triangle.svg']).stdout);
+  });
+
+  test('every blend option is a flag and lands in the document', () => {
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '--stretch', '2', '--bend', '0.5', '--kink', '3', '--kink-exponent', '1.5',
+      '--travel', '0', '--soft-knots', '0.1', '--max-run', '2', '--band', '0.5', '--path', 'intrinsic', '--precision', '5',
+      '--anchor', '3,3:12,2', '--fill-rule', 'evenodd']);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(doc(r.stdout).options).toEqual({
+      stretch: 2, bend: 0.5, kink: 3, kinkExponent: 1.5, travel: 0, softKnots: 0.1, maxRun: 2, band: 0.5, path: 'intrinsic',
+      precision: 5, anchors: [{ from: [3, 3], to: [12, 2] }],
+    });
+  });
+
+  test('--fill-rule applies to raw path data; a negative anchor coordinate with --anchor=', () => {
+    const r = cli(['blend', '--from-d', 'M-5 -5H5V5H-5Z', '--to-d', 'M-5 -5H5V5H-5Z', '--anchor=-5,-5:5,5', '--fill-rule', 'evenodd']);
+    expect(r.status).toBe(0);
+    expect(doc(r.stdout).options.anchors).toEqual([{ from: [-5, -5], to: [5, 5] }]);
+  });
+
+  test('--meta writes the viewBoxes and a box containing every frame', () => {
+    const dir = tempDir();
+    const r = cli(['blend', 'rect-transform.svg', 'ring.svg', '-o', join(dir, 'a.json'), '--meta', join(dir, 'a.meta.json')]);
+    expect(r.status).toBe(0);
+    const meta = JSON.parse(readFileSync(join(dir, 'a.meta.json'), 'utf8'));
+    expect(meta).toMatchObject({
+      format: 'shapeblend-meta', version: 1, document: join(dir, 'a.json'),
+      from: { input: 'rect-transform.svg', viewBox: [0, 0, 64, 80] }, to: { input: 'ring.svg', viewBox: [0, 0, 24, 24] },
+    });
+    const [x, y, w, h] = meta.bounds as number[];
+    const d = doc(readFileSync(join(dir, 'a.json'), 'utf8'));
+    for (const t of [0, 0.3, 0.7, 1]) {
+      for (const c of frameContours(d, t)) {
+        for (let k = 0; k < c.points.length; k += 2) {
+          expect(c.points[k]).toBeGreaterThanOrEqual(x - 1e-9);
+          expect(c.points[k]).toBeLessThanOrEqual(x + w + 1e-9);
+          expect(c.points[k + 1]).toBeGreaterThanOrEqual(y - 1e-9);
+          expect(c.points[k + 1]).toBeLessThanOrEqual(y + h + 1e-9);
+        }
+      }
+    }
+  });
+
+  test('a contour inside another element is flagged: the SVG paints it, the blend makes it a hole', () => {
+    const r = cli(['blend', 'overlap.svg', 'square.svg']);
+    expect(r.status).toBe(0);
+    expect(r.stderr).toMatch(/warning: overlap\.svg:4:3: <circle id="spot"> \(element 3\): a contour lies inside <rect> \(element 2\)/);
+    expect(cli(['blend', 'overlap.svg', 'square.svg', '--quiet']).stderr).toBe('');
+    expect(existsSync(join(fixtures, 'out'))).toBe(false);
+  });
+});
