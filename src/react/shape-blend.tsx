@@ -1,0 +1,46 @@
+// <ShapeBlend>: a blend document drawn as an <svg><path> (default) or on a <canvas>.
+
+import type { AriaAttributes, AriaRole, CSSProperties } from 'react';
+import { canvasSize, type BlendData } from './attach-blend.js';
+import { useShapeBlend, type UseShapeBlendOptions } from './use-shape-blend.js';
+
+export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
+  /** The blend document (from `blend()` or a decoded JSON file), or several as one timeline. */
+  data: BlendData;
+  /** 'svg' (default): an <svg> with one <path>; 'canvas': a <canvas> sized by width/height. */
+  renderer?: 'svg' | 'canvas';
+  className?: string;
+  style?: CSSProperties;
+  id?: string;
+  /** 'img' with an aria-label is recommended for a meaningful picture. */
+  role?: AriaRole;
+  tabIndex?: number;
+  [data: `data-${string}`]: string | number | boolean | undefined;
+}
+
+/**
+ * A blend document at `progress` (0…1) or, without it, playing (duration, easing, loop,
+ * alternate, playing, onEnd…). The SVG's view box is the box of both ends' control points unless
+ * `viewBox` is given; its <path> has `d` = pathAt(doc, progress) and the document's fill rule;
+ * fill defaults to currentColor. Other attributes (className, style, role, aria-*, data-*) go to
+ * the root element. A server render emits the static frame (progress ?? 0).
+ */
+export function ShapeBlend(props: ShapeBlendProps) {
+  const {
+    data, renderer = 'svg',
+    progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler,
+    viewBox: viewBoxProp, width, height, fill = 'currentColor', stroke, strokeWidth, pixelRatio,
+    style, ...rest
+  } = props;
+  const opts = { progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler, viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio };
+  const { ref, d, viewBox, fillRule } = useShapeBlend(data, opts);
+  if (renderer === 'canvas') {
+    const [w, h] = canvasSize(viewBox, width, height);
+    return <canvas ref={ref} width={Math.round(w)} height={Math.round(h)} style={{ width: `${w}px`, height: `${h}px`, ...style }} {...rest} />;
+  }
+  return (
+    <svg viewBox={viewBox.join(' ')} width={width} height={height} style={style} {...rest}>
+      <path ref={ref} d={d} fill={fill} fillRule={fillRule} stroke={stroke} strokeWidth={stroke ? strokeWidth : undefined} />
+    </svg>
+  );
+}

@@ -1,0 +1,120 @@
+// useShapeBlend: a player attached to an element of yours (an SVG <path> or a <canvas>), driven
+// by props, destroyed on unmount and recreated when the document changes.
+
+import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState } from 'react';
+import type { Player } from '../player/index.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from './attach-blend.js';
+
+/** Layout effects in the browser (the first frame is drawn before paint); nothing on a server. */
+const useIsoLayoutEffect = typeof document !== 'undefined' ? useLayoutEffect : useEffect;
+
+export interface UseShapeBlendOptions extends PlayProps {
+  /** "x y w h" or a tuple; default: the box of both ends' control points (grown by half the stroke width). */
+  viewBox?: string | readonly [number, number, number, number];
+  /** Canvas only: CSS size (a missing side follows the view box's aspect; neither: the view box's size). */
+  width?: number;
+  height?: number;
+  /** Canvas only (an SVG <path> takes these as attributes): paint of the frame. */
+  fill?: string;
+  stroke?: string;
+  strokeWidth?: number;
+  /** Canvas only: device pixels per CSS pixel [window.devicePixelRatio]. */
+  pixelRatio?: number;
+}
+
+export interface UseShapeBlendResult {
+  /** Put it on the <path> or <canvas> to draw into. */
+  ref: (el: Element | null) => void;
+  /** The live player (stable object; does nothing before the element mounts). */
+  player: Player;
+  /** The static frame (progress ?? 0): the <path>'s initial and server-rendered `d`. */
+  d: string;
+  /** The view box in use. */
+  viewBox: ViewBox;
+  /** Fill rule of the (first) document. */
+  fillRule: 'nonzero' | 'evenodd';
+}
+
+/**
+ * Drives a player from props. With `progress` set the frame follows it (linear, no easing);
+ * otherwise the timeline plays, pauses while `playing` is false, and resumes when it turns
+ * true. Changing `data`, `loop`, `path`, `intrinsic`, `reducedMotion` or `scheduler` (and, for a
+ * canvas, its size, view box or paint) starts a new player; duration, easing, alternate and the
+ * callbacks are read on every frame. Pass stable (memoised) documents: a new object is a new
+ * document.
+ * @throws FormatError (while rendering) if a document cannot be drawn
+ */
+export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {}): UseShapeBlendResult {
+  const [el, setEl] = useState<Element | null>(null);
+  const ref = useCallback((e: Element | null) => setEl(e), []);
+  const current = useRef<Player | null>(null);
+  const live = useRef(options);
+  const fresh = useRef(false);
+  const { progress, path, intrinsic, loop, reducedMotion, scheduler, stroke, strokeWidth } = options;
+  const controlled = progress !== undefined && progress !== null;
+  const playing = options.playing !== false;
+  const prevPlaying = useRef(playing);
+
+  const vbKey = typeof options.viewBox === 'string' ? options.viewBox : options.viewBox?.join(' ');
+  const pad = stroke && stroke !== 'none' ? (strokeWidth ?? 1) / 2 : 0;
+  const viewBox = useMemo(() => parseViewBox(vbKey, () => viewBoxOf(data, pad)), [data, vbKey, pad]);
+  // Progress is read, not a dependency: later progress goes to the player, not to React's `d`.
+  const d = useMemo(() => staticFrame(data, progress ?? 0, { path, intrinsic }), [data, path, intrinsic]);
+  const first = (Array.isArray(data) ? data[0] : data) as { fillRule?: 'nonzero' | 'evenodd' } | undefined;
+  const fillRule = first?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero';
+
+  const canvas = isCanvas(el);
+  const [cw, ch] = canvasSize(viewBox, options.width, options.height);
+  const look: CanvasLook = { viewBox, width: cw, height: ch, fill: options.fill, stroke, strokeWidth, pixelRatio: options.pixelRatio };
+  const lookKey = canvas ? JSON.stringify(look) : '';
+
+  const player = useMemo<Player>(
+    () => ({
+      play: () => current.current?.play(),
+      pause: () => current.current?.pause(),
+      seek: (p: number) => current.current?.seek(clampProgress(p)),
+      reverse: () => current.current?.reverse(),
+      destroy: () => current.current?.destroy(),
+      get playing() {
+        return current.current?.playing ?? false;
+      },
+      get progress() {
+        return current.current?.progress ?? 0;
+      },
+    }),
+    [],
+  );
+
+  // Effects run in this order within a commit.
+  useIsoLayoutEffect(() => {
+    live.current = options;
+  });
+  useIsoLayoutEffect(() => {
+    if (!el) return;
+    const p = attachBlend(el, data, () => live.current, canvas ? look : undefined);
+    current.current = p;
+    fresh.current = true;
+    return () => {
+      p.destroy();
+      if (current.current === p) current.current = null;
+    };
+    // `look` is covered by lookKey.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [el, data, controlled, loop, path, intrinsic, reducedMotion, scheduler, lookKey]);
+  useIsoLayoutEffect(() => {
+    if (controlled && !fresh.current) current.current?.seek(clampProgress(progress));
+  }, [controlled, progress]);
+  useIsoLayoutEffect(() => {
+    const p = current.current;
+    if (p && !controlled && !fresh.current && prevPlaying.current !== playing) {
+      if (playing) p.play();
+      else p.pause();
+    }
+    prevPlaying.current = playing;
+  }, [controlled, playing]);
+  useIsoLayoutEffect(() => {
+    fresh.current = false;
+  });
+
+  return { ref, player, d, viewBox, fillRule };
+}
