@@ -1,0 +1,193 @@
+// Framework-neutral glue of the React and Vue components: the view box of a document, its static
+// frame, and a player attached to an SVG <path> or a <canvas>. No geometry beyond a bounding
+// box of control points. src/react/attach-blend.ts and src/vue/attach-blend.ts are the same file
+// (a test keeps them identical): each component may import only its framework and the player.
+
+import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from '../player/index.js';
+
+/** A view box: min-x, min-y, width, height, in the document's user units. */
+export type ViewBox = [number, number, number, number];
+
+/** One document, or several played as one timeline (A→B, B→C, …). */
+export type BlendData = BlendDocument | readonly BlendDocument[];
+
+/** The playback props shared by the components and the hook. */
+export interface PlayProps {
+  /** Show this timeline progress in [0, 1] (linear, no easing) instead of playing. */
+  progress?: number;
+  /** Play (default) or pause; ignored while `progress` is set. */
+  playing?: boolean;
+  /** Milliseconds for the whole timeline [1000]. */
+  duration?: number;
+  /** A named easing or a function [easeInOut]. */
+  easing?: keyof typeof easings | Easing;
+  /** Repeat forever (true) or this many times in all [false = once]. */
+  loop?: boolean | number;
+  /** Every other repetition runs backwards. */
+  alternate?: boolean;
+  /** Force one vertex path for every contour (default: each contour's own). */
+  path?: 'linear' | 'intrinsic';
+  /** The intrinsic vertex path (`intrinsic` from 'shapeblend/player/intrinsic'). */
+  intrinsic?: VertexPathFn;
+  /** Honour prefers-reduced-motion by showing the last frame [true]. */
+  reducedMotion?: boolean;
+  /** Called when the timeline ends (never while looping forever). */
+  onEnd?: () => void;
+  /** Called after each frame with the eased progress. */
+  onFrame?: (t: number) => void;
+  /** The clock (requestAnimationFrame by default), e.g. a fake one in tests. */
+  scheduler?: Scheduler;
+}
+
+/** How a canvas is drawn: the view box fitted (centred, aspect kept) into width × height CSS px. */
+export interface CanvasLook {
+  viewBox: ViewBox;
+  width: number;
+  height: number;
+  /** Fill colour; 'currentColor' (default) is the canvas's CSS colour; 'none' draws no fill. */
+  fill?: string;
+  stroke?: string;
+  strokeWidth?: number;
+  /** Device pixels per CSS pixel [devicePixelRatio]. */
+  pixelRatio?: number;
+}
+
+const docsOf = (data: BlendData): BlendDocument[] => ([] as BlendDocument[]).concat(data as BlendDocument[]);
+
+/** Finite progress clamped to [0, 1] (NaN and non-numbers count as 0). */
+export const clampProgress = (p: unknown): number => (typeof p === 'number' && p > 0 ? (p < 1 ? p : 1) : 0);
+
+/**
+ * The box of every control point at both ends of every contour (a B-spline lies in its control
+ * polygon's hull, and the linear vertex path keeps each frame's points in the hull of both ends'),
+ * grown by `pad` on every side. A degenerate extent becomes 1 unit wide.
+ */
+export function viewBoxOf(data: BlendData, pad = 0): ViewBox {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const doc of docsOf(data)) {
+    for (const c of doc.contours) {
+      for (const pts of [c.from.points, c.to.points]) {
+        for (let i = 0; i + 1 < pts.length; i += 2) {
+          const x = pts[i], y = pts[i + 1];
+          if (x < x0) x0 = x;
+          if (x > x1) x1 = x;
+          if (y < y0) y0 = y;
+          if (y > y1) y1 = y;
+        }
+      }
+    }
+  }
+  if (!(x1 >= x0 && y1 >= y0)) return [0, 0, 1, 1];
+  const w = x1 - x0 || 1, h = y1 - y0 || 1;
+  return [x0 - pad, y0 - pad, w + 2 * pad, h + 2 * pad];
+}
+
+/** A view box prop ("x y w h" or a 4-tuple) or, when absent or malformed, `fallback`. */
+export function parseViewBox(v: string | readonly number[] | undefined, fallback: () => ViewBox): ViewBox {
+  const a = typeof v === 'string' ? v.trim().split(/[\s,]+/).map(Number) : v ? [...v] : [];
+  return a.length === 4 && a.every(Number.isFinite) && a[2] > 0 && a[3] > 0 ? (a as ViewBox) : fallback();
+}
+
+/** CSS size of a canvas: the given sides, a missing one from the view box's aspect. */
+export function canvasSize(vb: ViewBox, width?: number, height?: number): [number, number] {
+  const w = width! > 0 ? width! : undefined, h = height! > 0 ? height! : undefined;
+  if (w && h) return [w, h];
+  if (w) return [w, (w * vb[3]) / vb[2]];
+  if (h) return [(h * vb[2]) / vb[3], h];
+  return [vb[2], vb[3]];
+}
+
+/**
+ * SVG path data of the timeline at progress p (linear): what a server renders and the first
+ * client render shows. Uses a throw-away player so that chains map exactly as when playing.
+ * @throws FormatError if a document cannot be drawn
+ */
+export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): string {
+  let d = '';
+  const player = createPlayer(docsOf(data), (s) => (d = s), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic });
+  const q = clampProgress(p);
+  if (q) player.seek(q);
+  player.destroy();
+  return d;
+}
+
+/**
+ * A 2-D context stand-in for the player: the player clears the whole canvas and fills with the
+ * document's fill rule; this clears in device pixels, draws in view-box units, and strokes too.
+ */
+function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRenderingContext2D {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('ShapeBlend: this canvas has no 2-D context');
+  const r = look.pixelRatio! > 0 ? look.pixelRatio! : globalThis.devicePixelRatio > 0 ? globalThis.devicePixelRatio : 1;
+  const [x, y, w, h] = look.viewBox;
+  const W = Math.max(1, Math.round(look.width * r)), H = Math.max(1, Math.round(look.height * r));
+  if (canvas.width !== W) canvas.width = W;
+  if (canvas.height !== H) canvas.height = H;
+  const s = Math.min(W / w, H / h);
+  const tx = (W - w * s) / 2 - x * s, ty = (H - h * s) / 2 - y * s;
+  const colour = (c: string | undefined) => (c === 'currentColor' ? globalThis.getComputedStyle?.(canvas).color || '#000' : c);
+  const fill = colour(look.fill ?? 'currentColor');
+  const stroke = colour(look.stroke);
+  const target = {
+    canvas,
+    clearRect() {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, canvas.width, canvas.height);
+      ctx.setTransform(s, 0, 0, s, tx, ty);
+    },
+    beginPath: () => ctx.beginPath(),
+    moveTo: (a: number, b: number) => ctx.moveTo(a, b),
+    bezierCurveTo: (a: number, b: number, c: number, d: number, e: number, f: number) => ctx.bezierCurveTo(a, b, c, d, e, f),
+    closePath: () => ctx.closePath(),
+    fill(rule: CanvasFillRule) {
+      if (fill && fill !== 'none') {
+        ctx.fillStyle = fill;
+        ctx.fill(rule);
+      }
+      if (stroke && stroke !== 'none') {
+        ctx.strokeStyle = stroke;
+        ctx.lineWidth = look.strokeWidth ?? 1;
+        ctx.stroke();
+      }
+    },
+  };
+  return target as unknown as CanvasRenderingContext2D;
+}
+
+/** A <canvas> (by duck type, so that it works across realms). */
+export const isCanvas = (el: Element | null | undefined): el is HTMLCanvasElement => Boolean(el && 'getContext' in el);
+
+const resolveEasing = (e: PlayProps['easing']): Easing => (typeof e === 'function' ? e : easings[e as keyof typeof easings] ?? easings.easeInOut);
+
+/**
+ * A player drawing `data` into `el`: an SVG element gets its `d` set, a canvas is drawn per
+ * `look`. `live()` returns the current props: duration, easing, alternate and the callbacks are
+ * read from it on every frame; the rest is fixed for this player (recreate it when they change).
+ * With `progress` set the player is paused, linear and shows that progress.
+ */
+export function attachBlend(el: Element, data: BlendData, live: () => PlayProps, look?: CanvasLook): Player {
+  const init = live();
+  const controlled = init.progress !== undefined && init.progress !== null;
+  const target = isCanvas(el) ? canvasTarget(el, look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 }) : (el as SVGPathElement);
+  const o: PlayerOptions = {
+    get duration() {
+      const d = live().duration;
+      return d! > 0 ? d : undefined;
+    },
+    easing: controlled ? 'linear' : (x) => resolveEasing(live().easing)(x),
+    loop: controlled ? false : init.loop,
+    get alternate() {
+      return !controlled && Boolean(live().alternate);
+    },
+    autoplay: !controlled && init.playing !== false,
+    reducedMotion: controlled ? false : init.reducedMotion,
+    path: init.path,
+    intrinsic: init.intrinsic,
+    onFrame: (t) => live().onFrame?.(t),
+    onEnd: () => live().onEnd?.(),
+    scheduler: init.scheduler,
+  };
+  const player = createPlayer(docsOf(data), target, o);
+  if (controlled) player.seek(clampProgress(init.progress));
+  return player;
+}

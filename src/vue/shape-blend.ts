@@ -1,0 +1,131 @@
+// ShapeBlend for Vue 3: a blend document drawn as an <svg><path> (default) or on a <canvas>.
+// A render function (defineComponent + h), so no SFC compiler is needed.
+
+import { computed, defineComponent, h, onBeforeUnmount, shallowRef, toRaw, watch, type PropType } from 'vue';
+import type { Player, Scheduler, VertexPathFn } from '../player/index.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from './attach-blend.js';
+
+/**
+ * `<ShapeBlend :data="doc" :progress="0.5" />`: the document at `progress` (0…1, linear) or,
+ * without it, playing (duration, easing, loop, alternate, playing; emits `end` and `frame`).
+ * The SVG's view box is the box of both ends' control points unless `view-box` is given; its
+ * <path> has `d` = pathAt(doc, progress) and the document's fill rule; fill defaults to
+ * currentColor. Other attributes (class, style, role, aria-*) fall through to the root element.
+ * A server render emits the static frame (progress ?? 0). The exposed `player` controls playback.
+ * Changing data, loop, path, intrinsic, reduced-motion or scheduler (and, for a canvas, its size,
+ * view box or paint) starts a new player; duration, easing and alternate are read every frame.
+ */
+export const ShapeBlend = defineComponent({
+  name: 'ShapeBlend',
+  props: {
+    /** The blend document, or several played as one timeline. */
+    data: { type: [Object, Array] as PropType<BlendData>, required: true },
+    progress: { type: Number, default: undefined },
+    playing: { type: Boolean, default: true },
+    duration: { type: Number, default: undefined },
+    easing: { type: [String, Function] as PropType<PlayProps['easing']>, default: undefined },
+    loop: { type: [Boolean, Number], default: false },
+    alternate: { type: Boolean, default: false },
+    path: { type: String as PropType<'linear' | 'intrinsic'>, default: undefined },
+    intrinsic: { type: Function as PropType<VertexPathFn>, default: undefined },
+    reducedMotion: { type: Boolean, default: true },
+    scheduler: { type: Object as PropType<Scheduler>, default: undefined },
+    renderer: { type: String as PropType<'svg' | 'canvas'>, default: 'svg' },
+    viewBox: { type: [String, Array] as PropType<string | readonly number[]>, default: undefined },
+    width: { type: Number, default: undefined },
+    height: { type: Number, default: undefined },
+    fill: { type: String, default: 'currentColor' },
+    stroke: { type: String, default: undefined },
+    strokeWidth: { type: Number, default: undefined },
+    pixelRatio: { type: Number, default: undefined },
+  },
+  emits: {
+    end: () => true,
+    frame: (t: number) => typeof t === 'number',
+  },
+  setup(props, { emit, expose }) {
+    const el = shallowRef<Element | null>(null);
+    let current: Player | null = null;
+    // Documents unwrapped: a reactive proxy would make every frame's reads slow and tracked.
+    const docs = (): BlendData => {
+      const d = toRaw(props.data) as BlendData;
+      return Array.isArray(d) ? d.map((x) => toRaw(x)) : d;
+    };
+    const live: PlayProps = {
+      get progress() { return props.progress; },
+      get playing() { return props.playing; },
+      get duration() { return props.duration; },
+      get easing() { return props.easing as PlayProps['easing']; },
+      get loop() { return props.loop; },
+      get alternate() { return props.alternate; },
+      get path() { return props.path; },
+      get intrinsic() { return props.intrinsic; },
+      get reducedMotion() { return props.reducedMotion; },
+      get scheduler() { return props.scheduler; },
+      onEnd: () => emit('end'),
+      onFrame: (t: number) => emit('frame', t),
+    };
+    const controlled = computed(() => props.progress !== undefined && props.progress !== null);
+    const frame = () => staticFrame(docs(), props.progress ?? 0, { path: props.path, intrinsic: props.intrinsic });
+    // Progress is read, not watched: later progress goes to the player, not to the vnode's `d`.
+    const d = shallowRef(frame());
+    watch([() => props.data, () => props.path, () => props.intrinsic], () => (d.value = frame()));
+    const viewBox = computed(() => {
+      const pad = props.stroke && props.stroke !== 'none' ? (props.strokeWidth ?? 1) / 2 : 0;
+      return parseViewBox(props.viewBox, () => viewBoxOf(docs(), pad));
+    });
+    const look = computed((): CanvasLook | undefined => {
+      if (!isCanvas(el.value)) return undefined;
+      const [width, height] = canvasSize(viewBox.value, props.width, props.height);
+      return { viewBox: viewBox.value, width, height, fill: props.fill, stroke: props.stroke, strokeWidth: props.strokeWidth, pixelRatio: props.pixelRatio };
+    });
+    const lookKey = computed(() => (look.value ? JSON.stringify(look.value) : ''));
+
+    const create = () => {
+      current?.destroy();
+      current = el.value ? attachBlend(el.value, docs(), () => live, look.value) : null;
+    };
+    const recreateOn = [el, () => props.data, controlled, () => props.loop, () => props.path, () => props.intrinsic, () => props.reducedMotion, () => props.scheduler, lookKey];
+    watch(recreateOn, create, { flush: 'post' });
+    watch(() => props.progress, (p) => controlled.value && current?.seek(clampProgress(p)), { flush: 'post' });
+    watch(() => props.playing, (p) => {
+      if (!current || controlled.value) return;
+      if (p) current.play();
+      else current.pause();
+    }, { flush: 'post' });
+    onBeforeUnmount(() => {
+      current?.destroy();
+      current = null;
+    });
+
+    const player: Player = {
+      play: () => current?.play(),
+      pause: () => current?.pause(),
+      seek: (p: number) => current?.seek(clampProgress(p)),
+      reverse: () => current?.reverse(),
+      destroy: () => current?.destroy(),
+      get playing() { return current?.playing ?? false; },
+      get progress() { return current?.progress ?? 0; },
+    };
+    expose({ player });
+
+    return () => {
+      const vb = viewBox.value;
+      if (props.renderer === 'canvas') {
+        const [w, hh] = canvasSize(vb, props.width, props.height);
+        return h('canvas', { ref: el, width: Math.round(w), height: Math.round(hh), style: { width: `${w}px`, height: `${hh}px` } });
+      }
+      const first = (Array.isArray(props.data) ? props.data[0] : props.data) as { fillRule?: string } | undefined;
+      return h('svg', { viewBox: vb.join(' '), width: props.width, height: props.height }, [
+        h('path', {
+          ref: el,
+          d: d.value,
+          fill: props.fill,
+          'fill-rule': first?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero',
+          stroke: props.stroke,
+          'stroke-width': props.stroke ? props.strokeWidth : undefined,
+        }),
+      ]);
+    };
+  },
+});

@@ -1,0 +1,273 @@
+// @vitest-environment happy-dom
+// Vue ShapeBlend wiring: props reach the player (progress, playing, data, timing), unmount and
+// data changes destroy it, server rendering emits the static frame, the canvas renderer draws.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { mount } from '@vue/test-utils';
+import { createSSRApp, defineComponent, h, nextTick, reactive, ref } from 'vue';
+import { renderToString } from 'vue/server-renderer';
+import { afterEach, describe, expect, test, vi } from 'vitest';
+import { easings, pathAt, type Player } from '../../src/player/index.js';
+import { intrinsic } from '../../src/player/intrinsic.js';
+import { ShapeBlend } from '../../src/vue/index.js';
+import { clock, load, mockCanvas } from '../react/helpers.js';
+
+const doc = load('glyph-B-to-D.json');
+const other = load('glyph-o.json');
+const ring = load('square-to-circle.json');
+const wave = load('open-wave.json');
+
+function box(d: typeof doc): number[] {
+  const xs: number[] = [], ys: number[] = [];
+  for (const c of d.contours) for (const p of [c.from.points, c.to.points]) p.forEach((v, i) => (i % 2 ? ys : xs).push(v));
+  const x0 = Math.min(...xs), y0 = Math.min(...ys);
+  return [x0, y0, Math.max(...xs) - x0, Math.max(...ys) - y0];
+}
+
+const mounted: Array<{ unmount(): void }> = [];
+function mountSB(props: Record<string, unknown>, attrs: Record<string, unknown> = {}) {
+  const w = mount(ShapeBlend, { props: props as never, attrs, attachTo: document.body });
+  mounted.push(w);
+  return w;
+}
+afterEach(() => {
+  for (const w of mounted.splice(0)) {
+    try {
+      w.unmount();
+    } catch {
+      // already unmounted by the test
+    }
+  }
+  vi.restoreAllMocks();
+});
+
+const dOf = (w: ReturnType<typeof mountSB>) => w.find('path').attributes('d');
+
+test('src/vue/attach-blend.ts is src/react/attach-blend.ts (one file, kept in both layers)', () => {
+  const r = readFileSync(resolve(import.meta.dirname, '../../src/react/attach-blend.ts'), 'utf8');
+  const v = readFileSync(resolve(import.meta.dirname, '../../src/vue/attach-blend.ts'), 'utf8');
+  expect(v).toBe(r);
+});
+
+describe('ShapeBlend (Vue) with progress', () => {
+  test('renders an <svg> whose <path d> is pathAt(doc, progress), with the fill rule and the control-point box', async () => {
+    const w = mountSB({ data: doc, progress: 0.5 });
+    await nextTick();
+    expect(w.element.tagName.toLowerCase()).toBe('svg');
+    expect(dOf(w)).toBe(pathAt(doc, 0.5));
+    expect(w.find('path').attributes('fill-rule')).toBe(doc.fillRule);
+    expect(w.find('path').attributes('fill')).toBe('currentColor');
+    expect(w.attributes('viewBox')!.split(' ').map(Number)).toEqual(box(doc));
+  });
+
+  test('changing progress updates d (linear, no easing), clamped', async () => {
+    const w = mountSB({ data: doc, progress: 0.2, easing: 'easeIn' });
+    await nextTick();
+    for (const p of [0.37, 0.9, 1, 0]) {
+      await w.setProps({ progress: p });
+      expect(dOf(w)).toBe(pathAt(doc, p));
+    }
+    await w.setProps({ progress: 3 });
+    expect(dOf(w)).toBe(pathAt(doc, 1));
+  });
+
+  test('view-box prop wins; fill, stroke, class, style, role and aria-* pass through', async () => {
+    const w = mountSB({ data: doc, progress: 0.5, viewBox: '0 0 10 20', fill: '#123456', stroke: 'blue', strokeWidth: 2, width: 120 }, { class: 'morph', style: 'color: red', role: 'img', 'aria-label': 'B into D' });
+    await nextTick();
+    expect(w.attributes('viewBox')).toBe('0 0 10 20');
+    expect(w.attributes('class')).toBe('morph');
+    expect(w.attributes('style')).toContain('color: red');
+    expect(w.attributes('role')).toBe('img');
+    expect(w.attributes('aria-label')).toBe('B into D');
+    expect(w.attributes('width')).toBe('120');
+    expect(w.find('path').attributes('fill')).toBe('#123456');
+    expect(w.find('path').attributes('stroke')).toBe('blue');
+    expect(w.find('path').attributes('stroke-width')).toBe('2');
+  });
+
+  test('path and intrinsic reach the player', async () => {
+    const w = mountSB({ data: wave, progress: 0.4, intrinsic });
+    await nextTick();
+    expect(dOf(w)).toBe(pathAt(wave, 0.4, { intrinsic }));
+    await w.setProps({ path: 'linear' });
+    await nextTick();
+    expect(dOf(w)).toBe(pathAt(wave, 0.4, { path: 'linear' }));
+  });
+
+  test('a reactive (deeply proxied) document is drawn from its raw object', async () => {
+    const state = reactive({ doc: JSON.parse(JSON.stringify(doc)) as typeof doc });
+    const Parent = defineComponent({ setup: () => () => h(ShapeBlend, { data: state.doc, progress: 0.3 }) });
+    const w = mount(Parent, { attachTo: document.body });
+    mounted.push(w);
+    await nextTick();
+    expect(w.find('path').attributes('d')).toBe(pathAt(doc, 0.3));
+  });
+});
+
+describe('ShapeBlend (Vue) playing', () => {
+  test('plays via the scheduler with duration and easing; emits end once', async () => {
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 400, easing: 'easeOut', scheduler: c.sch });
+    await nextTick();
+    expect(dOf(w)).toBe(pathAt(doc, 0));
+    expect(c.pending.size).toBe(1);
+    c.advance(100);
+    expect(dOf(w)).toBe(pathAt(doc, easings.easeOut(0.25)));
+    c.advance(400);
+    expect(dOf(w)).toBe(pathAt(doc, 1));
+    expect(w.emitted('end')).toHaveLength(1);
+    expect(w.emitted('frame')!.length).toBeGreaterThan(1);
+  });
+
+  test('playing=false pauses; playing=true resumes where it was', async () => {
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 1000, easing: 'linear', scheduler: c.sch });
+    await nextTick();
+    c.advance(300);
+    await w.setProps({ playing: false });
+    expect(c.pending.size).toBe(0);
+    c.advance(500);
+    expect(dOf(w)).toBe(pathAt(doc, 0.3));
+    await w.setProps({ playing: true });
+    c.advance(200);
+    expect(dOf(w)).toBe(pathAt(doc, 0.5));
+  });
+
+  test('playing=false from the start requests nothing', async () => {
+    const c = clock();
+    mountSB({ data: doc, playing: false, scheduler: c.sch });
+    await nextTick();
+    expect(c.stats.requests).toBe(0);
+  });
+
+  test('a new duration changes the speed without restarting', async () => {
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 1000, easing: 'linear', scheduler: c.sch });
+    await nextTick();
+    c.advance(250);
+    await w.setProps({ duration: 500 });
+    c.advance(100);
+    expect(dOf(w)).toBe(pathAt(doc, 0.45));
+  });
+
+  test('new data destroys the old player and starts a new one', async () => {
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 1000, easing: 'linear', scheduler: c.sch });
+    await nextTick();
+    c.advance(500);
+    await w.setProps({ data: other });
+    expect(c.pending.size).toBe(1);
+    expect(dOf(w)).toBe(pathAt(other, 0));
+    c.advance(250);
+    expect(dOf(w)).toBe(pathAt(other, 0.25));
+  });
+
+  test('unmount destroys the player: nothing pending, no further frames', async () => {
+    const c = clock();
+    const onFrame = vi.fn();
+    const w = mountSB({ data: doc, scheduler: c.sch, onFrame });
+    await nextTick();
+    c.advance(100);
+    const n = onFrame.mock.calls.length;
+    expect(n).toBeGreaterThan(1);
+    w.unmount();
+    expect(c.pending.size).toBe(0);
+    c.advance(100);
+    expect(onFrame.mock.calls.length).toBe(n);
+  });
+
+  test('the exposed player seeks, pauses and reports progress', async () => {
+    const c = clock();
+    const sb = ref<{ player: Player } | null>(null);
+    const Parent = defineComponent({ setup: () => () => h(ShapeBlend, { ref: sb, data: doc, duration: 1000, easing: 'linear', scheduler: c.sch }) });
+    const w = mount(Parent, { attachTo: document.body });
+    mounted.push(w);
+    await nextTick();
+    c.advance(200);
+    expect(sb.value!.player.progress).toBeCloseTo(0.2, 12);
+    sb.value!.player.pause();
+    expect(sb.value!.player.playing).toBe(false);
+    sb.value!.player.seek(0.6);
+    expect(w.find('path').attributes('d')).toBe(pathAt(doc, 0.6));
+  });
+});
+
+describe('ShapeBlend (Vue) renderer="canvas"', () => {
+  test('draws on a <canvas> sized by width/height and the pixel ratio, with the fill rule', async () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      const ring2 = { ...ring, fillRule: 'evenodd' as const };
+      const w = mountSB({ data: ring2, renderer: 'canvas', progress: 0.5, width: 200, height: 100, pixelRatio: 2, fill: '#f00' }, { role: 'img', 'aria-label': 'ring' });
+      await nextTick();
+      const canvas = w.element as HTMLCanvasElement;
+      expect(canvas.tagName.toLowerCase()).toBe('canvas');
+      expect(canvas.width).toBe(400);
+      expect(canvas.height).toBe(200);
+      expect(canvas.style.width).toBe('200px');
+      expect(canvas.getAttribute('aria-label')).toBe('ring');
+      const { calls } = m.made.at(-1)!;
+      const frame = calls.slice(calls.map((x) => x[0]).lastIndexOf('clearRect'));
+      const [vx, vy, vw, vh] = box(ring2);
+      const s = Math.min(400 / vw, 200 / vh);
+      expect(frame.find((x) => x[0] === 'setTransform')!.slice(1)).toEqual([s, 0, 0, s, (400 - vw * s) / 2 - vx * s, (200 - vh * s) / 2 - vy * s]);
+      expect(frame.filter((x) => x[0] === 'bezierCurveTo').length).toBeGreaterThan(0);
+      expect(frame).toContainEqual(['fill', 'evenodd']);
+      expect(frame).toContainEqual(['set fillStyle', '#f00']);
+      const fills = calls.filter((x) => x[0] === 'fill').length;
+      await w.setProps({ progress: 0.7 });
+      expect(calls.filter((x) => x[0] === 'fill').length).toBe(fills + 1);
+    } finally {
+      m.restore();
+    }
+  });
+
+  test('switching renderer moves the player to the new element', async () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      const c = clock();
+      const w = mountSB({ data: doc, scheduler: c.sch });
+      await nextTick();
+      await w.setProps({ renderer: 'canvas' });
+      await nextTick();
+      expect(w.element.tagName.toLowerCase()).toBe('canvas');
+      expect(c.pending.size).toBe(1);
+      c.advance(100);
+      expect(m.made.at(-1)!.calls.some((x) => x[0] === 'bezierCurveTo')).toBe(true);
+    } finally {
+      m.restore();
+    }
+  });
+});
+
+describe('server rendering (Vue)', () => {
+  test('renderToString emits the static frame and schedules nothing', async () => {
+    const c = clock();
+    const html = await renderToString(createSSRApp({ render: () => h(ShapeBlend, { data: doc, progress: 0.37, role: 'img', 'aria-label': 'B to D', scheduler: c.sch }) }));
+    expect(html).toContain(`d="${pathAt(doc, 0.37)}"`);
+    expect(html).toContain('fill-rule="nonzero"');
+    expect(html).toContain('role="img"');
+    const playing = await renderToString(createSSRApp({ render: () => h(ShapeBlend, { data: doc, scheduler: c.sch }) }));
+    expect(playing).toContain(`d="${pathAt(doc, 0)}"`);
+    expect(c.stats.requests).toBe(0);
+  });
+
+  test('hydrating the server markup warns of no mismatch and then plays', async () => {
+    const c = clock();
+    const app = () => createSSRApp({ render: () => h(ShapeBlend, { data: doc, duration: 1000, easing: 'linear', scheduler: c.sch }) });
+    const host = document.createElement('div');
+    host.innerHTML = await renderToString(app());
+    document.body.appendChild(host);
+    const warn = vi.spyOn(console, 'warn');
+    const errors = vi.spyOn(console, 'error');
+    const a = app();
+    a.mount(host);
+    await nextTick();
+    expect(warn).not.toHaveBeenCalled();
+    expect(errors).not.toHaveBeenCalled();
+    c.advance(500);
+    expect(host.querySelector('path')!.getAttribute('d')).toBe(pathAt(doc, 0.5));
+    a.unmount();
+    expect(c.pending.size).toBe(0);
+    host.remove();
+  });
+});
