@@ -64,7 +64,7 @@ export const runBatch: Command = async (argv, ctx) => {
   process.stdout.write(`batch: ${total} ${total === 1 ? 'entry' : 'entries'}: ${written} written, ${skipped} up to date, ${failures.length} failed (${secs} s)\n`);
   if (failures.length > 0) {
     failures.sort((a, b) => a.index - b.index);
-    process.stderr.write(`failed:\n${failures.map((f) => `  ${f.text}`).join('\n')}\n`);
+    process.stderr.write(`failed:\n${failures.map((f) => `  ${f.text.split('\n')[0]}`).join('\n')}\n`);
     return failures.some((f) => f.exitCode === 3) ? 3 : 2;
   }
   return 0;

@@ -1,0 +1,122 @@
+// A contact sheet of a blend: frames side by side as one SVG document, optionally with a panel
+// showing the correspondence (both ends and lines joining corresponding knots).
+// Reference: W3C SVG 1.1 (Second Edition), 2011, §8 (paths), §7 (transform), §10 (text).
+
+import { evaluateAt } from '../../bspline/evaluate-at.js';
+import type { BlendDocumentV1, SplineV1 } from '../../format/types.js';
+import { intrinsic } from '../../player/intrinsic.js';
+import { pathAt } from '../../player/path-at.js';
+import { parsePath } from '../../svg/parse-path.js';
+
+/** Options of {@link contactSheet}. */
+export interface ContactSheetOptions {
+  /** Number of frames, t = k/(frames − 1). */
+  readonly frames: number;
+  /** Add the correspondence panel first. */
+  readonly lines: boolean;
+  /** Side of one square panel, in sheet units. */
+  readonly size: number;
+  /** Panels per row (all in one row when undefined). */
+  readonly columns?: number;
+  readonly fill: string;
+  /** Background colour, or 'none'. */
+  readonly background: string;
+  /** A title for the sheet's <title>. */
+  readonly title: string;
+}
+
+const LABEL = 22; // height of the label strip under each panel
+const MARGIN = 0.08; // of the panel size, around the drawing
+
+/**
+ * Draws the sheet. Frames come from the player's `pathAt` (each contour's own vertex path,
+ * intrinsic ones included), all panels at one scale so sizes compare, fitted to the union of the
+ * frames' control-point boxes.
+ * @returns the SVG document (a new string)
+ */
+export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): string {
+  const times = Array.from({ length: o.frames }, (_, k) => k / (o.frames - 1));
+  const paths = times.map((t) => pathAt(doc, t, { intrinsic }));
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const d of paths) {
+    for (const c of parsePath(d)) {
+      for (let k = 0; k < c.points.length; k += 2) {
+        minX = Math.min(minX, c.points[k]); maxX = Math.max(maxX, c.points[k]);
+        minY = Math.min(minY, c.points[k + 1]); maxY = Math.max(maxY, c.points[k + 1]);
+      }
+    }
+  }
+  if (!Number.isFinite(minX)) { minX = minY = 0; maxX = maxY = 1; }
+  const w = maxX - minX || 1, h = maxY - minY || 1;
+  const inner = o.size * (1 - 2 * MARGIN);
+  const scale = inner / Math.max(w, h);
+  const panels = o.frames + (o.lines ? 1 : 0);
+  const columns = Math.min(o.columns ?? panels, panels);
+  const rows = Math.ceil(panels / columns);
+  const sheetW = columns * o.size;
+  const sheetH = rows * (o.size + LABEL);
+  const n = (x: number) => String(Number(x.toFixed(4)));
+  // Centre the drawing in its panel.
+  const offX = (o.size - w * scale) / 2 - minX * scale;
+  const offY = (o.size - h * scale) / 2 - minY * scale;
+  const stroke = 1.25 / scale; // about 1.25 sheet units, whatever the shapes' size
+
+  const out: string[] = [];
+  out.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${n(sheetW)}" height="${n(sheetH)}" viewBox="0 0 ${n(sheetW)} ${n(sheetH)}">`);
+  out.push(`<title>${escapeXml(o.title)}</title>`);
+  if (o.background !== 'none') out.push(`<rect width="100%" height="100%" fill="${escapeXml(o.background)}"/>`);
+  const panel = (i: number, label: string, body: string) => {
+    const px = (i % columns) * o.size, py = Math.floor(i / columns) * (o.size + LABEL);
+    out.push(`<g transform="translate(${n(px)} ${n(py)})">`);
+    out.push(`<rect x="0.5" y="0.5" width="${n(o.size - 1)}" height="${n(o.size - 1)}" fill="none" stroke="#e5e7eb"/>`);
+    out.push(`<g transform="translate(${n(offX)} ${n(offY)}) scale(${n(scale)})">${body}</g>`);
+    out.push(`<text x="${n(o.size / 2)}" y="${n(o.size + LABEL * 0.7)}" text-anchor="middle" font-family="sans-serif" font-size="13" fill="#374151">${escapeXml(label)}</text>`);
+    out.push('</g>');
+  };
+  let i = 0;
+  if (o.lines) panel(i++, 'correspondence', correspondence(doc, paths[0], paths[paths.length - 1], stroke));
+  times.forEach((t, k) => {
+    panel(i++, `t = ${Number(t.toFixed(3))}`, `<path d="${paths[k]}" fill="${escapeXml(o.fill)}" fill-rule="${doc.fillRule}"/>`);
+  });
+  out.push('</svg>');
+  return `${out.join('\n')}\n`;
+}
+
+/** Both ends outlined, and a line from each knot of the first end to its partner on the second. */
+function correspondence(doc: BlendDocumentV1, from: string, to: string, stroke: number): string {
+  const s = (x: number) => String(Number(x.toPrecision(7)));
+  const parts: string[] = [];
+  parts.push(`<path d="${from}" fill="none" stroke="#2563eb" stroke-width="${s(stroke)}"/>`);
+  parts.push(`<path d="${to}" fill="none" stroke="#ea580c" stroke-width="${s(stroke)}"/>`);
+  let lines = '';
+  let dots = '';
+  for (const c of doc.contours) {
+    for (const [a, b] of knotPairs(c.from, c.to, c.closed)) {
+      lines += `M${s(a[0])} ${s(a[1])}L${s(b[0])} ${s(b[1])}`;
+      dots += `M${s(a[0])} ${s(a[1])}h0M${s(b[0])} ${s(b[1])}h0`;
+    }
+  }
+  parts.push(`<path d="${lines}" fill="none" stroke="#6b7280" stroke-width="${s(stroke * 0.6)}"/>`);
+  parts.push(`<path d="${dots}" fill="none" stroke="#111827" stroke-width="${s(stroke * 2.4)}" stroke-linecap="round"/>`);
+  return parts.join('');
+}
+
+/**
+ * Corresponding points: the i-th knot of one end is paired with the i-th of the other (the
+ * document's equalised structure); one point per distinct knot of the domain, the closing one of
+ * a closed contour left out.
+ */
+function knotPairs(a: SplineV1, b: SplineV1, closed: boolean): Array<[[number, number], [number, number]]> {
+  const n = a.points.length / 2;
+  const out: Array<[[number, number], [number, number]]> = [];
+  const last = closed ? n - 1 : n;
+  for (let i = 3; i <= last; i++) {
+    if (i > 3 && a.knots[i] === a.knots[i - 1] && b.knots[i] === b.knots[i - 1]) continue;
+    out.push([evaluateAt(a, a.knots[i]), evaluateAt(b, b.knots[i])]);
+  }
+  return out;
+}
+
+function escapeXml(s: string): string {
+  return s.replace(/[<>&"']/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;', "'": '&apos;' })[c]!);
+}
