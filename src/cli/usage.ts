@@ -74,6 +74,8 @@ Progress: a bar on a terminal (stderr), else one line per entry; a summary at th
 
   -j, --jobs N        worker threads [default: the number of CPUs, at most the entries]
   -f, --force         rebuild every output
+  --progress MODE     auto (a bar when stderr is a terminal, else lines), bar or lines
+                      [default: auto]
 ${COMMON}
 
 Exit code: 0 if every entry was written or up to date; 2 if any entry failed on its input (or

@@ -122,6 +122,15 @@ describe('shapeblend blend FROM TO', () => {
     expect(parsePath(inDefs.stdout).length).toBe(1);
   });
 
+  test('a nested <svg> viewport maps its viewBox; <style>, <use> and <text> are reported, hidden and unfilled shapes skipped', () => {
+    const r = cli(['outline', 'nested-svg.svg']);
+    expect(r.status).toBe(0);
+    expect(r.stdout.trim()).toBe(contoursToPathData(parsePath('M50 0H100V50H50Z')));
+    expect(r.stderr).toMatch(/warning: nested-svg\.svg:2:3: <style> \(element 2\): CSS in <style> is not applied/);
+    expect(r.stderr).toMatch(/warning: nested-svg\.svg:5:3: <use> \(element 5\): <use> is not supported and was skipped/);
+    expect(r.stderr).toMatch(/warning: nested-svg\.svg:6:3: <text> \(element 6\): <text> is not supported/);
+  });
+
   test('a font glyph is the fixture\'s glyph: font.woff:G, U+0047, Tinos and Courier Prime', () => {
     const tinos = JSON.parse(readFileSync(join(fixtures, '../glyphs/tinos.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
     const courier = JSON.parse(readFileSync(join(fixtures, '../glyphs/courier-prime.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
@@ -204,6 +213,11 @@ describe('shapeblend blend FROM TO', () => {
     expect(r.status).toBe(0);
     expect(r.stderr).toMatch(/warning: overlap\.svg:4:3: <circle id="spot"> \(element 3\): a contour lies inside <rect> \(element 2\)/);
     expect(cli(['blend', 'overlap.svg', 'square.svg', '--quiet']).stderr).toBe('');
+    // One nonzero path whose inner square winds like the outer one: painted, not a hole.
+    const same = cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2H8V8H2Z', '--to-d', 'M0 0H10V10H0Z']);
+    expect(same.stderr).toMatch(/warning: --from-d: contour 1 winds the same way as contour 0 around it/);
+    expect(cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2H8V8H2Z', '--to-d', 'M0 0H10V10H0Z', '--fill-rule', 'evenodd']).stderr).toBe('');
+    expect(cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2V8H8V2Z', '--to-d', 'M0 0H10V10H0Z']).stderr).toBe('');
     expect(existsSync(join(fixtures, 'out'))).toBe(false);
   });
 });

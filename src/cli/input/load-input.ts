@@ -107,7 +107,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, files: [], warnings: [] };
+      return { label: spec.label, shape, viewBox: null, files: [], warnings: spec.fillRule === 'nonzero' ? windingWarnings(shape, spec.label) : [] };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -123,7 +123,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: [] };
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: windingWarnings(shape, shown) };
     }
     case 'svg':
     case 'svg-stdin': {
@@ -162,6 +162,17 @@ function holeWarnings(shape: Shape, sources: readonly SvgContour[], file: string
     } else if (own.fillRule === 'nonzero' && Math.sign(c.area) === Math.sign(p.area)) {
       out.push(`${at}: contour ${subpathIndex(sources, i)} winds the same way as the contour around it, so with fill-rule nonzero the SVG paints it, but the blend makes it a hole (reverse it, or use fill-rule="evenodd" if a hole is meant)`);
     }
+  });
+  return out;
+}
+
+/** For one nonzero-filled path: odd-depth contours winding like their parent (painted, not holes). */
+function windingWarnings(shape: Shape, label: string): string[] {
+  const out: string[] = [];
+  shape.contours.forEach((c, i) => {
+    if (c.depth % 2 === 0 || c.parent < 0) return;
+    if (Math.sign(c.area) !== Math.sign(shape.contours[c.parent].area)) return;
+    out.push(`${label}: contour ${i} winds the same way as contour ${c.parent} around it, so with fill-rule nonzero it is painted, but the blend makes it a hole (reverse it, or use --fill-rule evenodd if a hole is meant)`);
   });
   return out;
 }
