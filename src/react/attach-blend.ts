@@ -157,6 +157,21 @@ function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRender
 /** A <canvas> (by duck type, so that it works across realms). */
 export const isCanvas = (el: Element | null | undefined): el is HTMLCanvasElement => Boolean(el && 'getContext' in el);
 
+/**
+ * requestAnimationFrame and performance.now, except that a frame's time is always after the
+ * previous reading: a frame stamped before play()'s clock reading (Chromium stamps a frame with its
+ * start, which can precede a task that ran just before it) would leave a player at position 0 and
+ * make it stop as if it had ended.
+ */
+function frameClock(): Scheduler {
+  let last = -Infinity;
+  return {
+    request: (cb) => requestAnimationFrame((t) => cb((last = t > last ? t : last + 1e-3))),
+    cancel: (id) => cancelAnimationFrame(id),
+    now: () => (last = Math.max(last, performance.now())),
+  };
+}
+
 const resolveEasing = (e: PlayProps['easing']): Easing => (typeof e === 'function' ? e : easings[e as keyof typeof easings] ?? easings.easeInOut);
 
 /**
@@ -185,7 +200,7 @@ export function attachBlend(el: Element, data: BlendData, live: () => PlayProps,
     intrinsic: init.intrinsic,
     onFrame: (t) => live().onFrame?.(t),
     onEnd: () => live().onEnd?.(),
-    scheduler: init.scheduler,
+    scheduler: init.scheduler ?? frameClock(),
   };
   const player = createPlayer(docsOf(data), target, o);
   if (controlled) player.seek(clampProgress(init.progress));

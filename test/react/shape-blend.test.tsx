@@ -230,6 +230,22 @@ describe('<ShapeBlend> playing', () => {
   });
 });
 
+describe('<ShapeBlend> on the real frame clock', () => {
+  test('a first frame stamped before play() does not stop a looping player (Chromium stamps frames with their start)', () => {
+    const frames: Array<(t: number) => void> = [];
+    vi.spyOn(window, 'requestAnimationFrame').mockImplementation((cb) => frames.push(cb));
+    vi.spyOn(window, 'cancelAnimationFrame').mockImplementation(() => {});
+    vi.spyOn(performance, 'now').mockReturnValue(1000);
+    const onEnd = vi.fn();
+    const { container } = render(<ShapeBlend data={doc} duration={1000} easing="linear" loop onEnd={onEnd} />);
+    act(() => frames.shift()!(995));
+    expect(onEnd).not.toHaveBeenCalled();
+    expect(frames.length).toBe(1);
+    act(() => frames.shift()!(1250));
+    expect(dOf(container)).toBe(pathAt(doc, 0.25));
+  });
+});
+
 describe('useShapeBlend', () => {
   test('exposes the player: seek, pause, play, reverse, playing, progress', () => {
     const c = clock();

@@ -1,0 +1,223 @@
+// End to end in headless Chromium: a Vite-built page renders every golden document at a fixed
+// progress with the React and Vue components (svg and canvas). The <path d> of both must equal
+// pathAt computed here in Node, the canvases must not be blank and must cover the same pixels as
+// the SVG, and nothing may log an error. Screenshots go to /tmp/shapeblend-e2e/.
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { tmpdir } from 'node:os';
+import { extname, join, resolve } from 'node:path';
+import { chromium, type BrowserContext, type Page } from 'playwright-core';
+import { build } from 'vite';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { BlendDocumentV1 } from '../../src/format/types.js';
+import { pathAt } from '../../src/player/index.js';
+import { intrinsic } from '../../src/player/intrinsic.js';
+
+const CHROMIUM = '/usr/bin/chromium';
+const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const SHOTS = '/tmp/shapeblend-e2e';
+const P = 0.37;
+const pageDir = resolve(import.meta.dirname, '../e2e-page');
+const fixtures = resolve(import.meta.dirname, '../fixtures/format/v1');
+const NAMES = ['glyph-B-to-D', 'glyph-o', 'icon-lock', 'open-wave', 'square-to-circle'];
+const KINDS = ['react-svg', 'vue-svg', 'react-canvas', 'vue-canvas'] as const;
+const docs = Object.fromEntries(NAMES.map((n) => [n, JSON.parse(readFileSync(join(fixtures, `${n}.json`), 'utf8')) as BlendDocumentV1]));
+
+const timings: Record<string, number> = {};
+const errors: string[] = [];
+let server: Server | undefined;
+let context: BrowserContext | undefined;
+let page: Page;
+const temps: string[] = [];
+
+const MIME: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.svg': 'image/svg+xml' };
+
+async function since<T>(name: string, f: () => Promise<T>): Promise<T> {
+  const t = performance.now();
+  try {
+    return await f();
+  } finally {
+    timings[name] = Math.round(performance.now() - t);
+  }
+}
+
+/** Set when the build, the server or the browser could not start: every test then fails with it. */
+let setupError: unknown;
+function need(): void {
+  if (setupError) throw setupError;
+}
+
+beforeAll(async () => {
+  try {
+    await setUp();
+  } catch (e) {
+    setupError = e;
+  }
+}, 90_000);
+
+async function setUp(): Promise<void> {
+  if (!existsSync(CHROMIUM)) throw new Error(`end-to-end tests need Chromium at ${CHROMIUM} (apt-get install -y chromium); it is missing`);
+  mkdirSync(SHOTS, { recursive: true });
+  const outDir = mkdtempSync(join(tmpdir(), 'shapeblend-e2e-build-'));
+  const profile = mkdtempSync(join(tmpdir(), 'shapeblend-e2e-profile-'));
+  temps.push(outDir, profile);
+  await since('vite build', () =>
+    build({
+      root: pageDir,
+      configFile: false,
+      logLevel: 'warn',
+      base: './',
+      mode: 'production',
+      oxc: { jsx: { runtime: 'automatic', development: false } },
+      define: {
+        'process.env.NODE_ENV': '"production"',
+        __VUE_OPTIONS_API__: 'false',
+        __VUE_PROD_DEVTOOLS__: 'false',
+        __VUE_PROD_HYDRATION_MISMATCH_DETAILS__: 'false',
+      },
+      build: { outDir, emptyOutDir: true, reportCompressedSize: false },
+    }),
+  );
+  server = createServer((req, res) => {
+    const url = new URL(req.url ?? '/', 'http://x');
+    const file = join(outDir, url.pathname === '/' ? 'index.html' : decodeURIComponent(url.pathname));
+    if (!file.startsWith(outDir) || !existsSync(file)) {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+  });
+  await new Promise<void>((ok) => server!.listen(0, '127.0.0.1', ok));
+  const { port } = server.address() as AddressInfo;
+  context = await since('chromium launch', () =>
+    chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: ARGS, deviceScaleFactor: 2, viewport: { width: 900, height: 1100 } }),
+  );
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  await since('page load', async () => {
+    await page.goto(`http://127.0.0.1:${port}/?p=${P}`);
+    await page.waitForFunction(() => window.__ready === true, undefined, { timeout: 15_000 }).catch((e: Error) => {
+      throw new Error(`the page did not get ready: ${e.message}; errors: ${JSON.stringify(errors)}`);
+    });
+  });
+}
+
+afterAll(async () => {
+  await context?.close();
+  await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
+  for (const t of temps) rmSync(t, { recursive: true, force: true });
+  console.log(`e2e timings (ms): ${JSON.stringify(timings)}`);
+});
+
+/** Decodes PNGs in the page: per image, the fraction of dark pixels and of pixels differing from the first. */
+async function compare(pngs: Buffer[]): Promise<Array<{ w: number; h: number; dark: number; differs: number }>> {
+  return page.evaluate(async (b64s) => {
+    const masks: Array<{ w: number; h: number; m: Uint8Array }> = [];
+    for (const b of b64s) {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.naturalWidth;
+      c.height = img.naturalHeight;
+      const g = c.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      const px = g.getImageData(0, 0, c.width, c.height).data;
+      const m = new Uint8Array(c.width * c.height);
+      for (let i = 0; i < m.length; i++) m[i] = 0.299 * px[4 * i] + 0.587 * px[4 * i + 1] + 0.114 * px[4 * i + 2] < 128 ? 1 : 0;
+      masks.push({ w: c.width, h: c.height, m });
+    }
+    const ref = masks[0];
+    return masks.map(({ w, h, m }) => {
+      let dark = 0, differs = 0;
+      for (let i = 0; i < m.length; i++) {
+        dark += m[i];
+        if (w === ref.w && h === ref.h && m[i] !== ref.m[i]) differs++;
+      }
+      return { w, h, dark: dark / m.length, differs: w === ref.w && h === ref.h ? differs / m.length : 1 };
+    });
+  }, pngs.map((p) => p.toString('base64')));
+}
+
+describe('components in headless Chromium', () => {
+  test(`Chromium is installed at ${CHROMIUM}`, () => {
+    expect(existsSync(CHROMIUM), `end-to-end tests need ${CHROMIUM} (apt-get install -y chromium)`).toBe(true);
+  });
+
+  test('the page renders 4 pictures per golden document and logs no errors', async () => {
+    need();
+    for (const name of NAMES) {
+      for (const kind of KINDS) expect(await page.locator(`[data-doc="${name}"] [data-kind="${kind}"]`).count(), `${name} ${kind}`).toBe(1);
+    }
+    expect(errors).toEqual([]);
+  });
+
+  test('React and Vue <path d> equal pathAt(doc, p) computed in Node; view boxes agree', async () => {
+    need();
+    for (const name of NAMES) {
+      const want = pathAt(docs[name], P, { intrinsic });
+      const row = page.locator(`[data-doc="${name}"]`);
+      expect(await row.locator('[data-kind="react-svg"] path').getAttribute('d'), `${name} React`).toBe(want);
+      expect(await row.locator('[data-kind="vue-svg"] path').getAttribute('d'), `${name} Vue`).toBe(want);
+      const vbR = await row.locator('[data-kind="react-svg"]').getAttribute('viewBox');
+      expect(await row.locator('[data-kind="vue-svg"]').getAttribute('viewBox')).toBe(vbR);
+    }
+  });
+
+  test('the canvases are not blank, are drawn at the device pixel ratio, and cover the same pixels as the SVG', async () => {
+    need();
+    const report: string[] = [];
+    await since('screenshots', async () => {
+      for (const name of NAMES) {
+        const row = page.locator(`[data-doc="${name}"]`);
+        const shots: Buffer[] = [];
+        for (const kind of KINDS) {
+          const shot = await row.locator(`[data-kind="${kind}"]`).screenshot();
+          writeFileSync(join(SHOTS, `${name}-${kind}.png`), shot);
+          shots.push(shot);
+        }
+        const [svg, vue, rc, vc] = await compare(shots);
+        report.push(`${name}: dark ${KINDS.map((k, i) => `${k} ${[svg, vue, rc, vc][i].dark.toFixed(3)}`).join(', ')}; differ from svg ${[vue, rc, vc].map((r) => r.differs.toFixed(4)).join(' ')}`);
+        expect(svg.w, 'screenshots are at 2 device pixels per CSS pixel').toBe(320);
+        expect(svg.dark, `${name} svg is not blank`).toBeGreaterThan(0.02);
+        expect(vue.differs, `${name} Vue svg = React svg (up to a few edge pixels)`).toBeLessThan(0.001);
+        for (const [kind, r] of [['react-canvas', rc], ['vue-canvas', vc]] as const) {
+          expect(r.dark, `${name} ${kind} is not blank`).toBeGreaterThan(0.02);
+          expect(Math.abs(r.dark - svg.dark) / svg.dark, `${name} ${kind} dark fraction vs svg`).toBeLessThan(0.03);
+          // Only antialiased edge pixels may land on the other side of the threshold.
+          expect(r.differs, `${name} ${kind} pixels differing from the svg`).toBeLessThan(0.01);
+        }
+      }
+    });
+    console.log(report.join('\n'));
+    const canvasW = await page.locator('[data-doc="glyph-o"] [data-kind="react-canvas"]').evaluate((c) => (c as HTMLCanvasElement).width);
+    expect(canvasW).toBe(320);
+  });
+
+  test('a playing instance animates in the browser', async () => {
+    need();
+    const d0 = await page.locator('[data-kind="react-playing"] path').getAttribute('d');
+    const p0 = await page.evaluate(() => window.__progress);
+    await page.waitForTimeout(150);
+    const d1 = await page.locator('[data-kind="react-playing"] path').getAttribute('d');
+    const p1 = await page.evaluate(() => window.__progress);
+    expect(await page.evaluate(() => window.__ended), 'a looping player never ends').toBeUndefined();
+    expect(p1).not.toBe(p0);
+    expect(d1).not.toBe(d0);
+    expect(errors).toEqual([]);
+  });
+
+  test('a full-page screenshot is saved and not blank', async () => {
+    need();
+    const shot = await page.screenshot({ fullPage: true });
+    writeFileSync(join(SHOTS, 'page.png'), shot);
+    const [r] = await compare([shot]);
+    expect(r.dark).toBeGreaterThan(0.01);
+    expect(r.dark).toBeLessThan(0.9);
+  });
+});
