@@ -97,6 +97,9 @@ export function canvasSize(vb: ViewBox, width?: number, height?: number): [numbe
   return [vb[2], vb[3]];
 }
 
+/** A clock that never runs: a server has no requestAnimationFrame (destroy() still cancels). */
+const inert: Scheduler = { request: () => 0, cancel: () => {}, now: () => 0 };
+
 /**
  * SVG path data of the timeline at progress p (linear): what a server renders and the first
  * client render shows. Uses a throw-away player so that chains map exactly as when playing.
@@ -104,7 +107,7 @@ export function canvasSize(vb: ViewBox, width?: number, height?: number): [numbe
  */
 export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): string {
   let d = '';
-  const player = createPlayer(docsOf(data), (s) => (d = s), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic });
+  const player = createPlayer(docsOf(data), (s) => (d = s), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
   const q = clampProgress(p);
   if (q) player.seek(q);
   player.destroy();

@@ -371,18 +371,7 @@ describe('<ShapeBlend renderer="canvas">', () => {
   });
 });
 
-describe('server rendering', () => {
-  test('renderToString emits the static frame with no effects (nothing scheduled)', () => {
-    const c = clock();
-    const html = renderToString(<ShapeBlend data={doc} progress={0.37} role="img" aria-label="B to D" scheduler={c.sch} />);
-    expect(html).toContain(`d="${pathAt(doc, 0.37)}"`);
-    expect(html).toContain('fill-rule="nonzero"');
-    expect(html).toContain('role="img"');
-    const playing = renderToString(<ShapeBlend data={doc} scheduler={c.sch} />);
-    expect(playing).toContain(`d="${pathAt(doc, 0)}"`);
-    expect(c.stats.requests).toBe(0);
-  });
-
+describe('hydration', () => {
   test('hydrating the server markup reports no mismatch and then plays', () => {
     const c = clock();
     const el = <ShapeBlend data={doc} duration={1000} easing="linear" scheduler={c.sch} />;

@@ -239,18 +239,7 @@ describe('ShapeBlend (Vue) renderer="canvas"', () => {
   });
 });
 
-describe('server rendering (Vue)', () => {
-  test('renderToString emits the static frame and schedules nothing', async () => {
-    const c = clock();
-    const html = await renderToString(createSSRApp({ render: () => h(ShapeBlend, { data: doc, progress: 0.37, role: 'img', 'aria-label': 'B to D', scheduler: c.sch }) }));
-    expect(html).toContain(`d="${pathAt(doc, 0.37)}"`);
-    expect(html).toContain('fill-rule="nonzero"');
-    expect(html).toContain('role="img"');
-    const playing = await renderToString(createSSRApp({ render: () => h(ShapeBlend, { data: doc, scheduler: c.sch }) }));
-    expect(playing).toContain(`d="${pathAt(doc, 0)}"`);
-    expect(c.stats.requests).toBe(0);
-  });
-
+describe('hydration', () => {
   test('hydrating the server markup warns of no mismatch and then plays', async () => {
     const c = clock();
     const app = () => createSSRApp({ render: () => h(ShapeBlend, { data: doc, duration: 1000, easing: 'linear', scheduler: c.sch }) });

@@ -1,0 +1,119 @@
+// How many glyph morphs, animating at once on one canvas, hold 60 fps in headless Chromium?
+// Not a test and not wired into npm scripts: run it by hand,
+//   node bench/player-fps.mjs [--seconds 2] [--size 64]
+// It blends 16 Tinos glyph pairs with the core (bundled by esbuild), bundles the player for the
+// browser, and in a page with an uncapped requestAnimationFrame loop (--disable-frame-rate-limit
+// --disable-gpu-vsync, so the loop runs as fast as it can rather than at the display's 60 Hz)
+// draws N morphs per frame: one clearRect, then per morph setTransform + beginPath + drawAt +
+// fill, each at its own phase of a 1-second back-and-forth. N is searched (doubling, then
+// bisection) for the largest count whose frame rate (median of 3 runs) is still ≥ 60 fps. Glyphs
+// are drawn `size` CSS px tall, tiled over a 1280×720 canvas at device pixel ratio 1 (CPU raster:
+// --disable-gpu, as in the tests).
+import { mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { loadavg, tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { parseArgs } from 'node:util';
+import { build } from 'esbuild';
+import { chromium } from 'playwright-core';
+
+const root = resolve(import.meta.dirname, '..');
+const { values } = parseArgs({ options: { seconds: { type: 'string', default: '2' }, size: { type: 'string', default: '64' } } });
+const SECONDS = Number(values.seconds);
+const SIZE = Number(values.size);
+
+// The core, bundled for Node into bench/.out (ignored by git) so that its packages resolve.
+const out = join(root, 'bench/.out');
+mkdirSync(out, { recursive: true });
+await build({ entryPoints: [join(root, 'src/index.ts')], bundle: true, platform: 'node', format: 'esm', packages: 'external', outfile: join(out, 'core-for-fps.mjs'), logLevel: 'error' });
+const { blend } = await import(join(out, 'core-for-fps.mjs'));
+const tinos = JSON.parse(readFileSync(join(root, 'test/fixtures/glyphs/tinos.json'), 'utf8')).glyphs;
+const byChar = (c) => tinos.find((g) => g.char === c).d;
+const PAIRS = ['AB', 'CD', 'EF', 'GH', 'IJ', 'KL', 'MN', 'OP', 'QR', 'ST', 'UV', 'WX', 'YZ', 'ab', 'eo', 'gs'];
+const t0 = performance.now();
+const docs = PAIRS.map(([a, b]) => blend(byChar(a), byChar(b)));
+const blendMs = performance.now() - t0;
+const spans = docs.map((d) => d.contours.reduce((s, c) => s + (c.from.points.length / 2 - 3), 0));
+
+const player = await build({ entryPoints: [join(root, 'src/player/index.ts')], bundle: true, format: 'iife', globalName: 'SB', write: false, minify: true, logLevel: 'error' });
+const playerJs = player.outputFiles[0].text;
+
+const profile = mkdtempSync(join(tmpdir(), 'shapeblend-fps-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: '/usr/bin/chromium',
+  headless: true,
+  viewport: { width: 1280, height: 720 },
+  deviceScaleFactor: 1,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-frame-rate-limit', '--disable-gpu-vsync'],
+});
+try {
+  const page = context.pages()[0] ?? (await context.newPage());
+  await page.setContent('<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><canvas id="c" width="1280" height="720"></canvas></body></html>');
+  await page.addScriptTag({ content: playerJs });
+  await page.evaluate(({ docs, size }) => {
+    const ctx = document.getElementById('c').getContext('2d');
+    // Fit each document's both-ends control-point box into a size × size cell.
+    const cells = docs.map((d) => {
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (const c of d.contours) for (const p of [c.from.points, c.to.points]) for (let i = 0; i < p.length; i += 2) {
+        x0 = Math.min(x0, p[i]); x1 = Math.max(x1, p[i]); y0 = Math.min(y0, p[i + 1]); y1 = Math.max(y1, p[i + 1]);
+      }
+      const s = size / Math.max(x1 - x0, y1 - y0);
+      return { s, x0, y0 };
+    });
+    const cols = Math.floor(1280 / size), rows = Math.floor(720 / size);
+    window.run = (n, ms) => new Promise((done) => {
+      let frames = 0, start = 0, work = 0;
+      const frame = (now) => {
+        const w0 = performance.now();
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.clearRect(0, 0, 1280, 720);
+        ctx.fillStyle = '#000';
+        for (let i = 0; i < n; i++) {
+          const k = i % docs.length, c = cells[k], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
+          const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
+          const t = 0.5 - 0.5 * Math.cos(2 * Math.PI * (now / 1000 + i / n));
+          ctx.setTransform(c.s, 0, 0, c.s, ox - c.x0 * c.s, oy - c.y0 * c.s);
+          ctx.beginPath();
+          SB.drawAt(ctx, docs[k], t);
+          ctx.fill(docs[k].fillRule);
+        }
+        work += performance.now() - w0;
+        if (!start) start = now;
+        else frames++;
+        if (now - start < ms) requestAnimationFrame(frame);
+        else done({ fps: (frames * 1000) / (now - start), scriptMsPerFrame: work / (frames + 1) });
+      };
+      requestAnimationFrame(frame);
+    });
+  }, { docs, size: SIZE });
+
+  const measure = (n) => page.evaluate(({ n, ms }) => window.run(n, ms), { n, ms: SECONDS * 1000 });
+  const log = [];
+  // Median of three runs: the machines are small and shared, single runs are noisy.
+  const probe = async (n) => {
+    const runs = [];
+    for (let k = 0; k < 3; k++) runs.push(await measure(n));
+    runs.sort((a, b) => a.fps - b.fps);
+    const r = runs[1];
+    log.push({ n, fps: Math.round(r.fps), scriptMsPerFrame: +r.scriptMsPerFrame.toFixed(2) });
+    console.log(`N = ${String(n).padStart(5)}: ${r.fps.toFixed(1)} fps (script ${r.scriptMsPerFrame.toFixed(2)} ms/frame)`);
+    return r.fps;
+  };
+  await measure(16); // warm-up: JIT, prepared documents
+  const empty = await probe(0);
+  let lo = 0, hi = 16;
+  while ((await probe(hi)) >= 60) {
+    lo = hi;
+    hi *= 2;
+  }
+  while (hi - lo > Math.max(4, lo * 0.05)) {
+    const mid = Math.round((lo + hi) / 2);
+    if ((await probe(mid)) >= 60) lo = mid;
+    else hi = mid;
+  }
+  console.log(`\n${docs.length} Tinos glyph morphs (${Math.min(...spans)}–${Math.max(...spans)} cubic spans each; blended in ${Math.round(blendMs)} ms), drawn ${SIZE} px tall:`);
+  console.log(`empty loop ${empty.toFixed(0)} fps; largest N holding ≥ 60 fps: ${lo} (first failing: ${hi}); load average ${loadavg()[0].toFixed(1)}`);
+} finally {
+  await context.close();
+  rmSync(profile, { recursive: true, force: true });
+}
