@@ -1,161 +1,372 @@
-// Demo page: a gallery of the bundled outlines (fixture glyphs and icons), each drawn with its
-// fill, its contours (outlines and holes), its B-spline control polygon and its knots.
+// The demo page: pick a pair (or bring your own shapes), watch the least-work blend play, change
+// the work coefficients (recomputed in a Web Worker), inspect the correspondence, browse the
+// bundled outlines.
+//
+// URL: `#blend` (default), `#inspector`, `#outlines` choose the view; `?pair=<id>` the pair
+// (e.g. `?pair=glyph-g`, `?pair=icon-mdi/cog>bi/gear-fill`); `?only=…` / `?all` open the outlines
+// gallery as before (see outlines-view.ts).
 
-import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
-import { isHole } from '../src/shape/is-hole.js';
-import { contoursToPathData } from '../src/svg/serialize.js';
-import type { Shape } from '../src/shape/types.js';
-import { galleryGroups, type GalleryItem } from './fixtures.js';
-import { splineOverlay, type SplineOverlay } from './spline-overlay.js';
+import { DEFAULT_SOFT_KNOT_FRACTION } from '../src/geom/tolerance.js';
+import { DEFAULT_WORK_PARAMS } from '../src/work/work-params.js';
+import type { FillRule } from '../src/shape/types.js';
+import type { BlendDocumentV1 } from '../src/format/types.js';
+import type { BlendInsight, InsightOptions } from './blend-insight.js';
+import { byId, fmtWork, htmlEl, svgEl } from './dom.js';
+import { createInspector } from './inspector-view.js';
+import { outlinesRequested, showOutlines } from './outlines-view.js';
+import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, type BlendPair, type ShapeSource } from './pairs.js';
+import { createStage, type StageSettings, type VertexPath, type Renderer } from './stage.js';
+import { shapeFromSvgText } from './svg-file.js';
+import { createBlendClient, type BlendJob } from './worker-client.js';
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
-/** Drawn size of a card's picture in CSS pixels (approximate; used to size the markers). */
-const CARD_PX = 210;
+// ---- state -------------------------------------------------------------------------------
 
-function el<K extends keyof SVGElementTagNameMap>(name: K, attrs: Record<string, string | number> = {}): SVGElementTagNameMap[K] {
-  const e = document.createElementNS(SVG_NS, name);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
-  return e;
+interface PageJob extends BlendJob {
+  readonly pair: BlendPair;
 }
 
-function html<K extends keyof HTMLElementTagNameMap>(name: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(name);
-  if (className) e.className = className;
-  if (text !== undefined) e.textContent = text;
-  return e;
+interface Slider {
+  readonly key: keyof InsightOptions;
+  readonly label: string;
+  readonly symbol: string;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  readonly value: number;
+  readonly hint: string;
 }
 
-const fmt = (v: number) => String(Math.round(v * 1000) / 1000);
+const SLIDERS: readonly Slider[] = [
+  { key: 'stretch', symbol: 'c_s', label: 'stretch', min: 0, max: 8, step: 0.05, value: DEFAULT_WORK_PARAMS.stretch, hint: 'stiffness against changing a span’s length' },
+  { key: 'bend', symbol: 'c_b', label: 'bend', min: 0, max: 8, step: 0.05, value: DEFAULT_WORK_PARAMS.bend, hint: 'stiffness against changing a span’s turning' },
+  { key: 'kink', symbol: 'c_k', label: 'kink', min: 0, max: 16, step: 0.1, value: DEFAULT_WORK_PARAMS.kink, hint: 'cost of opening or closing a corner' },
+  { key: 'travel', symbol: 'c_t', label: 'travel', min: 0, max: 4, step: 0.05, value: DEFAULT_WORK_PARAMS.travel, hint: 'prefers correspondences that move points least (0 = the paper’s model)' },
+  { key: 'softKnots', symbol: 'L_max', label: 'soft knots', min: 0, max: 0.2, step: 0.005, value: DEFAULT_SOFT_KNOT_FRACTION, hint: 'soft-knot spacing, a fraction of the shapes’ extent (0 = none)' },
+];
 
-function polylinePoints(xy: readonly number[], closed: boolean): string {
-  const parts: string[] = [];
-  for (let i = 0; i + 1 < xy.length; i += 2) parts.push(`${fmt(xy[i])},${fmt(xy[i + 1])}`);
-  if (closed && xy.length >= 2) parts.push(`${fmt(xy[0])},${fmt(xy[1])}`);
-  return parts.join(' ');
-}
+const pairs = galleryPairs();
+const params = new URLSearchParams(location.search);
+let pair: BlendPair = findPair(params.get('pair')) ?? pairs[0];
+const options: Record<keyof InsightOptions, number> = Object.fromEntries(SLIDERS.map((s) => [s.key, s.value])) as Record<keyof InsightOptions, number>;
+let insight: BlendInsight | null = null;
+let shownPair: BlendPair | null = null;
+let view: 'blend' | 'inspector' | 'outlines' = 'blend';
+let exportUrl: string | null = null;
+let settings: StageSettings = { path: 'linear', renderer: 'svg', easing: 'easeInOut', duration: 1600, ghosts: true };
 
-/** One card: the picture with its layers, the name, and the numbers. */
-function drawItem(item: GalleryItem): HTMLElement {
-  const card = html('figure', 'card');
-  const [vx, vy, vw, vh] = item.viewBox;
-  const unit = Math.max(vw, vh) / CARD_PX; // user units per CSS pixel
-  const svg = el('svg', { viewBox: `${vx} ${vy} ${vw} ${vh}`, role: 'img', 'aria-label': item.name });
-  card.append(svg);
-  let shape: Shape;
+function findPair(id: string | null): BlendPair | undefined {
+  if (!id) return undefined;
+  const known = pairs.find((p) => p.id === id);
+  if (known) return known;
   try {
-    shape = shapeFromPathData(item.d, item.fillRule);
-  } catch (e) {
-    card.classList.add('error');
-    card.append(html('figcaption', 'name', item.name), html('div', 'stats', `cannot parse: ${(e as Error).message}`));
-    return card;
+    if (id.startsWith('glyph-')) return glyphPair(id.slice(6));
+    if (id.startsWith('icon-')) {
+      const [a, b] = id.slice(5).split('>');
+      return iconPair(a, b);
+    }
+  } catch {
+    // an unknown pair in the URL: fall back to the first one
   }
+  return undefined;
+}
 
-  if (item.baseline !== undefined) {
-    svg.append(el('line', { class: 'baseline', x1: vx, x2: vx + vw, y1: item.baseline, y2: item.baseline }));
+// ---- the worker --------------------------------------------------------------------------
+
+const status = byId('status');
+const client = createBlendClient<PageJob>({
+  onBusy(job) {
+    status.dataset.state = 'computing';
+    status.textContent = `computing ${job.pair.title}…`;
+    document.body.classList.add('computing');
+  },
+  onResult(result, job, wallMs) {
+    document.body.classList.remove('computing');
+    insight = result;
+    shownPair = job.pair;
+    status.dataset.state = 'ready';
+    const L = result.lattice;
+    status.textContent =
+      `least-work search ${result.blendMs.toFixed(0)} ms · analysis ${result.analysisMs.toFixed(0)} ms · ` +
+      `${wallMs.toFixed(0)} ms round trip, in a Web Worker` + (L ? ` · ${L.stats.nodes.toLocaleString('en')} lattice nodes relaxed` : '');
+    showResult(job.pair, result);
+  },
+  onError(message, job) {
+    document.body.classList.remove('computing');
+    status.dataset.state = 'error';
+    status.textContent = `cannot blend ${job.pair.title}: ${message}`;
+    if (job.pair.group === 'custom') byId('custom-error').textContent = message;
+  },
+});
+
+function recompute(): void {
+  client.request({ pair, from: pair.from, to: pair.to, options: { ...options } });
+}
+
+// ---- the stage, work, analysis, export ----------------------------------------------------
+
+const playButton = byId<HTMLButtonElement>('play');
+const stage = createStage(settings, (playing) => {
+  playButton.textContent = playing ? '❚❚ Pause' : '▶ Play';
+  playButton.setAttribute('aria-label', playing ? 'Pause' : 'Play');
+  playButton.dataset.playing = String(playing);
+});
+const inspector = createInspector();
+
+function showResult(p: BlendPair, r: BlendInsight): void {
+  byId('pair-title').textContent = p.group === 'glyphs' ? `Courier Prime → Tinos ${p.title}` : p.title;
+  byId('from-label').textContent = p.from.label;
+  byId('to-label').textContent = p.to.label;
+  stage.show(p, r.doc);
+  drawWork(r.doc);
+  drawAnalysis(r);
+  updateExport(p, r.doc);
+  if (view === 'inspector') inspector.show(p, r);
+}
+
+function drawWork(doc: BlendDocumentV1): void {
+  const table = byId<HTMLTableElement>('work-table');
+  table.dataset.total = String(doc.work.total);
+  const body = table.tBodies[0];
+  body.replaceChildren();
+  const row = (name: string, w: BlendDocumentV1['work'], cls: string) => {
+    const tr = htmlEl('tr', cls);
+    tr.append(htmlEl('th', undefined, name));
+    for (const k of ['stretch', 'bend', 'kink', 'travel', 'total'] as const) tr.append(htmlEl('td', k, fmtWork(w[k])));
+    body.append(tr);
+  };
+  row('blend', doc.work, 'sum');
+  doc.contours.forEach((c, k) => {
+    const kind = c.depth % 2 ? 'hole' : 'outline';
+    const how = c.source.from === null ? ' (grows)' : c.source.to === null ? ' (shrinks)' : '';
+    row(`${kind} ${k + 1}${how}`, c.work, 'pair');
+  });
+}
+
+function drawAnalysis(r: BlendInsight): void {
+  const list = byId('analysis');
+  list.replaceChildren();
+  const item = (ok: boolean | null, text: string) => {
+    const li = htmlEl('li', ok === null ? 'info' : ok ? 'ok' : 'bad', text);
+    list.append(li);
+  };
+  const a = r.analysis;
+  if (!a) {
+    item(null, `not analysed: ${r.analysisError ?? 'no analysis'}`);
+    return;
   }
-  const fill = el('path', { class: 'fill', d: contoursToPathData(shape.contours), 'fill-rule': shape.fillRule });
-  const outline = el('g', { class: 'outline' });
-  const polygon = el('g', { class: 'polygon' });
-  const knots = el('g', { class: 'knots' });
-  const direction = el('g', { class: 'direction' });
+  if (!a.endsClean) item(null, 'an end shape crosses itself: crossings below may come from the inputs');
+  if (a.clean) item(true, `no contour crosses itself or another in ${a.frames} frames`);
+  else {
+    item(false, `crossings: ${a.selfCrossingFrames} frames with a self-crossing, ${a.mutualCrossingFrames} with contours crossing` +
+      (a.firstCrossingAt !== null ? ` (first at t = ${a.firstCrossingAt.toFixed(2)})` : ''));
+  }
+  if (Number.isFinite(a.minAreaRatio)) {
+    item(a.minAreaRatio >= 0.5, `least area ${(a.minAreaRatio * 100).toFixed(0)} % of the smaller end's, at t = ${a.minAreaRatioAt.toFixed(2)}`);
+  }
+  item(a.holesKeepWinding, a.holesKeepWinding ? 'holes stay holes' : 'a hole turns into an outline in some frame');
+}
 
-  let controlPoints = 0, knotCount = 0, corners = 0;
-  const problems: string[] = [];
-  shape.contours.forEach((c, i) => {
-    outline.append(el('path', { d: contoursToPathData([c]), class: isHole(c) ? 'hole' : 'outline' }));
-    let o: SplineOverlay;
-    try {
-      o = splineOverlay(c);
-    } catch (e) {
-      problems.push(`contour ${i}: ${(e as Error).message}`);
+function exportDocument(doc: BlendDocumentV1, path: VertexPath): BlendDocumentV1 {
+  if (path === 'linear') return doc;
+  // The same document blend() writes with { path: 'intrinsic' }: only the recorded paths differ.
+  return { ...doc, options: { ...doc.options, path }, contours: doc.contours.map((c) => ({ ...c, path })) };
+}
+
+function updateExport(p: BlendPair, doc: BlendDocumentV1): void {
+  const link = byId<HTMLAnchorElement>('export');
+  const json = JSON.stringify(exportDocument(doc, settings.path), null, 1);
+  if (exportUrl) URL.revokeObjectURL(exportUrl);
+  exportUrl = URL.createObjectURL(new Blob([json], { type: 'application/json' }));
+  link.href = exportUrl;
+  const slug = (s: string) => s.replace(/[“”]/g, '').replace(/[^A-Za-z0-9]+/g, '-').replace(/^-|-$/g, '').toLowerCase();
+  link.download = `${slug(p.from.label)}--${slug(p.to.label)}${settings.path === 'intrinsic' ? '--intrinsic' : ''}.json`;
+  link.textContent = `Download the blend document (JSON, ${(json.length / 1024).toFixed(1)} kB)`;
+}
+
+// ---- controls ------------------------------------------------------------------------------
+
+function bindTransport(): void {
+  playButton.addEventListener('click', () => (stage.playing ? stage.pause() : stage.play()));
+  byId('reverse').addEventListener('click', () => stage.reverse());
+  const scrub = byId<HTMLInputElement>('scrub');
+  scrub.addEventListener('input', () => stage.seek(Number(scrub.value) / 1000));
+  const radios = (name: string, fn: (v: string) => void) =>
+    document.querySelectorAll<HTMLInputElement>(`input[name="${name}"]`).forEach((r) => r.addEventListener('change', () => r.checked && fn(r.value)));
+  const reconfigure = (s: Partial<StageSettings>) => {
+    settings = { ...settings, ...s };
+    stage.configure(settings);
+    if (insight && shownPair) updateExport(shownPair, insight.doc);
+  };
+  radios('path', (v) => reconfigure({ path: v as VertexPath }));
+  radios('renderer', (v) => reconfigure({ renderer: v as Renderer }));
+  byId<HTMLSelectElement>('easing').addEventListener('change', (e) => reconfigure({ easing: (e.target as HTMLSelectElement).value as StageSettings['easing'] }));
+  byId<HTMLSelectElement>('duration').addEventListener('change', (e) => reconfigure({ duration: Number((e.target as HTMLSelectElement).value) }));
+  byId<HTMLInputElement>('ghosts').addEventListener('change', (e) => reconfigure({ ghosts: (e.target as HTMLInputElement).checked }));
+}
+
+function bindSliders(): void {
+  const box = byId('sliders');
+  const inputs: HTMLInputElement[] = [];
+  const show = (s: Slider, out: HTMLOutputElement, v: number) => {
+    out.textContent = s.key === 'softKnots' && v === 0 ? 'off' : String(v);
+  };
+  for (const s of SLIDERS) {
+    const label = htmlEl('label', 'slider');
+    label.title = s.hint;
+    const name = htmlEl('span', 'name');
+    name.append(htmlEl('i', undefined, s.symbol), document.createTextNode(` ${s.label}`));
+    const input = htmlEl('input');
+    Object.assign(input, { type: 'range', id: `c-${s.key}`, min: String(s.min), max: String(s.max), step: String(s.step), value: String(s.value) });
+    input.setAttribute('aria-label', `${s.symbol} ${s.label}`);
+    const out = htmlEl('output');
+    show(s, out, s.value);
+    input.addEventListener('input', () => {
+      const v = Number(input.value);
+      options[s.key] = v;
+      show(s, out, v);
+      recompute();
+    });
+    label.append(name, input, out);
+    box.append(label);
+    inputs.push(input);
+  }
+  byId('reset').addEventListener('click', () => {
+    SLIDERS.forEach((s, i) => {
+      inputs[i].value = String(s.value);
+      options[s.key] = s.value;
+      show(s, inputs[i].nextElementSibling as HTMLOutputElement, s.value);
+    });
+    recompute();
+  });
+}
+
+function pick(p: BlendPair): void {
+  pair = p;
+  document.querySelectorAll<HTMLButtonElement>('.pair-card').forEach((b) => b.setAttribute('aria-pressed', String(b.dataset.pair === p.id)));
+  const select = byId<HTMLSelectElement>('glyph-select');
+  select.value = p.group === 'glyphs' && !pairs.some((q) => q.id === p.id) ? p.id.slice('glyph-'.length) : '';
+  const u = new URL(location.href);
+  u.searchParams.set('pair', p.id);
+  history.replaceState(null, '', u);
+  recompute();
+}
+
+function drawPairCards(): void {
+  for (const p of pairs) {
+    const box = byId(p.group === 'glyphs' ? 'glyph-cards' : 'icon-cards');
+    const b = htmlEl('button', `pair-card ${p.group}`);
+    b.type = 'button';
+    b.dataset.pair = p.id;
+    b.title = `${p.from.label} → ${p.to.label}`;
+    b.setAttribute('aria-pressed', String(p.id === pair.id));
+    const thumb = (s: ShapeSource, cls: string) => {
+      const svg = svgEl('svg', { viewBox: p.viewBox.join(' '), class: cls, 'aria-hidden': 'true' });
+      svg.append(svgEl('path', { d: s.d, 'fill-rule': s.fillRule }));
+      return svg;
+    };
+    b.append(thumb(p.from, 'from'), htmlEl('span', 'arrow', '→'), thumb(p.to, 'to'), htmlEl('span', 'label', p.group === 'glyphs' ? p.title : p.title.replace(/ → /, '\n')));
+    b.addEventListener('click', () => pick(p));
+    box.append(b);
+  }
+  const select = byId<HTMLSelectElement>('glyph-select');
+  for (const ch of GLYPH_CHARS) select.append(new Option(`Courier Prime “${ch}” → Tinos “${ch}”`, ch));
+  select.addEventListener('change', () => {
+    if (select.value) pick(glyphPair(select.value));
+  });
+}
+
+// ---- your own shapes -------------------------------------------------------------------------
+
+function bindCustom(): void {
+  for (const end of ['from', 'to'] as const) {
+    const area = byId<HTMLTextAreaElement>(`${end}-d`);
+    const note = byId(`${end}-note`);
+    const fill = byId<HTMLSelectElement>(`${end}-fill`);
+    const load = async (file: File) => {
+      const r = shapeFromSvgText(await file.text());
+      area.value = r.d;
+      fill.value = r.fillRule;
+      note.textContent = `${file.name}: ${r.notes.join('; ')}`;
+      note.classList.toggle('warn', r.notes.some((n) => /skipped|ignored|no <path>|not an SVG|does not parse/.test(n)));
+    };
+    byId<HTMLInputElement>(`${end}-file`).addEventListener('change', (e) => {
+      const f = (e.target as HTMLInputElement).files?.[0];
+      if (f) void load(f);
+    });
+    const zone = area.closest('.drop') as HTMLElement;
+    zone.addEventListener('dragover', (e) => {
+      e.preventDefault();
+      zone.classList.add('over');
+    });
+    zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+    zone.addEventListener('drop', (e) => {
+      e.preventDefault();
+      zone.classList.remove('over');
+      const f = e.dataTransfer?.files?.[0];
+      if (f) void load(f);
+      else {
+        const text = e.dataTransfer?.getData('text/plain');
+        if (text) area.value = text;
+      }
+    });
+  }
+  byId('blend-custom').addEventListener('click', () => {
+    const err = byId('custom-error');
+    err.textContent = '';
+    const read = (end: 'from' | 'to'): ShapeSource => ({
+      label: `your ${end}`,
+      d: byId<HTMLTextAreaElement>(`${end}-d`).value.trim(),
+      fillRule: byId<HTMLSelectElement>(`${end}-fill`).value as FillRule,
+    });
+    const a = read('from');
+    const b = read('to');
+    if (!a.d || !b.d) {
+      err.textContent = 'give path data for both ends';
       return;
     }
-    controlPoints += o.n;
-    knotCount += o.knotPoints.length / 2 + o.cornerPoints.length / 2;
-    corners += o.cornerPoints.length / 2;
-    polygon.append(el('polyline', { points: polylinePoints(o.controlPoints, false) }));
-    for (let k = 0; k < o.controlPoints.length; k += 2) {
-      polygon.append(el('circle', { cx: fmt(o.controlPoints[k]), cy: fmt(o.controlPoints[k + 1]), r: fmt(1.6 * unit) }));
+    let p: BlendPair;
+    try {
+      p = customPair(a, b);
+    } catch (e) {
+      err.textContent = (e as Error).message;
+      return;
     }
-    for (let k = 0; k < o.knotPoints.length; k += 2) {
-      knots.append(el('circle', { cx: fmt(o.knotPoints[k]), cy: fmt(o.knotPoints[k + 1]), r: fmt(1.9 * unit) }));
-    }
-    const s = 2.6 * unit;
-    for (let k = 0; k < o.cornerPoints.length; k += 2) {
-      knots.append(el('rect', { x: fmt(o.cornerPoints[k] - s), y: fmt(o.cornerPoints[k + 1] - s), width: fmt(2 * s), height: fmt(2 * s) }));
-    }
-    // A small arrowhead just after the start, pointing along the contour.
-    const [sx, sy, tx, ty] = o.start;
-    const a = 7 * unit, w = 3.5 * unit;
-    const bx = sx + tx * 3 * unit, by = sy + ty * 3 * unit;
-    const tip = [bx + tx * a, by + ty * a];
-    direction.append(el('path', {
-      d: `M${fmt(tip[0])} ${fmt(tip[1])}L${fmt(bx - ty * w)} ${fmt(by + tx * w)}L${fmt(bx + ty * w)} ${fmt(by - tx * w)}Z`,
-    }));
-  });
-  svg.append(fill, outline, polygon, knots, direction);
-
-  const holes = shape.contours.filter(isHole).length;
-  const caption = html('figcaption');
-  caption.append(html('div', 'name', item.name));
-  const stats = [
-    `${shape.contours.length} contour${shape.contours.length === 1 ? '' : 's'}` + (holes ? ` · ${holes} hole${holes === 1 ? '' : 's'}` : '') +
-      (shape.fillRule === 'evenodd' ? ' · evenodd' : ''),
-    `${controlPoints} control points · ${knotCount} knots`,
-    `${corners} C0 corner${corners === 1 ? '' : 's'}`,
-  ].filter(Boolean);
-  caption.append(html('div', 'stats', stats.join('\n')));
-  if (problems.length) {
-    card.classList.add('error');
-    caption.append(html('div', 'stats', problems.join('\n')));
-  }
-  card.append(caption);
-  return card;
-}
-
-/**
- * URL parameters: `?only=Tinos/O,mdi/cog` shows just those items (font family or icon set, then
- * the glyph or icon name), drawn large, a debugging aid for looking closely at one outline;
- * `?only=Icons` (a group title) shows that whole group; `?all` starts with every fixture shown.
- */
-const params = new URLSearchParams(location.search);
-const onlyList = params.get('only')?.split(',').filter(Boolean) ?? [];
-const only = onlyList.length ? onlyList : undefined;
-if (only?.every((k) => k.includes('/'))) document.body.classList.add('large');
-
-function render(all: boolean): void {
-  const gallery = document.getElementById('gallery')!;
-  gallery.replaceChildren();
-  for (const group of galleryGroups(all || only !== undefined)) {
-    const items = only && !only.includes(group.title) ? group.items.filter((i) => only.includes(itemKey(group.title, i))) : group.items;
-    if (!items.length) continue;
-    const section = html('section', 'group');
-    section.append(html('h2', undefined, group.title), html('p', 'meta', group.meta));
-    const cards = html('div', 'cards');
-    for (const item of items) cards.append(drawItem(item));
-    section.append(cards);
-    gallery.append(section);
-  }
-}
-
-function itemKey(groupTitle: string, item: GalleryItem): string {
-  return item.baseline === undefined ? item.name : `${groupTitle}/${item.name.replace(/[“”]/g, '')}`;
-}
-
-function bindLayers(): void {
-  const form = document.getElementById('layers') as HTMLFormElement;
-  form.addEventListener('change', (ev) => {
-    const input = ev.target as HTMLInputElement;
-    if (input.name === 'all') render(input.checked);
-    else document.body.classList.toggle(`hide-${input.name}`, !input.checked);
+    document.querySelectorAll('.pair-card').forEach((c) => c.setAttribute('aria-pressed', 'false'));
+    pair = p;
+    recompute();
+    window.scrollTo({ top: 0, behavior: 'smooth' });
   });
 }
 
-document.getElementById('foot')!.textContent =
-  'Each contour is converted from its cubic Béziers to one clamped cubic B-spline: interior knots of multiplicity 3 are C0 corners, ' +
-  'multiplicity 2 and 1 are C1 and C2 joints. Holes are contours of odd nesting depth; fills use each shape’s own fill rule. ' +
-  'Fonts: Courier Prime and Tinos (SIL OFL 1.1). Icons: Material Design Icons (Apache-2.0), Bootstrap Icons (MIT).';
-bindLayers();
-const startAll = params.has('all');
-(document.querySelector('input[name="all"]') as HTMLInputElement).checked = startAll;
-render(startAll);
+// ---- views ---------------------------------------------------------------------------------------
+
+function setView(v: typeof view): void {
+  view = v;
+  document.querySelectorAll<HTMLButtonElement>('.tabs [role="tab"]').forEach((t) => t.setAttribute('aria-selected', String(t.dataset.view === v)));
+  document.querySelectorAll<HTMLElement>('main.view').forEach((m) => m.toggleAttribute('hidden', m.dataset.view !== v));
+  document.body.dataset.view = v;
+  if (v === 'outlines') showOutlines();
+  if (v === 'inspector' && insight && shownPair) {
+    inspector.show(shownPair, insight);
+    inspector.redraw();
+  }
+  if (location.hash !== `#${v}`) history.replaceState(null, '', `${location.pathname}${location.search}#${v}`);
+}
+
+function bindTabs(): void {
+  document.querySelectorAll<HTMLButtonElement>('.tabs [role="tab"]').forEach((t) => t.addEventListener('click', () => setView(t.dataset.view as typeof view)));
+  window.addEventListener('hashchange', () => {
+    const h = location.hash.slice(1);
+    if (h === 'blend' || h === 'inspector' || h === 'outlines') setView(h);
+  });
+  window.addEventListener('resize', () => view === 'inspector' && inspector.redraw());
+}
+
+drawPairCards();
+bindTransport();
+bindSliders();
+bindCustom();
+bindTabs();
+const h = location.hash.slice(1);
+setView(h === 'inspector' || h === 'outlines' || h === 'blend' ? h : outlinesRequested ? 'outlines' : 'blend');
+pick(pair);

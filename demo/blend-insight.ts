@@ -1,0 +1,201 @@
+// A blend with everything the demo shows about it: the document, its timing, the analysis of
+// its frames, the corresponding knots of every contour pair, and the correspondence lattice of
+// the largest pair with its least-work path. Runs in the demo's Web Worker and in
+// scripts/make-figures.mjs (bundled by esbuild); DOM-free.
+
+import { analyzeBlend } from '../src/analyze/analyze-blend.js';
+import { blend } from '../src/blend/blend.js';
+import type { BlendOptions } from '../src/blend/blend-options.js';
+import { correspondPair, type PairSearchSettings } from '../src/blend/blend-contour-pair.js';
+import { prepareContour, type PreparedContour } from '../src/blend/prepare-contour.js';
+import { evaluateAt } from '../src/bspline/evaluate-at.js';
+import { arrivalKink, moveWork, type EdgeCostContext } from '../src/correspond/edge-cost.js';
+import type { BlendDocumentV1, SplineV1, WorkV1 } from '../src/format/types.js';
+import { boundsExtent, controlBounds } from '../src/shape/control-bounds.js';
+import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
+import type { FillRule, Shape } from '../src/shape/types.js';
+import { resolveWorkParams } from '../src/work/work-params.js';
+
+/** One end of a blend as the page sends it. */
+export interface InsightShape {
+  readonly d: string;
+  readonly fillRule: FillRule;
+}
+
+/** The options the demo lets the user change (the rest are blend()'s defaults). */
+export type InsightOptions = Pick<BlendOptions, 'stretch' | 'bend' | 'kink' | 'travel' | 'softKnots'>;
+
+/** The measurable look of the blend (analyzeBlend over t = 0.05 … 0.95, linear path). */
+export interface AnalysisSummary {
+  readonly clean: boolean;
+  readonly endsClean: boolean;
+  readonly selfCrossingFrames: number;
+  readonly mutualCrossingFrames: number;
+  readonly frames: number;
+  readonly firstCrossingAt: number | null;
+  readonly minAreaRatio: number;
+  readonly minAreaRatioAt: number;
+  readonly holesKeepWinding: boolean;
+}
+
+/**
+ * The correspondence lattice of one contour pair (Sederberg & Greenwood 1995, §5): row i is the
+ * distinct knot (startA + i) mod R of the first contour, column j the knot (startB + j) mod C of
+ * the second (open contours: startA = startB = 0). The least-work path runs from node (0, 0) to
+ * node (R, C).
+ */
+export interface LatticeInsight {
+  /** Index of the pair in doc.contours. */
+  readonly pair: number;
+  readonly closed: boolean;
+  /** Span counts R (rows of cells) and C (columns of cells). */
+  readonly rows: number;
+  readonly cols: number;
+  readonly startA: number;
+  readonly startB: number;
+  readonly nodes: ReadonlyArray<readonly [number, number]>;
+  /** The points of the R + 1 row knots and C + 1 column knots in lattice order, interleaved x, y. */
+  readonly rowPoints: readonly number[];
+  readonly colPoints: readonly number[];
+  /** Whether each row / column knot is a corner (a kink θ ≠ 0). */
+  readonly rowCorner: readonly boolean[];
+  readonly colCorner: readonly boolean[];
+  /**
+   * Work of the diagonal move from node (i, j) to (i + 1, j + 1): span i mapped onto span j,
+   * with the kink at the node it arrives at; R·C numbers, row-major.
+   */
+  readonly heat: readonly number[];
+  /** Work of the path as the search reports it (equals the pair's work in the document). */
+  readonly work: WorkV1;
+  readonly stats: { readonly starts: number; readonly pruned: number; readonly nodes: number };
+}
+
+/** Corresponding points of one contour pair: the i-th knot of one end and the i-th of the other. */
+export interface KnotLinks {
+  readonly from: readonly number[];
+  readonly to: readonly number[];
+}
+
+/** Everything the demo shows about one blend. */
+export interface BlendInsight {
+  readonly doc: BlendDocumentV1;
+  /** Milliseconds spent in blend(). */
+  readonly blendMs: number;
+  readonly analysis: AnalysisSummary | null;
+  readonly analysisMs: number;
+  /** Why the analysis is missing, if it is. */
+  readonly analysisError?: string;
+  /** One entry per doc.contours entry. */
+  readonly links: readonly KnotLinks[];
+  readonly lattice: LatticeInsight | null;
+}
+
+/** The part of the work model's unit of length blend() uses (src/blend/blend.ts, WIRE_UNIT_FRACTION). */
+const WIRE_UNIT_FRACTION = 1 / 20;
+
+/**
+ * Blends two outlines and gathers what the demo draws about the blend.
+ *
+ * @param now - a clock in milliseconds (performance.now where there is one)
+ * @throws SvgPathError / RangeError as blend() does
+ */
+export function blendInsight(from: InsightShape, to: InsightShape, options: InsightOptions, now: () => number = () => performance.now()): BlendInsight {
+  const shapeA = shapeFromPathData(from.d, from.fillRule);
+  const shapeB = shapeFromPathData(to.d, to.fillRule);
+  const t0 = now();
+  const doc = blend(shapeA, shapeB, options);
+  const blendMs = now() - t0;
+
+  let analysis: AnalysisSummary | null = null;
+  let analysisError: string | undefined;
+  const t1 = now();
+  try {
+    const a = analyzeBlend(doc);
+    analysis = {
+      clean: a.clean,
+      endsClean: a.endsClean,
+      selfCrossingFrames: a.selfCrossingFrames,
+      mutualCrossingFrames: a.mutualCrossingFrames,
+      frames: a.frames.length,
+      firstCrossingAt: a.firstCrossing ? a.firstCrossing.t : null,
+      minAreaRatio: a.minAreaRatio,
+      minAreaRatioAt: a.minAreaRatioAt,
+      holesKeepWinding: a.holesKeepWinding,
+    };
+  } catch (e) {
+    analysisError = (e as Error).message;
+  }
+  const analysisMs = now() - t1;
+  return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice: largestLattice(doc, shapeA, shapeB) };
+}
+
+/** The points at the distinct knots of both ends (a closed contour's seam once). */
+export function knotLinks(a: SplineV1, b: SplineV1, closed: boolean): KnotLinks {
+  const K = a.knots;
+  const n = a.points.length / 2;
+  const from: number[] = [];
+  const to: number[] = [];
+  for (let m = 3; m <= n; m++) {
+    if (m > 3 && K[m] === K[m - 1]) continue;
+    if (m === n && closed && n > 3) break;
+    from.push(...evaluateAt(a, K[m]));
+    to.push(...evaluateAt(b, b.knots[m]));
+  }
+  return { from, to };
+}
+
+/**
+ * The lattice of the contour pair with the most arc length (both ends present), searched again
+ * exactly as blend() searched it (same preparation, scale and options).
+ */
+function largestLattice(doc: BlendDocumentV1, shapeA: Shape, shapeB: Shape): LatticeInsight | null {
+  const o = doc.options;
+  const boxA = controlBounds(shapeA.contours.flatMap((c) => c.points));
+  const boxB = controlBounds(shapeB.contours.flatMap((c) => c.points));
+  const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
+  const diag = (b: typeof boxA) => Math.hypot(b.maxX - b.minX, b.maxY - b.minY);
+  const scale = ((diag(boxA) + diag(boxB)) / 2 || 1) * WIRE_UNIT_FRACTION;
+  const soft = o.softKnots * extent;
+  let best: { pair: number; a: PreparedContour; b: PreparedContour } | null = null;
+  doc.contours.forEach((c, pair) => {
+    if (c.source.from === null || c.source.to === null) return;
+    const a = prepareContour(shapeA.contours[c.source.from], c.source.from, soft);
+    const b = prepareContour(shapeB.contours[c.source.to], c.source.to, soft);
+    if (!best || a.length + b.length > best.a.length + best.b.length) best = { pair, a, b };
+  });
+  if (!best) return null;
+  const { pair, a, b } = best as { pair: number; a: PreparedContour; b: PreparedContour };
+  const params = resolveWorkParams(o);
+  const settings: PairSearchSettings = { work: params, scale, maxRun: o.maxRun, band: o.band };
+  const corr = correspondPair(a, b, settings);
+  const R = a.table.length.length;
+  const C = b.table.length.length;
+  const row = (i: number) => (a.closed ? (corr.startA + i) % R : i);
+  const col = (j: number) => (b.closed ? (corr.startB + j) % C : j);
+  const ctx: EdgeCostContext = { a: a.table, b: b.table, params, scale, positions: { a: a.knotPositions, b: b.knotPositions } };
+  const diagonal = { dr: 1, dc: 1 } as const;
+  const heat: number[] = [];
+  for (let i = 0; i < R; i++) {
+    for (let j = 0; j < C; j++) {
+      heat.push(moveWork(ctx, row(i), col(j), diagonal).total + arrivalKink(ctx, row(i + 1), col(j + 1), diagonal));
+    }
+  }
+  const points = (c: PreparedContour, n: number, at: (k: number) => number) => {
+    const out: number[] = [];
+    for (let k = 0; k <= n; k++) out.push(...evaluateAt(c.spline, c.table.u[at(k)]));
+    return out;
+  };
+  const corners = (c: PreparedContour, n: number, at: (k: number) => number) =>
+    Array.from({ length: n + 1 }, (_, k) => c.table.kink[at(k)] !== 0);
+  const w = corr.work;
+  const r6 = (x: number) => (x === 0 ? 0 : Number(x.toPrecision(6)));
+  return {
+    pair, closed: a.closed, rows: R, cols: C, startA: corr.startA, startB: corr.startB,
+    nodes: corr.nodes.map(([i, j]) => [i, j] as const),
+    rowPoints: points(a, R, row), colPoints: points(b, C, col),
+    rowCorner: corners(a, R, row), colCorner: corners(b, C, col),
+    heat,
+    work: { stretch: r6(w.stretch), bend: r6(w.bend), kink: r6(w.kink), travel: r6(w.travel), total: r6(w.total) },
+    stats: corr.stats,
+  };
+}
