@@ -3,7 +3,7 @@
 // the largest pair with its least-work path. Runs in the demo's Web Worker and in
 // scripts/make-figures.mjs (bundled by esbuild); DOM-free.
 
-import { analyzeBlend } from '../src/analyze/analyze-blend.js';
+import { analyzeBlend } from '../src/analyze/index.js';
 import { blend } from '../src/blend/blend.js';
 import type { BlendOptions } from '../src/blend/blend-options.js';
 import { correspondPair, type PairSearchSettings } from '../src/blend/blend-contour-pair.js';

@@ -58,6 +58,8 @@ const TO = '#d9650b';
 const MID = '#3a4356';
 
 const n3 = (v) => String(Math.round(v * 1000) / 1000);
+/** Path data with one decimal: a tenth of a unit of a 1000-unit shape is far below a figure's pixel. */
+const d1 = (d) => d.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10));
 const esc = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 const text = (x, y, s, { size = 13, fill = INK, anchor = 'start', weight = 'normal' } = {}) =>
   `<text x="${n3(x)}" y="${n3(y)}" font-family="${FONT}" font-size="${size}" fill="${fill}" text-anchor="${anchor}"${weight === 'normal' ? '' : ` font-weight="${weight}"`}>${esc(s)}</text>`;
@@ -77,7 +79,7 @@ function frame(pair, doc, t, x, y, size, fill) {
   if (pair.baseline !== undefined) {
     parts.push(`<line x1="${n3(x)}" x2="${n3(x + size)}" y1="${n3(y + (pair.baseline - vy) * k)}" y2="${n3(y + (pair.baseline - vy) * k)}" stroke="#dde1ea" stroke-width="1"/>`);
   }
-  parts.push(`<path transform="${tr}" fill="${fill}" fill-rule="${doc.fillRule}" d="${sb.pathAt(doc, t)}"/>`);
+  parts.push(`<path transform="${tr}" fill="${fill}" fill-rule="${doc.fillRule}" d="${d1(sb.pathAt(doc, t))}"/>`);
   return parts.join('\n');
 }
 
@@ -158,8 +160,8 @@ function correspondence(pair, ins) {
   ];
   body.push(`<rect x="${pad}" y="${top}" width="${size}" height="${size}" rx="8" fill="#fbfcfe" stroke="#e3e6ee"/>`);
   if (pair.baseline !== undefined) body.push(`<line x1="${pad}" x2="${pad + size}" y1="${Y(pair.baseline)}" y2="${Y(pair.baseline)}" stroke="#dde1ea"/>`);
-  body.push(`<path transform="${tr}" d="${sb.pathAt(doc, 0)}" fill="${FROM}" fill-opacity="0.08" stroke="${FROM}" stroke-width="${n3(1.6 / k)}"/>`);
-  body.push(`<path transform="${tr}" d="${sb.pathAt(doc, 1)}" fill="${TO}" fill-opacity="0.08" stroke="${TO}" stroke-width="${n3(1.6 / k)}"/>`);
+  body.push(`<path transform="${tr}" d="${d1(sb.pathAt(doc, 0))}" fill="${FROM}" fill-opacity="0.08" stroke="${FROM}" stroke-width="${n3(1.6 / k)}"/>`);
+  body.push(`<path transform="${tr}" d="${d1(sb.pathAt(doc, 1))}" fill="${TO}" fill-opacity="0.08" stroke="${TO}" stroke-width="${n3(1.6 / k)}"/>`);
   const lines = [], dots = [];
   ins.links.forEach((l) => {
     const m = l.from.length / 2;
