@@ -126,7 +126,13 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
     analysisError = (e as Error).message;
   }
   const analysisMs = now() - t1;
-  return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice: largestLattice(doc, shapeA, shapeB) };
+  let lattice: LatticeInsight | null = null;
+  try {
+    lattice = largestLattice(doc, shapeA, shapeB);
+  } catch {
+    // The inspector's extra search failed where blend() succeeded: show the blend without it.
+  }
+  return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice };
 }
 
 /** The points at the distinct knots of both ends (a closed contour's seam once). */

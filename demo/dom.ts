@@ -31,6 +31,7 @@ export const fmt = (v: number): string => String(Math.round(v * 1000) / 1000);
 export function fmtWork(v: number): string {
   if (v === 0) return '0';
   const a = Math.abs(v);
+  if (a < 1e-4) return '≈ 0';
   if (a >= 1e5 || a < 1e-3) return v.toExponential(2);
   return String(Number(v.toPrecision(4)));
 }
