@@ -5,11 +5,15 @@ import type { BSpline } from '../bspline/bspline.js';
 import { splineToCubics } from '../bspline/spline-to-cubics.js';
 import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
 import type { CubicContour } from '../shape/types.js';
+// The player's intrinsic path is dependency-free; sharing it keeps analysis and drawing equal.
+import { intrinsic } from '../player/intrinsic.js';
 
 /**
- * The B-spline of one contour pair at time t: control points and knots interpolated linearly,
- * P(t) = (1 − t)·P⁰ + t·P¹, k(t) = (1 − t)·k⁰ + t·k¹ (paper §6, the linear vertex path).
- * t is clamped to [0, 1]; t = 0 and t = 1 return the stored ends themselves.
+ * The B-spline of one contour pair at time t: knots interpolated linearly,
+ * k(t) = (1 − t)·k⁰ + t·k¹, and control points along the contour's vertex path — linearly,
+ * P(t) = (1 − t)·P⁰ + t·P¹ (paper §6), or intrinsically (SG93, the same function the player's
+ * `shapeblend/player/intrinsic` uses). t is clamped to [0, 1]; t = 0 and t = 1 return the
+ * stored ends themselves.
  */
 export function splineAt(pair: ContourPairV1, t: number): BSpline {
   if (!(t > 0)) return pair.from;
@@ -17,10 +21,15 @@ export function splineAt(pair: ContourPairV1, t: number): BSpline {
   const a = pair.from;
   const b = pair.to;
   const s = 1 - t;
-  return {
-    knots: a.knots.map((k, i) => s * k + t * b.knots[i]),
-    points: a.points.map((p, i) => s * p + t * b.points[i]),
-  };
+  let points: number[];
+  if (pair.path === 'intrinsic') {
+    const out = new Float64Array(a.points.length);
+    intrinsic(out, a.points, b.points, t, pair.closed);
+    points = Array.from(out);
+  } else {
+    points = a.points.map((p, i) => s * p + t * b.points[i]);
+  }
+  return { knots: a.knots.map((k, i) => s * k + t * b.knots[i]), points };
 }
 
 /** Every contour of the blend at time t, as cubic contours (degenerate spans skipped). */

@@ -95,7 +95,9 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
     pos = Math.min(Math.max(pos + (dir * (now - last)) / (o.duration ?? 1000), 0), reps);
     last = now;
     draw();
-    id = pos % reps ? sch.request(tick) : 0;
+    // Ends only at the far end in the direction of travel (a first frame stamped no later than
+    // play() leaves pos where it was, which must not count as the end).
+    id = (dir > 0 ? pos < reps : pos > 0) ? sch.request(tick) : 0;
     if (!id) o.onEnd?.();
   };
   const p: Player = {
@@ -106,11 +108,12 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
       id = sch.request(tick);
     },
     pause() {
-      sch.cancel(id);
+      if (id) sch.cancel(id);
       id = 0;
     },
     seek(q) {
-      pos = Math.min(Math.max(q, 0), 1) * (reps < Infinity ? reps : 1);
+      // NaN counts as 0, like every t the player is given.
+      pos = (Math.min(Math.max(q, 0), 1) || 0) * (reps < Infinity ? reps : 1);
       if (alive) draw();
     },
     reverse() {

@@ -54,7 +54,10 @@ describe('import layering', () => {
         } else if (from === 'vue') {
           expect(['vue', 'player', 'pkg:vue', 'format'].includes(target), `vue imports ${imp.spec}`).toBe(true);
         } else if (CORE.has(from)) {
-          expect(['player', 'react', 'vue', 'cli'].includes(target), `core module imports ${imp.spec}`).toBe(false);
+          // The one exception: the player's dependency-free intrinsic path, shared so that the
+          // core's analysis evaluates frames exactly as the player draws them.
+          const sharedIntrinsic = target === 'player' && /player\/intrinsic\.js$/.test(imp.spec);
+          expect(['player', 'react', 'vue', 'cli'].includes(target) && !sharedIntrinsic, `core module imports ${imp.spec}`).toBe(false);
           expect(target.startsWith('pkg:react') || target.startsWith('pkg:vue') || target === 'pkg:opentype.js', `core imports ${imp.spec}`).toBe(false);
         }
       }

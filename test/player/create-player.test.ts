@@ -153,6 +153,36 @@ describe('createPlayer', () => {
     expect(q.playing).toBe(true);
   });
 
+  test('a first frame stamped no later than play() does not end the run (looping and once)', () => {
+    const c = clock();
+    const end = vi.fn();
+    const p = createPlayer(doc, () => {}, { scheduler: c.sch, loop: true, onEnd: end });
+    c.advance(0);
+    c.advance(0);
+    expect(p.playing).toBe(true);
+    const q = createPlayer(doc, () => {}, { scheduler: c.sch, onEnd: end });
+    c.advance(0);
+    expect(q.playing).toBe(true);
+    expect(end).not.toHaveBeenCalled();
+  });
+
+  test('pause and destroy never call the clock when nothing is scheduled (server rendering)', () => {
+    const cancel = vi.fn();
+    const sch = { request: () => 1, cancel, now: () => 0 };
+    const p = createPlayer(doc, () => {}, { scheduler: sch, autoplay: false });
+    p.pause();
+    p.destroy();
+    expect(cancel).not.toHaveBeenCalled();
+  });
+
+  test('seek(NaN) shows the first frame instead of throwing', () => {
+    const c = clock();
+    const frames: string[] = [];
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch, autoplay: false });
+    expect(() => p.seek(Number.NaN)).not.toThrow();
+    expect(frames.at(-1)).toBe(pathAt(doc, 0));
+  });
+
   test('destroy stops for good', () => {
     const c = clock();
     const frames: string[] = [];
