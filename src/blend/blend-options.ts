@@ -34,6 +34,11 @@ export interface BlendOptions extends Partial<WorkParams> {
   readonly anchors?: readonly Anchor[];
   /** Fill rule of path-data inputs ['nonzero']. */
   readonly fillRule?: FillRule;
+  /**
+   * The quality guard: if the least-work blend's frames cross or collapse while both ends are
+   * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
+   */
+  readonly guard?: boolean;
 }
 
 /** Options with every default filled in (precision still possibly undefined = automatic). */
@@ -46,6 +51,7 @@ export interface ResolvedBlendOptions {
   readonly precision: number | undefined;
   readonly anchors: readonly Anchor[];
   readonly fillRule: FillRule;
+  readonly guard: boolean;
 }
 
 /**
@@ -83,7 +89,9 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   });
   const fillRule = o.fillRule ?? 'nonzero';
   if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule };
+  const guard = o.guard ?? true;
+  if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, guard };
 }
 
 export { DEFAULT_WORK_PARAMS };

@@ -17,6 +17,7 @@ import {
 import { locatePoint } from './locate-point.js';
 import { vanishingPoint } from './vanishing-point.js';
 import { prepareContour, type PreparedContour } from './prepare-contour.js';
+import { guardBlend } from './quality-guard.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -32,7 +33,10 @@ import { prepareContour, type PreparedContour } from './prepare-contour.js';
  *    the cost of collapsing it;
  * 4. per pair, the exact least-work search (closed contours: over every start), then knot
  *    insertion by the block rule, so both ends have identical knot structure;
- * 5. encode: knots mapped to a common range, numbers rounded to `precision` decimals.
+ * 5. encode: knots mapped to a common range, numbers rounded to `precision` decimals;
+ * 6. the quality guard (option `guard`, on by default): when sampled frames cross or collapse
+ *    while both ends are clean, alternatives are tried (see quality-guard.ts) and the document
+ *    records what was tried and the final check.
  *
  * Deterministic: the same input and options give byte-identical JSON.
  *
@@ -45,6 +49,12 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
   const opts = resolveBlendOptions(options);
   const shapeA = toShape(from, opts, 'from');
   const shapeB = toShape(to, opts, 'to');
+  const doc = blendShapes(shapeA, shapeB, opts);
+  return opts.guard ? guardBlend(doc, opts, (o) => blendShapes(shapeA, shapeB, o)) : doc;
+}
+
+/** One least-work blend of two parsed shapes with resolved options (no quality guard). */
+function blendShapes(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions): BlendDocumentV1 {
   const boxA = shapeBounds(shapeA);
   const boxB = shapeBounds(shapeB);
   const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
@@ -113,6 +123,7 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
       path: opts.path,
       precision: decimals,
       anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
+      guard: opts.guard,
     },
     fillRule: 'nonzero',
     work: roundWork(total),

@@ -62,6 +62,21 @@ export interface BlendOptionsV1 {
   precision: number;
   /** Anchor pairs: a point of the first shape pinned to a point of the second. */
   anchors: Array<{ from: [number, number]; to: [number, number] }>;
+  /** Whether the quality guard ran. */
+  guard: boolean;
+}
+
+/** What the quality guard checked (19 frames, t = 0.05 … 0.95) and what it tried. */
+export interface QualityV1 {
+  /** No crossing in any sampled frame. */
+  clean: boolean;
+  /** Least |area(t)| / min(|area(0)|, |area(1)|) over the sampled frames (null for open contours). */
+  minAreaRatio: number | null;
+  holesKeepWinding: boolean;
+  /** The alternatives tried, in order, each with its own check; empty when the first blend passed. */
+  tried: Array<{ change: string; clean: boolean; minAreaRatio: number | null }>;
+  /** The alternative kept, or null: the least-work blend itself (clean, or nothing better found). */
+  chosen: string | null;
 }
 
 /** A blend document, format version 1. */
@@ -76,6 +91,8 @@ export interface BlendDocumentV1 {
   /** Total work of the blend (sum over contour pairs). */
   work: WorkV1;
   contours: ContourPairV1[];
+  /** The quality guard's check (absent when the guard was off, or the ends cross already). */
+  quality?: QualityV1;
 }
 
 /** The current document type. */
