@@ -3,5 +3,5 @@
 
 export { ShapeBlend, type ShapeBlendProps } from './shape-blend.js';
 export { useShapeBlend, type UseShapeBlendOptions, type UseShapeBlendResult } from './use-shape-blend.js';
-export type { BlendData, PlayProps, ViewBox } from './attach-blend.js';
+export type { BlendData, PlayProps, ViewBox } from '../player/attach-blend.js';
 export type { BlendDocument, Player } from '../player/index.js';

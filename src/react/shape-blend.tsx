@@ -1,7 +1,7 @@
 // <ShapeBlend>: a blend document drawn as an <svg><path> (default) or on a <canvas>.
 
 import type { AriaAttributes, AriaRole, CSSProperties } from 'react';
-import { canvasSize, type BlendData } from './attach-blend.js';
+import { canvasSize, type BlendData } from '../player/attach-blend.js';
 import { useShapeBlend, type UseShapeBlendOptions } from './use-shape-blend.js';
 
 export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {

@@ -3,7 +3,7 @@
 
 import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState } from 'react';
 import type { Player } from '../player/index.js';
-import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from './attach-blend.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from '../player/attach-blend.js';
 
 /** Layout effects in the browser (the first frame is drawn before paint); nothing on a server. */
 const useIsoLayoutEffect = typeof document !== 'undefined' ? useLayoutEffect : useEffect;

@@ -3,7 +3,7 @@
 
 import { computed, defineComponent, h, onBeforeUnmount, shallowRef, toRaw, watch, type PropType } from 'vue';
 import type { Player, Scheduler, VertexPathFn } from '../player/index.js';
-import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from './attach-blend.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from '../player/attach-blend.js';
 
 /**
  * `<ShapeBlend :data="doc" :progress="0.5" />`: the document at `progress` (0…1, linear) or,

@@ -9,7 +9,7 @@ import { afterEach, describe, expect, test, vi } from 'vitest';
 import { easings, pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend, useShapeBlend } from '../../src/react/index.js';
-import { viewBoxOf } from '../../src/react/attach-blend.js';
+import { viewBoxOf } from '../../src/player/attach-blend.js';
 import { clock, load, mockCanvas } from './helpers.js';
 
 // Tell React that act() is in use (testing-library does this on import too).

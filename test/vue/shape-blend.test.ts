@@ -43,11 +43,6 @@ afterEach(() => {
 
 const dOf = (w: ReturnType<typeof mountSB>) => w.find('path').attributes('d');
 
-test('src/vue/attach-blend.ts is src/react/attach-blend.ts (one file, kept in both layers)', () => {
-  const r = readFileSync(resolve(import.meta.dirname, '../../src/react/attach-blend.ts'), 'utf8');
-  const v = readFileSync(resolve(import.meta.dirname, '../../src/vue/attach-blend.ts'), 'utf8');
-  expect(v).toBe(r);
-});
 
 describe('ShapeBlend (Vue) with progress', () => {
   test('renders an <svg> whose <path d> is pathAt(doc, progress), with the fill rule and the control-point box', async () => {

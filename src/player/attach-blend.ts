@@ -1,9 +1,10 @@
 // Framework-neutral glue of the React and Vue components: the view box of a document, its static
 // frame, and a player attached to an SVG <path> or a <canvas>. No geometry beyond a bounding
-// box of control points. src/react/attach-blend.ts and src/vue/attach-blend.ts are the same file
-// (a test keeps them identical): each component may import only its framework and the player.
+// box of control points. It lives with the player (both components may import the player, not
+// each other) but is not part of the player's entry point, so it does not count against its
+// 2 KB budget.
 
-import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from '../player/index.js';
+import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from './index.js';
 
 /** A view box: min-x, min-y, width, height, in the document's user units. */
 export type ViewBox = [number, number, number, number];
