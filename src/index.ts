@@ -6,6 +6,10 @@ export { blend, defaultPrecision } from './blend/blend.js';
 export type { BlendOptions, Anchor } from './blend/blend-options.js';
 export { frameContours, splineAt } from './blend/frame-contours.js';
 
+// Quality analysis of a blend's frames
+export { analyzeBlend, analyzeFrame } from './analyze/index.js';
+export type { BlendAnalysis, BlendFrameAnalysis, FrameAnalysis, Crossing } from './analyze/index.js';
+
 // The blend document
 export type {
   BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1,
