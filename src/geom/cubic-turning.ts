@@ -195,8 +195,11 @@ export function cubicInflections(c: CubicPoints): number[] {
  *
  * Degenerate input: a straight cubic (including a line that reverses) turns 0; at a cusp the
  * tangent's reversal is excluded (it is not smooth turning; its sign is undefined), which is the
- * mean of the two one-sided limits and equals the integral above (finite at a cusp). A point-like
- * cubic turns 0. Never NaN for finite input.
+ * mean of the two one-sided limits and equals the integral above (finite at a cusp). A near-cusp
+ * (the hodograph within CUSP_RELATIVE_TOLERANCE·M of the origin at a zero of B′ × B″) is treated as
+ * exact, so the result does not depend on where the samples fall. A tiny loop the hodograph does
+ * not come that close for keeps its turning of about ±π. A point-like cubic turns 0. Never NaN for
+ * finite input.
  *
  * @param c - the cubic (8 numbers)
  * @param ts - ascending parameters in [0, 1]

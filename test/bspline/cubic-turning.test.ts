@@ -141,6 +141,11 @@ describe('cubicInflections(c)', () => {
       { numRuns: 300 },
     );
     expect(cubicInflections([0, 0, 1, 1, 2, -1, 3, 0])).toEqual([0.5]);
+    // scale-free, unlike bezier-js (absolute epsilon): why the kernel does not call it in src/
+    const tiny = [0, 0, 1, 1, 2, -1, 3, 0].map((v) => v * 1e-7);
+    expect(cubicInflections(tiny)).toEqual([0.5]);
+    expect(new Bezier(tiny).inflections()).toEqual([]);
+    expectClose(cubicTurning(tiny, 0, 0.5), cubicTurning([0, 0, 1, 1, 2, -1, 3, 0], 0, 0.5), { abs: 1e-15 });
     expect(cubicInflections([1, 0, 1, 4 / 3, -1, 4 / 3, -1, 0])).toEqual([]);
   });
 });
