@@ -5,7 +5,7 @@ import { DEFAULT_WORK_PARAMS, resolveBlendOptions, type Anchor, type BlendOption
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import { InputError, UsageError } from './cli-error.js';
 
-type Kind = 'number' | 'integer' | 'band' | 'path' | 'fill-rule' | 'anchor';
+type Kind = 'number' | 'integer' | 'band' | 'path' | 'fill-rule' | 'anchor' | 'off-switch';
 
 interface FlagSpec {
   /** Long flag name without dashes. */
@@ -31,21 +31,36 @@ export const BLEND_FLAGS: readonly FlagSpec[] = [
   { flag: 'path', key: 'path', kind: 'path', value: 'P', default: 'linear', meaning: 'vertex path the player uses: "linear" (the paper\'s) or "intrinsic" (SG93)' },
   { flag: 'precision', key: 'precision', kind: 'integer', value: 'N', default: 'auto', meaning: 'decimal places kept in the document, 0–15; auto = 6 minus the digits of the shapes\' extent' },
   { flag: 'anchor', key: 'anchors', kind: 'anchor', value: 'X1,Y1:X2,Y2', default: 'none', meaning: 'pin point (X1,Y1) of FROM to point (X2,Y2) of TO; repeatable; negative values need --anchor=…' },
+  { flag: 'no-guard', key: 'guard', kind: 'off-switch', value: '', default: 'guard on', meaning: 'turn off the quality guard, which re-blends with a few alternatives (finer soft knots, travel, kink, stretch, the intrinsic path) when frames cross or collapse between clean ends' },
   { flag: 'fill-rule', key: 'fillRule', kind: 'fill-rule', value: 'R', default: 'nonzero', meaning: 'fill rule of raw path data (--from-d/--to-d): "nonzero" or "evenodd"; SVG files use their own fill-rule' },
 ];
 
 /** The flags for `node:util` parseArgs. */
-export function blendFlagOptions(): Record<string, { type: 'string'; multiple?: boolean }> {
-  const out: Record<string, { type: 'string'; multiple?: boolean }> = {};
-  for (const f of BLEND_FLAGS) out[f.flag] = f.kind === 'anchor' ? { type: 'string', multiple: true } : { type: 'string' };
+export function blendFlagOptions(): Record<string, { type: 'string' | 'boolean'; multiple?: boolean }> {
+  const out: Record<string, { type: 'string' | 'boolean'; multiple?: boolean }> = {};
+  for (const f of BLEND_FLAGS) {
+    out[f.flag] = f.kind === 'anchor' ? { type: 'string', multiple: true } : f.kind === 'off-switch' ? { type: 'boolean' } : { type: 'string' };
+  }
   return out;
 }
 
-/** Help lines for the blend options, aligned. */
+/** Help lines for the blend options: flag, then its meaning and default wrapped at 100 columns. */
 export function blendFlagHelp(): string {
-  const left = BLEND_FLAGS.map((f) => `  --${f.flag} ${f.value}`);
+  const left = BLEND_FLAGS.map((f) => `  --${f.flag} ${f.value}`.trimEnd());
   const width = Math.max(...left.map((l) => l.length)) + 2;
-  return BLEND_FLAGS.map((f, i) => `${left[i].padEnd(width)}${f.meaning} [default: ${f.default}]`).join('\n');
+  return BLEND_FLAGS.map((f, i) => {
+    const lines: string[] = [];
+    let line = left[i].padEnd(width);
+    for (const word of `${f.meaning} [default: ${f.default}]`.split(' ')) {
+      if (line.length + word.length > 100 && line.trim().length > 0 && line.length > width) {
+        lines.push(line.trimEnd());
+        line = ' '.repeat(width);
+      }
+      line += `${word} `;
+    }
+    lines.push(line.trimEnd());
+    return lines.join('\n');
+  }).join('\n');
 }
 
 const NUMBER = /^\s*[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\s*$/;
@@ -81,6 +96,10 @@ export function blendOptionsFromFlags(values: Readonly<Record<string, string | b
   const o: Record<string, unknown> = {};
   for (const f of BLEND_FLAGS) {
     const raw = values[f.flag];
+    if (f.kind === 'off-switch') {
+      if (raw === true) o[f.key] = false;
+      continue;
+    }
     if (raw === undefined || typeof raw === 'boolean') continue;
     if (f.kind === 'anchor') {
       const list = Array.isArray(raw) ? raw : [raw];

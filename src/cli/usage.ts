@@ -65,7 +65,8 @@ Runs many blends in parallel worker threads. MANIFEST.json is a JSON array of
 with paths relative to the manifest's folder; INPUT as for "shapeblend blend" (FILE.svg,
 FILE.svg#ID, FONT.woff:G). "options" uses blend()'s names: stretch, bend, kink, kinkExponent,
 travel, softKnots, maxRun, band (number or null), path, precision, anchors
-([{"from": [x, y], "to": [x, y]}] or ["x1,y1:x2,y2"]), fillRule. "meta" is optional.
+([{"from": [x, y], "to": [x, y]}] or ["x1,y1:x2,y2"]), fillRule, guard (false turns the quality
+guard off). "meta" is optional.
 
 Each output is written atomically (a temporary file renamed over it). An output is skipped when
 it is newer than its inputs and was written by this version with the same options, unless

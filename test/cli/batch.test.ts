@@ -62,6 +62,23 @@ describe('shapeblend batch MANIFEST.json', () => {
     expect(changed.stdout).toMatch(/1 written, 2 up to date, 1 failed/);
     expect(decodeDocument(readFileSync(join(dir, 'out/ring-square.json'), 'utf8')).options.kink).toBe(2);
 
+    // The quality guard may keep an alternative (here: c_k = 1); its document records the changed
+    // option, and is still up to date for the requested one. An alternative the CLI does not know
+    // means a rebuild, never a wrong skip.
+    const stFile = join(dir, 'out/square-triangle.json');
+    const guarded = JSON.parse(readFileSync(stFile, 'utf8'));
+    guarded.options.kink = 1;
+    guarded.quality = { ...guarded.quality, tried: [{ change: 'kink c_k = 1', clean: true, minAreaRatio: 1 }], chosen: 'kink c_k = 1' };
+    writeFileSync(stFile, JSON.stringify(guarded));
+    expect(cli(['batch', 'manifest.json'], { cwd: dir }).stdout).toContain('skipped  out/square-triangle.json');
+    guarded.quality.chosen = 'something new';
+    writeFileSync(stFile, JSON.stringify(guarded));
+    expect(cli(['batch', 'manifest.json'], { cwd: dir }).stdout).toContain('written  out/square-triangle.json');
+    manifest[0].options = { guard: false };
+    writeFileSync(join(dir, 'manifest.json'), JSON.stringify(manifest));
+    expect(cli(['batch', 'manifest.json'], { cwd: dir }).stdout).toContain('written  out/square-triangle.json');
+    expect(decodeDocument(readFileSync(stFile, 'utf8')).options.guard).toBe(false);
+
     const forced = cli(['batch', 'manifest.json', '--force'], { cwd: dir });
     expect(forced.stdout).toMatch(/3 written, 0 up to date, 1 failed/);
   });

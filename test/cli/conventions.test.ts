@@ -33,16 +33,26 @@ describe('--help and --version', () => {
   test('blend --help documents every blend option with its default and meaning', () => {
     const r = cli(['blend', '--help']);
     expect(r.status).toBe(0);
+    const lines = r.stdout.split('\n');
+    /** The flag's line and its continuation lines, joined. */
+    const block = (flag: string) => {
+      const i = lines.findIndex((l) => l.startsWith(`  --${flag} `));
+      if (i < 0) return undefined;
+      let j = i + 1;
+      while (j < lines.length && /^ {8,}\S/.test(lines[j])) j++;
+      return lines.slice(i, j).map((l) => l.trim()).join(' ');
+    };
     for (const f of BLEND_FLAGS) {
-      const line = r.stdout.split('\n').find((l) => l.startsWith(`  --${f.flag} `));
-      expect(line, f.flag).toBeDefined();
-      expect(line).toContain(`[default: ${f.default}]`);
-      expect(line!.length).toBeGreaterThan(40);
+      const text = block(f.flag);
+      expect(text, f.flag).toBeDefined();
+      expect(text).toContain(`[default: ${f.default}]`);
+      expect(text!.length).toBeGreaterThan(40);
     }
-    expect(r.stdout).toMatch(/--stretch C .*\[default: 1\]/);
-    expect(r.stdout).toMatch(/--kink C .*\[default: 4\]/);
-    expect(r.stdout).toMatch(/--soft-knots F .*\[default: 0\.05\]/);
-    expect(r.stdout).toMatch(/--travel C .*\[default: 0\.5\]/);
+    expect(block('stretch')).toMatch(/^--stretch C .*\[default: 1\]$/);
+    expect(block('kink')).toMatch(/^--kink C .*\[default: 4\]$/);
+    expect(block('soft-knots')).toMatch(/^--soft-knots F .*\[default: 0\.05\]$/);
+    expect(block('travel')).toMatch(/^--travel C .*\[default: 0\.5\]$/);
+    expect(Math.max(...lines.map((l) => l.length))).toBeLessThanOrEqual(100);
   });
 
   test('every command has --help, and `help COMMAND` is the same text', () => {

@@ -38,6 +38,7 @@ describe('shapeblend inspect DOC.json', () => {
       expect(c.work).toEqual(doc.contours[i].work);
     });
     expect(report.work).toEqual(doc.work);
+    expect(report.guard).toEqual(doc.quality ?? null);
     const q = analyzeBlend(doc);
     expect(report.quality).toMatchObject({ frames: 19, clean: q.clean, holesKeepWinding: q.holesKeepWinding, minAreaRatio: q.minAreaRatio });
     expect(report.quality.perFrame.map((f: { t: number }) => f.t)).toEqual(q.frames.map((f) => f.t));
@@ -57,6 +58,7 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.stdout).toMatch(/\n {2}1 {2}hole +1 +closed +1 → · +vanishes +\d+/);
     expect(r.stdout).toMatch(/quality: 19 frames, t = 0\.05 … 0\.95/);
     expect(r.stdout).toMatch(/holes stay holes: yes/);
+    expect(r.stdout).toMatch(/\nguard: (the least-work blend passed|kept|no alternative passed)/);
     expect(r.stdout).toMatch(/smallest area: +\d/);
   });
 

@@ -2,7 +2,7 @@
 // Reference: `shapeblend batch --help` (src/cli/usage.ts).
 
 import { readFileSync, statSync } from 'node:fs';
-import { resolveBlendOptions } from '../../blend/blend-options.js';
+import { resolveBlendOptions, type ResolvedBlendOptions } from '../../blend/blend-options.js';
 import { decodeDocument } from '../../format/decode.js';
 import { GENERATOR } from '../../format/generator.js';
 import type { BlendOptionsV1 } from '../../format/types.js';
@@ -72,18 +72,36 @@ function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
   }
   try {
     const doc = decodeDocument(readFileSync(job.outPath, 'utf8'));
-    return doc.generator === GENERATOR && sameOptions(doc.options, job);
+    return doc.generator === GENERATOR && sameOptions(doc.options, doc.quality?.chosen ?? null, job);
   } catch {
     return false;
   }
 }
 
-function sameOptions(have: BlendOptionsV1, job: BatchJob): boolean {
-  const want = resolveBlendOptions(job.options);
+/**
+ * The options a document would record for the entry's options: the requested ones, or — when
+ * the core's quality guard kept an alternative (`quality.chosen`) — the requested ones with that
+ * alternative applied. An alternative this table does not know means "rebuild" (never a wrong skip).
+ */
+const GUARD_CHANGES: Record<string, (o: ResolvedBlendOptions) => ResolvedBlendOptions> = {
+  'soft knots at half the spacing': (o) => ({ ...o, softKnots: o.softKnots / 2 }),
+  'travel c_t = 2': (o) => ({ ...o, work: { ...o.work, travel: 2 } }),
+  'kink c_k = 1': (o) => ({ ...o, work: { ...o.work, kink: 1 } }),
+  'stretch c_s = 4': (o) => ({ ...o, work: { ...o.work, stretch: 4 } }),
+  'intrinsic vertex path': (o) => ({ ...o, path: 'intrinsic' }),
+};
+
+function sameOptions(have: BlendOptionsV1, chosen: string | null, job: BatchJob): boolean {
+  let want = resolveBlendOptions(job.options);
+  if (chosen !== null) {
+    const change = GUARD_CHANGES[chosen];
+    if (!change) return false;
+    want = change(want);
+  }
   const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
   return have.stretch === want.work.stretch && have.bend === want.work.bend && have.kink === want.work.kink
     && have.kinkExponent === want.work.kinkExponent && have.travel === want.work.travel
     && have.softKnots === want.softKnots && have.maxRun === want.maxRun && have.band === want.band && have.path === want.path
-    && (want.precision === undefined || have.precision === want.precision)
+    && (want.precision === undefined || have.precision === want.precision) && have.guard === want.guard
     && same(have.anchors, want.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })));
 }

@@ -81,7 +81,7 @@ function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   return {
     file: name, format: doc.format, version: doc.version, generator: doc.generator, fillRule: doc.fillRule,
-    options: doc.options, work: doc.work,
+    options: doc.options, work: doc.work, guard: doc.quality ?? null,
     counts: { pairs: contours.length, matched: count('matched'), vanishes: count('vanishes'), appears: count('appears') },
     contours,
     quality: {
@@ -104,12 +104,24 @@ function workText(w: WorkV1): string {
   return `${num(w.total)} = stretch ${num(w.stretch)} + bend ${num(w.bend)} + kink ${num(w.kink)} + travel ${num(w.travel)}`;
 }
 
+/** What the core's quality guard did, from the document's `quality` record. */
+function guardText(doc: BlendDocumentV1): string {
+  if (doc.options.guard === false) return 'off';
+  const q = doc.quality;
+  if (!q) return 'not run (the ends themselves cross)';
+  const verdict = (clean: boolean, ratio: number | null) => `${clean ? 'clean' : 'not clean'}, least area ${ratio === null ? 'n/a' : num(ratio, 3)}`;
+  if (q.tried.length === 0) return `the least-work blend passed (${verdict(q.clean, q.minAreaRatio)})`;
+  const tried = q.tried.map((t) => `${t.change} (${verdict(t.clean, t.minAreaRatio)})`).join('; ');
+  return q.chosen === null ? `no alternative passed, kept the least-work blend; tried ${tried}` : `kept "${q.chosen}"; tried ${tried}`;
+}
+
 function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[], q: BlendAnalysis): string {
   const o = doc.options;
   const lines: string[] = [];
   lines.push(`${name}: format ${doc.format} ${doc.version}, written by ${doc.generator}, fill rule ${doc.fillRule}`);
   lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
   lines.push(`work: ${workText(doc.work)}`);
+  lines.push(`guard: ${guardText(doc)}`);
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   lines.push('');
   lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear)`);
