@@ -27,12 +27,9 @@ const iconD = (name: string) => {
   return contoursToPathData(parsePath(i.d).map((c) => ({ closed: c.closed, points: c.points.map((x) => x * s) })));
 };
 
-export const ICON_PAIRS: Pair[] = [
-  ['mdi/heart', 'mdi/star'], ['mdi/home', 'bi/house-fill'], ['mdi/lock', 'bi/lock-fill'], ['mdi/bell', 'bi/bell-fill'],
-  ['mdi/cloud', 'bi/cloud-fill'], ['bi/heart-fill', 'bi/star-fill'], ['mdi/account', 'bi/person-fill'], ['mdi/cog', 'bi/gear-fill'],
-  ['mdi/key', 'bi/key-fill'], ['mdi/ghost', 'mdi/paw'], ['bi/suit-club-fill', 'bi/suit-spade-fill'], ['bi/moon-fill', 'bi/droplet-fill'],
-  ['mdi/email', 'bi/envelope-fill'], ['mdi/magnify', 'mdi/music-note'], ['bi/camera-fill', 'mdi/crown'], ['bi/lightning-fill', 'mdi/pac-man'],
-].map(([a, b]) => ({ name: `${a}→${b}`, kind: 'icon', from: iconD(a), to: iconD(b) }));
+const iconPairs = JSON.parse(readFileSync(resolve(fx, 'icons/pairs.json'), 'utf8')).pairs as Array<[string, string]>;
+
+export const ICON_PAIRS: Pair[] = iconPairs.map(([a, b]) => ({ name: `${a}→${b}`, kind: 'icon', from: iconD(a), to: iconD(b) }));
 
 /**
  * A smooth closed curve of `segments` cubic Béziers through points of r(θ) = 1 + Σ a_k cos(kθ + φ_k)

@@ -4,6 +4,7 @@
 import courierPrime from '../test/fixtures/glyphs/courier-prime.json' with { type: 'json' };
 import tinos from '../test/fixtures/glyphs/tinos.json' with { type: 'json' };
 import iconFile from '../test/fixtures/icons/icons.json' with { type: 'json' };
+import iconPairs from '../test/fixtures/icons/pairs.json' with { type: 'json' };
 import type { FillRule } from '../src/shape/types.js';
 import { controlBounds } from '../src/shape/control-bounds.js';
 import { parsePath } from '../src/svg/parse-path.js';
@@ -42,29 +43,8 @@ export const GLYPH_CHARS = [...'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuv
 /** Glyph pairs shown as cards (the rest are in the "more glyphs" list). */
 export const FEATURED_GLYPHS = [...'agReSBQkM258'];
 
-/**
- * Icon pairs a designer would morph between, across the two sets and with different contour
- * counts: the same list as ICON_PAIRS in test/helpers/fixtures.ts (which reads files with
- * node:fs and so cannot be imported into the page).
- */
-export const ICON_PAIRS: ReadonlyArray<readonly [string, string]> = [
-  ['mdi/heart', 'mdi/star'],
-  ['mdi/home', 'bi/house-fill'],
-  ['mdi/lock', 'bi/lock-fill'],
-  ['mdi/bell', 'bi/bell-fill'],
-  ['mdi/cloud', 'bi/cloud-fill'],
-  ['bi/heart-fill', 'bi/star-fill'],
-  ['mdi/account', 'bi/person-fill'],
-  ['mdi/cog', 'bi/gear-fill'],
-  ['mdi/key', 'bi/key-fill'],
-  ['mdi/ghost', 'mdi/paw'],
-  ['bi/suit-club-fill', 'bi/suit-spade-fill'],
-  ['bi/moon-fill', 'bi/droplet-fill'],
-  ['mdi/email', 'bi/envelope-fill'],
-  ['mdi/magnify', 'mdi/music-note'],
-  ['bi/camera-fill', 'mdi/crown'],
-  ['bi/lightning-fill', 'mdi/pac-man'],
-];
+/** Icon pairs a designer would morph between (test/fixtures/icons/pairs.json, shared with the tests and benchmarks). */
+export const ICON_PAIRS: ReadonlyArray<readonly [string, string]> = iconPairs.pairs as Array<[string, string]>;
 
 /** Icons are blended in a common 1000-unit box (mdi draws in 24 units, Bootstrap in 16). */
 export const ICON_UNITS = 1000;

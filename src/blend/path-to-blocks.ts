@@ -3,6 +3,7 @@
 // rule, which gives unequal knot counts when the path has horizontal or vertical steps).
 
 import type { SpanTable } from '../bspline/span-table.js';
+import { tableParamAtLength } from '../bspline/span-table-lookup.js';
 import type { Move } from '../correspond/moves.js';
 
 /**
@@ -79,28 +80,11 @@ function interiorEvents(one: SpanTable, r: number, many: SpanTable, c: number, k
     acc += many.length[c + q - 1];
     const sigma = total > 0 ? acc / total : q / k;
     let param = l1 > 0
-      ? paramAtArcLength(one, one.cumLength[r] + sigma * l1)
+      ? tableParamAtLength(one, one.cumLength[r] + sigma * l1)
       : one.u[r] + sigma * (one.u[r + 1] - one.u[r]);
     // Keep the new knot inside the span (interpolation could round onto or past an end).
     param = Math.min(Math.max(param, one.u[r]), one.u[r + 1]);
     out.push({ index: c + q, param });
   }
   return out;
-}
-
-/** Parameter at arc length s by linear interpolation in the table's dense samples. */
-function paramAtArcLength(t: SpanTable, s: number): number {
-  const ss = t.samples.s;
-  const uu = t.samples.u;
-  let lo = 0;
-  let hi = ss.length - 1;
-  if (s <= ss[lo]) return uu[lo];
-  if (s >= ss[hi]) return uu[hi];
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (ss[mid] <= s) lo = mid;
-    else hi = mid;
-  }
-  const ds = ss[hi] - ss[lo];
-  return ds > 0 ? uu[lo] + ((s - ss[lo]) / ds) * (uu[hi] - uu[lo]) : uu[lo];
 }

@@ -2,6 +2,7 @@
 // the dynamic programme over the lattice is exact for its move set (algorithm.md §3.8).
 
 import type { SpanTable } from '../bspline/span-table.js';
+import { tableTurningAtLength } from '../bspline/span-table-lookup.js';
 import type { WorkParams } from '../work/work-params.js';
 import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
 import type { Move } from './moves.js';
@@ -37,28 +38,6 @@ export interface EdgeCostContext {
 /** Number of spans of a table. */
 export function spanCount(t: SpanTable): number {
   return t.length.length;
-}
-
-/**
- * Cumulative smooth turning Φ at arc length `s` (same units as the table), by linear
- * interpolation in the table's dense samples. Clamped to the table's range.
- */
-export function turningAtArcLength(t: SpanTable, s: number): number {
-  const ss = t.samples.s;
-  const phi = t.samples.phi;
-  const n = ss.length;
-  if (s <= ss[0]) return phi[0];
-  if (s >= ss[n - 1]) return phi[n - 1];
-  let lo = 0;
-  let hi = n - 1;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (ss[mid] <= s) lo = mid;
-    else hi = mid;
-  }
-  const ds = ss[hi] - ss[lo];
-  if (!(ds > 0)) return phi[hi];
-  return phi[lo] + ((s - ss[lo]) / ds) * (phi[hi] - phi[lo]);
 }
 
 /**
@@ -154,7 +133,7 @@ export function runWork(
     // zero-length span (several samples at the same arc length) cannot leak into a piece.
     const phi = !(l1 > 0) || sigma <= 0 ? phiPrev
       : last || sigma >= 1 ? one.cumTurning[ri] + one.turning[ri]
-      : turningAtArcLength(one, s0 + sigma * l1);
+      : tableTurningAtLength(one, s0 + sigma * l1);
     out.bend += bendWork(phi - phiPrev, lj > 0 ? many.turning[cj] : 0, ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
     if (j > 0) out.kink += kinkWork(0, many.kink[cj], params);
     sigmaPrev = sigma;

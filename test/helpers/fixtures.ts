@@ -34,24 +34,7 @@ export function icon(name: string): IconRecord {
 export const GLYPH_CHARS = [...'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789'];
 
 /** Icon pairs a designer would morph between (different sets, different contour counts). */
-export const ICON_PAIRS: Array<[string, string]> = [
-  ['mdi/heart', 'mdi/star'],
-  ['mdi/home', 'bi/house-fill'],
-  ['mdi/lock', 'bi/lock-fill'],
-  ['mdi/bell', 'bi/bell-fill'],
-  ['mdi/cloud', 'bi/cloud-fill'],
-  ['bi/heart-fill', 'bi/star-fill'],
-  ['mdi/account', 'bi/person-fill'],
-  ['mdi/cog', 'bi/gear-fill'],
-  ['mdi/key', 'bi/key-fill'],
-  ['mdi/ghost', 'mdi/paw'],
-  ['bi/suit-club-fill', 'bi/suit-spade-fill'],
-  ['bi/moon-fill', 'bi/droplet-fill'],
-  ['mdi/email', 'bi/envelope-fill'],
-  ['mdi/magnify', 'mdi/music-note'],
-  ['bi/camera-fill', 'mdi/crown'],
-  ['bi/lightning-fill', 'mdi/pac-man'],
-];
+export const ICON_PAIRS: Array<[string, string]> = load<{ pairs: Array<[string, string]> }>('icons/pairs.json').pairs;
 
 /** An icon's path data scaled to a 1000-unit box, so icons of 16- and 24-unit sets compare. */
 export function iconPathData(name: string): string {

@@ -1,35 +1,11 @@
 // Animation control with an injected clock: play, pause, seek, reverse, loop, alternate,
 // chaining, targets, reduced motion, destroy.
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
 import { afterEach, describe, expect, test, vi } from 'vitest';
-import type { BlendDocumentV1 } from '../../src/format/types.js';
-import { createPlayer, easings, pathAt, type Scheduler } from '../../src/player/index.js';
+import { createPlayer, easings, pathAt } from '../../src/player/index.js';
+import { clock, load } from '../helpers/player-doubles.js';
 
-const load = (f: string): BlendDocumentV1 => JSON.parse(readFileSync(resolve(import.meta.dirname, '../fixtures/format/v1', f), 'utf8'));
 const doc = load('glyph-o.json');
 const other = load('square-to-circle.json');
-
-/** A manual clock: `advance(ms)` runs the pending frame callbacks. */
-function clock() {
-  let now = 0;
-  let next = 1;
-  const pending = new Map<number, (t: number) => void>();
-  const sch: Scheduler = {
-    request: (cb) => (pending.set(next, cb), next++),
-    cancel: (id) => void pending.delete(id),
-    now: () => now,
-  };
-  const advance = (ms: number, steps = 1) => {
-    for (let s = 0; s < steps; s++) {
-      now += ms / steps;
-      const cbs = [...pending.values()];
-      pending.clear();
-      for (const cb of cbs) cb(now);
-    }
-  };
-  return { sch, advance, pending };
-}
 
 afterEach(() => vi.unstubAllGlobals());
 

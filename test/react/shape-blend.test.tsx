@@ -10,7 +10,7 @@ import { easings, pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend, useShapeBlend } from '../../src/react/index.js';
 import { viewBoxOf } from '../../src/player/attach-blend.js';
-import { clock, load, mockCanvas } from './helpers.js';
+import { clock, load, mockCanvas } from '../helpers/player-doubles.js';
 
 // Tell React that act() is in use (testing-library does this on import too).
 (globalThis as { IS_REACT_ACT_ENVIRONMENT?: boolean }).IS_REACT_ACT_ENVIRONMENT = true;

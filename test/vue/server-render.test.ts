@@ -6,7 +6,7 @@ import { expect, test } from 'vitest';
 import { pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend } from '../../src/vue/index.js';
-import { clock, load } from '../react/helpers.js';
+import { clock, load } from '../helpers/player-doubles.js';
 
 const doc = load('glyph-B-to-D.json');
 const wave = load('open-wave.json');

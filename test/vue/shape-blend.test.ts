@@ -10,7 +10,7 @@ import { afterEach, describe, expect, test, vi } from 'vitest';
 import { easings, pathAt, type Player } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend } from '../../src/vue/index.js';
-import { clock, load, mockCanvas } from '../react/helpers.js';
+import { clock, load, mockCanvas } from '../helpers/player-doubles.js';
 
 const doc = load('glyph-B-to-D.json');
 const other = load('glyph-o.json');

@@ -1,4 +1,4 @@
-// Shared by the component tests: golden documents, a manual clock, a recording 2-D context.
+// Shared by the player and component tests: golden documents, a manual clock, a recording 2-D context.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
