@@ -341,3 +341,25 @@ function windingOf(c: CubicContour, x: number, y: number): number {
   }
   return w;
 }
+
+describe('blend() and the fill rule', () => {
+  test('nonzero: an inner contour winding like its outer one is painted, so it is not a hole', () => {
+    const same = 'M0 0H100V100H0Z M20 20H80V80H20Z'; // both clockwise on screen: a filled square
+    const doc = blend(same, 'M0 0H100V100H0Z');
+    expect(doc.contours.every((c) => c.depth === 0)).toBe(true);
+    const hole = 'M0 0H100V100H0Z M20 20V80H80V20Z'; // the inner one winds the other way: a hole
+    expect(blend(hole, hole).contours.filter((c) => c.depth === 1)).toHaveLength(1);
+  });
+
+  test('evenodd: nesting alone decides, whatever the winding', () => {
+    const same = 'M0 0H100V100H0Z M20 20H80V80H20Z';
+    const doc = blend(same, same, { fillRule: 'evenodd' });
+    expect(doc.contours.filter((c) => c.depth === 1)).toHaveLength(1);
+    // Drawn with the document's nonzero rule, the hole is still a hole at every t.
+    expect(doc.fillRule).toBe('nonzero');
+    for (const t of [0.3, 0.7]) {
+      const areas = frameContours(doc, t).map((c) => signedArea(c));
+      expect(Math.sign(areas[0])).not.toBe(Math.sign(areas[1]));
+    }
+  });
+});
