@@ -1,7 +1,10 @@
 // Player speed: µs per frame of pathAt (SVG path data) and drawAt (canvas-style sink) on the
 // glyph and icon corpus, against the core's reference evaluation (frameContours + path data
 // writer, allocation-heavy) measured in the same run; and the player's size.
+import { writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
+import flubber from 'flubber';
+import { parsePath } from '../src/svg/parse-path.js';
 import { build } from 'esbuild';
 import { blend } from '../src/blend/blend.js';
 import { frameContours } from '../src/blend/frame-contours.js';
@@ -49,9 +52,22 @@ async function gz(entry: string): Promise<number> {
   const r = await build({ entryPoints: [entry], bundle: true, minify: true, format: 'esm', target: 'es2022', write: false, logLevel: 'error' });
   return gzipSync(Buffer.from(r.outputFiles[0].contents), { level: 9 }).length;
 }
-const size = { player: await gz('src/player/index.ts'), intrinsic: await gz('src/player/intrinsic.ts') };
+// flubber's interpolate as a user would bundle it (same esbuild settings), from node_modules.
+writeFileSync('bench/.out/flubber-entry.mjs', "export { interpolate } from 'flubber';\n");
+const size = { player: await gz('src/player/index.ts'), intrinsic: await gz('src/player/intrinsic.ts'), flubber: await gz('bench/.out/flubber-entry.mjs') };
+// What a page would ship instead of a document to skip flubber at run time: 60 frames of its path data.
+const flubberFrames = GLYPH_PAIRS.map((p) => {
+  const f = flubber.interpolate(parsePath(p.from).map((c) => contoursToPathData([c]))[0], parsePath(p.to).map((c) => contoursToPathData([c]))[0], { maxSegmentLength: 10 });
+  const text = JSON.stringify(Array.from({ length: 60 }, (_, i) => f(i / 59)));
+  return [text.length, gzipSync(text, { level: 9 }).length];
+});
 const docBytes = docs.filter(([k]) => k === 'glyph').map(([, d]) => JSON.stringify(d).length);
 const docGz = docs.filter(([k]) => k === 'glyph').map(([, d]) => gzipSync(JSON.stringify(d), { level: 9 }).length);
 console.log('Sizes (esbuild --minify, gzip -9):\n');
-table(['what', 'bytes'], [['shapeblend/player', size.player], ['shapeblend/player/intrinsic', size.intrinsic], ['glyph document JSON (median)', median(docBytes)], ['glyph document JSON gzipped (median)', median(docGz)]]);
-writeResults('player', { frames, rows, size, glyphDocumentBytes: { json: median(docBytes), gzip: median(docGz) } });
+table(['what', 'bytes'], [
+  ['shapeblend/player', size.player], ['shapeblend/player/intrinsic', size.intrinsic], ['flubber interpolate (same bundling)', size.flubber],
+  ['glyph document JSON (median)', median(docBytes)], ['glyph document JSON gzipped (median)', median(docGz)],
+  ['60 precomputed flubber frames of the outline, JSON (median)', median(flubberFrames.map((x) => x[0]))],
+  ['the same, gzipped (median)', median(flubberFrames.map((x) => x[1]))],
+]);
+writeResults('player', { frames, rows, size, glyphDocumentBytes: { json: median(docBytes), gzip: median(docGz) }, flubber60FramesBytes: { json: median(flubberFrames.map((x) => x[0])), gzip: median(flubberFrames.map((x) => x[1])) } });
