@@ -1,10 +1,9 @@
 // Where polylines cross themselves or each other, at a tolerance below which they only touch.
 
 import type { Polyline } from '../shape/polyline.js';
-import type { Point } from '../shape/types.js';
 import { closeSegmentPairs } from './close-segment-pairs.js';
 import { resolveContacts } from './resolve-contacts.js';
-import { buildSegmentSoup, type SegmentSoup } from './segment-soup.js';
+import { buildSegmentSoup } from './segment-soup.js';
 import type { Crossing } from './types.js';
 
 /**
@@ -43,27 +42,7 @@ export function findCrossings(polylines: readonly Polyline[], tolerance: number)
   }
   const soup = buildSegmentSoup(polylines);
   const pairs = closeSegmentPairs(soup, tolerance);
-  // Robust crossings in edge order, then the resolved contacts; a stable sort groups them by pair.
-  const c = pairs.crossings;
-  const order: number[] = [];
-  for (let k = 0; k < c.length; k += 2) order.push(k);
-  order.sort((p, q) => c[p] - c[q] || c[p + 1] - c[q + 1]);
-  const found: Crossing[] = order.map((k) => ({
-    contours: [soup.owner[c[k]], soup.owner[c[k + 1]]],
-    point: intersection(soup, c[k], c[k + 1]),
-  }));
-  found.push(...resolveContacts(soup, pairs.contacts, tolerance));
+  const found = resolveContacts(soup, pairs, tolerance);
   const rank = (x: Crossing) => x.contours[0] * polylines.length + x.contours[1];
   return found.sort((x, y) => rank(x) - rank(y));
-}
-
-/** The intersection point of the lines of edges e and f (which cross). */
-function intersection(soup: SegmentSoup, e: number, f: number): Point {
-  const { x0, y0, x1, y1 } = soup;
-  const ux = x1[e] - x0[e], uy = y1[e] - y0[e];
-  const vx = x1[f] - x0[f], vy = y1[f] - y0[f];
-  const den = ux * vy - uy * vx;
-  const s = den !== 0 ? ((x0[f] - x0[e]) * vy - (y0[f] - y0[e]) * vx) / den : 0.5;
-  const t = s < 0 ? 0 : s > 1 ? 1 : s;
-  return [x0[e] + t * ux, y0[e] + t * uy];
 }

@@ -6,136 +6,364 @@
 // "Clipping simple polygons with degenerate intersections", Computers & Graphics: X 2, 2019.
 
 import type { Point } from '../shape/types.js';
+import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js';
+import { edgeWindingNumber } from './edge-winding-number.js';
 import { sideOfChain } from './side-of-chain.js';
+import type { CloseSegmentPairs } from './close-segment-pairs.js';
 import type { SegmentSoup } from './segment-soup.js';
 import type { Crossing } from './types.js';
 
 /**
- * Vertices walked away from a contact run to find one that is clearly on one side of the other
- * polyline. Contacts are runs of at most a few edges, so a few steps always suffice when the
- * polylines do part; past this the contact counts as a touching.
+ * The walk away from a contact: the first step is τ plus this fraction of the edge's length
+ * (so that at τ = 0 the point moves off the contact in floating point), and every further
+ * step doubles, at most MAX_STEPS times, until the point is clearly on one side.
  */
-const MAX_WALK = 16;
+const STEP_FRACTION = 1e-9;
+const MAX_STEPS = 48;
 
 /**
- * The crossings hidden in contacts: edge pairs that come within τ of each other without
- * crossing robustly (shared vertices, collinear overlaps, touching curves, crossings within τ
- * of a vertex).
+ * Relative size (times the polyline's length) of the gap under which two contact intervals of
+ * a polyline count as touching each other, on top of τ: absorbs the rounding of arc lengths.
+ */
+const GAP_FRACTION = 1e-12;
+
+/** An arc-length interval [lo, hi] of a polyline (hi may exceed the length of a closed one: it wraps). */
+type Interval = [number, number];
+
+/**
+ * All crossings of two polylines (or of one with itself) from the close edge pairs that
+ * `closeSegmentPairs` found: the robust crossings, and the crossings hidden in contacts — edge
+ * pairs that come within τ of each other without crossing robustly (shared vertices, collinear
+ * overlaps, touching curves, crossings within τ of a vertex).
  *
- * Contacts are grouped into runs: two contact pairs (e, f) and (e′, f′) of the same two
- * polylines belong together when e, e′ and f, f′ are equal or consecutive edges. A run covers
- * a stretch A of the first polyline and a stretch B of the second (for a polyline meeting itself:
- * its two stretches, which must not overlap). The polyline passes through the other at the run
- * iff it arrives on one side of B and leaves on the other:
+ * Per close pair (e, f), the stretches of e within τ of f and of f within τ of e are intervals
+ * (the distance to a segment is convex along a line). Contacts whose stretches meet (within τ)
+ * are grouped into runs, and a robust crossing whose stretch meets a run joins it. A run is a
+ * crossing when one polyline arrives on one side of the other and leaves on the other side:
  *
- *   crossing ⇔ side(entry of A) · side(exit of A) < 0,   side = {@link sideOfChain} relative to B
+ * - two polylines, one of them closed (the partner): the walker is the other one, and the side
+ *   is the partner's exact winding number around points of the walker just outside the run
+ *   (half way to the neighbouring events along the walker, where the winding number cannot
+ *   change). A run counts |Δ winding number| crossings (0 or 1 for a simple partner). Robust
+ *   crossings count one each. So two closed polylines always cross an even number of times;
+ * - a polyline meeting itself, or two open ones: the side relative to the partner's stretch
+ *   ({@link sideOfChain}) at points just outside the run, at τ (plus 1e-9 of the edge's length)
+ *   and then doubling distances while still within τ; the run must not overlap its partner
+ *   stretch, and a walk that leaves an open polyline or reaches the partner stretch makes it a
+ *   touching.
  *
- * where entry and exit are the vertices just before and after A, walked further away (up to 16
- * vertices) while they are within τ of B. A run that never parts from B on one end (the whole
- * contour touches, or the walk meets B itself) is a touching. B is extended by one edge on each
- * side when the polylines differ, so a vertex just past the contact is judged by the edges it
- * faces.
- *
- * Cost: O(contacts) with a hash map, plus O(|B| · walk) per run.
+ * Cost: O(k²) for the k close pairs of two polylines that touch (there are few: contacts are
+ * where outlines touch; pairs of polylines without contacts cost O(k log k)), plus O(edges)
+ * per winding number.
  *
  * @param soup - the edges
- * @param contacts - contact pairs [e, f, …] (e < f) from `closeSegmentPairs`
+ * @param pairs - the robust crossings and contacts from `closeSegmentPairs`
  * @param tolerance - τ ≥ 0, user units (the same as for `closeSegmentPairs`)
- * @returns one crossing per run that is crossed, in the order of the runs' first pairs
+ * @returns the crossings, grouped by pair of polylines: the robust ones in edge order, then
+ *   those found at runs
  */
-export function resolveContacts(soup: SegmentSoup, contacts: readonly number[], tolerance: number): Crossing[] {
+export function resolveContacts(soup: SegmentSoup, pairs: CloseSegmentPairs, tolerance: number): Crossing[] {
   const out: Crossing[] = [];
-  if (contacts.length === 0) return out;
-  const { owner, first, closed } = soup;
-  // Group the pairs by the pair of polylines.
-  const groups = new Map<string, number[]>();
-  for (let k = 0; k < contacts.length; k += 2) {
-    const key = `${owner[contacts[k]]},${owner[contacts[k + 1]]}`;
-    const g = groups.get(key);
-    if (g) g.push(k);
-    else groups.set(key, [k]);
-  }
+  const { owner, closed } = soup;
+  // Group the pairs by the pair of polylines: [e, f, isContact] per member.
+  const groups = new Map<string, Member[]>();
+  const add = (list: readonly number[], contact: boolean) => {
+    for (let k = 0; k < list.length; k += 2) {
+      const key = `${owner[list[k]]},${owner[list[k + 1]]}`;
+      const g = groups.get(key);
+      if (g) g.push([list[k], list[k + 1], contact]);
+      else groups.set(key, [[list[k], list[k + 1], contact]]);
+    }
+  };
+  add(pairs.crossings, false);
+  add(pairs.contacts, true);
   for (const g of groups.values()) {
-    const pa = owner[contacts[g[0]]], pb = owner[contacts[g[0] + 1]];
-    const fa = first[pa], fb = first[pb];
-    const ma = first[pa + 1] - fa, mb = first[pb + 1] - fb;
-    const ca = closed[pa] === 1, cb = closed[pb] === 1;
-    // Union-find over the pairs, neighbours looked up by their local indices.
-    const index = new Map<number, number>();
-    g.forEach((k, n) => index.set((contacts[k] - fa) * mb + (contacts[k + 1] - fb), n));
-    const parent = g.map((_, n) => n);
-    const find = (n: number): number => {
-      while (parent[n] !== n) n = parent[n] = parent[parent[n]];
-      return n;
-    };
-    g.forEach((k, n) => {
-      const i = contacts[k] - fa, j = contacts[k + 1] - fb;
-      for (let di = -1; di <= 1; di++) {
-        const i2 = wrap(i + di, ma, ca);
-        if (i2 < 0) continue;
-        for (let dj = -1; dj <= 1; dj++) {
-          const j2 = wrap(j + dj, mb, cb);
-          if (j2 < 0) continue;
-          const other = index.get(i2 * mb + j2);
-          if (other !== undefined) parent[find(other)] = find(n);
-        }
-      }
-    });
-    const runs = new Map<number, number[]>();
-    g.forEach((_, n) => {
-      const r = find(n);
-      const list = runs.get(r);
-      if (list) list.push(n);
-      else runs.set(r, [n]);
-    });
-    for (const members of runs.values()) {
-      const is = members.map((n) => contacts[g[n]] - fa);
-      const js = members.map((n) => contacts[g[n] + 1] - fb);
-      const [sa, na] = coverRange(is, ma, ca);
-      const [sb, nb] = coverRange(js, mb, cb);
-      const self = pa === pb;
-      if (self && rangesOverlap(sa, na, sb, nb, ma)) continue;
-      // B, extended by one edge each side for two different polylines.
-      let s = sb, c = nb;
-      if (!self) {
-        if (cb) {
-          if (c + 2 >= mb) { s = 0; c = mb; } else { s = (sb - 1 + mb) % mb; c = nb + 2; }
-        } else {
-          s = Math.max(0, sb - 1);
-          c = Math.min(mb - 1, sb + nb) - s + 1;
-        }
-      }
-      const side = (v: number) => {
-        const [x, y] = vertexOf(soup, pa, v);
-        return sideOfChain(soup, pb, s, c, x, y, tolerance, !self);
-      };
-      const walk = (v0: number, dir: 1 | -1): number => {
-        for (let step = 0; step <= MAX_WALK; step++) {
-          let v = v0 + dir * step;
-          if (ca) v = ((v % ma) + ma) % ma;
-          else if (v < 0 || v > ma) return 0;
-          if (self && inRange(v, sb, nb + 1, ma)) return 0; // reached B itself
-          const sd = side(v);
-          if (sd !== 0) return sd;
-        }
-        return 0;
-      };
-      if (na >= ma) continue; // the whole polyline is in contact: a touching
-      const entry = walk(sa, -1);
-      if (entry === 0) continue;
-      const exit = walk(sa + na, 1);
-      if (exit === 0 || exit === entry) continue;
-      const k = g[members[0]];
-      out.push({ contours: [pa, pb], point: closestPoint(soup, contacts[k], contacts[k + 1]) });
+    g.sort((x, y) => x[0] - y[0] || x[1] - y[1]);
+    if (!g.some((m) => m[2])) {
+      for (const [e, f] of g) out.push({ contours: [owner[e], owner[f]], point: intersection(soup, e, f) });
+      continue;
+    }
+    const pa = owner[g[0][0]], pb = owner[g[0][1]];
+    if (pa !== pb && (closed[pb] === 1 || closed[pa] === 1)) {
+      // Walk the polyline whose partner is closed: the first one unless only it is closed.
+      const swap = closed[pb] !== 1;
+      out.push(...ringCrossings(soup, swap ? g.map(([e, f, c]): Member => [f, e, c]) : g, tolerance, pa, pb));
+    } else {
+      out.push(...chainCrossings(soup, g, tolerance));
     }
   }
   return out;
 }
 
-/** Local index i wrapped around a closed polyline of m edges, or −1 outside an open one. */
-function wrap(i: number, m: number, closed: boolean): number {
-  if (closed) return ((i % m) + m) % m;
-  return i >= 0 && i < m ? i : -1;
+/** A close pair: edge of the walker, edge of the partner, whether it is a contact (else a robust crossing). */
+type Member = [number, number, boolean];
+
+/** An event along the walker: a run of contacts (with the robust crossings it absorbed) or one robust crossing. */
+interface WalkEvent {
+  hull: Interval;
+  members: number[];
+  run: boolean;
+}
+
+/** Crossings of a walker with a closed partner, decided by the partner's winding number. */
+function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number, pa: number, pb: number): Crossing[] {
+  const { owner, first, closed, arcStart, arcEnd } = soup;
+  const w = owner[g[0][0]], p = owner[g[0][1]];
+  const fw = first[w], mw = first[w + 1] - fw;
+  const cw = closed[w] === 1;
+  const length = arcEnd[fw + mw - 1];
+  const onW: Interval[] = g.map(([e, f]) => stretch(soup, e, f, tolerance));
+  // Runs: contacts whose stretches on the walker meet; robust crossings join through contacts.
+  const gap = tolerance + GAP_FRACTION * length;
+  const groups = unite(g, (n, q) => meet(onW[n], onW[q], gap, length, cw));
+  const events: WalkEvent[] = [];
+  for (const members of groups) {
+    const run = members.some((n) => g[n][2]);
+    if (!run) {
+      for (const n of members) events.push({ hull: normal(onW[n], length, cw), members: [n], run: false });
+      continue;
+    }
+    const h = hull(members.map((n) => onW[n]), length, cw);
+    if (h === null) return []; // the whole walker touches the partner: no side to tell
+    events.push({ hull: normal(h, length, cw), members, run: true });
+  }
+  events.sort((x, y) => x.hull[0] - y.hull[0]);
+  // Clusters of overlapping events; robust crossings that overlap a run are absorbed by it.
+  const clusters: WalkEvent[] = [];
+  for (const ev of events) {
+    const last = clusters[clusters.length - 1];
+    if (last && ev.hull[0] <= last.hull[1]) {
+      last.hull[1] = Math.max(last.hull[1], ev.hull[1]);
+      last.members.push(...ev.members);
+      last.run = last.run || ev.run;
+    } else {
+      clusters.push({ hull: [ev.hull[0], ev.hull[1]], members: [...ev.members], run: ev.run });
+    }
+  }
+  if (cw && clusters.length > 1) {
+    const last = clusters[clusters.length - 1], head = clusters[0];
+    if (last.hull[1] >= head.hull[0] + length) {
+      head.hull = [last.hull[0] - length, Math.max(head.hull[1], last.hull[1] - length)];
+      head.members.push(...last.members);
+      head.run = head.run || last.run;
+      clusters.pop();
+    }
+  }
+  const out: Crossing[] = [];
+  const crossingAt = (n: number): Crossing => {
+    const [e, f] = g[n];
+    const point = g[n][2] ? closestPoint(soup, e, f) : intersection(soup, e, f);
+    return { contours: [pa, pb], point };
+  };
+  // The partner's winding number at arc length a of the walker (null: no such point).
+  const windingAt = (a: number): number | null => {
+    if (!cw && !(a > 0 && a < length)) return null;
+    const [x, y] = pointAtArc(soup, w, cw ? ((a % length) + length) % length : a);
+    return edgeWindingNumber(soup, p, x, y);
+  };
+  const k = clusters.length;
+  for (let i = 0; i < k; i++) {
+    const c = clusters[i];
+    if (!c.run) {
+      for (const n of c.members.sort((x, y) => x - y)) out.push(crossingAt(n));
+      continue;
+    }
+    if (cw && k === 1) continue; // one event on a closed walker: it leaves where it came from
+    const before = i > 0 ? clusters[i - 1].hull[1] : cw ? clusters[k - 1].hull[1] - length : 0;
+    const after = i < k - 1 ? clusters[i + 1].hull[0] : cw ? clusters[0].hull[0] + length : length;
+    const wBefore = windingAt((before + c.hull[0]) / 2);
+    const wAfter = windingAt((c.hull[1] + after) / 2);
+    if (wBefore === null || wAfter === null) continue;
+    const runMember = c.members.find((n) => g[n][2])!;
+    for (let j = Math.abs(wAfter - wBefore); j > 0; j--) out.push(crossingAt(runMember));
+  }
+  return out;
+}
+
+/** Crossings of a polyline with itself, or of two open polylines, decided by local sides. */
+function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number): Crossing[] {
+  const { owner, first, closed, arcStart, arcEnd } = soup;
+  const out: Crossing[] = [];
+  const pa = owner[g[0][0]], pb = owner[g[0][1]];
+  const fa = first[pa], fb = first[pb];
+  const ma = first[pa + 1] - fa, mb = first[pb + 1] - fb;
+  const ca = closed[pa] === 1, cb = closed[pb] === 1;
+  const lengthA = arcEnd[fa + ma - 1], lengthB = arcEnd[fb + mb - 1];
+  const self = pa === pb;
+  const onA: Interval[] = g.map(([e, f]) => stretch(soup, e, f, tolerance));
+  const onB: Interval[] = g.map(([e, f]) => stretch(soup, f, e, tolerance));
+  // Runs: contacts whose stretches meet on both polylines; robust crossings join through contacts.
+  const gapA = tolerance + GAP_FRACTION * lengthA, gapB = tolerance + GAP_FRACTION * lengthB;
+  const groups = unite(g, (n, q) => meet(onA[n], onA[q], gapA, lengthA, ca) && meet(onB[n], onB[q], gapB, lengthB, cb));
+  const runs: number[][] = [];
+  for (const members of groups) {
+    if (members.some((n) => g[n][2])) runs.push(members);
+    else for (const n of members) out.push({ contours: [pa, pb], point: intersection(soup, g[n][0], g[n][1]) });
+  }
+  for (const members of runs) {
+    const hullA = hull(members.map((n) => onA[n]), lengthA, ca);
+    if (hullA === null) continue; // the whole polyline is in contact: a touching
+    const hullB = self ? hull(members.map((n) => onB[n]), lengthB, cb) : null;
+    if (self && (hullB === null || overlaps(hullA, hullB, lengthA, ca))) continue;
+    // B's edges, extended by one edge each side for two different polylines.
+    const [sb, nb] = coverRange(members.map((n) => g[n][1] - fb), mb, cb);
+    let s = sb, c = nb;
+    if (!self) {
+      s = Math.max(0, sb - 1);
+      c = Math.min(mb - 1, sb + nb) - s + 1;
+    }
+    const side = (arc: number): number | null => {
+      // null: the walk left the polyline or reached B itself; 0: still within τ of B.
+      let a = arc;
+      if (ca) a = ((a % lengthA) + lengthA) % lengthA;
+      else if (a < 0 || a > lengthA) return null;
+      if (hullB && overlaps([a, a], hullB, lengthA, ca)) return null;
+      const [x, y] = pointAtArc(soup, pa, a);
+      return sideOfChain(soup, pb, s, c, x, y, tolerance, !self);
+    };
+    const walk = (from: number, dir: 1 | -1): number => {
+      const e = fa + edgeAtArc(soup, pa, ca ? ((from % lengthA) + lengthA) % lengthA : Math.min(Math.max(from, 0), lengthA));
+      let step = tolerance + STEP_FRACTION * (arcEnd[e] - arcStart[e]);
+      for (let k = 0; k < MAX_STEPS && step <= lengthA; k++, step *= 2) {
+        const sd = side(from + dir * step);
+        if (sd === null) return 0;
+        if (sd !== 0) return sd;
+      }
+      return 0;
+    };
+    const entry = walk(hullA[0], -1);
+    if (entry === 0) continue;
+    const exit = walk(hullA[1], 1);
+    if (exit === 0 || exit === entry) continue;
+    const [e, f] = g[members.find((n) => g[n][2])!];
+    out.push({ contours: [pa, pb], point: closestPoint(soup, e, f) });
+  }
+  return out;
+}
+
+/**
+ * Groups of members joined by `linked` (transitively), robust crossings never linked directly
+ * to each other. Each group lists member indices in increasing order; groups in order of their
+ * first member.
+ */
+function unite(g: readonly Member[], linked: (n: number, q: number) => boolean): number[][] {
+  const parent = g.map((_, n) => n);
+  const find = (n: number): number => {
+    while (parent[n] !== n) n = parent[n] = parent[parent[n]];
+    return n;
+  };
+  for (let n = 0; n < g.length; n++) {
+    for (let q = n + 1; q < g.length; q++) {
+      if (!g[n][2] && !g[q][2]) continue;
+      if (find(n) !== find(q) && linked(n, q)) parent[find(q)] = find(n);
+    }
+  }
+  const byRoot = new Map<number, number[]>();
+  for (let n = 0; n < g.length; n++) {
+    const r = find(n);
+    const list = byRoot.get(r);
+    if (list) list.push(n);
+    else byRoot.set(r, [n]);
+  }
+  return [...byRoot.values()];
+}
+
+/** The arc-length interval of edge e within τ of edge f. */
+function stretch(soup: SegmentSoup, e: number, f: number, tolerance: number): Interval {
+  const [u0, u1] = contactInterval(soup, e, f, tolerance);
+  const len = soup.arcEnd[e] - soup.arcStart[e];
+  return [soup.arcStart[e] + u0 * len, soup.arcStart[e] + u1 * len];
+}
+
+/** The interval with its start in [0, L) on a closed polyline (unchanged on an open one). */
+function normal(i: Interval, length: number, closed: boolean): Interval {
+  if (!closed) return [i[0], i[1]];
+  const s = ((i[0] % length) + length) % length;
+  return [s, s + (i[1] - i[0])];
+}
+
+/**
+ * The parameters u ∈ [u₀, u₁] ⊂ [0, 1] of edge e where it is within τ of edge f: an interval,
+ * because the distance to a segment is convex along a line. Found by golden-section search for
+ * the nearest point, then bisection on either side. For τ = 0 (and to absorb rounding), τ is
+ * taken at least 1e-12 of the edges' lengths.
+ */
+function contactInterval(soup: SegmentSoup, e: number, f: number, tolerance: number): [number, number] {
+  const { x0, y0, x1, y1 } = soup;
+  const ax = x0[e], ay = y0[e], ux = x1[e] - ax, uy = y1[e] - ay;
+  const d = (u: number) => pointSegmentDistanceSquared(ax + u * ux, ay + u * uy, x0[f], y0[f], x1[f], y1[f]);
+  const lengths = Math.sqrt(ux * ux + uy * uy) + Math.hypot(x1[f] - x0[f], y1[f] - y0[f]);
+  const t = Math.max(tolerance, 1e-12 * lengths);
+  const t2 = t * t;
+  let a = 0, b = 1;
+  const r = (Math.sqrt(5) - 1) / 2;
+  for (let k = 0; k < 80 && b - a > 1e-15; k++) {
+    const m1 = b - r * (b - a), m2 = a + r * (b - a);
+    if (d(m1) <= d(m2)) b = m2;
+    else a = m1;
+  }
+  let best = (a + b) / 2;
+  if (d(0) <= d(best)) best = 0;
+  if (d(1) <= d(best)) best = 1;
+  if (!(d(best) <= t2)) return [best, best];
+  const edge = (outside: number) => {
+    let inside = best;
+    for (let k = 0; k < 60; k++) {
+      const m = (inside + outside) / 2;
+      if (d(m) <= t2) inside = m;
+      else outside = m;
+    }
+    return inside;
+  };
+  return [d(0) <= t2 ? 0 : edge(0), d(1) <= t2 ? 1 : edge(1)];
+}
+
+/** Whether two arc intervals of a polyline of length L overlap or lie within `gap` of each other. */
+function meet(i: Interval, j: Interval, gap: number, length: number, closed: boolean): boolean {
+  if (!closed) return i[0] <= j[1] + gap && j[0] <= i[1] + gap;
+  const m = (x: number) => ((x % length) + length) % length;
+  return m(j[0] - i[0]) <= i[1] - i[0] + gap || m(i[0] - j[0]) <= j[1] - j[0] + gap ||
+    m(j[0] - i[1]) <= gap || m(i[0] - j[1]) <= gap;
+}
+
+/** Whether two arc intervals of a polyline of length L overlap. */
+function overlaps(i: Interval, j: Interval, length: number, closed: boolean): boolean {
+  return meet(i, j, 0, length, closed);
+}
+
+/**
+ * The smallest arc interval holding every interval: their span on an open polyline; on a closed
+ * one the complement of the largest gap between them. Null when they cover a closed polyline.
+ */
+function hull(intervals: readonly Interval[], length: number, closed: boolean): Interval | null {
+  if (!closed) return [Math.min(...intervals.map((x) => x[0])), Math.max(...intervals.map((x) => x[1]))];
+  const norm = intervals.map(([a, b]): Interval => {
+    const s = ((a % length) + length) % length;
+    return [s, s + (b - a)];
+  }).sort((x, y) => x[0] - y[0]);
+  // Merge overlapping intervals (in increasing start order).
+  const merged: Interval[] = [];
+  for (const [a, b] of norm) {
+    const last = merged[merged.length - 1];
+    if (last && a <= last[1]) last[1] = Math.max(last[1], b);
+    else merged.push([a, b]);
+  }
+  // The gap after each merged interval, the last one wrapping to the first.
+  let widest = -Infinity, at = 0;
+  for (let k = 0; k < merged.length; k++) {
+    const next = k + 1 < merged.length ? merged[k + 1][0] : merged[0][0] + length;
+    const gap = next - merged[k][1];
+    if (gap > widest) {
+      widest = gap;
+      at = k;
+    }
+  }
+  if (!(widest > 0)) return null;
+  const startAt = (at + 1) % merged.length;
+  const lo = merged[startAt][0];
+  let hi = merged[at][1];
+  while (hi < lo) hi += length;
+  return [lo, hi];
 }
 
 /**
@@ -156,21 +384,35 @@ function coverRange(indices: readonly number[], m: number, closed: boolean): [nu
   return [u[at], m - gap + 1];
 }
 
-/** Whether local index v is in the cyclic stretch [start, start + count) of a ring of m. */
-function inRange(v: number, start: number, count: number, m: number): boolean {
-  return (((v - start) % m) + m) % m < count;
-}
-
-function rangesOverlap(sa: number, na: number, sb: number, nb: number, m: number): boolean {
-  for (let k = 0; k < na; k++) if (inRange((sa + k) % m, sb, nb, m)) return true;
-  return false;
-}
-
-/** Local vertex v of polyline p: the start of edge v, or the end of the last edge for v = m. */
-function vertexOf(soup: SegmentSoup, p: number, v: number): [number, number] {
+/** Local index of the edge of polyline p at arc length a (0 ≤ a ≤ its length). */
+function edgeAtArc(soup: SegmentSoup, p: number, a: number): number {
   const f = soup.first[p], m = soup.first[p + 1] - f;
-  if (v < m) return [soup.x0[f + v], soup.y0[f + v]];
-  return [soup.x1[f + m - 1], soup.y1[f + m - 1]];
+  let lo = 0, hi = m - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (soup.arcStart[f + mid] <= a) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
+/** The point of polyline p at arc length a. */
+function pointAtArc(soup: SegmentSoup, p: number, a: number): Point {
+  const e = soup.first[p] + edgeAtArc(soup, p, a);
+  const len = soup.arcEnd[e] - soup.arcStart[e];
+  const u = Math.min(1, Math.max(0, (a - soup.arcStart[e]) / len));
+  return [soup.x0[e] + u * (soup.x1[e] - soup.x0[e]), soup.y0[e] + u * (soup.y1[e] - soup.y0[e])];
+}
+
+/** The intersection point of the lines of edges e and f (which cross). */
+function intersection(soup: SegmentSoup, e: number, f: number): Point {
+  const { x0, y0, x1, y1 } = soup;
+  const ux = x1[e] - x0[e], uy = y1[e] - y0[e];
+  const vx = x1[f] - x0[f], vy = y1[f] - y0[f];
+  const den = ux * vy - uy * vx;
+  const s = den !== 0 ? ((x0[f] - x0[e]) * vy - (y0[f] - y0[e]) * vx) / den : 0.5;
+  const t = s < 0 ? 0 : s > 1 ? 1 : s;
+  return [x0[e] + t * ux, y0[e] + t * uy];
 }
 
 /** A point where edges e and f come closest: the midpoint between the nearest end point and its foot. */
