@@ -174,7 +174,7 @@ describe('findCrossings: oracles on random polylines', () => {
       .filter(isSimplePolygon);
     const path = fc.array(fc.tuple(fc.integer({ min: 0, max: 6 }), fc.integer({ min: 0, max: 6 })), { minLength: 0, maxLength: 8 })
       .map((pts) => open(-3, -2, ...pts.flat(), 9, 10));
-    fc.assert(fc.property(gridPolygon, path, fc.constantFrom(0, 1e-9, 0.01), (poly, p) => {
+    fc.assert(fc.property(gridPolygon, path, fc.constantFrom(0, 1e-9, 0.01), (poly, p, tol) => {
       for (const order of [[poly, p], [p, poly]]) {
         const mutual = findCrossings(order, tol).filter((c) => c.contours[0] !== c.contours[1]).length;
         expect(mutual % 2).toBe(0);
