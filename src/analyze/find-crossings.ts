@@ -12,28 +12,32 @@ import type { Crossing } from './types.js';
  *
  * Tolerance policy, at distance τ:
  * 1. two edges that cross with all four end points farther than τ from the other edge's line
- *    are a crossing (one per such pair);
+ *    are a crossing, one per such pair;
  * 2. edges that come within τ of each other otherwise are a contact: shared vertices, shared
- *    edges, collinear overlaps, curves that touch, and crossings within τ of a vertex. Runs of
- *    contacts are resolved by {@link resolveContacts}: a crossing when one polyline arrives on one
- *    side of the other and leaves on the other side (it passes through, e.g. at a vertex),
- *    a touching otherwise (it comes back to the side it came from);
+ *    or overlapping edges, curves that touch, crossings within τ of a vertex. Contacts whose
+ *    stretches meet form a run (absorbing edge crossings within τ of it), and a run is a
+ *    crossing only if one polyline passes from one side of the other to the other side there
+ *    ({@link resolveContacts}: for two polylines of which one is closed, by the closed one's
+ *    exact winding number on either side of the run; for a polyline meeting itself, by the
+ *    side of its other stretch). A touching — coming back to the side it came from — never
+ *    counts, however the coordinates round;
  * 3. edges of one polyline joined by at most τ of that polyline are never compared (consecutive
  *    edges share a vertex; a loop smaller than τ is not a crossing).
- * So contacts within τ are never reported as crossings, and every crossing that survives
- * moving each vertex by less than τ/2 is. τ = 0 gives exact topology: only proper crossings and
- * sign changes across exact contacts count.
+ * Consequences: two closed polylines always cross an even number of times; shapes that touch
+ * are clean; a crossing counts whenever the edges there pass each other by more than τ.
+ * τ = 0 gives exact topology (only proper crossings, and sign changes across exact contacts).
  *
- * Robustness: every "which side" decision uses the exact orientation predicate `orient2d`;
- * distances are compared with τ in floating point.
+ * Robustness: every side decision uses the exact orientation predicate `orient2d`; distances
+ * are compared with τ in floating point.
  *
  * Speed: edges are bucketed in a uniform grid (`closeSegmentPairs`), so the cost is about linear
- * in the number of edges for outlines; about 0.1–0.5 ms for a glyph's few thousand edges.
+ * in the number of edges for outlines: some 40 µs for the few hundred edges of a glyph frame,
+ * about 0.1 ms for a thousand.
  *
  * @param polylines - the polylines (closed ones get their closing edge); not modified
  * @param tolerance - τ ≥ 0, user units
  * @returns new crossings, ordered by (first polyline, second polyline); within a pair the edge
- *   crossings in edge order, then the resolved contacts
+ *   crossings in edge order, then those found at contact runs
  * @throws RangeError if `tolerance` is negative or not finite
  */
 export function findCrossings(polylines: readonly Polyline[], tolerance: number): Crossing[] {

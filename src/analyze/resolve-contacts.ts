@@ -107,7 +107,7 @@ interface WalkEvent {
 
 /** Crossings of a walker with a closed partner, decided by the partner's winding number. */
 function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number, pa: number, pb: number): Crossing[] {
-  const { owner, first, closed, arcStart, arcEnd } = soup;
+  const { owner, first, closed, arcEnd } = soup;
   const w = owner[g[0][0]], p = owner[g[0][1]];
   const fw = first[w], mw = first[w + 1] - fw;
   const cw = closed[w] === 1;

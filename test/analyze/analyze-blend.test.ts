@@ -1,0 +1,203 @@
+// analyzeBlend: options and sampling, the ends, area ratios, holes keeping their winding, and
+// crossings in hand-twisted documents; on real glyph and icon blends, a well-formed, internally
+// consistent report whose ends agree with an analysis of the input outlines themselves.
+import { beforeAll, describe, expect, test } from 'vitest';
+import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
+import { analyzeFrame } from '../../src/analyze/analyze-frame.js';
+import type { BlendAnalysis } from '../../src/analyze/types.js';
+import { blend } from '../../src/blend/blend.js';
+import { FormatError } from '../../src/format/format-error.js';
+import type { BlendDocumentV1 } from '../../src/format/types.js';
+import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { courier, glyph, iconPathData, tinos } from '../helpers/fixtures.js';
+
+const CIRCLE = 'M 100 0 A 100 100 0 1 1 -100 0 A 100 100 0 1 1 100 0 Z';
+const RING = `${CIRCLE} M 50 0 A 50 50 0 1 0 -50 0 A 50 50 0 1 0 50 0 Z`;
+
+/** Swaps control points i and j of one end of one contour, in place. */
+function swapPoints(doc: BlendDocumentV1, contour: number, end: 'from' | 'to', i: number, j: number): void {
+  const p = doc.contours[contour][end].points;
+  [p[2 * i], p[2 * j]] = [p[2 * j], p[2 * i]];
+  [p[2 * i + 1], p[2 * j + 1]] = [p[2 * j + 1], p[2 * i + 1]];
+}
+
+/** The consistency every analysis must have, whatever the blend. */
+function expectWellFormed(a: BlendAnalysis, doc: BlendDocumentV1): void {
+  const n = doc.contours.length;
+  expect(a.frames.map((f) => f.t)).toEqual(Array.from({ length: 19 }, (_, k) => (k + 1) / 20));
+  let self = 0, mutual = 0, selfFrames = 0, mutualFrames = 0, minRatio = Infinity, flips = 0;
+  const reference = Math.min(Math.abs(a.areaFrom), Math.abs(a.areaTo));
+  for (const f of a.frames) {
+    expect(f.clean).toBe(f.crossings.length === 0);
+    expect(f.selfCrossings + f.mutualCrossings).toBe(f.crossings.length);
+    expect(f.selfCrossings).toBe(f.crossings.filter((c) => c.contours[0] === c.contours[1]).length);
+    for (const c of f.crossings) {
+      expect(c.contours[0]).toBeGreaterThanOrEqual(0);
+      expect(c.contours[0]).toBeLessThanOrEqual(c.contours[1]);
+      expect(c.contours[1]).toBeLessThan(n);
+      expect(c.point.every(Number.isFinite)).toBe(true);
+    }
+    expect(f.areas.length).toBe(n);
+    expect(f.areaRatio).toBeCloseTo(Math.abs(f.area) / reference, 12);
+    expect(f.edges).toBeGreaterThan(0);
+    for (const i of [...f.flipped, ...f.collapsed]) expect(doc.contours[i].closed).toBe(true);
+    self += f.selfCrossings;
+    mutual += f.mutualCrossings;
+    if (f.selfCrossings) selfFrames++;
+    if (f.mutualCrossings) mutualFrames++;
+    minRatio = Math.min(minRatio, f.areaRatio);
+    flips += f.flipped.length;
+  }
+  expect([a.selfCrossings, a.mutualCrossings, a.selfCrossingFrames, a.mutualCrossingFrames]).toEqual([self, mutual, selfFrames, mutualFrames]);
+  expect(a.clean).toBe(self + mutual === 0);
+  expect(a.minAreaRatio).toBe(minRatio);
+  expect(a.frames.find((f) => f.t === a.minAreaRatioAt)!.areaRatio).toBe(minRatio);
+  expect(a.flips).toBe(flips);
+  expect(a.holesKeepWinding).toBe(a.frames.every((f) => f.flipped.every((i) => doc.contours[i].depth % 2 === 0)));
+  const first = a.frames.find((f) => !f.clean);
+  if (first) {
+    expect(a.firstCrossing).toEqual({ t: first.t, ...first.crossings[0], kind: first.crossings[0].contours[0] === first.crossings[0].contours[1] ? 'self' : 'mutual' });
+  } else {
+    expect(a.firstCrossing).toBeNull();
+  }
+  expect(a.endsClean).toBe(a.ends.from.clean && a.ends.to.clean);
+  expect(a.areaFrom).toBe(a.ends.from.area);
+  expect(a.areaTo).toBe(a.ends.to.area);
+  expect(a.orientation).toBe(1); // blend() orients outlines positive
+  expect(a.ends.from.flipped).toEqual([]);
+  expect(a.ends.to.flipped).toEqual([]);
+  expect(a.tolerance).toBeCloseTo(1e-4 * a.extent, 12);
+}
+
+/** The input outline analysed on its own: clean or not, and its filled area. */
+function inputFacts(d: string): { clean: boolean; area: number } {
+  const s = shapeFromPathData(d);
+  const a = analyzeFrame(s.contours, s.contours.map((c) => c.depth));
+  return { clean: a.clean, area: s.contours.reduce((sum, c) => sum + (c.depth % 2 === 0 ? Math.abs(c.area) : -Math.abs(c.area)), 0) };
+}
+
+describe('analyzeBlend: sampling and options', () => {
+  let doc: BlendDocumentV1;
+  beforeAll(() => {
+    doc = blend(RING, CIRCLE);
+  });
+
+  test('defaults to 19 frames, t = 0.05 … 0.95; `frames` and `times` choose others', () => {
+    expect(analyzeBlend(doc).frames.map((f) => f.t)).toEqual(Array.from({ length: 19 }, (_, k) => (k + 1) / 20));
+    expect(analyzeBlend(doc, { frames: 4 }).frames.map((f) => f.t)).toEqual([0.2, 0.4, 0.6, 0.8]);
+    expect(analyzeBlend(doc, { times: [0.5, 0, 1] }).frames.map((f) => f.t)).toEqual([0.5, 0, 1]);
+    expect(analyzeBlend(doc, { times: [] }).minAreaRatio).toBeNaN();
+  });
+
+  test('rejects bad options and documents with typed errors', () => {
+    expect(() => analyzeBlend(doc, { frames: 0 })).toThrow(RangeError);
+    expect(() => analyzeBlend(doc, { frames: 2.5 })).toThrow(RangeError);
+    expect(() => analyzeBlend(doc, { times: [1.5] })).toThrow(RangeError);
+    expect(() => analyzeBlend(doc, { times: [Number.NaN] })).toThrow(RangeError);
+    expect(() => analyzeBlend(doc, { frames: 3, times: [0.5] })).toThrow(RangeError);
+    expect(() => analyzeBlend(doc, { tolerance: -1 })).toThrow(RangeError);
+    expect(() => analyzeBlend({ ...doc, version: 2 } as unknown as BlendDocumentV1)).toThrow(FormatError);
+    const broken = structuredClone(doc);
+    broken.contours[0].to.points.pop();
+    expect(() => analyzeBlend(broken)).toThrow(FormatError);
+  });
+
+  test('a hole that vanishes is collapsed at its degenerate end, not flipped', () => {
+    const a = analyzeBlend(doc);
+    const hole = doc.contours.findIndex((c) => c.depth === 1);
+    expect(doc.contours[hole].source.to).toBeNull();
+    expect(a.ends.to.collapsed).toEqual([hole]);
+    expect(a.ends.from.collapsed).toEqual([]);
+    expect(a.holesKeepWinding).toBe(true);
+    expect(a.flips).toBe(0);
+    expect(a.endsClean).toBe(true);
+    expect(a.clean).toBe(true);
+    expectWellFormed(a, doc);
+  });
+
+  test('the document is not modified', () => {
+    const copy = structuredClone(doc);
+    analyzeBlend(doc);
+    expect(doc).toEqual(copy);
+  });
+});
+
+describe('analyzeBlend: oracles', () => {
+  test('a shape blended with itself: every frame is the shape, area ratio 1, clean', () => {
+    for (const d of [RING, glyph(tinos, 'B'), iconPathData('mdi/cog')]) {
+      const doc = blend(d, d);
+      const a = analyzeBlend(doc);
+      expect(a.clean).toBe(true);
+      expect(a.endsClean).toBe(true);
+      expect(Math.abs(a.minAreaRatio - 1)).toBeLessThan(1e-9);
+      for (const f of a.frames) expect(Math.abs(f.areaRatio - 1)).toBeLessThan(1e-9);
+      expectWellFormed(a, doc);
+    }
+  });
+
+  test('a twisted contour (two control points swapped mid-contour) crosses itself in every frame', () => {
+    const doc = blend(CIRCLE, CIRCLE);
+    const n = doc.contours[0].from.points.length / 2;
+    const twisted = structuredClone(doc);
+    for (const end of ['from', 'to'] as const) swapPoints(twisted, 0, end, Math.floor(n / 4), Math.floor(n / 4) + 1);
+    const a = analyzeBlend(twisted);
+    expect(a.clean).toBe(false);
+    expect(a.endsClean).toBe(false);
+    expect(a.selfCrossingFrames).toBe(19);
+    expect(a.mutualCrossingFrames).toBe(0);
+    expect(a.firstCrossing).toMatchObject({ t: 0.05, contours: [0, 0], kind: 'self' });
+    expectWellFormed(a, twisted);
+    // Twisted at one end only: that end is unclean, the other clean; the frames near it cross.
+    const half = structuredClone(doc);
+    swapPoints(half, 0, 'to', Math.floor(n / 4), Math.floor(n / 4) + 1);
+    const b = analyzeBlend(half);
+    expect(b.ends.from.clean).toBe(true);
+    expect(b.ends.to.selfCrossings).toBeGreaterThan(0);
+    expect(b.endsClean).toBe(false);
+    expect(b.frames[18].selfCrossings).toBeGreaterThan(0);
+    expect(analyzeBlend(doc).clean).toBe(true);
+  });
+
+  test('a hole whose far end runs the other way flips after the middle: holes do not keep their winding', () => {
+    const doc = blend(RING, RING);
+    const h = doc.contours.findIndex((c) => c.depth === 1);
+    const to = doc.contours[h].to;
+    const n = to.points.length / 2;
+    const reversed: number[] = [];
+    for (let i = n - 1; i >= 0; i--) reversed.push(to.points[2 * i], to.points[2 * i + 1]);
+    const lo = to.knots[0], hi = to.knots[to.knots.length - 1];
+    doc.contours[h].to = { points: reversed, knots: to.knots.map((k) => lo + hi - k).reverse() };
+    const a = analyzeBlend(doc);
+    expect(a.holesKeepWinding).toBe(false);
+    expect(a.ends.to.flipped).toEqual([h]);
+    expect(a.firstFlip).toEqual({ t: 0.55, contour: h });
+    expect(a.frames.filter((f) => f.flipped.includes(h)).map((f) => f.t)).toEqual(a.frames.filter((f) => f.t > 0.5).map((f) => f.t));
+    expect(a.frames[9].collapsed).toEqual([h]); // at t = 0.5 the hole is flat
+  });
+});
+
+describe('analyzeBlend: real glyph and icon blends', () => {
+  const cases: Array<[string, string, string]> = [
+    ...['B', 'O', 'a', 'e', 'g', 'i', 'R', '8'].map((ch): [string, string, string] => [`glyph ${ch}`, glyph(courier, ch), glyph(tinos, ch)]),
+    ...([['mdi/heart', 'mdi/star'], ['mdi/lock', 'bi/lock-fill'], ['mdi/email', 'bi/envelope-fill'], ['bi/lightning-fill', 'mdi/pac-man']] as const)
+      .map(([x, y]): [string, string, string] => [`${x} → ${y}`, iconPathData(x), iconPathData(y)]),
+  ];
+  for (const [name, from, to] of cases) {
+    test(`${name}: well formed; the ends agree with the inputs`, () => {
+      const doc = blend(from, to);
+      const a = analyzeBlend(doc);
+      expectWellFormed(a, doc);
+      const [fa, fb] = [inputFacts(from), inputFacts(to)];
+      expect(a.ends.from.clean).toBe(fa.clean);
+      expect(a.ends.to.clean).toBe(fb.clean);
+      expect(a.endsClean).toBe(true); // these fixtures are clean outlines
+      // Exact ends: the ends' filled areas are the inputs' (up to the document's rounding).
+      expect(Math.abs(a.areaFrom - fa.area) / fa.area).toBeLessThan(1e-4);
+      expect(Math.abs(a.areaTo - fb.area) / fb.area).toBeLessThan(1e-4);
+      expect(a.holesKeepWinding).toBe(true);
+      expect(a.minAreaRatio).toBeGreaterThan(0);
+      expect(Number.isFinite(a.minAreaRatio)).toBe(true);
+      expect(a.extent).toBeGreaterThan(0);
+    });
+  }
+});
