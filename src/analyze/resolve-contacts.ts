@@ -283,39 +283,68 @@ function normal(i: Interval, length: number, closed: boolean): Interval {
 }
 
 /**
- * The parameters u ∈ [u₀, u₁] ⊂ [0, 1] of edge e where it is within τ of edge f: an interval,
- * because the distance to a segment is convex along a line. Found by golden-section search for
- * the nearest point, then bisection on either side. For τ = 0 (and to absorb rounding), τ is
- * taken at least 1e-12 of the edges' lengths.
+ * The parameters u ∈ [u₀, u₁] ⊂ [0, 1] of edge e where it is within τ of edge f: the line of e
+ * cut by the capsule of radius τ around f (the union of a slab and two disks: convex, so the
+ * cut is one interval), each piece solved in closed form. τ is taken at least 1e-12 of the
+ * edges' lengths, which absorbs rounding (and makes τ = 0 usable). Should the cut miss [0, 1]
+ * (a contact decided within rounding of τ), the nearest parameter is returned as [u, u].
  */
 function contactInterval(soup: SegmentSoup, e: number, f: number, tolerance: number): [number, number] {
   const { x0, y0, x1, y1 } = soup;
   const ax = x0[e], ay = y0[e], ux = x1[e] - ax, uy = y1[e] - ay;
-  const d = (u: number) => pointSegmentDistanceSquared(ax + u * ux, ay + u * uy, x0[f], y0[f], x1[f], y1[f]);
-  const lengths = Math.sqrt(ux * ux + uy * uy) + Math.hypot(x1[f] - x0[f], y1[f] - y0[f]);
-  const t = Math.max(tolerance, 1e-12 * lengths);
-  const t2 = t * t;
-  let a = 0, b = 1;
-  const r = (Math.sqrt(5) - 1) / 2;
-  for (let k = 0; k < 80 && b - a > 1e-15; k++) {
-    const m1 = b - r * (b - a), m2 = a + r * (b - a);
-    if (d(m1) <= d(m2)) b = m2;
-    else a = m1;
-  }
-  let best = (a + b) / 2;
-  if (d(0) <= d(best)) best = 0;
-  if (d(1) <= d(best)) best = 1;
-  if (!(d(best) <= t2)) return [best, best];
-  const edge = (outside: number) => {
-    let inside = best;
-    for (let k = 0; k < 60; k++) {
-      const m = (inside + outside) / 2;
-      if (d(m) <= t2) inside = m;
-      else outside = m;
+  const px = x0[f], py = y0[f], vx = x1[f] - px, vy = y1[f] - py;
+  const uu = ux * ux + uy * uy, vv = vx * vx + vy * vy;
+  const t = Math.max(tolerance, 1e-12 * (Math.sqrt(uu) + Math.sqrt(vv)));
+  let lo = Infinity, hi = -Infinity;
+  const take = (a: number, b: number) => {
+    if (a <= b) {
+      lo = Math.min(lo, a);
+      hi = Math.max(hi, b);
     }
-    return inside;
   };
-  return [d(0) <= t2 ? 0 : edge(0), d(1) <= t2 ? 1 : edge(1)];
+  // Disks of radius t around both end points of f: |a + u·U − q|² ≤ t².
+  const disk = (qx: number, qy: number) => {
+    const wx = ax - qx, wy = ay - qy;
+    const half = ux * wx + uy * wy, c = wx * wx + wy * wy - t * t;
+    const disc = half * half - uu * c;
+    if (disc >= 0) {
+      const r = Math.sqrt(disc);
+      take((-half - r) / uu, (-half + r) / uu);
+    }
+  };
+  disk(px, py);
+  disk(px + vx, py + vy);
+  // The slab: projection onto f within [0, 1] and distance to f's line at most t.
+  if (vv > 0) {
+    const wx = ax - px, wy = ay - py;
+    const len = Math.sqrt(vv);
+    const [s0, s1] = linear((wx * vx + wy * vy) / vv, (ux * vx + uy * vy) / vv, 0, 1);
+    const [c0, c1] = linear((wx * vy - wy * vx) / len, (ux * vy - uy * vx) / len, -t, t);
+    take(Math.max(s0, c0), Math.min(s1, c1));
+  }
+  lo = Math.max(lo, 0);
+  hi = Math.min(hi, 1);
+  if (lo <= hi) return [lo, hi];
+  // Missed: the nearest of the candidate parameters (the ends, the feet of f's end points).
+  let best = 0, bestD = Infinity;
+  for (const [qx, qy] of [[px, py], [px + vx, py + vy]]) {
+    const u = Math.min(1, Math.max(0, ((qx - ax) * ux + (qy - ay) * uy) / uu));
+    for (const c of [0, 1, u]) {
+      const d = pointSegmentDistanceSquared(ax + c * ux, ay + c * uy, px, py, px + vx, py + vy);
+      if (d < bestD) {
+        bestD = d;
+        best = c;
+      }
+    }
+  }
+  return [best, best];
+}
+
+/** The u with lo ≤ α + β·u ≤ hi, as an interval (empty when its start exceeds its end). */
+function linear(alpha: number, beta: number, lo: number, hi: number): [number, number] {
+  if (beta === 0) return alpha >= lo && alpha <= hi ? [-Infinity, Infinity] : [Infinity, -Infinity];
+  const a = (lo - alpha) / beta, b = (hi - alpha) / beta;
+  return a <= b ? [a, b] : [b, a];
 }
 
 /** Whether two arc intervals of a polyline of length L overlap or lie within `gap` of each other. */
