@@ -1,4 +1,5 @@
 // The options of the blend analysis, their defaults and their validation.
+// The sampled frames and the measures follow api.md, "How blends will be judged".
 
 /**
  * Default resolution of the analysis, as a fraction of the extent (the larger side of the

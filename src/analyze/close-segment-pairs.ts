@@ -1,8 +1,9 @@
 // All pairs of edges that cross or come within a tolerance of each other, found with a uniform
 // grid instead of testing every pair.
-// Reference: the uniform-grid ("cell") method of A. Fujimoto, T. Tanaka & K. Iwata, ARTS, 1986,
-// and the reference-point rule that reports a pair once, C. Ericson, "Real-Time Collision
-// Detection", 2005, §7.1.
+// Reference: W. R. Franklin et al., "Uniform grids: a technique for intersection detection on
+// serial and parallel machines", Auto-Carto 9, 1989 (edges binned in a uniform grid), and the
+// reference-point rule that reports a pair once, C. Ericson, "Real-Time Collision Detection",
+// 2005, §7.1.
 
 import { classifySegmentPair } from './classify-segment-pair.js';
 import type { SegmentSoup } from './segment-soup.js';

@@ -1,4 +1,8 @@
 // Where polylines cross themselves or each other, at a tolerance below which they only touch.
+// Reference: exact predicates after J. R. Shewchuk (1997); uniform-grid pair search after
+// W. R. Franklin et al. (1989) and C. Ericson (2005); contact classification after the
+// degenerate-case handling of polygon clippers (Greiner & Hormann 1998; Foster, Hormann & Popa
+// 2019).
 
 import type { Polyline } from '../shape/polyline.js';
 import { closeSegmentPairs } from './close-segment-pairs.js';
@@ -39,6 +43,10 @@ import type { Crossing } from './types.js';
  * @returns new crossings, ordered by (first polyline, second polyline); within a pair the edge
  *   crossings in edge order, then those found at contact runs
  * @throws RangeError if `tolerance` is negative or not finite
+ * @see J. R. Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
+ *   Predicates", Discrete & Computational Geometry 18(3), 1997.
+ * @see E. L. Foster, K. Hormann & R. T. Popa, "Clipping simple polygons with degenerate
+ *   intersections", Computers & Graphics: X 2, 2019 (touching versus crossing at shared points).
  */
 export function findCrossings(polylines: readonly Polyline[], tolerance: number): Crossing[] {
   if (!(tolerance >= 0 && Number.isFinite(tolerance))) {

@@ -35,7 +35,7 @@ export interface FrameAnalysis {
   readonly flipped: readonly number[];
   /** Closed contours with |area| ≤ τ² (a point, or a sliver below the analysis resolution). */
   readonly collapsed: readonly number[];
-  /** Number of edges of the flattened contours that were tested. */
+  /** Number of edges of the flattened contours (vertices − 1 per contour): the size of the test. */
   readonly edges: number;
 }
 

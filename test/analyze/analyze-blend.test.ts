@@ -176,6 +176,20 @@ describe('analyzeBlend: oracles', () => {
   });
 });
 
+describe('analyzeBlend: touching parts', () => {
+  test('parts that share an edge or a vertex, or touch along a curve, are clean in every frame', () => {
+    // Two squares sharing an edge, a third touching a corner, a circle touching the top edge.
+    const touching = 'M 0 0 H 100 V 100 H 0 Z M 100 0 H 200 V 100 H 100 Z M 200 100 H 300 V 200 H 200 Z ' +
+      'M 50 100 A 50 50 0 1 1 50 200 A 50 50 0 1 1 50 100 Z';
+    const doc = blend(touching, touching);
+    const a = analyzeBlend(doc);
+    expect(a.endsClean).toBe(true);
+    expect(a.clean).toBe(true);
+    expect(Math.abs(a.minAreaRatio - 1)).toBeLessThan(1e-9);
+    expectWellFormed(a, doc);
+  });
+});
+
 describe('analyzeBlend: real glyph and icon blends', () => {
   const cases: Array<[string, string, string]> = [
     ...['B', 'O', 'a', 'e', 'g', 'i', 'R', '8'].map((ch): [string, string, string] => [`glyph ${ch}`, glyph(courier, ch), glyph(tinos, ch)]),

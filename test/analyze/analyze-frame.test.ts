@@ -4,6 +4,8 @@
 import { describe, expect, test } from 'vitest';
 import { analyzeFrame } from '../../src/analyze/analyze-frame.js';
 import type { CubicContour } from '../../src/shape/types.js';
+import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { courier, iconPathData, icons, tinos } from '../helpers/fixtures.js';
 import { circleContour, polygonContour, rectContour, reverseContour } from '../shape/contour-builders.js';
 
 /** A circle of n cubic arcs starting at angle φ, counter-clockwise in y-up axes. */
@@ -110,5 +112,17 @@ describe('analyzeFrame', () => {
     expect(() => analyzeFrame(c, [0], { extent: -1 })).toThrow(RangeError);
     expect(() => analyzeFrame(c, [0], { orientation: 0 as 1 })).toThrow(RangeError);
     expect(analyzeFrame([], []).clean).toBe(true);
+  });
+
+  test('real outlines are clean: every bundled glyph (2 × 62) and icon (32), with holes keeping their winding', () => {
+    const inputs = [...courier.map((g) => g.d), ...tinos.map((g) => g.d), ...icons.map((i) => iconPathData(i.name))];
+    expect(inputs.length).toBe(156);
+    for (const d of inputs) {
+      const shape = shapeFromPathData(d);
+      // buildShape does not reorient: give each contour the orientation it has, so only crossings are judged here.
+      const a = analyzeFrame(shape.contours, shape.contours.map((c) => c.depth));
+      expect(a.clean).toBe(true);
+      expect(a.area).toBeGreaterThan(0);
+    }
   });
 });
