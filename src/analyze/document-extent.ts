@@ -1,6 +1,7 @@
 // The size of a blend document: what the relative tolerances of the analysis are relative to.
 
 import type { BlendDocumentV1 } from '../format/types.js';
+import { boundsExtent, controlBounds } from '../shape/control-bounds.js';
 
 /**
  * The larger side of the bounding box of every control point of both ends of a document.
@@ -14,18 +15,10 @@ import type { BlendDocumentV1 } from '../format/types.js';
  * @see G. Farin, Curves and Surfaces for CAGD, 5th ed., §4.2 (convex hull property).
  */
 export function documentExtent(doc: BlendDocumentV1): number {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  const all: number[] = [];
   for (const c of doc.contours) {
-    for (const p of [c.from.points, c.to.points]) {
-      for (let i = 0; i + 1 < p.length; i += 2) {
-        const x = p[i], y = p[i + 1];
-        if (x < minX) minX = x;
-        if (x > maxX) maxX = x;
-        if (y < minY) minY = y;
-        if (y > maxY) maxY = y;
-      }
-    }
+    for (const v of c.from.points) all.push(v);
+    for (const v of c.to.points) all.push(v);
   }
-  const e = Math.max(maxX - minX, maxY - minY);
-  return e > 0 ? e : 0;
+  return boundsExtent(controlBounds(all));
 }
