@@ -7,6 +7,7 @@ import { encodeSplinePair } from '../format/encode-spline.js';
 import { GENERATOR } from '../format/generator.js';
 import type { BlendDocumentV1, ContourPairV1, WorkV1 } from '../format/types.js';
 import { FORMAT_NAME, FORMAT_VERSION } from '../format/version.js';
+import { paintedDepths } from '../shape/painted-depths.js';
 import { shapeFromPathData } from '../shape/shape-from-path-data.js';
 import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
 import type { Shape } from '../shape/types.js';
@@ -297,29 +298,7 @@ function toShape(x: string | Shape, opts: ResolvedBlendOptions, which: 'from' | 
   const shape = typeof x === 'string' ? shapeFromPathData(x, opts.fillRule) : x;
   if (!shape || !Array.isArray(shape.contours)) throw new TypeError(`blend: "${which}" must be SVG path data or a Shape`);
   if (shape.contours.length === 0) throw new RangeError(`blend: "${which}" has no contour to blend (empty path data?)`);
-  return shape.fillRule === 'nonzero' ? withPaintedDepths(shape) : shape;
-}
-
-/**
- * Under the nonzero rule a contour cuts a hole only if it winds against its parent; one that
- * winds the same way is painted over (a filled square inside a filled square). Its depth is
- * re-counted so that only contours the renderer leaves unpainted are holes: depth = the
- * parent's when the windings agree, one more when they differ. (Under 'evenodd' nesting alone
- * decides, as buildShape counts it.) With the depths so counted, the blend's orientation
- * normalisation draws every frame like the input under 'nonzero'.
- */
-function withPaintedDepths(shape: Shape): Shape {
-  const depth = new Array<number>(shape.contours.length).fill(-1);
-  const visit = (i: number): number => {
-    if (depth[i] >= 0) return depth[i];
-    const c = shape.contours[i];
-    const p = c.parent;
-    if (p < 0 || !c.closed || c.area === 0) return (depth[i] = c.parent < 0 ? 0 : c.depth);
-    const parent = shape.contours[p];
-    return (depth[i] = visit(p) + (Math.sign(c.area) === Math.sign(parent.area) ? 0 : 1));
-  };
-  const contours = shape.contours.map((c, i) => ({ ...c, depth: visit(i) }));
-  return contours.every((c, i) => c.depth === shape.contours[i].depth) ? shape : { ...shape, contours };
+  return paintedDepths(shape);
 }
 
 function shapeBounds(s: Shape): Bounds {

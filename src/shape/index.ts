@@ -9,6 +9,7 @@ export type { Bounds } from './control-bounds.js';
 export { buildShape } from './build-shape.js';
 export { shapeFromPathData } from './shape-from-path-data.js';
 export { isHole } from './is-hole.js';
+export { paintedDepths } from './painted-depths.js';
 
 // Measures
 export { signedArea } from './signed-area.js';

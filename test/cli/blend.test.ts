@@ -210,16 +210,18 @@ describe('shapeblend blend FROM TO', () => {
     }
   });
 
-  test('a contour inside another element is flagged: the SVG paints it, the blend makes it a hole', () => {
-    const r = cli(['blend', 'overlap.svg', 'square.svg']);
+  test('a contour inside another element that the blend makes a hole is flagged (the SVG paints it)', () => {
+    const r = cli(['blend', 'overlap-reversed.svg', 'square.svg']);
     expect(r.status).toBe(0);
-    expect(r.stderr).toMatch(/warning: overlap\.svg:4:3: <circle id="spot"> \(element 3\): a contour lies inside <rect> \(element 2\)/);
-    expect(cli(['blend', 'overlap.svg', 'square.svg', '--quiet']).stderr).toBe('');
-    // One nonzero path whose inner square winds like the outer one: painted, not a hole.
-    const same = cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2H8V8H2Z', '--to-d', 'M0 0H10V10H0Z']);
-    expect(same.stderr).toMatch(/warning: --from-d: contour 1 winds the same way as contour 0 around it/);
+    expect(r.stderr).toMatch(/warning: overlap-reversed\.svg:4:3: <path id="spot"> \(element 3\): a contour lies inside <rect> \(element 2\) and winds against it/);
+    expect(cli(['blend', 'overlap-reversed.svg', 'square.svg', '--quiet']).stderr).toBe('');
+    // A circle on a rect winds the same way (SVG draws both clockwise): painted by both, no hole, no warning.
+    expect(cli(['blend', 'overlap.svg', 'square.svg']).stderr).toBe('');
+    // One nonzero path whose inner square winds like the outer one: painted, and the blend agrees.
+    expect(cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2H8V8H2Z', '--to-d', 'M0 0H10V10H0Z']).stderr).toBe('');
     expect(cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2H8V8H2Z', '--to-d', 'M0 0H10V10H0Z', '--fill-rule', 'evenodd']).stderr).toBe('');
     expect(cli(['blend', '--from-d', 'M0 0H10V10H0Z M2 2V8H8V2Z', '--to-d', 'M0 0H10V10H0Z']).stderr).toBe('');
     expect(existsSync(join(fixtures, 'out'))).toBe(false);
   });
+
 });

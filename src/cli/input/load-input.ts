@@ -4,6 +4,7 @@
 import { readFileSync, statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { buildShape } from '../../shape/build-shape.js';
+import { paintedDepths } from '../../shape/painted-depths.js';
 import { shapeFromPathData } from '../../shape/shape-from-path-data.js';
 import type { FillRule, Shape } from '../../shape/types.js';
 import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
@@ -107,7 +108,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, files: [], warnings: spec.fillRule === 'nonzero' ? windingWarnings(shape, spec.label) : [] };
+      return { label: spec.label, shape, viewBox: null, files: [], warnings: [] };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -123,7 +124,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: windingWarnings(shape, shown) };
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: [] };
     }
     case 'svg':
     case 'svg-stdin': {
@@ -145,34 +146,22 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
 }
 
 /**
- * Contours that the blend makes holes (odd nesting depth) but the SVG paints: one inside a
- * contour of another element (separate elements paint on top of each other), or, under
- * fill-rule nonzero, one winding the same way as the contour around it.
+ * Contours that the blend makes holes but the SVG paints: one inside a contour of another
+ * element (separate elements paint on top of each other, whatever their winding) that the
+ * blend counts as a hole — under fill-rule nonzero, one winding against the contour around it
+ * (paintedDepths: the holes are exactly the contours of odd painted depth). Within one path the
+ * blend's holes are the renderer's, so nothing is reported there.
  */
 function holeWarnings(shape: Shape, sources: readonly SvgContour[], file: string): string[] {
   const out: string[] = [];
-  shape.contours.forEach((c, i) => {
+  const painted = paintedDepths(shape);
+  painted.contours.forEach((c, i) => {
     if (c.depth % 2 === 0 || c.parent < 0) return;
-    const p = shape.contours[c.parent];
     const own = sources[i];
     const outer = sources[c.parent];
+    if (own.element.index === outer.element.index) return;
     const at = `${file}:${own.element.line}:${own.element.column}: ${describe(own.element)}`;
-    if (own.element.index !== outer.element.index) {
-      out.push(`${at}: a contour lies inside ${describe(outer.element)}; the SVG paints it over that shape, but the blend makes it a hole (contours nested an odd number of times are holes): merge the two into one path with the intended holes, or pick one with #id`);
-    } else if (own.fillRule === 'nonzero' && Math.sign(c.area) === Math.sign(p.area)) {
-      out.push(`${at}: contour ${subpathIndex(sources, i)} winds the same way as the contour around it, so with fill-rule nonzero the SVG paints it, but the blend makes it a hole (reverse it, or use fill-rule="evenodd" if a hole is meant)`);
-    }
-  });
-  return out;
-}
-
-/** For one nonzero-filled path: odd-depth contours winding like their parent (painted, not holes). */
-function windingWarnings(shape: Shape, label: string): string[] {
-  const out: string[] = [];
-  shape.contours.forEach((c, i) => {
-    if (c.depth % 2 === 0 || c.parent < 0) return;
-    if (Math.sign(c.area) !== Math.sign(shape.contours[c.parent].area)) return;
-    out.push(`${label}: contour ${i} winds the same way as contour ${c.parent} around it, so with fill-rule nonzero it is painted, but the blend makes it a hole (reverse it, or use --fill-rule evenodd if a hole is meant)`);
+    out.push(`${at}: a contour lies inside ${describe(outer.element)} and winds against it; the SVG paints it over that shape, but the blend makes it a hole: merge the two into one path with the intended holes, reverse it, or pick one with #id`);
   });
   return out;
 }
