@@ -53,6 +53,10 @@ export function classifySegmentPair(
   cx: number, cy: number, dx: number, dy: number,
   tolerance: number,
 ): SegmentRelation {
+  // Each segment in a canonical direction (lexicographically smaller end first), so that the
+  // floating-point distance tests at exactly τ answer the same for either direction.
+  if (ax > bx || (ax === bx && ay > by)) [ax, ay, bx, by] = [bx, by, ax, ay];
+  if (cx > dx || (cx === dx && cy > dy)) [cx, cy, dx, dy] = [dx, dy, cx, cy];
   // Boxes farther apart than τ on either axis: apart.
   if (Math.min(ax, bx) - Math.max(cx, dx) > tolerance || Math.min(cx, dx) - Math.max(ax, bx) > tolerance) return 'apart';
   if (Math.min(ay, by) - Math.max(cy, dy) > tolerance || Math.min(cy, dy) - Math.max(ay, by) > tolerance) return 'apart';
