@@ -74,3 +74,14 @@ export function stringFlag(values: ParsedArgs['values'], name: string): string |
   if (Array.isArray(v)) return v[v.length - 1];
   return typeof v === 'string' ? v : undefined;
 }
+
+/**
+ * The one positional argument of a command that takes exactly one file (inspect, render, batch).
+ * @throws UsageError naming what is missing or superfluous
+ */
+export function onePositional(command: string, positionals: readonly string[], noun: string): string {
+  if (positionals.length !== 1) {
+    throw new UsageError(positionals.length === 0 ? `missing ${noun} (see "shapeblend ${command} --help")` : `unexpected argument "${positionals[1]}" (${command} takes one ${noun})`);
+  }
+  return positionals[0];
+}

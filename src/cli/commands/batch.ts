@@ -5,7 +5,7 @@
 import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import { UsageError } from '../cli-error.js';
-import { integerFlag, parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { integerFlag, parseCommandArgs, stringFlag, type Command, onePositional } from '../command.js';
 import { readInputFile } from '../input/load-input.js';
 import type { WorkerSettings } from '../batch/batch-worker.js';
 import { parseManifest, type BatchJob } from '../batch/manifest.js';
@@ -24,9 +24,7 @@ export const runBatch: Command = async (argv, ctx) => {
     printUsage('batch');
     return 0;
   }
-  if (positionals.length !== 1) {
-    throw new UsageError(positionals.length === 0 ? 'missing MANIFEST.json (see "shapeblend batch --help")' : `unexpected argument "${positionals[1]}" (batch takes one MANIFEST.json)`);
-  }
+  const file = onePositional('batch', positionals, 'MANIFEST.json');
   const cpus = availableParallelism();
   const jobsFlag = integerFlag('jobs', stringFlag(values, 'jobs'), cpus, 1, 256);
   const progressFlag = stringFlag(values, 'progress') ?? 'auto';
@@ -34,7 +32,7 @@ export const runBatch: Command = async (argv, ctx) => {
   const mode: ProgressMode = progressFlag === 'auto' ? (process.stderr.isTTY ? 'bar' : 'lines') : (progressFlag as ProgressMode);
   const force = values.force === true;
 
-  const shown = positionals[0];
+  const shown = file;
   const { jobs, bad } = parseManifest(readInputFile(shown, shown).toString('utf8'), shown, shown);
   const total = jobs.length + bad.length;
   const start = Date.now();

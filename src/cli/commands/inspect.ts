@@ -4,8 +4,7 @@
 import { analyzeBlend } from '../../analyze/index.js';
 import type { BlendAnalysis } from '../../analyze/index.js';
 import type { BlendDocumentV1, ContourPairV1, SplineV1, WorkV1 } from '../../format/types.js';
-import { UsageError } from '../cli-error.js';
-import { integerFlag, parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { integerFlag, parseCommandArgs, stringFlag, type Command, onePositional } from '../command.js';
 import { writeStdout } from '../io.js';
 import { readDocument } from '../read-document.js';
 import { printUsage } from '../usage.js';
@@ -41,11 +40,9 @@ export const runInspect: Command = async (argv) => {
     printUsage('inspect');
     return 0;
   }
-  if (positionals.length !== 1) {
-    throw new UsageError(positionals.length === 0 ? 'missing DOC.json (see "shapeblend inspect --help")' : `unexpected argument "${positionals[1]}" (inspect takes one DOC.json)`);
-  }
+  const file = onePositional('inspect', positionals, 'DOC.json');
   const frames = integerFlag('frames', stringFlag(values, 'frames'), 19, 1, 10000);
-  const { doc, name } = await readDocument(positionals[0]);
+  const { doc, name } = await readDocument(file);
   const contours = doc.contours.map(contourReport);
   const quality = analyzeBlend(doc, { frames });
   if (values.json) {

@@ -2,7 +2,7 @@
 // Reference: src/cli/render/contact-sheet.ts; @resvg/resvg-js (optional) for PNG.
 
 import { CliError, UsageError } from '../cli-error.js';
-import { integerFlag, parseCommandArgs, positiveFlag, stringFlag, type Command } from '../command.js';
+import { integerFlag, parseCommandArgs, positiveFlag, stringFlag, type Command, onePositional } from '../command.js';
 import { writeOutput } from '../io.js';
 import { readDocument } from '../read-document.js';
 import { contactSheet } from '../render/contact-sheet.js';
@@ -29,9 +29,7 @@ export const runRender: Command = async (argv) => {
     printUsage('render');
     return 0;
   }
-  if (positionals.length !== 1) {
-    throw new UsageError(positionals.length === 0 ? 'missing DOC.json (see "shapeblend render --help")' : `unexpected argument "${positionals[1]}" (render takes one DOC.json)`);
-  }
+  const file = onePositional('render', positionals, 'DOC.json');
   const out = stringFlag(values, 'output');
   if (out === undefined) throw new UsageError('missing -o SHEET.svg (or SHEET.png, or "-" for SVG on stdout)');
   const png = /\.png$/i.test(out);
@@ -48,7 +46,7 @@ export const runRender: Command = async (argv) => {
   const fill = color('fill', '#1f2937');
   const background = color('background', 'white');
 
-  const { doc, name } = await readDocument(positionals[0]);
+  const { doc, name } = await readDocument(file);
   const svg = contactSheet(doc, { frames, lines: values.lines === true, size, columns, fill, background, title: `${name}: ${frames} frames` });
   if (!png) {
     await writeOutput(out, svg);
