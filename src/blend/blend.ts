@@ -191,7 +191,7 @@ function pairContours(
         if (f ? f.b !== g.b[j].index : forcedB.has(g.b[j].index)) continue;
         const c = correspondPair(g.a[i], g.b[j], f ? { ...s, anchors: f.anchors } : s);
         corr[i][j] = c;
-        cost[i][j] = c.work.total + moveWork(g.a[i], g.b[j], s, diag);
+        cost[i][j] = c.work.total + carryWork(g.a[i], g.b[j], s, diag);
       }
       if (!f) cost[i][nb + i] = collapseWork(g.a[i], s.work, s.scale).total;
     }
@@ -282,7 +282,7 @@ function locateAnchors(A: readonly PreparedContour[], B: readonly PreparedContou
 }
 
 /** Work of carrying a contour from one place to another (for pairing only). */
-function moveWork(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, diag: number): number {
+function carryWork(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, diag: number): number {
   const d = Math.hypot(a.centroid[0] - b.centroid[0], a.centroid[1] - b.centroid[1]) / diag;
   return s.work.stretch * d * ((a.length + b.length) / 2 / s.scale);
 }

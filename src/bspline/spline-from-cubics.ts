@@ -10,6 +10,7 @@ import {
 } from '../geom/tolerance.js';
 import type { CubicContour } from '../shape/types.js';
 import type { BSpline } from './bspline.js';
+import { boundsExtent, controlBounds } from '../shape/control-bounds.js';
 
 /** Continuity class of a joint between consecutive Bézier segments, as merged into the spline. */
 export type JointKind = 'C0' | 'C1' | 'C2' | 'C3';
@@ -96,14 +97,7 @@ export function splineFromCubics(contour: CubicContour, options: SplineFromCubic
   if (!(src.length >= 2 && Number.isInteger(segments))) {
     throw new RangeError(`splineFromCubics: points must have length 2 + 6·segments, got ${src.length}`);
   }
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (let m = 0; m < src.length; m += 2) {
-    minX = Math.min(minX, src[m]);
-    maxX = Math.max(maxX, src[m]);
-    minY = Math.min(minY, src[m + 1]);
-    maxY = Math.max(maxY, src[m + 1]);
-  }
-  const extent = Math.max(maxX - minX, maxY - minY);
+  const extent = boundsExtent(controlBounds(src));
   const zeroTol = ZERO_LENGTH_RELATIVE_TOLERANCE * extent;
   const tol = options.tolerance ?? CONTINUITY_RELATIVE_TOLERANCE * extent;
   const angleTol = options.angleTolerance ?? COLLINEAR_ANGLE_TOLERANCE;

@@ -88,8 +88,8 @@ function travelWork(ctx: EdgeCostContext, r: number, c: number, move: Move): num
   const d2 = (i: number, j: number) => {
     const pa = positions!.a;
     const pb = positions!.b;
-    const ii = wrapKnot(i, a);
-    const jj = wrapKnot(j, b);
+    const ii = wrap(i, a);
+    const jj = wrap(j, b);
     const dx = pa[2 * ii] - pb[2 * jj];
     const dy = pa[2 * ii + 1] - pb[2 * jj + 1];
     return dx * dx + dy * dy;
@@ -147,8 +147,8 @@ export function runWork(
  * and 0 otherwise, and likewise θ2.
  */
 export function arrivalKink(ctx: EdgeCostContext, r: number, c: number, move: Move): number {
-  const t1 = move.dr ? ctx.a.kink[wrapKnot(r, ctx.a)] : 0;
-  const t2 = move.dc ? ctx.b.kink[wrapKnot(c, ctx.b)] : 0;
+  const t1 = move.dr ? ctx.a.kink[wrap(r, ctx.a)] : 0;
+  const t2 = move.dc ? ctx.b.kink[wrap(c, ctx.b)] : 0;
   return kinkWork(t1, t2, ctx.params);
 }
 
@@ -161,14 +161,9 @@ export function spanTurning(t: SpanTable, r: number): number {
   return t.length[r] > 0 ? t.turning[r] : 0;
 }
 
-/** Span index modulo the span count (closed curves) or unchanged (open). */
+/** Span or distinct-knot index modulo the span count (closed curves: knot R ≡ knot 0), or unchanged (open). */
 export function wrap(i: number, t: SpanTable): number {
   const n = t.length.length;
   return t.closed ? ((i % n) + n) % n : i;
 }
 
-/** Distinct-knot index modulo the span count for closed curves (knot R ≡ knot 0). */
-export function wrapKnot(i: number, t: SpanTable): number {
-  const n = t.length.length;
-  return t.closed ? ((i % n) + n) % n : i;
-}

@@ -178,7 +178,6 @@ class LatticeSolver {
   private cost: Float64Array;
   private back: Uint8Array;
   private bestBack: Uint8Array;
-  private bestStart = -1;
   private readonly rowSpan: Int32Array;
   private readonly rowKnot: Int32Array;
   private readonly rowMin: Float64Array;
@@ -242,17 +241,14 @@ class LatticeSolver {
     const tmp = this.bestBack;
     this.bestBack = this.back;
     this.back = tmp;
-    this.bestStart = this.currentStart;
   }
 
-  private currentStart = 0;
 
   /** Least cost from (0,0) to (R,C) for start k, or +∞ if it cannot beat `bound`. */
   solve(k: number, bound: number): number {
     const { R, C, W, diag, dr, dc, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
     const closed = this.closed;
     const exemptEnd = this.exemptEnd;
-    this.currentStart = k;
     this.lastAborted = false;
     for (let i = 0; i <= R; i++) {
       this.rowSpan[i] = closed ? (k + i) % R : i;

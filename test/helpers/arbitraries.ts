@@ -3,6 +3,7 @@
 // spans, C0–C3 joints of known kind.
 
 import fc from 'fast-check';
+import { boundsExtent, controlBounds } from '../../src/shape/control-bounds.js';
 import type { BSpline } from '../../src/bspline/bspline.js';
 import { insertKnots } from '../../src/bspline/insert-knot.js';
 import type { JointKind } from '../../src/bspline/spline-from-cubics.js';
@@ -122,14 +123,7 @@ export function domainSamples(s: BSpline, count = 33): number[] {
 
 /** Larger side of the control-point bounding box (≥ 1e-300 so it can scale a tolerance). */
 export function controlExtent(points: readonly number[]): number {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (let m = 0; m < points.length; m += 2) {
-    minX = Math.min(minX, points[m]);
-    maxX = Math.max(maxX, points[m]);
-    minY = Math.min(minY, points[m + 1]);
-    maxY = Math.max(maxY, points[m + 1]);
-  }
-  return Math.max(maxX - minX, maxY - minY, 1e-300);
+  return Math.max(boundsExtent(controlBounds(points)), 1e-300);
 }
 
 /** Largest |coordinate| (≥ 1e-300): the scale of the rounding error of computed points. */
