@@ -1,41 +1,35 @@
 // Correspondence speed: the exact optimal-start search (branch and bound with the relaxed
 // cost-to-go) against plain brute force over every start, on the same contours in the same run,
 // plus the whole blend() per pair. Checks on the way that both find the same least work.
-import { correspondPair, type PairSearchSettings } from '../src/blend/blend-contour-pair.js';
+import { correspondPair, type PairSearchSettings } from '../src/correspond/correspond-pair.js';
 import { blend } from '../src/blend/blend.js';
-import { prepareContour, type PreparedContour } from '../src/blend/prepare-contour.js';
+import { resolveBlendOptions } from '../src/blend/blend-options.js';
+import { planBlend } from '../src/blend/plan-blend.js';
+import type { PreparedContour } from '../src/prepare/prepare-contour.js';
 import { findLeastWorkPath } from '../src/correspond/find-least-work-path.js';
-import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
-import { boundsExtent, controlBounds } from '../src/shape/control-bounds.js';
-import { DEFAULT_WORK_PARAMS } from '../src/work/work-params.js';
+import { paintedDepths } from '../src/shape/painted-depths.js';
+import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
 import { BUTTERFLY_PAIR, GLYPH_PAIRS, ICON_PAIRS, type Pair } from './corpus.js';
 import { median, quantile, table, timeMs, writeResults } from './harness.js';
 
-/** The largest outline of each side, prepared as blend() prepares it, with blend()'s settings. */
+/** The largest outline of each side, as blend()'s plan prepared it, with the plan's settings. */
 function setup(p: Pair): { a: PreparedContour; b: PreparedContour; s: PairSearchSettings; segs: [number, number] } {
-  const A = shapeFromPathData(p.from);
-  const B = shapeFromPathData(p.to);
-  const all = (s: typeof A) => controlBounds(s.contours.flatMap((c) => [...c.points]));
-  const ba = all(A);
-  const bb = all(B);
-  const extent = Math.max(boundsExtent(ba), boundsExtent(bb));
-  const diag = (b: typeof ba) => Math.hypot(b.maxX - b.minX, b.maxY - b.minY);
-  const scale = ((diag(ba) + diag(bb)) / 2) / 20;
+  const A = paintedDepths(shapeFromPathData(p.from));
+  const B = paintedDepths(shapeFromPathData(p.to));
+  const plan = planBlend(A, B, resolveBlendOptions({}));
   const big = (s: typeof A) => s.contours.reduce((x, c, i) => (Math.abs(c.area) > Math.abs(s.contours[x].area) ? i : x), 0);
   const ia = big(A);
   const ib = big(B);
-  const a = prepareContour(A.contours[ia], ia, 0.05 * extent);
-  const b = prepareContour(B.contours[ib], ib, 0.05 * extent);
-  return { a, b, s: { work: DEFAULT_WORK_PARAMS, scale, maxRun: 3, band: null }, segs: [(A.contours[ia].points.length - 2) / 6, (B.contours[ib].points.length - 2) / 6] };
+  return { a: plan.from[ia], b: plan.to[ib], s: plan.settings, segs: [(A.contours[ia].points.length - 2) / 6, (B.contours[ib].points.length - 2) / 6] };
 }
 
 /** Brute force: every start of the rows curve searched on its own, no bound. */
 function bruteForce(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
-  const transposed = b.table.length.length < a.table.length.length;
+  const transposed = b.table.spanLength.length < a.table.spanLength.length;
   const rows = transposed ? b : a;
   const cols = transposed ? a : b;
   let best = Infinity;
-  for (let k = 0; k < rows.table.length.length; k++) {
+  for (let k = 0; k < rows.table.spanLength.length; k++) {
     const r = findLeastWorkPath(rows.table, cols.table, s.work, s.scale, { maxRun: s.maxRun, starts: [k], positions: { a: rows.knotPositions, b: cols.knotPositions } });
     best = Math.min(best, r.work.total);
   }
@@ -53,7 +47,7 @@ for (const p of [...GLYPH_PAIRS, ...ICON_PAIRS, BUTTERFLY_PAIR]) {
   const bruteMs = timeMs(() => (brute = bruteForce(a, b, s)), Math.max(1, Math.floor(runs / 2)), 0);
   const blendMs = timeMs(() => blend(p.from, p.to), runs, 1);
   rows.push({
-    name: p.name, kind: p.kind, segs, R: a.table.length.length, C: b.table.length.length, exactMs, bruteMs, speedup: bruteMs / exactMs, blendMs,
+    name: p.name, kind: p.kind, segs, R: a.table.spanLength.length, C: b.table.spanLength.length, exactMs, bruteMs, speedup: bruteMs / exactMs, blendMs,
     sameOptimum: Math.abs(brute - res.work.total) <= 1e-9 * Math.max(1, brute), nodes: res.stats.nodes, starts: res.stats.starts, pruned: res.stats.pruned,
   });
 }

@@ -7,7 +7,7 @@ import flubber from 'flubber';
 import { parsePath } from '../src/svg/parse-path.js';
 import { build } from 'esbuild';
 import { blend } from '../src/blend/blend.js';
-import { frameContours } from '../src/blend/frame-contours.js';
+import { frameContours } from '../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../src/format/types.js';
 import { drawAt, pathAt } from '../src/player/index.js';
 import { intrinsic } from '../src/player/intrinsic.js';

@@ -7,7 +7,7 @@ import { analyzeBlend } from '../src/analyze/analyze-blend.js';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import { blend } from '../src/blend/blend.js';
 import { pathAt } from '../src/player/index.js';
-import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
 import type { CubicContour, Shape } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
 import { contoursToPathData } from '../src/svg/serialize.js';

@@ -4,17 +4,16 @@
 // scripts/make-figures.mjs (bundled by esbuild); DOM-free.
 
 import { analyzeBlend } from '../src/analyze/index.js';
-import { blend } from '../src/blend/blend.js';
+import { blendWithPlan } from '../src/blend/blend.js';
 import type { BlendOptions } from '../src/blend/blend-options.js';
-import { correspondPair, type PairSearchSettings } from '../src/blend/blend-contour-pair.js';
-import { prepareContour, type PreparedContour } from '../src/blend/prepare-contour.js';
+import type { BlendPlan } from '../src/blend/plan-blend.js';
 import { evaluateAt } from '../src/bspline/evaluate-at.js';
 import { arrivalKink, moveWork, type EdgeCostContext } from '../src/correspond/edge-cost.js';
 import type { BlendDocumentV1, SplineV1, WorkV1 } from '../src/format/types.js';
-import { boundsExtent, controlBounds } from '../src/shape/control-bounds.js';
-import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
-import type { FillRule, Shape } from '../src/shape/types.js';
-import { resolveWorkParams } from '../src/work/work-params.js';
+import type { PreparedContour } from '../src/prepare/prepare-contour.js';
+import type { FillRule } from '../src/shape/types.js';
+import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
+import { roundWork } from '../src/work/work-breakdown.js';
 
 /** One end of a blend as the page sends it. */
 export interface InsightShape {
@@ -90,9 +89,6 @@ export interface BlendInsight {
   readonly lattice: LatticeInsight | null;
 }
 
-/** The part of the work model's unit of length blend() uses (src/blend/blend.ts, WIRE_UNIT_FRACTION). */
-const WIRE_UNIT_FRACTION = 1 / 20;
-
 /**
  * Blends two outlines and gathers what the demo draws about the blend.
  *
@@ -103,7 +99,7 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
   const shapeA = shapeFromPathData(from.d, from.fillRule);
   const shapeB = shapeFromPathData(to.d, to.fillRule);
   const t0 = now();
-  const doc = blend(shapeA, shapeB, options);
+  const { doc, plan } = blendWithPlan(shapeA, shapeB, options);
   const blendMs = now() - t0;
 
   let analysis: AnalysisSummary | null = null;
@@ -126,12 +122,7 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
     analysisError = (e as Error).message;
   }
   const analysisMs = now() - t1;
-  let lattice: LatticeInsight | null = null;
-  try {
-    lattice = largestLattice(doc, shapeA, shapeB);
-  } catch {
-    // The inspector's extra search failed where blend() succeeded: show the blend without it.
-  }
+  const lattice = largestLattice(plan);
   return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice };
 }
 
@@ -151,31 +142,21 @@ export function knotLinks(a: SplineV1, b: SplineV1, closed: boolean): KnotLinks 
 }
 
 /**
- * The lattice of the contour pair with the most arc length (both ends present), searched again
- * exactly as blend() searched it (same preparation, scale and options).
+ * The lattice of the contour pair with the most arc length (both ends present), read from the
+ * plan of the document blend() kept: its prepared contours, correspondence and settings.
  */
-function largestLattice(doc: BlendDocumentV1, shapeA: Shape, shapeB: Shape): LatticeInsight | null {
-  const o = doc.options;
-  const boxA = controlBounds(shapeA.contours.flatMap((c) => c.points));
-  const boxB = controlBounds(shapeB.contours.flatMap((c) => c.points));
-  const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
-  const diag = (b: typeof boxA) => Math.hypot(b.maxX - b.minX, b.maxY - b.minY);
-  const scale = ((diag(boxA) + diag(boxB)) / 2 || 1) * WIRE_UNIT_FRACTION;
-  const soft = o.softKnots * extent;
-  let best: { pair: number; a: PreparedContour; b: PreparedContour } | null = null;
-  doc.contours.forEach((c, pair) => {
-    if (c.source.from === null || c.source.to === null) return;
-    const a = prepareContour(shapeA.contours[c.source.from], c.source.from, soft);
-    const b = prepareContour(shapeB.contours[c.source.to], c.source.to, soft);
-    if (!best || a.length + b.length > best.a.length + best.b.length) best = { pair, a, b };
+function largestLattice(plan: BlendPlan): LatticeInsight | null {
+  let pair = -1;
+  plan.pairs.forEach((p, k) => {
+    if (!p.a || !p.b || !p.corr) return;
+    const best = pair >= 0 ? plan.pairs[pair] : null;
+    if (!best || p.a.length + p.b.length > best.a!.length + best.b!.length) pair = k;
   });
-  if (!best) return null;
-  const { pair, a, b } = best as { pair: number; a: PreparedContour; b: PreparedContour };
-  const params = resolveWorkParams(o);
-  const settings: PairSearchSettings = { work: params, scale, maxRun: o.maxRun, band: o.band };
-  const corr = correspondPair(a, b, settings);
-  const R = a.table.length.length;
-  const C = b.table.length.length;
+  if (pair < 0) return null;
+  const { a, b, corr } = plan.pairs[pair] as Required<BlendPlan['pairs'][number]>;
+  const { work: params, scale } = plan.settings;
+  const R = a.table.spanLength.length;
+  const C = b.table.spanLength.length;
   const row = (i: number) => (a.closed ? (corr.startA + i) % R : i);
   const col = (j: number) => (b.closed ? (corr.startB + j) % C : j);
   const ctx: EdgeCostContext = { a: a.table, b: b.table, params, scale, positions: { a: a.knotPositions, b: b.knotPositions } };
@@ -193,15 +174,13 @@ function largestLattice(doc: BlendDocumentV1, shapeA: Shape, shapeB: Shape): Lat
   };
   const corners = (c: PreparedContour, n: number, at: (k: number) => number) =>
     Array.from({ length: n + 1 }, (_, k) => c.table.kink[at(k)] !== 0);
-  const w = corr.work;
-  const r6 = (x: number) => (x === 0 ? 0 : Number(x.toPrecision(6)));
   return {
     pair, closed: a.closed, rows: R, cols: C, startA: corr.startA, startB: corr.startB,
     nodes: corr.nodes.map(([i, j]) => [i, j] as const),
     rowPoints: points(a, R, row), colPoints: points(b, C, col),
     rowCorner: corners(a, R, row), colCorner: corners(b, C, col),
     heat,
-    work: { stretch: r6(w.stretch), bend: r6(w.bend), kink: r6(w.kink), travel: r6(w.travel), total: r6(w.total) },
+    work: roundWork(corr.work),
     stats: corr.stats,
   };
 }

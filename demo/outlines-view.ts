@@ -1,7 +1,7 @@
 // The "Outlines" view: a gallery of the bundled outlines (fixture glyphs and icons), each drawn
 // with its fill, its contours (outlines and holes), its B-spline control polygon and its knots.
 
-import { shapeFromPathData } from '../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
 import { isHole } from '../src/shape/is-hole.js';
 import { contoursToPathData } from '../src/svg/serialize.js';
 import type { Shape } from '../src/shape/types.js';

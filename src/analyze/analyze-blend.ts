@@ -1,7 +1,7 @@
 // The measurable parts of how a blend looks (api.md, "How blends will be judged"), over sampled
 // frames: crossings, collapse of the filled area, holes keeping their winding.
 
-import { frameContours } from '../blend/frame-contours.js';
+import { frameContours } from '../frame/frame-contours.js';
 import { checkDrawable } from '../format/check-drawable.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { signedArea } from '../shape/signed-area.js';

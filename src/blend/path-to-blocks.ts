@@ -72,12 +72,12 @@ export function pathToBlocks(
  */
 function interiorEvents(one: SpanTable, r: number, many: SpanTable, c: number, k: number): Array<{ index: number; param: number }> {
   let total = 0;
-  for (let q = 0; q < k; q++) total += many.length[c + q];
-  const l1 = one.length[r];
+  for (let q = 0; q < k; q++) total += many.spanLength[c + q];
+  const l1 = one.spanLength[r];
   const out: Array<{ index: number; param: number }> = [];
   let acc = 0;
   for (let q = 1; q < k; q++) {
-    acc += many.length[c + q - 1];
+    acc += many.spanLength[c + q - 1];
     const sigma = total > 0 ? acc / total : q / k;
     let param = l1 > 0
       ? tableParamAtLength(one, one.cumLength[r] + sigma * l1)

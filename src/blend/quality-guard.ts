@@ -4,6 +4,13 @@
 import { analyzeBlend } from '../analyze/analyze-blend.js';
 import type { BlendDocumentV1, QualityV1 } from '../format/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
+import type { BlendPlan } from './plan-blend.js';
+
+/** A document together with the plan it was encoded from. */
+export interface PlannedBlend {
+  readonly plan: BlendPlan;
+  readonly doc: BlendDocumentV1;
+}
 
 /** Least area ratio a frame may fall to before the blend counts as collapsing. */
 const MIN_AREA_RATIO = 0.25;
@@ -35,41 +42,44 @@ function check(doc: BlendDocumentV1) {
 }
 
 /**
- * Checks `doc` and, if its ends are clean but a frame crosses, a hole flips or the area falls
- * below 1/4 of the ends', re-blends with each alternative in turn and returns the first that
- * passes, else the original. The returned document carries `quality`: the final check and the
- * alternatives tried. Documents whose ends already cross are returned unchanged, without
+ * Checks the document of `first` and, if its ends are clean but a frame crosses, a hole flips or
+ * the area falls below 1/4 of the ends', re-blends with each alternative in turn and returns the
+ * first that passes, else `first`. The returned document carries `quality`: the final check and
+ * the alternatives tried. Documents whose ends already cross are returned unchanged, without
  * `quality` (nothing can be promised about their frames).
  *
  * Cost: one analysis (about 7 ms for a glyph) per blend; the alternatives only when needed.
+ *
+ * @param reblend plans and encodes the same shapes with other options
  */
-export function guardBlend(
-  doc: BlendDocumentV1, opts: ResolvedBlendOptions, reblend: (o: ResolvedBlendOptions) => BlendDocumentV1,
-): BlendDocumentV1 {
-  const first = check(doc);
-  if (!first.q.endsClean) return doc;
+export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend): PlannedBlend {
+  const firstCheck = check(first.doc);
+  if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
-  let chosen: { doc: BlendDocumentV1; check: ReturnType<typeof check>; change: string } | null = null;
-  if (!first.good) {
+  let chosen: { blend: PlannedBlend; check: ReturnType<typeof check>; change: string } | null = null;
+  if (!firstCheck.good) {
     for (const alt of ALTERNATIVES) {
-      const d = reblend(alt.apply(opts));
-      const c = check(d);
+      const b = reblend(alt.apply(first.plan.options));
+      const c = check(b.doc);
       tried.push({ change: alt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
       if (c.good) {
-        chosen = { doc: d, check: c, change: alt.change };
+        chosen = { blend: b, check: c, change: alt.change };
         break;
       }
     }
   }
-  const final = chosen ?? { doc, check: first, change: null };
+  const final = chosen ?? { blend: first, check: firstCheck, change: null };
   return {
-    ...final.doc,
-    quality: {
-      clean: final.check.q.clean,
-      minAreaRatio: final.check.minAreaRatio,
-      holesKeepWinding: final.check.q.holesKeepWinding,
-      tried,
-      chosen: final.change,
+    plan: final.blend.plan,
+    doc: {
+      ...final.blend.doc,
+      quality: {
+        clean: final.check.q.clean,
+        minAreaRatio: final.check.minAreaRatio,
+        holesKeepWinding: final.check.q.holesKeepWinding,
+        tried,
+        chosen: final.change,
+      },
     },
   };
 }

@@ -162,7 +162,7 @@ export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTa
     closed,
     u,
     mult,
-    length,
+    spanLength: length,
     turning,
     kink,
     cumLength,

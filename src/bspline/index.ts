@@ -4,7 +4,7 @@
 // Types and conventions
 export type { BSpline } from './bspline.js';
 export { controlPointCount } from './bspline.js';
-export type { SpanTable } from './span-table.js';
+export { spanCount, type SpanTable } from './span-table.js';
 
 // Evaluation
 export { findSpan } from './find-span.js';
@@ -19,17 +19,15 @@ export { splineToCubics, spanToCubic, spanIndices } from './spline-to-cubics.js'
 
 // Knot insertion
 export { insertKnot, insertKnots } from './insert-knot.js';
-export { insertSoftKnots, defaultSoftKnotLength } from './insert-soft-knots.js';
+export { insertSoftKnots } from './insert-soft-knots.js';
 export type { SoftKnotOptions } from './insert-soft-knots.js';
 
 // Measures
 export { spanArcLength, splineArcLength } from './span-arc-length.js';
 export { paramAtLength } from './param-at-length.js';
-export { splineBounds, splineExtent } from './spline-bounds.js';
-export type { Bounds } from './spline-bounds.js';
 
 // Per-span data of the work model
 export { distinctKnots } from './distinct-knots.js';
 export { buildSpanTable } from './build-span-table.js';
 export type { SpanTableOptions } from './build-span-table.js';
-export { tableLengthAtParam, tableParamAtLength, tableTurningAtLength, tableTurningAtParam } from './span-table-lookup.js';
+export { tableParamAtLength, tableTurningAtLength } from './span-table-lookup.js';

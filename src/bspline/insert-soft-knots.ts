@@ -91,21 +91,3 @@ export function insertSoftKnots(spline: BSpline, lMax: number, options: SoftKnot
   }
   return insertKnots(spline, us);
 }
-
-/**
- * The common soft-knot length L_max for a pair of shapes: a fraction of the larger extent.
- *
- *   L_max = fraction · max(extentA, extentB)
- *
- * The paper suggests 3–10% of the bounding-box width; one common L_max for both shapes keeps their
- * spans comparable (algorithm.md §3.5, §9 item 4).
- *
- * @param extentA - extent (larger bounding-box side) of the first shape, ≥ 0
- * @param extentB - extent of the second shape, ≥ 0
- * @param fraction - default DEFAULT_SOFT_KNOT_FRACTION (5%)
- * @returns L_max in the shapes' units (0 if both extents are 0: then insert no soft knots)
- * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §5.
- */
-export function defaultSoftKnotLength(extentA: number, extentB: number, fraction = DEFAULT_SOFT_KNOT_FRACTION): number {
-  return fraction * Math.max(extentA, extentB);
-}

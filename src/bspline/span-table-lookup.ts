@@ -28,23 +28,6 @@ function interpolate(xs: readonly number[], ys: readonly number[], x: number): n
 }
 
 /**
- * Cumulative arc length s(u) from the domain start to parameter u.
- *
- *   linear interpolation of (samples.u, samples.s); clamped to [u_0, u_R]
- *
- * Exact at every knot (cumLength), accurate to ≈ 2e-4 of a span's length variation in between
- * (24 samples per span). The exact inverse of `tableParamAtLength` wherever the length grows.
- *
- * @param table - the span table
- * @param u - parameter
- * @returns arc length in the curve's units
- * @see algorithm.md §3.6 (the cumulative table).
- */
-export function tableLengthAtParam(table: SpanTable, u: number): number {
-  return interpolate(table.samples.u, table.samples.s, u);
-}
-
-/**
  * The parameter u at which the cumulative arc length reaches s.
  *
  *   linear interpolation of (samples.s, samples.u); where a zero-length piece makes s flat, the
@@ -76,18 +59,4 @@ export function tableParamAtLength(table: SpanTable, s: number): number {
  */
 export function tableTurningAtLength(table: SpanTable, s: number): number {
   return interpolate(table.samples.s, table.samples.phi, s);
-}
-
-/**
- * Cumulative smooth turning Φ at parameter u (radians; kinks excluded).
- *
- *   linear interpolation of (samples.u, samples.phi); clamped to [u_0, u_R]
- *
- * @param table - the span table
- * @param u - parameter
- * @returns radians
- * @see algorithm.md §3.6.
- */
-export function tableTurningAtParam(table: SpanTable, u: number): number {
-  return interpolate(table.samples.u, table.samples.phi, u);
 }

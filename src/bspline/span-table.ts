@@ -18,7 +18,7 @@ export interface SpanTable {
   /** Multiplicity of each distinct knot in the spline (R + 1 entries); the ends count as 3. */
   readonly mult: readonly number[];
   /** Arc length L_r of span r = [u_r, u_{r+1}] (R entries, ≥ 0). */
-  readonly length: readonly number[];
+  readonly spanLength: readonly number[];
   /** Net smooth turning α_r of span r (R entries): the change of the tangent angle across the
    * span, kinks excluded (∫κ ds). */
   readonly turning: readonly number[];
@@ -33,4 +33,9 @@ export interface SpanTable {
   /** Dense monotone table (≈24 samples per span, knots included) for sub-interval queries:
    * parameter, cumulative arc length and cumulative smooth turning at each sample. */
   readonly samples: { readonly u: readonly number[]; readonly s: readonly number[]; readonly phi: readonly number[] };
+}
+
+/** Number of spans of a table (R). */
+export function spanCount(t: SpanTable): number {
+  return t.spanLength.length;
 }

@@ -1,9 +1,10 @@
 // Precomputed edge costs of the correspondence lattice, shared by every starting
 // correspondence of a closed curve (rotating the rows only re-indexes them).
 
-import type { SpanTable } from '../bspline/span-table.js';
+import { spanCount, type SpanTable } from '../bspline/span-table.js';
+import { zeroWork } from '../work/work-breakdown.js';
 import { kinkWork } from '../work/work-terms.js';
-import { type EdgeCostContext, runWork, spanCount, spanTurning, zeroWork } from './edge-cost.js';
+import { type EdgeCostContext, runWork, spanTurning } from './edge-cost.js';
 import type { Move } from './moves.js';
 
 /**
@@ -65,13 +66,13 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
   const la = new Float64Array(R);
   const ta = new Float64Array(R);
   for (let r = 0; r < R; r++) {
-    la[r] = a.length[r] / scale;
+    la[r] = a.spanLength[r] / scale;
     ta[r] = spanTurning(a, r);
   }
   const lb = new Float64Array(C);
   const tb = new Float64Array(C);
   for (let c = 0; c < C; c++) {
-    lb[c] = b.length[c] / scale;
+    lb[c] = b.spanLength[c] / scale;
     tb[c] = spanTurning(b, c);
   }
   const diagMoves = moves.filter((m) => m.dr > 0 && m.dc > 0);

@@ -3,23 +3,10 @@
 
 import type { SpanTable } from '../bspline/span-table.js';
 import { tableTurningAtLength } from '../bspline/span-table-lookup.js';
+import { sumTerms, zeroWork, type WorkBreakdown } from '../work/work-breakdown.js';
 import type { WorkParams } from '../work/work-params.js';
 import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
 import type { Move } from './moves.js';
-
-/** Work split into the paper's three terms and our travel term; `total` is their sum. */
-export interface WorkBreakdown {
-  stretch: number;
-  bend: number;
-  kink: number;
-  travel: number;
-  total: number;
-}
-
-/** A zero work breakdown, to accumulate into. */
-export function zeroWork(): WorkBreakdown {
-  return { stretch: 0, bend: 0, kink: 0, travel: 0, total: 0 };
-}
 
 /** The two curves of one correspondence problem, in normalised length units. */
 export interface EdgeCostContext {
@@ -33,11 +20,6 @@ export interface EdgeCostContext {
    * points), for the travel term; without them the travel work is 0.
    */
   readonly positions?: { readonly a: ArrayLike<number>; readonly b: ArrayLike<number> };
-}
-
-/** Number of spans of a table. */
-export function spanCount(t: SpanTable): number {
-  return t.length.length;
 }
 
 /**
@@ -56,8 +38,8 @@ export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move)
   const { a, b, params, scale } = ctx;
   const out = zeroWork();
   if (move.dr <= 1 && move.dc <= 1) {
-    const l1 = move.dr ? a.length[wrap(r, a)] / scale : 0;
-    const l2 = move.dc ? b.length[wrap(c, b)] / scale : 0;
+    const l1 = move.dr ? a.spanLength[wrap(r, a)] / scale : 0;
+    const l2 = move.dc ? b.spanLength[wrap(c, b)] / scale : 0;
     const t1 = move.dr ? spanTurning(a, wrap(r, a)) : 0;
     const t2 = move.dc ? spanTurning(b, wrap(c, b)) : 0;
     out.stretch = stretchWork(l1, l2, params);
@@ -70,8 +52,7 @@ export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move)
     throw new RangeError(`unsupported move (${move.dr},${move.dc})`);
   }
   if (ctx.positions && params.travel > 0) out.travel = travelWork(ctx, r, c, move);
-  out.total = out.stretch + out.bend + out.kink + out.travel;
-  return out;
+  return sumTerms(out);
 }
 
 /**
@@ -82,9 +63,9 @@ export function moveWork(ctx: EdgeCostContext, r: number, c: number, move: Move)
 function travelWork(ctx: EdgeCostContext, r: number, c: number, move: Move): number {
   const { a, b, positions, params, scale } = ctx;
   let l1 = 0;
-  for (let q = 0; q < move.dr; q++) l1 += a.length[wrap(r + q, a)];
+  for (let q = 0; q < move.dr; q++) l1 += a.spanLength[wrap(r + q, a)];
   let l2 = 0;
-  for (let q = 0; q < move.dc; q++) l2 += b.length[wrap(c + q, b)];
+  for (let q = 0; q < move.dc; q++) l2 += b.spanLength[wrap(c + q, b)];
   const d2 = (i: number, j: number) => {
     const pa = positions!.a;
     const pb = positions!.b;
@@ -106,11 +87,11 @@ export function runWork(
   params: WorkParams, scale: number, out: WorkBreakdown,
 ): void {
   // Indices come in below twice the span count (a run never wraps more than once).
-  const nOne = one.length.length;
-  const nMany = many.length.length;
+  const nOne = one.spanLength.length;
+  const nMany = many.spanLength.length;
   const ri = one.closed && r >= nOne ? r - nOne : r;
-  const lengths = many.length;
-  const l1 = one.length[ri];
+  const lengths = many.spanLength;
+  const l1 = one.spanLength[ri];
   let l2 = 0;
   for (let j = 0; j < k; j++) {
     const cj = c + j;
@@ -158,12 +139,12 @@ export function arrivalKink(ctx: EdgeCostContext, r: number, c: number, move: Mo
  * which the search's lower bound relies.
  */
 export function spanTurning(t: SpanTable, r: number): number {
-  return t.length[r] > 0 ? t.turning[r] : 0;
+  return t.spanLength[r] > 0 ? t.turning[r] : 0;
 }
 
 /** Span or distinct-knot index modulo the span count (closed curves: knot R ≡ knot 0), or unchanged (open). */
 export function wrap(i: number, t: SpanTable): number {
-  const n = t.length.length;
+  const n = t.spanLength.length;
   return t.closed ? ((i % n) + n) % n : i;
 }
 

@@ -3,7 +3,7 @@
 
 import type { SpanTable } from '../bspline/span-table.js';
 import type { WorkParams } from '../work/work-params.js';
-import { zeroWork } from './edge-cost.js';
+import { addTerms, sumTerms, zeroWork } from '../work/work-breakdown.js';
 import { findLeastWorkPath, type LeastWorkPath, type SearchOptions } from './find-least-work-path.js';
 import type { Move } from './moves.js';
 
@@ -24,8 +24,8 @@ export function findAnchoredPath(
   a: SpanTable, b: SpanTable, params: WorkParams, scale: number, anchors: ReadonlyArray<readonly [number, number]>,
   options: Omit<SearchOptions, 'starts' | 'startOrder'> = {},
 ): LeastWorkPath {
-  const R = a.length.length;
-  const C = b.length.length;
+  const R = a.spanLength.length;
+  const C = b.spanLength.length;
   const stops: Array<readonly [number, number]> = [[0, 0], ...anchors.filter(([i, j]) => !(i === 0 && j === 0)), [R, C]];
   for (let k = 1; k < stops.length; k++) {
     const [i0, j0] = stops[k - 1];
@@ -54,14 +54,10 @@ export function findAnchoredPath(
       moves.push(seg.moves[e]);
       nodes.push([seg.nodes[e + 1][0] + i0, seg.nodes[e + 1][1] + j0]);
     }
-    work.stretch += seg.work.stretch;
-    work.bend += seg.work.bend;
-    work.kink += seg.work.kink;
-    work.travel += seg.work.travel;
+    addTerms(work, seg.work);
     nodesRelaxed += seg.stats.nodes;
   }
-  work.total = work.stretch + work.bend + work.kink + work.travel;
-  return { start: 0, nodes, moves, work, stats: { starts: 1, pruned: 0, nodes: nodesRelaxed } };
+  return { start: 0, nodes, moves, work: sumTerms(work), stats: { starts: 1, pruned: 0, nodes: nodesRelaxed } };
 }
 
 /**
@@ -75,7 +71,7 @@ function sliceTable(t: SpanTable, i0: number, i1: number, dropStartKink: boolean
     closed: false,
     u: t.u.slice(i0, i1 + 1),
     mult: t.mult.slice(i0, i1 + 1),
-    length: t.length.slice(i0, i1),
+    spanLength: t.spanLength.slice(i0, i1),
     turning: t.turning.slice(i0, i1),
     kink,
     cumLength: t.cumLength.slice(i0, i1 + 1),

@@ -2,12 +2,13 @@
 // distinct knots (Sederberg & Greenwood 1995, §5; SG92 §4), with an exact search over all
 // starting correspondences of closed curves (algorithm.md §3.8, §6).
 
-import type { SpanTable } from '../bspline/span-table.js';
+import { spanCount, type SpanTable } from '../bspline/span-table.js';
+import { addTerms, sumTerms, zeroWork, type WorkBreakdown } from '../work/work-breakdown.js';
 import type { WorkParams } from '../work/work-params.js';
 import { kinkWork } from '../work/work-terms.js';
 import { buildCostTables, type CostTables } from './cost-tables.js';
 import { relaxedCostToGo } from './relaxed-cost-to-go.js';
-import { arrivalKink, type EdgeCostContext, moveWork, spanCount, spanTurning, type WorkBreakdown, zeroWork } from './edge-cost.js';
+import { arrivalKink, type EdgeCostContext, moveWork, spanTurning } from './edge-cost.js';
 import { type Move, moveSet } from './moves.js';
 
 /** Options of the search. */
@@ -152,16 +153,11 @@ export function pathWork(
     const [i, j] = nodes[e];
     const m = moves[e];
     const r = closed ? (start + i) % R : i;
-    const mw = moveWork(ctx, r, j, m);
-    w.stretch += mw.stretch;
-    w.bend += mw.bend;
-    w.kink += mw.kink;
-    w.travel += mw.travel;
+    addTerms(w, moveWork(ctx, r, j, m));
     const last = e === moves.length - 1;
     if (!(exemptEnd && last)) w.kink += arrivalKink(ctx, r + m.dr, j + m.dc, m);
   }
-  w.total = w.stretch + w.bend + w.kink + w.travel;
-  return w;
+  return sumTerms(w);
 }
 
 /** The DP over the lattice of one start; buffers are reused across starts. */
@@ -212,7 +208,7 @@ class LatticeSolver {
     this.colA = new Float64Array(t.C + 1);
     this.colK = new Float64Array(t.C + 1);
     for (let j = t.C - 1; j >= 0; j--) {
-      this.colL[j] = this.colL[j + 1] + b.length[j] / scale;
+      this.colL[j] = this.colL[j + 1] + b.spanLength[j] / scale;
       this.colA[j] = this.colA[j + 1] + spanTurning(b, j);
       this.colK[j] = this.colK[j + 1] + (j + 1 < t.C ? b.kink[j + 1] : 0);
     }
@@ -259,7 +255,7 @@ class LatticeSolver {
     rowL[R] = rowA[R] = rowK[R] = 0;
     for (let i = R - 1; i >= 0; i--) {
       const r = this.rowSpan[i];
-      rowL[i] = rowL[i + 1] + a.length[r] / this.scale;
+      rowL[i] = rowL[i + 1] + a.spanLength[r] / this.scale;
       rowA[i] = rowA[i + 1] + spanTurning(a, r);
       rowK[i] = rowK[i + 1] + (i + 1 < R ? a.kink[this.rowKnot[i + 1]] : 0);
     }

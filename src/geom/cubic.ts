@@ -28,25 +28,6 @@ export function cubicPoint(c: CubicPoints, t: number): [number, number] {
 }
 
 /**
- * First derivative dB/dt of the cubic at t.
- *
- *   B′(t) = 3[(1−t)²(Q1−Q0) + 2t(1−t)(Q2−Q1) + t²(Q3−Q2)]
- *
- * @param c - the cubic (8 numbers)
- * @param t - parameter in [0, 1]
- * @returns a new [dx/dt, dy/dt] (per unit of t, not of the B-spline parameter)
- * @see G. Farin, Curves and Surfaces for CAGD, 5th ed., 2002, §4.3 (the hodograph).
- */
-export function cubicDerivative(c: CubicPoints, t: number): [number, number] {
-  const s = 1 - t;
-  const b0 = s * s, b1 = 2 * t * s, b2 = t * t;
-  return [
-    3 * (b0 * (c[2] - c[0]) + b1 * (c[4] - c[2]) + b2 * (c[6] - c[4])),
-    3 * (b0 * (c[3] - c[1]) + b1 * (c[5] - c[3]) + b2 * (c[7] - c[5])),
-  ];
-}
-
-/**
  * The reduced hodograph of the cubic: the quadratic H(t) = B′(t)/3 in power form,
  *
  *   H(t) = a·t² + b·t + h0,  h0 = Q1−Q0,  h1 = Q2−Q1,  h2 = Q3−Q2,  a = h0 − 2h1 + h2,  b = 2(h1 − h0),

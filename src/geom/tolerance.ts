@@ -32,9 +32,6 @@ export const ZERO_LENGTH_RELATIVE_TOLERANCE = 1e-12;
  */
 export const DEFAULT_SOFT_KNOT_FRACTION = 0.05;
 
-/** Number of significant decimal digits kept by default when a document is encoded. */
-export const DEFAULT_DIGITS = 3;
-
 /**
  * Relative size (times the hodograph scale M = max|Q_{i+1} − Q_i| of one cubic) under which the
  * derivative of a cubic counts as zero when its tangent direction is taken, so the direction comes

@@ -1,12 +1,8 @@
 // How control points travel between the two ends of a contour.
 
-/**
- * A vertex path: writes the control points at t ∈ (0, 1) into `out`, from the two ends' points
- * (interleaved x, y, equal lengths). The linear path is built in; the intrinsic one (SG93) is
- * `intrinsic` from `shapeblend/player/intrinsic`, kept out of the base player so that it stays
- * within its 2 KB budget (it adds about 0.6 KB).
- */
-export type VertexPathFn = (out: Float64Array, from: readonly number[], to: readonly number[], t: number, closed: boolean) => void;
+import type { VertexPathFn } from '../motion/vertex-path-fn.js';
+
+export type { VertexPathFn };
 
 /**
  * Vertex path options of drawAt, pathAt and createPlayer:

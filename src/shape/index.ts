@@ -7,7 +7,6 @@ export type { Bounds } from './control-bounds.js';
 
 // Building shapes
 export { buildShape } from './build-shape.js';
-export { shapeFromPathData } from './shape-from-path-data.js';
 export { isHole } from './is-hole.js';
 export { paintedDepths } from './painted-depths.js';
 

@@ -4,6 +4,7 @@
 // Parsing
 export { parsePath } from './parse-path.js';
 export { SvgPathError, type SvgPathErrorCode } from './svg-path-error.js';
+export { shapeFromPathData } from './shape-from-path-data.js';
 
 // Writing
 export { contoursToPathData } from './serialize.js';

@@ -8,7 +8,7 @@ import type { BlendAnalysis } from '../../src/analyze/types.js';
 import { blend } from '../../src/blend/blend.js';
 import { FormatError } from '../../src/format/format-error.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { courier, glyph, iconPathData, tinos } from '../helpers/fixtures.js';
 
 const CIRCLE = 'M 100 0 A 100 100 0 1 1 -100 0 A 100 100 0 1 1 100 0 Z';

@@ -4,7 +4,7 @@
 import { describe, expect, test } from 'vitest';
 import { analyzeFrame } from '../../src/analyze/analyze-frame.js';
 import type { CubicContour } from '../../src/shape/types.js';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { courier, iconPathData, icons, tinos } from '../helpers/fixtures.js';
 import { circleContour, polygonContour, rectContour, reverseContour } from '../shape/contour-builders.js';
 

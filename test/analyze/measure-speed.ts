@@ -8,7 +8,7 @@ import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { analyzeFrame } from '../../src/analyze/analyze-frame.js';
 import { documentExtent } from '../../src/analyze/document-extent.js';
 import { blend } from '../../src/blend/blend.js';
-import { frameContours } from '../../src/blend/frame-contours.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { courier, glyph, GLYPH_CHARS, iconPathData, ICON_PAIRS, tinos } from '../helpers/fixtures.js';
 

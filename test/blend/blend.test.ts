@@ -1,10 +1,10 @@
 // blend(): the whole pipeline on real glyphs and icons, with invariant oracles.
 import { beforeAll, describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
-import { frameContours, splineAt } from '../../src/blend/frame-contours.js';
+import { frameContours, splineAt } from '../../src/frame/frame-contours.js';
 import { evaluateAt } from '../../src/bspline/evaluate-at.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { signedArea } from '../../src/shape/signed-area.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';

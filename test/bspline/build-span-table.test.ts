@@ -45,18 +45,18 @@ const totalTurning = (t: SpanTable) => t.cumTurning[t.cumTurning.length - 1] + t
 function expectWellFormed(t: SpanTable): void {
   const R = t.u.length - 1;
   expect(t.mult.length).toBe(R + 1);
-  expect(t.length.length).toBe(R);
+  expect(t.spanLength.length).toBe(R);
   expect(t.turning.length).toBe(R);
   expect(t.kink.length).toBe(R + 1);
   expect(t.cumLength.length).toBe(R + 1);
   expect(t.cumTurning.length).toBe(R + 1);
-  for (const arr of [t.u, t.length, t.turning, t.kink, t.cumLength, t.cumTurning, t.samples.u, t.samples.s, t.samples.phi]) {
+  for (const arr of [t.u, t.spanLength, t.turning, t.kink, t.cumLength, t.cumTurning, t.samples.u, t.samples.s, t.samples.phi]) {
     for (const v of arr) expect(Number.isFinite(v)).toBe(true);
   }
   for (let r = 0; r < R; r++) {
     expect(t.u[r + 1]).toBeGreaterThan(t.u[r]);
-    expect(t.length[r]).toBeGreaterThanOrEqual(0);
-    expectClose(t.cumLength[r + 1], t.cumLength[r] + t.length[r], { abs: 0 });
+    expect(t.spanLength[r]).toBeGreaterThanOrEqual(0);
+    expectClose(t.cumLength[r + 1], t.cumLength[r] + t.spanLength[r], { abs: 0 });
     expectClose(t.cumTurning[r + 1], t.cumTurning[r] + t.turning[r], { abs: 0 });
   }
   for (const k of t.kink) expect(k > -Math.PI && k <= Math.PI).toBe(true);
@@ -102,7 +102,7 @@ describe('buildSpanTable(spline, closed)', () => {
     expect(ccw.turning).toEqual([0, 0, 0, 0]);
     for (const k of ccw.kink) expectClose(k, Math.PI / 2, { abs: 1e-15 });
     expect(ccw.mult).toEqual([3, 3, 3, 3, 3]);
-    for (const L of ccw.length) expectClose(L, 1, { abs: 1e-9 });
+    for (const L of ccw.spanLength) expectClose(L, 1, { abs: 1e-9 });
     expectClose(totalTurning(ccw), 2 * Math.PI, { abs: 1e-14 });
     const cw = buildSpanTable(splineFromCubics(polygon([[0, 0], [0, 1], [1, 1], [1, 0]])).spline, true);
     for (const k of cw.kink) expectClose(k, -Math.PI / 2, { abs: 1e-15 });
@@ -129,7 +129,7 @@ describe('buildSpanTable(spline, closed)', () => {
   test('L_r agrees with bezier-js Bezier.length() and the total with splineArcLength', () => {
     const s = splineFromCubics(circle).spline;
     const t = buildSpanTable(s, true, { accuracy: 1e-10 });
-    for (let r = 0; r < 4; r++) expectClose(t.length[r], new Bezier(circle.points.slice(6 * r, 6 * r + 8)).length(), { rel: 1e-12 });
+    for (let r = 0; r < 4; r++) expectClose(t.spanLength[r], new Bezier(circle.points.slice(6 * r, 6 * r + 8)).length(), { rel: 1e-12 });
     expectClose(t.cumLength[4], splineArcLength(s, 1e-12), { abs: 1e-10 });
   });
 
@@ -139,7 +139,7 @@ describe('buildSpanTable(spline, closed)', () => {
     const pts = [...sq.points.slice(0, 8), 1, 0, 1, 0, 1, 0, ...sq.points.slice(8)];
     const t = buildSpanTable(splineFromCubics({ closed: true, points: pts }).spline, true);
     expectWellFormed(t);
-    expect(t.length[1]).toBe(0);
+    expect(t.spanLength[1]).toBe(0);
     expect(t.turning[1]).toBe(0);
     expect(t.kink[1]).toBe(0);
     expectClose(t.kink[2], Math.PI / 2, { abs: 1e-15 });
@@ -161,7 +161,7 @@ describe('buildSpanTable(spline, closed)', () => {
     expect(t.kink).toEqual([0, 0, 0]);
     const point = buildSpanTable(splineFromCubics({ closed: true, points: [2, 2, 2, 2, 2, 2, 2, 2] }).spline, true);
     expectWellFormed(point);
-    expect([...point.length, ...point.turning, ...point.kink]).toEqual([0, 0, 0, 0]);
+    expect([...point.spanLength, ...point.turning, ...point.kink]).toEqual([0, 0, 0, 0]);
   });
 
   test('retracted handles: the kink uses the direction of the next control point (Q2 − Q0)', () => {
@@ -179,8 +179,8 @@ describe('buildSpanTable(spline, closed)', () => {
         expectClose(t.cumLength[t.u.length - 1], splineArcLength(s, 1e-10), { abs: 2e-6 });
         for (let r = 0; r + 1 < t.u.length; r++) {
           const c = spanToCubic(s, findSpan(s.knots, s.points.length / 2, t.u[r]));
-          if (t.length[r] === 0) continue; // a zero-length span (within 1e-12 of the extent)
-          expectClose(t.length[r], cubicArcLength(c, 0, 1, 1e-12), { abs: 2e-6 });
+          if (t.spanLength[r] === 0) continue; // a zero-length span (within 1e-12 of the extent)
+          expectClose(t.spanLength[r], cubicArcLength(c, 0, 1, 1e-12), { abs: 2e-6 });
           expectClose(t.turning[r], cubicTurning(c), { abs: 1e-9 });
         }
       }),

@@ -1,4 +1,4 @@
-// insertSoftKnots / defaultSoftKnotLength (paper §5, algorithm.md §3.5): no span longer than L_max,
+// insertSoftKnots (paper §5, docs/design.md §2): no span longer than L_max,
 // ⌊L/L_max⌋ knots per long span at equal arc-length (or parameter) fractions, multiplicity 1, the
 // curve unchanged; optional inflection knots.
 import { Bezier } from 'bezier-js';
@@ -7,7 +7,8 @@ import { describe, expect, test } from 'vitest';
 import type { BSpline } from '../../src/bspline/bspline.js';
 import { distinctKnots } from '../../src/bspline/distinct-knots.js';
 import { evaluateAt } from '../../src/bspline/evaluate-at.js';
-import { defaultSoftKnotLength, insertSoftKnots } from '../../src/bspline/insert-soft-knots.js';
+import { insertSoftKnots } from '../../src/bspline/insert-soft-knots.js';
+import { DEFAULT_SOFT_KNOT_FRACTION } from '../../src/geom/tolerance.js';
 import { spanArcLength } from '../../src/bspline/span-arc-length.js';
 import { splineFromCubics } from '../../src/bspline/spline-from-cubics.js';
 import { spanIndices, spanToCubic } from '../../src/bspline/spline-to-cubics.js';
@@ -82,7 +83,7 @@ describe('insertSoftKnots(spline, lMax, options)', () => {
   test('real glyphs: at 5% of the extent, every span of Tinos "g" is ≤ L_max and the outline is unchanged', () => {
     for (const contour of glyphContours('tinos-g')) {
       const s = splineFromCubics(contour).spline;
-      const lMax = defaultSoftKnotLength(1200, 1500);
+      const lMax = DEFAULT_SOFT_KNOT_FRACTION * Math.max(1200, 1500);
       expect(lMax).toBe(75);
       const r = insertSoftKnots(s, lMax);
       for (const x of spanLengths(r)) expect(x.L).toBeLessThanOrEqual(lMax + 2e-6);
@@ -95,13 +96,5 @@ describe('insertSoftKnots(spline, lMax, options)', () => {
     expect(() => insertSoftKnots(s, 0)).toThrow(RangeError);
     expect(() => insertSoftKnots(s, Infinity)).toThrow(RangeError);
     expect(insertSoftKnots(s, 0.5).points.length / 2).toBe(9); // 3 = 6·0.5: five knots, six pieces
-  });
-});
-
-describe('defaultSoftKnotLength(extentA, extentB)', () => {
-  test('is DEFAULT_SOFT_KNOT_FRACTION (5%) of the larger extent, or the given fraction', () => {
-    expect(defaultSoftKnotLength(100, 40)).toBe(5);
-    expect(defaultSoftKnotLength(40, 100, 0.1)).toBe(10);
-    expect(defaultSoftKnotLength(0, 0)).toBe(0);
   });
 });

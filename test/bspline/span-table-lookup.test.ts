@@ -1,18 +1,33 @@
-// tableLengthAtParam / tableParamAtLength / tableTurningAtLength / tableTurningAtParam: exact at the
-// knots, mutually inverse, and close to the true arc length and turning between samples.
+// tableParamAtLength / tableTurningAtLength: exact at the knots, the inverse of the table's own
+// length-at-parameter (read here from the samples directly), and close to the true arc length and
+// turning between samples.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { buildSpanTable } from '../../src/bspline/build-span-table.js';
 import { insertSoftKnots } from '../../src/bspline/insert-soft-knots.js';
 import { spanArcLength } from '../../src/bspline/span-arc-length.js';
 import { splineFromCubics } from '../../src/bspline/spline-from-cubics.js';
-import { tableLengthAtParam, tableParamAtLength, tableTurningAtLength, tableTurningAtParam } from '../../src/bspline/span-table-lookup.js';
+import type { SpanTable } from '../../src/bspline/span-table.js';
+import { tableParamAtLength, tableTurningAtLength } from '../../src/bspline/span-table-lookup.js';
 import { findSpan } from '../../src/bspline/find-span.js';
 import { spanToCubic } from '../../src/bspline/spline-to-cubics.js';
 import { cubicTurning } from '../../src/geom/cubic-turning.js';
 import { arbUniform } from '../helpers/arbitraries.js';
 import { expectClose } from '../helpers/expect-close.js';
 import { glyphContours } from '../helpers/glyph-outlines.js';
+
+/** Plain linear interpolation of the sample table at x (xs sorted), clamped: an oracle for the lookups. */
+function lerpSamples(xs: readonly number[], ys: readonly number[], x: number): number {
+  if (!(x > xs[0])) return ys[0];
+  const last = xs.length - 1;
+  if (x >= xs[last]) return ys[last];
+  let k = 1;
+  while (xs[k] < x) k++;
+  if (xs[k] === x) return ys[k];
+  return ys[k - 1] + ((x - xs[k - 1]) / (xs[k] - xs[k - 1])) * (ys[k] - ys[k - 1]);
+}
+const tableLengthAtParam = (t: SpanTable, u: number) => lerpSamples(t.samples.u, t.samples.s, u);
+const tableTurningAtParam = (t: SpanTable, u: number) => lerpSamples(t.samples.u, t.samples.phi, u);
 
 const glyph = insertSoftKnots(splineFromCubics(glyphContours('tinos-S', { dropZeroLength: true })[0]).spline, 80);
 const table = buildSpanTable(glyph, true);
@@ -47,7 +62,7 @@ describe('span table lookups', () => {
       fc.property(fc.integer({ min: 0, max: R - 1 }), arbUniform(0, 1), (r, w) => {
         const u = table.u[r] + w * (table.u[r + 1] - table.u[r]);
         const exact = spanArcLength(glyph, table.u[0], u, 1e-10);
-        expect(Math.abs(tableLengthAtParam(table, u) - exact)).toBeLessThanOrEqual(1e-3 * table.length[r] + 1e-6);
+        expect(Math.abs(tableLengthAtParam(table, u) - exact)).toBeLessThanOrEqual(1e-3 * table.spanLength[r] + 1e-6);
         const c = spanToCubic(glyph, findSpan(glyph.knots, glyph.points.length / 2, table.u[r]));
         const phi = table.cumTurning[r] + cubicTurning(c, 0, w);
         expect(Math.abs(tableTurningAtParam(table, u) - phi)).toBeLessThanOrEqual(1e-3);
@@ -63,7 +78,7 @@ describe('span table lookups', () => {
     expect(tableParamAtLength(table, total + 5)).toBe(table.u[R]);
     // a polyline with a zero-length middle segment: its whole parameter span has one length
     const t = buildSpanTable(splineFromCubics({ closed: false, points: [0, 0, 1, 0, 2, 0, 3, 0, 3, 0, 3, 0, 3, 0, 3, 1, 3, 2, 3, 3] }).spline, false);
-    expect(t.length[1]).toBe(0);
+    expect(t.spanLength[1]).toBe(0);
     expectClose(tableParamAtLength(t, t.cumLength[1]), t.u[1], { abs: 0 });
     expect(tableTurningAtLength(t, t.cumLength[1])).toBe(0);
   });

@@ -4,7 +4,7 @@ import { readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { decodeDocument } from '../../src/format/decode.js';
-import { frameContours } from '../../src/blend/frame-contours.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 import { contoursToPathData } from '../../src/svg/serialize.js';

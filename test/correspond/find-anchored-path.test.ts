@@ -12,8 +12,8 @@ const P = DEFAULT_WORK_PARAMS;
 /** Cheapest path from (0,0) to (R,C) through every anchor node, start fixed at 0, by enumeration. */
 function bruteAnchored(a: SpanTable, b: SpanTable, anchors: Array<[number, number]>, maxRun: number): number {
   const moves = moveSet(maxRun);
-  const R = a.length.length;
-  const C = b.length.length;
+  const R = a.spanLength.length;
+  const C = b.spanLength.length;
   const ctx = { a, b, params: P, scale: 1 };
   let best = Infinity;
   const nodes: Array<[number, number]> = [[0, 0]];

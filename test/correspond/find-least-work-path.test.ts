@@ -12,8 +12,8 @@ const P = DEFAULT_WORK_PARAMS;
 /** Exhaustive oracle: the cheapest of all monotone paths (and all starts of closed curves). */
 function bruteForce(a: SpanTable, b: SpanTable, maxRun: number): { total: number; start: number } {
   const moves = moveSet(maxRun);
-  const R = a.length.length;
-  const C = b.length.length;
+  const R = a.spanLength.length;
+  const C = b.spanLength.length;
   const ctx: EdgeCostContext = { a, b, params: P, scale: 1 };
   let best = Infinity;
   let bestStart = -1;

@@ -35,7 +35,7 @@ export function spanTableFrom(spec: SpanSpec, closed: boolean): SpanTable {
   ss.push(cumLength[R]);
   sp.push(cumTurning[R]);
   const mult = u.map((_, i) => (i === 0 || i === R || spec.kink[i] !== 0 ? 3 : 1));
-  return { closed, u, mult, length: spec.length, turning: spec.turning, kink: spec.kink, cumLength, cumTurning, samples: { u: su, s: ss, phi: sp } };
+  return { closed, u, mult, spanLength: spec.length, turning: spec.turning, kink: spec.kink, cumLength, cumTurning, samples: { u: su, s: ss, phi: sp } };
 }
 
 /** Small deterministic PRNG (mulberry32) so failures reproduce. */

@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { frameContours } from '../../src/blend/frame-contours.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
 import { decodeDocument } from '../../src/format/decode.js';
 import { FormatError } from '../../src/format/format-error.js';
 

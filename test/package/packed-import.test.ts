@@ -28,17 +28,32 @@ function runNode(code: string): string {
 }
 
 describe('packed package under plain Node ESM', () => {
-  test('the core entry point imports and parses, converts and searches', () => {
+  test('the root entry is the product: blend, analysis, the document and its errors, nothing more', () => {
     const out = runNode(`
       import * as sb from 'shapeblend';
-      const contours = sb.parsePath('M0 0 H10 V10 H0 Z M2 2 A3 3 0 0 1 8 2 Q 5 5 2 2 Z');
-      const { spline } = sb.splineFromCubics(contours[0]);
-      console.log(JSON.stringify({ n: contours.length, knots: spline.knots.length, kink: sb.kinkWork(0, 1, sb.DEFAULT_WORK_PARAMS) }));
+      const doc = sb.blend('M0 0H10V10H0Z', 'M0 0H20V5H0Z');
+      console.log(JSON.stringify({ names: Object.keys(sb).sort(), clean: sb.analyzeBlend(doc).clean, again: sb.decodeDocument(JSON.stringify(doc)).contours.length }));
+    `);
+    const r = JSON.parse(out);
+    expect(r.names).toEqual(['FORMAT_NAME', 'FORMAT_VERSION', 'FormatError', 'SvgPathError', 'analyzeBlend', 'analyzeFrame', 'blend', 'decodeDocument']);
+    expect(r.clean).toBe(true);
+    expect(r.again).toBe(1);
+  });
+
+  test('shapeblend/kernel imports and parses, converts, searches and plans', () => {
+    const out = runNode(`
+      import * as k from 'shapeblend/kernel';
+      const contours = k.parsePath('M0 0 H10 V10 H0 Z M2 2 A3 3 0 0 1 8 2 Q 5 5 2 2 Z');
+      const { spline } = k.splineFromCubics(contours[0]);
+      const { plan, doc } = k.blendWithPlan('M0 0H10V10H0Z', 'M0 0H20V5H0Z');
+      console.log(JSON.stringify({ n: contours.length, knots: spline.knots.length, kink: k.kinkWork(0, 1, k.DEFAULT_WORK_PARAMS), pairs: plan.pairs.length, same: JSON.stringify(k.encodeBlend(plan).contours) === JSON.stringify(doc.contours) }));
     `);
     const r = JSON.parse(out);
     expect(r.n).toBe(2);
     expect(r.knots).toBeGreaterThan(8);
     expect(r.kink).toBe(4);
+    expect(r.pairs).toBe(1);
+    expect(r.same).toBe(true);
   });
 
   test('the tarball ships type declarations that a strict TypeScript consumer compiles against', () => {

@@ -4,9 +4,9 @@ import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
-import { frameContours } from '../../src/blend/frame-contours.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
-import { drawAt, pathAt, FormatError, decodeDocument } from '../../src/player/index.js';
+import { drawAt, pathAt, FormatError, decodeDrawable } from '../../src/player/index.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 
@@ -100,8 +100,8 @@ describe('pathAt / drawAt', () => {
     const bad = JSON.parse(JSON.stringify(doc));
     bad.contours[1].to.knots[6] = -1;
     expect(() => pathAt(bad, 0.5)).toThrow(FormatError);
-    expect(() => decodeDocument(JSON.stringify(bad))).toThrow(/contours\[1\]\.to\.knots\[6\]/);
-    expect(() => decodeDocument('{')).toThrow(FormatError);
-    expect(decodeDocument(JSON.stringify(doc))).toEqual(doc);
+    expect(() => decodeDrawable(JSON.stringify(bad))).toThrow(/contours\[1\]\.to\.knots\[6\]/);
+    expect(() => decodeDrawable('{')).toThrow(FormatError);
+    expect(decodeDrawable(JSON.stringify(doc))).toEqual(doc);
   });
 });

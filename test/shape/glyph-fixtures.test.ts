@@ -6,7 +6,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { containsPoint } from '../../src/shape/contains-point.js';
 import { isHole } from '../../src/shape/is-hole.js';
 import { FIXTURES, FONT_FILES, loadGlyphFile } from './load-fixtures.js';

@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
 import { parsePath } from '../../src/svg/parse-path.js';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { containsPoint } from '../../src/shape/contains-point.js';
 import { flattenContour } from '../../src/shape/flatten-contour.js';
 import { isHole } from '../../src/shape/is-hole.js';

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
-import { shapeFromPathData } from '../../src/shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
 import { containsPoint } from '../../src/shape/contains-point.js';
 
 const depths = (d: string, rule: 'nonzero' | 'evenodd' = 'nonzero') => paintedDepths(shapeFromPathData(d, rule)).contours.map((c) => c.depth);

@@ -5,7 +5,7 @@ import { readFileSync, statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { buildShape } from '../../shape/build-shape.js';
 import { paintedDepths } from '../../shape/painted-depths.js';
-import { shapeFromPathData } from '../../shape/shape-from-path-data.js';
+import { shapeFromPathData } from '../../svg/shape-from-path-data.js';
 import type { FillRule, Shape } from '../../shape/types.js';
 import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
 import { describe, readSvg, type SvgContour } from './read-svg.js';

@@ -2,8 +2,8 @@
 // rounded together with the points.
 
 import type { BSpline } from '../bspline/bspline.js';
-import type { SplineV1 } from './types.js';
-import { roundNumber } from './round-number.js';
+import type { SplineV1 } from '../format/types.js';
+import { roundNumber } from '../format/round-number.js';
 
 /**
  * Both splines of a contour pair as stored in a document.

@@ -6,7 +6,7 @@ import { splineToCubics } from '../bspline/spline-to-cubics.js';
 import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
 import type { CubicContour } from '../shape/types.js';
 // The player's intrinsic path is dependency-free; sharing it keeps analysis and drawing equal.
-import { intrinsic } from '../player/intrinsic.js';
+import { intrinsic } from '../motion/intrinsic.js';
 
 /**
  * The B-spline of one contour pair at time t: knots interpolated linearly,

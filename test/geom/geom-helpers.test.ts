@@ -1,9 +1,8 @@
-// The small numerical helpers of src/geom that the B-spline kernel relies on (kept here because
-// this test suite owns test/bspline only): Gauss–Legendre rules, stable quadratic roots, angle
-// wrapping, cubic evaluation.
+// The small numerical helpers of src/geom that the B-spline kernel relies on: Gauss–Legendre
+// rules, stable quadratic roots, angle wrapping, cubic evaluation.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { cubicDerivative, cubicPoint } from '../../src/geom/cubic.js';
+import { cubicPoint } from '../../src/geom/cubic.js';
 import { gaussLegendre } from '../../src/geom/gauss-legendre.js';
 import { solveQuadratic } from '../../src/geom/roots.js';
 import { wrapAngle } from '../../src/geom/wrap-angle.js';
@@ -72,15 +71,13 @@ describe('wrapAngle(a)', () => {
   });
 });
 
-describe('cubicPoint / cubicDerivative', () => {
-  test('agree with bezier-js get() and derivative()', () => {
+describe('cubicPoint', () => {
+  test('agrees with bezier-js get()', () => {
     fc.assert(
       fc.property(fc.array(fc.double({ min: -100, max: 100, noNaN: true }), { minLength: 8, maxLength: 8 }), fc.double({ min: 0, max: 1, noNaN: true }), (c, t) => {
         const b = new Bezier(c);
         const p = b.get(t);
-        const d = b.derivative(t);
         expectClose(cubicPoint(c, t), [p.x, p.y], { abs: 1e-11 });
-        expectClose(cubicDerivative(c, t), [d.x, d.y], { abs: 1e-10 });
       }),
     );
   });

@@ -1,8 +1,8 @@
 // A shape straight from SVG path data: parse to cubic contours, then nest them.
 
-import type { FillRule, Shape } from './types.js';
-import { parsePath } from '../svg/parse-path.js';
-import { buildShape } from './build-shape.js';
+import type { FillRule, Shape } from '../shape/types.js';
+import { parsePath } from './parse-path.js';
+import { buildShape } from '../shape/build-shape.js';
 
 /**
  * Parse SVG path data and build its {@link Shape}: `buildShape(parsePath(d), fillRule)`.

@@ -83,7 +83,7 @@ export function normalizedKnotPositions(spline: BSpline, table: SpanTable, centr
   // RMS radius weighted by arc length (the knots are not evenly spread).
   let wsum = 0;
   for (let i = 0; i < n - 1; i++) {
-    const w = table.length[i];
+    const w = table.spanLength[i];
     const mx = (out[2 * i] + out[2 * i + 2]) / 2;
     const my = (out[2 * i + 1] + out[2 * i + 3]) / 2;
     sum += w * (mx * mx + my * my);

@@ -3,7 +3,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import type { Polyline } from '../shape/polyline.js';
 import { windingNumber } from '../shape/winding-number.js';
-import type { PreparedContour } from './prepare-contour.js';
+import type { PreparedContour } from '../prepare/prepare-contour.js';
 
 /** Grid resolution of the search for a solid point (per side of the region's box). */
 const GRID = 40;

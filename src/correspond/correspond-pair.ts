@@ -1,19 +1,15 @@
-// One pair of corresponding contours: the least-work search, then knot insertion so both
-// splines share one knot structure.
+// One pair of corresponding contours: the least-work search between two prepared contours,
+// closed pairs over every start, anchored pairs through their anchors.
 
-import type { BSpline } from '../bspline/bspline.js';
 import { buildSpanTable } from '../bspline/build-span-table.js';
 import { evaluateAt } from '../bspline/evaluate-at.js';
 import { rotateClosedSpline } from '../bspline/rotate-closed-spline.js';
-import { type WorkBreakdown, zeroWork } from '../correspond/edge-cost.js';
-import { findAnchoredPath } from '../correspond/find-anchored-path.js';
-import { findLeastWorkPath, type LeastWorkPath } from '../correspond/find-least-work-path.js';
-import type { Move } from '../correspond/moves.js';
+import { normalizedKnotPositions, type PreparedContour } from '../prepare/prepare-contour.js';
+import type { WorkBreakdown } from '../work/work-breakdown.js';
 import type { WorkParams } from '../work/work-params.js';
-import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
-import { equalizeSplines } from './equalize-splines.js';
-import { pathToBlocks } from './path-to-blocks.js';
-import { normalizedKnotPositions, type PreparedContour } from './prepare-contour.js';
+import { findAnchoredPath } from './find-anchored-path.js';
+import { findLeastWorkPath, type LeastWorkPath } from './find-least-work-path.js';
+import type { Move } from './moves.js';
 
 /** What the search needs besides the two contours. */
 export interface PairSearchSettings {
@@ -51,7 +47,7 @@ export interface PairCorrespondence {
  */
 export function correspondPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): PairCorrespondence {
   if (s.anchors && s.anchors.length > 0) return correspondAnchored(a, b, s, s.anchors);
-  const transposed = a.closed && b.table.length.length < a.table.length.length;
+  const transposed = a.closed && b.table.spanLength.length < a.table.spanLength.length;
   const rows = transposed ? b : a;
   const cols = transposed ? a : b;
   const path = findLeastWorkPath(rows.table, cols.table, s.work, s.scale, {
@@ -128,7 +124,7 @@ function startOrder(rows: PreparedContour, cols: PreparedContour): number[] {
     return [(p[0] - c.centroid[0]) / w, (p[1] - c.centroid[1]) / w];
   };
   const target = norm(cols, evaluateAt(cols.spline, cols.table.u[0]));
-  const R = rows.table.length.length;
+  const R = rows.table.spanLength.length;
   const scored: Array<[number, number]> = [];
   for (let k = 0; k < R; k++) {
     const q = norm(rows, evaluateAt(rows.spline, rows.table.u[k]));
@@ -136,47 +132,4 @@ function startOrder(rows: PreparedContour, cols: PreparedContour): number[] {
   }
   scored.sort((x, y) => x[0] - y[0] || x[1] - y[1]);
   return scored.map((x) => x[1]);
-}
-
-/**
- * Turns a correspondence into two splines with identical knot structure: each closed spline is
- * re-cut at its starting knot, the path becomes blocks (the block rule), and the knots the
- * blocks require are inserted. Both curves are exactly unchanged.
- */
-export function equalizePair(a: PreparedContour, b: PreparedContour, c: PairCorrespondence): [BSpline, BSpline] {
-  const sa = a.closed && c.startA > 0 ? rotateClosedSpline(a.spline, a.table.u[c.startA]) : a.spline;
-  const sb = b.closed && c.startB > 0 ? rotateClosedSpline(b.spline, b.table.u[c.startB]) : b.spline;
-  const ta = sa === a.spline ? a.table : buildSpanTable(sa, a.closed);
-  const tb = sb === b.spline ? b.table : buildSpanTable(sb, b.closed);
-  const blocks = pathToBlocks(ta, tb, c.nodes, c.moves);
-  return equalizeSplines(sa, sb, blocks);
-}
-
-/**
- * Work to shrink a contour to a point (or grow it from one): every span collapses
- * (W_s(L, 0) + W_b(α, 0; L, 0)) and every corner straightens (W_k(θ, 0)); the seam of a closed
- * contour counts once.
- */
-export function collapseWork(c: PreparedContour, work: WorkParams, scale: number): WorkBreakdown {
-  const t = c.table;
-  const out = zeroWork();
-  for (let r = 0; r < t.length.length; r++) {
-    const l = t.length[r] / scale;
-    out.stretch += stretchWork(l, 0, work);
-    out.bend += bendWork(l > 0 ? t.turning[r] : 0, 0, l, 0, work);
-  }
-  const knots = c.closed ? t.kink.length - 1 : t.kink.length;
-  for (let k = 0; k < knots; k++) out.kink += kinkWork(t.kink[k], 0, work);
-  out.total = out.stretch + out.bend + out.kink;
-  return out;
-}
-
-/** The spline of a contour collapsed to the point p: the same knots, every control point at p. */
-export function collapsedSpline(s: BSpline, p: readonly [number, number]): BSpline {
-  const points = new Array<number>(s.points.length);
-  for (let i = 0; i < points.length; i += 2) {
-    points[i] = p[0];
-    points[i + 1] = p[1];
-  }
-  return { knots: [...s.knots], points };
 }

@@ -1,4 +1,5 @@
 // The player's validating decoder: untrusted JSON to a drawable document, or a FormatError.
+// Named apart from the core's decodeDocument, which checks the metadata as well.
 
 import { checkDrawable } from '../format/check-drawable.js';
 import { FormatError } from '../format/format-error.js';
@@ -9,7 +10,7 @@ import type { BlendDocumentV1 } from '../format/types.js';
  * every frame finite (see checkDrawable). The core's `decodeDocument` checks the metadata too.
  * @throws FormatError with `code` and JSON `path`
  */
-export function decodeForPlayer(input: unknown): BlendDocumentV1 {
+export function decodeDrawable(input: unknown): BlendDocumentV1 {
   let d = input;
   if (typeof d === 'string') {
     try {

@@ -1,0 +1,66 @@
+// A plan made into the document the player draws: per pair, both splines with one knot
+// structure, knots on a common range, numbers rounded; the work of every pair and the whole.
+
+import type { BSpline } from '../bspline/bspline.js';
+import { GENERATOR } from '../format/generator.js';
+import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
+import { FORMAT_NAME, FORMAT_VERSION } from '../format/version.js';
+import type { ContourPairing } from '../pair/pair-contours.js';
+import { addWork, roundWork, zeroWork } from '../work/work-breakdown.js';
+import type { ResolvedBlendOptions } from './blend-options.js';
+import { encodeSplinePair } from './encode-spline.js';
+import { collapsedSpline, equalizePair } from './equalize-pair.js';
+import type { BlendPlan } from './plan-blend.js';
+
+/** The blend document (format "shapeblend", version 1) of a plan. Deterministic. */
+export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
+  const opts = plan.options;
+  const total = zeroWork();
+  const contours = plan.pairs.map((p) => {
+    addWork(total, p.work);
+    return encodePair(p, plan.decimals, opts);
+  });
+  return {
+    format: FORMAT_NAME,
+    version: FORMAT_VERSION,
+    generator: GENERATOR,
+    options: {
+      ...opts.work,
+      softKnots: opts.softKnots,
+      maxRun: opts.maxRun,
+      band: opts.band,
+      path: opts.path,
+      precision: plan.decimals,
+      anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
+      guard: opts.guard,
+    },
+    fillRule: 'nonzero',
+    work: roundWork(total),
+    contours,
+  };
+}
+
+/** One contour pair of the document. */
+function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions): ContourPairV1 {
+  const [sa, sb] = pairSplines(p);
+  const live = [p.a, p.b].filter((x) => x !== undefined);
+  const range = live.reduce((s, c) => s + c.length, 0) / live.length;
+  const [from, to] = encodeSplinePair(sa, sb, range, decimals);
+  const c = (p.a ?? p.b)!;
+  return {
+    closed: c.closed,
+    depth: c.depth,
+    path: opts.path,
+    from,
+    to,
+    source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
+    work: roundWork(p.work),
+  };
+}
+
+/** Both ends' splines with one knot structure: equalised, or one end collapsed to its point. */
+function pairSplines(p: ContourPairing): [BSpline, BSpline] {
+  if (p.a && p.b && p.corr) return equalizePair(p.a, p.b, p.corr);
+  if (p.a) return [p.a.spline, collapsedSpline(p.a.spline, p.point!)];
+  return [collapsedSpline(p.b!.spline, p.point!), p.b!.spline];
+}

@@ -1,0 +1,90 @@
+// The plan of a blend: everything decided before anything is encoded. The scale of the work
+// model, the prepared contours of both shapes, which contour pairs with which, and each pair's
+// least-work correspondence. blend() encodes a plan; the demo's inspector reads one.
+
+import type { PairSearchSettings } from '../correspond/correspond-pair.js';
+import { anchorKnots, locateAnchors, type ForcedPair } from '../pair/anchored-pairs.js';
+import { pairContours, type ContourPairing } from '../pair/pair-contours.js';
+import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
+import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
+import type { Shape } from '../shape/types.js';
+import type { ResolvedBlendOptions } from './blend-options.js';
+
+/**
+ * The work model's unit of length as a fraction of the mean bounding-box diagonal.
+ *
+ * W_s grows with length and W_b shrinks with it, so the unit decides which dominates: it plays
+ * the part of the wire's thickness (c_b/c_s ∝ r², paper §4). With the whole diagonal as unit
+ * (a wire as thick as the shape) bending a short rounded terminal costs hundreds of times more
+ * than stretching, and the search scrambles glyphs to keep every small arc's turning; at 1/20
+ * (the soft-knot spacing, paper §5: 3–10 % of the width) a span of typical length costs about
+ * as much to stretch as to bend, and the paper's coefficients (c_s = c_b = 1, c_k = 4) give
+ * natural correspondences on the bundled glyphs and icons (docs/design.md §3).
+ */
+export const WIRE_UNIT_FRACTION = 1 / 20;
+
+/** Everything decided about a blend before it is encoded. */
+export interface BlendPlan {
+  readonly options: ResolvedBlendOptions;
+  /** Control boxes of the two shapes. */
+  readonly boxA: Bounds;
+  readonly boxB: Bounds;
+  /** The larger bounding-box extent of the two shapes (soft knots and precision follow it). */
+  readonly extent: number;
+  /** Decimal places of the document's coordinates. */
+  readonly decimals: number;
+  /** What every pair's search used: coefficients, the unit of length (`scale`), runs, band. */
+  readonly settings: PairSearchSettings;
+  /** Every contour of each shape, prepared for the search (index = contour index in the shape). */
+  readonly from: readonly PreparedContour[];
+  readonly to: readonly PreparedContour[];
+  /** The pairs in document order: matched pairs with their correspondence, and vanishing contours. */
+  readonly pairs: readonly ContourPairing[];
+}
+
+/** Plans the blend of two shapes (depths as painted) with resolved options. */
+export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions): BlendPlan {
+  const boxA = shapeBounds(shapeA);
+  const boxB = shapeBounds(shapeB);
+  const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
+  const diag = (meanDiagonal(boxA, boxB) || 1);
+  const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band };
+  const softLength = opts.softKnots * extent;
+  const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
+  const pairs = pairContours(from, to, { settings, boxA, boxB, diag, forced });
+  return { options: opts, boxA, boxB, extent, decimals: opts.precision ?? defaultPrecision(extent), settings, from, to, pairs };
+}
+
+/**
+ * Both shapes' contours prepared for the search. Anchors pin a point of the first shape to a
+ * point of the second: their contours must pair, and the anchor points become knots that the
+ * correspondence passes through, so anchored contours are prepared again with those knots.
+ */
+function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, opts: ResolvedBlendOptions) {
+  let from = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
+  let to = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
+  const forced: ReadonlyMap<number, ForcedPair> = locateAnchors(from, to, opts.anchors);
+  if (forced.size > 0) {
+    const knots = anchorKnots(forced);
+    from = shapeA.contours.map((c, i) => (knots.a.has(i) ? prepareContour(c, i, softLength, knots.a.get(i)) : from[i]));
+    to = shapeB.contours.map((c, i) => (knots.b.has(i) ? prepareContour(c, i, softLength, knots.b.get(i)) : to[i]));
+  }
+  return { from, to, forced };
+}
+
+function meanDiagonal(a: Bounds, b: Bounds): number {
+  const diag = (x: Bounds) => Math.hypot(x.maxX - x.minX, x.maxY - x.minY);
+  return (diag(a) + diag(b)) / 2;
+}
+
+function shapeBounds(s: Shape): Bounds {
+  const all: number[] = [];
+  for (const c of s.contours) for (const v of c.points) all.push(v);
+  return controlBounds(all);
+}
+
+/** Decimal places so that rounding stays under a millionth of the extent. */
+export function defaultPrecision(extent: number): number {
+  if (!(extent > 0)) return 6;
+  return Math.min(12, Math.max(0, Math.ceil(6 - Math.log10(extent))));
+}

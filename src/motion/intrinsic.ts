@@ -1,0 +1,88 @@
+// The intrinsic vertex path (Sederberg, Gao, Wang & Mu, "2-D Shape Blending: An Intrinsic
+// Solution to the Vertex Path Problem", SIGGRAPH 93) on the B-spline control polygon
+// (algorithm.md §5.2): edge lengths and exterior angles are interpolated instead of positions.
+
+import type { VertexPathFn } from './vertex-path-fn.js';
+
+const { atan2, hypot, cos, sin, max, abs, PI, round } = Math;
+
+/** Scratch, grown on demand: never allocated per frame once warm. */
+let buf = new Float64Array(0);
+
+/**
+ * The intrinsic vertex path: control points at t ∈ (0, 1) into `out`. Import it from
+ * `shapeblend/player/intrinsic` and pass it as the `intrinsic` option.
+ *
+ * Vertices V_i (a closed polygon's repeated last point dropped), edge lengths L_i and directions
+ * β_i of each key; exterior angles φ_i = wrap(β_i − β_{i−1}) are interpolated linearly WITHOUT
+ * re-wrapping (so, with both keys turning the same way, the turning number is kept), β₀ along
+ * the shorter rotation, lengths linearly. A zero-length edge borrows the other key's direction,
+ * else its predecessor's. Closed polygons are closed by SG93's least-squares length tweak:
+ * minimise Σ S_i²/ΔL_i² subject to Σ (L_i + S_i)(cos β_i, sin β_i) = 0, whose Lagrange
+ * solution is S_i = −½ΔL_i²(λ₁cos β_i + λ₂sin β_i) with [E F; F G][λ₁ λ₂]ᵀ = [U V]ᵀ, U, V =
+ * 2Σ L_i (cos β_i, sin β_i); ΔL_i = max(|L_iᴬ − L_iᴮ|, 10⁻⁴·max) (all 1 if the lengths agree);
+ * skipped when EG − F² vanishes (parallel edges). Lengths are clamped at 0. The polygon is laid
+ * out from V₀, then moved so its vertex centroid follows the straight path of the keys'.
+ */
+export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
+  const N = pa.length / 2 - +closed;
+  const E = closed ? N : N - 1;
+  if (buf.length < 5 * N) buf = new Float64Array(5 * N);
+  const b = buf;
+  const s = 1 - t;
+  let e = 0, f = 0, g = 0, u = 0, v = 0, dmax = 0, prevA = 0, prevB = 0;
+  // b[5i…5i+4] = length A, length B, direction A, direction B, blended direction
+  for (let i = 0; i < E; i++) {
+    const o = 5 * i;
+    const j = 2 * ((i + 1) % N);
+    const ax = pa[j] - pa[2 * i], ay = pa[j + 1] - pa[2 * i + 1];
+    const bx = pb[j] - pb[2 * i], by = pb[j + 1] - pb[2 * i + 1];
+    const la = (b[o] = hypot(ax, ay));
+    const lb = (b[o + 1] = hypot(bx, by));
+    const da = la ? atan2(ay, ax) : lb ? atan2(by, bx) : prevA;
+    const db = lb ? atan2(by, bx) : la ? da : prevB;
+    b[o + 4] = i ? b[o - 1] + s * wrap(da - prevA) + t * wrap(db - prevB) : da + t * wrap(db - da);
+    prevA = da;
+    prevB = db;
+    dmax = max(dmax, abs(la - lb));
+  }
+  const w = (o: number) => (dmax ? max(abs(b[o] - b[o + 1]), 1e-4 * dmax) : 1) ** 2;
+  const len = (o: number) => s * b[o] + t * b[o + 1];
+  if (closed) {
+    for (let o = 0; o < 5 * E; o += 5) {
+      const c = cos(b[o + 4]), n = sin(b[o + 4]), wi = w(o), l = len(o);
+      e += wi * c * c;
+      f += wi * c * n;
+      g += wi * n * n;
+      u += 2 * l * c;
+      v += 2 * l * n;
+    }
+  }
+  const det = e * g - f * f;
+  const ok = det > 1e-12 * (e + g) ** 2;
+  const l1 = ok ? (u * g - f * v) / det : 0;
+  const l2 = ok ? (e * v - f * u) / det : 0;
+  let x = s * pa[0] + t * pb[0], y = s * pa[1] + t * pb[1], dx = 0, dy = 0;
+  for (let i = 0; i < N; i++) {
+    out[2 * i] = x;
+    out[2 * i + 1] = y;
+    dx += s * pa[2 * i] + t * pb[2 * i] - x;
+    dy += s * pa[2 * i + 1] + t * pb[2 * i + 1] - y;
+    if (i < E) {
+      const o = 5 * i, c = cos(b[o + 4]), n = sin(b[o + 4]);
+      const l = max(0, len(o) - 0.5 * w(o) * (l1 * c + l2 * n));
+      x += l * c;
+      y += l * n;
+    }
+  }
+  for (let i = 0; i < 2 * N; i++) out[i] += (i & 1 ? dy : dx) / N;
+  if (closed) {
+    out[2 * N] = out[0];
+    out[2 * N + 1] = out[1];
+  }
+};
+
+/** Angle wrapped to [−π, π]. */
+function wrap(a: number): number {
+  return a - 2 * PI * round(a / (2 * PI));
+}
