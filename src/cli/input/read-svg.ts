@@ -91,6 +91,58 @@ interface Context {
  */
 export function readSvg(text: string, file: string, pick?: string): SvgReadResult {
   if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+  const tree = parseXml(text, file);
+  const root = documentRoot(tree, file);
+  const viewBox = rootViewBox(attrsOf(root), file);
+  const state = newReadState(text, file, pick);
+  const initial: Context = { m: IDENTITY, fill: 'black', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
+  visit(state, root, initial, pick === undefined, true);
+  if (pick !== undefined && state.found === null) throw idNotFoundError(file, pick, state.ids);
+  if (state.out.length === 0) throw noShapesError(state);
+  return { contours: state.out, viewBox, warnings: state.warnings };
+}
+
+/** What a `readSvg` traversal accumulates. */
+interface ReadState {
+  readonly file: string;
+  readonly pick: string | undefined;
+  /** fast-xml-parser's metadata key (start offsets of tags). */
+  readonly meta: symbol;
+  /** Offset of the first character of each line of the file. */
+  readonly lineStarts: readonly number[];
+  readonly warnings: string[];
+  /** Keys of the warnings given once per file. */
+  readonly warned: Set<string>;
+  readonly out: SvgContour[];
+  /** Elements met so far (document order), for `SvgElementRef.index`. */
+  elementCount: number;
+  /** The picked element, once met. */
+  found: SvgElementRef | null;
+  /** Every id in the file, in document order (for the id-not-found message). */
+  readonly ids: string[];
+  /** Shape elements read but skipped for `fill="none"`. */
+  unfilled: number;
+  /** Rendered shape elements in the part being read. */
+  shapesSeen: number;
+}
+
+/** One element being visited: what it is, where, and the context its content is read in. */
+interface ElementVisit {
+  readonly node: XmlNode;
+  /** Local tag name. */
+  readonly tag: string;
+  readonly attrs: Readonly<Record<string, string>>;
+  readonly ref: SvgElementRef;
+  /** Whether this is the picked element. */
+  readonly isPick: boolean;
+  /** Inside the part being read (the whole file, or the pick and its content). */
+  readonly active: boolean;
+  /** Its own context (a pick is always rendered and visible). */
+  readonly ctx: Context;
+}
+
+/** Validates and parses the XML text (preserving order and start offsets). */
+function parseXml(text: string, file: string): XmlNode[] {
   const valid = XMLValidator.validate(text, { allowBooleanAttributes: false });
   if (valid !== true) {
     const { line, col, msg } = valid.err;
@@ -101,185 +153,237 @@ export function readSvg(text: string, file: string, pick?: string): SvgReadResul
     parseAttributeValue: false, parseTagValue: false, trimValues: false, processEntities: true,
     maxNestedTags: 1000,
   });
-  let tree: XmlNode[];
   try {
-    tree = parser.parse(text) as XmlNode[];
+    return parser.parse(text) as XmlNode[];
   } catch (e) {
     throw new InputError('xml', `${file}: cannot parse XML: ${(e as Error).message}`, { cause: e });
   }
-  const meta = XMLParser.getMetaDataSymbol() as unknown as symbol;
-  const lineStarts = [0];
-  for (let i = 0; i < text.length; i++) if (text.charCodeAt(i) === 10) lineStarts.push(i + 1);
-  const position = (index: number | undefined): [number, number] => {
-    if (index === undefined) return [0, 0];
-    let lo = 0, hi = lineStarts.length - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (lineStarts[mid] <= index) lo = mid; else hi = mid - 1;
-    }
-    return [lo + 1, index - lineStarts[lo] + 1];
-  };
+}
 
-  const root = tree.find((n) => tagOf(n) !== null && !tagOf(n)!.startsWith('?') && !tagOf(n)!.startsWith('#'));
+/** The document's root element, which must be `<svg>`. */
+function documentRoot(tree: readonly XmlNode[], file: string): XmlNode {
+  const root = tree.find((n) => isElementTag(tagOf(n)));
   if (!root || localName(tagOf(root)!) !== 'svg') {
     throw new InputError('svg-not-svg', `${file}: not an SVG document (the root element is ${root ? `<${tagOf(root)}>` : 'missing'}, not <svg>)`);
   }
+  return root;
+}
 
-  const warnings: string[] = [];
-  const warned = new Set<string>();
-  const warnOnce = (key: string, message: string) => {
-    if (!warned.has(key)) {
-      warned.add(key);
-      warnings.push(message);
-    }
+/** A fresh traversal state for `text`. */
+function newReadState(text: string, file: string, pick: string | undefined): ReadState {
+  const lineStarts = [0];
+  for (let i = 0; i < text.length; i++) if (text.charCodeAt(i) === 10) lineStarts.push(i + 1);
+  return {
+    file, pick, meta: XMLParser.getMetaDataSymbol() as unknown as symbol, lineStarts,
+    warnings: [], warned: new Set<string>(), out: [], elementCount: 0, found: null, ids: [],
+    unfilled: 0, shapesSeen: 0,
   };
-  const out: SvgContour[] = [];
-  let elementCount = 0;
-  let found: SvgElementRef | null = null;
-  const ids: string[] = [];
-  let unfilled = 0;
-  let shapesSeen = 0;
+}
 
-  const rootAttrs = attrsOf(root);
-  const viewBox = rootViewBox(rootAttrs, file);
+/** 1-based [line, column] of a character offset; [0, 0] when the offset is unknown. */
+function position(lineStarts: readonly number[], index: number | undefined): [number, number] {
+  if (index === undefined) return [0, 0];
+  let lo = 0, hi = lineStarts.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (lineStarts[mid] <= index) lo = mid; else hi = mid - 1;
+  }
+  return [lo + 1, index - lineStarts[lo] + 1];
+}
 
-  const place = (ref: SvgElementRef) => `${file}:${ref.line}:${ref.column}: ${describe(ref)}`;
+/** "file:line:column: <tag id=…> (element n)", the prefix of messages about an element. */
+function place(file: string, ref: SvgElementRef): string {
+  return `${file}:${ref.line}:${ref.column}: ${describe(ref)}`;
+}
 
-  /** Visits `node` with its parent's context; `active` = inside the part being read. */
-  const visit = (node: XmlNode, parent: Context, active: boolean, isRoot: boolean): void => {
-    const rawTag = tagOf(node);
-    if (rawTag === null || rawTag.startsWith('#') || rawTag.startsWith('?')) return;
-    elementCount++;
-    if (rawTag.includes(':') && !rawTag.startsWith('svg:')) return; // another namespace (sodipodi:, inkscape:)
-    const tag = localName(rawTag);
-    const attrs = attrsOf(node);
-    const [line, column] = position(((node as Record<symbol, unknown>)[meta] as { startIndex?: number } | undefined)?.startIndex);
-    const ref: SvgElementRef = { tag, id: attrs.id ?? null, index: elementCount, line, column };
-    if (ref.id !== null) ids.push(ref.id);
-    const isPick = pick !== undefined && ref.id === pick && found === null;
-    if (isPick) found = ref;
-    const nowActive = active || isPick;
+/** Adds a warning unless one with the same key was already given. */
+function warnOnce(state: ReadState, key: string, message: string): void {
+  if (!state.warned.has(key)) {
+    state.warned.add(key);
+    state.warnings.push(message);
+  }
+}
 
-    const props = { ...attrs, ...parseStyle(attrs.style) };
-    const ctx = childContext(parent, props, tag, isRoot, ref);
-    // An explicit pick is read even where it would not render.
-    const effective: Context = isPick ? { ...ctx, rendered: true, visible: true } : ctx;
+/** Visits `node` with its parent's context; `active` = inside the part being read. */
+function visit(state: ReadState, node: XmlNode, parent: Context, active: boolean, isRoot: boolean): void {
+  const el = enterElement(state, node, parent, active, isRoot);
+  if (el !== null) visitElement(state, el);
+}
 
-    if (tag === 'style') {
-      if (nowActive && textOf(node).trim() !== '') warnOnce('style', `${place(ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
-      return;
-    }
-    if (NON_RENDERING.has(tag) && !isPick) {
-      for (const child of childrenOf(node)) visit(child, { ...effective, rendered: false }, nowActive, false);
-      return;
-    }
-    if (UNSUPPORTED.has(tag)) {
-      if (nowActive && effective.rendered) warnOnce(`unsupported:${tag}`, `${place(ref)}: <${tag}> is not supported and was skipped`);
-      return;
-    }
-    if (CONTAINERS.has(tag) || NON_RENDERING.has(tag)) {
-      if (tag === 'switch') {
-        // Renders its first direct child element only (conditional attributes are not evaluated).
-        const first = childrenOf(node).find((c) => { const t = tagOf(c); return t !== null && !t.startsWith('#') && !t.startsWith('?'); });
-        for (const child of childrenOf(node)) visit(child, child === first ? effective : { ...effective, rendered: false }, nowActive, false);
-        return;
+/** Counts, locates and contextualizes an element (noting its id and the pick); null if it is none of ours. */
+function enterElement(state: ReadState, node: XmlNode, parent: Context, active: boolean, isRoot: boolean): ElementVisit | null {
+  const rawTag = tagOf(node);
+  if (!isElementTag(rawTag)) return null;
+  state.elementCount++;
+  if (rawTag.includes(':') && !rawTag.startsWith('svg:')) return null; // another namespace (sodipodi:, inkscape:)
+  const tag = localName(rawTag);
+  const attrs = attrsOf(node);
+  const [line, column] = position(state.lineStarts, ((node as Record<symbol, unknown>)[state.meta] as { startIndex?: number } | undefined)?.startIndex);
+  const ref: SvgElementRef = { tag, id: attrs.id ?? null, index: state.elementCount, line, column };
+  if (ref.id !== null) state.ids.push(ref.id);
+  const isPick = state.pick !== undefined && ref.id === state.pick && state.found === null;
+  if (isPick) state.found = ref;
+  const props = { ...attrs, ...parseStyle(attrs.style) };
+  const ctx = childContext(state.file, parent, props, tag, isRoot, ref);
+  // An explicit pick is read even where it would not render.
+  const effective: Context = isPick ? { ...ctx, rendered: true, visible: true } : ctx;
+  return { node, tag, attrs, ref, isPick, active: active || isPick, ctx: effective };
+}
+
+/** Reads an element by kind: style sheet, non-rendering, unsupported, container, other, or shape. */
+function visitElement(state: ReadState, el: ElementVisit): void {
+  const { node, tag, ctx, active } = el;
+  if (tag === 'style') {
+    if (active && textOf(node).trim() !== '') warnOnce(state, 'style', `${place(state.file, el.ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
+    return;
+  }
+  if (NON_RENDERING.has(tag) && !el.isPick) {
+    visitChildren(state, node, { ...ctx, rendered: false }, active);
+    return;
+  }
+  if (UNSUPPORTED.has(tag)) {
+    if (active && ctx.rendered) warnOnce(state, `unsupported:${tag}`, `${place(state.file, el.ref)}: <${tag}> is not supported and was skipped`);
+    return;
+  }
+  if (tag === 'switch') {
+    visitSwitch(state, el);
+    return;
+  }
+  if (CONTAINERS.has(tag) || NON_RENDERING.has(tag)) {
+    visitChildren(state, node, ctx, active);
+    return;
+  }
+  if (!SHAPES.has(tag)) {
+    visitChildren(state, node, { ...ctx, rendered: false }, active);
+    return;
+  }
+  readShape(state, el);
+}
+
+/** Visits every child of `node` in the same context. */
+function visitChildren(state: ReadState, node: XmlNode, ctx: Context, active: boolean): void {
+  for (const child of childrenOf(node)) visit(state, child, ctx, active, false);
+}
+
+/** `<switch>`: renders its first direct child element only (conditional attributes are not evaluated). */
+function visitSwitch(state: ReadState, el: ElementVisit): void {
+  const children = childrenOf(el.node);
+  const first = children.find((c) => isElementTag(tagOf(c)));
+  for (const child of children) visit(state, child, child === first ? el.ctx : { ...el.ctx, rendered: false }, el.active, false);
+}
+
+/** A shape element: its contours if it is read and painted, else why it adds none. */
+function readShape(state: ReadState, el: ElementVisit): void {
+  if (!el.active) return;
+  if (!el.ctx.rendered || !el.ctx.visible) return;
+  state.shapesSeen++;
+  const filled = !isNoPaint(el.ctx.fill);
+  if (!filled && !el.isPick) {
+    state.unfilled++;
+    return;
+  }
+  const d = shapePathData(state, el);
+  if (d === null) return;
+  addContours(state, el, transformContours(parseShapePath(state.file, el, d), el.ctx.m), filled);
+}
+
+/** The shape's path data (`d`, or a basic shape's equivalent path); null, warned, if it draws nothing. */
+function shapePathData(state: ReadState, el: ElementVisit): string | null {
+  let elementPath;
+  try {
+    elementPath = shapeElementPath(el.tag, el.attrs);
+  } catch (e) {
+    if (e instanceof AttributeError) throw new InputError('svg-attribute', `${place(state.file, el.ref)}: ${e.message}`, { cause: e });
+    throw e;
+  }
+  if (elementPath.d === null) {
+    state.warnings.push(`${place(state.file, el.ref)}: draws nothing (${elementPath.reason}), skipped`);
+    return null;
+  }
+  return elementPath.d;
+}
+
+/** Parses the shape's path data; errors name the `d` attribute or the equivalent path. */
+function parseShapePath(file: string, el: ElementVisit, d: string): CubicContour[] {
+  try {
+    return parsePath(d);
+  } catch (e) {
+    throw locateError(e, el.tag === 'path' ? `${place(file, el.ref)}, attribute d` : `${place(file, el.ref)}, its equivalent path "${d}"`);
+  }
+}
+
+/** Records the shape's contours: filled ones closed, those painting no area dropped with a warning. */
+function addContours(state: ReadState, el: ElementVisit, contours: readonly CubicContour[], filled: boolean): void {
+  let dropped = 0;
+  for (let c of contours) {
+    if (filled) {
+      c = closeContour(c);
+      if (isNegligibleArea(c)) {
+        dropped++;
+        continue;
       }
-      for (const child of childrenOf(node)) visit(child, effective, nowActive, false);
-      return;
     }
-    if (!SHAPES.has(tag)) {
-      for (const child of childrenOf(node)) visit(child, { ...effective, rendered: false }, nowActive, false);
-      return;
-    }
-    if (!nowActive) return;
-    if (!effective.rendered || !effective.visible) return;
-    shapesSeen++;
-    const filled = !isNoPaint(effective.fill);
-    if (!filled && !isPick) {
-      unfilled++;
-      return;
-    }
-    let elementPath;
+    state.out.push({ contour: c, element: el.ref, fillRule: el.ctx.fillRule });
+  }
+  if (dropped > 0) {
+    state.warnings.push(`${place(state.file, el.ref)}: ${dropped === contours.length ? 'paints' : `${dropped} of its ${contours.length} subpaths paint`} no area, skipped`);
+  }
+}
+
+/** The element's context: its parent's with its own transform, viewport, fill, fill-rule, visibility and display. */
+function childContext(file: string, parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef): Context {
+  const [m, viewport] = elementMatrix(file, parent, props, tag, isRoot, ref);
+  const fill = props.fill === undefined || props.fill.trim() === 'inherit' ? parent.fill : props.fill.trim();
+  let fillRule = parent.fillRule;
+  const fr = props['fill-rule']?.trim();
+  if (fr === 'evenodd' || fr === 'nonzero') fillRule = fr;
+  else if (fr !== undefined && fr !== 'inherit') {
+    throw new InputError('svg-attribute', `${place(file, ref)}: fill-rule="${fr}" is not "nonzero" or "evenodd"`);
+  }
+  const vis = props.visibility?.trim();
+  const visible = vis === 'hidden' || vis === 'collapse' ? false : vis === 'visible' ? true : parent.visible;
+  const rendered = parent.rendered && props.display?.trim() !== 'none';
+  return { m, fill, fillRule, visible, rendered, viewport };
+}
+
+/** The element's user-space matrix and viewport: a nested `<svg>`'s viewport mapping, or its `transform`. */
+function elementMatrix(
+  file: string, parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef,
+): [Matrix, readonly [number, number] | null] {
+  let m = parent.m;
+  let viewport = parent.viewport;
+  if (tag === 'svg' && !isRoot) {
+    // A nested viewport: translate(x, y), then its viewBox mapped onto width × height.
+    const [nm, vp] = nestedViewport(props, parent.viewport, (e) => new InputError('svg-attribute', `${place(file, ref)}: ${e.message}`, { cause: e }));
+    m = multiply(m, nm);
+    viewport = vp;
+  }
+  if (props.transform !== undefined && tag !== 'svg') {
     try {
-      elementPath = shapeElementPath(tag, attrs);
+      m = multiply(m, parseTransform(props.transform));
     } catch (e) {
-      if (e instanceof AttributeError) throw new InputError('svg-attribute', `${place(ref)}: ${e.message}`, { cause: e });
+      if (e instanceof TransformSyntaxError) {
+        throw new InputError('svg-transform', `${place(file, ref)}, attribute transform="${props.transform}": ${e.message}`, { cause: e });
+      }
       throw e;
     }
-    if (elementPath.d === null) {
-      warnings.push(`${place(ref)}: draws nothing (${elementPath.reason}), skipped`);
-      return;
-    }
-    let contours: CubicContour[];
-    try {
-      contours = parsePath(elementPath.d);
-    } catch (e) {
-      throw locateError(e, tag === 'path' ? `${place(ref)}, attribute d` : `${place(ref)}, its equivalent path "${elementPath.d}"`);
-    }
-    contours = transformContours(contours, effective.m);
-    let dropped = 0;
-    for (let c of contours) {
-      if (filled) {
-        c = closeContour(c);
-        if (isNegligibleArea(c)) {
-          dropped++;
-          continue;
-        }
-      }
-      out.push({ contour: c, element: ref, fillRule: effective.fillRule });
-    }
-    if (dropped > 0) {
-      warnings.push(`${place(ref)}: ${dropped === contours.length ? 'paints' : `${dropped} of its ${contours.length} subpaths paint`} no area, skipped`);
-    }
-  };
-
-  const initial: Context = { m: IDENTITY, fill: 'black', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
-  visit(root, initial, pick === undefined, true);
-
-  if (pick !== undefined && found === null) {
-    const known = ids.length ? ` (ids in the file: ${ids.slice(0, 12).join(', ')}${ids.length > 12 ? ', …' : ''})` : ' (it has no ids)';
-    throw new InputError('svg-id-not-found', `${file}: no element with id="${pick}"${known}`);
   }
-  if (out.length === 0) {
-    const what = found ? `${file}:${(found as SvgElementRef).line}:${(found as SvgElementRef).column}: ${describe(found)}` : file;
-    const why = unfilled > 0
-      ? `: ${unfilled} shape element${unfilled > 1 ? 's have' : ' has'} fill="none" (strokes are not outlines; pick one with FILE.svg#id to blend its curve)`
-      : shapesSeen > 0 ? ': every shape draws nothing' : ': no path, rect, circle, ellipse, polyline or polygon';
-    throw new InputError('svg-no-shapes', `${what}: no filled shape to blend${why}`);
-  }
-  return { contours: out, viewBox, warnings };
+  return [m, viewport];
+}
 
-  function childContext(parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef): Context {
-    let m = parent.m;
-    let viewport = parent.viewport;
-    if (tag === 'svg' && !isRoot) {
-      // A nested viewport: translate(x, y), then its viewBox mapped onto width × height.
-      const [nm, vp] = nestedViewport(props, parent.viewport, (e) => new InputError('svg-attribute', `${place(ref)}: ${e.message}`, { cause: e }));
-      m = multiply(m, nm);
-      viewport = vp;
-    }
-    if (props.transform !== undefined && tag !== 'svg') {
-      try {
-        m = multiply(m, parseTransform(props.transform));
-      } catch (e) {
-        if (e instanceof TransformSyntaxError) {
-          throw new InputError('svg-transform', `${place(ref)}, attribute transform="${props.transform}": ${e.message}`, { cause: e });
-        }
-        throw e;
-      }
-    }
-    const fill = props.fill === undefined || props.fill.trim() === 'inherit' ? parent.fill : props.fill.trim();
-    let fillRule = parent.fillRule;
-    const fr = props['fill-rule']?.trim();
-    if (fr === 'evenodd' || fr === 'nonzero') fillRule = fr;
-    else if (fr !== undefined && fr !== 'inherit') {
-      throw new InputError('svg-attribute', `${place(ref)}: fill-rule="${fr}" is not "nonzero" or "evenodd"`);
-    }
-    const vis = props.visibility?.trim();
-    const visible = vis === 'hidden' || vis === 'collapse' ? false : vis === 'visible' ? true : parent.visible;
-    const rendered = parent.rendered && props.display?.trim() !== 'none';
-    return { m, fill, fillRule, visible, rendered, viewport };
-  }
+/** The error for a pick that matches no id, listing the file's first ids. */
+function idNotFoundError(file: string, pick: string, ids: readonly string[]): InputError {
+  const known = ids.length ? ` (ids in the file: ${ids.slice(0, 12).join(', ')}${ids.length > 12 ? ', …' : ''})` : ' (it has no ids)';
+  return new InputError('svg-id-not-found', `${file}: no element with id="${pick}"${known}`);
+}
+
+/** The error for a read that found no filled shape, saying why. */
+function noShapesError(state: ReadState): InputError {
+  const what = state.found ? place(state.file, state.found) : state.file;
+  const why = state.unfilled > 0
+    ? `: ${state.unfilled} shape element${state.unfilled > 1 ? 's have' : ' has'} fill="none" (strokes are not outlines; pick one with FILE.svg#id to blend its curve)`
+    : state.shapesSeen > 0 ? ': every shape draws nothing' : ': no path, rect, circle, ellipse, polyline or polygon';
+  return new InputError('svg-no-shapes', `${what}: no filled shape to blend${why}`);
 }
 
 /** `<path id="a">` or `<rect>`, with the element's position: "(element 4)". */
@@ -290,6 +394,11 @@ export function describe(ref: SvgElementRef): string {
 function tagOf(node: XmlNode): string | null {
   for (const k of Object.keys(node)) if (k !== ':@') return k;
   return null;
+}
+
+/** Whether a node's tag names an element (not text, a comment or a processing instruction). */
+function isElementTag(tag: string | null): tag is string {
+  return tag !== null && !tag.startsWith('#') && !tag.startsWith('?');
 }
 
 function localName(tag: string): string {
