@@ -1,5 +1,5 @@
 // Blend quality and speed on the real corpus, shapeblend against flubber 0.4.2 and a naive
-// arc-length-resample-and-rotate baseline, every figure from this run. Quality as api.md judges
+// arc-length-resample-and-rotate baseline, every figure from this run. Quality as docs/design.md §9.1 judges
 // it: across t = 0.05 … 0.95 no contour crosses itself or another (for pairs whose ends are
 // clean), the smallest area relative to the ends, holes keeping their winding.
 import flubber from 'flubber';

@@ -14,7 +14,7 @@
 // So the script applies getPath's own transform (x + cmd.x·s, y − cmd.y·s, s = 1000/unitsPerEm)
 // to glyph.path.commands itself, keeping the Z, and checks that every other command equals
 // getPath's output exactly.
-import opentype from 'opentype.js'; // CJS/UMD package: default import only (toolchain.md)
+import opentype from 'opentype.js'; // CJS/UMD package: default import only (docs/design.md §10.6)
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';

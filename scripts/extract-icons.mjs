@@ -14,7 +14,7 @@
 // All other commands keep their original letter (relative or absolute) and numbers.
 // The script refuses icons that are not plain filled paths (strokes, transforms, fill="none",
 // other elements, or paths of one icon with different fill rules).
-import svgPathParser from 'svg-path-parser'; // CommonJS package: default import only (toolchain.md)
+import svgPathParser from 'svg-path-parser'; // CommonJS package: default import only (docs/design.md §10.6)
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';

@@ -1,4 +1,4 @@
-// The measurable parts of how a blend looks (api.md, "How blends will be judged"), over sampled
+// The measurable parts of how a blend looks (docs/design.md §9.1), over sampled
 // frames: crossings, collapse of the filled area, holes keeping their winding.
 
 import { frameContours } from '../frame/frame-contours.js';

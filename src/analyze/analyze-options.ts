@@ -1,5 +1,5 @@
 // The options of the blend analysis, their defaults and their validation.
-// The sampled frames and the measures follow api.md, "How blends will be judged".
+// The sampled frames and the measures follow docs/design.md §9.1.
 
 /**
  * Default resolution of the analysis, as a fraction of the extent (the larger side of the
@@ -11,7 +11,7 @@
  */
 export const DEFAULT_ANALYSIS_TOLERANCE = 1e-4;
 
-/** Default number of sampled frames: 19, at t = 0.05, 0.10, …, 0.95 (api.md, "How blends will be judged"). */
+/** Default number of sampled frames: 19, at t = 0.05, 0.10, …, 0.95 (docs/design.md §9.1). */
 export const DEFAULT_ANALYSIS_FRAMES = 19;
 
 /** Options of {@link analyzeFrame}. Every field is optional; defaults in brackets. */

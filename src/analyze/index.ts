@@ -1,4 +1,4 @@
-// Blend analysis: crossings, area and orientation of sampled frames (api.md, "How blends will be judged").
+// Blend analysis: crossings, area and orientation of sampled frames (docs/design.md §9.1).
 
 // Types
 export type {

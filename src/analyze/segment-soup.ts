@@ -1,6 +1,6 @@
 // The edges of a set of polylines in flat typed arrays, for intersection tests.
 // Layout: structure of arrays in typed arrays, as earcut and gl-matrix keep geometry
-// (architecture.md §11.3), so the pair search runs without allocation or property lookups.
+// (docs/design.md §10.2), so the pair search runs without allocation or property lookups.
 
 import type { Polyline } from '../shape/polyline.js';
 

@@ -1,5 +1,5 @@
 // Knot insertion from a least-work path: two splines with identical knot structure
-// (algorithm.md §3.9, the block rule).
+// (docs/design.md §5.2, the block rule).
 
 import type { BSpline } from '../bspline/bspline.js';
 import { insertKnots } from '../bspline/insert-knot.js';

@@ -1,5 +1,5 @@
 // The "block rule": how a least-work path through the knot lattice becomes knot insertions that
-// give both splines identical knot structure (algorithm.md §3.9; it replaces the paper's §5
+// give both splines identical knot structure (docs/design.md §5.2; it replaces the paper's §5
 // rule, which gives unequal knot counts when the path has horizontal or vertical steps).
 
 import type { SpanTable } from '../bspline/span-table.js';

@@ -12,7 +12,7 @@ import type { BSpline } from './bspline.js';
  *   starting from d_i = P[i] for i = j−3 … j; the result is d_j.
  *
  * Symmetric and affine in each argument; f_j(u, u, u) is the curve point, and the paper's control
- * points are P_m = f(k_{m−2}, k_{m−1}, k_m) (algorithm.md §1). The (1 − α)·a + α·b form returns an
+ * points are P_m = f(k_{m−2}, k_{m−1}, k_m) (docs/design.md §2.2). The (1 − α)·a + α·b form returns an
  * operand exactly when α is exactly 0 or 1, so clamped ends and C0 knots reproduce control points
  * bit for bit.
  *

@@ -1,6 +1,6 @@
 // The cubic B-spline type and the index conventions every module of the package follows.
 //
-// Conventions (algorithm.md §1, after Sederberg & Greenwood 1995, §2):
+// Conventions (docs/design.md §2.2, after Sederberg & Greenwood 1995, §2):
 //   * degree 3 always; n control points P_1..P_n and n+4 knots k_{-2}..k_{n+1}, non-decreasing;
 //   * 0-based storage: point P_j at points[2(j-1)], points[2(j-1)+1]; knot k_m at knots[m+2];
 //     this `knots` array is the standard one, so any de Boor routine evaluates the same curve;

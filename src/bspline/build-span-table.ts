@@ -1,4 +1,4 @@
-// Construction of the per-span data of one B-spline for the work model (algorithm.md §3.6): arc
+// Construction of the per-span data of one B-spline for the work model (docs/design.md §2.8): arc
 // lengths, net smooth turning, kinks, cumulative arrays and the dense sample table.
 // Reference: T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §4–5
 // (eqs. 18–20 use L, α and θ per span and per knot).
@@ -56,7 +56,7 @@ export interface SpanTableOptions {
  * @throws RangeError if the domain is empty or samplesPerSpan < 1
  * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", Mathematical
  *      Methods in CAGD III, 1995, §4 eqs. 18–20 (L, α, θ) and §5 (distinct knots as graph rows).
- * @see algorithm.md §3.6 (α read as ∫κ ds; θ at C0 knots; the seam; the sample table).
+ * @see docs/design.md §2.8 (α read as ∫κ ds; θ at C0 knots; the seam; the sample table).
  */
 export function buildSpanTable(spline: BSpline, closed: boolean, options: SpanTableOptions = {}): SpanTable {
   const accuracy = options.accuracy ?? DEFAULT_ACCURACY;

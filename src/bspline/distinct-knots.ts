@@ -1,12 +1,12 @@
 // The distinct knots of a cubic B-spline's domain and their multiplicities (the rows or columns of
-// the correspondence graph, paper §5 and algorithm.md §3.6).
+// the correspondence graph, paper §5 and docs/design.md §2.8).
 
 import { controlPointCount, type BSpline } from './bspline.js';
 
 /**
  * The distinct knot values u_0 < … < u_R of the domain [K[3], K[n]] and their multiplicities.
  *
- *   mult(u) = #{m : K[m] = u} for an interior value; the two ends count as 3 (algorithm.md §1:
+ *   mult(u) = #{m : K[m] = u} for an interior value; the two ends count as 3 (docs/design.md §2.2:
  *   the clamped ends carry 4 copies, one of them the noise knot; extra end insertions do not count)
  *
  * Interior multiplicity 1 → C2, 2 → C1, 3 → C0, ≥ 4 → a duplicated control point.

@@ -1,5 +1,5 @@
 // Knot span search for evaluation and insertion, with the end rule that survives end knots of
-// multiplicity above 4 (algorithm.md §1).
+// multiplicity above 4 (docs/design.md §2.2).
 // Reference: L. Piegl & W. Tiller, The NURBS Book, 2nd ed., 1997, Algorithm A2.1 (FindSpan).
 
 /**
@@ -12,7 +12,7 @@
  * the domain (u ≥ knots[n]) the closed rule is always used; at the left end (u ≤ knots[3]) the
  * half-open one. This picks the last (first) span of positive length even when the end knot has
  * multiplicity above 4 — the case where scipy's BSpline picks a degenerate span and evaluates
- * wrongly (algorithm.md §1, pitfall). Values outside the domain are clamped to it. Binary search,
+ * wrongly (docs/design.md §2.2). Values outside the domain are clamped to it. Binary search,
  * O(log n).
  *
  * @param knots - n + 4 non-decreasing knots (the paper's k_{−2}..k_{n+1}, 0-based as in bspline.ts)

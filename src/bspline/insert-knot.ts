@@ -19,7 +19,7 @@ import { findSpan } from './find-span.js';
  *
  * Works at existing knots and beyond multiplicity 3: at a knot of multiplicity ≥ 3, and at the
  * domain ends, the α's are exactly 0 or 1 and the control point there is duplicated bit for bit
- * (a zero-length segment pinned to a point, algorithm.md §3.4).
+ * (a zero-length segment pinned to a point, docs/design.md §2.2).
  *
  * Complexity O(n) (one copy of the arrays).
  *

@@ -12,10 +12,10 @@ import { spanIndices, spanToCubic } from './spline-to-cubics.js';
 /** Options of `insertSoftKnots`. */
 export interface SoftKnotOptions {
   /** Where the ⌊L/L_max⌋ knots of a long span go: at equal arc-length fractions ('arc-length',
-   * default, algorithm.md §3.5 [ours]) or uniformly in parameter ('parameter', the paper's rule). */
+   * default, docs/design.md §2.7 [ours]) or uniformly in parameter ('parameter', the paper's rule). */
   readonly placement?: 'arc-length' | 'parameter';
   /** Also insert a soft knot at every inflection inside a span, before the length rule (so each
-   * piece has one sign of curvature; algorithm.md §3.6 caveat). Default false. */
+   * piece has one sign of curvature; docs/design.md §2.8). Default false. */
   readonly inflections?: boolean;
   /** Absolute accuracy (curve units) of the span lengths and of the arc-length placement.
    * Default DEFAULT_ACCURACY. */

@@ -1,5 +1,5 @@
 // Re-cutting a closed clamped spline at another knot, so that a chosen starting
-// correspondence becomes the seam (algorithm.md §6: "rotation as an index shift").
+// correspondence becomes the seam (docs/design.md §5.4).
 
 import { controlPointCount, type BSpline } from './bspline.js';
 import { insertKnot } from './insert-knot.js';

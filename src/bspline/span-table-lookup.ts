@@ -1,5 +1,5 @@
 // Queries on a SpanTable's dense sample table: arc length, parameter and smooth turning of any
-// sub-interval, by monotone piecewise-linear interpolation (algorithm.md §3.6, §3.8–3.9).
+// sub-interval, by monotone piecewise-linear interpolation (docs/design.md §2.8, §4.3, §5.2).
 
 import type { SpanTable } from './span-table.js';
 
@@ -33,12 +33,12 @@ function interpolate(xs: readonly number[], ys: readonly number[], x: number): n
  *   linear interpolation of (samples.s, samples.u); where a zero-length piece makes s flat, the
  *   smallest such u; clamped to [0, total length]
  *
- * Used to place the new knot v* = s₂⁻¹(s₂(v_c) + σ·L_run) of the block rule (algorithm.md §3.9).
+ * Used to place the new knot v* = s₂⁻¹(s₂(v_c) + σ·L_run) of the block rule (docs/design.md §5.2).
  *
  * @param table - the span table
  * @param s - arc length from the domain start
  * @returns parameter in [u_0, u_R]
- * @see algorithm.md §3.9.
+ * @see docs/design.md §5.2.
  */
 export function tableParamAtLength(table: SpanTable, s: number): number {
   return interpolate(table.samples.s, table.samples.u, s);
@@ -49,13 +49,13 @@ export function tableParamAtLength(table: SpanTable, s: number): number {
  *
  *   linear interpolation of (samples.s, samples.phi); clamped to the table's range
  *
- * Φ(s₂) − Φ(s₁) is the net smooth turning α of the sub-interval [s₁, s₂] (algorithm.md §3.8,
+ * Φ(s₂) − Φ(s₁) is the net smooth turning α of the sub-interval [s₁, s₂] (docs/design.md §4.3,
  * multi-span moves).
  *
  * @param table - the span table
  * @param s - arc length from the domain start
  * @returns radians
- * @see algorithm.md §3.6, §3.8.
+ * @see docs/design.md §2.8, §4.3.
  */
 export function tableTurningAtLength(table: SpanTable, s: number): number {
   return interpolate(table.samples.s, table.samples.phi, s);

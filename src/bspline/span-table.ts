@@ -1,4 +1,4 @@
-// Per-span data of one B-spline for the work model (algorithm.md §3.6): the rows or columns of
+// Per-span data of one B-spline for the work model (docs/design.md §2.8): the rows or columns of
 // the correspondence graph.
 //
 // INTERFACE CONTRACT (consumed by src/correspond/): the bspline module builds it with

@@ -1,5 +1,5 @@
 // Conversion of a string of cubic Bézier segments into one cubic B-spline, merging C1/C2/C3 joints
-// (the paper's §3.4 append procedure with the corrected formulas of algorithm.md §3.2).
+// (the paper's §3.4 append procedure with the corrected formulas of docs/design.md §2.4).
 // Reference: T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §3.4.
 
 import { cubicArcLength } from '../geom/cubic-arc-length.js';
@@ -88,7 +88,7 @@ const ORDER: Record<JointKind, number> = { C0: 0, C1: 1, C2: 2, C3: 3 };
  * @throws RangeError if `contour.points` does not have length 2 + 6·segments
  * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", Mathematical
  *      Methods in CAGD III, 1995, §3.4 (table of appended knots and control points).
- * @see algorithm.md §3.2 for the three corrected formulas (C1 condition, Pα(new), Pβ) and their
+ * @see docs/design.md §2.4 for the three corrected formulas (C1 condition, Pα(new), Pβ) and their
  *      numerical verification (200/200 random strings rebuilt).
  */
 export function splineFromCubics(contour: CubicContour, options: SplineFromCubicsOptions = {}): SplineFromCubicsResult {

@@ -1,5 +1,5 @@
 // The CLI's typed errors and exit codes: usage mistakes, bad input, internal failures.
-// Reference: architecture.md §11.9 (exit codes 0 ok, 1 usage, 2 invalid input, 3 internal).
+// Reference: docs/design.md §10.4 (exit codes 0 ok, 1 usage, 2 invalid input, 3 internal).
 
 import { FormatError } from '../format/format-error.js';
 import { SvgPathError } from '../svg/svg-path-error.js';

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // The `shapeblend` executable (package.json "bin"): runs the CLI on the process's arguments.
-// Reference: architecture.md §11.9.
+// Reference: docs/design.md §10.4.
 
 import { main } from './run-cli.js';
 

@@ -1,5 +1,5 @@
 // The CLI program: dispatches to a command, reports errors with exit codes.
-// Reference: architecture.md §11.9 (a thin shell over the public API; exit codes 0/1/2/3).
+// Reference: docs/design.md §10.4 (a thin shell over the public API; exit codes 0/1/2/3).
 
 import { CliError, EXIT, UsageError } from './cli-error.js';
 import type { Command, CommandContext } from './command.js';

@@ -1,6 +1,6 @@
-// Every usage text of the CLI, in one place (architecture.md §11.9: one printUsage(), as in
+// Every usage text of the CLI, in one place (docs/design.md §10.4: one printUsage(), as in
 // opentype.js's bin/ot).
-// Reference: architecture.md §11.9.
+// Reference: docs/design.md §10.4.
 
 import { GENERATOR } from '../format/generator.js';
 import { blendFlagHelp } from './blend-flags.js';
@@ -53,7 +53,7 @@ Output:
                       every frame (the document format has no place for a viewBox)
   --pretty            indent the JSON
 
-Blend options (see the README and algorithm.md for the model):
+Blend options (see the README and docs/design.md §3 for the model):
 ${blendFlagHelp()}
 
 ${COMMON}`,

@@ -1,5 +1,5 @@
 // The work of one edge of the correspondence graph: every term depends only on the edge, so
-// the dynamic programme over the lattice is exact for its move set (algorithm.md §3.8).
+// the dynamic programme over the lattice is exact for its move set (docs/design.md §4.3).
 
 import type { SpanTable } from '../bspline/span-table.js';
 import { tableTurningAtLength } from '../bspline/span-table-lookup.js';
@@ -123,7 +123,7 @@ export function runWork(
 }
 
 /**
- * Kink work charged at the node a move arrives at (algorithm.md §3.8): W_k(θ1, θ2) where θ1 is
+ * Kink work charged at the node a move arrives at (docs/design.md §4.3): W_k(θ1, θ2) where θ1 is
  * the kink of a's knot if the move advanced in a (a row's kink counts on its first visit only)
  * and 0 otherwise, and likewise θ2.
  */

@@ -1,6 +1,6 @@
 // The least-work correspondence of two curves: a dynamic programme over the lattice of their
 // distinct knots (Sederberg & Greenwood 1995, §5; SG92 §4), with an exact search over all
-// starting correspondences of closed curves (algorithm.md §3.8, §6).
+// starting correspondences of closed curves (docs/design.md §4.3–§4.5).
 
 import { spanCount, type SpanTable } from '../bspline/span-table.js';
 import { addTerms, sumTerms, zeroWork, type WorkBreakdown } from '../work/work-breakdown.js';

@@ -1,5 +1,5 @@
 // The moves of the correspondence graph (Sederberg & Greenwood 1995, §5; SG92 §4; our
-// generalisation in algorithm.md §3.8).
+// generalisation in docs/design.md §4.2).
 
 /**
  * A move from node (r, c) to (r + dr, c + dc) of the correspondence lattice:

@@ -205,7 +205,7 @@ export function cubicInflections(c: CubicPoints): number[] {
  * @param ts - ascending parameters in [0, 1]
  * @returns a new array, same length as ts, starting with 0
  * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", Mathematical
- *      Methods in CAGD III, 1995, eq. 19 (α, the bending angle), read as ∫κ ds (algorithm.md §3.6).
+ *      Methods in CAGD III, 1995, eq. 19 (α, the bending angle), read as ∫κ ds (docs/design.md §2.8).
  */
 export function cubicTurningProfile(c: CubicPoints, ts: readonly number[]): number[] {
   const out = new Array<number>(ts.length).fill(0);

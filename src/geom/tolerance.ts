@@ -9,13 +9,13 @@ export const DEFAULT_ACCURACY = 1e-6;
 
 /**
  * Angular tolerance (radians) for deciding that two tangent directions are collinear at a
- * Bézier joint (algorithm.md §3.2, "use an angular tolerance"). 1e-6 rad ≈ 0.00006°: only joints
+ * Bézier joint (docs/design.md §2.5, "use an angular tolerance"). 1e-6 rad ≈ 0.00006°: only joints
  * that were written as smooth (S/T commands, font curves with aligned handles) qualify.
  */
 export const COLLINEAR_ANGLE_TOLERANCE = 1e-6;
 
 /**
- * Relative tolerance for the C1/C2/C3 tests of the Bézier-append procedure (algorithm.md §3.2),
+ * Relative tolerance for the C1/C2/C3 tests of the Bézier-append procedure (docs/design.md §2.5),
  * multiplied by the contour's bounding-box extent to give a distance in world units.
  */
 export const CONTINUITY_RELATIVE_TOLERANCE = 1e-9;
@@ -27,7 +27,7 @@ export const CONTINUITY_RELATIVE_TOLERANCE = 1e-9;
 export const ZERO_LENGTH_RELATIVE_TOLERANCE = 1e-12;
 
 /**
- * Soft-knot spacing (algorithm.md §3.5): L_max as a fraction of the larger bounding-box extent
+ * Soft-knot spacing (docs/design.md §2.7): L_max as a fraction of the larger bounding-box extent
  * of the two shapes. The paper suggests 3–10% of the width; we default to 5%.
  */
 export const DEFAULT_SOFT_KNOT_FRACTION = 0.05;
@@ -52,7 +52,7 @@ export const CUSP_RELATIVE_TOLERANCE = 1e-7;
 
 /**
  * Samples per span of the dense table of (parameter, arc length, smooth turning) in a SpanTable
- * (algorithm.md §3.6: "about 24 samples per span"). Linear interpolation between them is accurate
+ * (docs/design.md §2.8: "about 24 samples per span"). Linear interpolation between them is accurate
  * to ≈ (1/24)²/8 ≈ 2e-4 of a span's length variation, well inside the soft-knot resolution.
  */
 export const DEFAULT_SAMPLES_PER_SPAN = 24;

@@ -1,4 +1,4 @@
-// Angle wrapping to the principal range used by kinks and exterior angles (algorithm.md §3.6).
+// Angle wrapping to the principal range used by kinks and exterior angles (docs/design.md §2.8).
 
 /**
  * The angle `a` (radians) wrapped into (−π, π]: a − 2π·k for the integer k that lands there.

@@ -1,6 +1,6 @@
 // The intrinsic vertex path (Sederberg, Gao, Wang & Mu, "2-D Shape Blending: An Intrinsic
 // Solution to the Vertex Path Problem", SIGGRAPH 93) on the B-spline control polygon
-// (algorithm.md §5.2): edge lengths and exterior angles are interpolated instead of positions.
+// (docs/design.md §7.2): edge lengths and exterior angles are interpolated instead of positions.
 
 import type { VertexPathFn } from './vertex-path-fn.js';
 

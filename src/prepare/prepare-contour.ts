@@ -45,7 +45,7 @@ export interface PreparedContour {
  *
  * Orientation: closed contours of even depth (outlines) are made to have positive signed area,
  * odd depth (holes) negative, so that every pair of corresponding contours turns the same way
- * (the kink signs and turnings are only comparable then, algorithm.md §3.1) and a hole winds
+ * (the kink signs and turnings are only comparable then, docs/design.md §3.5) and a hole winds
  * against its outline at every t. The contour then fills the same region under either fill
  * rule (for contours that do not cross), so the blend is drawn with 'nonzero'.
  *

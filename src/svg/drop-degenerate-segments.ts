@@ -1,5 +1,5 @@
 // Clean-up of converted subpaths: zero-length segments and empty subpaths go, closed ones close exactly.
-// Reference: algorithm.md §3.1 ("zero-length segments are dropped"); src/geom/tolerance.ts.
+// Reference: docs/design.md §2.1 ("zero-length segments are dropped"); src/geom/tolerance.ts.
 
 import type { CubicContour } from '../shape/types.js';
 import { ZERO_LENGTH_RELATIVE_TOLERANCE } from '../geom/tolerance.js';
@@ -28,7 +28,7 @@ import type { RawSubpath } from './normalize-to-cubics.js';
  * @param relativeTolerance - fraction of the path extent under which a segment is zero-length;
  *   default {@link ZERO_LENGTH_RELATIVE_TOLERANCE}
  * @returns new contours, in path order
- * @see algorithm.md §3.1 (input normalisation).
+ * @see docs/design.md §2.1 (input normalisation).
  * @internal
  */
 export function dropDegenerateSegments(

@@ -1,5 +1,5 @@
 // SVG path input and output: path data ⇄ cubic Bézier contours.
-// Reference: architecture.md §11.2 (area `svg`); W3C SVG 1.1 (Second Edition), §8.3.
+// Reference: docs/design.md §10.1 (area `svg`); W3C SVG 1.1 (Second Edition), §8.3.
 
 // Parsing
 export { parsePath } from './parse-path.js';

@@ -1,5 +1,5 @@
 // A straight line segment as an exact cubic Bézier (degree elevation from 1 to 3).
-// Reference: algorithm.md §3.1; G. Farin, "Curves and Surfaces for CAGD", 5th ed., 2002, §5.1 (degree elevation).
+// Reference: docs/design.md §2.1; G. Farin, "Curves and Surfaces for CAGD", 5th ed., 2002, §5.1 (degree elevation).
 
 /**
  * The coordinate at k thirds of the way from `a` to `b`: a + k·(b − a)/3, for k = 1 or 2.
@@ -29,7 +29,7 @@ export function atThirds(a: number, b: number, k: 1 | 2): number {
  * @param y - end y
  * @returns `out`
  * @see T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §7
- *      (lines are treated as degree-elevated cubics); algorithm.md §3.1.
+ *      (lines are treated as degree-elevated cubics); docs/design.md §2.1.
  * @internal
  */
 export function lineToCubic(out: number[], x0: number, y0: number, x: number, y: number): number[] {

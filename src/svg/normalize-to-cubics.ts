@@ -1,5 +1,5 @@
 // Absolute path commands → subpaths made only of cubic Béziers, with explicit closing segments.
-// Reference: W3C SVG 1.1 (Second Edition), §8.3.3 (closepath) and Appendix F.6; algorithm.md §3.1.
+// Reference: W3C SVG 1.1 (Second Edition), §8.3.3 (closepath) and Appendix F.6; docs/design.md §2.1.
 
 import type { AbsoluteCommand } from './absolutize.js';
 import { arcToCubic } from './arc-to-cubic.js';

@@ -1,5 +1,5 @@
 // SVG path data → cubic Bézier contours: the package's SVG input.
-// Reference: W3C SVG 1.1 (Second Edition), §8.3 "Path data" and Appendix F.6; algorithm.md §3.1.
+// Reference: W3C SVG 1.1 (Second Edition), §8.3 "Path data" and Appendix F.6; docs/design.md §2.1.
 
 import type { Command } from 'svg-path-parser';
 import type { CubicContour } from '../shape/types.js';
@@ -15,7 +15,7 @@ import { SvgPathError } from './svg-path-error.js';
  *
  * Every SVG 1.1 command is accepted, absolute and relative: M L H V C S Q T A Z, with implicit
  * repeats (extra coordinates repeat the command; after `M`/`m` they are `L`/`l`) and any
- * number of subpaths. The conversion (algorithm.md §3.1) is:
+ * number of subpaths. The conversion (docs/design.md §2.1) is:
  *
  *   L, H, V  → exact cubic: c1 = p0 + (p3 − p0)/3, c2 = p0 + 2(p3 − p0)/3
  *   Q, T     → exact degree elevation: c1 = p0 + 2(q − p0)/3, c2 = p3 + 2(q − p3)/3

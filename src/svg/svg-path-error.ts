@@ -1,5 +1,5 @@
 // The typed error thrown by the SVG path parser, with a stable code and a character offset.
-// Reference: architecture.md §11.5 (errors and validation policy); W3C SVG 1.1, §8.3.9 (path grammar).
+// Reference: docs/design.md §10.3 (errors and validation policy); W3C SVG 1.1, §8.3.9 (path grammar).
 
 /**
  * Stable machine-readable reason of an {@link SvgPathError}.

@@ -3,7 +3,7 @@
 
 /**
  * Coefficients of the three work terms. All are dimensionless, because lengths are divided by
- * the blend's common scale before any work is computed (algorithm.md §3.1, step 3): the same
+ * the blend's common scale before any work is computed (docs/design.md §3.2): the same
  * values mean the same thing for a 16-unit icon and a 2048-unit glyph.
  */
 export interface WorkParams {

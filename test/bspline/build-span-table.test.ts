@@ -1,4 +1,4 @@
-// buildSpanTable (algorithm.md §3.6): L, α, θ, multiplicities, cumulative arrays and the dense sample
+// buildSpanTable (docs/design.md §2.8): L, α, θ, multiplicities, cumulative arrays and the dense sample
 // table, on a circle (Σα = 2π, θ = 0), a square (α = 0, θ = π/2 at every corner and the seam), an
 // S-curve (halves of opposite sign), degenerate input (zero-length spans, retracted handles) and real
 // glyphs (the turning-number theorem Σα + Σθ = ±2π for a simple closed curve).

@@ -62,7 +62,7 @@ describe('evaluateAt(spline, u)', () => {
   });
 
   test('evaluates correctly at both ends when the end knots have multiplicity above 4', () => {
-    // The scipy pitfall of algorithm.md §1: extra end insertions make the end spans degenerate.
+    // The scipy pitfall of docs/design.md §2.2: extra end insertions make the end spans degenerate.
     fc.assert(
       fc.property(arbBSpline(), fc.integer({ min: 1, max: 3 }), (s, extra) => {
         const n = s.points.length / 2;

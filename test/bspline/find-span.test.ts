@@ -1,5 +1,5 @@
 // findSpan: the half-open span rule, the closed rule at the right end, and end multiplicities
-// above 4 (algorithm.md §1 pitfall, where scipy's BSpline picks a degenerate span).
+// above 4 (docs/design.md §2.2, where scipy's BSpline picks a degenerate span).
 import { describe, expect, test } from 'vitest';
 import { findSpan } from '../../src/bspline/find-span.js';
 

@@ -1,5 +1,5 @@
-// splineFromCubics: Bézier string → B-spline with the corrected §3.4 append (algorithm.md §3.2).
-// Oracle: strings cut from random B-splines with joints of known kind (algorithm.md §4: "200 random
+// splineFromCubics: Bézier string → B-spline with the corrected §3.4 append (docs/design.md §2.4).
+// Oracle: strings cut from random B-splines with joints of known kind (docs/design.md Appendix A.2: "200 random
 // strings with mixed C0–C3 joints"); the rebuilt spline must classify every joint and reproduce the
 // string. Plus degenerate strings, real glyph outlines and the printed formulas' failure.
 import fc from 'fast-check';
@@ -188,7 +188,7 @@ describe('splineFromCubics(contour)', () => {
   });
 });
 
-describe('the formulas as printed in the paper (why algorithm.md §3.2 corrects them)', () => {
+describe('the formulas as printed in the paper (why docs/design.md §2.4 corrects them)', () => {
   test('the printed C1 condition has an O(1) residual at true C1 joints; the corrected one ≈ 0', () => {
     fc.assert(
       fc.property(arbJointedSpline(1), ({ spline, joints }) => {

@@ -1,4 +1,4 @@
-// CLI conventions (architecture.md §11.9), on the built CLI: --help and --version, exit codes
+// CLI conventions (docs/design.md §10.4), on the built CLI: --help and --version, exit codes
 // 0/1/2/3, errors that name the file and the place in it, no stack traces unless --debug.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';

@@ -1,5 +1,5 @@
 // Runs the BUILT CLI (dist/cli/main.js) under plain node, as users and build scripts do: this is
-// what catches CommonJS default-import traps (toolchain.md) that tsc and vitest miss.
+// what catches CommonJS default-import traps (docs/design.md §10.6) that tsc and vitest miss.
 import { execFileSync, spawn, spawnSync } from 'node:child_process';
 import { cpSync, existsSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -1,6 +1,6 @@
 // End-to-end test of the demo page in headless Chromium: the demo is built with Vite into a
 // temporary directory, served from node:http on 127.0.0.1 (port 0, inside this process), and
-// driven with playwright-core through Debian's /usr/bin/chromium (toolchain.md). Screenshots
+// driven with playwright-core through Debian's /usr/bin/chromium (docs/design.md §10.6). Screenshots
 // are written to /tmp/demo-*.png.
 
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';

@@ -1,5 +1,5 @@
-// fast-check generators for B-spline tests, biased toward degenerate input (architecture.md
-// §11.10 item 3, after polycool): coincident control points, collinear runs, repeated knots, tiny
+// fast-check generators for B-spline tests, biased toward degenerate input (docs/design.md
+// §10.5, after polycool): coincident control points, collinear runs, repeated knots, tiny
 // spans, C0–C3 joints of known kind.
 
 import fc from 'fast-check';
@@ -133,7 +133,7 @@ export function coordinateScale(points: readonly number[]): number {
   return m;
 }
 
-/** A B-spline whose Bézier string has interior joints of known kind (as in algorithm.md §4:
+/** A B-spline whose Bézier string has interior joints of known kind (as in docs/design.md Appendix A.2:
  * "200 random strings with mixed C0–C3 joints"). */
 export interface JointedSpline {
   /** The spline with a triple knot at every C3 joint (so its Bézier segments are the string). */

@@ -1,5 +1,5 @@
 // Closeness assertion with an absolute and a relative tolerance, for numbers and numeric arrays
-// (architecture.md §11.10: one expectClose helper). Runner-agnostic: it throws an Error.
+// (docs/design.md §10.5: one expectClose helper). Runner-agnostic: it throws an Error.
 
 /** Tolerances: |actual − expected| ≤ abs + rel·|expected| passes. Both default to 0. */
 export interface CloseTolerance {

@@ -1,5 +1,5 @@
 // `shapeblend blend FROM TO [-o OUT.json]`: one blend document from two inputs.
-// Reference: architecture.md §11.9; src/blend/blend.ts.
+// Reference: docs/design.md §10.4; src/blend/blend.ts.
 
 import { blendFlagOptions, blendOptionsFromFlags } from '../blend-flags.js';
 import { blendInputs, blendMeta } from '../blend-inputs.js';

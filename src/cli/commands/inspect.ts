@@ -1,5 +1,5 @@
 // `shapeblend inspect DOC.json`: what a blend document holds and how its frames look.
-// Reference: api.md "How blends will be judged"; src/analyze (analyzeBlend).
+// Reference: docs/design.md §9.1; src/analyze (analyzeBlend).
 
 import { analyzeBlend } from '../../analyze/index.js';
 import type { BlendAnalysis } from '../../analyze/index.js';

@@ -1,5 +1,5 @@
 // The CLI's shape inputs: an SVG file (or one element of it), a font glyph, or raw path data.
-// Reference: architecture.md §11.9 (the CLI reads files or stdin and calls the public API).
+// Reference: docs/design.md §10.4 (the CLI reads files or stdin and calls the public API).
 
 import { readFileSync, statSync } from 'node:fs';
 import { resolve } from 'node:path';

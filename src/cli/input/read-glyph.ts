@@ -2,7 +2,7 @@
 // Reference: opentype.js 2.0.0 (Glyph.getPath); scripts/extract-glyphs.mjs (the same frame and the
 // Z that getPath drops).
 
-import opentype, { type Font, type Glyph, type PathCommand } from 'opentype.js'; // CJS/UMD: default import only (toolchain.md)
+import opentype, { type Font, type Glyph, type PathCommand } from 'opentype.js'; // CJS/UMD: default import only (docs/design.md §10.6)
 import { InputError } from '../cli-error.js';
 
 /** The frame: y down, 1 em = 1000 units, baseline at y = 800, pen origin at x = 0. */
