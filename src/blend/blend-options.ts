@@ -3,7 +3,7 @@
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import type { FillRule } from '../shape/types.js';
 import { DEFAULT_WORK_PARAMS, resolveWorkParams, type WorkParams } from '../work/work-params.js';
-import type { VertexPathV1 } from '../format/types.js';
+import type { PaintModeV1, VertexPathV1 } from '../format/types.js';
 
 /** An anchor: a point of the first shape that must correspond to a point of the second. */
 export interface Anchor {
@@ -35,6 +35,12 @@ export interface BlendOptions extends Partial<WorkParams> {
   /** Fill rule of path-data inputs ['nonzero']. */
   readonly fillRule?: FillRule;
   /**
+   * How the outlines are painted ['fill']. 'fill': as a renderer fills them, every subpath
+   * closed (an open subpath gets its implicit closing line as a real segment, so `M3 3V21H21V3`
+   * is the square it paints); 'stroke': centre lines, open subpaths stay open.
+   */
+  readonly paint?: PaintModeV1;
+  /**
    * The quality guard: if the least-work blend's frames cross or collapse while both ends are
    * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
    */
@@ -51,6 +57,7 @@ export interface ResolvedBlendOptions {
   readonly precision: number | undefined;
   readonly anchors: readonly Anchor[];
   readonly fillRule: FillRule;
+  readonly paint: PaintModeV1;
   readonly guard: boolean;
 }
 
@@ -89,9 +96,11 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   });
   const fillRule = o.fillRule ?? 'nonzero';
   if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
+  const paint = o.paint ?? 'fill';
+  if (paint !== 'fill' && paint !== 'stroke') throw new RangeError(`option "paint" must be "fill" or "stroke", got ${String(paint)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, guard };
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, guard };
 }
 
 export { DEFAULT_WORK_PARAMS };

@@ -2,8 +2,10 @@
 // plan (plan-blend.ts) → encode (encode-blend.ts) → the quality guard (quality-guard.ts).
 
 import type { BlendDocumentV1 } from '../format/types.js';
+import { buildShape } from '../shape/build-shape.js';
 import { paintedDepths } from '../shape/painted-depths.js';
 import type { Shape } from '../shape/types.js';
+import { closeSubpaths } from '../svg/close-subpaths.js';
 import { shapeFromPathData } from '../svg/shape-from-path-data.js';
 import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
@@ -56,9 +58,15 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   return opts.guard ? guardBlend(first, once) : first;
 }
 
+/**
+ * The input as the shape blend() works on: parsed, every subpath closed when filled (what the
+ * renderer paints), depths as painted.
+ */
 function toShape(x: string | Shape, opts: ResolvedBlendOptions, which: 'from' | 'to'): Shape {
-  const shape = typeof x === 'string' ? shapeFromPathData(x, opts.fillRule) : x;
+  const fill = opts.paint === 'fill';
+  let shape = typeof x === 'string' ? shapeFromPathData(x, opts.fillRule, { closeSubpaths: fill }) : x;
   if (!shape || !Array.isArray(shape.contours)) throw new TypeError(`blend: "${which}" must be SVG path data or a Shape`);
   if (shape.contours.length === 0) throw new RangeError(`blend: "${which}" has no contour to blend (empty path data?)`);
+  if (fill && shape.contours.some((c) => !c.closed)) shape = buildShape(closeSubpaths(shape.contours), shape.fillRule);
   return paintedDepths(shape);
 }

@@ -33,6 +33,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
       precision: plan.decimals,
       anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
       guard: opts.guard,
+      ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
     },
     fillRule: 'nonzero',
     work: roundWork(total),

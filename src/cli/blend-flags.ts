@@ -5,7 +5,7 @@ import { DEFAULT_WORK_PARAMS, resolveBlendOptions, type Anchor, type BlendOption
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import { InputError, UsageError } from './cli-error.js';
 
-type Kind = 'number' | 'integer' | 'band' | 'path' | 'fill-rule' | 'anchor' | 'off-switch';
+type Kind = 'number' | 'integer' | 'band' | 'path' | 'fill-rule' | 'paint' | 'anchor' | 'off-switch';
 
 interface FlagSpec {
   /** Long flag name without dashes. */
@@ -32,6 +32,7 @@ export const BLEND_FLAGS: readonly FlagSpec[] = [
   { flag: 'precision', key: 'precision', kind: 'integer', value: 'N', default: 'auto', meaning: 'decimal places kept in the document, 0–15; auto = 6 minus the digits of the shapes\' extent' },
   { flag: 'anchor', key: 'anchors', kind: 'anchor', value: 'X1,Y1:X2,Y2', default: 'none', meaning: 'pin point (X1,Y1) of FROM to point (X2,Y2) of TO; repeatable; negative values need --anchor=…' },
   { flag: 'no-guard', key: 'guard', kind: 'off-switch', value: '', default: 'guard on', meaning: 'turn off the quality guard, which re-blends with a few alternatives (finer soft knots, travel, kink, stretch, the intrinsic path) when frames cross or collapse between clean ends' },
+  { flag: 'paint', key: 'paint', kind: 'paint', value: 'P', default: 'fill', meaning: 'how the outlines are painted: "fill" (every subpath closed, as a renderer fills it) or "stroke" (centre lines; open subpaths stay open)' },
   { flag: 'fill-rule', key: 'fillRule', kind: 'fill-rule', value: 'R', default: 'nonzero', meaning: 'fill rule of raw path data (--from-d/--to-d): "nonzero" or "evenodd"; SVG files use their own fill-rule' },
 ];
 
@@ -139,6 +140,9 @@ function parseFlagValue(f: FlagSpec, v: string, fail: (msg: string) => Error): u
       return v;
     case 'fill-rule':
       if (v !== 'nonzero' && v !== 'evenodd') throw fail('expected "nonzero" or "evenodd"');
+      return v;
+    case 'paint':
+      if (v !== 'fill' && v !== 'stroke') throw fail('expected "fill" or "stroke"');
       return v;
     default:
       throw new Error(`unhandled flag kind ${f.kind}`);

@@ -38,6 +38,9 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
   }
   str(doc.generator, '$.generator');
   if (!isObject(doc.options)) throw new FormatError('bad-structure', '$.options', 'expected an object');
+  if (doc.options.paint !== undefined && doc.options.paint !== 'fill' && doc.options.paint !== 'stroke') {
+    throw new FormatError('bad-value', '$.options.paint', `expected "fill" or "stroke", got ${show(doc.options.paint)}`);
+  }
   if (doc.fillRule !== 'nonzero' && doc.fillRule !== 'evenodd') {
     throw new FormatError('bad-value', '$.fillRule', `expected "nonzero" or "evenodd", got ${show(doc.fillRule)}`);
   }

@@ -22,6 +22,9 @@ export interface WorkV1 {
   total: number;
 }
 
+/** How a blend's outlines are painted: filled (every subpath closed) or stroked as centre lines. */
+export type PaintModeV1 = 'fill' | 'stroke';
+
 /** How the control points travel from one end to the other. */
 export type VertexPathV1 = 'linear' | 'intrinsic';
 
@@ -64,6 +67,8 @@ export interface BlendOptionsV1 {
   anchors: Array<{ from: [number, number]; to: [number, number] }>;
   /** Whether the quality guard ran. */
   guard: boolean;
+  /** How the outlines were read: absent for 'fill' (every subpath closed), 'stroke' for centre lines. */
+  paint?: PaintModeV1;
 }
 
 /** What the quality guard checked (19 frames, t = 0.05 … 0.95) and what it tried. */

@@ -4,6 +4,7 @@
 import type { Command } from 'svg-path-parser';
 import type { CubicContour } from '../shape/types.js';
 import { absolutize } from './absolutize.js';
+import { closedPoints } from './close-subpaths.js';
 import { dropDegenerateSegments } from './drop-degenerate-segments.js';
 import { locateCommands } from './locate-commands.js';
 import { normalizeToCubics, type RawSubpath } from './normalize-to-cubics.js';
@@ -36,6 +37,10 @@ import { SvgPathError } from './svg-path-error.js';
  * last point equals its first is still open (`closed: false`): SVG draws it with line caps,
  * not a join.
  *
+ * With `closeSubpaths: true` every subpath is read as filled: one left open gets its implicit
+ * closing line as a real segment before the clean-up, exactly as if it ended with `Z` (see
+ * closeSubpaths).
+ *
  * Empty or whitespace-only data returns `[]`: the SVG grammar allows it and it draws nothing.
  *
  * Limitations: the grammar is SVG 1.1's as implemented by svg-path-parser 1.1.0 (negative arc
@@ -45,6 +50,7 @@ import { SvgPathError } from './svg-path-error.js';
  * Cost: O(d.length).
  *
  * @param d - SVG path data, e.g. `"M 10 10 L 90 10 Q 90 90 50 90 Z"`
+ * @param options - `closeSubpaths`: close every subpath, as a fill paints it [false]
  * @returns new contours in document order; `points` are interleaved x,y: the start point,
  *   then (c1, c2, end) per segment, in the input's user units
  * @throws TypeError if `d` is not a string
@@ -55,7 +61,7 @@ import { SvgPathError } from './svg-path-error.js';
  *      F.6; T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", in
  *      Mathematical Methods for Curves and Surfaces, 1995 (input as cubic Béziers).
  */
-export function parsePath(d: string): CubicContour[] {
+export function parsePath(d: string, options: { readonly closeSubpaths?: boolean } = {}): CubicContour[] {
   if (typeof d !== 'string') {
     throw new TypeError(`parsePath expects SVG path data as a string, got ${describe(d)}`);
   }
@@ -64,7 +70,16 @@ export function parsePath(d: string): CubicContour[] {
   checkNumbers(d, commands);
   const raw = normalizeToCubics(absolutize(commands));
   checkOverflow(d, raw);
-  return dropDegenerateSegments(raw);
+  return dropDegenerateSegments(options.closeSubpaths ? raw.map(closeRaw) : raw);
+}
+
+/** An open raw subpath as `Z` would have closed it (its segment commands: the closing line counts as the last command's). */
+function closeRaw(sub: RawSubpath): RawSubpath {
+  if (sub.closed) return sub;
+  const points = closedPoints(sub.points);
+  const added = (points.length - sub.points.length) / 6;
+  const last = sub.segmentCommands[sub.segmentCommands.length - 1] ?? sub.startCommand;
+  return { ...sub, closed: true, points, segmentCommands: [...sub.segmentCommands, ...Array<number>(added).fill(last)] };
 }
 
 /** Throws 'non-finite' at the first number token that overflows (e.g. `1e400`). */

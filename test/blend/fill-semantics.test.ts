@@ -1,0 +1,65 @@
+// blend() sees what the renderer paints: every subpath of a filled outline is closed, the
+// implicit closing line a real span. Material Design Icons write many shapes without `Z`
+// (mdi square is `M3,3V21H21V3`, @mdi/svg 7.4.47).
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
+import { blend } from '../../src/blend/blend.js';
+import { splineToCubics } from '../../src/bspline/spline-to-cubics.js';
+import { signedArea } from '../../src/shape/signed-area.js';
+
+const require = createRequire(import.meta.url);
+const mdi = (name: string) => {
+  const text = readFileSync(require.resolve(`@mdi/svg/svg/${name}.svg`), 'utf8');
+  return /<path d="([^"]+)"/.exec(text)![1];
+};
+
+describe('filled outlines are closed as they are painted', () => {
+  test('mdi square (no Z) → mdi circle: one pair, no vanishing, clean frames, area never collapses', () => {
+    const square = mdi('square');
+    expect(square).toBe('M3,3V21H21V3');
+    const doc = blend(square, mdi('circle'));
+    expect(doc.contours).toHaveLength(1);
+    const [c] = doc.contours;
+    expect(c.closed).toBe(true);
+    expect(c.source).toEqual({ from: 0, to: 0 });
+    // t = 0 is the painted square: area 18 × 18.
+    expect(Math.abs(signedArea(splineToCubics(c.from, true)))).toBeCloseTo(324, 6);
+    const q = analyzeBlend(doc);
+    expect(q.endsClean).toBe(true);
+    expect(q.clean).toBe(true);
+    expect(Number.isFinite(q.minAreaRatio)).toBe(true);
+    expect(q.minAreaRatio).toBeGreaterThan(0.5);
+  });
+
+  test('a subpath without Z blends exactly as the same subpath with Z', () => {
+    const arbPolygon = fc.array(fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 })), { minLength: 3, maxLength: 6 })
+      .map((ps) => `M${ps.map(([x, y]) => `${x} ${y}`).join('L')}`);
+    fc.assert(
+      fc.property(arbPolygon, arbPolygon, (a, b) => {
+        const withZ = JSON.stringify(blend(`${a}Z`, `${b}Z`, { guard: false }));
+        expect(JSON.stringify(blend(a, b, { guard: false }))).toBe(withZ);
+      }),
+      { numRuns: 25 },
+    );
+  });
+
+  test('nested open subpaths nest as the closed ones do (outline and hole)', () => {
+    const doc = blend('M0 0H10V10H0M2 2V8H8V2', 'M0 0H20V20H0ZM5 5V15H15V5Z');
+    expect(doc.contours.map((c) => [c.closed, c.depth])).toEqual([[true, 0], [true, 1]]);
+    expect(doc.contours.every((c) => c.source.from !== null && c.source.to !== null)).toBe(true);
+  });
+
+  test('paint "stroke" keeps centre lines open and records the paint', () => {
+    const doc = blend('M0 0L10 0L10 10', 'M0 0Q10 0 10 10', { paint: 'stroke' });
+    expect(doc.contours[0].closed).toBe(false);
+    expect(doc.options.paint).toBe('stroke');
+    expect(blend('M0 0L10 0L10 10', 'M0 0Q10 0 10 10').options.paint).toBeUndefined();
+  });
+
+  test('an unknown paint is a RangeError naming the option', () => {
+    expect(() => blend('M0 0H1V1Z', 'M0 0H1V1Z', { paint: 'outline' as never })).toThrow(/option "paint" must be "fill" or "stroke"/);
+  });
+});
