@@ -97,7 +97,7 @@ export function findLeastWorkPath(
     const rank = new Map(starts.map((k, i) => [k, i]));
     starts = [...starts].sort((x, y) => startBound(x) - startBound(y) || rank.get(x)! - rank.get(y)!);
   }
-  const solver = new LatticeSolver(tables, a, b, a.closed, exemptEnd, options.band, params, scale, H);
+  const solver = new LatticeSolver({ tables, a, b, closed: a.closed, exemptEnd, band: options.band, params, scale, costToGo: H });
   let best = Infinity;
   let bestStart = -1;
   let pruned = 0;
@@ -160,13 +160,71 @@ export function pathWork(
   return sumTerms(w);
 }
 
+/**
+ * Back-pointer codes, one byte per node: 0…nd−1 index the diagonal moves (CostTables.diagMoves,
+ * nd of them), then the (1,0) and the (0,1) move; NO_MOVE marks the start node and nodes outside
+ * the band.
+ */
+const NO_MOVE = 255;
+/** Back-pointer code of the (1,0) move, given the number nd of diagonal moves. */
+const downMove = (nd: number): number => nd;
+/** Back-pointer code of the (0,1) move, given the number nd of diagonal moves. */
+const rightMove = (nd: number): number => nd + 1;
+
+/** What the lattice solver needs from the search. */
+interface LatticeSolverOptions {
+  readonly tables: CostTables;
+  /** Rows curve. */
+  readonly a: SpanTable;
+  /** Columns curve. */
+  readonly b: SpanTable;
+  readonly closed: boolean;
+  /** Whether the end node's kinks go uncharged (see SearchOptions.exemptEnd). */
+  readonly exemptEnd: boolean;
+  readonly band: number | undefined;
+  readonly params: WorkParams;
+  readonly scale: number;
+  /** Optional relaxed cost-to-go (relaxedCostToGo), a lower bound of every node's remaining work. */
+  readonly costToGo?: Float64Array;
+}
+
+/**
+ * Suffix sums of one curve along the lattice, for the cost-to-go bound: from step i to the end,
+ * the span lengths (/ scale), the span turnings, and the kinks of the knots strictly between.
+ */
+class SuffixSums {
+  readonly arcLength: Float64Array;
+  readonly turning: Float64Array;
+  readonly kink: Float64Array;
+
+  constructor(n: number) {
+    this.arcLength = new Float64Array(n + 1);
+    this.turning = new Float64Array(n + 1);
+    this.kink = new Float64Array(n + 1);
+  }
+
+  /** Sums over steps i…n−1, step i being span knots[i] of `s` and then knot knots[i + 1] (the last, knot n, uncharged). */
+  fill(s: SpanTable, knots: Int32Array, n: number, scale: number): void {
+    const L = this.arcLength, A = this.turning, K = this.kink;
+    L[n] = A[n] = K[n] = 0;
+    for (let i = n - 1; i >= 0; i--) {
+      const r = knots[i];
+      L[i] = L[i + 1] + s.spanLength[r] / scale;
+      A[i] = A[i + 1] + spanTurning(s, r);
+      K[i] = K[i + 1] + (i + 1 < n ? s.kink[knots[i + 1]] : 0);
+    }
+  }
+}
+
 /** The DP over the lattice of one start; buffers are reused across starts. */
 class LatticeSolver {
   private readonly t: CostTables;
+  private readonly a: SpanTable;
   private readonly closed: boolean;
   private readonly exemptEnd: boolean;
   private readonly costToGo: Float64Array | undefined;
   private readonly band: number | undefined;
+  private readonly scale: number;
   private readonly sA: readonly number[];
   private readonly sB: readonly number[];
   private readonly totalA: number;
@@ -174,50 +232,43 @@ class LatticeSolver {
   private cost: Float64Array;
   private back: Uint8Array;
   private bestBack: Uint8Array;
-  private readonly rowSpan: Int32Array;
+  /** Knot of curve a at row i for the current start; also the span from row i to row i + 1. */
   private readonly rowKnot: Int32Array;
   private readonly rowMin: Float64Array;
   private readonly maxDr: number;
-  // Lower bound of the cost-to-go (see `solve`): remaining length, turning and kink sums.
-  private readonly params: WorkParams;
-  private readonly scale: number;
-  private readonly colL: Float64Array;
-  private readonly colA: Float64Array;
-  private readonly colK: Float64Array;
-  private readonly rowL: Float64Array;
-  private readonly rowA: Float64Array;
-  private readonly rowK: Float64Array;
-  private readonly a: SpanTable;
+  // Lower bound of the cost-to-go (see `lowerBoundToGo`): remaining length, turning and kink sums.
+  private readonly cs: number;
+  private readonly cb: number;
+  private readonly ck: number;
+  private readonly rows: SuffixSums;
+  private readonly cols: SuffixSums;
   private readonly seamB: number;
+  /** Kink of the seam knot of curve a (row R) for the current start. */
+  private seamA = 0;
+  /** The current start. */
+  private start = 0;
   lastAborted = false;
   relaxed = 0;
 
-  constructor(
-    t: CostTables, a: SpanTable, b: SpanTable, closed: boolean, exemptEnd: boolean, band: number | undefined,
-    params: WorkParams, scale: number, costToGo?: Float64Array,
-  ) {
-    this.exemptEnd = exemptEnd;
-    this.costToGo = costToGo;
+  constructor(o: LatticeSolverOptions) {
+    const t = o.tables;
+    const { a, b, scale, params } = o;
     this.t = t;
     this.a = a;
-    this.params = params;
+    this.closed = o.closed;
+    this.exemptEnd = o.exemptEnd;
+    this.costToGo = o.costToGo;
+    this.band = o.band;
     this.scale = scale;
+    this.cs = params.stretch;
+    this.cb = params.bend;
+    this.ck = params.kinkExponent === 1 ? params.kink : 0;
     // Column suffix sums: spans j…C−1 and the kinks of knots j+1…C−1 (knot C is the seam of a
     // closed curve, never charged at the end; 0 at the end of an open one).
-    this.colL = new Float64Array(t.C + 1);
-    this.colA = new Float64Array(t.C + 1);
-    this.colK = new Float64Array(t.C + 1);
-    for (let j = t.C - 1; j >= 0; j--) {
-      this.colL[j] = this.colL[j + 1] + b.spanLength[j] / scale;
-      this.colA[j] = this.colA[j + 1] + spanTurning(b, j);
-      this.colK[j] = this.colK[j + 1] + (j + 1 < t.C ? b.kink[j + 1] : 0);
-    }
+    this.cols = new SuffixSums(t.C);
+    this.cols.fill(b, Int32Array.from({ length: t.C + 1 }, (_, j) => j), t.C, scale);
     this.seamB = b.kink[t.C];
-    this.rowL = new Float64Array(t.R + 1);
-    this.rowA = new Float64Array(t.R + 1);
-    this.rowK = new Float64Array(t.R + 1);
-    this.closed = closed;
-    this.band = band;
+    this.rows = new SuffixSums(t.R);
     this.sA = a.cumLength;
     this.sB = b.cumLength;
     // Tables may be slices of longer ones (anchored search): measure from their own first knot.
@@ -227,158 +278,157 @@ class LatticeSolver {
     this.cost = new Float64Array(size);
     this.back = new Uint8Array(size);
     this.bestBack = new Uint8Array(size);
-    this.rowSpan = new Int32Array(t.R + 1);
     this.rowKnot = new Int32Array(t.R + 1);
     this.rowMin = new Float64Array(t.R + 1);
     this.maxDr = Math.max(1, ...t.diagMoves.map((m) => m.dr));
   }
 
+  /** Keeps the current start's back-pointers as the best (swaps the buffers). */
   keepCurrentAsBest(): void {
     const tmp = this.bestBack;
     this.bestBack = this.back;
     this.back = tmp;
   }
 
-
   /** Least cost from (0,0) to (R,C) for start k, or +∞ if it cannot beat `bound`. */
   solve(k: number, bound: number): number {
-    const { R, C, W, diag, dr, dc, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
-    const closed = this.closed;
-    const exemptEnd = this.exemptEnd;
+    const { R, C, W, kinkBoth } = this.t;
     this.lastAborted = false;
+    for (let i = 0; i <= R; i++) this.rowKnot[i] = this.closed ? (k + i) % R : i;
+    this.rows.fill(this.a, this.rowKnot, R, this.scale);
+    this.start = k;
+    this.seamA = this.a.kink[this.rowKnot[R]];
+    this.cost[0] = kinkBoth[this.rowKnot[0] * W + 0];
+    this.back[0] = NO_MOVE;
     for (let i = 0; i <= R; i++) {
-      this.rowSpan[i] = closed ? (k + i) % R : i;
-      this.rowKnot[i] = closed ? (k + i) % R : i;
-    }
-    const a = this.a;
-    const rowL = this.rowL, rowA = this.rowA, rowK = this.rowK;
-    rowL[R] = rowA[R] = rowK[R] = 0;
-    for (let i = R - 1; i >= 0; i--) {
-      const r = this.rowSpan[i];
-      rowL[i] = rowL[i + 1] + a.spanLength[r] / this.scale;
-      rowA[i] = rowA[i + 1] + spanTurning(a, r);
-      rowK[i] = rowK[i + 1] + (i + 1 < R ? a.kink[this.rowKnot[i + 1]] : 0);
-    }
-    const colL = this.colL, colA = this.colA, colK = this.colK;
-    const cs = this.params.stretch, cb = this.params.bend;
-    const ck = this.params.kinkExponent === 1 ? this.params.kink : 0;
-    const prune = bound < Infinity;
-    const H = this.costToGo;
-    const seamA = a.kink[this.rowKnot[R]];
-    const seamB = this.seamB;
-    const D = this.cost;
-    const B = this.back;
-    const rowSpan = this.rowSpan;
-    const nd = dr.length;
-    const band = this.band;
-    const startCost = kinkBoth[this.rowKnot[0] * W + 0];
-    for (let i = 0; i <= R; i++) {
-      const rk = this.rowKnot[i];
-      const kRow = kinkRow[rk];
-      const kBothRow = rk * W;
-      const prevSpan = i > 0 ? rowSpan[i - 1] * W : 0;
-      const rightRow = rk * W;
-      let rowMin = Infinity;
-      let posA = 0;
-      if (band !== undefined) {
-        const s = this.sA[rk] - this.sA[k];
-        posA = i === R ? 1 : (s < 0 ? s + this.totalA : s) / this.totalA;
-      }
-      for (let j = 0; j <= C; j++) {
-        const idx = i * W + j;
-        if (i === 0 && j === 0) {
-          D[0] = startCost;
-          B[0] = 255;
-          rowMin = startCost;
-          continue;
-        }
-        if (band !== undefined && Math.abs(posA - (this.sB[j] - this.sB[0]) / this.totalB) > band && !(i === R && j === C)) {
-          D[idx] = Infinity;
-          B[idx] = 255;
-          continue;
-        }
-        const final = exemptEnd && i === R && j === C;
-        let best = Infinity;
-        let bm = 255;
-        if (i > 0 && j > 0) {
-          const din = (kBothRow + j) * nd;
-          let dBest = D[idx - W - 1] + diag[din];
-          let dm = 0;
-          for (let m = 1; m < nd; m++) {
-            const mr = dr[m];
-            const mc = dc[m];
-            if (i < mr || j < mc) continue;
-            const v = D[idx - mr * W - mc] + diag[din + m];
-            if (v < dBest) {
-              dBest = v;
-              dm = m;
-            }
-          }
-          best = dBest + (final ? 0 : kinkBoth[kBothRow + j]);
-          bm = dm;
-        }
-        if (i > 0) {
-          const v = D[idx - W] + down[prevSpan + j] + (final ? 0 : kRow);
-          if (v < best) {
-            best = v;
-            bm = nd;
-          }
-        }
-        if (j > 0) {
-          const v = D[idx - 1] + right[rightRow + j - 1] + (final ? 0 : kinkCol[j]);
-          if (v < best) {
-            best = v;
-            bm = nd + 1;
-          }
-        }
-        if (prune && best < Infinity) {
-          // Admissible bound on the cost-to-go: W_s and W_b are jointly convex and
-          // 1-homogeneous, hence subadditive, so the remaining stretch is at least W_s of the
-          // remaining lengths (likewise bending); the remaining kink work is at least
-          // c_k·|Σθ2 − Σθ1| (e_k = 1) by the triangle inequality. A node that cannot beat the
-          // bound is dropped.
-          const l1 = rowL[i], l2 = colL[j];
-          const sum = l1 + l2;
-          // The seam knots' kinks (knot R of a, knot C of b) are charged only if reached before
-          // the end node, and then only one of them: take the least of the three cases.
-          // With a charged end both end kinks are charged (first visits of row R and column C).
-          const dk = colK[j] - rowK[i];
-          let kb: number;
-          if (exemptEnd) {
-            kb = Math.abs(dk);
-            if (j < C) kb = Math.min(kb, Math.abs(dk + seamB));
-            if (i < R) kb = Math.min(kb, Math.abs(dk - seamA));
-          } else {
-            kb = Math.abs(dk + (j < C ? seamB : 0) - (i < R ? seamA : 0));
-          }
-          let h = ck * kb;
-          if (sum > 0) {
-            const dl = l2 - l1, da = colA[j] - rowA[i];
-            h += (cs * dl * dl + cb * da * da) / sum;
-          }
-          if (H !== undefined) {
-            const hh = H[(k + i) * W + j];
-            if (hh > h) h = hh;
-          }
-          if (best + h >= bound) best = Infinity;
-        }
-        D[idx] = best;
-        B[idx] = bm;
-        if (best < rowMin) rowMin = best;
-      }
+      this.rowMin[i] = this.relaxRow(i, bound);
       this.relaxed += C + 1;
-      this.rowMin[i] = rowMin;
-      if (i < R) {
-        // Every path has a node in any maxDr consecutive rows and all costs are ≥ 0.
-        let windowMin = Infinity;
-        for (let q = Math.max(0, i - this.maxDr + 1); q <= i; q++) windowMin = Math.min(windowMin, this.rowMin[q]);
-        if (windowMin >= bound) {
-          this.lastAborted = true;
-          return Infinity;
-        }
+      if (i < R && this.windowBeaten(i, bound)) {
+        this.lastAborted = true;
+        return Infinity;
       }
     }
-    return D[R * W + C];
+    return this.cost[R * W + C];
+  }
+
+  /** Relaxes the nodes of row i (the start node (0,0) is set by `solve`); returns the row's least cost. */
+  private relaxRow(i: number, bound: number): number {
+    const { R, C, W, diag, dr, dc, down, right, kinkBoth, kinkRow, kinkCol } = this.t;
+    const D = this.cost, B = this.back, exemptEnd = this.exemptEnd, band = this.band;
+    const nd = dr.length, DOWN = downMove(nd), RIGHT = rightMove(nd);
+    const prune = bound < Infinity;
+    const rk = this.rowKnot[i];
+    const kRow = kinkRow[rk];
+    // Row of knot rk in the tables indexed by knot (kinkBoth, right, diag); `down` is indexed by span.
+    const kRowW = rk * W;
+    const prevSpan = i > 0 ? this.rowKnot[i - 1] * W : 0;
+    const posA = band === undefined ? 0 : this.rowPosition(i);
+    let rowMin = i === 0 ? D[0] : Infinity;
+    for (let j = i === 0 ? 1 : 0; j <= C; j++) {
+      const idx = i * W + j;
+      if (band !== undefined && this.outsideBand(posA, j, band) && !(i === R && j === C)) {
+        D[idx] = Infinity;
+        B[idx] = NO_MOVE;
+        continue;
+      }
+      const final = exemptEnd && i === R && j === C;
+      let best = Infinity;
+      let bm = NO_MOVE;
+      if (i > 0 && j > 0) {
+        const din = (kRowW + j) * nd;
+        let dBest = D[idx - W - 1] + diag[din];
+        let dm = 0;
+        for (let m = 1; m < nd; m++) {
+          const mr = dr[m];
+          const mc = dc[m];
+          if (i < mr || j < mc) continue;
+          const v = D[idx - mr * W - mc] + diag[din + m];
+          if (v < dBest) {
+            dBest = v;
+            dm = m;
+          }
+        }
+        best = dBest + (final ? 0 : kinkBoth[kRowW + j]);
+        bm = dm;
+      }
+      if (i > 0) {
+        const v = D[idx - W] + down[prevSpan + j] + (final ? 0 : kRow);
+        if (v < best) {
+          best = v;
+          bm = DOWN;
+        }
+      }
+      if (j > 0) {
+        const v = D[idx - 1] + right[kRowW + j - 1] + (final ? 0 : kinkCol[j]);
+        if (v < best) {
+          best = v;
+          bm = RIGHT;
+        }
+      }
+      // A node that cannot beat the bound is dropped.
+      if (prune && best < Infinity && best + this.lowerBoundToGo(i, j) >= bound) best = Infinity;
+      D[idx] = best;
+      B[idx] = bm;
+      if (best < rowMin) rowMin = best;
+    }
+    return rowMin;
+  }
+
+  /**
+   * Admissible lower bound of the cost-to-go from node (i, j) to (R, C): W_s and W_b are jointly
+   * convex and 1-homogeneous, hence subadditive, so the remaining stretch is at least W_s of the
+   * remaining lengths (likewise bending); the remaining kink work is at least c_k·|Σθ2 − Σθ1|
+   * (e_k = 1) by the triangle inequality. Raised to the relaxed cost-to-go H where it is given.
+   */
+  private lowerBoundToGo(i: number, j: number): number {
+    const { R, C, W } = this.t;
+    const rows = this.rows, cols = this.cols;
+    const l1 = rows.arcLength[i], l2 = cols.arcLength[j];
+    const sum = l1 + l2;
+    // The seam knots' kinks (knot R of a, knot C of b) are charged only if reached before
+    // the end node, and then only one of them: take the least of the three cases.
+    // With a charged end both end kinks are charged (first visits of row R and column C).
+    const dk = cols.kink[j] - rows.kink[i];
+    let kb: number;
+    if (this.exemptEnd) {
+      kb = Math.abs(dk);
+      if (j < C) kb = Math.min(kb, Math.abs(dk + this.seamB));
+      if (i < R) kb = Math.min(kb, Math.abs(dk - this.seamA));
+    } else {
+      kb = Math.abs(dk + (j < C ? this.seamB : 0) - (i < R ? this.seamA : 0));
+    }
+    let h = this.ck * kb;
+    if (sum > 0) {
+      const dl = l2 - l1, da = cols.turning[j] - rows.turning[i];
+      h += (this.cs * dl * dl + this.cb * da * da) / sum;
+    }
+    const H = this.costToGo;
+    if (H !== undefined) {
+      const hh = H[(this.start + i) * W + j];
+      if (hh > h) h = hh;
+    }
+    return h;
+  }
+
+  /** Normalised arc-length position of row i's knot along curve a, from the current start. */
+  private rowPosition(i: number): number {
+    const s = this.sA[this.rowKnot[i]] - this.sA[this.start];
+    return i === this.t.R ? 1 : (s < 0 ? s + this.totalA : s) / this.totalA;
+  }
+
+  /** Whether column j lies outside the band around row position posA (paper §7.1). */
+  private outsideBand(posA: number, j: number, band: number): boolean {
+    return Math.abs(posA - (this.sB[j] - this.sB[0]) / this.totalB) > band;
+  }
+
+  /**
+   * Whether the start can be abandoned after row i: every path has a node in any maxDr
+   * consecutive rows and all costs are ≥ 0, so it cannot beat `bound` if none of those does.
+   */
+  private windowBeaten(i: number, bound: number): boolean {
+    let windowMin = Infinity;
+    for (let q = Math.max(0, i - this.maxDr + 1); q <= i; q++) windowMin = Math.min(windowMin, this.rowMin[q]);
+    return windowMin >= bound;
   }
 
   /** Walks the best start's back-pointers from (R, C) to (0, 0). */
@@ -392,8 +442,9 @@ class LatticeSolver {
     nodes.push([i, j]);
     while (i > 0 || j > 0) {
       const bm = this.bestBack[i * W + j];
-      const mv = bm < nd ? diagMoves[bm] : bm === nd ? moves[1] : moves[2];
-      if (bm === 255 || mv === undefined) throw new Error(`broken back-pointer at (${i}, ${j})`);
+      // moves[1], moves[2] of the move set are (1,0) and (0,1) (moveSet's order).
+      const mv = bm < nd ? diagMoves[bm] : bm === downMove(nd) ? moves[1] : moves[2];
+      if (bm === NO_MOVE || mv === undefined) throw new Error(`broken back-pointer at (${i}, ${j})`);
       i -= mv.dr;
       j -= mv.dc;
       nodes.push([i, j]);
