@@ -4,7 +4,7 @@
 
 import type { PairSearchSettings } from '../correspond/correspond-pair.js';
 import { anchorKnots, locateAnchors, type ForcedPair } from '../pair/anchored-pairs.js';
-import { pairContours, type ContourPairing } from '../pair/pair-contours.js';
+import { alternativePairings, pairAllAlternative, pairContours, type ContourPairing, type PairingContext } from '../pair/pair-contours.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
 import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
 import type { Shape } from '../shape/types.js';
@@ -35,6 +35,8 @@ export interface BlendPlan {
   readonly decimals: number;
   /** What every pair's search used: coefficients, the unit of length (`scale`), runs, band. */
   readonly settings: PairSearchSettings;
+  /** What the pairing used (with every correspondence it searched), to pair again differently. */
+  readonly pairing: PairingContext;
   /** Every contour of each shape, prepared for the search (index = contour index in the shape). */
   readonly from: readonly PreparedContour[];
   readonly to: readonly PreparedContour[];
@@ -51,8 +53,24 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band };
   const softLength = opts.softKnots * extent;
   const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
-  const pairs = pairContours(from, to, { settings, boxA, boxB, diag, forced });
-  return { options: opts, boxA, boxB, extent, decimals: opts.precision ?? defaultPrecision(extent), settings, from, to, pairs };
+  const pairing: PairingContext = { settings, diag, forced, searched: new Map() };
+  const pairs = pairContours(from, to, pairing);
+  return { options: opts, boxA, boxB, extent, decimals: opts.precision ?? defaultPrecision(extent), settings, pairing, from, to, pairs };
+}
+
+/** The plan with another pairing of the same prepared contours (the guard's next-best pairings). */
+export function withPairs(plan: BlendPlan, pairs: ContourPairing[]): BlendPlan {
+  return { ...plan, pairs };
+}
+
+/** The plan's pairing with every contour paired that can be, or null (see pairAllAlternative). */
+export function pairAllPairing(plan: BlendPlan) {
+  return pairAllAlternative(plan.from, plan.to, plan.pairing, plan.pairs);
+}
+
+/** The next-best pairings of a plan, cheapest first (see alternativePairings). */
+export function nextBestPairings(plan: BlendPlan, limit: number) {
+  return alternativePairings(plan.from, plan.to, plan.pairing, plan.pairs, limit);
 }
 
 /**

@@ -4,7 +4,9 @@
 import { analyzeBlend } from '../analyze/analyze-blend.js';
 import type { BlendDocumentV1, QualityV1 } from '../format/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
-import type { BlendPlan } from './plan-blend.js';
+import { encodeBlend } from './encode-blend.js';
+import type { ContourPairing } from '../pair/pair-contours.js';
+import { nextBestPairings, pairAllPairing, withPairs, type BlendPlan } from './plan-blend.js';
 
 /** A document together with the plan it was encoded from. */
 export interface PlannedBlend {
@@ -41,12 +43,27 @@ function check(doc: BlendDocumentV1) {
   return { q, good, minAreaRatio };
 }
 
+/** How many next-best pairings the guard tries (each costs an encoding and an analysis). */
+const PAIRING_ALTERNATIVES = 6;
+
+type Check = ReturnType<typeof check>;
+interface Candidate { readonly blend: PlannedBlend; readonly check: Check; readonly change: string | null }
+
 /**
- * Checks the document of `first` and, if its ends are clean but a frame crosses, a hole flips or
- * the area falls below 1/4 of the ends', re-blends with each alternative in turn and returns the
- * first that passes, else `first`. The returned document carries `quality`: the final check and
- * the alternatives tried. Documents whose ends already cross are returned unchanged, without
- * `quality` (nothing can be promised about their frames).
+ * Checks the document of `first`. Where it lets a contour vanish while another of the same kind
+ * appears, the pairing that pairs them is tried first and kept if it passes (equal counts should
+ * not become vanish + appear where a pairing is clean). Then, if its ends are clean but a frame
+ * crosses, a hole flips or the area falls below 1/4 of the ends', alternatives are tried in turn
+ * and the first that passes is returned:
+ * 1. the next-best pairings of the contours, cheapest first (the same correspondences, other
+ *    partners: a pairing whose parts travel through each other is the commonest cause of
+ *    crossing frames in icons), at most six;
+ * 2. the option presets above, each a whole new blend.
+ * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
+ * winding first; the least-work blend on a tie), so the result is as orderly as found. The
+ * returned document carries `quality`: the final check and the alternatives tried. Documents
+ * whose ends already cross are returned unchanged, without `quality` (nothing can be promised
+ * about their frames).
  *
  * Cost: one analysis (about 7 ms for a glyph) per blend; the alternatives only when needed.
  *
@@ -56,30 +73,67 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
   const firstCheck = check(first.doc);
   if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
-  let chosen: { blend: PlannedBlend; check: ReturnType<typeof check>; change: string } | null = null;
+  let kept: Candidate = { blend: first, check: firstCheck, change: null };
+  // Contours that could pair but vanish and appear instead: pair them if that is clean too.
+  const all = pairAllPairing(first.plan);
+  if (all) {
+    const b = repaired(first, all.pairs);
+    const c = check(b.doc);
+    tried.push({ change: all.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+    if (c.good) return withQuality({ blend: b, check: c, change: all.change }, tried);
+  }
   if (!firstCheck.good) {
-    for (const alt of ALTERNATIVES) {
-      const b = reblend(alt.apply(first.plan.options));
+    const attempts: Array<{ change: string; make: () => PlannedBlend }> = [
+      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !all || alt.change !== all.change).map((alt) => ({
+        change: alt.change,
+        make: () => repaired(first, alt.pairs),
+      })),
+      ...ALTERNATIVES.map((alt) => ({ change: alt.change, make: () => reblend(alt.apply(first.plan.options)) })),
+    ];
+    for (const attempt of attempts) {
+      const b = attempt.make();
       const c = check(b.doc);
-      tried.push({ change: alt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+      tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
       if (c.good) {
-        chosen = { blend: b, check: c, change: alt.change };
+        kept = { blend: b, check: c, change: attempt.change };
         break;
       }
+      if (c.q.endsClean && moreOrderly(c, kept.check)) kept = { blend: b, check: c, change: attempt.change };
     }
   }
-  const final = chosen ?? { blend: first, check: firstCheck, change: null };
+  return withQuality(kept, tried);
+}
+
+/** The blend of the same plan with other pairs: no new search, only an encoding. */
+function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
+  const plan = withPairs(first.plan, pairs);
+  return { plan, doc: encodeBlend(plan) };
+}
+
+/** The kept candidate's document with the guard's record. */
+function withQuality(kept: Candidate, tried: QualityV1['tried']): PlannedBlend {
   return {
-    plan: final.blend.plan,
+    plan: kept.blend.plan,
     doc: {
-      ...final.blend.doc,
+      ...kept.blend.doc,
       quality: {
-        clean: final.check.q.clean,
-        minAreaRatio: final.check.minAreaRatio,
-        holesKeepWinding: final.check.q.holesKeepWinding,
+        clean: kept.check.q.clean,
+        minAreaRatio: kept.check.minAreaRatio,
+        holesKeepWinding: kept.check.q.holesKeepWinding,
         tried,
-        chosen: final.change,
+        chosen: kept.change,
       },
     },
   };
+}
+
+/** Whether check `a` is strictly more orderly than `b`: holes kept first, then fewer crossing frames. */
+function moreOrderly(a: Check, b: Check): boolean {
+  if (a.q.holesKeepWinding !== b.q.holesKeepWinding) return a.q.holesKeepWinding;
+  return crossingFrames(a) < crossingFrames(b);
+}
+
+/** Sampled frames with any crossing (self or between contours). */
+function crossingFrames(c: Check): number {
+  return c.q.frames.filter((f) => !f.clean).length;
 }

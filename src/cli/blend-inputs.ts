@@ -9,13 +9,41 @@ import { InputError } from './cli-error.js';
 import type { LoadedInput } from './input/load-input.js';
 
 /**
- * Blends two inputs.
+ * The map that draws `to`'s viewBox onto `from`'s the way SVG fits a viewBox into a viewport by
+ * default (preserveAspectRatio "xMidYMid meet": one uniform scale, centred), as [s, tx, ty] for
+ * x' = s·x + tx, y' = s·y + ty; null unless both are SVG documents with viewBoxes that differ
+ * (glyphs share the 1000-unit em already; raw path data has no frame).
+ */
+export function viewBoxMap(from: LoadedInput, to: LoadedInput): [number, number, number] | null {
+  if (from.frame !== 'svg' || to.frame !== 'svg') return null;
+  const a = from.viewBox;
+  const b = to.viewBox;
+  if (!a || !b || (a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3])) return null;
+  if (!(b[2] > 0 && b[3] > 0 && a[2] > 0 && a[3] > 0)) return null;
+  const s = Math.min(a[2] / b[2], a[3] / b[3]);
+  return [s, a[0] + (a[2] - s * b[2]) / 2 - s * b[0], a[1] + (a[3] - s * b[3]) / 2 - s * b[1]];
+}
+
+/** `input` with its shape in the other input's frame (a similarity: areas scale by s², nesting is kept). */
+function mapped(input: LoadedInput, [s, tx, ty]: [number, number, number]): LoadedInput {
+  const contours = input.shape.contours.map((c) => ({
+    ...c, area: c.area * s * s, points: c.points.map((v, i) => (i % 2 === 0 ? s * v + tx : s * v + ty)),
+  }));
+  return { ...input, shape: { ...input.shape, contours } };
+}
+
+/**
+ * Blends two inputs. Unless `rawCoordinates`, the second is first drawn in the first's frame:
+ * its viewBox mapped onto the first's (see viewBoxMap), so icons from sets of different sizes
+ * (Font Awesome's 512 units, Heroicons' 24) blend at the size they are shown.
  * @throws InputError `blend` for what the core refuses about the shapes (anchors joining contours
  *   that cannot correspond, …); a bad option is the caller's to check first
  */
-export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions): BlendDocumentV1 {
+export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions, rawCoordinates = false): BlendDocumentV1 {
+  const map = rawCoordinates ? null : viewBoxMap(from, to);
+  const target = map ? mapped(to, map) : to;
   try {
-    return blend(from.shape, to.shape, options);
+    return blend(from.shape, target.shape, options);
   } catch (e) {
     if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
     throw e;

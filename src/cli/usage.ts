@@ -53,6 +53,11 @@ Output:
                       every frame (the document format has no place for a viewBox)
   --pretty            indent the JSON
 
+Frame:
+  TO is drawn in FROM's frame: its viewBox is mapped onto FROM's as SVG fits a viewBox
+  (uniform scale, centred), so icons of sets with different sizes blend at the size they show.
+  --raw-coordinates   blend the coordinates as they are in the files
+
 Blend options (see the README and docs/design.md §3 for the model):
 ${blendFlagHelp()}
 
@@ -66,7 +71,8 @@ with paths relative to the manifest's folder; INPUT as for "shapeblend blend" (F
 FILE.svg#ID, FONT.woff:G). "options" uses blend()'s names: stretch, bend, kink, kinkExponent,
 travel, softKnots, maxRun, band (number or null), path, precision, anchors
 ([{"from": [x, y], "to": [x, y]}] or ["x1,y1:x2,y2"]), fillRule, guard (false turns the quality
-guard off). "meta" is optional.
+guard off), paint ("fill" or "stroke"). "meta" is optional; "rawCoordinates": true blends the
+files' coordinates as they are (by default TO's viewBox is mapped onto FROM's, as for blend).
 
 Each output is written atomically (a temporary file renamed over it). An output is skipped when
 it is newer than its inputs and was written by this version with the same options, unless

@@ -8,6 +8,7 @@ import type { Bounds } from '../shape/control-bounds.js';
 import { collapseWork } from '../work/collapse-work.js';
 import type { WorkBreakdown } from '../work/work-breakdown.js';
 import type { ForcedPair } from './anchored-pairs.js';
+import { inPlacePoint } from './in-place-point.js';
 import { vanishingPoint } from './vanishing-point.js';
 
 /** A pair of the blend: both contours with their correspondence, or one and the point it collapses to. */
@@ -23,13 +24,23 @@ export interface ContourPairing {
 /** What pairing needs besides the contours. */
 export interface PairingContext {
   readonly settings: PairSearchSettings;
-  /** Control boxes of the two whole shapes. */
-  readonly boxA: Bounds;
-  readonly boxB: Bounds;
   /** Mean bounding-box diagonal of the two shapes (the carry distance's unit). */
   readonly diag: number;
   /** Anchored pairs, keyed by the first shape's contour index. */
   readonly forced: ReadonlyMap<number, ForcedPair>;
+  /**
+   * Correspondences already searched, keyed "a:b" by contour indices: pairing again under other
+   * constraints (the guard's next-best pairings) reuses them instead of searching again.
+   */
+  readonly searched?: Map<string, PairCorrespondence>;
+}
+
+/** A restriction of the pairing, for the next-best pairings. */
+export interface PairingConstraint {
+  /** Contour pairs [index in the first shape, index in the second] that may not pair. */
+  readonly forbid?: ReadonlyArray<readonly [number, number]>;
+  /** Pair as many contours as the kinds allow: vanishing and appearing only for the surplus. */
+  readonly pairAll?: boolean;
 }
 
 /**
@@ -41,14 +52,16 @@ export interface PairingContext {
  * collapsing it. Returned in a deterministic order: by depth, then by the first shape's contour
  * index, then the second's.
  */
-export function pairContours(A: readonly PreparedContour[], B: readonly PreparedContour[], ctx: PairingContext): ContourPairing[] {
+export function pairContours(
+  A: readonly PreparedContour[], B: readonly PreparedContour[], ctx: PairingContext, constraint: PairingConstraint = {},
+): ContourPairing[] {
   const matched: ContourPairing[] = [];
   const vanishing: ContourPairing[] = [];
   const partnerOfA = new Map<number, PreparedContour>();
   const partnerOfB = new Map<number, PreparedContour>();
   // Shallow groups first, so a hole's vanishing point can follow its parent's partner.
   for (const g of groupsByKind(A, B)) {
-    const r = assignGroup(g.a, g.b, ctx);
+    const r = assignGroup(g.a, g.b, ctx, constraint);
     for (const p of r.matched) {
       partnerOfA.set(p.a!.index, p.b!);
       partnerOfB.set(p.b!.index, p.a!);
@@ -56,7 +69,7 @@ export function pairContours(A: readonly PreparedContour[], B: readonly Prepared
     matched.push(...r.matched);
     vanishing.push(...r.unmatched);
   }
-  for (const v of vanishing) v.point = vanishingTarget(v, A, B, partnerOfA, partnerOfB, ctx);
+  placeVanishing(vanishing, { A, B, partnerOfA, partnerOfB, ctx });
   return [...matched, ...vanishing].sort(byDepthThenIndex);
 }
 
@@ -78,9 +91,10 @@ function groupsByKind(A: readonly PreparedContour[], B: readonly PreparedContour
  * vanishing, the diagonal of the nb × nb block below the cost of b's contour j appearing, and
  * the block in the corner zeros (nothing is paired with nothing).
  */
-function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContour[], ctx: PairingContext) {
+function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContour[], ctx: PairingContext, constraint: PairingConstraint) {
   const { settings: s, forced } = ctx;
   const forcedB = new Set([...forced.values()].map((f) => f.b));
+  const forbidden = new Set((constraint.forbid ?? []).map(([a, b]) => `${a}:${b}`));
   const na = ga.length;
   const nb = gb.length;
   const n = na + nb;
@@ -91,8 +105,9 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     for (let j = 0; j < nb; j++) {
       // An anchored contour pairs only with its anchor's partner.
       if (f ? f.b !== gb[j].index : forcedB.has(gb[j].index)) continue;
-      const c = correspondPair(ga[i], gb[j], f ? { ...s, anchors: f.anchors } : s);
+      const c = searchedPair(ga[i], gb[j], f ? { ...s, anchors: f.anchors } : s, ctx.searched);
       corr[i][j] = c;
+      if (forbidden.has(`${ga[i].index}:${gb[j].index}`)) continue;
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
     }
     if (!f) cost[i][nb + i] = collapseWork(ga[i].table, s.work, s.scale).total;
@@ -101,6 +116,7 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     if (!forcedB.has(gb[j].index)) cost[na + j][j] = collapseWork(gb[j].table, s.work, s.scale).total;
     for (let i = 0; i < na; i++) cost[na + j][nb + i] = 0;
   }
+  if (constraint.pairAll) penaliseCollapse(cost, na, nb);
   const p = solveAssignment(cost);
   const matched: ContourPairing[] = [];
   const unmatched: ContourPairing[] = [];
@@ -114,26 +130,143 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
   return { matched, unmatched };
 }
 
+/** The correspondence of a pair, searched once per pairing context. */
+function searchedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined): PairCorrespondence {
+  const key = `${a.index}:${b.index}`;
+  const hit = cache?.get(key);
+  if (hit) return hit;
+  const c = correspondPair(a, b, s);
+  cache?.set(key, c);
+  return c;
+}
+
 /**
- * Where a contour without a partner vanishes to: its centroid carried along by its parent's
- * pairing, inside the parent's partner and clear of that partner's own holes (a shrinking hole
- * must not sink into another hole); without a paired parent, by the map between the shapes' boxes.
+ * Makes every collapse cost more than any assignment that pairs one more contour: the surplus
+ * still vanishes (or appears), but no pair that could be matched is split into vanish + appear.
  */
-function vanishingTarget(
-  v: ContourPairing, A: readonly PreparedContour[], B: readonly PreparedContour[],
-  partnerOfA: ReadonlyMap<number, PreparedContour>, partnerOfB: ReadonlyMap<number, PreparedContour>, ctx: PairingContext,
-): [number, number] {
-  const c = (v.a ?? v.b)!;
-  const fromA = v.a !== undefined;
-  const own = fromA ? A : B;
-  const other = fromA ? B : A;
-  const parent = c.parent >= 0 ? own.find((x) => x.index === c.parent) : undefined;
-  const partner = parent ? (fromA ? partnerOfA : partnerOfB).get(parent.index) : undefined;
-  if (parent && partner) {
-    const candidate = mapPoint(c.centroid, parent.bounds, partner.bounds);
-    return vanishingPoint(candidate, partner, other.filter((h) => h.parent === partner.index));
+function penaliseCollapse(cost: number[][], na: number, nb: number): void {
+  let sum = 0;
+  for (const row of cost) for (const v of row) if (Number.isFinite(v)) sum += v;
+  const penalty = 2 * sum + 1;
+  for (let i = 0; i < na; i++) if (Number.isFinite(cost[i][nb + i])) cost[i][nb + i] += penalty;
+  for (let j = 0; j < nb; j++) if (Number.isFinite(cost[na + j][j])) cost[na + j][j] += penalty;
+}
+
+/** A pairing other than the least-cost one, for the guard to try. */
+export interface AlternativePairing {
+  readonly constraint: PairingConstraint;
+  /** What changed, for the document's record ("from contour 2 not with to contour 0"). */
+  readonly change: string;
+  readonly pairs: ContourPairing[];
+}
+
+/**
+ * The next-best pairings after `best`, cheapest first, at most `limit`: each matched pair of
+ * `best` forbidden in turn (the first level of Murty's ranking of assignments), and, where
+ * `best` lets contours vanish and appear that could pair, the pairing that matches all it can.
+ * Duplicates of `best` or of each other are dropped. Correspondences come from the context's
+ * cache, so an alternative costs an assignment and the vanishing points, not a search.
+ */
+export function alternativePairings(
+  A: readonly PreparedContour[], B: readonly PreparedContour[], ctx: PairingContext, best: readonly ContourPairing[], limit: number,
+): AlternativePairing[] {
+  const candidates: Array<{ constraint: PairingConstraint; change: string }> = [];
+  if (couldPairMore(best)) candidates.push(PAIR_ALL);
+  for (const p of best) {
+    if (!p.a || !p.b || ctx.forced.has(p.a.index)) continue;
+    candidates.push({ constraint: { forbid: [[p.a.index, p.b.index]] }, change: `pairing: "from" contour ${p.a.index} not with "to" contour ${p.b.index}` });
   }
-  return mapPoint(c.centroid, fromA ? ctx.boxA : ctx.boxB, fromA ? ctx.boxB : ctx.boxA);
+  const seen = new Set([signature(best)]);
+  const out: Array<AlternativePairing & { cost: number }> = [];
+  for (const c of candidates) {
+    const pairs = pairContours(A, B, ctx, c.constraint);
+    const sig = signature(pairs);
+    if (seen.has(sig)) continue;
+    seen.add(sig);
+    out.push({ ...c, pairs, cost: pairs.reduce((s, p) => s + p.work.total, 0) });
+  }
+  return out.sort((x, y) => x.cost - y.cost).slice(0, limit).map(({ constraint, change, pairs }) => ({ constraint, change, pairs }));
+}
+
+const PAIR_ALL = { constraint: { pairAll: true }, change: 'pairing: pair every contour that can pair' } as const;
+
+/** Which contour pairs with which, as text ("0:1,1:-,-:0"): equal pairings, equal signatures. */
+function signature(pairs: readonly ContourPairing[]): string {
+  return pairs.map((p) => `${p.a?.index ?? '-'}:${p.b?.index ?? '-'}`).join(',');
+}
+
+/** Whether some contour vanishes while another of the same kind appears: they could pair instead. */
+function couldPairMore(pairs: readonly ContourPairing[]): boolean {
+  const kinds = (side: 'a' | 'b') => new Set(pairs.filter((p) => !p.a !== !p.b && p[side]).map((p) => `${p[side]!.depth}:${p[side]!.closed}`));
+  const kb = kinds('b');
+  return [...kinds('a')].some((k) => kb.has(k));
+}
+
+/**
+ * The pairing that matches every contour it can, if `best` lets a contour vanish while one of
+ * the same kind appears; else null. Where both are clean, a blend that pairs contours reads
+ * better than one that swaps them through a point, whatever the work says.
+ */
+export function pairAllAlternative(
+  A: readonly PreparedContour[], B: readonly PreparedContour[], ctx: PairingContext, best: readonly ContourPairing[],
+): AlternativePairing | null {
+  if (!couldPairMore(best)) return null;
+  const pairs = pairContours(A, B, ctx, PAIR_ALL.constraint);
+  return signature(pairs) === signature(best) ? null : { ...PAIR_ALL, pairs };
+}
+
+/** What placing vanishing points needs to know about the pairing. */
+interface Placement {
+  readonly A: readonly PreparedContour[];
+  readonly B: readonly PreparedContour[];
+  readonly partnerOfA: ReadonlyMap<number, PreparedContour>;
+  readonly partnerOfB: ReadonlyMap<number, PreparedContour>;
+  readonly ctx: PairingContext;
+}
+
+/**
+ * Sets the point every contour without a partner collapses to. A vanishing subtree (an unpaired
+ * contour and the unpaired contours nested in it) shares one point, so it shrinks as one, by a
+ * uniform scaling, and nothing inside it can cross; the point is chosen for the subtree's root
+ * (see `rootPoint`). Appearing contours are the same problem with the shapes' roles swapped.
+ */
+function placeVanishing(vanishing: readonly ContourPairing[], p: Placement): void {
+  const unpaired = { a: new Set<number>(), b: new Set<number>() };
+  for (const v of vanishing) (v.a ? unpaired.a : unpaired.b).add((v.a ?? v.b)!.index);
+  const points = new Map<string, [number, number]>();
+  for (const v of vanishing) {
+    const fromA = v.a !== undefined;
+    const own = fromA ? p.A : p.B;
+    const set = fromA ? unpaired.a : unpaired.b;
+    let root = (v.a ?? v.b)!;
+    while (root.parent >= 0 && set.has(root.parent)) root = own[root.parent];
+    const key = `${fromA ? 'a' : 'b'}${root.index}`;
+    if (!points.has(key)) points.set(key, rootPoint(root, fromA, p));
+    v.point = points.get(key)!;
+  }
+}
+
+/**
+ * Where a vanishing subtree's root collapses to.
+ * - Nested in a paired contour (a hole, or an island in a hole): its centroid carried along by
+ *   the parent's pairing (the same place relative to the parent's partner), moved if need be to
+ *   a clear point of what the partner paints, outside the partner's own holes: the part stays
+ *   inside what its parent paints while both move, and a shrinking hole does not sink into
+ *   another hole.
+ * - At the top: in place, the point of the root clearest of its own outline, preferring points
+ *   the other shape does not paint at the other end (see inPlacePoint), so a part grows or
+ *   shrinks where it is instead of travelling through its neighbours.
+ */
+function rootPoint(root: PreparedContour, fromA: boolean, p: Placement): [number, number] {
+  const own = fromA ? p.A : p.B;
+  const other = fromA ? p.B : p.A;
+  const parent = root.parent >= 0 ? own[root.parent] : undefined;
+  const partner = parent ? (fromA ? p.partnerOfA : p.partnerOfB).get(parent.index) : undefined;
+  if (parent && partner) {
+    const holes = other.filter((h) => h.parent === partner.index);
+    return vanishingPoint(mapPoint(root.centroid, parent.bounds, partner.bounds), partner, holes);
+  }
+  return inPlacePoint(root, other.filter((c) => c.depth === 0)) ?? [root.centroid[0], root.centroid[1]];
 }
 
 /** Deterministic order of the pairs: by depth, then the first shape's index, then the second's. */

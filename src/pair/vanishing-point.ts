@@ -1,9 +1,9 @@
 // Where a contour that has no partner shrinks to (or grows from).
 
 import { flattenContour } from '../shape/flatten-contour.js';
-import type { Polyline } from '../shape/polyline.js';
 import { windingNumber } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
+import { clearance } from './in-place-point.js';
 
 /** Grid resolution of the search for a solid point (per side of the region's box). */
 const GRID = 40;
@@ -44,25 +44,6 @@ export function vanishingPoint(
         bestScore = score;
         best = [x, y];
       }
-    }
-  }
-  return best;
-}
-
-/** Distance from (x, y) to the nearest edge of any polyline. */
-function clearance(polys: readonly Polyline[], x: number, y: number): number {
-  let best = Infinity;
-  for (const p of polys) {
-    const v = p.vertices;
-    const n = v.length / 2;
-    for (let i = 0; i < n; i++) {
-      const j = (i + 1) % n;
-      const x0 = v[2 * i], y0 = v[2 * i + 1];
-      const dx = v[2 * j] - x0, dy = v[2 * j + 1] - y0;
-      const len2 = dx * dx + dy * dy;
-      const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
-      const d = Math.hypot(x - x0 - t * dx, y - y0 - t * dy);
-      if (d < best) best = d;
     }
   }
   return best;

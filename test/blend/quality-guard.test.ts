@@ -15,7 +15,9 @@ describe('blend() quality guard', () => {
     expect(JSON.stringify({ ...rest, options: { ...rest.options, guard: false } })).toBe(JSON.stringify(unguarded));
   });
 
-  test('an unclean blend gets alternatives tried in order; a chosen one really is clean', () => {
+  test('an unclean blend gets alternatives tried in order; a chosen one is clean, or the most orderly found', () => {
+    const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4', 'intrinsic vertex path'];
+    const crossingFrames = (a: ReturnType<typeof analyzeBlend>) => a.frames.filter((f) => !f.clean).length;
     for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [iconPathData('mdi/email'), iconPathData('bi/envelope-fill')], [iconPathData('mdi/ghost'), iconPathData('mdi/paw')]]) {
       const plain = analyzeBlend(blend(from, to, { guard: false }));
       expect(plain.endsClean).toBe(true);
@@ -23,14 +25,19 @@ describe('blend() quality guard', () => {
       const doc = blend(from, to);
       const q = doc.quality!;
       expect(q.tried.length).toBeGreaterThan(0);
-      expect(q.tried[0].change).toBe('soft knots at half the spacing');
+      // Next-best pairings first (at most six), then the option presets in their order.
+      const pairings = q.tried.filter((x) => x.change.startsWith('pairing: '));
+      expect(pairings.length).toBeLessThanOrEqual(6);
+      expect(q.tried.slice(0, pairings.length)).toEqual(pairings);
+      expect(q.tried.slice(pairings.length).map((x) => x.change)).toEqual(PRESETS.slice(0, q.tried.length - pairings.length));
       const check = analyzeBlend(doc);
       expect(check.clean).toBe(q.clean);
-      if (q.chosen) {
-        expect(check.clean).toBe(true);
+      if (check.clean) {
         expect(q.tried.at(-1)!.change).toBe(q.chosen);
       } else {
-        expect(q.tried).toHaveLength(5);
+        expect(q.tried).toHaveLength(pairings.length + PRESETS.length);
+        expect(crossingFrames(check)).toBeLessThanOrEqual(crossingFrames(plain));
+        if (q.chosen) expect(crossingFrames(check)).toBeLessThan(crossingFrames(plain));
       }
     }
   });

@@ -1,6 +1,6 @@
 // `shapeblend blend`, run as the built CLI: SVG files (transforms, nested groups, basic shapes, an
 // id pick), font glyphs, raw path data, stdin/stdout, and the oracles that tie them together.
-import { readFileSync, existsSync } from 'node:fs';
+import { readFileSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { decodeDocument } from '../../src/format/decode.js';
@@ -224,4 +224,43 @@ describe('shapeblend blend FROM TO', () => {
     expect(existsSync(join(fixtures, 'out'))).toBe(false);
   });
 
+});
+
+describe('icons from sets of different sizes', () => {
+  /** Control box of one end of every contour. */
+  const box = (d: BlendDocumentV1, end: 'from' | 'to') => {
+    const p = d.contours.flatMap((c) => c[end].points);
+    const xs = p.filter((_, i) => i % 2 === 0), ys = p.filter((_, i) => i % 2 === 1);
+    return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+  };
+
+  test('TO\'s viewBox is mapped onto FROM\'s (uniform scale, centred), unless --raw-coordinates', () => {
+    const dir = tempDir();
+    // A 512-unit icon (as Font Awesome's) and a 24-unit one (as Heroicons'), the second wider than tall.
+    writeFileSync(join(dir, 'big.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 512 512"><path d="M0 0H512V512H0Z"/></svg>');
+    writeFileSync(join(dir, 'small.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="2 0 24 12"><path d="M2 0H26V12H2Z"/></svg>');
+    const mappedDoc = doc(cli(['blend', 'big.svg', 'small.svg'], { cwd: dir }).stdout);
+    // 24 × 12 fitted into 512 × 512: scale 512/24, centred vertically.
+    const b = box(mappedDoc, 'to');
+    expect(b[0]).toBeCloseTo(0, 2);
+    expect(b[2]).toBeCloseTo(512, 2);
+    expect(b[1]).toBeCloseTo(128, 2);
+    expect(b[3]).toBeCloseTo(384, 2);
+    expect(box(mappedDoc, 'from')).toEqual([0, 0, 512, 512]);
+    const raw = doc(cli(['blend', 'big.svg', 'small.svg', '--raw-coordinates'], { cwd: dir }).stdout);
+    expect(box(raw, 'to')).toEqual([2, 0, 26, 12]);
+  });
+
+  test('a batch entry maps the same way, and "rawCoordinates": true keeps the files\' coordinates', () => {
+    const dir = tempDir();
+    writeFileSync(join(dir, 'big.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 512 512"><path d="M0 0H512V512H0Z"/></svg>');
+    writeFileSync(join(dir, 'small.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24"><path d="M0 0H24V24H0Z"/></svg>');
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([
+      { from: 'big.svg', to: 'small.svg', out: 'a.json' },
+      { from: 'big.svg', to: 'small.svg', out: 'b.json', rawCoordinates: true },
+    ]));
+    expect(cli(['batch', 'm.json', '--jobs', '1'], { cwd: dir }).status).toBe(0);
+    expect(box(doc(readFileSync(join(dir, 'a.json'), 'utf8')), 'to')).toEqual([0, 0, 512, 512]);
+    expect(box(doc(readFileSync(join(dir, 'b.json'), 'utf8')), 'to')).toEqual([0, 0, 24, 24]);
+  });
 });

@@ -20,6 +20,8 @@ export interface BatchJob {
   readonly meta: string | null;
   readonly metaPath: string | null;
   readonly options: BlendOptions;
+  /** Blend the files' coordinates as they are, without mapping the second viewBox onto the first's. */
+  readonly rawCoordinates: boolean;
 }
 
 /** An entry that cannot run, with the reason. */
@@ -29,7 +31,7 @@ export interface BadEntry {
   readonly error: CliError;
 }
 
-const KEYS = new Set(['from', 'to', 'out', 'options', 'meta']);
+const KEYS = new Set(['from', 'to', 'out', 'options', 'meta', 'rawCoordinates']);
 
 /**
  * Parses a manifest. The whole manifest fails only when it is not JSON or not an array; a bad
@@ -67,6 +69,7 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     }
     if (e.from === '-' || e.to === '-') return fail(`${at}.${e.from === '-' ? 'from' : 'to'}`, 'stdin ("-") cannot be used in a manifest', out);
     if (e.meta !== undefined && (typeof e.meta !== 'string' || e.meta === '')) return fail(`${at}.meta`, 'expected a file path', out);
+    if (e.rawCoordinates !== undefined && typeof e.rawCoordinates !== 'boolean') return fail(`${at}.rawCoordinates`, 'expected true or false', out);
     const outPath = resolve(baseDir, e.out as string);
     const metaPath = typeof e.meta === 'string' ? resolve(baseDir, e.meta) : null;
     for (const [p, field] of [[outPath, 'out'], [metaPath, 'meta']] as const) {
@@ -88,7 +91,7 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     if (metaPath) outs.set(metaPath, index);
     jobs.push({
       index, from: e.from as string, to: e.to as string, baseDir, out: e.out as string, outPath,
-      meta: typeof e.meta === 'string' ? e.meta : null, metaPath, options,
+      meta: typeof e.meta === 'string' ? e.meta : null, metaPath, options, rawCoordinates: e.rawCoordinates === true,
     });
   });
   return { jobs, bad };

@@ -35,7 +35,7 @@ export async function runPair(job: BatchJob, force: boolean, debug: boolean): Pr
     const from = await loadInput(specs[0], job.from, noStdin);
     const to = await loadInput(specs[1], job.to, noStdin);
     warnings.push(...from.warnings, ...to.warnings);
-    const doc = blendInputs(from, to, job.options);
+    const doc = blendInputs(from, to, job.options, job.rawCoordinates);
     writeFileAtomic(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
     if (job.metaPath) writeFileAtomic(job.metaPath, `${JSON.stringify(blendMeta(from, to, doc, job.out), null, 2)}\n`, job.meta ?? job.metaPath);
     return { index: job.index, status: 'written', ms: Date.now() - start, warnings };

@@ -17,6 +17,7 @@ export const runBlend: Command = async (argv, ctx) => {
     'to-d': { type: 'string' },
     meta: { type: 'string' },
     pretty: { type: 'boolean' },
+    'raw-coordinates': { type: 'boolean' },
     ...blendFlagOptions(),
   });
   if (values.help) {
@@ -37,7 +38,7 @@ export const runBlend: Command = async (argv, ctx) => {
   const [from, to] = await loadInputArgs(args, options.fillRule ?? 'nonzero');
   for (const w of [...from.warnings, ...to.warnings]) ctx.warn(w);
 
-  const doc = blendInputs(from, to, options);
+  const doc = blendInputs(from, to, options, values['raw-coordinates'] === true);
   const out = stringFlag(values, 'output');
   const metaFile = stringFlag(values, 'meta');
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);

@@ -24,6 +24,9 @@ export interface LoadedInput {
   readonly shape: Shape;
   /** viewBox of an SVG file's root (or [0, 0, w, h] from width/height), else null. */
   readonly viewBox: readonly [number, number, number, number] | null;
+  /** What the coordinates are: an SVG document's user units (mapped between files by their
+   * viewBoxes), a glyph's 1000-unit em (the same for every font), or raw path data. */
+  readonly frame: 'svg' | 'em' | 'raw';
   /** Files it was read from (for up-to-date checks). */
   readonly files: readonly string[];
   /** Non-fatal observations, each a full sentence naming the file. */
@@ -108,7 +111,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, files: [], warnings: [] };
+      return { label: spec.label, shape, viewBox: null, frame: 'raw', files: [], warnings: [] };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -124,7 +127,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], files: [spec.file], warnings: [] };
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', files: [spec.file], warnings: [] };
     }
     case 'svg':
     case 'svg-stdin': {
@@ -138,6 +141,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         label: spec.kind === 'svg' ? shown : '<stdin>',
         shape,
         viewBox: r.viewBox,
+        frame: 'svg',
         files: spec.kind === 'svg' ? [spec.file] : [],
         warnings: [...r.warnings, ...holeWarnings(shape, r.contours, name)],
       };

@@ -1,0 +1,120 @@
+// The pairing of contours: least-cost assignment per kind, the next-best pairings the guard tries,
+// and where unpaired parts collapse (in place at the top; one point per vanishing subtree).
+import { describe, expect, test } from 'vitest';
+import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
+import { blend, blendWithPlan } from '../../src/blend/blend.js';
+import { resolveBlendOptions } from '../../src/blend/blend-options.js';
+import { planBlend } from '../../src/blend/plan-blend.js';
+import { alternativePairings, pairContours } from '../../src/pair/pair-contours.js';
+import { flattenContour } from '../../src/shape/flatten-contour.js';
+import { paintedDepths } from '../../src/shape/painted-depths.js';
+import { windingNumber } from '../../src/shape/winding-number.js';
+import { splineToCubics } from '../../src/bspline/spline-to-cubics.js';
+import type { SplineV1 } from '../../src/format/types.js';
+import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
+
+const sq = (x: number, y: number, s: number) => `M${x} ${y}h${s}v${s}h${-s}Z`;
+const circle = (cx: number, cy: number, r: number, ccw = false) =>
+  ccw ? `M${cx + r} ${cy}A${r} ${r} 0 1 0 ${cx - r} ${cy}A${r} ${r} 0 1 0 ${cx + r} ${cy}Z`
+    : `M${cx + r} ${cy}A${r} ${r} 0 1 1 ${cx - r} ${cy}A${r} ${r} 0 1 1 ${cx + r} ${cy}Z`;
+const plan = (a: string, b: string) =>
+  planBlend(paintedDepths(shapeFromPathData(a, 'nonzero', { closeSubpaths: true })), paintedDepths(shapeFromPathData(b, 'nonzero', { closeSubpaths: true })), resolveBlendOptions({}));
+const inside = (s: SplineV1, p: readonly number[]) => windingNumber(flattenContour(splineToCubics(s, true), 1e-3), p[0], p[1]) !== 0;
+const collapsedPoint = (s: SplineV1) => {
+  expect(new Set(s.points.map((v, i) => `${i % 2}:${v}`)).size).toBe(2); // every control point the same
+  return [s.points[0], s.points[1]];
+};
+
+describe('next-best pairings', () => {
+  // Small and big squares swap sides: same-size pairs have least shape work but travel through
+  // each other; the pairing by place is clean.
+  const A = sq(0, 0, 10) + sq(60, 0, 40);
+  const B = sq(0, 0, 40) + sq(60, 0, 10);
+
+  test('are distinct from the least-cost pairing and from each other, cheapest first, each honouring its constraint', () => {
+    const p = plan(A + sq(0, 80, 20), B + sq(60, 80, 25));
+    const alts = alternativePairings(p.from, p.to, p.pairing, p.pairs, 10);
+    const sig = (pairs: typeof p.pairs) => pairs.map((x) => `${x.a?.index}:${x.b?.index}`).join(',');
+    const sigs = alts.map((a) => sig(a.pairs));
+    expect(new Set([sig(p.pairs), ...sigs]).size).toBe(alts.length + 1);
+    const costs = alts.map((a) => a.pairs.reduce((s, x) => s + x.work.total, 0));
+    expect([...costs].sort((x, y) => x - y)).toEqual(costs);
+    expect(costs[0]).toBeGreaterThanOrEqual(p.pairs.reduce((s, x) => s + x.work.total, 0));
+    for (const alt of alts) {
+      for (const [fa, fb] of alt.constraint.forbid ?? []) expect(alt.pairs.some((x) => x.a?.index === fa && x.b?.index === fb)).toBe(false);
+    }
+  });
+
+  test('reuse the correspondences already searched', () => {
+    const p = plan(A, B);
+    const searched = p.pairing.searched!.size;
+    expect(searched).toBe(4);
+    alternativePairings(p.from, p.to, p.pairing, p.pairs, 6);
+    expect(p.pairing.searched!.size).toBe(searched);
+  });
+
+  test('the guard keeps the next-best pairing when the least-work pairing crosses', () => {
+    const unguarded = blend(A, B, { guard: false });
+    expect(unguarded.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
+    expect(analyzeBlend(unguarded).clean).toBe(false);
+    const doc = blend(A, B);
+    expect(doc.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 0], [1, 1]]);
+    expect(doc.quality?.clean).toBe(true);
+    expect(doc.quality?.chosen).toMatch(/^pairing: /);
+    expect(analyzeBlend(doc).clean).toBe(true);
+  });
+
+  test('equal counts do not become vanish + appear where pairing is clean (the guard prefers the pairing)', () => {
+    // A 24-unit square and a 512-unit one, raw: collapsing both costs less work than stretching.
+    const small = 'M0 0H24V24H0Z';
+    const big = 'M0 0H512V512H0Z';
+    const unguarded = blend(small, big, { guard: false });
+    expect(unguarded.contours).toHaveLength(2); // one vanishes, one appears
+    const doc = blend(small, big);
+    expect(doc.contours).toHaveLength(1);
+    expect(doc.contours[0].source).toEqual({ from: 0, to: 0 });
+    expect(doc.quality?.chosen).toBe('pairing: pair every contour that can pair');
+    expect(analyzeBlend(doc).clean).toBe(true);
+  });
+
+  test('pairAll pairs every contour it can, even where vanishing and appearing costs less', () => {
+    // A tiny square far from a huge one: collapsing both is cheaper than stretching one into the other.
+    const p = plan(sq(0, 0, 1), sq(500, 500, 400));
+    const all = pairContours(p.from, p.to, p.pairing, { pairAll: true });
+    expect(all).toHaveLength(1);
+    expect(all[0].a && all[0].b).toBeTruthy();
+  });
+});
+
+describe('parts that appear and vanish', () => {
+  test('mdi play → pause: the second bar grows in place, inside itself and outside the triangle, and frames stay clean', () => {
+    const play = 'M8,5.14V19.14L19,12.14L8,5.14Z';
+    const pause = 'M14,19H18V5H14M6,19H10V5H6V19Z';
+    const doc = blend(play, pause);
+    const appearing = doc.contours.filter((c) => c.source.from === null);
+    expect(appearing).toHaveLength(1);
+    const [c] = appearing;
+    const p = collapsedPoint(c.from);
+    expect(inside(c.to, p)).toBe(true);
+    const triangle = doc.contours.find((x) => x.source.from === 0)!.from;
+    expect(inside(triangle, p)).toBe(false);
+    expect(analyzeBlend(doc).clean).toBe(true);
+  });
+
+  test('a vanishing subtree (a ring-shaped hole and the disc inside it) shrinks to one point, and nothing in it crosses', () => {
+    // A disc with a ring-shaped hole and a disc inside the hole (as Font Awesome's sun), into a plain disc.
+    const sun = circle(50, 50, 40) + circle(50, 50, 25, true) + circle(50, 50, 15);
+    const { doc, plan: pl } = blendWithPlan(sun, circle(60, 50, 35));
+    const vanishing = doc.contours.filter((c) => c.source.to === null);
+    expect(vanishing.map((c) => c.depth).sort()).toEqual([1, 2]);
+    const points = vanishing.map((c) => collapsedPoint(c.to));
+    expect(points[1]).toEqual(points[0]);
+    // The point is inside what the outline's partner paints.
+    const outline = doc.contours.find((c) => c.depth === 0)!;
+    expect(inside(outline.to, points[0])).toBe(true);
+    const q = analyzeBlend(doc);
+    expect(q.clean).toBe(true);
+    expect(q.holesKeepWinding).toBe(true);
+    expect(pl.pairs.filter((x) => !x.b).every((x) => x.point === pl.pairs.find((y) => !y.b)!.point)).toBe(true);
+  });
+});
