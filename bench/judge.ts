@@ -9,6 +9,7 @@ import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import type { BlendAnalysis } from '../src/analyze/types.js';
 import { blend } from '../src/blend/blend.js';
 import { pathAt } from '../src/player/index.js';
+import { intrinsic } from '../src/player/intrinsic.js';
 import type { CubicContour, Shape } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
 import { contoursToPathData } from '../src/svg/serialize.js';
@@ -52,7 +53,9 @@ export function shapeblendJudged(p: Ends, timing: Timing = TIMING): { verdict: V
   let doc = blend(p.from, p.to);
   const prepMs = timeMs(() => (doc = blend(p.from, p.to)), timing.runs, timing.warmup);
   const q = analyzeBlend(doc);
-  const frameUs = timeMs(() => { for (let i = 0; i < 100; i++) pathAt(doc, i / 99); }, timing.runs, timing.warmup) * 10;
+  // The intrinsic module is passed because the quality guard may switch a contour to the
+  // intrinsic vertex path, which the player then cannot draw without it.
+  const frameUs = timeMs(() => { for (let i = 0; i < 100; i++) pathAt(doc, i / 99, { intrinsic }); }, timing.runs, timing.warmup) * 10;
   return { verdict: { ok: true, clean: q.clean, minArea: q.minAreaRatio, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q };
 }
 
