@@ -83,7 +83,7 @@ export interface LoadedIcon {
   paint: Paint;
   /** Contours in `d`. */
   contours: number;
-  /** readSvg's warnings, and what the merge into one path changed (fill rule, holes across elements). */
+  /** readSvg's warnings, and contours the merge into one path turns into holes (see loadIcon). */
   warnings: string[];
 }
 

@@ -1,0 +1,331 @@
+// Blend quality on the icon-set corpus (bench/icon-sets.ts): icons from sets shapeblend does not
+// bundle, judged as quality.bench.ts judges them (bench/judge.ts), shapeblend against flubber
+// 0.4.2 and the resample+rotate baseline, one table per half (tune, held-out). Stroke icons are
+// only loaded and blended: the SVG reader refuses fill="none" today, which this reports.
+// Run: node scripts/run-bench.mjs icon-sets. Every pair is caught: one that throws is recorded
+// as failed with its message and the run goes on.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { resolve } from 'node:path';
+import { analyzeFrame } from '../src/analyze/analyze-frame.js';
+import type { BlendAnalysis } from '../src/analyze/types.js';
+import { blend } from '../src/blend/blend.js';
+import { paintedDepths } from '../src/shape/painted-depths.js';
+import type { Shape } from '../src/shape/types.js';
+import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
+import { median, table, writeResults } from './harness.js';
+import {
+  BOX, FILLED_PAIRS, ICON_SET_PROVENANCE, isLoaded, loadIcon, missingFiles, STROKE_PAIRS,
+  type Half, type IconLoad, type IconPair, type IconSet, type LoadedIcon,
+} from './icon-sets.js';
+import { flubberBlend, naiveBlend, shapeblendJudged, TIMES, type Ends, type Timing, type Verdict } from './judge.js';
+
+const missing = missingFiles();
+if (missing.length > 0) throw new Error(`icon-sets: ${missing.length} corpus files are not in node_modules (npm ci?): ${missing.join(', ')}`);
+
+/** One timed call per measurement (after the untimed first one): the many-contour logos take seconds per blend here. */
+const TIMING: Timing = { runs: 1, warmup: 0 };
+const HALVES: Half[] = ['tune', 'held-out'];
+const METHODS = ['shapeblend', 'flubber', 'resample+rotate'] as const;
+type Method = (typeof METHODS)[number];
+
+const loads = new Map<string, IconLoad>();
+const load = (f: string): IconLoad => {
+  let r = loads.get(f);
+  if (!r) loads.set(f, (r = loadIcon(f)));
+  return r;
+};
+
+const message = (e: unknown) => (e instanceof Error ? `${e.name}: ${e.message}` : String(e));
+
+/** A method's outcome on one pair. */
+interface Outcome extends Verdict {
+  /** Why it declined (counts differ …), or null. */
+  declined: string | null;
+  /** The error it threw, or null. */
+  failed: string | null;
+  /** What went wrong in the frames (shapeblend only), or null. */
+  detail: string | null;
+}
+
+function outcome(f: () => Verdict): Outcome {
+  try {
+    const v = f();
+    return { ...v, declined: v.ok ? null : (v.note ?? 'declined'), failed: null, detail: null };
+  } catch (e) {
+    return { ok: false, clean: false, minArea: NaN, holesKept: false, prepMs: NaN, frameUs: NaN, declined: null, failed: message(e), detail: null };
+  }
+}
+
+/** What the analysis of a shapeblend document found wrong, in words. */
+function faults(q: BlendAnalysis): string | null {
+  const out: string[] = [];
+  if (!q.clean) {
+    const c = q.firstCrossing;
+    const first = c ? `; first at t=${c.t.toFixed(2)}, ${c.kind === 'self' ? `contour ${c.contours[0]} crosses itself` : `contours ${c.contours[0]} and ${c.contours[1]} cross`}` : '';
+    out.push(`crossings in ${Math.max(q.selfCrossingFrames, q.mutualCrossingFrames)}/${TIMES.length} frames (self in ${q.selfCrossingFrames}, mutual in ${q.mutualCrossingFrames})${first}`);
+  }
+  if (!q.holesKeepWinding) out.push(`${q.flips} flipped (frame, contour)${q.firstFlip ? `, first at t=${q.firstFlip.t.toFixed(2)} contour ${q.firstFlip.contour}` : ''}`);
+  if (q.minAreaRatio < 0.5) out.push(`area down to ${q.minAreaRatio.toFixed(2)} of the ends' at t=${q.minAreaRatioAt.toFixed(2)}`);
+  return out.length ? out.join('; ') : null;
+}
+
+/** "to: 2 self-crossings", for the ends of a blend that cross. */
+function endCrossings(q: BlendAnalysis): string {
+  return (['from', 'to'] as const).filter((k) => !q.ends[k].clean)
+    .map((k) => `${k}: ${q.ends[k].selfCrossings} self-, ${q.ends[k].mutualCrossings} mutual crossings`).join('; ');
+}
+
+/** Whether both outlines are free of crossings, judged on the input shapes (no blend document). */
+function inputsClean(a: Shape, b: Shape): boolean {
+  return [a, b].every((s) => analyzeFrame(s.contours, s.contours.map((c) => c.depth)).clean);
+}
+
+interface FilledRecord {
+  name: string; set: IconSet; category: string; half: Half; from: string; to: string;
+  /** Contours and holes of each end, as blend() reads them; null if the file did not load. */
+  ends: { from: { contours: number; holes: number } | null; to: { contours: number; holes: number } | null };
+  loadError: string | null;
+  endsClean: boolean;
+  /** Which end crosses, when an end does (from shapeblend's analysis), or null. */
+  endsCrossing: string | null;
+  /** The loaded outlines themselves have no crossing (analyzeFrame on the input shapes). */
+  inputsClean: boolean;
+  singleContour: boolean;
+  hasHoles: boolean;
+  results: Record<Method, Outcome>;
+}
+
+const failedAll = (why: string): Record<Method, Outcome> =>
+  Object.fromEntries(METHODS.map((m) => [m, outcome(() => { throw new Error(why); })])) as Record<Method, Outcome>;
+
+function judgePair(p: IconPair): FilledRecord {
+  const a = load(p.from);
+  const b = load(p.to);
+  const base = { name: p.name, set: p.set, category: p.category, half: p.half, from: p.from, to: p.to };
+  if (!isLoaded(a) || !isLoaded(b)) {
+    const why = [a, b].flatMap((x) => (isLoaded(x) ? [] : [x.error])).join(' / ');
+    return { ...base, ends: { from: null, to: null }, loadError: why, endsClean: false, endsCrossing: null, inputsClean: false, singleContour: false, hasHoles: false, results: failedAll(`load: ${why}`) };
+  }
+  const ends: Ends = { from: a.d, to: b.d };
+  const A = paintedDepths(shapeFromPathData(a.d));
+  const B = paintedDepths(shapeFromPathData(b.d));
+  const holes = (s: Shape) => s.contours.filter((c) => c.depth % 2 === 1).length;
+  let analysis: BlendAnalysis | null = null;
+  const sb = outcome(() => {
+    const j = shapeblendJudged(ends, TIMING);
+    analysis = j.analysis;
+    return j.verdict;
+  });
+  const q = analysis as BlendAnalysis | null;
+  if (q) sb.detail = faults(q);
+  return {
+    ...base,
+    ends: { from: { contours: A.contours.length, holes: holes(A) }, to: { contours: B.contours.length, holes: holes(B) } },
+    loadError: null,
+    endsClean: q ? q.endsClean : inputsClean(A, B),
+    endsCrossing: q && !q.endsClean ? endCrossings(q) : null,
+    inputsClean: inputsClean(A, B),
+    singleContour: A.contours.length === 1 && B.contours.length === 1,
+    hasHoles: holes(A) + holes(B) > 0,
+    results: { shapeblend: sb, flubber: outcome(() => flubberBlend(ends, TIMING)), 'resample+rotate': outcome(() => naiveBlend(ends, TIMING)) },
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Filled pairs
+
+const t0 = performance.now();
+const filled: FilledRecord[] = [];
+for (const [i, p] of FILLED_PAIRS.entries()) {
+  filled.push(judgePair(p));
+  if ((i + 1) % 10 === 0 || i + 1 === FILLED_PAIRS.length) console.error(`  filled ${i + 1}/${FILLED_PAIRS.length} (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
+}
+
+const frac = (n: number, d: number) => `${n}/${d}`;
+const share = (n: number, d: number) => (d ? `${((100 * n) / d).toFixed(0)}%` : '–');
+
+/** One row of figures for a method over some pairs. */
+function summary(rs: FilledRecord[], m: Method) {
+  const o = rs.map((r) => ({ r, v: r.results[m] }));
+  const endsClean = o.filter(({ r }) => r.endsClean);
+  const clean = endsClean.filter(({ v }) => v.ok && v.clean).length;
+  const withHoles = o.filter(({ r }) => r.hasHoles);
+  const single = o.filter(({ r }) => r.singleContour);
+  return {
+    pairs: rs.length,
+    endsClean: endsClean.length,
+    clean,
+    holesPairs: withHoles.length,
+    holesKept: withHoles.filter(({ v }) => v.ok && v.holesKept).length,
+    singlePairs: single.length,
+    areaKept: single.filter(({ v }) => v.ok && v.minArea >= 0.5).length,
+    declined: o.filter(({ v }) => v.declined !== null).length,
+    failed: o.filter(({ v }) => v.failed !== null).length,
+    prepMs: median(o.filter(({ v }) => v.ok).map(({ v }) => v.prepMs)),
+  };
+}
+
+const summaries = Object.fromEntries(HALVES.map((h) => [h, Object.fromEntries(METHODS.map((m) => [m, summary(filled.filter((r) => r.half === h), m)]))]));
+
+console.log('Icon-set corpus: pairs per set and half.\n');
+const sets = [...new Set([...FILLED_PAIRS, ...STROKE_PAIRS].map((p) => p.set))];
+table(['set', 'kind', 'tune', 'held-out', 'total'], sets.map((s) => {
+  const ps = [...FILLED_PAIRS, ...STROKE_PAIRS].filter((p) => p.set === s);
+  return [s, FILLED_PAIRS.some((p) => p.set === s) ? 'filled' : 'stroke', ps.filter((p) => p.half === 'tune').length, ps.filter((p) => p.half === 'held-out').length, ps.length];
+}));
+
+for (const h of HALVES) {
+  const rs = filled.filter((r) => r.half === h);
+  console.log(`FILLED pairs, ${h} half: ${rs.length} pairs (${rs.filter((r) => r.endsClean).length} with clean ends), 19 frames t = 0.05 … 0.95, icons in a 0 … 1000 box.\n`);
+  table(['method', 'pairs', 'clean (ends-clean pairs)', 'share', 'holes keep winding (pairs with holes)', 'area ≥ 0.5 (single-contour pairs)', 'declined', 'failed', 'prepare ms (median)'],
+    METHODS.map((m) => {
+      const s = summaries[h][m];
+      return [m, s.pairs, frac(s.clean, s.endsClean), share(s.clean, s.endsClean), frac(s.holesKept, s.holesPairs), frac(s.areaKept, s.singlePairs), s.declined, s.failed, s.prepMs];
+    }));
+}
+
+console.log('shapeblend clean blends by set (ends-clean pairs).\n');
+table(['set', ...HALVES], [...new Set(filled.map((r) => r.set))].map((s) => [s, ...HALVES.map((h) => {
+  const rs = filled.filter((r) => r.set === s && r.half === h && r.endsClean);
+  return frac(rs.filter((r) => r.results.shapeblend.ok && r.results.shapeblend.clean).length, rs.length);
+})]));
+
+const heldOut = filled.filter((r) => r.half === 'held-out');
+const notClean = heldOut.filter((r) => r.endsClean && !(r.results.shapeblend.ok && r.results.shapeblend.clean));
+console.log(`Held-out pairs shapeblend does not blend cleanly (${notClean.length} of ${heldOut.filter((r) => r.endsClean).length} with clean ends):\n`);
+for (const r of notClean) {
+  const v = r.results.shapeblend;
+  const shape = r.ends.from && r.ends.to ? ` [${r.ends.from.contours}→${r.ends.to.contours} contours, ${r.ends.from.holes}→${r.ends.to.holes} holes]` : '';
+  console.log(`- ${r.name}${shape}: ${v.failed ? `failed: ${v.failed}` : (v.detail ?? 'not clean')}`);
+}
+const dirtyEnds = filled.filter((r) => !r.endsClean);
+console.log(`\nPairs (both halves) whose ends already cross, not counted in "clean": ${dirtyEnds.length ? '' : 'none'}`);
+for (const r of dirtyEnds) console.log(`- ${r.name} (${r.half}): ${r.endsCrossing ?? 'ends cross'}${r.inputsClean ? ' (the input files do not cross: the document\'s end does)' : ''}`);
+console.log('');
+
+const failures = filled.flatMap((r) => METHODS.flatMap((m) => (r.results[m].failed ? [`- ${r.name} (${r.half}), ${m}: ${r.results[m].failed}`] : [])));
+if (failures.length) console.log(`Filled pairs that threw:\n\n${failures.join('\n')}\n`);
+
+// ---------------------------------------------------------------------------------------------
+// Stroke pairs
+
+/** Numbers that JSON would write as null: NaN and ±Infinity, counted while JSON.stringify walks the document. */
+function nonFiniteInJson(doc: unknown): number {
+  let n = 0;
+  const text = JSON.stringify(doc, (_k, v: unknown) => {
+    if (typeof v === 'number' && !Number.isFinite(v)) n++;
+    return v;
+  });
+  return n + (text.match(/NaN/g)?.length ?? 0);
+}
+
+interface StrokeRecord {
+  name: string; set: IconSet; category: string; half: Half; from: string; to: string;
+  paint: { from: string; to: string };
+  loaded: boolean;
+  loadErrors: string[];
+  /** blend() returned a document without NaN / Infinity (null when the pair did not load). */
+  blendOk: boolean | null;
+  blendError: string | null;
+}
+
+const stroke: StrokeRecord[] = STROKE_PAIRS.map((p) => {
+  const a = load(p.from);
+  const b = load(p.to);
+  const base = { name: p.name, set: p.set, category: p.category, half: p.half, from: p.from, to: p.to, paint: { from: a.paint, to: b.paint } };
+  if (!isLoaded(a) || !isLoaded(b)) {
+    return { ...base, loaded: false, loadErrors: [a, b].flatMap((x) => (isLoaded(x) ? [] : [x.error])), blendOk: null, blendError: null };
+  }
+  try {
+    const bad = nonFiniteInJson(blend(a.d, b.d));
+    return { ...base, loaded: true, loadErrors: [], blendOk: bad === 0, blendError: bad ? `${bad} non-finite numbers in the document` : null };
+  } catch (e) {
+    return { ...base, loaded: true, loadErrors: [], blendOk: false, blendError: message(e) };
+  }
+});
+
+console.log('STROKE pairs (fill="none" line icons): how many load through readSvg, and whether blend() then returns a document without NaN.\n');
+const strokeSets = [...new Set(stroke.map((r) => r.set))];
+table(['set', 'half', 'pairs', 'both ends load', 'blend ok'], strokeSets.flatMap((s) => HALVES.map((h) => {
+  const rs = stroke.filter((r) => r.set === s && r.half === h);
+  return [s, h, rs.length, rs.filter((r) => r.loaded).length, rs.filter((r) => r.blendOk === true).length];
+})));
+const strokeFiles = [...new Set(STROKE_PAIRS.flatMap((p) => [p.from, p.to]))];
+const byCode = new Map<string, number>();
+for (const f of strokeFiles) {
+  const r = load(f);
+  const key = isLoaded(r) ? `loads (${r.contours} contour${r.contours === 1 ? '' : 's'} of its filled elements only)` : `refused: ${r.code ?? 'error'}`;
+  byCode.set(key, (byCode.get(key) ?? 0) + 1);
+}
+console.log(`Stroke files (${strokeFiles.length} distinct): ${[...byCode].map(([k, n]) => `${n} ${k}`).join('; ')}`);
+const sample = strokeFiles.map(load).find((r) => !isLoaded(r));
+if (sample && !isLoaded(sample)) console.log(`e.g. ${sample.error}`);
+const loadedStroke = strokeFiles.filter((f) => isLoaded(load(f)));
+if (loadedStroke.length) console.log(`Stroke files that load (their filled dots only, not the strokes): ${loadedStroke.join(', ')}`);
+for (const r of stroke.filter((x) => x.blendError)) console.log(`- ${r.name}: ${r.blendError}`);
+console.log('');
+
+// ---------------------------------------------------------------------------------------------
+// Loader notes and provenance
+
+const warned = [...loads].flatMap(([f, r]) => (isLoaded(r) && r.warnings.length ? [[f, r] as [string, LoadedIcon]] : []));
+if (warned.length) {
+  console.log(`Files the loader warned about (${warned.length}):\n`);
+  for (const [, r] of warned) for (const w of r.warnings) console.log(`- ${w}`);
+  console.log('');
+} else console.log('Loader warnings (from readSvg, or holes across elements): none.\n');
+
+// Does one path under nonzero paint what the file paints? Both rendered with resvg (the optional
+// dependency) at 96 px wide; a pixel differs when its alpha differs by more than half (edge
+// antialiasing of the re-written curves moves alpha by less); skipped without resvg.
+interface Rendered { pixels: Uint8Array; width: number; height: number }
+type Renderer = new (svg: string, o: object) => { render(): Rendered };
+let Resvg: Renderer | null = null;
+try {
+  ({ Resvg } = createRequire(import.meta.url)('@resvg/resvg-js') as { Resvg: Renderer });
+} catch {
+  console.log('Loader check skipped: @resvg/resvg-js is not installed.\n');
+}
+const fidelity: Array<{ file: string; differing: number; ink: number }> = [];
+const HALF_ALPHA = 128;
+if (Resvg) {
+  const R = Resvg;
+  const alpha = (svg: string) => {
+    const img = new R(svg, { fitTo: { mode: 'width', value: 96 } }).render();
+    const px = img.pixels; // a getter that copies the whole buffer: read it once
+    return Array.from({ length: img.width * img.height }, (_, i) => px[4 * i + 3]);
+  };
+  for (const f of [...new Set(FILLED_PAIRS.flatMap((p) => [p.from, p.to]))]) {
+    const r = load(f);
+    if (!isLoaded(r)) continue;
+    const file = readFileSync(resolve(process.cwd(), 'node_modules', f), 'utf8').replace(/currentColor/g, 'black')
+      .replace(/<svg\b([^>]*?)\swidth="[^"]*"/, '<svg$1').replace(/<svg\b([^>]*?)\sheight="[^"]*"/, '<svg$1');
+    const s = BOX / Math.max(r.viewBox[2], r.viewBox[3]);
+    const a = alpha(file);
+    const b = alpha(`<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${r.viewBox[2] * s} ${r.viewBox[3] * s}"><path d="${r.d}"/></svg>`);
+    const differing = a.length === b.length ? a.filter((x, i) => Math.abs(x - b[i]) > HALF_ALPHA).length : Infinity;
+    fidelity.push({ file: f, differing, ink: a.filter((x) => x > HALF_ALPHA).length });
+  }
+  const off = fidelity.filter((x) => x.differing > 0);
+  console.log(`Loader check: ${fidelity.length - off.length}/${fidelity.length} filled corpus files render the same as the file and as the loader's one path (resvg, 96 px, no pixel's alpha off by more than half).`);
+  for (const x of off) console.log(`- ${x.file}: ${x.differing} of ${x.ink} pixels differ`);
+  console.log('');
+}
+
+console.log('Provenance (versions and licence fields read from node_modules).\n');
+table(['package', 'version', 'package.json license', 'icon licence', 'folders', 'corpus files'], ICON_SET_PROVENANCE.map((p) => {
+  const files = [...loads.keys()].filter((f) => f.startsWith(`${p.package}/`)).length;
+  return [p.package, p.version, p.license, p.iconLicence, p.folders.join(', '), files];
+}));
+
+writeResults('icon-sets', {
+  times: TIMES,
+  timing: TIMING,
+  provenance: ICON_SET_PROVENANCE,
+  summary: summaries,
+  filled,
+  stroke,
+  fidelity,
+  loads: Object.fromEntries([...loads].map(([f, r]) => [f, isLoaded(r) ? { paint: r.paint, viewBox: r.viewBox, contours: r.contours, warnings: r.warnings } : r])),
+});
