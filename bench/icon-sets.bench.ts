@@ -4,12 +4,14 @@
 // only loaded and blended: the SVG reader refuses fill="none" today, which this reports.
 // Run: node scripts/run-bench.mjs icon-sets. Every pair is caught: one that throws is recorded
 // as failed with its message and the run goes on.
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import type { BlendAnalysis } from '../src/analyze/types.js';
 import { blend } from '../src/blend/blend.js';
+import { contactSheet } from '../src/cli/render/contact-sheet.js';
+import type { BlendDocumentV1 } from '../src/format/types.js';
 import { paintedDepths } from '../src/shape/painted-depths.js';
 import type { Shape } from '../src/shape/types.js';
 import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
@@ -115,6 +117,7 @@ function judgePair(p: IconPair): FilledRecord {
   const sb = outcome(() => {
     const j = shapeblendJudged(ends, TIMING);
     analysis = j.analysis;
+    if (p.half === 'held-out') heldOutDocs.set(p.name, j.doc);
     return j.verdict;
   });
   const q = analysis as BlendAnalysis | null;
@@ -135,11 +138,17 @@ function judgePair(p: IconPair): FilledRecord {
 // ---------------------------------------------------------------------------------------------
 // Filled pairs
 
+/** shapeblend's documents of the held-out pairs, for the contact sheet of the worst. */
+const heldOutDocs = new Map<string, BlendDocumentV1>();
+
+// ICON_HALF=tune runs only the tune half (for tuning: the held-out half stays unseen).
+const ONLY_HALF = process.env.ICON_HALF as Half | undefined;
+const RUN_PAIRS = ONLY_HALF ? FILLED_PAIRS.filter((p) => p.half === ONLY_HALF) : FILLED_PAIRS;
 const t0 = performance.now();
 const filled: FilledRecord[] = [];
-for (const [i, p] of FILLED_PAIRS.entries()) {
+for (const [i, p] of RUN_PAIRS.entries()) {
   filled.push(judgePair(p));
-  if ((i + 1) % 10 === 0 || i + 1 === FILLED_PAIRS.length) console.error(`  filled ${i + 1}/${FILLED_PAIRS.length} (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
+  if ((i + 1) % 10 === 0 || i + 1 === RUN_PAIRS.length) console.error(`  filled ${i + 1}/${RUN_PAIRS.length} (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
 }
 
 const frac = (n: number, d: number) => `${n}/${d}`;
@@ -191,14 +200,16 @@ table(['set', ...HALVES], [...new Set(filled.map((r) => r.set))].map((s) => [s, 
   return frac(rs.filter((r) => r.results.shapeblend.ok && r.results.shapeblend.clean).length, rs.length);
 })]));
 
-const heldOut = filled.filter((r) => r.half === 'held-out');
+const listed = ONLY_HALF ?? 'held-out';
+const heldOut = filled.filter((r) => r.half === listed);
 const notClean = heldOut.filter((r) => r.endsClean && !(r.results.shapeblend.ok && r.results.shapeblend.clean));
-console.log(`Held-out pairs shapeblend does not blend cleanly (${notClean.length} of ${heldOut.filter((r) => r.endsClean).length} with clean ends):\n`);
+console.log(`${listed} pairs shapeblend does not blend cleanly (${notClean.length} of ${heldOut.filter((r) => r.endsClean).length} with clean ends):\n`);
 for (const r of notClean) {
   const v = r.results.shapeblend;
   const shape = r.ends.from && r.ends.to ? ` [${r.ends.from.contours}→${r.ends.to.contours} contours, ${r.ends.from.holes}→${r.ends.to.holes} holes]` : '';
   console.log(`- ${r.name}${shape}: ${v.failed ? `failed: ${v.failed}` : (v.detail ?? 'not clean')}`);
 }
+if (!ONLY_HALF) await worstSheet(notClean);
 const dirtyEnds = filled.filter((r) => !r.endsClean);
 console.log(`\nPairs (both halves) whose ends already cross, not counted in "clean": ${dirtyEnds.length ? '' : 'none'}`);
 for (const r of dirtyEnds) console.log(`- ${r.name} (${r.half}): ${r.endsCrossing ?? 'ends cross'}${r.inputsClean ? ' (the input files do not cross: the document\'s end does)' : ''}`);
@@ -319,7 +330,8 @@ table(['package', 'version', 'package.json license', 'icon licence', 'folders', 
   return [p.package, p.version, p.license, p.iconLicence, p.folders.join(', '), files];
 }));
 
-writeResults('icon-sets', {
+// A one-half run (ICON_HALF) is for tuning: it does not replace the recorded results.
+if (!ONLY_HALF) writeResults('icon-sets', {
   times: TIMES,
   timing: TIMING,
   provenance: ICON_SET_PROVENANCE,
@@ -329,3 +341,31 @@ writeResults('icon-sets', {
   fidelity,
   loads: Object.fromEntries([...loads].map(([f, r]) => [f, isLoaded(r) ? { paint: r.paint, viewBox: r.viewBox, contours: r.contours, warnings: r.warnings } : r])),
 });
+
+/**
+ * docs/figures/icon-sets-worst.svg (and .png through @resvg/resvg-js): the six held-out pairs
+ * with the most crossing frames, five frames each, drawn by the package's own contact sheet.
+ */
+async function worstSheet(unclean: readonly FilledRecord[]): Promise<void> {
+  const crossingFrames = (r: FilledRecord) => Number(/crossings in (\d+)\/19/.exec(r.results.shapeblend.detail ?? '')?.[1] ?? 0);
+  const worst = [...unclean].sort((x, y) => crossingFrames(y) - crossingFrames(x) || (x.name < y.name ? -1 : 1)).slice(0, 6);
+  const size = 120, label = 22, title = 24, rowH = size + label + title;
+  const rows = worst.map((r, k) => {
+    const doc = heldOutDocs.get(r.name);
+    if (!doc) return '';
+    const sheet = contactSheet(doc, { frames: 5, lines: false, size, fill: '#1f2937', background: '#ffffff', title: r.name });
+    const inner = sheet.replace(/^<svg[^>]*>/, '').replace(/<\/svg>\s*$/, '');
+    return `<g transform="translate(0 ${k * rowH})"><text x="6" y="17" font-family="DejaVu Sans, sans-serif" font-size="14" fill="#111">${r.name.replace(/&/g, '&amp;')} (${crossingFrames(r)}/19 frames cross)</text><g transform="translate(0 ${title})">${inner}</g></g>`;
+  });
+  const w = 5 * size, h = worst.length * rowH;
+  const svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}"><rect width="${w}" height="${h}" fill="#ffffff"/>${rows.join('')}</svg>\n`;
+  const file = 'docs/figures/icon-sets-worst.svg';
+  writeFileSync(file, svg);
+  try {
+    const { Resvg } = await import('@resvg/resvg-js');
+    writeFileSync(file.replace(/\.svg$/, '.png'), new Resvg(svg, { font: { loadSystemFonts: true, defaultFontFamily: 'DejaVu Sans' } }).render().asPng());
+  } catch (e) {
+    console.log(`(no PNG of the worst pairs: ${(e as Error).message})`);
+  }
+  console.log(`Contact sheet of the ${worst.length} worst held-out pairs: ${file}\n`);
+}

@@ -3,6 +3,7 @@
 // docs/design.md §9.1 judges it: across t = 0.05 … 0.95 no contour crosses itself or another
 // (for pairs whose ends are clean), the smallest area relative to the ends, holes keeping their
 // winding.
+import type { BlendDocumentV1 } from '../src/format/types.js';
 import flubber from 'flubber';
 import { analyzeBlend } from '../src/analyze/analyze-blend.js';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
@@ -49,14 +50,14 @@ export const shapeArea = (s: Shape) => s.contours.reduce((acc, c) => acc + (c.de
 const ringsOf = (s: Shape) => s.contours.map((c) => contoursToPathData([c]));
 
 /** shapeblend's blend of the pair, its verdict and the full analysis (first crossing, flips, ends). */
-export function shapeblendJudged(p: Ends, timing: Timing = TIMING): { verdict: Verdict; analysis: BlendAnalysis } {
+export function shapeblendJudged(p: Ends, timing: Timing = TIMING): { verdict: Verdict; analysis: BlendAnalysis; doc: BlendDocumentV1 } {
   let doc = blend(p.from, p.to);
   const prepMs = timeMs(() => (doc = blend(p.from, p.to)), timing.runs, timing.warmup);
   const q = analyzeBlend(doc);
   // The intrinsic module is passed because the quality guard may switch a contour to the
   // intrinsic vertex path, which the player then cannot draw without it.
   const frameUs = timeMs(() => { for (let i = 0; i < 100; i++) pathAt(doc, i / 99, { intrinsic }); }, timing.runs, timing.warmup) * 10;
-  return { verdict: { ok: true, clean: q.clean, minArea: q.minAreaRatio, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q };
+  return { verdict: { ok: true, clean: q.clean, minArea: q.minAreaRatio, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q, doc };
 }
 
 export function shapeblend(p: Ends, timing: Timing = TIMING): Verdict {
