@@ -10,6 +10,11 @@ import { resolve } from 'node:path';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import type { BlendAnalysis } from '../src/analyze/types.js';
 import { blend } from '../src/blend/blend.js';
+import { readSvg } from '../src/cli/input/read-svg.js';
+import { splineToCubics } from '../src/bspline/spline-to-cubics.js';
+import { flattenContour } from '../src/shape/flatten-contour.js';
+import type { CubicContour } from '../src/shape/types.js';
+import { parsePath } from '../src/svg/parse-path.js';
 import { contactSheet } from '../src/cli/render/contact-sheet.js';
 import type { BlendDocumentV1 } from '../src/format/types.js';
 import { paintedDepths } from '../src/shape/painted-depths.js';
@@ -231,12 +236,58 @@ function nonFiniteInJson(doc: unknown): number {
   return n + (text.match(/NaN/g)?.length ?? 0);
 }
 
+/** Largest distance allowed between a document's end and its input, in the 0 … 1000 box (3 decimals are kept). */
+const END_TOLERANCE = 0.01;
+
+/**
+ * How far the `end` of every contour of `doc` lies from the input contour it came from (the
+ * largest distance from a point of one, 64 per segment, to the other's flattening, both ways):
+ * t = 0 and t = 1 must reproduce the inputs. A contour that grows from a point is skipped at
+ * its collapsed end; every input contour must be some contour's source.
+ */
+function endError(doc: BlendDocumentV1, end: 'from' | 'to', d: string): number {
+  const input = parsePath(d);
+  let worst = 0;
+  const used = new Set<number>();
+  for (const c of doc.contours) {
+    const k = c.source[end];
+    if (k === null) continue;
+    used.add(k);
+    const got = splineToCubics(c[end], c.closed);
+    worst = Math.max(worst, oneWay(got, input[k]), oneWay(input[k], got));
+  }
+  return used.size === input.length ? worst : Infinity;
+}
+
+/** The largest distance from a sampled point of `a` to the flattening of `b`. */
+function oneWay(a: CubicContour, b: CubicContour): number {
+  const poly = flattenContour(b, 1e-3).vertices;
+  let worst = 0;
+  const p = a.points;
+  for (let o = 0; o + 7 < p.length; o += 6) {
+    for (let k = 0; k <= 64; k++) {
+      const t = k / 64, m = 1 - t;
+      const x = m * m * m * p[o] + 3 * m * m * t * p[o + 2] + 3 * m * t * t * p[o + 4] + t * t * t * p[o + 6];
+      const y = m * m * m * p[o + 1] + 3 * m * m * t * p[o + 3] + 3 * m * t * t * p[o + 5] + t * t * t * p[o + 7];
+      let best = Infinity;
+      for (let i = 0; i + 3 < poly.length; i += 2) {
+        const x0 = poly[i], y0 = poly[i + 1], dx = poly[i + 2] - x0, dy = poly[i + 3] - y0;
+        const l2 = dx * dx + dy * dy;
+        const u = l2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / l2)) : 0;
+        best = Math.min(best, Math.hypot(x - x0 - u * dx, y - y0 - u * dy));
+      }
+      worst = Math.max(worst, best);
+    }
+  }
+  return worst;
+}
+
 interface StrokeRecord {
   name: string; set: IconSet; category: string; half: Half; from: string; to: string;
   paint: { from: string; to: string };
   loaded: boolean;
   loadErrors: string[];
-  /** blend() returned a document without NaN / Infinity (null when the pair did not load). */
+  /** blend() (paint "stroke") returned a document without NaN / Infinity whose ends reproduce the inputs (null when the pair did not load). */
   blendOk: boolean | null;
   blendError: string | null;
 }
@@ -249,14 +300,17 @@ const stroke: StrokeRecord[] = STROKE_PAIRS.map((p) => {
     return { ...base, loaded: false, loadErrors: [a, b].flatMap((x) => (isLoaded(x) ? [] : [x.error])), blendOk: null, blendError: null };
   }
   try {
-    const bad = nonFiniteInJson(blend(a.d, b.d));
-    return { ...base, loaded: true, loadErrors: [], blendOk: bad === 0, blendError: bad ? `${bad} non-finite numbers in the document` : null };
+    const doc = blend(a.d, b.d, { paint: 'stroke' });
+    const bad = nonFiniteInJson(doc);
+    const off = Math.max(endError(doc, 'from', a.d), endError(doc, 'to', b.d));
+    const ok = bad === 0 && off <= END_TOLERANCE;
+    return { ...base, loaded: true, loadErrors: [], blendOk: ok, blendError: bad ? `${bad} non-finite numbers in the document` : off > END_TOLERANCE ? `an end is ${off.toPrecision(3)} units from its input` : null };
   } catch (e) {
     return { ...base, loaded: true, loadErrors: [], blendOk: false, blendError: message(e) };
   }
 });
 
-console.log('STROKE pairs (fill="none" line icons): how many load through readSvg, and whether blend() then returns a document without NaN.\n');
+console.log(`STROKE pairs (fill="none" line icons, blended as centre lines): how many load through readSvg, and whether blend() then returns a document without NaN whose ends are within ${END_TOLERANCE} of the inputs.\n`);
 const strokeSets = [...new Set(stroke.map((r) => r.set))];
 table(['set', 'half', 'pairs', 'both ends load', 'blend ok'], strokeSets.flatMap((s) => HALVES.map((h) => {
   const rs = stroke.filter((r) => r.set === s && r.half === h);
@@ -266,14 +320,12 @@ const strokeFiles = [...new Set(STROKE_PAIRS.flatMap((p) => [p.from, p.to]))];
 const byCode = new Map<string, number>();
 for (const f of strokeFiles) {
   const r = load(f);
-  const key = isLoaded(r) ? `loads (${r.contours} contour${r.contours === 1 ? '' : 's'} of its filled elements only)` : `refused: ${r.code ?? 'error'}`;
+  const key = isLoaded(r) ? `load as ${r.paint}` : `refused: ${r.code ?? 'error'}`;
   byCode.set(key, (byCode.get(key) ?? 0) + 1);
 }
 console.log(`Stroke files (${strokeFiles.length} distinct): ${[...byCode].map(([k, n]) => `${n} ${k}`).join('; ')}`);
 const sample = strokeFiles.map(load).find((r) => !isLoaded(r));
 if (sample && !isLoaded(sample)) console.log(`e.g. ${sample.error}`);
-const loadedStroke = strokeFiles.filter((f) => isLoaded(load(f)));
-if (loadedStroke.length) console.log(`Stroke files that load (their filled dots only, not the strokes): ${loadedStroke.join(', ')}`);
 for (const r of stroke.filter((x) => x.blendError)) console.log(`- ${r.name}: ${r.blendError}`);
 console.log('');
 
@@ -329,6 +381,42 @@ table(['package', 'version', 'package.json license', 'icon licence', 'folders', 
   const files = [...loads.keys()].filter((f) => f.startsWith(`${p.package}/`)).length;
   return [p.package, p.version, p.license, p.iconLicence, p.folders.join(', '), files];
 }));
+
+// ---------------------------------------------------------------------------------------------
+// The two SVG readers on every corpus file: the package's own (exact) and resvg's normaliser
+// followed by it (what the CLI falls back to for CSS, <use>, <text>).
+
+{
+  const { Resvg } = await import('@resvg/resvg-js');
+  const files = [...new Set([...FILLED_PAIRS, ...STROKE_PAIRS].flatMap((p) => [p.from, p.to]))];
+  let same = 0, worst = 0, plainMs = 0, normMs = 0, both = 0;
+  for (const f of files) {
+    const text = readFileSync(resolve(process.cwd(), 'node_modules', f), 'utf8');
+    let a, b;
+    const t0 = performance.now();
+    try { a = readSvg(text, f); } catch { a = null; }
+    const t1 = performance.now();
+    try { b = readSvg(new Resvg(text).toString(), f); } catch { b = null; }
+    const t2 = performance.now();
+    plainMs += t1 - t0;
+    normMs += t2 - t1;
+    if (!a || !b) continue;
+    both++;
+    if (a.contours.length !== b.contours.length || a.paint !== b.paint) continue;
+    same++;
+    // Largest distance between corresponding contours' control boxes, relative to the viewBox.
+    const size = a.viewBox ? Math.max(a.viewBox[2], a.viewBox[3]) : 1;
+    a.contours.forEach((c, i) => {
+      const p = c.contour.points, q = b!.contours[i].contour.points;
+      const box = (v: readonly number[]) => [Math.min(...v.filter((_, k) => k % 2 === 0)), Math.min(...v.filter((_, k) => k % 2 === 1)), Math.max(...v.filter((_, k) => k % 2 === 0)), Math.max(...v.filter((_, k) => k % 2 === 1))];
+      const [x, y] = [box(p), box(q)];
+      worst = Math.max(worst, ...x.map((v, k) => Math.abs(v - y[k]) / size));
+    });
+  }
+  console.log('SVG readers on every corpus file (filled and stroke): the package\'s reader, and resvg 2.6.2\'s normaliser (usvg) before it.\n');
+  table(['files', 'both read', 'same contours and paint', 'largest box difference (of the viewBox)', 'plain ms (total)', 'resvg + plain ms (total)'],
+    [[files.length, both, same, worst.toExponential(2), plainMs.toFixed(0), normMs.toFixed(0)]]);
+}
 
 // A one-half run (ICON_HALF) is for tuning: it does not replace the recorded results.
 if (!ONLY_HALF) writeResults('icon-sets', {

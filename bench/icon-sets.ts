@@ -121,9 +121,10 @@ export function loadIcon(relPath: string): IconLoad {
   } catch (e) {
     return { error: `${relPath}: cannot read: ${(e as Error).message}`, code: 'file-unreadable', paint: 'fill' };
   }
-  const paint = paintOf(text);
+  let paint = paintOf(text);
   try {
     const r = readSvg(text, relPath);
+    paint = r.paint;
     if (r.viewBox === null) return { error: `${relPath}: no viewBox and no width/height: no box to map onto 0 … ${BOX}`, code: 'no-viewbox', paint };
     const [x0, y0, w, h] = r.viewBox;
     const s = BOX / Math.max(w, h);

@@ -60,7 +60,7 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
 
 /**
  * The input as the shape blend() works on: parsed, every subpath closed when filled (what the
- * renderer paints), depths as painted.
+ * renderer paints), depths as painted; stroked, every centre line at depth 0.
  */
 function toShape(x: string | Shape, opts: ResolvedBlendOptions, which: 'from' | 'to'): Shape {
   const fill = opts.paint === 'fill';
@@ -68,5 +68,7 @@ function toShape(x: string | Shape, opts: ResolvedBlendOptions, which: 'from' | 
   if (!shape || !Array.isArray(shape.contours)) throw new TypeError(`blend: "${which}" must be SVG path data or a Shape`);
   if (shape.contours.length === 0) throw new RangeError(`blend: "${which}" has no contour to blend (empty path data?)`);
   if (fill && shape.contours.some((c) => !c.closed)) shape = buildShape(closeSubpaths(shape.contours), shape.fillRule);
+  // Centre lines have no inside: a stroked circle in a stroked square is no hole.
+  if (!fill) return { ...shape, contours: shape.contours.map((c) => ({ ...c, depth: 0, parent: -1 })) };
   return paintedDepths(shape);
 }

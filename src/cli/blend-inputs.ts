@@ -33,6 +33,18 @@ function mapped(input: LoadedInput, [s, tx, ty]: [number, number, number]): Load
 }
 
 /**
+ * The paint both inputs share: 'stroke' for two stroke icons (Lucide, Tabler outline, …), else
+ * 'fill'.
+ * @throws InputError `paint-mismatch` for a stroked input with a filled one: a centre line has no
+ *   area to blend with a fill (give --paint to choose)
+ */
+function inputPaint(from: LoadedInput, to: LoadedInput): 'fill' | 'stroke' {
+  if (from.paint === to.paint) return from.paint;
+  const [s, f] = from.paint === 'stroke' ? [from, to] : [to, from];
+  throw new InputError('paint-mismatch', `${s.label} is drawn with strokes (no filled shape) and ${f.label} with fills: they cannot blend as one paint (--paint fill or --paint stroke chooses one for both)`);
+}
+
+/**
  * Blends two inputs. Unless `rawCoordinates`, the second is first drawn in the first's frame:
  * its viewBox mapped onto the first's (see viewBoxMap), so icons from sets of different sizes
  * (Font Awesome's 512 units, Heroicons' 24) blend at the size they are shown.
@@ -43,7 +55,7 @@ export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOp
   const map = rawCoordinates ? null : viewBoxMap(from, to);
   const target = map ? mapped(to, map) : to;
   try {
-    return blend(from.shape, target.shape, options);
+    return blend(from.shape, target.shape, { ...options, paint: options.paint ?? inputPaint(from, to) });
   } catch (e) {
     if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
     throw e;

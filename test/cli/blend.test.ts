@@ -9,7 +9,11 @@ import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 import { contoursToPathData } from '../../src/svg/serialize.js';
 import { blend } from '../../src/blend/blend.js';
-import { cli, courierWoff, ensureBuilt, fixtures, tempDir, tinosWoff } from './run-cli.js';
+import { readSvg } from '../../src/cli/input/read-svg.js';
+import { controlBounds } from '../../src/shape/control-bounds.js';
+import { flattenContour } from '../../src/shape/flatten-contour.js';
+import { signedArea } from '../../src/shape/signed-area.js';
+import { cli, courierWoff, ensureBuilt, fixtures, root, tempDir, tinosWoff } from './run-cli.js';
 
 beforeAll(ensureBuilt, 120_000);
 
@@ -122,13 +126,47 @@ describe('shapeblend blend FROM TO', () => {
     expect(parsePath(inDefs.stdout).length).toBe(1);
   });
 
-  test('a nested <svg> viewport maps its viewBox; <style>, <use> and <text> are reported, hidden and unfilled shapes skipped', () => {
+  test('the plain reader maps a nested <svg> viewport and reports <style>, <use> and <text>, which it does not apply', () => {
+    const r = readSvg(readFileSync(join(fixtures, 'nested-svg.svg'), 'utf8'), 'nested-svg.svg');
+    expect(contoursToPathData(r.contours.map((c) => c.contour))).toBe(contoursToPathData(parsePath('M50 0H100V50H50Z')));
+    expect(r.unsupported).toEqual(['style', 'use', 'text']);
+    expect(r.warnings.join('\n')).toMatch(/nested-svg\.svg:2:3: <style> \(element 2\): CSS in <style> is not applied/);
+    expect(r.warnings.join('\n')).toMatch(/nested-svg\.svg:5:3: <use> \(element 5\): <use> is not supported and was skipped/);
+    expect(r.warnings.join('\n')).toMatch(/nested-svg\.svg:6:3: <text> \(element 6\): <text> is not supported/);
+  });
+
+  test('where the plain reader meets <style>, <use> or <text>, the file is read through resvg\'s normaliser: <use> expanded, hidden and unpainted shapes still skipped', () => {
     const r = cli(['outline', 'nested-svg.svg']);
     expect(r.status).toBe(0);
-    expect(r.stdout.trim()).toBe(contoursToPathData(parsePath('M50 0H100V50H50Z')));
-    expect(r.stderr).toMatch(/warning: nested-svg\.svg:2:3: <style> \(element 2\): CSS in <style> is not applied/);
-    expect(r.stderr).toMatch(/warning: nested-svg\.svg:5:3: <use> \(element 5\): <use> is not supported and was skipped/);
-    expect(r.stderr).toMatch(/warning: nested-svg\.svg:6:3: <text> \(element 6\): <text> is not supported/);
+    expect(r.stderr).toMatch(/nested-svg\.svg: read through resvg's normaliser, which applied CSS in <style>, <use>, <text>/);
+    const [viewport, used, ...text] = parsePath(r.stdout);
+    // resvg computes in 32-bit floats: 5 decimals here.
+    const box = (c: { points: readonly number[] }) => { const b = controlBounds(c.points); return [b.minX, b.minY, b.maxX, b.maxY]; };
+    box(viewport).forEach((v, i) => expect(v).toBeCloseTo([50, 0, 100, 50][i], 4));
+    box(used).forEach((v, i) => expect(v).toBeCloseTo([10, 0, 20, 10][i], 4));
+    // The text's outlines depend on the fonts installed; the hidden square (y 80…90, x 0…10) is not there.
+    expect(text.every((c) => !(box(c)[0] === 0 && box(c)[1] === 80))).toBe(true);
+  });
+
+  test('a sprite sheet (<symbol> and <use>) styled with CSS classes blends as a browser draws it', () => {
+    const dir = tempDir();
+    writeFileSync(join(dir, 'sprite.svg'), [
+      '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" viewBox="0 0 24 24">',
+      '<style>.off { fill: none } .on { fill: #123 }</style>',
+      '<defs><symbol id="box" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol></defs>',
+      '<use xlink:href="#box" x="2" y="2" width="10" height="10"/>',
+      '<circle class="on" cx="17" cy="17" r="4"/><rect class="off" x="0" y="20" width="4" height="4"/>',
+      '</svg>',
+    ].join(''));
+    const r = cli(['outline', 'sprite.svg'], { cwd: dir });
+    expect(r.status, r.stderr).toBe(0);
+    const cs = parsePath(r.stdout);
+    expect(cs).toHaveLength(2);
+    const b0 = controlBounds(cs[0].points);
+    expect([b0.minX, b0.minY, b0.maxX, b0.maxY].map((v) => Number(v.toFixed(4)))).toEqual([2, 2, 12, 12]);
+    const b1 = controlBounds(cs[1].points);
+    expect([b1.minX, b1.maxX].map((v) => Number(v.toFixed(4)))).toEqual([13, 21]);
+    expect(cli(['blend', 'sprite.svg', 'sprite.svg'], { cwd: dir }).status).toBe(0);
   });
 
   test('a font glyph is the fixture\'s glyph: font.woff:G, U+0047, Tinos and Courier Prime', () => {
@@ -262,5 +300,59 @@ describe('icons from sets of different sizes', () => {
     expect(cli(['batch', 'm.json', '--jobs', '1'], { cwd: dir }).status).toBe(0);
     expect(box(doc(readFileSync(join(dir, 'a.json'), 'utf8')), 'to')).toEqual([0, 0, 512, 512]);
     expect(box(doc(readFileSync(join(dir, 'b.json'), 'utf8')), 'to')).toEqual([0, 0, 24, 24]);
+  });
+});
+
+describe('stroke icons from whole files', () => {
+  const lucide = (name: string) => join(root, 'node_modules/lucide-static/icons', `${name}.svg`);
+  const tablerOutline = (name: string) => join(root, 'node_modules/@tabler/icons/icons/outline', `${name}.svg`);
+  const feather = (name: string) => join(root, 'node_modules/feather-icons/dist/icons', `${name}.svg`);
+
+  test('Lucide, Tabler outline and Feather files blend as centre lines: exit 0, paint "stroke", open lines open, exact ends', () => {
+    for (const [a, b] of [[lucide('circle-check'), lucide('circle-x')], [tablerOutline('player-play'), tablerOutline('player-pause')], [feather('plus'), feather('x')], [lucide('sun'), lucide('moon')]]) {
+      const r = cli(['blend', a, b]);
+      expect(r.status, r.stderr).toBe(0);
+      // decodeDocument rejects any number that is not finite (JSON writes NaN as null).
+      const d = doc(r.stdout);
+      expect(d.options.paint).toBe('stroke');
+      // t = 0 is the first file's centre lines: as many contours, each where its source is.
+      const outline = cli(['outline', a]);
+      const input = parsePath(outline.stdout);
+      const live = d.contours.filter((c) => c.source.from !== null);
+      expect(live.length).toBe(input.length);
+      for (const c of live) {
+        const got = frameContours({ ...d, contours: [c] }, 0)[0];
+        const want = input[c.source.from!];
+        expect(got.closed).toBe(want.closed);
+        // Same curve: an open line keeps its end points; a closed one (re-cut at another seam)
+        // its area and box; both their length, to the document's 3 decimals.
+        const length = (x: typeof got) => { const v = flattenContour(x, 1e-4).vertices; let l = 0; for (let i = 2; i < v.length; i += 2) l += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]); return l; };
+        expect(length(got)).toBeCloseTo(length(want), 1);
+        if (want.closed) {
+          expect(Math.abs(signedArea(got))).toBeCloseTo(Math.abs(signedArea(want)), 0);
+          expect(controlBounds(got.points).minX).toBeCloseTo(controlBounds(want.points).minX, 2);
+        } else {
+          const n = got.points.length, m = want.points.length;
+          const ends = (p: readonly number[], k: number) => [p[0], p[1], p[k - 2], p[k - 1]];
+          const [g, w] = [ends(got.points, n), ends(want.points, m)];
+          const reversed = [w[2], w[3], w[0], w[1]];
+          const near = (a: number[], b: number[]) => a.every((v, i) => Math.abs(v - b[i]) < 1e-2);
+          expect(near(g, w) || near(g, reversed)).toBe(true);
+        }
+      }
+    }
+  });
+
+  test('a file with filled shapes is a fill (its stroke-only shapes skipped, warned); mixing a stroke file with a fill is a typed error', () => {
+    const dir = tempDir();
+    writeFileSync(join(dir, 'both.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24"><rect width="10" height="10"/><path d="M12 12L20 20" fill="none" stroke="black"/></svg>');
+    const r = cli(['blend', 'both.svg', 'both.svg'], { cwd: dir });
+    expect(r.status).toBe(0);
+    expect(r.stderr).toMatch(/both\.svg: 1 stroke-only shape element was skipped: a file with filled shapes is blended as a fill/);
+    expect(doc(r.stdout).contours).toHaveLength(1);
+    const mixed = cli(['blend', lucide('circle'), 'both.svg'], { cwd: dir });
+    expect(mixed.status).toBe(2);
+    expect(mixed.stderr).toMatch(/circle\.svg is drawn with strokes \(no filled shape\) and both\.svg with fills/);
+    expect(cli(['blend', lucide('circle'), 'both.svg', '--paint', 'fill'], { cwd: dir }).status).toBe(0);
   });
 });

@@ -95,7 +95,7 @@ describe('exit codes and error messages', () => {
     [['blend', 'bad-path.svg', 'ring.svg'], 'svg-path-syntax', /bad-path\.svg:3:3: <path id="broken"> \(element 3\), attribute d, offset 17: Invalid SVG path data/],
     [['blend', 'bad-transform.svg', 'ring.svg'], 'svg-transform', /bad-transform\.svg:2:3: <g> \(element 2\), attribute transform="translate\(2 2\) scale\(1, 2, 3\)": scale takes 1 or 2 arguments, got 3 at offset 15/],
     [['blend', 'shapes.svg#nope', 'ring.svg'], 'svg-id-not-found', /shapes\.svg: no element with id="nope" \(ids in the file: all, rounded/],
-    [['blend', 'strokes-only.svg', 'ring.svg'], 'svg-no-shapes', /strokes-only\.svg: no filled shape to blend: 1 shape element has fill="none"/],
+    [['blend', 'strokes-only.svg', 'ring.svg'], 'paint-mismatch', /strokes-only\.svg is drawn with strokes \(no filled shape\) and ring\.svg with fills/],
     [['blend', 'ring.svg', 'batch/manifest.json'], 'xml', /manifest\.json:1:1: not well-formed XML/],
     [['blend', '--from-d', 'M0 0 L 5', 'ring.svg'], 'svg-path-syntax', /--from-d, offset 8: Invalid SVG path data/],
     [['blend', `${tinosWoff}:U+10FFFF`, 'ring.svg'], 'font-no-glyph', /tinos-latin-400-normal\.woff: the font has no glyph for U\+10FFFF/],

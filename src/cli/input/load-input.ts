@@ -8,7 +8,8 @@ import { paintedDepths } from '../../shape/painted-depths.js';
 import { shapeFromPathData } from '../../svg/shape-from-path-data.js';
 import type { FillRule, Shape } from '../../shape/types.js';
 import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
-import { describe, readSvg, type SvgContour } from './read-svg.js';
+import { normalizeSvg } from './normalize-svg.js';
+import { describe, readSvg, type SvgContour, type SvgReadResult } from './read-svg.js';
 
 /** What an input argument names. */
 export type InputSpec =
@@ -27,6 +28,8 @@ export interface LoadedInput {
   /** What the coordinates are: an SVG document's user units (mapped between files by their
    * viewBoxes), a glyph's 1000-unit em (the same for every font), or raw path data. */
   readonly frame: 'svg' | 'em' | 'raw';
+  /** How the input is painted: an SVG part without filled shapes is its strokes' centre lines. */
+  readonly paint: 'fill' | 'stroke';
   /** Files it was read from (for up-to-date checks). */
   readonly files: readonly string[];
   /** Non-fatal observations, each a full sentence naming the file. */
@@ -111,7 +114,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, frame: 'raw', files: [], warnings: [] };
+      return { label: spec.label, shape, viewBox: null, frame: 'raw', paint: 'fill', files: [], warnings: [] };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -127,13 +130,13 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', files: [spec.file], warnings: [] };
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', files: [spec.file], warnings: [] };
     }
     case 'svg':
     case 'svg-stdin': {
       const name = spec.kind === 'svg' ? shown.slice(0, spec.id !== undefined ? shown.length - spec.id.length - 1 : undefined) : '<stdin>';
       const text = spec.kind === 'svg' ? readInputFile(spec.file, name).toString('utf8') : await stdin();
-      const r = readSvg(text, name, spec.kind === 'svg' ? spec.id : undefined);
+      const r = await readSvgNormalizedIfNeeded(text, name, spec.kind === 'svg' ? spec.id : undefined);
       const rules = new Set(r.contours.map((c) => c.fillRule));
       const fillRule: FillRule = rules.size === 1 ? [...rules][0] : 'nonzero';
       const shape = buildShape(r.contours.map((c) => c.contour), fillRule);
@@ -142,11 +145,44 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         shape,
         viewBox: r.viewBox,
         frame: 'svg',
+        paint: r.paint,
         files: spec.kind === 'svg' ? [spec.file] : [],
         warnings: [...r.warnings, ...holeWarnings(shape, r.contours, name)],
       };
     }
   }
+}
+
+/**
+ * Reads an SVG document with the package's own reader, which keeps every coordinate exact; where
+ * that reader meets what it does not apply (CSS in <style>, <use>, <text>, …) or finds nothing
+ * to blend, the document is read again after resvg's normaliser has applied them, when the
+ * optional dependency @resvg/resvg-js is installed (a note says so; coordinates then keep about
+ * 7 significant digits). Without resvg, or when the normalised document does not read (or lacks
+ * the picked id), the plain reading and its warnings or error stand.
+ */
+async function readSvgNormalizedIfNeeded(text: string, name: string, pick: string | undefined): Promise<SvgReadResult> {
+  let plain: SvgReadResult | undefined;
+  let failure: unknown;
+  try {
+    plain = readSvg(text, name, pick);
+    if (plain.unsupported.length === 0) return plain;
+  } catch (e) {
+    if (!(e instanceof InputError && e.code === 'svg-no-shapes')) throw e;
+    failure = e;
+  }
+  const normalized = await normalizeSvg(text);
+  if (normalized !== null) {
+    try {
+      const r = readSvg(normalized, name, pick);
+      const applied = plain ? plain.unsupported.map((u) => (u === 'style' ? 'CSS in <style>' : `<${u}>`)).join(', ') : 'what the plain reader skipped';
+      return { ...r, warnings: [`${name}: read through resvg's normaliser, which applied ${applied}`, ...r.warnings] };
+    } catch {
+      // Keep the plain reading.
+    }
+  }
+  if (plain) return plain;
+  throw failure;
 }
 
 /**

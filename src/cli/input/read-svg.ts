@@ -34,11 +34,22 @@ export interface SvgContour {
 export interface SvgReadResult {
   /** Contours in document order, in the root's user units (the viewBox coordinates). */
   readonly contours: readonly SvgContour[];
+  /**
+   * How the contours are painted: 'fill' when the part read has any filled shape (then only
+   * filled shapes are read), else 'stroke' (the centre lines of shapes with fill="none" and a
+   * stroke; open subpaths stay open).
+   */
+  readonly paint: 'fill' | 'stroke';
   /** The root `<svg>`'s viewBox [minX, minY, width, height], or [0, 0, width, height] from its
    * width/height when it has none, or null. */
   readonly viewBox: readonly [number, number, number, number] | null;
   /** Things that were skipped or may not look as in a browser. */
   readonly warnings: readonly string[];
+  /**
+   * What this reader met in the part read but does not apply: 'style' (CSS sheets) and the tags
+   * of skipped elements ('use', 'text', …). A normaliser can apply them first (see normalize-svg.ts).
+   */
+  readonly unsupported: readonly string[];
 }
 
 /** Elements whose content is never rendered directly. */
@@ -58,6 +69,8 @@ interface Context {
   readonly m: Matrix;
   /** Inherited `fill` paint (only whether it is "none" matters). */
   readonly fill: string;
+  /** Inherited `stroke` paint (only whether it is "none" matters; SVG's initial value is none). */
+  readonly stroke: string;
   readonly fillRule: FillRule;
   /** Inherited visibility: false for hidden/collapse. */
   readonly visible: boolean;
@@ -73,8 +86,14 @@ interface Context {
  * Whole file (or a picked group): every rendered `path`, `rect`, `circle`, `ellipse`, `polyline`
  * and `polygon` whose fill is not `none`, in document order. Open subpaths of a filled element
  * are closed with a straight segment (SVG fills them that way); contours of zero area paint
- * nothing and are dropped (so `<line>` never counts). A picked shape element whose fill is
- * `none` is read as the curve its stroke draws: open subpaths stay open.
+ * nothing and are dropped (so `<line>` never counts).
+ *
+ * The rule for files that fill and stroke: a part with any filled shape is read as a fill (its
+ * filled shapes; stroke-only shapes are skipped with a warning, and strokes of filled shapes
+ * are not outlines). A part with no filled shape is read as strokes: the centre lines of its
+ * shapes with `fill="none"` and a stroke (as Lucide, Tabler outline, Feather and Heroicons
+ * outline draw), open subpaths open, `<line>` included. A picked shape element whose fill is
+ * `none` is read as the curve its stroke draws.
  *
  * Applied: `transform` on every element, composed through nested groups (parent·child); nested
  * `<svg>` viewports (x, y, viewBox with preserveAspectRatio); `display="none"`, `visibility`,
@@ -95,11 +114,18 @@ export function readSvg(text: string, file: string, pick?: string): SvgReadResul
   const root = documentRoot(tree, file);
   const viewBox = rootViewBox(attrsOf(root), file);
   const state = newReadState(text, file, pick);
-  const initial: Context = { m: IDENTITY, fill: 'black', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
+  const initial: Context = { m: IDENTITY, fill: 'black', stroke: 'none', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
   visit(state, root, initial, pick === undefined, true);
   if (pick !== undefined && state.found === null) throw idNotFoundError(file, pick, state.ids);
-  if (state.out.length === 0) throw noShapesError(state);
-  return { contours: state.out, viewBox, warnings: state.warnings };
+  if (state.out.length > 0) {
+    if (state.stroked.length > 0) {
+      const n = new Set(state.stroked.map((c) => c.element.index)).size;
+      state.warnings.push(`${file}: ${n} stroke-only shape element${n > 1 ? 's were' : ' was'} skipped: a file with filled shapes is blended as a fill`);
+    }
+    return { contours: state.out, paint: 'fill', viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
+  }
+  if (state.stroked.length > 0) return { contours: state.stroked, paint: 'stroke', viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
+  throw noShapesError(state);
 }
 
 /** What a `readSvg` traversal accumulates. */
@@ -113,6 +139,8 @@ interface ReadState {
   readonly warnings: string[];
   /** Keys of the warnings given once per file. */
   readonly warned: Set<string>;
+  /** Features met and not applied ('style', 'use', …). */
+  readonly unsupported: Set<string>;
   readonly out: SvgContour[];
   /** Elements met so far (document order), for `SvgElementRef.index`. */
   elementCount: number;
@@ -120,8 +148,10 @@ interface ReadState {
   found: SvgElementRef | null;
   /** Every id in the file, in document order (for the id-not-found message). */
   readonly ids: string[];
-  /** Shape elements read but skipped for `fill="none"`. */
+  /** Shape elements read but skipped for `fill="none"` (and no stroke). */
   unfilled: number;
+  /** Centre lines of stroke-only shapes (fill="none", a stroke): the contours if nothing is filled. */
+  readonly stroked: SvgContour[];
   /** Rendered shape elements in the part being read. */
   shapesSeen: number;
 }
@@ -176,7 +206,7 @@ function newReadState(text: string, file: string, pick: string | undefined): Rea
   return {
     file, pick, meta: XMLParser.getMetaDataSymbol() as unknown as symbol, lineStarts,
     warnings: [], warned: new Set<string>(), out: [], elementCount: 0, found: null, ids: [],
-    unfilled: 0, shapesSeen: 0,
+    unfilled: 0, shapesSeen: 0, stroked: [], unsupported: new Set<string>(),
   };
 }
 
@@ -234,6 +264,7 @@ function enterElement(state: ReadState, node: XmlNode, parent: Context, active: 
 function visitElement(state: ReadState, el: ElementVisit): void {
   const { node, tag, ctx, active } = el;
   if (tag === 'style') {
+    if (active && textOf(node).trim() !== '') state.unsupported.add('style');
     if (active && textOf(node).trim() !== '') warnOnce(state, 'style', `${place(state.file, el.ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
     return;
   }
@@ -242,6 +273,7 @@ function visitElement(state: ReadState, el: ElementVisit): void {
     return;
   }
   if (UNSUPPORTED.has(tag)) {
+    if (active && ctx.rendered) state.unsupported.add(tag);
     if (active && ctx.rendered) warnOnce(state, `unsupported:${tag}`, `${place(state.file, el.ref)}: <${tag}> is not supported and was skipped`);
     return;
   }
@@ -278,13 +310,16 @@ function readShape(state: ReadState, el: ElementVisit): void {
   if (!el.ctx.rendered || !el.ctx.visible) return;
   state.shapesSeen++;
   const filled = !isNoPaint(el.ctx.fill);
-  if (!filled && !el.isPick) {
+  const stroked = !isNoPaint(el.ctx.stroke);
+  if (!filled && !stroked && !el.isPick) {
     state.unfilled++;
     return;
   }
   const d = shapePathData(state, el);
   if (d === null) return;
-  addContours(state, el, transformContours(parseShapePath(state.file, el, d), el.ctx.m), filled);
+  const contours = transformContours(parseShapePath(state.file, el, d), el.ctx.m);
+  if (filled) addContours(state, el, contours);
+  else for (const contour of contours) state.stroked.push({ contour, element: el.ref, fillRule: el.ctx.fillRule });
 }
 
 /** The shape's path data (`d`, or a basic shape's equivalent path); null, warned, if it draws nothing. */
@@ -312,16 +347,14 @@ function parseShapePath(file: string, el: ElementVisit, d: string): CubicContour
   }
 }
 
-/** Records the shape's contours: filled ones closed, those painting no area dropped with a warning. */
-function addContours(state: ReadState, el: ElementVisit, contours: readonly CubicContour[], filled: boolean): void {
+/** Records a filled shape's contours, closed; those painting no area are dropped with a warning. */
+function addContours(state: ReadState, el: ElementVisit, contours: readonly CubicContour[]): void {
   let dropped = 0;
   for (let c of contours) {
-    if (filled) {
-      c = closeContour(c);
-      if (isNegligibleArea(c)) {
-        dropped++;
-        continue;
-      }
+    c = closeContour(c);
+    if (isNegligibleArea(c)) {
+      dropped++;
+      continue;
     }
     state.out.push({ contour: c, element: el.ref, fillRule: el.ctx.fillRule });
   }
@@ -334,6 +367,7 @@ function addContours(state: ReadState, el: ElementVisit, contours: readonly Cubi
 function childContext(file: string, parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef): Context {
   const [m, viewport] = elementMatrix(file, parent, props, tag, isRoot, ref);
   const fill = props.fill === undefined || props.fill.trim() === 'inherit' ? parent.fill : props.fill.trim();
+  const stroke = props.stroke === undefined || props.stroke.trim() === 'inherit' ? parent.stroke : props.stroke.trim();
   let fillRule = parent.fillRule;
   const fr = props['fill-rule']?.trim();
   if (fr === 'evenodd' || fr === 'nonzero') fillRule = fr;
@@ -343,7 +377,7 @@ function childContext(file: string, parent: Context, props: Readonly<Record<stri
   const vis = props.visibility?.trim();
   const visible = vis === 'hidden' || vis === 'collapse' ? false : vis === 'visible' ? true : parent.visible;
   const rendered = parent.rendered && props.display?.trim() !== 'none';
-  return { m, fill, fillRule, visible, rendered, viewport };
+  return { m, fill, stroke, fillRule, visible, rendered, viewport };
 }
 
 /** The element's user-space matrix and viewport: a nested `<svg>`'s viewport mapping, or its `transform`. */
@@ -381,9 +415,9 @@ function idNotFoundError(file: string, pick: string, ids: readonly string[]): In
 function noShapesError(state: ReadState): InputError {
   const what = state.found ? place(state.file, state.found) : state.file;
   const why = state.unfilled > 0
-    ? `: ${state.unfilled} shape element${state.unfilled > 1 ? 's have' : ' has'} fill="none" (strokes are not outlines; pick one with FILE.svg#id to blend its curve)`
+    ? `: ${state.unfilled} shape element${state.unfilled > 1 ? 's have' : ' has'} fill="none" and no stroke`
     : state.shapesSeen > 0 ? ': every shape draws nothing' : ': no path, rect, circle, ellipse, polyline or polygon';
-  return new InputError('svg-no-shapes', `${what}: no filled shape to blend${why}`);
+  return new InputError('svg-no-shapes', `${what}: no painted shape to blend${why}`);
 }
 
 /** `<path id="a">` or `<rect>`, with the element's position: "(element 4)". */
