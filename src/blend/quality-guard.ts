@@ -35,11 +35,14 @@ const ALTERNATIVES: Array<{ change: string; apply: (o: ResolvedBlendOptions) => 
   { change: 'intrinsic vertex path', apply: (o) => ({ ...o, path: 'intrinsic' }) },
 ];
 
-/** The guard's verdict on one document (19 sampled frames). */
+/**
+ * The guard's verdict on one document (19 sampled frames): good when both ends and every frame
+ * are clean, holes keep their winding and the area stays above 1/4.
+ */
 function check(doc: BlendDocumentV1) {
   const q = analyzeBlend(doc);
   const minAreaRatio = Number.isFinite(q.minAreaRatio) ? Number(q.minAreaRatio.toPrecision(4)) : null;
-  const good = q.clean && q.holesKeepWinding && !(minAreaRatio !== null && minAreaRatio < MIN_AREA_RATIO);
+  const good = q.endsClean && q.clean && q.holesKeepWinding && !(minAreaRatio !== null && minAreaRatio < MIN_AREA_RATIO);
   return { q, good, minAreaRatio };
 }
 
