@@ -13,7 +13,7 @@ export type { BlendAnalysis, BlendFrameAnalysis, FrameAnalysis, Crossing } from 
 
 // The blend document
 export type {
-  BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1, QualityV1,
+  BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1, QualityV1, StrokeV1, PaintModeV1,
 } from './format/types.js';
 export { FORMAT_NAME, FORMAT_VERSION } from './format/version.js';
 export { decodeDocument, FormatError } from './format/index.js';

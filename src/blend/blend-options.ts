@@ -3,7 +3,7 @@
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import type { FillRule } from '../shape/types.js';
 import { DEFAULT_WORK_PARAMS, resolveWorkParams, type WorkParams } from '../work/work-params.js';
-import type { PaintModeV1, VertexPathV1 } from '../format/types.js';
+import type { PaintModeV1, StrokeV1, VertexPathV1 } from '../format/types.js';
 
 /** An anchor: a point of the first shape that must correspond to a point of the second. */
 export interface Anchor {
@@ -41,6 +41,12 @@ export interface BlendOptions extends Partial<WorkParams> {
    */
   readonly paint?: PaintModeV1;
   /**
+   * With paint 'stroke': the stroke the document records for drawing. `width` (one number for
+   * both ends, or [from, to]) [1], `cap` ['round'], `join` ['round'] (the conventions of the
+   * line icon sets).
+   */
+  readonly stroke?: { readonly width?: number | readonly [number, number]; readonly cap?: StrokeV1['cap']; readonly join?: StrokeV1['join'] };
+  /**
    * The quality guard: if the least-work blend's frames cross or collapse while both ends are
    * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
    */
@@ -58,6 +64,8 @@ export interface ResolvedBlendOptions {
   readonly anchors: readonly Anchor[];
   readonly fillRule: FillRule;
   readonly paint: PaintModeV1;
+  /** The stroke recorded when paint is 'stroke' (null for fills). */
+  readonly stroke: StrokeV1 | null;
   readonly guard: boolean;
 }
 
@@ -98,9 +106,29 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
   const paint = o.paint ?? 'fill';
   if (paint !== 'fill' && paint !== 'stroke') throw new RangeError(`option "paint" must be "fill" or "stroke", got ${String(paint)}`);
+  const stroke = paint === 'stroke' ? resolveStroke(o.stroke) : null;
+  if (paint === 'fill' && o.stroke !== undefined) throw new RangeError('option "stroke" needs paint "stroke"');
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, guard };
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, guard };
+}
+
+/**
+ * The stroke option completed and checked.
+ * @throws RangeError naming the field and the bad value
+ */
+function resolveStroke(s: BlendOptions['stroke']): StrokeV1 {
+  if (s !== undefined && (s === null || typeof s !== 'object')) throw new RangeError('option "stroke" must be an object { width, cap, join }');
+  const w = s?.width ?? 1;
+  const width: [number, number] = Array.isArray(w) ? [w[0], w[1]] : [w as number, w as number];
+  if (!(Array.isArray(w) ? w.length === 2 : true) || !width.every((x) => typeof x === 'number' && Number.isFinite(x) && x >= 0)) {
+    throw new RangeError(`option "stroke.width" must be a finite number ≥ 0 or two of them, got ${JSON.stringify(w)}`);
+  }
+  const cap = s?.cap ?? 'round';
+  if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw new RangeError(`option "stroke.cap" must be "butt", "round" or "square", got ${String(cap)}`);
+  const join = s?.join ?? 'round';
+  if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw new RangeError(`option "stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
+  return { width, cap, join };
 }
 
 export { DEFAULT_WORK_PARAMS };

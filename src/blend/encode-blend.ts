@@ -4,6 +4,7 @@
 import type { BSpline } from '../bspline/bspline.js';
 import { GENERATOR } from '../format/generator.js';
 import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
+import { roundNumber } from '../format/round-number.js';
 import { FORMAT_NAME, FORMAT_VERSION } from '../format/version.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { addWork, roundWork, zeroWork } from '../work/work-breakdown.js';
@@ -38,6 +39,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
     fillRule: 'nonzero',
     work: roundWork(total),
     contours,
+    ...(opts.stroke ? { stroke: { width: [roundNumber(opts.stroke.width[0], plan.decimals), roundNumber(opts.stroke.width[1], plan.decimals)], cap: opts.stroke.cap, join: opts.stroke.join } } : {}),
   };
 }
 

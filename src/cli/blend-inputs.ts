@@ -55,7 +55,12 @@ export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOp
   const map = rawCoordinates ? null : viewBoxMap(from, to);
   const target = map ? mapped(to, map) : to;
   try {
-    return blend(from.shape, target.shape, { ...options, paint: options.paint ?? inputPaint(from, to) });
+    const paint = options.paint ?? inputPaint(from, to);
+    // Two stroke icons: the document records their strokes (TO's width in FROM's frame).
+    const stroke = paint === 'stroke' && options.stroke === undefined && from.stroke && to.stroke
+      ? { width: [from.stroke.width, to.stroke.width * (map ? map[0] : 1)] as const, cap: from.stroke.cap, join: from.stroke.join }
+      : options.stroke;
+    return blend(from.shape, target.shape, { ...options, paint, ...(stroke ? { stroke } : {}) });
   } catch (e) {
     if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
     throw e;

@@ -45,6 +45,7 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
     throw new FormatError('bad-value', '$.fillRule', `expected "nonzero" or "evenodd", got ${show(doc.fillRule)}`);
   }
   work(doc.work, '$.work');
+  if (doc.stroke !== undefined) stroke(doc.stroke);
   if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
   doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
   // The drawing-critical checks (numbers, knot order, lengths) are the player's own.
@@ -71,6 +72,17 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
     if (v !== null && !(Number.isInteger(v) && (v as number) >= 0)) throw new FormatError('bad-value', `${path}.source.${end}`, `expected an index or null, got ${show(v)}`);
   }
   work(c.work, `${path}.work`);
+}
+
+function stroke(s: unknown): void {
+  if (!isObject(s)) throw new FormatError('bad-structure', '$.stroke', 'expected { width: [w0, w1], cap, join }');
+  const w = s.width;
+  if (!Array.isArray(w) || w.length !== 2) throw new FormatError('bad-structure', '$.stroke.width', 'expected [width at t = 0, width at t = 1]');
+  w.forEach((x: unknown, i: number) => {
+    if (typeof x !== 'number' || !Number.isFinite(x) || x < 0) throw new FormatError('bad-value', `$.stroke.width[${i}]`, `expected a finite number ≥ 0, got ${show(x)}`);
+  });
+  if (s.cap !== 'butt' && s.cap !== 'round' && s.cap !== 'square') throw new FormatError('bad-value', '$.stroke.cap', `expected "butt", "round" or "square", got ${show(s.cap)}`);
+  if (s.join !== 'miter' && s.join !== 'round' && s.join !== 'bevel') throw new FormatError('bad-value', '$.stroke.join', `expected "miter", "round" or "bevel", got ${show(s.join)}`);
 }
 
 function work(w: unknown, path: string): asserts w is WorkV1 {

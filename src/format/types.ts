@@ -25,6 +25,14 @@ export interface WorkV1 {
 /** How a blend's outlines are painted: filled (every subpath closed) or stroked as centre lines. */
 export type PaintModeV1 = 'fill' | 'stroke';
 
+/** How centre lines are stroked: the width at each end (interpolated like the knots), caps and joins. */
+export interface StrokeV1 {
+  /** Stroke width at t = 0 and at t = 1, in the document's units; a frame's width is (1 − t)·w₀ + t·w₁. */
+  width: [number, number];
+  cap: 'butt' | 'round' | 'square';
+  join: 'miter' | 'round' | 'bevel';
+}
+
 /** How the control points travel from one end to the other. */
 export type VertexPathV1 = 'linear' | 'intrinsic';
 
@@ -96,6 +104,8 @@ export interface BlendDocumentV1 {
   /** Total work of the blend (sum over contour pairs). */
   work: WorkV1;
   contours: ContourPairV1[];
+  /** Present when the contours are centre lines to stroke (options.paint "stroke"); else they are filled. */
+  stroke?: StrokeV1;
   /** The quality guard's check (absent when the guard was off, or the ends cross already). */
   quality?: QualityV1;
 }

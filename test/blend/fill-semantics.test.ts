@@ -9,6 +9,7 @@ import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend } from '../../src/blend/blend.js';
 import { splineToCubics } from '../../src/bspline/spline-to-cubics.js';
 import { signedArea } from '../../src/shape/signed-area.js';
+import { decodeDocument } from '../../src/format/decode.js';
 
 const require = createRequire(import.meta.url);
 const mdi = (name: string) => {
@@ -61,5 +62,25 @@ describe('filled outlines are closed as they are painted', () => {
 
   test('an unknown paint is a RangeError naming the option', () => {
     expect(() => blend('M0 0H1V1Z', 'M0 0H1V1Z', { paint: 'outline' as never })).toThrow(/option "paint" must be "fill" or "stroke"/);
+  });
+});
+
+describe('the stroke a stroked blend records', () => {
+  test('paint "stroke" writes doc.stroke (defaults: width 1, round caps and joins; one width or one per end), checked by the decoder and the schema', () => {
+    const d0 = blend('M0 0L10 0', 'M0 0L0 10', { paint: 'stroke' });
+    expect(d0.stroke).toEqual({ width: [1, 1], cap: 'round', join: 'round' });
+    const d1 = blend('M0 0L10 0', 'M0 0L0 10', { paint: 'stroke', stroke: { width: [2, 1.5], cap: 'butt', join: 'miter' } });
+    expect(d1.stroke).toEqual({ width: [2, 1.5], cap: 'butt', join: 'miter' });
+    expect(decodeDocument(JSON.stringify(d1))).toEqual(d1);
+    expect(blend('M0 0H1V1Z', 'M0 0H2V2Z').stroke).toBeUndefined();
+    for (const [bad, path] of [[{ width: [1] }, /\$\.stroke\.width/], [{ width: [1, -1] }, /\$\.stroke\.width\[1\]/], [{ width: [1, 1], cap: 'flat', join: 'round' }, /\$\.stroke\.cap/]] as const) {
+      expect(() => decodeDocument(JSON.stringify({ ...d1, stroke: { cap: 'round', join: 'round', ...bad } }))).toThrow(path);
+    }
+  });
+
+  test('bad stroke options are RangeErrors naming the field; a stroke without paint "stroke" too', () => {
+    expect(() => blend('M0 0L1 0', 'M0 0L1 1', { paint: 'stroke', stroke: { width: -1 } })).toThrow(/stroke\.width/);
+    expect(() => blend('M0 0L1 0', 'M0 0L1 1', { paint: 'stroke', stroke: { cap: 'flat' as never } })).toThrow(/stroke\.cap/);
+    expect(() => blend('M0 0H1V1Z', 'M0 0H1V1Z', { stroke: { width: 2 } })).toThrow(/option "stroke" needs paint "stroke"/);
   });
 });

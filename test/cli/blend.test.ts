@@ -343,6 +343,19 @@ describe('stroke icons from whole files', () => {
     }
   });
 
+  test('the document records the files\' strokes: width per end (in FROM\'s frame), caps and joins', () => {
+    const r = cli(['blend', lucide('sun'), join(root, 'node_modules/heroicons/24/outline/moon.svg')]);
+    expect(r.status, r.stderr).toBe(0);
+    expect(doc(r.stdout).stroke).toEqual({ width: [2, 1.5], cap: 'round', join: 'round' });
+    const dir = tempDir();
+    // A 48-unit stroke icon with width 4 drawn in a 24-unit one's frame: width 2 there.
+    writeFileSync(join(dir, 'big.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 48 48" fill="none" stroke="#000" stroke-width="4" stroke-linecap="square"><path d="M4 4L44 44"/></svg>');
+    const m = doc(cli(['blend', lucide('minus'), 'big.svg'], { cwd: dir }).stdout);
+    expect(m.stroke).toEqual({ width: [2, 2], cap: 'round', join: 'round' });
+    const g = doc(cli(['blend', 'big.svg', lucide('minus')], { cwd: dir }).stdout);
+    expect(g.stroke).toEqual({ width: [4, 4], cap: 'square', join: 'miter' });
+  });
+
   test('a file with filled shapes is a fill (its stroke-only shapes skipped, warned); mixing a stroke file with a fill is a typed error', () => {
     const dir = tempDir();
     writeFileSync(join(dir, 'both.svg'), '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24"><rect width="10" height="10"/><path d="M12 12L20 20" fill="none" stroke="black"/></svg>');

@@ -4,6 +4,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, test } from 'vitest';
 import { XMLParser } from 'fast-xml-parser';
 import { analyzeBlend } from '../../src/analyze/index.js';
+import { blend } from '../../src/blend/blend.js';
 import { decodeDocument } from '../../src/format/decode.js';
 import { pathAt } from '../../src/player/path-at.js';
 import { cli, ensureBuilt, tempDir } from './run-cli.js';
@@ -90,6 +91,17 @@ describe('shapeblend render DOC.json -o SHEET', () => {
     const frames = [...text.matchAll(/<path d="([^"]*)" fill="#1f2937"/g)].map((m) => m[1]);
     expect(frames).toEqual([0, 1 / 3, 2 / 3, 1].map((t) => pathAt(doc, t)));
     expect([...text.matchAll(/>t = ([\d.]+)</g)].map((m) => m[1])).toEqual(['0', '0.333', '0.667', '1']);
+  });
+
+  test('a stroked document renders as strokes: no fill, the width at each frame\'s t, its caps and joins', () => {
+    const d = blend('M0 0L10 0', 'M0 0Q10 0 10 10', { paint: 'stroke', stroke: { width: [2, 1], cap: 'square', join: 'bevel' } });
+    const file = join(dir, 'stroked.json');
+    writeFileSync(file, JSON.stringify(d));
+    const r = cli(['render', file, '-o', '-', '--frames', '3']);
+    expect(r.status).toBe(0);
+    const frames = [...r.stdout.matchAll(/<path d="([^"]*)" fill="none" stroke="#1f2937" stroke-width="([\d.]+)" stroke-linecap="square" stroke-linejoin="bevel"\/>/g)];
+    expect(frames.map((m) => m[1])).toEqual([0, 0.5, 1].map((t) => pathAt(d, t)));
+    expect(frames.map((m) => Number(m[2]))).toEqual([2, 1.5, 1]);
   });
 
   test('--lines adds the correspondence panel; -o - writes SVG to stdout; --columns wraps', () => {

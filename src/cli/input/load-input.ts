@@ -9,7 +9,7 @@ import { shapeFromPathData } from '../../svg/shape-from-path-data.js';
 import type { FillRule, Shape } from '../../shape/types.js';
 import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
 import { normalizeSvg } from './normalize-svg.js';
-import { describe, readSvg, type SvgContour, type SvgReadResult } from './read-svg.js';
+import { describe, readSvg, type SvgContour, type SvgReadResult, type SvgStroke } from './read-svg.js';
 
 /** What an input argument names. */
 export type InputSpec =
@@ -30,6 +30,8 @@ export interface LoadedInput {
   readonly frame: 'svg' | 'em' | 'raw';
   /** How the input is painted: an SVG part without filled shapes is its strokes' centre lines. */
   readonly paint: 'fill' | 'stroke';
+  /** With paint 'stroke': the stroke it is drawn with (in its own units), else null. */
+  readonly stroke: SvgStroke | null;
   /** Files it was read from (for up-to-date checks). */
   readonly files: readonly string[];
   /** Non-fatal observations, each a full sentence naming the file. */
@@ -114,7 +116,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, frame: 'raw', paint: 'fill', files: [], warnings: [] };
+      return { label: spec.label, shape, viewBox: null, frame: 'raw', paint: 'fill', stroke: null, files: [], warnings: [] };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -130,7 +132,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', files: [spec.file], warnings: [] };
+      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', stroke: null, files: [spec.file], warnings: [] };
     }
     case 'svg':
     case 'svg-stdin': {
@@ -146,6 +148,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         viewBox: r.viewBox,
         frame: 'svg',
         paint: r.paint,
+        stroke: r.stroke,
         files: spec.kind === 'svg' ? [spec.file] : [],
         warnings: [...r.warnings, ...holeWarnings(shape, r.contours, name)],
       };

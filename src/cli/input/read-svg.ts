@@ -30,6 +30,13 @@ export interface SvgContour {
   readonly fillRule: FillRule;
 }
 
+/** How a stroked shape is drawn, in the root's user units. */
+export interface SvgStroke {
+  readonly width: number;
+  readonly cap: 'butt' | 'round' | 'square';
+  readonly join: 'miter' | 'round' | 'bevel';
+}
+
 /** What `readSvg` found. */
 export interface SvgReadResult {
   /** Contours in document order, in the root's user units (the viewBox coordinates). */
@@ -40,6 +47,8 @@ export interface SvgReadResult {
    * stroke; open subpaths stay open).
    */
   readonly paint: 'fill' | 'stroke';
+  /** With paint 'stroke': the first stroked shape's width (in root units), cap and join. */
+  readonly stroke: SvgStroke | null;
   /** The root `<svg>`'s viewBox [minX, minY, width, height], or [0, 0, width, height] from its
    * width/height when it has none, or null. */
   readonly viewBox: readonly [number, number, number, number] | null;
@@ -71,6 +80,10 @@ interface Context {
   readonly fill: string;
   /** Inherited `stroke` paint (only whether it is "none" matters; SVG's initial value is none). */
   readonly stroke: string;
+  /** Inherited stroke-width, stroke-linecap and stroke-linejoin (SVG's initial values 1, butt, miter). */
+  readonly strokeWidth: string;
+  readonly lineCap: string;
+  readonly lineJoin: string;
   readonly fillRule: FillRule;
   /** Inherited visibility: false for hidden/collapse. */
   readonly visible: boolean;
@@ -114,7 +127,7 @@ export function readSvg(text: string, file: string, pick?: string): SvgReadResul
   const root = documentRoot(tree, file);
   const viewBox = rootViewBox(attrsOf(root), file);
   const state = newReadState(text, file, pick);
-  const initial: Context = { m: IDENTITY, fill: 'black', stroke: 'none', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
+  const initial: Context = { m: IDENTITY, fill: 'black', stroke: 'none', strokeWidth: '1', lineCap: 'butt', lineJoin: 'miter', fillRule: 'nonzero', visible: true, rendered: true, viewport: viewBox ? [viewBox[2], viewBox[3]] : null };
   visit(state, root, initial, pick === undefined, true);
   if (pick !== undefined && state.found === null) throw idNotFoundError(file, pick, state.ids);
   if (state.out.length > 0) {
@@ -122,9 +135,9 @@ export function readSvg(text: string, file: string, pick?: string): SvgReadResul
       const n = new Set(state.stroked.map((c) => c.element.index)).size;
       state.warnings.push(`${file}: ${n} stroke-only shape element${n > 1 ? 's were' : ' was'} skipped: a file with filled shapes is blended as a fill`);
     }
-    return { contours: state.out, paint: 'fill', viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
+    return { contours: state.out, paint: 'fill', stroke: null, viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
   }
-  if (state.stroked.length > 0) return { contours: state.stroked, paint: 'stroke', viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
+  if (state.stroked.length > 0) return { contours: state.stroked, paint: 'stroke', stroke: state.strokeStyle, viewBox, warnings: state.warnings, unsupported: [...state.unsupported] };
   throw noShapesError(state);
 }
 
@@ -152,6 +165,8 @@ interface ReadState {
   unfilled: number;
   /** Centre lines of stroke-only shapes (fill="none", a stroke): the contours if nothing is filled. */
   readonly stroked: SvgContour[];
+  /** The first stroked shape's stroke. */
+  strokeStyle: SvgStroke | null;
   /** Rendered shape elements in the part being read. */
   shapesSeen: number;
 }
@@ -206,7 +221,7 @@ function newReadState(text: string, file: string, pick: string | undefined): Rea
   return {
     file, pick, meta: XMLParser.getMetaDataSymbol() as unknown as symbol, lineStarts,
     warnings: [], warned: new Set<string>(), out: [], elementCount: 0, found: null, ids: [],
-    unfilled: 0, shapesSeen: 0, stroked: [], unsupported: new Set<string>(),
+    unfilled: 0, shapesSeen: 0, stroked: [], strokeStyle: null, unsupported: new Set<string>(),
   };
 }
 
@@ -319,7 +334,10 @@ function readShape(state: ReadState, el: ElementVisit): void {
   if (d === null) return;
   const contours = transformContours(parseShapePath(state.file, el, d), el.ctx.m);
   if (filled) addContours(state, el, contours);
-  else for (const contour of contours) state.stroked.push({ contour, element: el.ref, fillRule: el.ctx.fillRule });
+  else {
+    state.strokeStyle ??= strokeStyle(el.ctx);
+    for (const contour of contours) state.stroked.push({ contour, element: el.ref, fillRule: el.ctx.fillRule });
+  }
 }
 
 /** The shape's path data (`d`, or a basic shape's equivalent path); null, warned, if it draws nothing. */
@@ -367,7 +385,11 @@ function addContours(state: ReadState, el: ElementVisit, contours: readonly Cubi
 function childContext(file: string, parent: Context, props: Readonly<Record<string, string>>, tag: string, isRoot: boolean, ref: SvgElementRef): Context {
   const [m, viewport] = elementMatrix(file, parent, props, tag, isRoot, ref);
   const fill = props.fill === undefined || props.fill.trim() === 'inherit' ? parent.fill : props.fill.trim();
-  const stroke = props.stroke === undefined || props.stroke.trim() === 'inherit' ? parent.stroke : props.stroke.trim();
+  const inherit = (v: string | undefined, from: string) => (v === undefined || v.trim() === 'inherit' ? from : v.trim());
+  const stroke = inherit(props.stroke, parent.stroke);
+  const strokeWidth = inherit(props['stroke-width'], parent.strokeWidth);
+  const lineCap = inherit(props['stroke-linecap'], parent.lineCap);
+  const lineJoin = inherit(props['stroke-linejoin'], parent.lineJoin);
   let fillRule = parent.fillRule;
   const fr = props['fill-rule']?.trim();
   if (fr === 'evenodd' || fr === 'nonzero') fillRule = fr;
@@ -377,7 +399,7 @@ function childContext(file: string, parent: Context, props: Readonly<Record<stri
   const vis = props.visibility?.trim();
   const visible = vis === 'hidden' || vis === 'collapse' ? false : vis === 'visible' ? true : parent.visible;
   const rendered = parent.rendered && props.display?.trim() !== 'none';
-  return { m, fill, stroke, fillRule, visible, rendered, viewport };
+  return { m, fill, stroke, strokeWidth, lineCap, lineJoin, fillRule, visible, rendered, viewport };
 }
 
 /** The element's user-space matrix and viewport: a nested `<svg>`'s viewport mapping, or its `transform`. */
@@ -409,6 +431,20 @@ function elementMatrix(
 function idNotFoundError(file: string, pick: string, ids: readonly string[]): InputError {
   const known = ids.length ? ` (ids in the file: ${ids.slice(0, 12).join(', ')}${ids.length > 12 ? ', …' : ''})` : ' (it has no ids)';
   return new InputError('svg-id-not-found', `${file}: no element with id="${pick}"${known}`);
+}
+
+/**
+ * A shape's stroke in root units: the width scaled by the element's transform (the square root of
+ * its determinant: exact for similarities, the mean scale otherwise); unknown caps and joins, and
+ * widths that are not plain numbers (percentages), fall back to SVG's initial values.
+ */
+function strokeStyle(ctx: Context): SvgStroke {
+  const w = Number.parseFloat(ctx.strokeWidth);
+  const [a, b, c, d] = ctx.m;
+  const scale = Math.sqrt(Math.abs(a * d - b * c));
+  const cap = ctx.lineCap === 'round' || ctx.lineCap === 'square' ? ctx.lineCap : 'butt';
+  const join = ctx.lineJoin === 'round' || ctx.lineJoin === 'bevel' ? ctx.lineJoin : 'miter';
+  return { width: (Number.isFinite(w) && w >= 0 && !ctx.strokeWidth.endsWith('%') ? w : 1) * scale, cap, join };
 }
 
 /** The error for a read that found no filled shape, saying why. */

@@ -47,6 +47,9 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
     }
   }
   if (!Number.isFinite(minX)) { minX = minY = 0; maxX = maxY = 1; }
+  // A stroked document's lines reach half the widest stroke beyond their centre lines.
+  const reach = doc.stroke ? Math.max(...doc.stroke.width) / 2 : 0;
+  minX -= reach; minY -= reach; maxX += reach; maxY += reach;
   const w = maxX - minX || 1, h = maxY - minY || 1;
   const inner = o.size * (1 - 2 * MARGIN);
   const scale = inner / Math.max(w, h);
@@ -76,10 +79,19 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
   let i = 0;
   if (o.lines) panel(i++, 'correspondence', correspondence(doc, paths[0], paths[paths.length - 1], stroke));
   times.forEach((t, k) => {
-    panel(i++, `t = ${Number(t.toFixed(3))}`, `<path d="${paths[k]}" fill="${escapeXml(o.fill)}" fill-rule="${doc.fillRule}"/>`);
+    panel(i++, `t = ${Number(t.toFixed(3))}`, framePath(doc, paths[k], t, o.fill));
   });
   out.push('</svg>');
   return `${out.join('\n')}\n`;
+}
+
+/** One frame's path, painted as the document says: filled, or stroked with the width at t, its caps and joins. */
+function framePath(doc: BlendDocumentV1, d: string, t: number, colour: string): string {
+  const c = escapeXml(colour);
+  if (!doc.stroke) return `<path d="${d}" fill="${c}" fill-rule="${doc.fillRule}"/>`;
+  const [w0, w1] = doc.stroke.width;
+  const w = Number(((1 - t) * w0 + t * w1).toPrecision(7));
+  return `<path d="${d}" fill="none" stroke="${c}" stroke-width="${w}" stroke-linecap="${doc.stroke.cap}" stroke-linejoin="${doc.stroke.join}"/>`;
 }
 
 /** Both ends outlined, and a line from each knot of the first end to its partner on the second. */
