@@ -21,8 +21,8 @@ const MIN_AREA_RATIO = 0.25;
  * The alternatives, in the order tried: from the least change to the paper's model to the most.
  * 1. Soft knots at half the spacing: same model, a finer search (paper §5).
  * 2. Stronger travel (c_t = 2): correspondences that move points less.
- * 3. Gentler kinks (c_k = 1): corners may move more freely (the paper's c_k range, §7).
- * 4. Stiffer stretching (c_s = 4): closer to proportional arc length (within 0.01 ≤ c_s ≤ 16, §7).
+ * 3. Gentler kinks (c_k = 1): corners may move more freely (the paper's c_k range, end of §4).
+ * 4. Stiffer stretching (c_s = 4): closer to proportional arc length (within 0.01 ≤ c_s ≤ 16, end of §4).
  * 5. The intrinsic vertex path (SG93): the same correspondence, other in-betweens — the
  *    paper's remedy for linear paths that fold (§1, §6). Last, because a document that uses it
  *    needs `shapeblend/player/intrinsic` in the player.

@@ -28,7 +28,7 @@ export interface WorkParams {
 
 /**
  * Defaults: c_s = 1, c_b = 1, c_k = 4, e_k = 1, the settings the paper reports as working well
- * (§7: "c_b = 1, c_k = 4, e_k = 1 with 0.01 ≤ c_s ≤ 16"), and c_t = 0.5.
+ * (end of §4: "c_b = 1, c_k = 4, e_k = 1 with 0.01 ≤ c_s ≤ 16"), and c_t = 0.5.
  */
 export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend: 1, kink: 4, kinkExponent: 1, travel: 0.5 });
 
