@@ -33,7 +33,8 @@ export function bendWork(alpha1: number, alpha2: number, l1: number, l2: number,
 }
 
 /**
- * Kinking work (paper eq. 20, with the exponent discussed at the end of §4): W_k = c_k·|θ2 − θ1|^e_k, θ the signed
+ * Kinking work (paper eq. 20, with the exponent discussed at the end of §4):
+ * W_k = c_k·|θ2 − θ1|^e_k, θ the signed
  * corner angle (0 at a smooth knot). Straightening a right-angle corner costs c_k·π/2.
  */
 export function kinkWork(theta1: number, theta2: number, p: WorkParams): number {
