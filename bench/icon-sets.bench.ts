@@ -11,7 +11,9 @@ import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import type { BlendAnalysis } from '../src/analyze/types.js';
 import { blend } from '../src/blend/blend.js';
 import { readSvg } from '../src/cli/input/read-svg.js';
+import { pointSegmentDistanceSquared } from '../src/analyze/point-segment-distance-squared.js';
 import { splineToCubics } from '../src/bspline/spline-to-cubics.js';
+import { cubicPoint } from '../src/geom/cubic.js';
 import { flattenContour } from '../src/shape/flatten-contour.js';
 import type { CubicContour } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
@@ -265,18 +267,12 @@ function oneWay(a: CubicContour, b: CubicContour): number {
   let worst = 0;
   const p = a.points;
   for (let o = 0; o + 7 < p.length; o += 6) {
+    const cubic = p.slice(o, o + 8);
     for (let k = 0; k <= 64; k++) {
-      const t = k / 64, m = 1 - t;
-      const x = m * m * m * p[o] + 3 * m * m * t * p[o + 2] + 3 * m * t * t * p[o + 4] + t * t * t * p[o + 6];
-      const y = m * m * m * p[o + 1] + 3 * m * m * t * p[o + 3] + 3 * m * t * t * p[o + 5] + t * t * t * p[o + 7];
+      const [x, y] = cubicPoint(cubic, k / 64);
       let best = Infinity;
-      for (let i = 0; i + 3 < poly.length; i += 2) {
-        const x0 = poly[i], y0 = poly[i + 1], dx = poly[i + 2] - x0, dy = poly[i + 3] - y0;
-        const l2 = dx * dx + dy * dy;
-        const u = l2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / l2)) : 0;
-        best = Math.min(best, Math.hypot(x - x0 - u * dx, y - y0 - u * dy));
-      }
-      worst = Math.max(worst, best);
+      for (let i = 0; i + 3 < poly.length; i += 2) best = Math.min(best, pointSegmentDistanceSquared(x, y, poly[i], poly[i + 1], poly[i + 2], poly[i + 3]));
+      worst = Math.max(worst, Math.sqrt(best));
     }
   }
   return worst;

@@ -1,15 +1,13 @@
 // The options of `blend()`, their defaults and their validation.
 
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
+import type { AnchorPoints } from '../pair/anchored-pairs.js';
 import type { FillRule } from '../shape/types.js';
 import { DEFAULT_WORK_PARAMS, resolveWorkParams, type WorkParams } from '../work/work-params.js';
 import type { PaintModeV1, StrokeV1, VertexPathV1 } from '../format/types.js';
 
-/** An anchor: a point of the first shape that must correspond to a point of the second. */
-export interface Anchor {
-  readonly from: readonly [number, number];
-  readonly to: readonly [number, number];
-}
+/** An anchor: a point of the first shape that must correspond to a point of the second (the pairing's type). */
+export type Anchor = AnchorPoints;
 
 /** Options of {@link blend}. Every field is optional; defaults in brackets. */
 export interface BlendOptions extends Partial<WorkParams> {

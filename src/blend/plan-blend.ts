@@ -26,11 +26,6 @@ export const WIRE_UNIT_FRACTION = 1 / 20;
 /** Everything decided about a blend before it is encoded. */
 export interface BlendPlan {
   readonly options: ResolvedBlendOptions;
-  /** Control boxes of the two shapes. */
-  readonly boxA: Bounds;
-  readonly boxB: Bounds;
-  /** The larger bounding-box extent of the two shapes (soft knots and precision follow it). */
-  readonly extent: number;
   /** Decimal places of the document's coordinates. */
   readonly decimals: number;
   /** What every pair's search used: coefficients, the unit of length (`scale`), runs, band. */
@@ -55,7 +50,7 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
   const pairing: PairingContext = { settings, diag, forced, searched: new Map() };
   const pairs = pairContours(from, to, pairing);
-  return { options: opts, boxA, boxB, extent, decimals: opts.precision ?? defaultPrecision(extent), settings, pairing, from, to, pairs };
+  return { options: opts, decimals: opts.precision ?? defaultPrecision(extent), settings, pairing, from, to, pairs };
 }
 
 /** The plan with another pairing of the same prepared contours (the guard's next-best pairings). */

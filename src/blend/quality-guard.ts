@@ -87,7 +87,8 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
   }
   if (!firstCheck.good) {
     const attempts: Array<{ change: string; make: () => PlannedBlend }> = [
-      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !all || alt.change !== all.change).map((alt) => ({
+      // The pair-all pairing was tried above.
+      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll).map((alt) => ({
         change: alt.change,
         make: () => repaired(first, alt.pairs),
       })),

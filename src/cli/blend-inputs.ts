@@ -7,28 +7,28 @@ import type { BlendOptions } from '../blend/blend-options.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { InputError } from './cli-error.js';
 import type { LoadedInput } from './input/load-input.js';
+import { transformContours, type Matrix } from './input/parse-transform.js';
 
 /**
  * The map that draws `to`'s viewBox onto `from`'s the way SVG fits a viewBox into a viewport by
- * default (preserveAspectRatio "xMidYMid meet": one uniform scale, centred), as [s, tx, ty] for
- * x' = s·x + tx, y' = s·y + ty; null unless both are SVG documents with viewBoxes that differ
- * (glyphs share the 1000-unit em already; raw path data has no frame).
+ * default (preserveAspectRatio "xMidYMid meet": one uniform scale s, centred), as the matrix
+ * [s, 0, 0, s, tx, ty]; null unless both are SVG documents with viewBoxes that differ (glyphs
+ * share the 1000-unit em already; raw path data has no frame).
  */
-export function viewBoxMap(from: LoadedInput, to: LoadedInput): [number, number, number] | null {
+export function viewBoxMap(from: LoadedInput, to: LoadedInput): Matrix | null {
   if (from.frame !== 'svg' || to.frame !== 'svg') return null;
   const a = from.viewBox;
   const b = to.viewBox;
   if (!a || !b || (a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3])) return null;
   if (!(b[2] > 0 && b[3] > 0 && a[2] > 0 && a[3] > 0)) return null;
   const s = Math.min(a[2] / b[2], a[3] / b[3]);
-  return [s, a[0] + (a[2] - s * b[2]) / 2 - s * b[0], a[1] + (a[3] - s * b[3]) / 2 - s * b[1]];
+  return [s, 0, 0, s, a[0] + (a[2] - s * b[2]) / 2 - s * b[0], a[1] + (a[3] - s * b[3]) / 2 - s * b[1]];
 }
 
 /** `input` with its shape in the other input's frame (a similarity: areas scale by s², nesting is kept). */
-function mapped(input: LoadedInput, [s, tx, ty]: [number, number, number]): LoadedInput {
-  const contours = input.shape.contours.map((c) => ({
-    ...c, area: c.area * s * s, points: c.points.map((v, i) => (i % 2 === 0 ? s * v + tx : s * v + ty)),
-  }));
+function mapped(input: LoadedInput, m: Matrix): LoadedInput {
+  const moved = transformContours(input.shape.contours, m);
+  const contours = input.shape.contours.map((c, i) => ({ ...c, area: c.area * m[0] * m[0], points: moved[i].points }));
   return { ...input, shape: { ...input.shape, contours } };
 }
 

@@ -2,12 +2,9 @@
 // own outline, clear of what the other shape paints.
 
 import { flattenContour } from '../shape/flatten-contour.js';
-import type { Polyline } from '../shape/polyline.js';
 import { windingNumber } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-
-/** Grid resolution of the search (points per side of the contour's box). */
-const GRID = 40;
+import { bestGridPoint, clearance } from './grid-search.js';
 
 /**
  * The point a vanishing (or appearing) part collapses to, chosen inside the part's own outline
@@ -27,39 +24,10 @@ export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedConto
   const flat = (c: PreparedContour) => flattenContour(c.cubics, tol);
   const self = flat(own);
   const others = avoid.map(flat);
-  let best: [number, number] | null = null;
-  let bestScore = -Infinity;
-  for (let i = 0; i <= GRID; i++) {
-    for (let j = 0; j <= GRID; j++) {
-      const x = b.minX + ((b.maxX - b.minX) * (i + 0.5)) / (GRID + 1);
-      const y = b.minY + ((b.maxY - b.minY) * (j + 0.5)) / (GRID + 1);
-      if (windingNumber(self, x, y) === 0) continue;
-      const covered = others.some((o) => windingNumber(o, x, y) !== 0);
-      const score = clearance([self], x, y) - (covered ? 2 * size : 0);
-      if (score > bestScore) {
-        bestScore = score;
-        best = [x, y];
-      }
-    }
-  }
-  return best;
-}
-
-/** Distance from (x, y) to the nearest edge of any polyline. */
-export function clearance(polys: readonly Polyline[], x: number, y: number): number {
-  let best = Infinity;
-  for (const p of polys) {
-    const v = p.vertices;
-    const n = v.length / 2;
-    for (let i = 0; i < n; i++) {
-      const j = (i + 1) % n;
-      const x0 = v[2 * i], y0 = v[2 * i + 1];
-      const dx = v[2 * j] - x0, dy = v[2 * j + 1] - y0;
-      const len2 = dx * dx + dy * dy;
-      const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
-      const d = Math.hypot(x - x0 - t * dx, y - y0 - t * dy);
-      if (d < best) best = d;
-    }
-  }
-  return best;
+  // Farthest from the boundary first: the least negated clearance.
+  return bestGridPoint(b, (x, y) => {
+    if (windingNumber(self, x, y) === 0) return null;
+    const covered = others.some((o) => windingNumber(o, x, y) !== 0);
+    return -(clearance([self], x, y) - (covered ? 2 * size : 0));
+  });
 }

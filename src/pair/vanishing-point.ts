@@ -3,10 +3,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import { windingNumber } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-import { clearance } from './in-place-point.js';
-
-/** Grid resolution of the search for a solid point (per side of the region's box). */
-const GRID = 40;
+import { bestGridPoint, clearance, GRID } from './grid-search.js';
 
 /**
  * A point of the other shape's solid region (inside `region`, outside every contour in
@@ -32,19 +29,6 @@ export function vanishingPoint(
   if (solid(candidate[0], candidate[1]) && clearance(all, candidate[0], candidate[1]) >= size / GRID) {
     return [candidate[0], candidate[1]];
   }
-  let best: [number, number] = [candidate[0], candidate[1]];
-  let bestScore = Infinity;
-  for (let i = 0; i <= GRID; i++) {
-    for (let j = 0; j <= GRID; j++) {
-      const x = b.minX + ((b.maxX - b.minX) * (i + 0.5)) / (GRID + 1);
-      const y = b.minY + ((b.maxY - b.minY) * (j + 0.5)) / (GRID + 1);
-      if (!solid(x, y)) continue;
-      const score = Math.hypot(x - candidate[0], y - candidate[1]) - clearance(all, x, y);
-      if (score < bestScore) {
-        bestScore = score;
-        best = [x, y];
-      }
-    }
-  }
-  return best;
+  const best = bestGridPoint(b, (x, y) => (solid(x, y) ? Math.hypot(x - candidate[0], y - candidate[1]) - clearance(all, x, y) : null));
+  return best ?? [candidate[0], candidate[1]];
 }

@@ -279,8 +279,10 @@ function enterElement(state: ReadState, node: XmlNode, parent: Context, active: 
 function visitElement(state: ReadState, el: ElementVisit): void {
   const { node, tag, ctx, active } = el;
   if (tag === 'style') {
-    if (active && textOf(node).trim() !== '') state.unsupported.add('style');
-    if (active && textOf(node).trim() !== '') warnOnce(state, 'style', `${place(state.file, el.ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
+    if (active && textOf(node).trim() !== '') {
+      state.unsupported.add('style');
+      warnOnce(state, 'style', `${place(state.file, el.ref)}: CSS in <style> is not applied; fill, fill-rule, display and visibility come from attributes and style="" only`);
+    }
     return;
   }
   if (NON_RENDERING.has(tag) && !el.isPick) {
@@ -288,8 +290,10 @@ function visitElement(state: ReadState, el: ElementVisit): void {
     return;
   }
   if (UNSUPPORTED.has(tag)) {
-    if (active && ctx.rendered) state.unsupported.add(tag);
-    if (active && ctx.rendered) warnOnce(state, `unsupported:${tag}`, `${place(state.file, el.ref)}: <${tag}> is not supported and was skipped`);
+    if (active && ctx.rendered) {
+      state.unsupported.add(tag);
+      warnOnce(state, `unsupported:${tag}`, `${place(state.file, el.ref)}: <${tag}> is not supported and was skipped`);
+    }
     return;
   }
   if (tag === 'switch') {
