@@ -9,16 +9,31 @@ import type { BlendOptions } from '../src/blend/blend-options.js';
 import type { BlendPlan } from '../src/blend/plan-blend.js';
 import { evaluateAt } from '../src/bspline/evaluate-at.js';
 import { arrivalKink, moveWork, type EdgeCostContext } from '../src/correspond/edge-cost.js';
-import type { BlendDocumentV1, SplineV1, WorkV1 } from '../src/format/types.js';
+import type { BlendDocumentV1, SplineV1, StrokeV1, WorkV1 } from '../src/format/types.js';
 import type { PreparedContour } from '../src/prepare/prepare-contour.js';
 import type { FillRule } from '../src/shape/types.js';
 import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
 import { roundWork } from '../src/work/work-breakdown.js';
 
-/** One end of a blend as the page sends it. */
+/** One end of a blend as the page sends it: filled path data, or centre lines and their stroke. */
 export interface InsightShape {
   readonly d: string;
   readonly fillRule: FillRule;
+  readonly paint?: 'fill' | 'stroke';
+  readonly stroke?: { readonly width: number; readonly cap: StrokeV1['cap']; readonly join: StrokeV1['join'] } | null;
+}
+
+/**
+ * blend()'s paint options for two ends: both filled (none), or both stroked (paint 'stroke',
+ * the width of each end, the first end's caps and joins).
+ * @throws RangeError if one end is stroked and the other filled (as the CLI's paint-mismatch)
+ */
+export function paintOptions(from: InsightShape, to: InsightShape): Pick<BlendOptions, 'paint' | 'stroke'> {
+  const a = from.paint === 'stroke', b = to.paint === 'stroke';
+  if (a !== b) throw new RangeError(`the ${a ? 'start' : 'end'} is stroked (centre lines) and the ${a ? 'end' : 'start'} filled: give two filled or two stroked shapes`);
+  if (!a) return {};
+  const w = (s: InsightShape) => s.stroke?.width ?? 1;
+  return { paint: 'stroke', stroke: { width: [w(from), w(to)], cap: from.stroke?.cap ?? 'round', join: from.stroke?.join ?? 'round' } };
 }
 
 /** The options the demo lets the user change (the rest are blend()'s defaults). */
@@ -99,7 +114,7 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
   const shapeA = shapeFromPathData(from.d, from.fillRule);
   const shapeB = shapeFromPathData(to.d, to.fillRule);
   const t0 = now();
-  const { doc, plan } = blendWithPlan(shapeA, shapeB, options);
+  const { doc, plan } = blendWithPlan(shapeA, shapeB, { ...options, ...paintOptions(from, to) });
   const blendMs = now() - t0;
 
   let analysis: AnalysisSummary | null = null;

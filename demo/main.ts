@@ -14,7 +14,7 @@ import type { BlendInsight, InsightOptions } from './blend-insight.js';
 import { byId, fmtWork, htmlEl, svgEl } from './dom.js';
 import { createInspector } from './inspector-view.js';
 import { outlinesRequested, showOutlines } from './outlines-view.js';
-import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, type BlendPair, type ShapeSource } from './pairs.js';
+import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, STROKE_PROVENANCE, strokePair, type BlendPair, type ShapeSource } from './pairs.js';
 import { createStage, type StageSettings, type VertexPath, type Renderer } from './stage.js';
 import { shapeFromSvgText } from './svg-file.js';
 import { createBlendClient, type BlendJob } from './worker-client.js';
@@ -63,6 +63,10 @@ function findPair(id: string | null): BlendPair | undefined {
     if (id.startsWith('icon-')) {
       const [a, b] = id.slice(5).split('>');
       return iconPair(a, b);
+    }
+    if (id.startsWith('stroke-')) {
+      const [a, b] = id.slice(7).split('>');
+      return strokePair(a, b);
     }
   } catch {
     // an unknown pair in the URL: fall back to the first one
@@ -253,7 +257,7 @@ function pick(p: BlendPair): void {
 
 function drawPairCards(): void {
   for (const p of pairs) {
-    const box = byId(p.group === 'glyphs' ? 'glyph-cards' : 'icon-cards');
+    const box = byId(p.group === 'glyphs' ? 'glyph-cards' : p.group === 'strokes' ? 'stroke-cards' : 'icon-cards');
     const b = htmlEl('button', `pair-card ${p.group}`);
     b.type = 'button';
     b.dataset.pair = p.id;
@@ -261,13 +265,15 @@ function drawPairCards(): void {
     b.setAttribute('aria-pressed', String(p.id === pair.id));
     const thumb = (s: ShapeSource, cls: string) => {
       const svg = svgEl('svg', { viewBox: p.viewBox.join(' '), class: cls, 'aria-hidden': 'true' });
-      svg.append(svgEl('path', { d: s.d, 'fill-rule': s.fillRule }));
+      const stroked = s.paint === 'stroke';
+      svg.append(svgEl('path', stroked ? { d: s.d, class: 'stroked', 'stroke-width': String(s.stroke?.width ?? 1), 'stroke-linecap': s.stroke?.cap ?? 'round', 'stroke-linejoin': s.stroke?.join ?? 'round' } : { d: s.d, 'fill-rule': s.fillRule }));
       return svg;
     };
     b.append(thumb(p.from, 'from'), htmlEl('span', 'arrow', '→'), thumb(p.to, 'to'), htmlEl('span', 'label', p.group === 'glyphs' ? p.title : p.title.replace(/ → /, '\n')));
     b.addEventListener('click', () => pick(p));
     box.append(b);
   }
+  byId('stroke-label').title = STROKE_PROVENANCE;
   const select = byId<HTMLSelectElement>('glyph-select');
   for (const ch of GLYPH_CHARS) select.append(new Option(`Courier Prime “${ch}” → Tinos “${ch}”`, ch));
   select.addEventListener('change', () => {
@@ -277,17 +283,21 @@ function drawPairCards(): void {
 
 // ---- your own shapes -------------------------------------------------------------------------
 
+/** The stroke of the SVG file last loaded into each end (its width in the scaled units). */
+const customStroke: Partial<Record<'from' | 'to', ShapeSource['stroke']>> = {};
+
 function bindCustom(): void {
   for (const end of ['from', 'to'] as const) {
     const area = byId<HTMLTextAreaElement>(`${end}-d`);
     const note = byId(`${end}-note`);
     const fill = byId<HTMLSelectElement>(`${end}-fill`);
     const load = async (file: File) => {
-      const r = shapeFromSvgText(await file.text());
+      const r = shapeFromSvgText(await file.text(), file.name);
       area.value = r.d;
-      fill.value = r.fillRule;
-      note.textContent = `${file.name}: ${r.notes.join('; ')}`;
-      note.classList.toggle('warn', r.notes.some((n) => /skipped|ignored|no <path>|not an SVG|does not parse/.test(n)));
+      fill.value = r.paint === 'stroke' ? 'stroke' : r.fillRule;
+      if (r.stroke) customStroke[end] = r.stroke;
+      note.textContent = r.notes.join('; ');
+      note.classList.toggle('warn', !r.d || r.notes.some((n) => /skipped|not applied|ignored|no shape|not an SVG|does not parse/i.test(n)));
     };
     byId<HTMLInputElement>(`${end}-file`).addEventListener('change', (e) => {
       const f = (e.target as HTMLInputElement).files?.[0];
@@ -313,11 +323,13 @@ function bindCustom(): void {
   byId('blend-custom').addEventListener('click', () => {
     const err = byId('custom-error');
     err.textContent = '';
-    const read = (end: 'from' | 'to'): ShapeSource => ({
-      label: `your ${end}`,
-      d: byId<HTMLTextAreaElement>(`${end}-d`).value.trim(),
-      fillRule: byId<HTMLSelectElement>(`${end}-fill`).value as FillRule,
-    });
+    const read = (end: 'from' | 'to'): ShapeSource => {
+      const paint = byId<HTMLSelectElement>(`${end}-fill`).value;
+      const d = byId<HTMLTextAreaElement>(`${end}-d`).value.trim();
+      if (paint !== 'stroke') return { label: `your ${end}`, d, fillRule: paint as FillRule };
+      // Typed centre lines without a file get a stroke from customPair.
+      return { label: `your ${end}`, d, fillRule: 'nonzero', paint: 'stroke', stroke: customStroke[end] ?? null };
+    };
     const a = read('from');
     const b = read('to');
     if (!a.d || !b.d) {

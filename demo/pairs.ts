@@ -1,27 +1,36 @@
-// The from/to pairs the blend gallery offers: Courier Prime → Tinos glyphs and icon pairs
-// across Material Design Icons and Bootstrap Icons, all from test/fixtures.
+// The from/to pairs the blend gallery offers: Courier Prime → Tinos glyphs, filled icon pairs
+// across Material Design Icons and Bootstrap Icons, and stroke icon pairs (Lucide, Tabler
+// outline, Feather, read from their SVG files), all from test/fixtures.
 
 import courierPrime from '../test/fixtures/glyphs/courier-prime.json' with { type: 'json' };
 import tinos from '../test/fixtures/glyphs/tinos.json' with { type: 'json' };
 import iconFile from '../test/fixtures/icons/icons.json' with { type: 'json' };
 import iconPairs from '../test/fixtures/icons/pairs.json' with { type: 'json' };
+import strokeIcons from '../test/fixtures/icons/stroke-icons.json' with { type: 'json' };
+import type { StrokeV1 } from '../src/format/types.js';
 import type { FillRule } from '../src/shape/types.js';
 import { controlBounds } from '../src/shape/control-bounds.js';
 import { parsePath } from '../src/svg/parse-path.js';
-import { contoursToPathData } from '../src/svg/serialize.js';
+import { shapeFromSvgText } from './svg-file.js';
+import { ICON_UNITS, scaleToUnits } from './units.js';
 
-/** One end of a blend: SVG path data with its fill rule. */
+export { ICON_UNITS, scaleToUnits };
+
+/** One end of a blend: SVG path data with its fill rule, or centre lines with their stroke. */
 export interface ShapeSource {
   readonly label: string;
   readonly d: string;
   readonly fillRule: FillRule;
+  /** 'stroke': the path data are centre lines drawn with `stroke` (absent: filled). */
+  readonly paint?: 'fill' | 'stroke';
+  readonly stroke?: { readonly width: number; readonly cap: StrokeV1['cap']; readonly join: StrokeV1['join'] } | null;
 }
 
 /** A pair to blend, with the frame to draw it in. */
 export interface BlendPair {
   readonly id: string;
   readonly title: string;
-  readonly group: 'glyphs' | 'icons' | 'custom';
+  readonly group: 'glyphs' | 'icons' | 'strokes' | 'custom';
   readonly from: ShapeSource;
   readonly to: ShapeSource;
   /** [minX, minY, width, height], square, covering both ends with a margin. */
@@ -46,9 +55,6 @@ export const FEATURED_GLYPHS = [...'agReSBQkM258'];
 /** Icon pairs a designer would morph between (test/fixtures/icons/pairs.json, shared with the tests and benchmarks). */
 export const ICON_PAIRS: ReadonlyArray<readonly [string, string]> = iconPairs.pairs as Array<[string, string]>;
 
-/** Icons are blended in a common 1000-unit box (mdi draws in 24 units, Bootstrap in 16). */
-export const ICON_UNITS = 1000;
-
 /**
  * A square frame around both ends' control points with a margin of `pad` of the larger side.
  * @throws SvgPathError if either path data cannot be parsed
@@ -61,16 +67,6 @@ export function pairViewBox(a: string, b: string, pad = 0.08): [number, number, 
   const h = box.maxY - box.minY;
   const size = Math.max(w, h, 1e-9) * (1 + 2 * pad);
   return [(box.minX + box.maxX) / 2 - size / 2, (box.minY + box.maxY) / 2 - size / 2, size, size];
-}
-
-/** Path data scaled (and moved) so that `viewBox` becomes [0, 0, units, units] (its larger side). */
-export function scaleToUnits(d: string, viewBox: readonly number[], units = ICON_UNITS): string {
-  const [x, y, w, h] = viewBox;
-  const s = units / Math.max(w, h);
-  return contoursToPathData(parsePath(d).map((c) => ({
-    closed: c.closed,
-    points: c.points.map((v, i) => Math.round((i % 2 ? v - y : v - x) * s * 1000) / 1000),
-  })));
 }
 
 function iconSource(name: string): ShapeSource {
@@ -110,12 +106,43 @@ export function iconPair(from: string, to: string): BlendPair {
   };
 }
 
-/** A pair from the user's own path data. */
-export function customPair(from: ShapeSource, to: ShapeSource): BlendPair {
-  return { id: 'custom', title: 'your shapes', group: 'custom', from, to, viewBox: pairViewBox(from.d, to.d) };
+/** Stroke icon pairs (test/fixtures/icons/stroke-icons.json: Lucide, Tabler outline, Feather). */
+export const STROKE_PAIRS: ReadonlyArray<readonly [string, string]> = strokeIcons.pairs as Array<[string, string]>;
+
+/** Where the stroke icons come from, for the page. */
+export const STROKE_PROVENANCE = Object.values(strokeIcons.sets).map((s) => `${s.package} ${s.version} (${s.license})`).join(' · ');
+
+/** A stroke icon read from its whole SVG file, as a user's file is read. */
+function strokeSource(name: string): ShapeSource {
+  const i = strokeIcons.icons.find((x) => x.name === name);
+  if (!i) throw new Error(`no stroke icon ${name} in the fixtures`);
+  const r = shapeFromSvgText(i.svg, i.file);
+  if (r.paint !== 'stroke' || !r.d) throw new Error(`${i.file} did not read as strokes: ${r.notes.join('; ')}`);
+  return { label: name, d: r.d, fillRule: r.fillRule, paint: 'stroke', stroke: r.stroke };
 }
 
-/** The gallery's pairs: featured glyphs, then every icon pair. */
+/** A stroke icon pair by name (e.g. 'lucide/sun', 'lucide/moon'): blended as centre lines. */
+export function strokePair(from: string, to: string): BlendPair {
+  const m = 0.06 * ICON_UNITS;
+  return {
+    id: `stroke-${from}>${to}`,
+    title: `${from} → ${to}`,
+    group: 'strokes',
+    from: strokeSource(from),
+    to: strokeSource(to),
+    viewBox: [-m, -m, ICON_UNITS + 2 * m, ICON_UNITS + 2 * m],
+  };
+}
+
+/** A pair from the user's own path data. */
+export function customPair(from: ShapeSource, to: ShapeSource): BlendPair {
+  const viewBox = pairViewBox(from.d, to.d);
+  // Typed centre lines with no file to give their stroke: round, 1/12 of the frame (an icon's 2 of 24).
+  const stroked = (s: ShapeSource): ShapeSource => (s.paint === 'stroke' && !s.stroke ? { ...s, stroke: { width: viewBox[2] / 12, cap: 'round', join: 'round' } } : s);
+  return { id: 'custom', title: 'your shapes', group: 'custom', from: stroked(from), to: stroked(to), viewBox };
+}
+
+/** The gallery's pairs: featured glyphs, every filled icon pair, then the stroke icon pairs. */
 export function galleryPairs(): BlendPair[] {
-  return [...FEATURED_GLYPHS.map(glyphPair), ...ICON_PAIRS.map(([a, b]) => iconPair(a, b))];
+  return [...FEATURED_GLYPHS.map(glyphPair), ...ICON_PAIRS.map(([a, b]) => iconPair(a, b)), ...STROKE_PAIRS.map(([a, b]) => strokePair(a, b))];
 }

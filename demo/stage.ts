@@ -39,6 +39,18 @@ export function vertexPathOptions(path: VertexPath): VertexPathOptions {
   return path === 'intrinsic' ? { path: 'intrinsic', intrinsic } : { path: 'linear' };
 }
 
+/** A stroke document's width at t: (1 − t)·w₀ + t·w₁. */
+export function strokeWidthAt(doc: BlendDocumentV1, t: number): number {
+  const [a, b] = doc.stroke?.width ?? [0, 0];
+  return (1 - t) * a + t * b;
+}
+
+/** SVG paint attributes of a frame: the fill rule, or a stroke document's width, caps and joins. */
+export function paintAttributes(doc: BlendDocumentV1, t: number): Record<string, string> {
+  if (!doc.stroke) return { 'fill-rule': doc.fillRule };
+  return { 'stroke-width': fmt(strokeWidthAt(doc, t)), 'stroke-linecap': doc.stroke.cap, 'stroke-linejoin': doc.stroke.join };
+}
+
 /** Number of frames in the strip under the stage. */
 const STRIP_FRAMES = 7;
 
@@ -110,15 +122,26 @@ export function createStage(initial: StageSettings, onState: (playing: boolean) 
     }
     ctx.beginPath();
     drawAt(ctx, doc, t, vertexPathOptions(settings.path));
-    ctx.fillStyle = 'rgba(29, 36, 51, 0.88)';
-    ctx.fill(doc.fillRule);
+    if (doc.stroke) {
+      // A stroke document: its centre lines stroked at the frame's width, never filled.
+      ctx.lineWidth = strokeWidthAt(doc, t);
+      ctx.lineCap = doc.stroke.cap;
+      ctx.lineJoin = doc.stroke.join;
+      ctx.strokeStyle = 'rgba(29, 36, 51, 0.88)';
+      ctx.stroke();
+    } else {
+      ctx.fillStyle = 'rgba(29, 36, 51, 0.88)';
+      ctx.fill(doc.fillRule);
+    }
   };
 
-  const drawFrame = (d: string, t: number) => {
+  const drawFrame = (d: string, t: number, width?: number) => {
     lastT = t;
     readout.textContent = `t = ${t.toFixed(2)}`;
-    if (settings.renderer === 'svg') morph.setAttribute('d', d);
-    else drawCanvas(t);
+    if (settings.renderer === 'svg') {
+      morph.setAttribute('d', d);
+      if (width !== undefined) morph.setAttribute('stroke-width', fmt(width));
+    } else drawCanvas(t);
   };
 
   const rebuild = () => {
@@ -156,7 +179,8 @@ export function createStage(initial: StageSettings, onState: (playing: boolean) 
       if (pair.baseline !== undefined) {
         s.append(svgEl('line', { class: 'baseline', x1: pair.viewBox[0], x2: pair.viewBox[0] + pair.viewBox[2], y1: pair.baseline, y2: pair.baseline }));
       }
-      s.append(svgEl('path', { d: pathAt(doc, t, o), 'fill-rule': doc.fillRule, class: k === 0 ? 'from' : k === STRIP_FRAMES - 1 ? 'to' : 'mid' }));
+      const cls = k === 0 ? 'from' : k === STRIP_FRAMES - 1 ? 'to' : 'mid';
+      s.append(svgEl('path', { d: pathAt(doc, t, o), ...paintAttributes(doc, t), class: doc.stroke ? `${cls} stroked` : cls }));
       cell.append(s, htmlEl('span', undefined, t === 0 ? '0' : t === 1 ? '1' : `${k}/6`));
       cell.addEventListener('click', () => stage.seek(t));
       strip.append(cell);
@@ -186,7 +210,9 @@ export function createStage(initial: StageSettings, onState: (playing: boolean) 
       const b = pathAt(d, 1);
       ghostFrom.setAttribute('d', a);
       ghostTo.setAttribute('d', b);
-      morph.setAttribute('fill-rule', d.fillRule);
+      for (const a of ['fill-rule', 'stroke-width', 'stroke-linecap', 'stroke-linejoin']) morph.removeAttribute(a);
+      for (const [k, v] of Object.entries(paintAttributes(d, 0))) morph.setAttribute(k, v);
+      morph.classList.toggle('stroked', Boolean(d.stroke));
       ghostPaths = typeof Path2D === 'function' ? [new Path2D(a), new Path2D(b)] : null;
       applyRenderer();
       rebuild();

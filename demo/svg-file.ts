@@ -1,63 +1,55 @@
-// Path data out of a dropped SVG file: the `d` of its <path> elements, scaled from the file's
-// viewBox to the 1000-unit box the icon pairs use, with a note of what was not read.
+// Path data out of an SVG file, read by the command line's reader (src/cli/input/read-svg.ts,
+// fast-xml-parser: no DOM, so it runs in the page, in the worker and in Node): every shape
+// element, transforms and nested viewports applied; a file with no filled shape is its strokes'
+// centre lines. Scaled from the file's viewBox to the 1000-unit box the icon pairs use.
 
+import { readSvg } from '../src/cli/input/read-svg.js';
+import type { StrokeV1 } from '../src/format/types.js';
 import type { FillRule } from '../src/shape/types.js';
-import { ICON_UNITS, scaleToUnits } from './pairs.js';
+import { contoursToPathData } from '../src/svg/serialize.js';
+import { ICON_UNITS, scaleToUnits } from './units.js';
 
 /** What an SVG file gave. */
 export interface SvgFileShape {
-  /** The joined path data ('' when the file has no <path>). */
+  /** The joined path data ('' when nothing could be read). */
   readonly d: string;
-  /** The first path's fill rule (attribute, or style property), else 'nonzero'. */
+  /** The first contour's fill rule, else 'nonzero'. */
   readonly fillRule: FillRule;
-  /** Human-readable notes: skipped elements, ignored transforms, scaling. */
+  /** 'fill', or 'stroke' for a file of stroked centre lines (Lucide, Tabler outline, Feather…). */
+  readonly paint: 'fill' | 'stroke';
+  /** With paint 'stroke': the stroke, its width in the scaled units. */
+  readonly stroke: Omit<StrokeV1, 'width'> & { readonly width: number } | null;
+  /** Human-readable notes: what was read, skipped or not applied, and the scaling. */
   readonly notes: string[];
 }
 
-const BASIC_SHAPES = ['rect', 'circle', 'ellipse', 'line', 'polyline', 'polygon'];
-
 /**
- * Reads an SVG document's <path> elements (DOMParser; the page's own parser, nothing runs).
+ * Reads an SVG document as the CLI does (nothing in it runs).
  *
  * @param text - the file's contents
- * @returns the joined path data, a fill rule and notes; throws nothing (errors become notes)
+ * @param name - the file name, for messages
+ * @returns the path data, fill rule, paint and notes; throws nothing (errors become notes)
  */
-export function shapeFromSvgText(text: string): SvgFileShape {
-  const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-  const svg = doc.documentElement;
-  if (!svg || svg.nodeName.toLowerCase() !== 'svg' || doc.getElementsByTagName('parsererror').length) {
-    return { d: '', fillRule: 'nonzero', notes: ['not an SVG document (the file did not parse as SVG)'] };
+export function shapeFromSvgText(text: string, name = 'file.svg'): SvgFileShape {
+  let r: ReturnType<typeof readSvg>;
+  try {
+    r = readSvg(text, name);
+  } catch (e) {
+    return { d: '', fillRule: 'nonzero', paint: 'fill', stroke: null, notes: [(e as Error).message] };
   }
-  const notes: string[] = [];
-  const paths = [...svg.getElementsByTagName('path')].filter((p) => !p.closest('defs, clipPath, mask, symbol, marker, pattern'));
-  const parts = paths.map((p) => (p.getAttribute('d') ?? '').trim()).filter(Boolean);
-  const skipped = BASIC_SHAPES.map((n) => [n, svg.getElementsByTagName(n).length] as const).filter(([, k]) => k > 0);
-  if (skipped.length) {
-    notes.push(`skipped ${skipped.map(([n, k]) => `${k} <${n}>`).join(', ')}: only <path> elements are read`);
+  const notes = [...r.warnings];
+  if (r.unsupported.length) notes.push(`not applied here: ${r.unsupported.join(', ')} (the command line applies them with resvg)`);
+  const fillRule = r.contours[0]?.fillRule ?? 'nonzero';
+  let d = contoursToPathData(r.contours.map((c) => c.contour));
+  const vb = r.viewBox;
+  let scale = 1;
+  if (vb && vb[2] > 0 && vb[3] > 0) {
+    scale = ICON_UNITS / Math.max(vb[2], vb[3]);
+    d = scaleToUnits(d, vb, ICON_UNITS);
+    notes.push(`${r.contours.length} ${r.paint === 'stroke' ? 'stroked centre line' : 'contour'}${r.contours.length === 1 ? '' : 's'} read, scaled from viewBox ${vb.join(' ')} to ${ICON_UNITS} units`);
+  } else {
+    notes.push(`${r.contours.length} contour${r.contours.length === 1 ? '' : 's'} read (no viewBox: coordinates kept)`);
   }
-  if (paths.some((p) => hasTransform(p, svg))) notes.push('transform attributes are ignored');
-  if (!parts.length) notes.push('no <path> with path data in this file');
-  const first = paths[0];
-  const rule = first?.getAttribute('fill-rule') ?? first?.style?.getPropertyValue('fill-rule') ?? '';
-  const fillRule: FillRule = rule.trim() === 'evenodd' ? 'evenodd' : 'nonzero';
-  let d = parts.join(' ');
-  const vb = (svg.getAttribute('viewBox') ?? '').trim().split(/[\s,]+/).map(Number);
-  if (d && vb.length === 4 && vb.every(Number.isFinite) && vb[2] > 0 && vb[3] > 0) {
-    try {
-      d = scaleToUnits(d, vb, ICON_UNITS);
-      notes.push(`${parts.length} path${parts.length === 1 ? '' : 's'} read, scaled from viewBox ${vb.join(' ')} to ${ICON_UNITS} units`);
-    } catch (e) {
-      notes.push(`path data does not parse: ${(e as Error).message}`);
-    }
-  } else if (d) {
-    notes.push(`${parts.length} path${parts.length === 1 ? '' : 's'} read (no viewBox: coordinates kept)`);
-  }
-  return { d, fillRule, notes };
-}
-
-function hasTransform(el: Element, root: Element): boolean {
-  for (let e: Element | null = el; e; e = e === root ? null : e.parentElement) {
-    if (e.hasAttribute('transform')) return true;
-  }
-  return false;
+  const stroke = r.paint === 'stroke' && r.stroke ? { width: r.stroke.width * scale, cap: r.stroke.cap, join: r.stroke.join } : null;
+  return { d, fillRule, paint: r.paint, stroke, notes };
 }

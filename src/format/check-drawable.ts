@@ -9,7 +9,7 @@ import type { BlendDocumentV1 } from './types.js';
  * Throws FormatError unless `d` is a format-1 blend document whose every contour can be drawn
  * at every t: numbers finite and within ±1e15 (so no sum or difference in a frame overflows);
  * per end n ≥ 4 control points (x, y pairs) and n + 4 non-decreasing knots with a non-empty
- * domain [k₃, kₙ]; both ends of equal length. (That a closed contour's ends close exactly is
+ * domain [k₃, kₙ] and a clamped start (k₁ = k₃: the curve starts at the first control point); both ends of equal length. (That a closed contour's ends close exactly is
  * the full decoder's concern: drawing does not depend on it.) Then the knots at
  * any t are a convex combination of two such vectors, hence non-decreasing with a non-empty
  * domain, and every Bézier extraction divides by a positive span width: no NaN reaches a frame.
@@ -33,7 +33,7 @@ export function checkDrawable(d: unknown): asserts d is BlendDocumentV1 {
         const j = a.findIndex((x: unknown, i: number) => !(typeof x === 'number' && Math.abs(x) <= 1e15) || (a === k && i && x < k[i - 1]));
         check(j < 0, 'bad-value', `${q}.${name}[${j}]`);
       }
-      check(k[m] > k[3], 'bad-value', `${q}.knots`);
+      check(k[m] > k[3] && k[1] === k[3], 'bad-value', `${q}.knots`);
       n = m;
     }
   });

@@ -11,8 +11,9 @@ export type FormatErrorCode = 'not-json' | 'not-a-document' | 'unsupported-versi
  * or an open end on a closed contour; 'bad-structure' = a missing or mis-sized array).
  */
 export class FormatError extends Error {
-  readonly code: FormatErrorCode;
-  readonly path: string;
+  // `declare`: assigned in the constructor, no class-field code emitted (the player counts bytes).
+  declare readonly code: FormatErrorCode;
+  declare readonly path: string;
   constructor(code: FormatErrorCode, path: string, detail?: string) {
     super(`${path}: ${detail ?? code}`);
     this.name = 'FormatError';

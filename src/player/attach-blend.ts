@@ -4,6 +4,7 @@
 // each other) but is not part of the player's entry point, so it does not count against its
 // 2 KB budget.
 
+import type { StrokeV1 } from '../format/types.js';
 import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from './index.js';
 
 /** A view box: min-x, min-y, width, height, in the document's user units. */
@@ -45,15 +46,55 @@ export interface CanvasLook {
   viewBox: ViewBox;
   width: number;
   height: number;
-  /** Fill colour; 'currentColor' (default) is the canvas's CSS colour; 'none' draws no fill. */
+  /**
+   * Fill colour; 'currentColor' (default) is the canvas's CSS colour; 'none' draws no fill. A
+   * stroke document is never filled: its centre lines are stroked in `stroke` (default
+   * currentColor) with the document's width, caps and joins.
+   */
   fill?: string;
   stroke?: string;
+  /** Width of an outline stroked around a fill document's frame (a stroke document has its own). */
   strokeWidth?: number;
   /** Device pixels per CSS pixel [devicePixelRatio]. */
   pixelRatio?: number;
 }
 
 const docsOf = (data: BlendData): BlendDocument[] => ([] as BlendDocument[]).concat(data as BlendDocument[]);
+
+/** The stroke of a timeline: the first document's (its paint decides, as its fill rule does). */
+export const strokeOf = (data: BlendData): StrokeV1 | undefined => docsOf(data)[0]?.stroke;
+
+/** The paint props of the components. */
+export interface PaintProps {
+  fill?: string;
+  stroke?: string;
+  strokeWidth?: number;
+}
+
+/**
+ * The paint attributes of the <path> a timeline is drawn into. A fill document: `fill` (default
+ * currentColor) with the fill rule, and an outline if `stroke` is given. A stroke document:
+ * no fill, `stroke` (default currentColor) with its caps and joins; its width is the frame's
+ * (`width`, which the player then sets on every frame).
+ */
+export function pathPaint(data: BlendData, props: PaintProps, width: number | undefined): Record<string, string | number | undefined> {
+  const s = strokeOf(data);
+  if (s) return { fill: 'none', stroke: props.stroke ?? 'currentColor', 'stroke-width': width, 'stroke-linecap': s.cap, 'stroke-linejoin': s.join };
+  const rule = docsOf(data)[0]?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero';
+  return { fill: props.fill ?? 'currentColor', 'fill-rule': rule, stroke: props.stroke, 'stroke-width': props.stroke ? props.strokeWidth : undefined };
+}
+
+/**
+ * How far paint reaches beyond the centre line, for the default view box: half the widest stroke
+ * of any document (times √2 for square caps, 4 for miter joins at SVG's default miter limit 4);
+ * for a fill document, half of an outline's `strokeWidth` (1 when only `stroke` is given).
+ */
+export function paintPad(data: BlendData, props: PaintProps): number {
+  const s = strokeOf(data);
+  if (!s) return props.stroke && props.stroke !== 'none' ? (props.strokeWidth ?? 1) / 2 : 0;
+  const w = Math.max(0, ...docsOf(data).flatMap((d) => d.stroke?.width ?? []).filter(Number.isFinite));
+  return (w / 2) * (s.join === 'miter' ? 4 : s.cap === 'square' ? Math.SQRT2 : 1);
+}
 
 /** Finite progress clamped to [0, 1] (NaN and non-numbers count as 0). */
 export const clampProgress = (p: unknown): number => (typeof p === 'number' && p > 0 ? (p < 1 ? p : 1) : 0);
@@ -102,22 +143,24 @@ export function canvasSize(vb: ViewBox, width?: number, height?: number): [numbe
 const inert: Scheduler = { request: () => 0, cancel: () => {}, now: () => 0 };
 
 /**
- * SVG path data of the timeline at progress p (linear): what a server renders and the first
- * client render shows. Uses a throw-away player so that chains map exactly as when playing.
+ * SVG path data of the timeline at progress p (linear), and a stroke document's width there:
+ * what a server renders and the first client render shows. Uses a throw-away player so that
+ * chains map exactly as when playing.
  * @throws FormatError if a document cannot be drawn
  */
-export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): string {
-  let d = '';
-  const player = createPlayer(docsOf(data), (s) => (d = s), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
+export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): { d: string; strokeWidth?: number } {
+  let frame: { d: string; strokeWidth?: number } = { d: '' };
+  const player = createPlayer(docsOf(data), (d, _t, w) => (frame = { d, strokeWidth: w }), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
   const q = clampProgress(p);
   if (q) player.seek(q);
   player.destroy();
-  return d;
+  return frame;
 }
 
 /**
- * A 2-D context stand-in for the player: the player clears the whole canvas and fills with the
- * document's fill rule; this clears in device pixels, draws in view-box units, and strokes too.
+ * A 2-D context stand-in for the player: the player clears the whole canvas, then fills with the
+ * document's fill rule or, for a stroke document, strokes with its width, caps and joins; this
+ * clears in device pixels, draws in view-box units, and paints per `look`.
  */
 function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRenderingContext2D {
   const ctx = canvas.getContext('2d');
@@ -133,6 +176,20 @@ function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRender
   const fill = colour(look.fill ?? 'currentColor');
   const stroke = colour(look.stroke);
   const target = {
+    // A stroke document: the player sets width, caps and joins, then strokes (never fills).
+    set lineWidth(w: number) {
+      ctx.lineWidth = w;
+    },
+    set lineCap(c: CanvasLineCap) {
+      ctx.lineCap = c;
+    },
+    set lineJoin(j: CanvasLineJoin) {
+      ctx.lineJoin = j;
+    },
+    stroke() {
+      ctx.strokeStyle = stroke ?? colour('currentColor')!;
+      ctx.stroke();
+    },
     canvas,
     clearRect() {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -150,6 +207,8 @@ function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRender
       }
       if (stroke && stroke !== 'none') {
         ctx.strokeStyle = stroke;
+        ctx.lineCap = 'butt';
+        ctx.lineJoin = 'miter';
         ctx.lineWidth = look.strokeWidth ?? 1;
         ctx.stroke();
       }

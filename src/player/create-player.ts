@@ -11,7 +11,7 @@ import type { VertexPathOptions } from './vertex-path.js';
  * Where frames go: an SVG `<path>` (its `d` is set), a 2-D canvas context (cleared, drawn,
  * filled with the document's fill rule), or a function given the path data and the eased t.
  */
-export type PlayerTarget = { setAttribute(name: string, value: string): void } | CanvasRenderingContext2D | ((d: string, t: number) => void);
+export type PlayerTarget = { setAttribute(name: string, value: string): void } | CanvasRenderingContext2D | ((d: string, t: number, strokeWidth?: number) => void);
 
 /** The clock, injectable for tests; requestAnimationFrame and performance.now by default. */
 export interface Scheduler {
@@ -82,13 +82,20 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
     const i = Math.min(list.length - 1, Math.floor(x));
     const doc = list[i];
     const t = x - i;
-    if (typeof target === 'function') target(pathAt(doc, t, o), e);
+    const s = doc.stroke;
+    // A stroke document's width at t, like its knots (NaN in an unchecked width counts as 0).
+    const w = s && ((1 - t) * s.width[0] + t * s.width[1] || 0);
+    if (typeof target === 'function') target(pathAt(doc, t, o), e, w);
     else if ('canvas' in target) {
       target.clearRect(0, 0, target.canvas.width, target.canvas.height);
       target.beginPath();
       drawAt(target, doc, t, o);
-      target.fill(doc.fillRule);
-    } else target.setAttribute('d', pathAt(doc, t, o));
+      if (s) (target.lineWidth = w as number), (target.lineCap = s.cap), (target.lineJoin = s.join), target.stroke();
+      else target.fill(doc.fillRule);
+    } else {
+      target.setAttribute('d', pathAt(doc, t, o));
+      if (s) target.setAttribute('stroke-width', w as never);
+    }
     o.onFrame?.(e);
   };
   const tick = (now: number) => {

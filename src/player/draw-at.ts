@@ -3,7 +3,6 @@
 import { FormatError } from '../format/format-error.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { emitSpline } from './emit-spline.js';
-import { evaluate } from './evaluate.js';
 import type { PathSink } from './path-sink.js';
 import { prepare } from './prepare.js';
 import type { VertexPathOptions } from './vertex-path.js';
@@ -20,9 +19,22 @@ function fail(i: number): never {
  */
 export function drawAt(sink: PathSink, doc: BlendDocumentV1, t: number, o: VertexPathOptions = {}): void {
   const u = t > 0 ? (t < 1 ? t : 1) : 0;
-  prepare(doc).pairs.forEach((q, i) => {
-    const fn = (o.path ?? q.c.path) === 'intrinsic' ? o.intrinsic ?? fail(i) : undefined;
-    evaluate(q, u, fn);
-    emitSpline(sink, q.k, q.p, q.c.closed);
+  prepare(doc).pairs.forEach(({ c, k, p }, i) => {
+    const fn = (o.path ?? c.path) === 'intrinsic' ? o.intrinsic ?? fail(i) : undefined;
+    // At an end where the contour is collapsed (it appears or vanishes) nothing is drawn: the
+    // input has nothing there, and a stroked point would paint a dot. u % 1 is 0 at both ends.
+    if (u % 1 || c.source?.[u ? 'to' : 'from'] !== null) {
+      // Knots always linearly; control points linearly (the paper's path) or along the vertex
+      // path between the ends. At t = 0 and t = 1 this is the stored end exactly (1·x + 0·y = x).
+      lerp(k, c.from.knots, c.to.knots, u);
+      if (fn && u % 1) fn(p, c.from.points, c.to.points, u, c.closed);
+      else lerp(p, c.from.points, c.to.points, u);
+      emitSpline(sink, k, p, c.closed);
+    }
   });
+}
+
+/** out = (1 − t)·a + t·b, element by element. */
+function lerp(out: Float64Array, a: readonly number[], b: readonly number[], t: number): void {
+  for (let i = 0; i < out.length; i++) out[i] = (1 - t) * a[i] + t * b[i];
 }

@@ -7,6 +7,5 @@ export type { VertexPathFn, VertexPathOptions } from './vertex-path.js';
 export type { PathSink } from './path-sink.js';
 export { createPlayer, type Player, type PlayerOptions, type PlayerTarget, type Scheduler } from './create-player.js';
 export { easings, type Easing } from './easing.js';
-export { decodeDrawable } from './decode-drawable.js';
 export { FormatError, type FormatErrorCode } from '../format/format-error.js';
 export type { BlendDocument, BlendDocumentV1 } from '../format/types.js';

@@ -21,26 +21,37 @@ export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
 /**
  * A blend document at `progress` (0…1) or, without it, playing (duration, easing, loop,
  * alternate, playing, onEnd…). The SVG's view box is the box of both ends' control points unless
- * `viewBox` is given; its <path> has `d` = pathAt(doc, progress) and the document's fill rule;
- * fill defaults to currentColor. Other attributes (className, style, role, aria-*, data-*) go to
- * the root element. A server render emits the static frame (progress ?? 0).
+ * `viewBox` is given; its <path> has `d` = pathAt(doc, progress) and the document's paint: a fill
+ * document is filled (`fill`, currentColor) with its fill rule; a stroke document is stroked
+ * (`stroke`, currentColor) with its width at that frame, its caps and joins. Other attributes
+ * (className, style, role, aria-*, data-*) go to the root element. A server render emits the
+ * static frame (progress ?? 0).
  */
 export function ShapeBlend(props: ShapeBlendProps) {
   const {
     data, renderer = 'svg',
     progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler,
-    viewBox: viewBoxProp, width, height, fill = 'currentColor', stroke, strokeWidth, pixelRatio,
+    viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio,
     style, ...rest
   } = props;
   const opts = { progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler, viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio };
-  const { ref, d, viewBox, fillRule } = useShapeBlend(data, opts);
+  const { ref, d, viewBox, paint } = useShapeBlend(data, opts);
   if (renderer === 'canvas') {
     const [w, h] = canvasSize(viewBox, width, height);
     return <canvas ref={ref} width={Math.round(w)} height={Math.round(h)} style={{ width: `${w}px`, height: `${h}px`, ...style }} {...rest} />;
   }
   return (
     <svg viewBox={viewBox.join(' ')} width={width} height={height} style={style} {...rest}>
-      <path ref={ref} d={d} fill={fill} fillRule={fillRule} stroke={stroke} strokeWidth={stroke ? strokeWidth : undefined} />
+      <path
+        ref={ref}
+        d={d}
+        fill={paint.fill as string}
+        fillRule={paint['fill-rule'] as 'nonzero' | 'evenodd' | undefined}
+        stroke={paint.stroke as string | undefined}
+        strokeWidth={paint['stroke-width']}
+        strokeLinecap={paint['stroke-linecap'] as 'butt' | 'round' | 'square' | undefined}
+        strokeLinejoin={paint['stroke-linejoin'] as 'miter' | 'round' | 'bevel' | undefined}
+      />
     </svg>
   );
 }

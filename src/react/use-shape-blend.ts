@@ -3,7 +3,7 @@
 
 import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState } from 'react';
 import type { Player } from '../player/index.js';
-import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from '../player/attach-blend.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from '../player/attach-blend.js';
 
 /** Layout effects in the browser (the first frame is drawn before paint); nothing on a server. */
 const useIsoLayoutEffect = typeof document !== 'undefined' ? useLayoutEffect : useEffect;
@@ -14,7 +14,11 @@ export interface UseShapeBlendOptions extends PlayProps {
   /** Canvas only: CSS size (a missing side follows the view box's aspect; neither: the view box's size). */
   width?: number;
   height?: number;
-  /** Canvas only (an SVG <path> takes these as attributes): paint of the frame. */
+  /**
+   * Paint. A fill document is filled with `fill` (currentColor), outlined if `stroke` is given
+   * (`strokeWidth`, 1). A stroke document is stroked with `stroke` (currentColor) at its own
+   * width, caps and joins, and never filled (`fill` and `strokeWidth` do not apply).
+   */
   fill?: string;
   stroke?: string;
   strokeWidth?: number;
@@ -29,6 +33,8 @@ export interface UseShapeBlendResult {
   player: Player;
   /** The static frame (progress ?? 0): the <path>'s initial and server-rendered `d`. */
   d: string;
+  /** The <path>'s paint attributes (SVG names: fill, fill-rule, stroke, stroke-width, …) for that frame. */
+  paint: Record<string, string | number | undefined>;
   /** The view box in use. */
   viewBox: ViewBox;
   /** Fill rule of the (first) document. */
@@ -56,12 +62,12 @@ export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {
   const prevPlaying = useRef(playing);
 
   const vbKey = typeof options.viewBox === 'string' ? options.viewBox : options.viewBox?.join(' ');
-  const pad = stroke && stroke !== 'none' ? (strokeWidth ?? 1) / 2 : 0;
+  const pad = paintPad(data, { stroke, strokeWidth });
   const viewBox = useMemo(() => parseViewBox(vbKey, () => viewBoxOf(data, pad)), [data, vbKey, pad]);
   // Progress is read, not a dependency: later progress goes to the player, not to React's `d`.
-  const d = useMemo(() => staticFrame(data, progress ?? 0, { path, intrinsic }), [data, path, intrinsic]);
-  const first = (Array.isArray(data) ? data[0] : data) as { fillRule?: 'nonzero' | 'evenodd' } | undefined;
-  const fillRule = first?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero';
+  const frame = useMemo(() => staticFrame(data, progress ?? 0, { path, intrinsic }), [data, path, intrinsic]);
+  const paint = pathPaint(data, { fill: options.fill, stroke, strokeWidth }, frame.strokeWidth);
+  const fillRule = paint['fill-rule'] === 'evenodd' ? 'evenodd' : 'nonzero';
 
   const canvas = isCanvas(el);
   const [cw, ch] = canvasSize(viewBox, options.width, options.height);
@@ -116,5 +122,5 @@ export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {
     fresh.current = false;
   });
 
-  return { ref, player, d, viewBox, fillRule };
+  return { ref, player, d: frame.d, paint, viewBox, fillRule };
 }

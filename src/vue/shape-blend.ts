@@ -3,15 +3,17 @@
 
 import { computed, defineComponent, h, onBeforeUnmount, shallowRef, toRaw, watch, type PropType } from 'vue';
 import type { Player, Scheduler, VertexPathFn } from '../player/index.js';
-import { attachBlend, canvasSize, clampProgress, isCanvas, parseViewBox, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from '../player/attach-blend.js';
+import { attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from '../player/attach-blend.js';
 
 /**
  * `<ShapeBlend :data="doc" :progress="0.5" />`: the document at `progress` (0…1, linear) or,
  * without it, playing (duration, easing, loop, alternate, playing; emits `end` and `frame`).
  * The SVG's view box is the box of both ends' control points unless `view-box` is given; its
- * <path> has `d` = pathAt(doc, progress) and the document's fill rule; fill defaults to
- * currentColor. Other attributes (class, style, role, aria-*) fall through to the root element.
- * A server render emits the static frame (progress ?? 0). The exposed `player` controls playback.
+ * <path> has `d` = pathAt(doc, progress) and the document's paint: a fill document is filled
+ * (`fill`, currentColor) with its fill rule, a stroke document stroked (`stroke`, currentColor)
+ * with its width at that frame, its caps and joins. Other attributes (class, style, role,
+ * aria-*) fall through to the root element. A server render emits the static frame
+ * (progress ?? 0). The exposed `player` controls playback.
  * Changing data, loop, path, intrinsic, reduced-motion or scheduler (and, for a canvas, its size,
  * view box or paint) starts a new player; duration, easing and alternate are read every frame.
  */
@@ -34,7 +36,7 @@ export const ShapeBlend = defineComponent({
     viewBox: { type: [String, Array] as PropType<string | readonly number[]>, default: undefined },
     width: { type: Number, default: undefined },
     height: { type: Number, default: undefined },
-    fill: { type: String, default: 'currentColor' },
+    fill: { type: String, default: undefined },
     stroke: { type: String, default: undefined },
     strokeWidth: { type: Number, default: undefined },
     pixelRatio: { type: Number, default: undefined },
@@ -70,10 +72,7 @@ export const ShapeBlend = defineComponent({
     // Progress is read, not watched: later progress goes to the player, not to the vnode's `d`.
     const d = shallowRef(frame());
     watch([() => props.data, () => props.path, () => props.intrinsic], () => (d.value = frame()));
-    const viewBox = computed(() => {
-      const pad = props.stroke && props.stroke !== 'none' ? (props.strokeWidth ?? 1) / 2 : 0;
-      return parseViewBox(props.viewBox, () => viewBoxOf(docs(), pad));
-    });
+    const viewBox = computed(() => parseViewBox(props.viewBox, () => viewBoxOf(docs(), paintPad(docs(), props))));
     const look = computed((): CanvasLook | undefined => {
       if (!isCanvas(el.value)) return undefined;
       const [width, height] = canvasSize(viewBox.value, props.width, props.height);
@@ -115,16 +114,8 @@ export const ShapeBlend = defineComponent({
         const [w, hh] = canvasSize(vb, props.width, props.height);
         return h('canvas', { ref: el, width: Math.round(w), height: Math.round(hh), style: { width: `${w}px`, height: `${hh}px` } });
       }
-      const first = (Array.isArray(props.data) ? props.data[0] : props.data) as { fillRule?: string } | undefined;
       return h('svg', { viewBox: vb.join(' '), width: props.width, height: props.height }, [
-        h('path', {
-          ref: el,
-          d: d.value,
-          fill: props.fill,
-          'fill-rule': first?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero',
-          stroke: props.stroke,
-          'stroke-width': props.stroke ? props.strokeWidth : undefined,
-        }),
+        h('path', { ref: el, d: d.value.d, ...pathPaint(docs(), props, d.value.strokeWidth) }),
       ]);
     };
   },

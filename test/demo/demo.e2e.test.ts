@@ -257,8 +257,10 @@ describe('demo page (headless Chromium)', () => {
     const file = join(tmp, 'triangle.svg');
     writeFileSync(file, svg);
     await page.locator('#to-file').setInputFiles(file);
-    await page.waitForFunction(() => /skipped 1 <circle>/.test(document.querySelector('#to-note')?.textContent ?? ''));
+    // Read as the command line reads files: the <circle> is a contour too.
+    await page.waitForFunction(() => /2 contours read, scaled from viewBox 0 0 24 24/.test(document.querySelector('#to-note')?.textContent ?? ''));
     expect(await page.locator('#to-d').inputValue()).toMatch(/^M ?500 83\.333/);
+    expect(await page.locator('#to-fill').inputValue()).toBe('nonzero');
     await page.locator('#from-d').fill('M0 0H1000V1000H0Z');
     await page.locator('#blend-custom').click();
     await ready();
@@ -267,6 +269,38 @@ describe('demo page (headless Chromium)', () => {
     await page.locator('#blend-custom').click();
     await page.waitForFunction(() => document.querySelector<HTMLElement>('#status')?.dataset.state === 'error' || !!document.querySelector('#custom-error')?.textContent);
     await shot('custom', '.custom');
+  });
+
+  test('a stroke icon pair is drawn as strokes; a dropped stroke icon file blends as a stroke', async () => {
+    const card = page.locator('.pair-card[data-pair="stroke-lucide/sun>lucide/moon"]');
+    expect(await page.locator('#stroke-cards .pair-card').count()).toBeGreaterThanOrEqual(6);
+    await card.click();
+    await ready();
+    await page.waitForFunction(() => document.querySelector('#pair-title')?.textContent === 'lucide/sun → lucide/moon');
+    const look = () => page.locator('#stage-path').evaluate((p) => ({ fill: getComputedStyle(p).fill, width: p.getAttribute('stroke-width'), cap: p.getAttribute('stroke-linecap'), stroked: p.classList.contains('stroked') }));
+    // Lucide draws at stroke-width 2 in 24 units: 83.333 in the demo's 1000-unit box.
+    expect(await look()).toEqual({ fill: 'none', width: '83.333', cap: 'round', stroked: true });
+    // At t = 0 the sun's nine parts (a ring and eight rays); the rays vanish in between.
+    await page.locator('#scrub').fill('0');
+    expect((await stageD())!.match(/M/g)).toHaveLength(9);
+    expect(await page.locator('#strip svg path.stroked').count()).toBe(7);
+    expect(await inkFraction(await shot('stroke-stage', '#stage'))).toBeGreaterThan(0.01);
+    // A Feather file dropped on both ends: read as centre lines, blended as a stroke.
+    const feather = (body: string) => `<svg xmlns="http://www.w3.org/2000/svg" width="24" height="24" viewBox="0 0 24 24" fill="none" stroke="currentColor" stroke-width="2" stroke-linecap="round" stroke-linejoin="round">${body}</svg>`;
+    const plus = join(tmp, 'plus.svg'), minus = join(tmp, 'minus.svg');
+    writeFileSync(plus, feather('<line x1="12" y1="5" x2="12" y2="19"></line><line x1="5" y1="12" x2="19" y2="12"></line>'));
+    writeFileSync(minus, feather('<line x1="5" y1="12" x2="19" y2="12"></line>'));
+    await page.locator('#from-file').setInputFiles(plus);
+    await page.locator('#to-file').setInputFiles(minus);
+    await page.waitForFunction(() => /stroked centre line/.test(document.querySelector('#to-note')?.textContent ?? ''));
+    expect(await page.locator('#from-fill').inputValue()).toBe('stroke');
+    await page.locator('#blend-custom').click();
+    await page.waitForFunction(() => document.querySelector('#pair-title')?.textContent === 'your shapes');
+    await ready();
+    expect((await look()).fill).toBe('none');
+    expect((await look()).width).toBe('83.333');
+    await page.locator('#scrub').fill('1000');
+    expect((await stageD())!.match(/M/g)).toHaveLength(1); // the vertical bar has vanished: no dot left
   });
 
   test('the inspector draws the correspondence and the lattice with the least-work path', async () => {

@@ -1,4 +1,4 @@
-// The end-to-end page: every golden document at a fixed progress (?p=, default 0.37) as a React
+// The end-to-end page: every golden document (filled and stroked) at a fixed progress (?p=, default 0.37) as a React
 // <ShapeBlend> (svg and canvas) and a Vue ShapeBlend (svg and canvas) side by side, plus one
 // playing React instance. Sets window.__ready when everything has drawn.
 import { createRoot } from 'react-dom/client';
@@ -12,6 +12,7 @@ import glyphO from '../fixtures/format/v1/glyph-o.json' with { type: 'json' };
 import iconLock from '../fixtures/format/v1/icon-lock.json' with { type: 'json' };
 import openWave from '../fixtures/format/v1/open-wave.json' with { type: 'json' };
 import squareCircle from '../fixtures/format/v1/square-to-circle.json' with { type: 'json' };
+import strokeXCheck from '../fixtures/format/v1/stroke-x-to-check.json' with { type: 'json' };
 
 declare global {
   interface Window {
@@ -21,7 +22,7 @@ declare global {
   }
 }
 
-const docs = { 'glyph-B-to-D': glyphBD, 'glyph-o': glyphO, 'icon-lock': iconLock, 'open-wave': openWave, 'square-to-circle': squareCircle } as unknown as Record<string, BlendDocument>;
+const docs = { 'glyph-B-to-D': glyphBD, 'glyph-o': glyphO, 'icon-lock': iconLock, 'open-wave': openWave, 'square-to-circle': squareCircle, 'stroke-x-to-check': strokeXCheck } as unknown as Record<string, BlendDocument>;
 const P = Number(new URLSearchParams(location.search).get('p') ?? '0.37');
 const SIZE = 160;
 const rows = document.getElementById('rows')!;
@@ -42,6 +43,7 @@ for (const [name, doc] of Object.entries(docs)) {
   label.textContent = name;
   row.appendChild(label);
   rows.appendChild(row);
+  // A stroke document is stroked (in currentColor, black here) and never filled: `fill` does not apply.
   const common = { progress: P, width: SIZE, height: SIZE, fill: '#000', intrinsic } as const;
   createRoot(cell(row)).render(<ShapeBlend data={doc} {...common} role="img" aria-label={`${name} (React svg)`} data-kind="react-svg" />);
   createApp({ render: () => h(VueShapeBlend, { data: doc, ...common, role: 'img', 'aria-label': `${name} (Vue svg)`, 'data-kind': 'vue-svg' }) }).mount(cell(row));

@@ -1,4 +1,4 @@
-// End to end in headless Chromium: a Vite-built page renders every golden document at a fixed
+// End to end in headless Chromium: a Vite-built page renders every golden document (one stroked) at a fixed
 // progress with the React and Vue components (svg and canvas). The <path d> of both must equal
 // pathAt computed here in Node, the canvases must not be blank and must cover the same pixels as
 // the SVG, and nothing may log an error. Screenshots go to /tmp/shapeblend-e2e/.
@@ -20,7 +20,7 @@ const SHOTS = '/tmp/shapeblend-e2e';
 const P = 0.37;
 const pageDir = resolve(import.meta.dirname, '../e2e-page');
 const fixtures = resolve(import.meta.dirname, '../fixtures/format/v1');
-const NAMES = ['glyph-B-to-D', 'glyph-o', 'icon-lock', 'open-wave', 'square-to-circle'];
+const NAMES = ['glyph-B-to-D', 'glyph-o', 'icon-lock', 'open-wave', 'square-to-circle', 'stroke-x-to-check'];
 const KINDS = ['react-svg', 'vue-svg', 'react-canvas', 'vue-canvas'] as const;
 const docs = Object.fromEntries(NAMES.map((n) => [n, JSON.parse(readFileSync(join(fixtures, `${n}.json`), 'utf8')) as BlendDocumentV1]));
 
@@ -169,6 +169,21 @@ describe('components in headless Chromium', () => {
     }
   });
 
+  test('a stroke document is stroked in the browser: no fill, the frame\'s width, its caps and joins', async () => {
+    need();
+    const doc = docs['stroke-x-to-check'];
+    const [w0, w1] = doc.stroke!.width;
+    for (const kind of ['react-svg', 'vue-svg']) {
+      const attrs = await page.locator(`[data-doc="stroke-x-to-check"] [data-kind="${kind}"] path`).evaluate((p) => {
+        const cs = getComputedStyle(p);
+        return { fill: cs.fill, width: p.getAttribute('stroke-width'), cap: cs.strokeLinecap, join: cs.strokeLinejoin };
+      });
+      expect(attrs.fill, kind).toBe('none');
+      expect(Number(attrs.width), kind).toBeCloseTo((1 - P) * w0 + P * w1, 9);
+      expect([attrs.cap, attrs.join], kind).toEqual([doc.stroke!.cap, doc.stroke!.join]);
+    }
+  });
+
   test('the canvases are not blank, are drawn at the device pixel ratio, and cover the same pixels as the SVG', async () => {
     need();
     const report: string[] = [];
@@ -184,10 +199,12 @@ describe('components in headless Chromium', () => {
         const [svg, vue, rc, vc] = await compare(shots);
         report.push(`${name}: dark ${KINDS.map((k, i) => `${k} ${[svg, vue, rc, vc][i].dark.toFixed(3)}`).join(', ')}; differ from svg ${[vue, rc, vc].map((r) => r.differs.toFixed(4)).join(' ')}`);
         expect(svg.w, 'screenshots are at 2 device pixels per CSS pixel').toBe(320);
-        expect(svg.dark, `${name} svg is not blank`).toBeGreaterThan(0.02);
+        // A stroked document paints a thin band (open-wave: width 1 in a 100-unit box), a filled one an area.
+        const least = docs[name].stroke ? 0.005 : 0.02;
+        expect(svg.dark, `${name} svg is not blank`).toBeGreaterThan(least);
         expect(vue.differs, `${name} Vue svg = React svg (up to a few edge pixels)`).toBeLessThan(0.001);
         for (const [kind, r] of [['react-canvas', rc], ['vue-canvas', vc]] as const) {
-          expect(r.dark, `${name} ${kind} is not blank`).toBeGreaterThan(0.02);
+          expect(r.dark, `${name} ${kind} is not blank`).toBeGreaterThan(least);
           expect(Math.abs(r.dark - svg.dark) / svg.dark, `${name} ${kind} dark fraction vs svg`).toBeLessThan(0.03);
           // Only antialiased edge pixels may land on the other side of the threshold.
           expect(r.differs, `${name} ${kind} pixels differing from the svg`).toBeLessThan(0.01);

@@ -56,6 +56,25 @@ describe('packed package under plain Node ESM', () => {
     expect(r.same).toBe(true);
   });
 
+  test('shapeblend/player and shapeblend/player/decode import under plain Node and draw a decoded stroke document', () => {
+    const out = runNode(`
+      import { blend } from 'shapeblend';
+      import * as player from 'shapeblend/player';
+      import { decodeDrawable, FormatError } from 'shapeblend/player/decode';
+      const doc = decodeDrawable(JSON.stringify(blend('M0 0L10 0', 'M0 0L5 5L10 0', { paint: 'stroke', stroke: { width: [1, 3] } })));
+      const widths = [];
+      player.createPlayer(doc, (d, t, w) => widths.push(w), { autoplay: false, reducedMotion: false, easing: 'linear', scheduler: { request: () => 0, cancel() {}, now: () => 0 } }).seek(0.5);
+      let code = '';
+      try { decodeDrawable('{'); } catch (e) { code = e instanceof FormatError && e instanceof player.FormatError ? e.code : 'other'; }
+      console.log(JSON.stringify({ names: Object.keys(player).sort(), d: player.pathAt(doc, 1), widths, code }));
+    `);
+    const r = JSON.parse(out);
+    expect(r.names).toEqual(['FormatError', 'createPlayer', 'drawAt', 'easings', 'pathAt']);
+    expect(r.d.startsWith('M0 0C')).toBe(true);
+    expect(r.widths).toEqual([1, 2]);
+    expect(r.code).toBe('not-json');
+  });
+
   test('the tarball ships type declarations that a strict TypeScript consumer compiles against', () => {
     expect(existsSync(join(project, 'node_modules/shapeblend/dist/index.d.ts'))).toBe(true);
     writeFileSync(join(project, 'main.ts'), [

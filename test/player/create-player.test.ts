@@ -3,6 +3,7 @@
 import { afterEach, describe, expect, test, vi } from 'vitest';
 import { createPlayer, easings, pathAt } from '../../src/player/index.js';
 import { clock, load } from '../helpers/player-doubles.js';
+import { blend } from '../../src/index.js';
 
 const doc = load('glyph-o.json');
 const other = load('square-to-circle.json');
@@ -116,6 +117,48 @@ describe('createPlayer', () => {
     expect(calls[1]).toBe('begin');
     expect(calls.at(-1)).toBe(`fill ${doc.fillRule}`);
     expect(calls.filter((x) => x === 'M')).toHaveLength(doc.contours.length);
+  });
+
+  test('a stroke document is stroked: width interpolated per frame, caps and joins, no fill', () => {
+    // Two open centre lines and a line that vanishes: 2 contours at t = 0 and in between, 1 at t = 1.
+    const sdoc = blend('M0 0L10 0M0 5L10 5', 'M0 0L5 5L10 0', { paint: 'stroke', stroke: { width: [1, 3], cap: 'square', join: 'bevel' } });
+    expect(sdoc.stroke).toEqual({ width: [1, 3], cap: 'square', join: 'bevel' });
+    const c = clock();
+    const attrs: Record<string, string> = {};
+    const el = { setAttribute: (name: string, v: string) => (attrs[name] = String(v)) };
+    const p = createPlayer(sdoc, el, { scheduler: c.sch, autoplay: false, easing: 'linear' });
+    expect(attrs.d).toBe(pathAt(sdoc, 0));
+    expect(Number(attrs['stroke-width'])).toBe(1);
+    p.seek(0.25);
+    expect(Number(attrs['stroke-width'])).toBeCloseTo(1.5, 12);
+    expect(attrs.d).toBe(pathAt(sdoc, 0.25));
+    // A callback gets the width as its third argument.
+    const got: Array<[string, number, number | undefined]> = [];
+    createPlayer(sdoc, (d, t, w) => got.push([d, t, w]), { scheduler: c.sch, autoplay: false, easing: 'linear', reducedMotion: false }).seek(1);
+    expect(got.at(-1)).toEqual([pathAt(sdoc, 1), 1, 3]);
+    // A canvas is stroked with the document's width, cap and join, never filled.
+    const calls: string[] = [];
+    const ctx = {
+      canvas: { width: 10, height: 10 }, lineWidth: 0, lineCap: '', lineJoin: '',
+      clearRect: () => calls.push('clear'), beginPath: () => calls.push('begin'),
+      moveTo: () => calls.push('M'), bezierCurveTo: () => calls.push('C'), closePath: () => calls.push('Z'),
+      fill: () => calls.push('fill'),
+      stroke() { calls.push(`stroke ${this.lineWidth} ${this.lineCap} ${this.lineJoin}`); },
+    };
+    const q = createPlayer(sdoc, ctx as unknown as CanvasRenderingContext2D, { scheduler: c.sch, autoplay: false, easing: 'linear' });
+    q.seek(0.5);
+    expect(calls.filter((x) => x === 'fill')).toEqual([]);
+    expect(calls.filter((x) => x.startsWith('stroke'))).toEqual(['stroke 1 square bevel', 'stroke 2 square bevel']);
+    // The vanishing line is drawn in between and not at its collapsed end (no dot at t = 1).
+    expect(pathAt(sdoc, 0.5).match(/M/g)).toHaveLength(2);
+    expect(pathAt(sdoc, 1).match(/M/g)).toHaveLength(1);
+    expect(pathAt(sdoc, 0).match(/M/g)).toHaveLength(2);
+  });
+
+  test('a fill document sets no stroke attribute', () => {
+    const attrs: Record<string, string> = {};
+    createPlayer(doc, { setAttribute: (n: string, v: string) => (attrs[n] = v) }, { scheduler: clock().sch, autoplay: false });
+    expect(Object.keys(attrs)).toEqual(['d']);
   });
 
   test('prefers-reduced-motion shows the last frame without animating, unless told otherwise', () => {

@@ -6,7 +6,8 @@ import { describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
-import { drawAt, pathAt, FormatError, decodeDrawable } from '../../src/player/index.js';
+import { drawAt, pathAt, FormatError } from '../../src/player/index.js';
+import { decodeDrawable } from '../../src/player/decode.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 
@@ -31,9 +32,10 @@ describe('pathAt / drawAt', () => {
   test('every frame equals the core evaluation (independent Bézier extraction) to rounding', () => {
     for (const [name, doc] of linearGoldens) {
       for (const t of [0, 0.1, 0.37, 0.5, 0.9, 1]) {
-        // Contours drawn from the path data, split at each M (a collapsed contour stays in).
+        // Contours drawn from the path data, split at each M. A contour that appears or vanishes
+        // is drawn in between, and not at its collapsed end (the input has nothing there).
         const got = pathAt(doc, t).split('M').slice(1).map((s) => s.replace(/Z$/, '').split(/[ C]+/).filter(Boolean).map(Number));
-        const want = frameContours(doc, t);
+        const want = frameContours(doc, t).filter((_, k) => t % 1 || doc.contours[k].source[t ? 'to' : 'from'] !== null);
         expect(got.length, name).toBe(want.length);
         const q = 10 ** -doc.options.precision;
         got.forEach((c, k) => {

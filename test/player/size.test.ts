@@ -27,8 +27,15 @@ test('shapeblend/player/intrinsic stays within 1024 bytes gzipped', async () => 
   expect(bytes).toBeLessThanOrEqual(1024);
 });
 
-test('the package exports the player and its intrinsic path', () => {
+test('shapeblend/player/decode stays within 1024 bytes gzipped', async () => {
+  const { bytes, imports } = await gzipped('src/player/decode.ts');
+  expect(imports).toEqual([]);
+  expect(bytes).toBeLessThanOrEqual(1024);
+});
+
+test('the package exports the player, its decoder and its intrinsic path', () => {
   const pkg = JSON.parse(readFileSync(resolve(root, 'package.json'), 'utf8'));
+  expect(pkg.exports['./player/decode'].import).toBe('./dist/player/decode.js');
   expect(pkg.exports['./player'].import).toBe('./dist/player/index.js');
   expect(pkg.exports['./player/intrinsic'].import).toBe('./dist/player/intrinsic.js');
 });

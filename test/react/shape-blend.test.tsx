@@ -19,6 +19,7 @@ const doc = load('glyph-B-to-D.json');
 const other = load('glyph-o.json');
 const ring = load('square-to-circle.json');
 const wave = load('open-wave.json');
+const xCheck = load('stroke-x-to-check.json');
 
 const pathOf = (c: HTMLElement) => c.querySelector('path')!;
 const dOf = (c: HTMLElement) => pathOf(c).getAttribute('d');
@@ -284,6 +285,56 @@ describe('useShapeBlend', () => {
     expect(() => api!.player.seek(0.3)).not.toThrow();
     expect(api!.player.playing).toBe(false);
     expect(api!.d).toBe(pathAt(doc, 0.5));
+  });
+});
+
+describe('<ShapeBlend> with a stroke document', () => {
+  test('the <path> is stroked (currentColor, the frame\'s width, the caps and joins), not filled; the width follows progress', () => {
+    expect(xCheck.stroke).toEqual({ width: [2, 1.5], cap: 'round', join: 'round' });
+    const { container, rerender } = render(<ShapeBlend data={xCheck} progress={0} />);
+    const p = pathOf(container);
+    expect(p.getAttribute('d')).toBe(pathAt(xCheck, 0));
+    expect(p.getAttribute('fill')).toBe('none');
+    expect(p.getAttribute('stroke')).toBe('currentColor');
+    expect(p.getAttribute('stroke-width')).toBe('2');
+    expect(p.getAttribute('stroke-linecap')).toBe('round');
+    expect(p.getAttribute('stroke-linejoin')).toBe('round');
+    expect(p.hasAttribute('fill-rule')).toBe(false);
+    rerender(<ShapeBlend data={xCheck} progress={0.5} />);
+    expect(p.getAttribute('d')).toBe(pathAt(xCheck, 0.5));
+    expect(Number(p.getAttribute('stroke-width'))).toBeCloseTo(1.75, 12);
+    rerender(<ShapeBlend data={xCheck} progress={1} stroke="#0a0" fill="red" />);
+    expect(p.getAttribute('stroke')).toBe('#0a0');
+    expect(p.getAttribute('fill')).toBe('none');
+    // The vanishing stroke leaves no dot at its collapsed end.
+    expect(p.getAttribute('d')!.match(/M/g)).toHaveLength(1);
+  });
+
+  test('the default view box is padded by half the widest stroke; the server renders the same paint', () => {
+    const { container } = render(<ShapeBlend data={xCheck} progress={0.25} />);
+    const [x, y, w, h] = box(xCheck);
+    expect(container.querySelector('svg')!.getAttribute('viewBox')).toBe([x - 1, y - 1, w + 2, h + 2].join(' '));
+    const html = renderToString(<ShapeBlend data={xCheck} progress={0.25} />);
+    expect(html).toContain('fill="none"');
+    expect(html).toContain('stroke-width="1.875"');
+    expect(html).toContain('stroke-linecap="round"');
+  });
+
+  test('on a canvas it strokes with the document\'s width, caps and joins and never fills', () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      render(<ShapeBlend data={xCheck} renderer="canvas" progress={0.5} width={100} stroke="#123456" />);
+      const { calls } = m.made.at(-1)!;
+      const frame = calls.slice(calls.map((c) => c[0]).lastIndexOf('clearRect'));
+      expect(frame.map((c) => c[0])).not.toContain('fill');
+      expect(frame).toContainEqual(['set lineWidth', 1.75]);
+      expect(frame).toContainEqual(['set lineCap', 'round']);
+      expect(frame).toContainEqual(['set lineJoin', 'round']);
+      expect(frame).toContainEqual(['set strokeStyle', '#123456']);
+      expect(frame.at(-1)).toEqual(['stroke']);
+    } finally {
+      m.restore();
+    }
   });
 });
 

@@ -16,6 +16,7 @@ const doc = load('glyph-B-to-D.json');
 const other = load('glyph-o.json');
 const ring = load('square-to-circle.json');
 const wave = load('open-wave.json');
+const xCheck = load('stroke-x-to-check.json');
 
 function box(d: typeof doc): number[] {
   const xs: number[] = [], ys: number[] = [];
@@ -184,6 +185,47 @@ describe('ShapeBlend (Vue) playing', () => {
     expect(sb.value!.player.playing).toBe(false);
     sb.value!.player.seek(0.6);
     expect(w.find('path').attributes('d')).toBe(pathAt(doc, 0.6));
+  });
+});
+
+describe('ShapeBlend (Vue) with a stroke document', () => {
+  test('the <path> is stroked at the frame\'s width with the caps and joins, not filled; the width follows progress', async () => {
+    const w = mountSB({ data: xCheck, progress: 0 });
+    await nextTick();
+    const p = w.find('path').element;
+    expect(p.getAttribute('d')).toBe(pathAt(xCheck, 0));
+    expect(p.getAttribute('fill')).toBe('none');
+    expect(p.getAttribute('stroke')).toBe('currentColor');
+    expect(p.getAttribute('stroke-width')).toBe('2');
+    expect(p.getAttribute('stroke-linecap')).toBe('round');
+    expect(p.getAttribute('stroke-linejoin')).toBe('round');
+    await w.setProps({ progress: 0.5 });
+    expect(p.getAttribute('d')).toBe(pathAt(xCheck, 0.5));
+    expect(Number(p.getAttribute('stroke-width'))).toBeCloseTo(1.75, 12);
+    const [x, y, bw, bh] = box(xCheck);
+    expect(w.find('svg').attributes('viewBox')).toBe([x - 1, y - 1, bw + 2, bh + 2].join(' '));
+    const html = await renderToString(createSSRApp({ render: () => h(ShapeBlend, { data: xCheck, progress: 1, stroke: '#0a0' }) }));
+    expect(html).toContain('fill="none"');
+    expect(html).toContain('stroke="#0a0"');
+    expect(html).toContain('stroke-width="1.5"');
+    expect(html.match(/M/g)).toHaveLength(1); // no dot where the vanishing stroke ends
+  });
+
+  test('on a canvas it strokes with the document\'s width, caps and joins and never fills', async () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      mountSB({ data: xCheck, renderer: 'canvas', progress: 0.5, width: 100, stroke: '#123456' });
+      await nextTick();
+      const { calls } = m.made.at(-1)!;
+      const frame = calls.slice(calls.map((c) => c[0]).lastIndexOf('clearRect'));
+      expect(frame.map((c) => c[0])).not.toContain('fill');
+      expect(frame).toContainEqual(['set lineWidth', 1.75]);
+      expect(frame).toContainEqual(['set lineCap', 'round']);
+      expect(frame).toContainEqual(['set strokeStyle', '#123456']);
+      expect(frame.at(-1)).toEqual(['stroke']);
+    } finally {
+      m.restore();
+    }
   });
 });
 
