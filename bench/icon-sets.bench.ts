@@ -124,7 +124,7 @@ function judgePair(p: IconPair): FilledRecord {
   const sb = outcome(() => {
     const j = shapeblendJudged(ends, TIMING);
     analysis = j.analysis;
-    if (p.half === 'held-out') heldOutDocs.set(p.name, j.doc);
+    if (p.half === (process.env.ICON_HALF ?? 'held-out')) heldOutDocs.set(p.name, j.doc);
     return j.verdict;
   });
   const q = analysis as BlendAnalysis | null;
@@ -145,7 +145,7 @@ function judgePair(p: IconPair): FilledRecord {
 // ---------------------------------------------------------------------------------------------
 // Filled pairs
 
-/** shapeblend's documents of the held-out pairs, for the contact sheet of the worst. */
+/** shapeblend's documents of the listed half (held-out, or ICON_HALF's), for the contact sheet of the worst. */
 const heldOutDocs = new Map<string, BlendDocumentV1>();
 
 // ICON_HALF=tune runs only the tune half (for tuning: the held-out half stays unseen).
@@ -216,7 +216,9 @@ for (const r of notClean) {
   const shape = r.ends.from && r.ends.to ? ` [${r.ends.from.contours}→${r.ends.to.contours} contours, ${r.ends.from.holes}→${r.ends.to.holes} holes]` : '';
   console.log(`- ${r.name}${shape}: ${v.failed ? `failed: ${v.failed}` : (v.detail ?? 'not clean')}`);
 }
-if (!ONLY_HALF) await worstSheet(notClean);
+if (!ONLY_HALF) await worstSheet(notClean, 6, 'docs/figures/icon-sets-worst.svg');
+// A tuning run draws every unclean pair of its half, outside docs/ (bench/.out is not committed).
+else await worstSheet(notClean, notClean.length, `bench/.out/icon-sets-${ONLY_HALF}-unclean.svg`);
 const dirtyEnds = filled.filter((r) => !r.endsClean);
 console.log(`\nPairs (both halves) whose ends already cross, not counted in "clean": ${dirtyEnds.length ? '' : 'none'}`);
 for (const r of dirtyEnds) console.log(`- ${r.name} (${r.half}): ${r.endsCrossing ?? 'ends cross'}${r.inputsClean ? ' (the input files do not cross: the document\'s end does)' : ''}`);
@@ -430,9 +432,9 @@ if (!ONLY_HALF) writeResults('icon-sets', {
  * docs/figures/icon-sets-worst.svg (and .png through @resvg/resvg-js): the six held-out pairs
  * with the most crossing frames, five frames each, drawn by the package's own contact sheet.
  */
-async function worstSheet(unclean: readonly FilledRecord[]): Promise<void> {
+async function worstSheet(unclean: readonly FilledRecord[], count: number, file: string): Promise<void> {
   const crossingFrames = (r: FilledRecord) => Number(/crossings in (\d+)\/19/.exec(r.results.shapeblend.detail ?? '')?.[1] ?? 0);
-  const worst = [...unclean].sort((x, y) => crossingFrames(y) - crossingFrames(x) || (x.name < y.name ? -1 : 1)).slice(0, 6);
+  const worst = [...unclean].sort((x, y) => crossingFrames(y) - crossingFrames(x) || (x.name < y.name ? -1 : 1)).slice(0, count);
   const size = 120, label = 22, title = 24, rowH = size + label + title;
   const rows = worst.map((r, k) => {
     const doc = heldOutDocs.get(r.name);
@@ -443,7 +445,6 @@ async function worstSheet(unclean: readonly FilledRecord[]): Promise<void> {
   });
   const w = 5 * size, h = worst.length * rowH;
   const svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}"><rect width="${w}" height="${h}" fill="#ffffff"/>${rows.join('')}</svg>\n`;
-  const file = 'docs/figures/icon-sets-worst.svg';
   writeFileSync(file, svg);
   try {
     const { Resvg } = await import('@resvg/resvg-js');
@@ -451,5 +452,5 @@ async function worstSheet(unclean: readonly FilledRecord[]): Promise<void> {
   } catch (e) {
     console.log(`(no PNG of the worst pairs: ${(e as Error).message})`);
   }
-  console.log(`Contact sheet of the ${worst.length} worst held-out pairs: ${file}\n`);
+  console.log(`Contact sheet of the ${worst.length} worst ${ONLY_HALF ?? 'held-out'} pairs: ${file}\n`);
 }

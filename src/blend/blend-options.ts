@@ -45,6 +45,13 @@ export interface BlendOptions extends Partial<WorkParams> {
    */
   readonly stroke?: { readonly width?: number | readonly [number, number]; readonly cap?: StrokeV1['cap']; readonly join?: StrokeV1['join'] };
   /**
+   * The share of the timeline over which a part with no partner vanishes (from t = 0) or
+   * appears (until t = 1), in (0, 1] [0.3]. 1: over the whole blend. A shorter
+   * span keeps such a part out of the way of the others' motion: a sun's rays are gone before
+   * the growing moon reaches them. Recorded per contour as `time`.
+   */
+  readonly vanishSpan?: number;
+  /**
    * The quality guard: if the least-work blend's frames cross or collapse while both ends are
    * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
    */
@@ -64,8 +71,15 @@ export interface ResolvedBlendOptions {
   readonly paint: PaintModeV1;
   /** The stroke recorded when paint is 'stroke' (null for fills). */
   readonly stroke: StrokeV1 | null;
+  readonly vanishSpan: number;
   readonly guard: boolean;
 }
+
+/**
+ * Default share of the timeline in which an unpaired part vanishes or appears: 0.3, tuned on
+ * the tune half of the icon corpus (bench/icon-sets.ts; docs/design.md §6.7).
+ */
+export const DEFAULT_VANISH_SPAN = 0.3;
 
 /**
  * Checks and completes the options.
@@ -106,9 +120,11 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   if (paint !== 'fill' && paint !== 'stroke') throw new RangeError(`option "paint" must be "fill" or "stroke", got ${String(paint)}`);
   const stroke = paint === 'stroke' ? resolveStroke(o.stroke) : null;
   if (paint === 'fill' && o.stroke !== undefined) throw new RangeError('option "stroke" needs paint "stroke"');
+  const vanishSpan = o.vanishSpan ?? DEFAULT_VANISH_SPAN;
+  if (typeof vanishSpan !== 'number' || !(vanishSpan > 0 && vanishSpan <= 1)) throw new RangeError(`option "vanishSpan" must be a number in (0, 1], got ${String(vanishSpan)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, guard };
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, guard };
 }
 
 /**

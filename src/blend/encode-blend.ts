@@ -35,6 +35,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
       anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
       guard: opts.guard,
       ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
+      ...(opts.vanishSpan < 1 ? { vanishSpan: opts.vanishSpan } : {}),
     },
     fillRule: 'nonzero',
     work: roundWork(total),
@@ -58,7 +59,14 @@ function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOpti
     to,
     source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
     work: roundWork(p.work),
+    ...timeOf(p, opts.vanishSpan),
   };
+}
+
+/** A part with no partner vanishes in [0, s] or appears in [1 − s, 1]; others move in [0, 1]. */
+function timeOf(p: ContourPairing, s: number): Pick<ContourPairV1, 'time'> {
+  if (s >= 1 || (p.a && p.b)) return {};
+  return { time: p.a ? [0, s] : [roundNumber(1 - s, 6), 1] };
 }
 
 /** Both ends' splines with one knot structure: equalised, or one end collapsed to its point. */

@@ -61,7 +61,9 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  * 1. the next-best pairings of the contours, cheapest first (the same correspondences, other
  *    partners: a pairing whose parts travel through each other is the commonest cause of
  *    crossing frames in icons), at most six;
- * 2. the option presets above, each a whole new blend.
+ * 2. where parts vanish or appear, other vanish spans: half the span, then the whole blend
+ *    (the same pairing, other timing; an encoding each);
+ * 3. the option presets above, each a whole new blend.
  * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
  * winding first; the least-work blend on a tie), so the result is as orderly as found. The
  * returned document carries `quality`: the final check and the alternatives tried. Documents
@@ -92,6 +94,14 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
         change: alt.change,
         make: () => repaired(first, alt.pairs),
       })),
+      // Other timings of the parts that vanish and appear (if any): only an encoding each.
+      ...spanAlternatives(first.plan).map((s) => ({
+        change: `vanish span ${s}`,
+        make: () => {
+          const plan = { ...first.plan, options: { ...first.plan.options, vanishSpan: s } };
+          return { plan, doc: encodeBlend(plan) };
+        },
+      })),
       ...ALTERNATIVES.map((alt) => ({ change: alt.change, make: () => reblend(alt.apply(first.plan.options)) })),
     ];
     for (const attempt of attempts) {
@@ -106,6 +116,16 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
     }
   }
   return withQuality(kept, tried);
+}
+
+/**
+ * Other vanish spans to try: half the span (parts out of the way sooner) and the whole blend
+ * (the slowest growth, for parts whose neighbours keep clear of them anyway).
+ */
+function spanAlternatives(plan: BlendPlan): number[] {
+  if (plan.pairs.every((p) => p.a && p.b)) return [];
+  const s = plan.options.vanishSpan;
+  return [...new Set([Math.round((s / 2) * 1000) / 1000, 1])].filter((x) => x !== s);
 }
 
 /** The blend of the same plan with other pairs: no new search, only an encoding. */

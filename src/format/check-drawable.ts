@@ -30,7 +30,7 @@ export function checkDrawable(d: unknown): asserts d is BlendDocumentV1 {
       check(m >= 4 && m % 1 === 0 && (!n || m === n), 'bad-structure', `${q}.points`);
       check(k.length === m + 4, 'bad-structure', `${q}.knots`);
       for (const [a, name] of [[k, 'knots'], [p, 'points']]) {
-        const j = a.findIndex((x: unknown, i: number) => !(typeof x === 'number' && Math.abs(x) <= 1e15) || (a === k && i && x < k[i - 1]));
+        const j = a.findIndex((x: unknown, i: number) => !(typeof x === 'number' && x * x <= 1e30) || (a === k && i && x < k[i - 1]));
         check(j < 0, 'bad-value', `${q}.${name}[${j}]`);
       }
       check(k[m] > k[3] && k[1] === k[3], 'bad-value', `${q}.knots`);

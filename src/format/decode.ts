@@ -41,6 +41,10 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
   if (doc.options.paint !== undefined && doc.options.paint !== 'fill' && doc.options.paint !== 'stroke') {
     throw new FormatError('bad-value', '$.options.paint', `expected "fill" or "stroke", got ${show(doc.options.paint)}`);
   }
+  const span = doc.options.vanishSpan;
+  if (span !== undefined && !(typeof span === 'number' && span > 0 && span <= 1)) {
+    throw new FormatError('bad-value', '$.options.vanishSpan', `expected a number in (0, 1], got ${show(span)}`);
+  }
   if (doc.fillRule !== 'nonzero' && doc.fillRule !== 'evenodd') {
     throw new FormatError('bad-value', '$.fillRule', `expected "nonzero" or "evenodd", got ${show(doc.fillRule)}`);
   }
@@ -72,6 +76,13 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
     if (v !== null && !(Number.isInteger(v) && (v as number) >= 0)) throw new FormatError('bad-value', `${path}.source.${end}`, `expected an index or null, got ${show(v)}`);
   }
   work(c.work, `${path}.work`);
+  if (c.time !== undefined) {
+    const w = c.time;
+    if (!Array.isArray(w) || w.length !== 2) throw new FormatError('bad-structure', `${path}.time`, 'expected [t0, t1]');
+    if (!w.every((x) => typeof x === 'number' && x >= 0 && x <= 1) || !(w[0] < w[1])) {
+      throw new FormatError('bad-value', `${path}.time`, `expected 0 ≤ t0 < t1 ≤ 1, got ${show(w)}`);
+    }
+  }
 }
 
 function stroke(s: unknown): void {

@@ -52,6 +52,12 @@ export interface ContourPairV1 {
   /** Index of the source contour in each input shape, or null for the collapsed end. */
   source: { from: number | null; to: number | null };
   work: WorkV1;
+  /**
+   * The part of the timeline in which this contour moves, [t₀, t₁] with 0 ≤ t₀ < t₁ ≤ 1: at
+   * document time t it is drawn at u = clamp((t − t₀)/(t₁ − t₀), 0, 1). Absent: [0, 1], u = t.
+   * Written for contours that appear (ending at 1) or vanish (starting at 0).
+   */
+  time?: [number, number];
 }
 
 /** The options that produced a document, recorded so the document is reproducible. */
@@ -77,6 +83,8 @@ export interface BlendOptionsV1 {
   guard: boolean;
   /** How the outlines were read: absent for 'fill' (every subpath closed), 'stroke' for centre lines. */
   paint?: PaintModeV1;
+  /** Share of the timeline in which unpaired parts vanish or appear (absent: 1, the whole blend). */
+  vanishSpan?: number;
 }
 
 /** What the quality guard checked (19 frames, t = 0.05 … 0.95) and what it tried. */

@@ -16,6 +16,7 @@ import { intrinsic } from '../motion/intrinsic.js';
  * stored ends themselves.
  */
 export function splineAt(pair: ContourPairV1, t: number): BSpline {
+  t = localTime(pair, t);
   if (!(t > 0)) return pair.from;
   if (t >= 1) return pair.to;
   const a = pair.from;
@@ -30,6 +31,16 @@ export function splineAt(pair: ContourPairV1, t: number): BSpline {
     points = a.points.map((p, i) => s * p + t * b.points[i]);
   }
   return { knots: a.knots.map((k, i) => s * k + t * b.knots[i]), points };
+}
+
+/**
+ * A contour's own time at document time t: u = clamp((t − t₀)/(t₁ − t₀), 0, 1) over its
+ * `time` [t₀, t₁] (absent: u = t). NaN counts as 0, as in the player.
+ */
+export function localTime(pair: ContourPairV1, t: number): number {
+  const [a, b] = pair.time ?? [0, 1];
+  const u = (t - a) / (b - a);
+  return u > 0 ? (u < 1 ? u : 1) : 0;
 }
 
 /** Every contour of the blend at time t, as cubic contours (degenerate spans skipped). */

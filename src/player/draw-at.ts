@@ -18,9 +18,13 @@ function fail(i: number): never {
  * @throws FormatError if a contour is to be drawn intrinsically and `o.intrinsic` is missing
  */
 export function drawAt(sink: PathSink, doc: BlendDocumentV1, t: number, o: VertexPathOptions = {}): void {
-  const u = t > 0 ? (t < 1 ? t : 1) : 0;
   prepare(doc).pairs.forEach(({ c, k, p }, i) => {
     const fn = (o.path ?? c.path) === 'intrinsic' ? o.intrinsic ?? fail(i) : undefined;
+    // The contour's own time over its `time` [t₀, t₁] (absent: [0, 1]), clamped; NaN counts as
+    // 0. Indexed, not destructured, so that no malformed value can throw in a frame.
+    const w = c.time || [0, 1];
+    let u = (t - w[0]) / (w[1] - w[0]);
+    u = u > 0 ? (u < 1 ? u : 1) : 0;
     // At an end where the contour is collapsed (it appears or vanishes) nothing is drawn: the
     // input has nothing there, and a stroked point would paint a dot. u % 1 is 0 at both ends.
     if (u % 1 || c.source?.[u ? 'to' : 'from'] !== null) {

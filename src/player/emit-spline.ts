@@ -24,15 +24,17 @@ export function emitSpline(sink: PathSink, k: Float64Array, p: Float64Array, clo
     const o = 2 * (j - 3);
     if (first) sink.moveTo(p[o], p[o + 1]);
     bezier(k, p, j, o, 0);
-    bezier(k, p, j, o + 1, 3);
-    sink.bezierCurveTo(q[0], q[3], q[1], q[4], q[2], q[5]);
+    bezier(k, p, j, o + 1, 1);
+    sink.bezierCurveTo(...(q as unknown as Segment));
     first = false;
   }
-  if (closed && !first) sink.closePath();
+  // The domain is never empty (checkDrawable), so at least one segment was drawn.
+  if (closed) sink.closePath();
 }
 
-/** Scratch for one segment: x of Q₁…Q₃ at 0…2, y at 3…5 (no allocation per frame). */
+/** Scratch for one segment: Q₁, Q₂, Q₃ as x, y pairs, bezierCurveTo's arguments (no allocation per frame). */
 const q = new Float64Array(6);
+type Segment = [number, number, number, number, number, number];
 
 /** One coordinate of the span's Q₁…Q₃ (see emitSpline), from p[o], p[o+2], p[o+4], p[o+6]. */
 function bezier(k: Float64Array, p: Float64Array, j: number, o: number, at: number): void {
@@ -41,6 +43,6 @@ function bezier(k: Float64Array, p: Float64Array, j: number, o: number, at: numb
   const w = u4 - u1;
   const q2 = ((u4 - u3) * d1 + (u3 - u1) * d2) / w;
   q[at] = ((u4 - u2) * d1 + (u2 - u1) * d2) / w;
-  q[at + 1] = q2;
-  q[at + 2] = ((u4 - u3) * q2 + ((u3 - u2) * ((u5 - u3) * d2 + (u3 - u2) * d3)) / (u5 - u2)) / (u4 - u2);
+  q[at + 2] = q2;
+  q[at + 4] = ((u4 - u3) * q2 + ((u3 - u2) * ((u5 - u3) * d2 + (u3 - u2) * d3)) / (u5 - u2)) / (u4 - u2);
 }

@@ -30,7 +30,7 @@ export function prepare(doc: BlendDocumentV1): Prepared {
     const d = doc.options?.precision;
     p = {
       digits: d >= 0 && d < 16 ? d | 0 : 3,
-      pairs: doc.contours.map((c) => ({ c, k: new Float64Array(c.from.knots.length), p: new Float64Array(c.from.points.length) })),
+      pairs: doc.contours.map((c) => ({ c, k: Float64Array.from(c.from.knots), p: Float64Array.from(c.from.points) })),
     };
     cache.set(doc, p);
   }

@@ -1,7 +1,7 @@
 // blend(): the whole pipeline on real glyphs and icons, with invariant oracles.
 import { beforeAll, describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
-import { frameContours, splineAt } from '../../src/frame/frame-contours.js';
+import { frameContours, localTime, splineAt } from '../../src/frame/frame-contours.js';
 import { evaluateAt } from '../../src/bspline/evaluate-at.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { shapeFromPathData } from '../../src/svg/shape-from-path-data.js';
@@ -192,7 +192,9 @@ describe('blend() on every glyph pair (Courier Prime → Tinos) and the icon pai
         frameContours(doc, t).forEach((c, k) => {
           const pair = doc.contours[k];
           if (!pair.closed) return;
-          const collapsing = (pair.source.from === null && t < 0.1) || (pair.source.to === null && t > 0.9);
+          // Near its point (in its own time: a part appears or vanishes within its `time` window).
+          const u = localTime(pair, t);
+          const collapsing = (pair.source.from === null && u < 0.1) || (pair.source.to === null && u > 0.9);
           if (collapsing) return;
           const a = signedArea(c);
           if (pair.depth % 2 === 0) expect(a, `${name} contour ${k} at t=${t}`).toBeGreaterThan(0);

@@ -10,6 +10,8 @@ import { blend } from '../../src/blend/blend.js';
 import { splineToCubics } from '../../src/bspline/spline-to-cubics.js';
 import { signedArea } from '../../src/shape/signed-area.js';
 import { decodeDocument } from '../../src/format/decode.js';
+import { pathAt } from '../../src/player/path-at.js';
+import { parsePath } from '../../src/svg/parse-path.js';
 
 const require = createRequire(import.meta.url);
 const mdi = (name: string) => {
@@ -82,5 +84,34 @@ describe('the stroke a stroked blend records', () => {
     expect(() => blend('M0 0L1 0', 'M0 0L1 1', { paint: 'stroke', stroke: { width: -1 } })).toThrow(/stroke\.width/);
     expect(() => blend('M0 0L1 0', 'M0 0L1 1', { paint: 'stroke', stroke: { cap: 'flat' as never } })).toThrow(/stroke\.cap/);
     expect(() => blend('M0 0H1V1Z', 'M0 0H1V1Z', { stroke: { width: 2 } })).toThrow(/option "stroke" needs paint "stroke"/);
+  });
+
+  test('a part with no partner vanishes within the vanish span and appears within it at the end; the ends stay exact', () => {
+    // Two bars → one: the second bar vanishes (mdi pause → a single bar).
+    const two = 'M6 5H10V19H6ZM14 5H18V19H14Z', one = 'M6 5H10V19H6Z';
+    const doc = blend(two, one);
+    expect(doc.options.vanishSpan).toBe(0.3);
+    const gone = doc.contours.find((c) => c.source.to === null)!;
+    expect(gone.time).toEqual([0, 0.3]);
+    expect(doc.contours.filter((c) => c.time)).toHaveLength(1);
+    const back = blend(one, two, { vanishSpan: 0.6 });
+    expect(back.contours.find((c) => c.source.from === null)!.time).toEqual([0.4, 1]);
+    expect(back.options.vanishSpan).toBe(0.6);
+    // The whole blend: no windows, nothing recorded (the format's default).
+    const whole = blend(two, one, { vanishSpan: 1 });
+    expect(whole.contours.every((c) => c.time === undefined)).toBe(true);
+    expect(whole.options.vanishSpan).toBeUndefined();
+    // Whatever the span, t = 0 and t = 1 are the inputs; the vanished bar is gone after 0.3.
+    for (const d of [doc, whole]) {
+      expect(parsePath(pathAt(d, 0))).toHaveLength(2);
+      expect(parsePath(pathAt(d, 1))).toHaveLength(1);
+    }
+    expect(parsePath(pathAt(doc, 0.35))).toHaveLength(1);
+    expect(parsePath(pathAt(whole, 0.35))).toHaveLength(2);
+    expect(decodeDocument(JSON.stringify(doc)).contours).toHaveLength(2);
+  });
+
+  test('a bad vanish span is a RangeError naming the option', () => {
+    for (const v of [0, -0.1, 1.5, Number.NaN, '0.5']) expect(() => blend('M0 0H1V1H0Z', 'M0 0H2V2H0Z', { vanishSpan: v as number })).toThrow(/option "vanishSpan" must be a number in \(0, 1\]/);
   });
 });

@@ -2,7 +2,12 @@
 import { describe, expect, test } from 'vitest';
 import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend } from '../../src/blend/blend.js';
-import { courier, glyph, iconPathData, tinos } from '../helpers/fixtures.js';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { courier, glyph, tinos } from '../helpers/fixtures.js';
+
+/** An icon of @mdi/svg (a devDependency) as its joined path data. */
+const mdi = (name: string) => [...readFileSync(createRequire(import.meta.url).resolve(`@mdi/svg/svg/${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
 
 describe('blend() quality guard', () => {
   test('a clean least-work blend is kept as it is, with its check recorded', () => {
@@ -18,24 +23,29 @@ describe('blend() quality guard', () => {
   test('an unclean blend gets alternatives tried in order; a chosen one is clean, or the most orderly found', () => {
     const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4', 'intrinsic vertex path'];
     const crossingFrames = (a: ReturnType<typeof analyzeBlend>) => a.frames.filter((f) => !f.clean).length;
-    for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [iconPathData('mdi/email'), iconPathData('bi/envelope-fill')], [iconPathData('mdi/ghost'), iconPathData('mdi/paw')]]) {
+    // Pairs the least-work blend does not make clean: a glyph, and two of the icon corpus's tune
+    // half (bench/icon-sets.ts), one with parts that vanish and appear.
+    for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')]]) {
       const plain = analyzeBlend(blend(from, to, { guard: false }));
       expect(plain.endsClean).toBe(true);
       expect(plain.clean).toBe(false);
       const doc = blend(from, to);
       const q = doc.quality!;
       expect(q.tried.length).toBeGreaterThan(0);
-      // Next-best pairings first (at most six), then the option presets in their order.
+      // Next-best pairings first (at most six), then other vanish spans where a part vanishes or
+      // appears (half the default 0.3, then the whole blend), then the option presets in order.
       const pairings = q.tried.filter((x) => x.change.startsWith('pairing: '));
       expect(pairings.length).toBeLessThanOrEqual(6);
       expect(q.tried.slice(0, pairings.length)).toEqual(pairings);
-      expect(q.tried.slice(pairings.length).map((x) => x.change)).toEqual(PRESETS.slice(0, q.tried.length - pairings.length));
+      const unpaired = blend(from, to, { guard: false }).contours.some((c) => c.source.from === null || c.source.to === null);
+      const after = [...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
+      expect(q.tried.slice(pairings.length).map((x) => x.change)).toEqual(after.slice(0, q.tried.length - pairings.length));
       const check = analyzeBlend(doc);
       expect(check.clean).toBe(q.clean);
       if (check.clean) {
         expect(q.tried.at(-1)!.change).toBe(q.chosen);
       } else {
-        expect(q.tried).toHaveLength(pairings.length + PRESETS.length);
+        expect(q.tried).toHaveLength(pairings.length + after.length);
         expect(crossingFrames(check)).toBeLessThanOrEqual(crossingFrames(plain));
         if (q.chosen) expect(crossingFrames(check)).toBeLessThan(crossingFrames(plain));
       }

@@ -46,6 +46,11 @@ describe('decodeDocument', () => {
     ['a bad depth', (d) => { d.contours[1].depth = -1; return d; }, 'bad-value', '$.contours[1].depth'],
     ['a bad vertex path', (d) => { d.contours[1].path = 'spiral'; return d; }, 'bad-value', '$.contours[1].path'],
     ['missing work', (d) => { delete d.contours[0].work.travel; return d; }, 'bad-value', '$.contours[0].work.travel'],
+    ['a start that is not clamped', (d) => { const k = d.contours[0].from.knots; k[0] = k[1] = -1; k[2] = -0.5; return d; }, 'bad-value', '$.contours[0].from.knots'],
+    ['a time window that is not a pair', (d) => { d.contours[1].time = [0.2]; return d; }, 'bad-structure', '$.contours[1].time'],
+    ['an empty time window', (d) => { d.contours[1].time = [0.5, 0.5]; return d; }, 'bad-value', '$.contours[1].time'],
+    ['a time window beyond [0, 1]', (d) => { d.contours[1].time = [0, 1.5]; return d; }, 'bad-value', '$.contours[1].time'],
+    ['a vanish span of 0', (d) => { d.options.vanishSpan = 0; return d; }, 'bad-value', '$.options.vanishSpan'],
   ];
   for (const [what, mutate, code, path] of cases) {
     test(`rejects ${what} with code ${code} at ${path}`, () => {

@@ -149,8 +149,12 @@ describe('createPlayer', () => {
     q.seek(0.5);
     expect(calls.filter((x) => x === 'fill')).toEqual([]);
     expect(calls.filter((x) => x.startsWith('stroke'))).toEqual(['stroke 1 square bevel', 'stroke 2 square bevel']);
-    // The vanishing line is drawn in between and not at its collapsed end (no dot at t = 1).
-    expect(pathAt(sdoc, 0.5).match(/M/g)).toHaveLength(2);
+    expect(calls.filter((x) => x === 'M')).toHaveLength(2 + 1); // t = 0: both lines; t = 0.5: the vanished one is gone
+    // The vanishing line shrinks within its time window [0, 0.3] (the default vanish span) and
+    // is not drawn once it is a point (no dot at t = 1).
+    expect(sdoc.contours.map((c) => c.time).filter(Boolean)).toEqual([[0, 0.3]]);
+    expect(pathAt(sdoc, 0.25).match(/M/g)).toHaveLength(2);
+    expect(pathAt(sdoc, 0.5).match(/M/g)).toHaveLength(1);
     expect(pathAt(sdoc, 1).match(/M/g)).toHaveLength(1);
     expect(pathAt(sdoc, 0).match(/M/g)).toHaveLength(2);
   });

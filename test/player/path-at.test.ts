@@ -4,7 +4,7 @@ import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
-import { frameContours } from '../../src/frame/frame-contours.js';
+import { frameContours, localTime } from '../../src/frame/frame-contours.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { drawAt, pathAt, FormatError } from '../../src/player/index.js';
 import { decodeDrawable } from '../../src/player/decode.js';
@@ -35,7 +35,11 @@ describe('pathAt / drawAt', () => {
         // Contours drawn from the path data, split at each M. A contour that appears or vanishes
         // is drawn in between, and not at its collapsed end (the input has nothing there).
         const got = pathAt(doc, t).split('M').slice(1).map((s) => s.replace(/Z$/, '').split(/[ C]+/).filter(Boolean).map(Number));
-        const want = frameContours(doc, t).filter((_, k) => t % 1 || doc.contours[k].source[t ? 'to' : 'from'] !== null);
+        // With its own time (a vanishing part is gone, u = 1, once t passes its window).
+        const want = frameContours(doc, t).filter((_, k) => {
+          const u = localTime(doc.contours[k], t);
+          return u % 1 || doc.contours[k].source[u ? 'to' : 'from'] !== null;
+        });
         expect(got.length, name).toBe(want.length);
         const q = 10 ** -doc.options.precision;
         got.forEach((c, k) => {
@@ -61,14 +65,17 @@ describe('pathAt / drawAt', () => {
 
   test('the sink gets one moveTo, one bezierCurveTo per span of positive width, and closePath per closed contour', () => {
     const [, doc] = goldens.find(([n]) => n === 'glyph-B-to-D.json')!;
+    // t = 0.2: the vanishing hole (time [0, 0.3]) is still drawn, at its own u = 2/3.
+    expect(doc.contours.some((c) => c.time && localTime(c, 0.2) > 0 && localTime(c, 0.2) < 1)).toBe(true);
     const r = recorder();
-    drawAt(r, doc, 0.5);
+    drawAt(r, doc, 0.2);
     const moves = r.calls.filter((c) => c[0] === 'M').length;
     const closes = r.calls.filter((c) => c[0] === 'Z').length;
     expect(moves).toBe(doc.contours.length);
     expect(closes).toBe(doc.contours.filter((c) => c.closed).length);
     const spans = doc.contours.reduce((s, c) => {
-      const k = c.from.knots.map((x, i) => 0.5 * x + 0.5 * c.to.knots[i]);
+      const u = localTime(c, 0.2);
+      const k = c.from.knots.map((x, i) => (1 - u) * x + u * c.to.knots[i]);
       let n = 0;
       for (let j = 3; j < k.length - 4; j++) if (k[j + 1] > k[j]) n++;
       return s + n;
@@ -85,6 +92,41 @@ describe('pathAt / drawAt', () => {
     fc.assert(fc.property(fc.double({ noNaN: false }), (t) => {
       expect(pathAt(copy, t)).not.toMatch(/NaN|Infinity/);
     }), { numRuns: 200 });
+  });
+
+  test('each contour moves within its time window, as the core draws it (random windows)', () => {
+    const [, base] = goldens.find(([n]) => n === 'glyph-B-to-D.json')!;
+    const window = fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })).filter(([a, b]) => b - a > 1e-3);
+    fc.assert(fc.property(fc.array(fc.option(window, { nil: undefined }), { minLength: base.contours.length, maxLength: base.contours.length }), fc.double({ min: -0.5, max: 1.5, noNaN: true }), (windows, t) => {
+      const doc = { ...base, contours: base.contours.map((c, k) => (windows[k] ? { ...c, time: windows[k] } : { ...c, time: undefined })) } as BlendDocumentV1;
+      const got = pathAt(doc, t).split('M').slice(1);
+      const want = frameContours(doc, t).filter((_, k) => {
+        const u = localTime(doc.contours[k], t);
+        return u % 1 || doc.contours[k].source[u ? 'to' : 'from'] !== null;
+      });
+      expect(got).toHaveLength(want.length);
+      const q = 10 ** -doc.options.precision;
+      got.forEach((s, k) => {
+        const xs = s.replace(/Z$/, '').split(/[ C]+/).filter(Boolean).map(Number);
+        xs.forEach((x, i) => expect(Math.abs(x - want[k].points[i])).toBeLessThanOrEqual(q));
+      });
+      // Before its window a contour is its start, after it its end, exactly.
+      doc.contours.forEach((c, k) => {
+        if (!c.time) return;
+        if (t <= c.time[0]) expect(localTime(c, t)).toBe(0);
+        if (t >= c.time[1]) expect(localTime(c, t)).toBe(1);
+        expect(localTime(c, (c.time[0] + c.time[1]) / 2)).toBeCloseTo(0.5, 12);
+        void k;
+      });
+    }), { numRuns: 100 });
+  });
+
+  test('a malformed time window never throws in a frame and never draws NaN', () => {
+    const [, base] = goldens.find(([n]) => n === 'glyph-B-to-D.json')!;
+    for (const time of [5, 'ab', [0.5, 0.5], [1, 0], null, {}, [0.2], [Number.NaN, 1]]) {
+      const doc = { ...base, contours: base.contours.map((c) => ({ ...c, time })) } as unknown as BlendDocumentV1;
+      for (const t of [0, 0.3, 0.5, 1]) expect(pathAt(doc, t), JSON.stringify(time)).not.toMatch(/NaN|Infinity/);
+    }
   });
 
   test('a fresh blend of real glyphs draws the inputs at the ends', () => {

@@ -91,10 +91,18 @@ const GUARD_CHANGES: Record<string, (o: ResolvedBlendOptions) => ResolvedBlendOp
   'intrinsic vertex path': (o) => ({ ...o, path: 'intrinsic' }),
 };
 
+/** A guard alternative as an option change: a table entry, another vanish span, or a pairing (no option changes). */
+function guardChange(chosen: string): ((o: ResolvedBlendOptions) => ResolvedBlendOptions) | undefined {
+  if (chosen.startsWith('pairing: ')) return (o) => o;
+  const span = /^vanish span ([\d.]+)$/.exec(chosen);
+  if (span) return (o) => ({ ...o, vanishSpan: Number(span[1]) });
+  return GUARD_CHANGES[chosen];
+}
+
 function sameOptions(have: BlendOptionsV1, chosen: string | null, job: BatchJob): boolean {
   let want = resolveBlendOptions(job.options);
   if (chosen !== null) {
-    const change = GUARD_CHANGES[chosen];
+    const change = guardChange(chosen);
     if (!change) return false;
     want = change(want);
   }
@@ -103,5 +111,6 @@ function sameOptions(have: BlendOptionsV1, chosen: string | null, job: BatchJob)
     && have.kinkExponent === want.work.kinkExponent && have.travel === want.work.travel
     && have.softKnots === want.softKnots && have.maxRun === want.maxRun && have.band === want.band && have.path === want.path
     && (want.precision === undefined || have.precision === want.precision) && have.guard === want.guard
+    && (have.vanishSpan ?? 1) === want.vanishSpan
     && same(have.anchors, want.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })));
 }
