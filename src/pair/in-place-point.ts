@@ -13,7 +13,8 @@ import { bestGridPoint, clearance } from './grid-search.js';
  * shrinks within its own footprint wherever that is star-shaped about the point. Among the
  * points of a 40 × 40 grid over `own`'s box that lie inside `own`, those outside `avoid` (the
  * other shape's outlines, at the other end) first, so that a part appearing in place does not
- * start inside what the other end paints; then the point farthest from `own`'s boundary.
+ * start inside what the other end paints; then the point farthest from `own`'s boundary (near
+ * ties going to the point nearest the box's centre).
  * Returns null when no grid point lies inside `own` (a sliver).
  */
 export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedContour[] = []): [number, number] | null {
@@ -24,10 +25,13 @@ export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedConto
   const flat = (c: PreparedContour) => flattenContour(c.cubics, tol);
   const self = flat(own);
   const others = avoid.map(flat);
-  // Farthest from the boundary first: the least negated clearance.
+  // Farthest from the boundary first: the least negated clearance. Among points about as far
+  // (a bar's whole centre line), the one nearest the box's centre, so that a bar shrinks to its
+  // middle, not to one end: a hundredth of the distance to the centre breaks the near-ties.
+  const cx = (b.minX + b.maxX) / 2, cy = (b.minY + b.maxY) / 2;
   return bestGridPoint(b, (x, y) => {
     if (windingNumber(self, x, y) === 0) return null;
     const covered = others.some((o) => windingNumber(o, x, y) !== 0);
-    return -(clearance([self], x, y) - (covered ? 2 * size : 0));
+    return -(clearance([self], x, y) - (covered ? 2 * size : 0)) + 0.01 * Math.hypot(x - cx, y - cy);
   });
 }

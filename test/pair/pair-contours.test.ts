@@ -101,6 +101,17 @@ describe('parts that appear and vanish', () => {
     expect(analyzeBlend(doc).clean).toBe(true);
   });
 
+  test('a bar with no partner shrinks to its middle (the centre breaks the ties of its centre line), within its time window', () => {
+    // A 16 × 2 bar under a 10 × 4 one, with nothing of the other end over it: it vanishes.
+    const doc = blend('M0 0H10V4H0ZM0 20H16V22H0Z', 'M0 0H10V4H0Z');
+    const bar = doc.contours.find((c) => c.source.to === null)!;
+    const [x, y] = collapsedPoint(bar.to);
+    // The grid's cell centre nearest (8, 21), though the whole centre line is as far from the edge.
+    expect(Math.abs(x - 8)).toBeLessThan(16 / 41);
+    expect(Math.abs(y - 21)).toBeLessThan(2 / 41);
+    expect(bar.time).toEqual([0, 0.3]);
+  });
+
   test('a vanishing subtree (a ring-shaped hole and the disc inside it) shrinks to one point, and nothing in it crosses', () => {
     // A disc with a ring-shaped hole and a disc inside the hole (as Font Awesome's sun), into a plain disc.
     const sun = circle(50, 50, 40) + circle(50, 50, 25, true) + circle(50, 50, 15);
