@@ -46,3 +46,33 @@ export function clearance(polys: readonly Polyline[], x: number, y: number): num
   }
   return best;
 }
+
+/**
+ * The point of the polylines nearest (x, y): on an edge, an open polyline's edges only (no
+ * closing edge), or null when there are none.
+ */
+export function nearestPoint(polys: readonly Polyline[], x: number, y: number): [number, number] | null {
+  let best: [number, number] | null = null;
+  let bestD = Infinity;
+  for (const p of polys) {
+    const v = p.vertices;
+    const n = v.length / 2;
+    if (n === 1 && Math.hypot(x - v[0], y - v[1]) < bestD) {
+      bestD = Math.hypot(x - v[0], y - v[1]);
+      best = [v[0], v[1]];
+    }
+    for (let i = 0; i + 1 < n; i++) {
+      const x0 = v[2 * i], y0 = v[2 * i + 1];
+      const dx = v[2 * i + 2] - x0, dy = v[2 * i + 3] - y0;
+      const len2 = dx * dx + dy * dy;
+      const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
+      const px = x0 + t * dx, py = y0 + t * dy;
+      const d = Math.hypot(x - px, y - py);
+      if (d < bestD) {
+        bestD = d;
+        best = [px, py];
+      }
+    }
+  }
+  return best;
+}

@@ -3,11 +3,15 @@
 
 import { solveAssignment } from '../correspond/solve-assignment.js';
 import { correspondPair, type PairCorrespondence, type PairSearchSettings } from '../correspond/correspond-pair.js';
-import type { PreparedContour } from '../prepare/prepare-contour.js';
+import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
+import { rotateClosedSpline } from '../bspline/rotate-closed-spline.js';
+import { splineToCubics } from '../bspline/spline-to-cubics.js';
 import type { Bounds } from '../shape/control-bounds.js';
+import { flattenContour } from '../shape/flatten-contour.js';
 import { collapseWork } from '../work/collapse-work.js';
 import type { WorkBreakdown } from '../work/work-breakdown.js';
 import type { ForcedPair } from './anchored-pairs.js';
+import { nearestPoint } from './grid-search.js';
 import { inPlacePoint } from './in-place-point.js';
 import { vanishingPoint } from './vanishing-point.js';
 
@@ -33,6 +37,11 @@ export interface PairingContext {
    * constraints (the guard's next-best pairings) reuses them instead of searching again.
    */
   readonly searched?: Map<string, PairCorrespondence>;
+  /**
+   * 'stroke': the contours are centre lines, with no inside to grow in; a line with no partner
+   * grows from (or shrinks to) the nearest point of the other shape's lines. ['fill']
+   */
+  readonly paint?: 'fill' | 'stroke';
 }
 
 /** A restriction of the pairing, for the next-best pairings. */
@@ -60,7 +69,7 @@ export function pairContours(
   const partnerOfA = new Map<number, PreparedContour>();
   const partnerOfB = new Map<number, PreparedContour>();
   // Shallow groups first, so a hole's vanishing point can follow its parent's partner.
-  for (const g of groupsByKind(A, B)) {
+  for (const g of groupsByKind(A, B, ctx.paint === 'stroke')) {
     const r = assignGroup(g.a, g.b, ctx, constraint);
     for (const p of r.matched) {
       partnerOfA.set(p.a!.index, p.b!);
@@ -73,11 +82,14 @@ export function pairContours(
   return [...matched, ...vanishing].sort(byDepthThenIndex);
 }
 
-/** Contours of both shapes grouped by depth and closedness, groups in key order. */
-function groupsByKind(A: readonly PreparedContour[], B: readonly PreparedContour[]) {
+/**
+ * Contours of both shapes grouped by depth and closedness, groups in key order. Stroked centre
+ * lines are grouped by depth only (all are at depth 0): an open line may pair with a closed one.
+ */
+function groupsByKind(A: readonly PreparedContour[], B: readonly PreparedContour[], anyClosedness = false) {
   const groups = new Map<string, { a: PreparedContour[]; b: PreparedContour[] }>();
   const group = (c: PreparedContour) => {
-    const key = `${c.depth}:${c.closed ? 'c' : 'o'}`;
+    const key = anyClosedness ? `${c.depth}` : `${c.depth}:${c.closed ? 'c' : 'o'}`;
     return groups.get(key) ?? groups.set(key, { a: [], b: [] }).get(key)!;
   };
   for (const c of A) group(c).a.push(c);
@@ -99,14 +111,21 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
   const nb = gb.length;
   const n = na + nb;
   const corr: (PairCorrespondence | undefined)[][] = ga.map(() => gb.map(() => undefined));
+  // The contours as paired: themselves, or for an open line with a closed one the closed one cut open.
+  const ends: Array<Array<[PreparedContour, PreparedContour]>> = ga.map((a) => gb.map((b) => [a, b]));
   const cost: number[][] = Array.from({ length: n }, () => new Array<number>(n).fill(Infinity));
   for (let i = 0; i < na; i++) {
     const f = forced.get(ga[i].index);
     for (let j = 0; j < nb; j++) {
       // An anchored contour pairs only with its anchor's partner.
       if (f ? f.b !== gb[j].index : forcedB.has(gb[j].index)) continue;
-      const c = searchedPair(ga[i], gb[j], f ? { ...s, anchors: f.anchors } : s, ctx.searched);
-      corr[i][j] = c;
+      const settings = f ? { ...s, anchors: f.anchors } : s;
+      if (ga[i].closed !== gb[j].closed) {
+        const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
+        ends[i][j] = [m.a, m.b];
+        corr[i][j] = m.corr;
+      } else corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
+      const c = corr[i][j]!;
       if (forbidden.has(`${ga[i].index}:${gb[j].index}`)) continue;
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
     }
@@ -121,7 +140,7 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
   const matched: ContourPairing[] = [];
   const unmatched: ContourPairing[] = [];
   for (let i = 0; i < na; i++) {
-    if (p[i] < nb) matched.push({ a: ga[i], b: gb[p[i]], corr: corr[i][p[i]], work: corr[i][p[i]]!.work });
+    if (p[i] < nb) matched.push({ a: ends[i][p[i]][0], b: ends[i][p[i]][1], corr: corr[i][p[i]], work: corr[i][p[i]]!.work });
     else unmatched.push({ a: ga[i], work: collapseWork(ga[i].table, s.work, s.scale) });
   }
   for (let j = 0; j < nb; j++) {
@@ -138,6 +157,57 @@ function searchedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSetti
   const c = correspondPair(a, b, s);
   cache?.set(key, c);
   return c;
+}
+
+/** Most cuts tried when a closed centre line pairs with an open one. */
+const CUTS = 8;
+
+/**
+ * An open centre line paired with a closed one (strokes only): the closed one is cut open at
+ * one of its knots, at most CUTS of them spread evenly by arc length, and the cut needing the
+ * least work is kept. Drawn open, the closed line looks the same at its end (the stroke's caps
+ * meet where it was cut); in between its two ends part to become the open line's. Cached like
+ * any pair (the cut is chosen once).
+ */
+function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
+  const key = `${a.index}:${b.index}`;
+  const closed = a.closed ? a : b;
+  const hit = cache?.get(key);
+  const cut = hit && cutOf.get(hit);
+  let best: { a: PreparedContour; b: PreparedContour; corr: PairCorrespondence } | undefined;
+  for (const u of cut !== undefined ? [cut] : cutCandidates(closed)) {
+    const open = cutOpen(closed, u);
+    const [x, y] = a.closed ? [open, b] : [a, open];
+    const corr = hit ?? correspondPair(x, y, s);
+    cutOf.set(corr, u);
+    if (!best || corr.work.total < best.corr.work.total) best = { a: x, b: y, corr };
+  }
+  cache?.set(key, best!.corr);
+  return best!;
+}
+
+/** The knot a mixed pair's closed line was cut at, per correspondence (for the cache). */
+const cutOf = new WeakMap<PairCorrespondence, number>();
+
+/** Knots of a closed contour to cut it at: the domain start and up to CUTS − 1 more, evenly by arc length. */
+function cutCandidates(c: PreparedContour): number[] {
+  const { u, cumLength } = c.table;
+  const total = cumLength[cumLength.length - 1];
+  const out = new Set<number>([u[0]]);
+  for (let k = 1; k < CUTS; k++) {
+    const want = (total * k) / CUTS;
+    let best = 0;
+    for (let r = 0; r < u.length - 1; r++) if (Math.abs(cumLength[r] - want) < Math.abs(cumLength[best] - want)) best = r;
+    out.add(u[best]);
+  }
+  return [...out];
+}
+
+/** A closed prepared contour as an open one starting (and ending) at knot u. */
+function cutOpen(c: PreparedContour, u: number): PreparedContour {
+  const spline = u === c.table.u[0] ? c.spline : rotateClosedSpline(c.spline, u);
+  const cubics = splineToCubics(spline, false);
+  return prepareContour({ closed: false, points: cubics.points, area: 0, depth: c.depth, parent: c.parent }, c.index, 0);
 }
 
 /**
@@ -256,6 +326,8 @@ function placeVanishing(vanishing: readonly ContourPairing[], p: Placement): voi
  * - At the top: in place, the point of the root clearest of its own outline, preferring points
  *   the other shape does not paint at the other end (see inPlacePoint), so a part grows or
  *   shrinks where it is instead of travelling through its neighbours.
+ * - A stroked centre line (every line is at the top): the point of the other shape's lines
+ *   nearest its middle, so a surplus line grows out of, or shrinks into, its nearest partner.
  */
 function rootPoint(root: PreparedContour, fromA: boolean, p: Placement): [number, number] {
   const own = fromA ? p.A : p.B;
@@ -266,7 +338,12 @@ function rootPoint(root: PreparedContour, fromA: boolean, p: Placement): [number
     const holes = other.filter((h) => h.parent === partner.index);
     return vanishingPoint(mapPoint(root.centroid, parent.bounds, partner.bounds), partner, holes);
   }
-  return inPlacePoint(root, other.filter((c) => c.depth === 0)) ?? [root.centroid[0], root.centroid[1]];
+  const here = inPlacePoint(root, other.filter((c) => c.depth === 0)) ?? [root.centroid[0], root.centroid[1]];
+  if (p.ctx.paint !== 'stroke') return here;
+  // A centre line: from its middle to the nearest point of the other shape's lines.
+  const size = Math.max(...other.map((c) => Math.max(c.bounds.maxX - c.bounds.minX, c.bounds.maxY - c.bounds.minY)), 0);
+  const lines = size > 0 ? other.map((c) => flattenContour(c.cubics, size * 1e-3)) : [];
+  return nearestPoint(lines, here[0], here[1]) ?? here;
 }
 
 /** Deterministic order of the pairs: by depth, then the first shape's index, then the second's. */

@@ -112,6 +112,39 @@ describe('parts that appear and vanish', () => {
     expect(bar.time).toEqual([0, 0.3]);
   });
 
+  test('strokes: a closed centre line pairs with an open one (cut open where the work is least); the ends are the inputs', () => {
+    // Lucide circle → Lucide check: one closed line, one open polyline.
+    const circle = 'M22 12A10 10 0 1 1 2 12A10 10 0 1 1 22 12Z', check = 'M20 6L9 17L4 12';
+    const doc = blend(circle, check, { paint: 'stroke', stroke: { width: 2 } });
+    expect(doc.contours).toHaveLength(1);
+    const [c] = doc.contours;
+    expect(c.source).toEqual({ from: 0, to: 0 });
+    expect(c.closed).toBe(false);
+    // t = 0 traces the circle (its two ends meet where it was cut), t = 1 is the check.
+    const start = splineToCubics(c.from, false).points;
+    expect(Math.hypot(start[0] - start.at(-2)!, start[1] - start.at(-1)!)).toBeLessThan(1e-3);
+    for (let i = 0; i < start.length; i += 6) expect(Math.abs(Math.hypot(start[i] - 12, start[i + 1] - 12) - 10)).toBeLessThan(1e-2);
+    const end = splineToCubics(c.to, false).points;
+    for (const [x, y] of [[20, 6], [9, 17], [4, 12]]) {
+      expect(Math.min(...end.map((_, i) => (i % 2 ? Infinity : Math.hypot(end[i] - x, end[i + 1] - y))))).toBeLessThan(1e-3);
+    }
+    // Filled, the same inputs cannot pair (a closed outline and an open subpath closed into a triangle do, as two fills).
+    expect(blend(circle, check).contours.every((x) => x.closed)).toBe(true);
+  });
+
+  test('strokes: a surplus centre line shrinks to the nearest point of the other shape\'s lines', () => {
+    // A minus with a short tick above it → the minus: the tick vanishes onto the minus, not in place.
+    const doc = blend('M5 12L19 12M12 2L12 6', 'M5 12L19 12', { paint: 'stroke', stroke: { width: 2 } });
+    const gone = doc.contours.filter((c) => c.source.to === null);
+    expect(gone).toHaveLength(1);
+    expect(gone[0].source.from).toBe(1);
+    const [x, y] = collapsedPoint(gone[0].to);
+    // On the minus (y = 12), at the point nearest the tick's middle (12, 4).
+    expect(Math.abs(y - 12)).toBeLessThan(1e-6);
+    expect(Math.abs(x - 12)).toBeLessThan(1e-3);
+    expect(gone[0].time).toEqual([0, 0.3]);
+  });
+
   test('a vanishing subtree (a ring-shaped hole and the disc inside it) shrinks to one point, and nothing in it crosses', () => {
     // A disc with a ring-shaped hole and a disc inside the hole (as Font Awesome's sun), into a plain disc.
     const sun = circle(50, 50, 40) + circle(50, 50, 25, true) + circle(50, 50, 15);
