@@ -309,6 +309,7 @@ describe('stroke icons from whole files', () => {
   const feather = (name: string) => join(root, 'node_modules/feather-icons/dist/icons', `${name}.svg`);
 
   test('Lucide, Tabler outline and Feather files blend as centre lines: exit 0, paint "stroke", open lines open, exact ends', () => {
+    let cut = 0;
     for (const [a, b] of [[lucide('circle-check'), lucide('circle-x')], [tablerOutline('player-play'), tablerOutline('player-pause')], [feather('plus'), feather('x')], [lucide('sun'), lucide('moon')]]) {
       const r = cli(['blend', a, b]);
       expect(r.status, r.stderr).toBe(0);
@@ -323,13 +324,16 @@ describe('stroke icons from whole files', () => {
       for (const c of live) {
         const got = frameContours({ ...d, contours: [c] }, 0)[0];
         const want = input[c.source.from!];
-        expect(got.closed).toBe(want.closed);
+        // A closed line paired with an open one is drawn open, cut where it is paired: its two
+        // ends then meet (docs/design.md §6.5). Otherwise it keeps its closedness.
+        if (want.closed && !got.closed) expect(Math.hypot(got.points[0] - got.points.at(-2)!, got.points[1] - got.points.at(-1)!)).toBeLessThan(1e-2);
+        else expect(got.closed).toBe(want.closed);
         // Same curve: an open line keeps its end points; a closed one (re-cut at another seam)
         // its area and box; both their length, to the document's 3 decimals.
         const length = (x: typeof got) => { const v = flattenContour(x, 1e-4).vertices; let l = 0; for (let i = 2; i < v.length; i += 2) l += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]); return l; };
         expect(length(got)).toBeCloseTo(length(want), 1);
         if (want.closed) {
-          expect(Math.abs(signedArea(got))).toBeCloseTo(Math.abs(signedArea(want)), 0);
+          expect(Math.abs(signedArea({ ...got, closed: true }))).toBeCloseTo(Math.abs(signedArea(want)), 0);
           expect(controlBounds(got.points).minX).toBeCloseTo(controlBounds(want.points).minX, 2);
         } else {
           const n = got.points.length, m = want.points.length;
@@ -339,8 +343,10 @@ describe('stroke icons from whole files', () => {
           const near = (a: number[], b: number[]) => a.every((v, i) => Math.abs(v - b[i]) < 1e-2);
           expect(near(g, w) || near(g, reversed)).toBe(true);
         }
+        if (want.closed && !got.closed) cut++;
       }
     }
+    expect(cut).toBeGreaterThan(0); // Lucide's circle pairs with an open line of circle-x, the sun's with the open moon
   });
 
   test('the document records the files\' strokes: width per end (in FROM\'s frame), caps and joins', () => {
