@@ -8,7 +8,7 @@ import { prepare } from './prepare.js';
 import type { VertexPathOptions } from './vertex-path.js';
 
 function fail(i: number): never {
-  throw new FormatError('bad-value', `$.contours[${i}].path`, 'needs the intrinsic option');
+  throw new FormatError('bad-value', `$.contours[${i}].path`, 'needs option intrinsic');
 }
 
 /**
@@ -26,8 +26,8 @@ export function drawAt(sink: PathSink, doc: BlendDocumentV1, t: number, o: Verte
     let u = (t - w[0]) / (w[1] - w[0]);
     u = u > 0 ? (u < 1 ? u : 1) : 0;
     // At an end where the contour is collapsed (it appears or vanishes) nothing is drawn: the
-    // input has nothing there, and a stroked point would paint a dot. u % 1 is 0 at both ends.
-    if (u % 1 || c.source?.[u ? 'to' : 'from'] !== null) {
+    // input has nothing there, and a stroked point would paint a dot. (In between u names no end.)
+    if (c.source?.[(['from', 'to'] as const)[u]] !== null) {
       // Knots always linearly; control points linearly (the paper's path) or along the vertex
       // path between the ends. At t = 0 and t = 1 this is the stored end exactly (1·x + 0·y = x).
       lerp(k, c.from.knots, c.to.knots, u);

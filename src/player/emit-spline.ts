@@ -25,16 +25,15 @@ export function emitSpline(sink: PathSink, k: Float64Array, p: Float64Array, clo
     if (first) sink.moveTo(p[o], p[o + 1]);
     bezier(k, p, j, o, 0);
     bezier(k, p, j, o + 1, 1);
-    sink.bezierCurveTo(...(q as unknown as Segment));
+    sink.bezierCurveTo(q[0], q[1], q[2], q[3], q[4], q[5]);
     first = false;
   }
   // The domain is never empty (checkDrawable), so at least one segment was drawn.
   if (closed) sink.closePath();
 }
 
-/** Scratch for one segment: Q₁, Q₂, Q₃ as x, y pairs, bezierCurveTo's arguments (no allocation per frame). */
+/** Scratch for one segment: Q₁, Q₂, Q₃ as x, y pairs, bezierCurveTo's argument order (no allocation per frame). */
 const q = new Float64Array(6);
-type Segment = [number, number, number, number, number, number];
 
 /** One coordinate of the span's Q₁…Q₃ (see emitSpline), from p[o], p[o+2], p[o+4], p[o+6]. */
 function bezier(k: Float64Array, p: Float64Array, j: number, o: number, at: number): void {
