@@ -65,7 +65,8 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  *    (the same pairing, other timing; an encoding each);
  * 3. the option presets above, each a whole new blend.
  * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
- * winding first; the least-work blend on a tie), so the result is as orderly as found. The
+ * winding first, then an area above 1/4 of the ends'; the least-work blend on a tie), so the
+ * result is as orderly as found. The
  * returned document carries `quality`: the final check and the alternatives tried. Documents
  * whose ends already cross are returned unchanged, without `quality` (nothing can be promised
  * about their frames).
@@ -151,10 +152,20 @@ function withQuality(kept: Candidate, tried: QualityV1['tried']): PlannedBlend {
   };
 }
 
-/** Whether check `a` is strictly more orderly than `b`: holes kept first, then fewer crossing frames. */
+/**
+ * Whether check `a` is strictly more orderly than `b`: holes kept first, then an area that does
+ * not collapse (a shape that shrinks to nothing while its partner grows from nothing crosses
+ * little, but is no blend), then fewer crossing frames.
+ */
 function moreOrderly(a: Check, b: Check): boolean {
   if (a.q.holesKeepWinding !== b.q.holesKeepWinding) return a.q.holesKeepWinding;
+  if (keepsArea(a) !== keepsArea(b)) return keepsArea(a);
   return crossingFrames(a) < crossingFrames(b);
+}
+
+/** Whether no sampled frame's area falls below MIN_AREA_RATIO of the ends'. */
+function keepsArea(c: Check): boolean {
+  return !(c.minAreaRatio !== null && c.minAreaRatio < MIN_AREA_RATIO);
 }
 
 /** Sampled frames with any crossing (self or between contours). */

@@ -46,8 +46,12 @@ describe('blend() quality guard', () => {
         expect(q.tried.at(-1)!.change).toBe(q.chosen);
       } else {
         expect(q.tried).toHaveLength(pairings.length + after.length);
-        expect(crossingFrames(check)).toBeLessThanOrEqual(crossingFrames(plain));
-        if (q.chosen) expect(crossingFrames(check)).toBeLessThan(crossingFrames(plain));
+        // Never a collapse where something kept its area: Courier "g" → Tinos "g" once chose to
+        // shrink the whole g to nothing and grow the other (few crossings, no blend).
+        const keeps = (r: number | null) => r === null || r >= 0.25;
+        if (keeps(plain.minAreaRatio) || q.tried.some((x) => keeps(x.minAreaRatio))) expect(keeps(q.minAreaRatio)).toBe(true);
+        if (keeps(q.minAreaRatio) === keeps(plain.minAreaRatio)) expect(crossingFrames(check)).toBeLessThanOrEqual(crossingFrames(plain));
+        if (q.chosen && keeps(q.minAreaRatio) === keeps(plain.minAreaRatio)) expect(crossingFrames(check)).toBeLessThan(crossingFrames(plain));
       }
     }
   });
