@@ -63,6 +63,14 @@ export function pairAllPairing(plan: BlendPlan) {
   return pairAllAlternative(plan.from, plan.to, plan.pairing, plan.pairs);
 }
 
+/**
+ * The plan's least-cost pairing with these pairs forbidden ([index in the first shape, index in
+ * the second]): their contours vanish and appear instead, unless they find other partners.
+ */
+export function pairingWithout(plan: BlendPlan, forbid: ReadonlyArray<readonly [number, number]>): ContourPairing[] {
+  return pairContours(plan.from, plan.to, plan.pairing, { forbid: forbid.map(([a, b]) => [a, b] as [number, number]) });
+}
+
 /** The next-best pairings of a plan, cheapest first (see alternativePairings). */
 export function nextBestPairings(plan: BlendPlan, limit: number) {
   return alternativePairings(plan.from, plan.to, plan.pairing, plan.pairs, limit);

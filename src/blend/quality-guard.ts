@@ -6,7 +6,7 @@ import type { BlendDocumentV1, QualityV1 } from '../format/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
-import { nextBestPairings, pairAllPairing, withPairs, type BlendPlan } from './plan-blend.js';
+import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
 
 /** A document together with the plan it was encoded from. */
 export interface PlannedBlend {
@@ -46,6 +46,8 @@ function check(doc: BlendDocumentV1) {
   return { q, good, minAreaRatio };
 }
 
+const checkBlend = (doc: BlendDocumentV1) => check(doc);
+
 /** How many next-best pairings the guard tries (each costs an encoding and an analysis). */
 const PAIRING_ALTERNATIVES = 6;
 
@@ -61,9 +63,12 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  * 1. the next-best pairings of the contours, cheapest first (the same correspondences, other
  *    partners: a pairing whose parts travel through each other is the commonest cause of
  *    crossing frames in icons), at most six;
- * 2. where parts vanish or appear, other vanish spans: half the span, then the whole blend
+ * 2. where two contours cross each other, the smaller one's pair split so that its parts
+ *    vanish and appear in their time windows instead of passing through (fadeCrossing; an
+ *    assignment, an encoding and an analysis per round);
+ * 3. where parts vanish or appear, other vanish spans: half the span, then the whole blend
  *    (the same pairing, other timing; an encoding each);
- * 3. the option presets above, each a whole new blend.
+ * 4. the option presets above, each a whole new blend.
  * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
  * winding first, then an area above 1/4 of the ends'; the least-work blend on a tie), so the
  * result is as orderly as found. The
@@ -95,6 +100,8 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
         change: alt.change,
         make: () => repaired(first, alt.pairs),
       })),
+      // Parts that pass through each other fade out and in instead (assignments and encodings).
+      ...(mutualCrossings(firstCheck) ? [{ change: 'crossing parts vanish and appear', make: () => fadeCrossing(first, firstCheck) }] : []),
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
       ...spanAlternatives(first.plan).map((s) => ({
         change: `vanish span ${s}`,
@@ -127,6 +134,49 @@ function spanAlternatives(plan: BlendPlan): number[] {
   if (plan.pairs.every((p) => p.a && p.b)) return [];
   const s = plan.options.vanishSpan;
   return [...new Set([Math.round((s / 2) * 1000) / 1000, 1])].filter((x) => x !== s);
+}
+
+/** Rounds of fadeCrossing: unpairing some parts can make others cross. */
+const FADE_ROUNDS = 3;
+
+/** Whether some frame has two contours crossing each other. */
+function mutualCrossings(c: Check): boolean {
+  return c.q.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]));
+}
+
+/**
+ * The blend in which, for every two contours crossing each other in some frame, the smaller
+ * one's matched pair (if it is one) is split, both its parts left without partner, so they vanish and appear in their time windows
+ * instead of passing through each other; repeated while new mutual crossings appear (at most
+ * FADE_ROUNDS times).
+ */
+function fadeCrossing(first: PlannedBlend, c: Check): PlannedBlend {
+  const { from, to } = first.plan;
+  const unpairA = new Set<number>(), unpairB = new Set<number>();
+  let blend = first;
+  let check = c;
+  for (let round = 0; round < FADE_ROUNDS; round++) {
+    let grew = false;
+    for (const f of check.q.frames) {
+      for (const x of f.crossings) {
+        if (x.contours[0] === x.contours[1]) continue;
+        // The smaller of the two parts (by its ends' arc length) gives way.
+        const size = (k: number) => (blend.plan.pairs[k].a?.length ?? 0) + (blend.plan.pairs[k].b?.length ?? 0);
+        const [k0, k1] = x.contours;
+        const p = blend.plan.pairs[size(k0) <= size(k1) ? k0 : k1];
+        if (!p?.a || !p.b || blend.plan.pairing.forced.has(p.a.index) || unpairA.has(p.a.index)) continue;
+        unpairA.add(p.a.index);
+        unpairB.add(p.b.index);
+        grew = true;
+      }
+    }
+    if (!grew) break;
+    const forbid: Array<[number, number]> = [];
+    for (const a of from) for (const b of to) if (unpairA.has(a.index) || unpairB.has(b.index)) forbid.push([a.index, b.index]);
+    blend = repaired(first, pairingWithout(first.plan, forbid));
+    check = checkBlend(blend.doc);
+  }
+  return blend;
 }
 
 /** The blend of the same plan with other pairs: no new search, only an encoding. */

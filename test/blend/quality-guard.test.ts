@@ -32,13 +32,15 @@ describe('blend() quality guard', () => {
       const doc = blend(from, to);
       const q = doc.quality!;
       expect(q.tried.length).toBeGreaterThan(0);
-      // Next-best pairings first (at most six), then other vanish spans where a part vanishes or
-      // appears (half the default 0.3, then the whole blend), then the option presets in order.
+      // Next-best pairings first (at most six), then (where two contours cross) the crossing
+      // parts unpaired, then other vanish spans where a part vanishes or appears (half the
+      // default 0.3, then the whole blend), then the option presets in order.
       const pairings = q.tried.filter((x) => x.change.startsWith('pairing: '));
       expect(pairings.length).toBeLessThanOrEqual(6);
       expect(q.tried.slice(0, pairings.length)).toEqual(pairings);
       const unpaired = blend(from, to, { guard: false }).contours.some((c) => c.source.from === null || c.source.to === null);
-      const after = [...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
+      const mutual = plain.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]));
+      const after = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
       expect(q.tried.slice(pairings.length).map((x) => x.change)).toEqual(after.slice(0, q.tried.length - pairings.length));
       const check = analyzeBlend(doc);
       expect(check.clean).toBe(q.clean);
@@ -54,6 +56,26 @@ describe('blend() quality guard', () => {
         if (q.chosen && keeps(q.minAreaRatio) === keeps(plain.minAreaRatio)) expect(crossingFrames(check)).toBeLessThan(crossingFrames(plain));
       }
     }
+  });
+
+  test('parts that pass through each other vanish and appear instead: mdi weather-sunny → weather-night', () => {
+    const sunny = mdi('weather-sunny'), night = mdi('weather-night');
+    // Least work pairs two rays with the stars; the top ray crosses the growing moon on its way.
+    const plain = blend(sunny, night, { guard: false });
+    const a = analyzeBlend(plain);
+    expect(a.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]))).toBe(true);
+    const doc = blend(sunny, night);
+    expect(doc.quality!.chosen).toBe('crossing parts vanish and appear');
+    expect(analyzeBlend(doc).clean).toBe(true);
+    expect(doc.quality!.minAreaRatio!).toBeGreaterThanOrEqual(0.25);
+    // The ring still becomes the moon (outline and hole stay paired); the part that crossed it
+    // now vanishes early and its star appears late, in their time windows.
+    const paired = doc.contours.filter((c) => c.source.from !== null && c.source.to !== null);
+    const plainPaired = plain.contours.filter((c) => c.source.from !== null && c.source.to !== null);
+    expect(paired.length).toBeLessThan(plainPaired.length);
+    expect(paired.some((c) => c.depth === 1)).toBe(true);
+    for (const c of doc.contours) if (c.source.to === null) expect(c.time).toEqual([0, 0.3]);
+    for (const c of doc.contours) if (c.source.from === null) expect(c.time).toEqual([0.7, 1]);
   });
 
   test('ends that cross already: nothing is promised, no check recorded', () => {
