@@ -33,6 +33,8 @@ describe('shapeblend inspect DOC.json', () => {
       ['outline', 0, true, 'matched', { from: 0, to: 0 }],
       ['hole', 1, true, 'vanishes', { from: 1, to: null }],
     ]);
+    // The vanishing hole's time window, and [0, 1] for the matched outline.
+    expect(report.contours.map((c: { time: unknown }) => c.time)).toEqual([[0, 1], [0, 0.3]]);
     report.contours.forEach((c: { knots: number; controlPoints: number; work: unknown }, i: number) => {
       expect(c.knots).toBe(doc.contours[i].from.knots.length);
       expect(c.controlPoints).toBe(doc.contours[i].from.points.length / 2);
@@ -56,7 +58,8 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/^<stdin>: format shapeblend 1, written by shapeblend \d/);
     expect(r.stdout).toMatch(/contours: 2 pairs \(1 matched, 1 vanish, 0 appear\)/);
-    expect(r.stdout).toMatch(/\n {2}1 {2}hole +1 +closed +1 → · +vanishes +\d+/);
+    expect(r.stdout).toMatch(/\n {2}1 {2}hole +1 +closed +1 → · +vanishes +0–0\.3 +\d+/);
+    expect(r.stdout).toMatch(/vanishSpan 0\.3/);
     expect(r.stdout).toMatch(/quality: 19 frames, t = 0\.05 … 0\.95/);
     expect(r.stdout).toMatch(/holes stay holes: yes/);
     expect(r.stdout).toMatch(/\nguard: (the least-work blend passed|kept|no alternative passed)/);

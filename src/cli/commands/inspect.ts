@@ -27,6 +27,8 @@ export interface ContourReport {
   /** Non-empty knot spans of the domain (Bézier segments of a frame). */
   spans: number;
   path: ContourPairV1['path'];
+  /** The part of the timeline in which it moves, [t0, t1] ([0, 1] when the document gives none). */
+  time: [number, number];
   work: WorkV1;
 }
 
@@ -58,7 +60,8 @@ function contourReport(c: ContourPairV1, index: number): ContourReport {
   return {
     index, kind: c.depth % 2 === 0 ? 'outline' : 'hole', depth: c.depth, closed: c.closed,
     source: { from: c.source.from, to: c.source.to }, event,
-    knots: c.from.knots.length, controlPoints: c.from.points.length / 2, spans: spanCount(c.from), path: c.path, work: c.work,
+    knots: c.from.knots.length, controlPoints: c.from.points.length / 2, spans: spanCount(c.from), path: c.path,
+    time: c.time ? [c.time[0], c.time[1]] : [0, 1], work: c.work,
   };
 }
 
@@ -116,16 +119,16 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   const o = doc.options;
   const lines: string[] = [];
   lines.push(`${name}: format ${doc.format} ${doc.version}, written by ${doc.generator}, fill rule ${doc.fillRule}`);
-  lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
+  lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, vanishSpan ${o.vanishSpan ?? 1}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
   lines.push(`work: ${workText(doc.work)}`);
   lines.push(`guard: ${guardText(doc)}`);
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   lines.push('');
   lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear)`);
-  const header = ['#', 'kind', 'depth', 'closed', 'from → to', 'event', 'knots', 'points', 'spans', 'work'];
+  const header = ['#', 'kind', 'depth', 'closed', 'from → to', 'event', 'time', 'knots', 'points', 'spans', 'work'];
   const rows = contours.map((c) => [
     String(c.index), c.kind, String(c.depth), c.closed ? 'closed' : 'open',
-    `${c.source.from ?? '·'} → ${c.source.to ?? '·'}`, c.event, String(c.knots), String(c.controlPoints), String(c.spans), workText(c.work),
+    `${c.source.from ?? '·'} → ${c.source.to ?? '·'}`, c.event, `${c.time[0]}–${c.time[1]}`, String(c.knots), String(c.controlPoints), String(c.spans), workText(c.work),
   ]);
   const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
   const fmt = (r: string[]) => `  ${r.map((x, i) => (i === r.length - 1 ? x : x.padEnd(widths[i]))).join('  ')}`.trimEnd();
