@@ -141,7 +141,8 @@ function drawWork(doc: BlendDocumentV1): void {
   row('blend', doc.work, 'sum');
   doc.contours.forEach((c, k) => {
     const kind = c.depth % 2 ? 'hole' : 'outline';
-    const how = c.source.from === null ? ' (grows)' : c.source.to === null ? ' (shrinks)' : '';
+    const when = c.time ? `, t ${c.time[0]}–${c.time[1]}` : '';
+    const how = c.source.from === null ? ` (grows${when})` : c.source.to === null ? ` (shrinks${when})` : '';
     row(`${kind} ${k + 1}${how}`, c.work, 'pair');
   });
 }
