@@ -1,6 +1,8 @@
 // The pairing of contours: least-cost assignment per kind, the next-best pairings the guard tries,
 // and where unpaired parts collapse (in place at the top; one point per vanishing subtree).
+import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
+import { frameContours } from '../../src/frame/frame-contours.js';
 import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
@@ -130,6 +132,43 @@ describe('parts that appear and vanish', () => {
     }
     // Filled, the same inputs cannot pair (a closed outline and an open subpath closed into a triangle do, as two fills).
     expect(blend(circle, check).contours.every((x) => x.closed)).toBe(true);
+  });
+
+  test('strokes, property: random open and closed centre lines (degenerate ones included) blend with the inputs at the ends', () => {
+    // Points on a small integer grid: repeats, collinear runs and zero-length segments are common.
+    const pt = fc.tuple(fc.integer({ min: 0, max: 6 }), fc.integer({ min: 0, max: 6 }));
+    const line = fc.record({ closed: fc.boolean(), pts: fc.array(pt, { minLength: 2, maxLength: 5 }) })
+      .filter(({ pts }) => new Set(pts.map(String)).size >= 2)
+      .map(({ closed, pts }) => `M${pts.map(([x, y]) => `${x} ${y}`).join('L')}${closed ? 'Z' : ''}`);
+    const icon = fc.array(line, { minLength: 1, maxLength: 3 }).map((ls) => ls.join(''));
+    // Distance from (x, y) to the input's segments.
+    const dist = (d: string, x: number, y: number) => {
+      let best = Infinity;
+      for (const c of shapeFromPathData(d, 'nonzero').contours) {
+        const v = flattenContour(c, 1e-3).vertices;
+        for (let i = 0; i + 3 < v.length; i += 2) {
+          const dx = v[i + 2] - v[i], dy = v[i + 3] - v[i + 1], l2 = dx * dx + dy * dy;
+          const t = l2 > 0 ? Math.max(0, Math.min(1, ((x - v[i]) * dx + (y - v[i + 1]) * dy) / l2)) : 0;
+          best = Math.min(best, Math.hypot(x - v[i] - t * dx, y - v[i + 1] - t * dy));
+        }
+      }
+      return best;
+    };
+    fc.assert(fc.property(icon, icon, (a, b) => {
+      let doc;
+      try {
+        doc = blend(a, b, { paint: 'stroke', guard: false });
+      } catch (e) {
+        // A subpath whose segments all have zero length is no line: refused with a RangeError.
+        expect(e).toBeInstanceOf(RangeError);
+        return;
+      }
+      for (const [t, d] of [[0, a], [1, b]] as const) {
+        const drawn = frameContours(doc, t).filter((_, k) => doc.contours[k].source[t ? 'to' : 'from'] !== null);
+        expect(drawn.length).toBe(shapeFromPathData(d, 'nonzero').contours.length);
+        for (const c of drawn) for (let i = 0; i < c.points.length; i += 2) expect(dist(d, c.points[i], c.points[i + 1])).toBeLessThan(1e-2);
+      }
+    }), { numRuns: 60 });
   });
 
   test('strokes: a surplus centre line shrinks to the nearest point of the other shape\'s lines', () => {
