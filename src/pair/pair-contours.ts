@@ -121,6 +121,7 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
       if (f ? f.b !== gb[j].index : forcedB.has(gb[j].index)) continue;
       const settings = f ? { ...s, anchors: f.anchors } : s;
       if (ga[i].closed !== gb[j].closed) {
+        // (Never anchored: locateAnchors refuses an anchor joining an open and a closed contour.)
         const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;

@@ -91,9 +91,9 @@ const GUARD_CHANGES: Record<string, (o: ResolvedBlendOptions) => ResolvedBlendOp
   'intrinsic vertex path': (o) => ({ ...o, path: 'intrinsic' }),
 };
 
-/** A guard alternative as an option change: a table entry, another vanish span, or a pairing (no option changes). */
+/** A guard alternative as an option change: a table entry, another vanish span, or another pairing (no option change). */
 function guardChange(chosen: string): ((o: ResolvedBlendOptions) => ResolvedBlendOptions) | undefined {
-  if (chosen.startsWith('pairing: ')) return (o) => o;
+  if (chosen.startsWith('pairing: ') || chosen === 'crossing parts vanish and appear') return (o) => o;
   const span = /^vanish span ([\d.]+)$/.exec(chosen);
   if (span) return (o) => ({ ...o, vanishSpan: Number(span[1]) });
   return GUARD_CHANGES[chosen];
