@@ -8,8 +8,10 @@ import { pathAt } from './path-at.js';
 import type { VertexPathOptions } from './vertex-path.js';
 
 /**
- * Where frames go: an SVG `<path>` (its `d` is set), a 2-D canvas context (cleared, drawn,
- * filled with the document's fill rule), or a function given the path data and the eased t.
+ * Where frames go: an SVG `<path>` (its `d` is set, and a stroke document's `stroke-width`), a
+ * 2-D canvas context (cleared, drawn, then filled with the document's fill rule or, for a
+ * stroke document, stroked with its width at t, caps and joins), or a function given the path
+ * data, the eased t and a stroke document's width at t.
  */
 export type PlayerTarget = { setAttribute(name: string, value: string): void } | CanvasRenderingContext2D | ((d: string, t: number, strokeWidth?: number) => void);
 
