@@ -37,7 +37,7 @@ export function paintOptions(from: InsightShape, to: InsightShape): Pick<BlendOp
 }
 
 /** The options the demo lets the user change (the rest are blend()'s defaults). */
-export type InsightOptions = Pick<BlendOptions, 'stretch' | 'bend' | 'kink' | 'travel' | 'softKnots'>;
+export type InsightOptions = Pick<BlendOptions, 'stretch' | 'bend' | 'kink' | 'travel' | 'softKnots' | 'vanishSpan'>;
 
 /** The measurable look of the blend (analyzeBlend over t = 0.05 … 0.95, linear path). */
 export interface AnalysisSummary {

@@ -8,6 +8,7 @@
 
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../src/geom/tolerance.js';
 import { DEFAULT_WORK_PARAMS } from '../src/work/work-params.js';
+import { DEFAULT_VANISH_SPAN } from '../src/blend/blend-options.js';
 import type { FillRule } from '../src/shape/types.js';
 import type { BlendDocumentV1 } from '../src/format/types.js';
 import type { BlendInsight, InsightOptions } from './blend-insight.js';
@@ -42,6 +43,7 @@ const SLIDERS: readonly Slider[] = [
   { key: 'kink', symbol: 'c_k', label: 'kink', min: 0, max: 16, step: 0.1, value: DEFAULT_WORK_PARAMS.kink, hint: 'cost of opening or closing a corner' },
   { key: 'travel', symbol: 'c_t', label: 'travel', min: 0, max: 4, step: 0.05, value: DEFAULT_WORK_PARAMS.travel, hint: 'prefers correspondences that move points least (0 = the paper’s model)' },
   { key: 'softKnots', symbol: 'L_max', label: 'soft knots', min: 0, max: 0.2, step: 0.005, value: DEFAULT_SOFT_KNOT_FRACTION, hint: 'soft-knot spacing, a fraction of the shapes’ extent (0 = none)' },
+  { key: 'vanishSpan', symbol: 's', label: 'vanish span', min: 0.05, max: 1, step: 0.05, value: DEFAULT_VANISH_SPAN, hint: 'share of the blend in which a part with no partner vanishes (from the start) or appears (until the end); 1 = the whole blend' },
 ];
 
 const pairs = galleryPairs();

@@ -285,6 +285,17 @@ describe('demo page (headless Chromium)', () => {
     expect((await stageD())!.match(/M/g)).toHaveLength(9);
     expect(await page.locator('#strip svg path.stroked').count()).toBe(7);
     expect(await inkFraction(await shot('stroke-stage', '#stage'))).toBeGreaterThan(0.01);
+    // The vanish span: at t = 0.5 the rays are gone (default 0.3); over the whole blend (1) they are still shrinking.
+    await page.locator('#scrub').fill('500');
+    expect((await stageD())!.match(/M/g)).toHaveLength(1);
+    await page.locator('#c-vanishSpan').evaluate((el) => {
+      (el as HTMLInputElement).value = '1';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction(() => (document.querySelector('#stage-path')?.getAttribute('d')?.match(/M/g) ?? []).length === 9, undefined, { timeout: 15_000 });
+    await page.locator('#reset').click();
+    await page.waitForFunction(() => (document.querySelector('#stage-path')?.getAttribute('d')?.match(/M/g) ?? []).length === 1, undefined, { timeout: 15_000 });
+    await ready();
     // A Feather file dropped on both ends: read as centre lines, blended as a stroke.
     const feather = (body: string) => `<svg xmlns="http://www.w3.org/2000/svg" width="24" height="24" viewBox="0 0 24 24" fill="none" stroke="currentColor" stroke-width="2" stroke-linecap="round" stroke-linejoin="round">${body}</svg>`;
     const plus = join(tmp, 'plus.svg'), minus = join(tmp, 'minus.svg');
