@@ -1,7 +1,7 @@
 // Blend quality on the icon-set corpus (bench/icon-sets.ts): icons from sets shapeblend does not
-// bundle, judged as quality.bench.ts judges them (bench/judge.ts), shapeblend against flubber
-// 0.4.2 and the resample+rotate baseline, one table per half (tune, held-out). Stroke icons are
-// only loaded and blended: the SVG reader refuses fill="none" today, which this reports.
+// bundle, judged as quality.bench.ts judges them (bench/judge.ts), shapeblend against GSAP
+// MorphSVG (under jsdom), flubber 0.4.2 and the resample+rotate baseline, one table per half
+// (tune, held-out). Stroke icons are loaded from whole files and blended as centre lines.
 // Run: node scripts/run-bench.mjs icon-sets. Every pair is caught: one that throws is recorded
 // as failed with its message and the run goes on.
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -27,7 +27,7 @@ import {
   BOX, FILLED_PAIRS, ICON_SET_PROVENANCE, isLoaded, loadIcon, missingFiles, STROKE_PAIRS,
   type Half, type IconLoad, type IconPair, type IconSet, type LoadedIcon,
 } from './icon-sets.js';
-import { flubberBlend, naiveBlend, shapeblendJudged, TIMES, type Ends, type Timing, type Verdict } from './judge.js';
+import { flubberBlend, gsapBlend, naiveBlend, shapeblendJudged, TIMES, type Ends, type Timing, type Verdict } from './judge.js';
 
 const missing = missingFiles();
 if (missing.length > 0) throw new Error(`icon-sets: ${missing.length} corpus files are not in node_modules (npm ci?): ${missing.join(', ')}`);
@@ -35,7 +35,7 @@ if (missing.length > 0) throw new Error(`icon-sets: ${missing.length} corpus fil
 /** One timed call per measurement (after the untimed first one): the many-contour logos take seconds per blend here. */
 const TIMING: Timing = { runs: 1, warmup: 0 };
 const HALVES: Half[] = ['tune', 'held-out'];
-const METHODS = ['shapeblend', 'flubber', 'resample+rotate'] as const;
+const METHODS = ['shapeblend', 'gsap', 'flubber', 'resample+rotate'] as const;
 type Method = (typeof METHODS)[number];
 
 const loads = new Map<string, IconLoad>();
@@ -138,7 +138,7 @@ function judgePair(p: IconPair): FilledRecord {
     inputsClean: inputsClean(A, B),
     singleContour: A.contours.length === 1 && B.contours.length === 1,
     hasHoles: holes(A) + holes(B) > 0,
-    results: { shapeblend: sb, flubber: outcome(() => flubberBlend(ends, TIMING)), 'resample+rotate': outcome(() => naiveBlend(ends, TIMING)) },
+    results: { shapeblend: sb, gsap: outcome(() => gsapBlend(ends, TIMING)), flubber: outcome(() => flubberBlend(ends, TIMING)), 'resample+rotate': outcome(() => naiveBlend(ends, TIMING)) },
   };
 }
 

@@ -1,5 +1,6 @@
 // How the quality benchmarks judge a blend, shared by quality.bench.ts and icon-sets.bench.ts:
-// shapeblend against flubber 0.4.2 and a naive arc-length-resample-and-rotate baseline, as
+// shapeblend against GSAP MorphSVG (bench/gsap-peer.ts), flubber 0.4.2 and a naive
+// arc-length-resample-and-rotate baseline, as
 // docs/design.md §9.1 judges it: across t = 0.05 … 0.95 no contour crosses itself or another
 // (for pairs whose ends are clean), the smallest area relative to the ends, holes keeping their
 // winding.
@@ -15,7 +16,9 @@ import type { CubicContour, Shape } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
 import { contoursToPathData } from '../src/svg/serialize.js';
 import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
+import { gsapMorph } from './gsap-peer.js';
 import { timeMs } from './harness.js';
+import { buildShape } from '../src/shape/build-shape.js';
 
 /** The sampled frames: t = 0.05, 0.10, …, 0.95. */
 export const TIMES = Array.from({ length: 19 }, (_, i) => (i + 1) / 20);
@@ -31,13 +34,15 @@ export interface Timing { runs: number; warmup: number }
 const TIMING: Timing = { runs: 3, warmup: 1 };
 
 /** Quality of a blend given only as frames of contours (for the peers). */
-export function judgeFrames(frameAt: (t: number) => CubicContour[], depths: number[] | null, a0: number, a1: number): Pick<Verdict, 'clean' | 'minArea' | 'holesKept'> {
+export function judgeFrames(
+  frameAt: (t: number) => CubicContour[], depths: number[] | null | ((cs: CubicContour[]) => number[]), a0: number, a1: number,
+): Pick<Verdict, 'clean' | 'minArea' | 'holesKept'> {
   let clean = true;
   let minArea = Infinity;
   let holesKept = true;
   for (const t of TIMES) {
     const cs = frameAt(t);
-    const r = analyzeFrame(cs, depths ?? cs.map(() => 0));
+    const r = analyzeFrame(cs, typeof depths === 'function' ? depths(cs) : depths ?? cs.map(() => 0));
     clean &&= r.clean;
     minArea = Math.min(minArea, Math.abs(r.area) / Math.min(Math.abs(a0), Math.abs(a1)));
     if (depths === null) holesKept = false; // holes were filled
@@ -84,6 +89,31 @@ export function flubberBlend(p: Ends, timing: Timing = TIMING): Verdict {
   const frameUs = timeMs(() => { for (let i = 0; i < 20; i++) fs.forEach((g) => g(i / 19)); }, timing.runs, timing.warmup) * 50;
   const hasHoles = A.contours.some((c) => c.depth % 2) || B.contours.some((c) => c.depth % 2);
   return { ok: true, ...judgeFrames(frameAt, hasHoles ? null : fs.map(() => 0), shapeArea(A), shapeArea(B)), prepMs, frameUs };
+}
+
+/**
+ * GSAP MorphSVGPlugin (bench/gsap-peer.ts, `shapeIndex: 'auto'`), one tween of the whole path.
+ * Preparation: making the tween and rendering its first frame (GSAP converts and matches the
+ * shapes then). Each frame's holes are the contours nested in it (GSAP keeps every subpath's
+ * own winding), so a hole that keeps its winding and stays inside its outline counts as kept.
+ */
+export function gsapBlend(p: Ends, timing: Timing = TIMING): Verdict {
+  const A = shapeFromPathData(p.from);
+  const B = shapeFromPathData(p.to);
+  let m = gsapMorph(p.from, p.to);
+  m.at(0.5);
+  const prepMs = timeMs(() => {
+    m.kill();
+    m = gsapMorph(p.from, p.to);
+    m.at(0.01);
+  }, timing.runs, timing.warmup);
+  const frames = new Map<number, CubicContour[]>();
+  for (const t of TIMES) frames.set(t, parsePath(m.at(t)));
+  const frameUs = timeMs(() => { for (let i = 0; i < 20; i++) m.at(i / 19); }, timing.runs, timing.warmup) * 50;
+  m.kill();
+  // Each frame's depths by containment.
+  const depths = (cs: CubicContour[]) => buildShape(cs).contours.map((c) => c.depth);
+  return { ok: true, ...judgeFrames((t) => frames.get(t)!, depths, shapeArea(A), shapeArea(B)), prepMs, frameUs };
 }
 
 /** Points at equal arc-length steps of a contour (dense polyline sampling). */

@@ -1,15 +1,16 @@
-// Blend quality and speed on the real corpus, shapeblend against flubber 0.4.2 and a naive
-// arc-length-resample-and-rotate baseline, every figure from this run. Quality as docs/design.md §9.1 judges
-// it: across t = 0.05 … 0.95 no contour crosses itself or another (for pairs whose ends are
-// clean), the smallest area relative to the ends, holes keeping their winding. The judging
-// itself is in judge.ts (shared with icon-sets.bench.ts).
+// Blend quality and speed on the real corpus, shapeblend against GSAP MorphSVG (under jsdom,
+// bench/gsap-peer.ts), flubber 0.4.2 and a naive arc-length-resample-and-rotate baseline, every
+// figure from this run. Quality as docs/design.md §9.1 judges it: across t = 0.05 … 0.95 no
+// contour crosses itself or another (for pairs whose ends are clean), the smallest area
+// relative to the ends, holes keeping their winding. The judging itself is in judge.ts (shared
+// with icon-sets.bench.ts).
 import { analyzeBlend } from '../src/analyze/analyze-blend.js';
 import { blend } from '../src/blend/blend.js';
 import { GLYPH_PAIRS, ICON_PAIRS } from './corpus.js';
 import { median, table, writeResults } from './harness.js';
-import { flubberBlend, naiveBlend, shapeblend, TIMES, type Verdict } from './judge.js';
+import { flubberBlend, gsapBlend, naiveBlend, shapeblend, TIMES, type Verdict } from './judge.js';
 
-const methods = { shapeblend, flubber: flubberBlend, 'resample+rotate': naiveBlend } as const;
+const methods = { shapeblend, gsap: gsapBlend, flubber: flubberBlend, 'resample+rotate': naiveBlend } as const;
 const results: Record<string, Record<string, Verdict & { pair: string; endsClean: boolean }>> = {};
 for (const p of [...GLYPH_PAIRS, ...ICON_PAIRS]) {
   const ends = analyzeBlend(blend(p.from, p.to), { times: [] });
