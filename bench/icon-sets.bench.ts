@@ -34,7 +34,9 @@ if (missing.length > 0) throw new Error(`icon-sets: ${missing.length} corpus fil
 
 /** One timed call per measurement (after the untimed first one): the many-contour logos take seconds per blend here. */
 const TIMING: Timing = { runs: 1, warmup: 0 };
-const HALVES: Half[] = ['tune', 'held-out'];
+const HALVES: Half[] = ['tune', 'held-out', 'fresh'];
+/** The stroke pairs have no fresh set. */
+const STROKE_HALVES: Half[] = ['tune', 'held-out'];
 const METHODS = ['shapeblend', 'gsap', 'flubber', 'resample+rotate'] as const;
 type Method = (typeof METHODS)[number];
 
@@ -186,14 +188,14 @@ const summaries = Object.fromEntries(HALVES.map((h) => [h, Object.fromEntries(ME
 
 console.log('Icon-set corpus: pairs per set and half.\n');
 const sets = [...new Set([...FILLED_PAIRS, ...STROKE_PAIRS].map((p) => p.set))];
-table(['set', 'kind', 'tune', 'held-out', 'total'], sets.map((s) => {
+table(['set', 'kind', 'tune', 'held-out', 'fresh', 'total'], sets.map((s) => {
   const ps = [...FILLED_PAIRS, ...STROKE_PAIRS].filter((p) => p.set === s);
-  return [s, FILLED_PAIRS.some((p) => p.set === s) ? 'filled' : 'stroke', ps.filter((p) => p.half === 'tune').length, ps.filter((p) => p.half === 'held-out').length, ps.length];
+  return [s, FILLED_PAIRS.some((p) => p.set === s) ? 'filled' : 'stroke', ...HALVES.map((h) => ps.filter((p) => p.half === h).length), ps.length];
 }));
 
 for (const h of HALVES) {
   const rs = filled.filter((r) => r.half === h);
-  console.log(`FILLED pairs, ${h} half: ${rs.length} pairs (${rs.filter((r) => r.endsClean).length} with clean ends), 19 frames t = 0.05 … 0.95, icons in a 0 … 1000 box.\n`);
+  console.log(`FILLED pairs, ${h === 'fresh' ? 'fresh set' : `${h} half`}: ${rs.length} pairs (${rs.filter((r) => r.endsClean).length} with clean ends), 19 frames t = 0.05 … 0.95, icons in a 0 … 1000 box.\n`);
   table(['method', 'pairs', 'clean (ends-clean pairs)', 'share', 'holes keep winding (pairs with holes)', 'area ≥ 0.5 (single-contour pairs)', 'declined', 'failed', 'prepare ms (median)'],
     METHODS.map((m) => {
       const s = summaries[h][m];
@@ -215,6 +217,13 @@ for (const r of notClean) {
   const v = r.results.shapeblend;
   const shape = r.ends.from && r.ends.to ? ` [${r.ends.from.contours}→${r.ends.to.contours} contours, ${r.ends.from.holes}→${r.ends.to.holes} holes]` : '';
   console.log(`- ${r.name}${shape}: ${v.failed ? `failed: ${v.failed}` : (v.detail ?? 'not clean')}`);
+}
+if (!ONLY_HALF) {
+  const fresh = filled.filter((r) => r.half === 'fresh' && r.endsClean);
+  const bad = fresh.filter((r) => !(r.results.shapeblend.ok && r.results.shapeblend.clean));
+  console.log(`\nfresh pairs shapeblend does not blend cleanly (${bad.length} of ${fresh.length} with clean ends):\n`);
+  for (const r of bad) console.log(`- ${r.name}: ${r.results.shapeblend.failed ? `failed: ${r.results.shapeblend.failed}` : (r.results.shapeblend.detail ?? 'not clean')}`);
+  console.log('');
 }
 if (!ONLY_HALF) await worstSheet(notClean, 6, 'docs/figures/icon-sets-worst.svg');
 // A tuning run draws every unclean pair of its half, outside docs/ (bench/.out is not committed).
@@ -310,7 +319,7 @@ const stroke: StrokeRecord[] = STROKE_PAIRS.map((p) => {
 
 console.log(`STROKE pairs (fill="none" line icons, blended as centre lines): how many load through readSvg, and whether blend() then returns a document without NaN whose ends are within ${END_TOLERANCE} of the inputs.\n`);
 const strokeSets = [...new Set(stroke.map((r) => r.set))];
-table(['set', 'half', 'pairs', 'both ends load', 'blend ok'], strokeSets.flatMap((s) => HALVES.map((h) => {
+table(['set', 'half', 'pairs', 'both ends load', 'blend ok'], strokeSets.flatMap((s) => STROKE_HALVES.map((h) => {
   const rs = stroke.filter((r) => r.set === s && r.half === h);
   return [s, h, rs.length, rs.filter((r) => r.loaded).length, rs.filter((r) => r.blendOk === true).length];
 })));

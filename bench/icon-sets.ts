@@ -1,8 +1,8 @@
 // The icon-set corpus: designer-style morph pairs (same theme, or a fun transformation) from
 // icon sets shapeblend does not bundle, read straight from their npm packages in node_modules
 // (exact versions pinned in package.json, so the corpus is reproducible), split into a tune half
-// and a held-out half. FILLED pairs are outlines the blend is for; STROKE pairs are line icons
-// (fill="none" and a stroke), which the SVG reader refuses today: kept to measure that honestly.
+// and a held-out half, plus a fresh set added later. FILLED pairs are outlines the blend is for;
+// STROKE pairs are line icons (fill="none" and a stroke), read as centre lines.
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { readSvg, type SvgContour } from '../src/cli/input/read-svg.js';
@@ -18,7 +18,8 @@ export type IconSet =
 
 export type Category = 'animals' | 'weather' | 'objects' | 'shapes' | 'ui' | 'logos';
 
-export type Half = 'tune' | 'held-out';
+/** tune: tuned on; held-out: reported, never tuned on; fresh: added later, after the held-out half had been read. */
+export type Half = 'tune' | 'held-out' | 'fresh';
 
 export interface IconPair {
   name: string;
@@ -279,6 +280,25 @@ const FILLED_ROWS: Row[] = [
   cross('logos', SI('firefox'), MDI('fire')),
 ];
 
+/**
+ * A third, fresh set of filled pairs, chosen (designer-style, as above) and added after the
+ * held-out half's failures had been read for the README: measured, never tuned on, so that it
+ * still says how the blend does on pairs nobody here has looked at.
+ */
+const FRESH_ROWS: Row[] = [
+  ...rows('fontawesome-solid', FA, 'animals', [['spider', 'bug'], ['crow', 'kiwi-bird']]),
+  ...rows('fontawesome-solid', FA, 'objects', [['ghost', 'skull'], ['car', 'truck'], ['tree', 'seedling'], ['heart', 'heart-crack'], ['apple-whole', 'lemon'], ['feather', 'leaf'], ['house', 'building']]),
+  ...rows('mdi', MDI, 'animals', [['owl', 'penguin'], ['fish', 'jellyfish']]),
+  ...rows('mdi', MDI, 'objects', [['cactus', 'flower'], ['car', 'truck'], ['home', 'castle'], ['heart', 'heart-broken'], ['leaf', 'tree'], ['snowflake', 'fire']]),
+  ...rows('heroicons-solid', HERO, 'objects', [['home', 'building-office'], ['heart', 'hand-thumb-up'], ['camera', 'video-camera'], ['envelope', 'envelope-open'], ['bookmark', 'book-open'], ['light-bulb', 'bolt']]),
+  ...rows('tabler-filled', TABLER, 'objects', [['heart', 'heart-broken'], ['camera', 'video'], ['bell', 'bell-ringing'], ['mood-smile', 'mood-sad'], ['sun', 'star'], ['apple', 'heart']]),
+  ...rows('simple-icons', SI, 'logos', [['discord', 'twitch'], ['youtube', 'netflix'], ['npm', 'yarn'], ['vite', 'webpack'], ['go', 'rust'], ['spotify', 'discord']]),
+  cross('animals', FA('ghost'), MDI('ghost')),
+  cross('shapes', HERO('heart'), TABLER('heart')),
+  cross('weather', MDI('cloud'), FA('cloud')),
+  cross('weather', TABLER('sun'), HERO('sun')),
+];
+
 const STROKE_ROWS: Row[] = [
   ...rows('lucide', LUCIDE, 'animals', [['cat', 'dog'], ['bird', 'fish'], ['rabbit', 'turtle']]),
   ...rows('lucide', LUCIDE, 'weather', [['sun', 'moon'], ['cloud', 'cloud-rain'], ['snowflake', 'flame']]),
@@ -311,17 +331,21 @@ function split(list: readonly Row[]): IconPair[] {
     const key = `${r.set}/${r.category}`;
     let g = groups.get(key);
     if (!g) groups.set(key, (g = { index: groups.size, seen: 0 }));
-    const half: Half = (g.index + g.seen++) % 2 === 0 ? 'tune' : 'held-out';
-    const [ta, a] = shortName(r.from);
-    const [tb, b] = shortName(r.to);
-    return { name: ta === tb ? `${ta}/${a}→${b}` : `${ta}/${a}→${tb}/${b}`, ...r, half };
+    return named(r, (g.index + g.seen++) % 2 === 0 ? 'tune' : 'held-out');
   });
 }
 
-/** Filled icons: outlines, what blend() is for. */
-export const FILLED_PAIRS: IconPair[] = split(FILLED_ROWS);
+/** A row with its name ("set/a→b", or "set/a→set/b" across sets) and half. */
+function named(r: Row, half: Half): IconPair {
+  const [ta, a] = shortName(r.from);
+  const [tb, b] = shortName(r.to);
+  return { name: ta === tb ? `${ta}/${a}→${b}` : `${ta}/${a}→${tb}/${b}`, ...r, half };
+}
 
-/** Line icons (fill="none", a stroke): the SVG reader refuses most of them today. */
+/** Filled icons: outlines, what blend() is for (tune and held-out halves, then the fresh set). */
+export const FILLED_PAIRS: IconPair[] = [...split(FILLED_ROWS), ...FRESH_ROWS.map((r) => named(r, 'fresh'))];
+
+/** Line icons (fill="none", a stroke), blended as centre lines. */
 export const STROKE_PAIRS: IconPair[] = split(STROKE_ROWS);
 
 /** Corpus files missing from node_modules (none when the devDependencies are installed). */
