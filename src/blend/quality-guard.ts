@@ -35,6 +35,26 @@ const ALTERNATIVES: Array<{ change: string; apply: (o: ResolvedBlendOptions) => 
   { change: 'intrinsic vertex path', apply: (o) => ({ ...o, path: 'intrinsic' }) },
 ];
 
+/** The change the crossing-parts step records (an option-free change, like a pairing's). */
+const FADE_CHANGE = 'crossing parts vanish and appear';
+
+/** The `quality.tried[].change` of another vanish span s. */
+const spanChange = (s: number) => `vanish span ${s}`;
+
+/**
+ * The options a document records when the guard kept the alternative named `change` (its
+ * `quality.chosen`) for a blend asked with `o`: `o` itself for a pairing or the crossing-parts
+ * step (they change partners, not options), another vanish span, or a preset applied; undefined
+ * for a change this version does not make. For tools that must tell whether a document on disk
+ * answers a request (the CLI's batch).
+ */
+export function optionsAfterChange(o: ResolvedBlendOptions, change: string): ResolvedBlendOptions | undefined {
+  if (change.startsWith('pairing: ') || change === FADE_CHANGE) return o;
+  const span = /^vanish span ([\d.]+)$/.exec(change);
+  if (span) return { ...o, vanishSpan: Number(span[1]) };
+  return ALTERNATIVES.find((a) => a.change === change)?.apply(o);
+}
+
 /**
  * The guard's verdict on one document (19 sampled frames): good when both ends and every frame
  * are clean, holes keep their winding and the area stays above 1/4.
@@ -45,8 +65,6 @@ function check(doc: BlendDocumentV1) {
   const good = q.endsClean && q.clean && q.holesKeepWinding && !(minAreaRatio !== null && minAreaRatio < MIN_AREA_RATIO);
   return { q, good, minAreaRatio };
 }
-
-const checkBlend = (doc: BlendDocumentV1) => check(doc);
 
 /** How many next-best pairings the guard tries (each costs an encoding and an analysis). */
 const PAIRING_ALTERNATIVES = 6;
@@ -71,10 +89,9 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  * 4. the option presets above, each a whole new blend.
  * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
  * winding first, then an area above 1/4 of the ends'; the least-work blend on a tie), so the
- * result is as orderly as found. The
- * returned document carries `quality`: the final check and the alternatives tried. Documents
- * whose ends already cross are returned unchanged, without `quality` (nothing can be promised
- * about their frames).
+ * result is as orderly as found. The returned document carries `quality`: the final check and
+ * the alternatives tried. Documents whose ends already cross are returned unchanged, without
+ * `quality` (nothing can be promised about their frames).
  *
  * Cost: one analysis (about 7 ms for a glyph) per blend; the alternatives only when needed.
  *
@@ -101,10 +118,10 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
         make: () => repaired(first, alt.pairs),
       })),
       // Parts that pass through each other fade out and in instead (assignments and encodings).
-      ...(mutualCrossings(firstCheck) ? [{ change: 'crossing parts vanish and appear', make: () => fadeCrossing(first, firstCheck) }] : []),
+      ...(mutualCrossings(firstCheck) ? [{ change: FADE_CHANGE, make: () => fadeCrossing(first, firstCheck) }] : []),
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
       ...spanAlternatives(first.plan).map((s) => ({
-        change: `vanish span ${s}`,
+        change: spanChange(s),
         make: () => {
           const plan = { ...first.plan, options: { ...first.plan.options, vanishSpan: s } };
           return { plan, doc: encodeBlend(plan) };
@@ -146,24 +163,26 @@ function mutualCrossings(c: Check): boolean {
 
 /**
  * The blend in which, for every two contours crossing each other in some frame, the smaller
- * one's matched pair (if it is one) is split, both its parts left without partner, so they vanish and appear in their time windows
- * instead of passing through each other; repeated while new mutual crossings appear (at most
- * FADE_ROUNDS times).
+ * one's matched pair (if it is one) is split, both its parts left without partner, so they
+ * vanish and appear in their time windows instead of passing through each other; repeated while
+ * new mutual crossings appear (at most FADE_ROUNDS times).
  */
 function fadeCrossing(first: PlannedBlend, c: Check): PlannedBlend {
   const { from, to } = first.plan;
   const unpairA = new Set<number>(), unpairB = new Set<number>();
   let blend = first;
-  let check = c;
+  let last = c;
   for (let round = 0; round < FADE_ROUNDS; round++) {
     let grew = false;
-    for (const f of check.q.frames) {
+    // A document contour's pair, and its size: both ends' arc length.
+    const pairOf = (k: number) => blend.plan.pairs[k];
+    const size = (k: number) => (pairOf(k).a?.length ?? 0) + (pairOf(k).b?.length ?? 0);
+    for (const f of last.q.frames) {
       for (const x of f.crossings) {
         if (x.contours[0] === x.contours[1]) continue;
-        // The smaller of the two parts (by its ends' arc length) gives way.
-        const size = (k: number) => (blend.plan.pairs[k].a?.length ?? 0) + (blend.plan.pairs[k].b?.length ?? 0);
+        // The smaller of the two parts gives way.
         const [k0, k1] = x.contours;
-        const p = blend.plan.pairs[size(k0) <= size(k1) ? k0 : k1];
+        const p = pairOf(size(k0) <= size(k1) ? k0 : k1);
         if (!p?.a || !p.b || blend.plan.pairing.forced.has(p.a.index) || unpairA.has(p.a.index)) continue;
         unpairA.add(p.a.index);
         unpairB.add(p.b.index);
@@ -174,7 +193,7 @@ function fadeCrossing(first: PlannedBlend, c: Check): PlannedBlend {
     const forbid: Array<[number, number]> = [];
     for (const a of from) for (const b of to) if (unpairA.has(a.index) || unpairB.has(b.index)) forbid.push([a.index, b.index]);
     blend = repaired(first, pairingWithout(first.plan, forbid));
-    check = checkBlend(blend.doc);
+    last = check(blend.doc);
   }
   return blend;
 }

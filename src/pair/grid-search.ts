@@ -28,23 +28,9 @@ export function bestGridPoint(b: Bounds, score: (x: number, y: number) => number
   return best;
 }
 
-/** Distance from (x, y) to the nearest edge of any polyline. */
+/** Distance from (x, y) to the nearest edge of any polyline (every polyline closed by its last edge). */
 export function clearance(polys: readonly Polyline[], x: number, y: number): number {
-  let best = Infinity;
-  for (const p of polys) {
-    const v = p.vertices;
-    const n = v.length / 2;
-    for (let i = 0; i < n; i++) {
-      const j = (i + 1) % n;
-      const x0 = v[2 * i], y0 = v[2 * i + 1];
-      const dx = v[2 * j] - x0, dy = v[2 * j + 1] - y0;
-      const len2 = dx * dx + dy * dy;
-      const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
-      const d = Math.hypot(x - x0 - t * dx, y - y0 - t * dy);
-      if (d < best) best = d;
-    }
-  }
-  return best;
+  return nearest(polys, x, y, true).d;
 }
 
 /**
@@ -52,27 +38,35 @@ export function clearance(polys: readonly Polyline[], x: number, y: number): num
  * closing edge), or null when there are none.
  */
 export function nearestPoint(polys: readonly Polyline[], x: number, y: number): [number, number] | null {
-  let best: [number, number] | null = null;
-  let bestD = Infinity;
+  const r = nearest(polys, x, y, false);
+  return r.d < Infinity ? [r.x, r.y] : null;
+}
+
+/**
+ * The nearest point of the polylines' edges to (x, y) and its distance. `wrap`: every polyline
+ * also has the edge from its last vertex back to its first; else only its own edges (a single
+ * vertex counts as a point).
+ */
+function nearest(polys: readonly Polyline[], x: number, y: number, wrap: boolean): { d: number; x: number; y: number } {
+  let d = Infinity, bx = NaN, by = NaN;
   for (const p of polys) {
     const v = p.vertices;
     const n = v.length / 2;
-    if (n === 1 && Math.hypot(x - v[0], y - v[1]) < bestD) {
-      bestD = Math.hypot(x - v[0], y - v[1]);
-      best = [v[0], v[1]];
-    }
-    for (let i = 0; i + 1 < n; i++) {
+    const edges = wrap ? n : Math.max(1, n - 1);
+    for (let i = 0; i < edges && n > 0; i++) {
+      const j = (i + 1) % n;
       const x0 = v[2 * i], y0 = v[2 * i + 1];
-      const dx = v[2 * i + 2] - x0, dy = v[2 * i + 3] - y0;
+      const dx = v[2 * j] - x0, dy = v[2 * j + 1] - y0;
       const len2 = dx * dx + dy * dy;
       const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
       const px = x0 + t * dx, py = y0 + t * dy;
-      const d = Math.hypot(x - px, y - py);
-      if (d < bestD) {
-        bestD = d;
-        best = [px, py];
+      const e = Math.hypot(x - px, y - py);
+      if (e < d) {
+        d = e;
+        bx = px;
+        by = py;
       }
     }
   }
-  return best;
+  return { d, x: bx, y: by };
 }

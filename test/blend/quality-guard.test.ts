@@ -2,6 +2,8 @@
 import { describe, expect, test } from 'vitest';
 import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend } from '../../src/blend/blend.js';
+import { resolveBlendOptions } from '../../src/blend/blend-options.js';
+import { optionsAfterChange } from '../../src/blend/quality-guard.js';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
@@ -76,6 +78,20 @@ describe('blend() quality guard', () => {
     expect(paired.some((c) => c.depth === 1)).toBe(true);
     for (const c of doc.contours) if (c.source.to === null) expect(c.time).toEqual([0, 0.3]);
     for (const c of doc.contours) if (c.source.from === null) expect(c.time).toEqual([0.7, 1]);
+  });
+
+  test('every change the guard records maps back to the options its document records (optionsAfterChange)', () => {
+    const asked = resolveBlendOptions({});
+    for (const [from, to] of [[mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')], [glyph(courier, 'g'), glyph(tinos, 'g')]]) {
+      const doc = blend(from, to);
+      for (const t of doc.quality!.tried) expect(optionsAfterChange(asked, t.change), t.change).toBeDefined();
+      const kept = doc.quality!.chosen === null ? asked : optionsAfterChange(asked, doc.quality!.chosen)!;
+      const o = doc.options;
+      expect([o.stretch, o.bend, o.kink, o.travel, o.softKnots, o.path, o.vanishSpan ?? 1]).toEqual([kept.work.stretch, kept.work.bend, kept.work.kink, kept.work.travel, kept.softKnots, kept.path, kept.vanishSpan]);
+    }
+    expect(optionsAfterChange(asked, 'vanish span 0.15')!.vanishSpan).toBe(0.15);
+    expect(optionsAfterChange(asked, 'kink c_k = 1')!.work.kink).toBe(1);
+    expect(optionsAfterChange(asked, 'something new')).toBeUndefined();
   });
 
   test('ends that cross already: nothing is promised, no check recorded', () => {

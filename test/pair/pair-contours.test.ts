@@ -156,6 +156,7 @@ describe('parts that appear and vanish', () => {
       }
       return best;
     };
+    let blended = 0, mixed = 0;
     fc.assert(fc.property(icon, icon, (a, b) => {
       let doc;
       try {
@@ -165,12 +166,18 @@ describe('parts that appear and vanish', () => {
         expect(e).toBeInstanceOf(RangeError);
         return;
       }
+      blended++;
+      const closed = (d: string, k: number | null) => k !== null && shapeFromPathData(d, 'nonzero').contours[k].closed;
+      if (doc.contours.some((c) => c.source.from !== null && c.source.to !== null && closed(a, c.source.from) !== closed(b, c.source.to))) mixed++;
       for (const [t, d] of [[0, a], [1, b]] as const) {
         const drawn = frameContours(doc, t).filter((_, k) => doc.contours[k].source[t ? 'to' : 'from'] !== null);
         expect(drawn.length).toBe(shapeFromPathData(d, 'nonzero').contours.length);
         for (const c of drawn) for (let i = 0; i < c.points.length; i += 2) expect(dist(d, c.points[i], c.points[i + 1])).toBeLessThan(1e-2);
       }
     }), { numRuns: 60 });
+    // Not vacuous: most draws blend, and some pair an open line with a closed one.
+    expect(blended).toBeGreaterThan(30);
+    expect(mixed).toBeGreaterThan(0);
   });
 
   test('strokes: a surplus centre line shrinks to the nearest point of the other shape\'s lines', () => {

@@ -111,13 +111,12 @@ describe('pathAt / drawAt', () => {
         xs.forEach((x, i) => expect(Math.abs(x - want[k].points[i])).toBeLessThanOrEqual(q));
       });
       // Before its window a contour is its start, after it its end, exactly.
-      doc.contours.forEach((c, k) => {
-        if (!c.time) return;
+      for (const c of doc.contours) {
+        if (!c.time) continue;
         if (t <= c.time[0]) expect(localTime(c, t)).toBe(0);
         if (t >= c.time[1]) expect(localTime(c, t)).toBe(1);
         expect(localTime(c, (c.time[0] + c.time[1]) / 2)).toBeCloseTo(0.5, 12);
-        void k;
-      });
+      }
     }), { numRuns: 100 });
   });
 

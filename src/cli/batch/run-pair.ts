@@ -2,7 +2,8 @@
 // Reference: `shapeblend batch --help` (src/cli/usage.ts).
 
 import { readFileSync, statSync } from 'node:fs';
-import { resolveBlendOptions, type ResolvedBlendOptions } from '../../blend/blend-options.js';
+import { resolveBlendOptions } from '../../blend/blend-options.js';
+import { optionsAfterChange } from '../../blend/quality-guard.js';
 import { decodeDocument } from '../../format/decode.js';
 import { GENERATOR } from '../../format/generator.js';
 import type { BlendOptionsV1 } from '../../format/types.js';
@@ -79,32 +80,17 @@ function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
 }
 
 /**
- * The options a document would record for the entry's options: the requested ones, or — when
- * the core's quality guard kept an alternative (`quality.chosen`) — the requested ones with that
- * alternative applied. An alternative this table does not know means "rebuild" (never a wrong skip).
+ * Whether a document's options answer the entry's: the requested ones, or — when the core's
+ * quality guard kept an alternative (`quality.chosen`) — the requested ones with that
+ * alternative applied (optionsAfterChange). An alternative the core does not know means
+ * "rebuild" (never a wrong skip).
  */
-const GUARD_CHANGES: Record<string, (o: ResolvedBlendOptions) => ResolvedBlendOptions> = {
-  'soft knots at half the spacing': (o) => ({ ...o, softKnots: o.softKnots / 2 }),
-  'travel c_t = 2': (o) => ({ ...o, work: { ...o.work, travel: 2 } }),
-  'kink c_k = 1': (o) => ({ ...o, work: { ...o.work, kink: 1 } }),
-  'stretch c_s = 4': (o) => ({ ...o, work: { ...o.work, stretch: 4 } }),
-  'intrinsic vertex path': (o) => ({ ...o, path: 'intrinsic' }),
-};
-
-/** A guard alternative as an option change: a table entry, another vanish span, or another pairing (no option change). */
-function guardChange(chosen: string): ((o: ResolvedBlendOptions) => ResolvedBlendOptions) | undefined {
-  if (chosen.startsWith('pairing: ') || chosen === 'crossing parts vanish and appear') return (o) => o;
-  const span = /^vanish span ([\d.]+)$/.exec(chosen);
-  if (span) return (o) => ({ ...o, vanishSpan: Number(span[1]) });
-  return GUARD_CHANGES[chosen];
-}
-
 function sameOptions(have: BlendOptionsV1, chosen: string | null, job: BatchJob): boolean {
   let want = resolveBlendOptions(job.options);
   if (chosen !== null) {
-    const change = guardChange(chosen);
-    if (!change) return false;
-    want = change(want);
+    const changed = optionsAfterChange(want, chosen);
+    if (!changed) return false;
+    want = changed;
   }
   const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
   return have.stretch === want.work.stretch && have.bend === want.work.bend && have.kink === want.work.kink
