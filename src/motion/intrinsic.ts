@@ -30,8 +30,8 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
   if (buf.length < 5 * N) buf = new Float64Array(5 * N);
   const b = buf;
   const s = 1 - t;
-  let e = 0, f = 0, g = 0, u = 0, v = 0, dmax = 0, prevA = 0, prevB = 0;
-  // b[5i…5i+4] = length A, length B, direction A, direction B, blended direction
+  let e = 0, f = 0, g = 0, u = 0, v = 0, dmax = 0, prevA = 0, prevB = 0, rot = 0;
+  // b[5i…5i+4] = length A, length B, direction A, rotation A → B, blended direction
   for (let i = 0; i < E; i++) {
     const o = 5 * i;
     const j = 2 * ((i + 1) % N);
@@ -39,13 +39,42 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
     const bx = pb[j] - pb[2 * i], by = pb[j + 1] - pb[2 * i + 1];
     const la = (b[o] = hypot(ax, ay));
     const lb = (b[o + 1] = hypot(bx, by));
-    const da = la ? atan2(ay, ax) : lb ? atan2(by, bx) : prevA;
+    const da = (b[o + 2] = la ? atan2(ay, ax) : lb ? atan2(by, bx) : prevA);
     const db = lb ? atan2(by, bx) : la ? da : prevB;
-    b[o + 4] = i ? b[o - 1] + s * wrap(da - prevA) + t * wrap(db - prevB) : da + t * wrap(db - da);
+    // The edge's rotation from A to B, unwrapped along the contour: neighbouring edges rotate
+    // alike, so no stretch of the outline spins a whole turn against the rest.
+    rot = b[o + 3] = i ? rot + wrap(db - da - rot) : wrap(db - da);
     prevA = da;
     prevB = db;
     dmax = max(dmax, abs(la - lb));
   }
+  if (closed && E > 1) {
+    // Round the loop the rotation must come back to where it began: both keys turn once, the
+    // same way. Where it gains k whole turns instead, some vertex turns from near +π in one key
+    // to near −π in the other and would pass through a cusp; one turn is given back at each of
+    // the k vertices whose turn would go furthest past ±π, which then straighten on the way
+    // (the closing vertex among them, which moves no edge).
+    let close = wrap(b[3] - rot);
+    let k = round((rot + close - b[3]) / (2 * PI));
+    while (k) {
+      const sg = k > 0 ? 1 : -1;
+      // Vertex i's turn goes from φᴬ to φᴬ + its rotation step: scored by how far that end lies beyond ±π.
+      const end = (i: number, step: number) => (wrap(b[5 * i + 2] - b[5 * ((i + E - 1) % E) + 2]) + step) * sg;
+      let best = 0, bestEnd = end(0, close);
+      for (let i = 1; i < E; i++) {
+        const x = end(i, b[5 * i + 3] - b[5 * i - 2]);
+        if (x > bestEnd) (bestEnd = x), (best = i);
+      }
+      if (!best) close -= 2 * PI * sg;
+      else for (let i = best; i < E; i++) b[5 * i + 3] -= 2 * PI * sg;
+      k -= sg;
+    }
+  }
+  // The whole-shape rotation: whole turns taken off so the length-weighted mean lies in [−π, π].
+  let sw = 0, sr = 0;
+  for (let o = 0; o < 5 * E; o += 5) (sw += b[o] + b[o + 1]), (sr += (b[o] + b[o + 1]) * b[o + 3]);
+  const turns = 2 * PI * round(sw ? sr / sw / (2 * PI) : 0);
+  for (let o = 0; o < 5 * E; o += 5) b[o + 4] = b[o + 2] + t * (b[o + 3] - turns);
   const w = (o: number) => (dmax ? max(abs(b[o] - b[o + 1]), 1e-4 * dmax) : 1) ** 2;
   const len = (o: number) => s * b[o] + t * b[o + 1];
   if (closed) {

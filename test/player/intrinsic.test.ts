@@ -80,4 +80,62 @@ describe('intrinsic vertex path', () => {
     expect(() => createPlayer(doc, () => {}, { autoplay: false })).toThrow(FormatError);
     expect(pathAt(doc, 0.5, { path: 'linear' })).toMatch(/^M/);
   });
+
+  test('an outline with a needle (a turn of exactly half a turn) rotating keeps its shape at every angle: no stretch spins', () => {
+    // The needle's out-and-back turn is +π in one key and −π in the other (atan2 of a tiny
+    // rotation); blending the two turns' values would fold the needle through a straight line.
+    const needle: Array<[number, number]> = [[0, 0], [100, 0], [100, 50], [160, 50], [100, 50], [100, 100], [0, 100]];
+    const rot = (a: number) => ([x, y]: [number, number]): [number, number] => [x * Math.cos(a) - y * Math.sin(a), x * Math.sin(a) + y * Math.cos(a)];
+    const d = (pts: Array<[number, number]>) => `M${pts.map(([x, y]) => `${x} ${y}`).join('L')}Z`;
+    const deg = Math.PI / 180;
+    let worst = 0;
+    for (let angle = 1; angle <= 40; angle += 3) {
+      const doc = blend(d(needle), d(needle.map(rot(angle * deg))), { softKnots: 0, travel: 0, path: 'intrinsic', guard: false, precision: 9 });
+      /** Bézier points of a frame, centred on their mean. */
+      const centred = (f: string) => {
+        const p = parsePath(f)[0].points;
+        const n = p.length / 2;
+        let mx = 0, my = 0;
+        for (let i = 0; i < n; i++) (mx += p[2 * i] / n), (my += p[2 * i + 1] / n);
+        return Array.from({ length: n }, (_, i): [number, number] => [p[2 * i] - mx, p[2 * i + 1] - my]);
+      };
+      const start = centred(pathAt(doc, 0, { intrinsic }));
+      for (const t of [0.25, 0.5, 0.75]) {
+        const want = start.map(rot(angle * deg * t));
+        const got = centred(pathAt(doc, t, { intrinsic }));
+        expect(got.length).toBe(want.length);
+        worst = Math.max(worst, ...got.map(([x, y], i) => Math.hypot(x - want[i][0], y - want[i][1])));
+      }
+    }
+    expect(worst).toBeLessThan(1e-4);
+  });
+
+  test('a spike becoming a notch (the tip turns +161° in one key, −161° in the other) flattens and keeps one turn', () => {
+    // Each edge's shortest rotation would send the tip through a cusp and leave the loop a whole
+    // turn out; that turn is given back at the tip, which then straightens half way.
+    const spike = [[0, 0], [100, 0], [100, 100], [60, 100], [50, 160], [40, 100], [0, 100]];
+    const notch = spike.map(([x, y], i) => (i === 4 ? [x, 40] : [x, y]));
+    const poly = (p: number[][]) => Float64Array.from([...p, p[0]].flat());
+    const out = new Float64Array(2 * 8);
+    /** Whole turns of a closed polygon (exterior angles wrapped to (−π, π]). */
+    const turns = (o: Float64Array) => {
+      const n = o.length / 2 - 1;
+      const dir = (i: number) => Math.atan2(o[2 * ((i + 1) % n) + 1] - o[2 * i + 1], o[2 * ((i + 1) % n)] - o[2 * i]);
+      let sum = 0;
+      for (let i = 0; i < n; i++) sum += Math.atan2(Math.sin(dir(i) - dir((i + n - 1) % n)), Math.cos(dir(i) - dir((i + n - 1) % n)));
+      return sum / (2 * Math.PI);
+    };
+    let lastTip = Infinity;
+    for (let k = 0; k <= 20; k++) {
+      const t = k / 20;
+      intrinsic(out, poly(spike), poly(notch), t, true);
+      expect(turns(out)).toBeCloseTo(1, 9);
+      // The tip moves straight down, through the top edge's line at t = 1/2.
+      expect(out[9]).toBeLessThan(lastTip);
+      lastTip = out[9];
+      if (k === 10) expect(out[9]).toBeCloseTo(100, 6);
+      // The square's corners stay near where they are in both keys.
+      for (const c of [0, 1, 2, 6]) expect(Math.hypot(out[2 * c] - spike[c][0], out[2 * c + 1] - spike[c][1])).toBeLessThan(15);
+    }
+  });
 });
