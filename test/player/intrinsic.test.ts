@@ -115,7 +115,7 @@ describe('intrinsic vertex path', () => {
     // turn out; that turn is given back at the tip, which then straightens half way.
     const spike = [[0, 0], [100, 0], [100, 100], [60, 100], [50, 160], [40, 100], [0, 100]];
     const notch = spike.map(([x, y], i) => (i === 4 ? [x, 40] : [x, y]));
-    const poly = (p: number[][]) => Float64Array.from([...p, p[0]].flat());
+    const poly = (p: number[][]) => [...p, p[0]].flat();
     const out = new Float64Array(2 * 8);
     /** Whole turns of a closed polygon (exterior angles wrapped to (−π, π]). */
     const turns = (o: Float64Array) => {
