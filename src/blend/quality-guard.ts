@@ -23,17 +23,24 @@ const MIN_AREA_RATIO = 0.25;
  * 2. Stronger travel (c_t = 2): correspondences that move points less.
  * 3. Gentler kinks (c_k = 1): corners may move more freely (the paper's c_k range, end of §4).
  * 4. Stiffer stretching (c_s = 4): closer to proportional arc length (within 0.01 ≤ c_s ≤ 16, end of §4).
- * 5. The intrinsic vertex path (SG93): the same correspondence, other in-betweens — the
- *    paper's remedy for linear paths that fold (§1, §6). Last, because a document that uses it
- *    needs `shapeblend/player/intrinsic` in the player.
+ * The intrinsic vertex path (SG93: the same correspondence, other in-betweens, the paper's
+ * remedy for linear paths that fold, §1, §6) comes after all of them, because a document that
+ * uses it needs `shapeblend/player/intrinsic` in the player (see guardBlend).
  */
 const ALTERNATIVES: Array<{ change: string; apply: (o: ResolvedBlendOptions) => ResolvedBlendOptions }> = [
   { change: 'soft knots at half the spacing', apply: (o) => ({ ...o, softKnots: o.softKnots / 2 }) },
   { change: 'travel c_t = 2', apply: (o) => ({ ...o, work: { ...o.work, travel: 2 } }) },
   { change: 'kink c_k = 1', apply: (o) => ({ ...o, work: { ...o.work, kink: 1 } }) },
   { change: 'stretch c_s = 4', apply: (o) => ({ ...o, work: { ...o.work, stretch: 4 } }) },
-  { change: 'intrinsic vertex path', apply: (o) => ({ ...o, path: 'intrinsic' }) },
 ];
+
+/** The change of the intrinsic vertex path for every contour (an encoding of the least-work plan). */
+const INTRINSIC_CHANGE = 'intrinsic vertex path';
+
+/** The change of the least-work blend with its self-crossing contours on the intrinsic path. */
+const SELF_INTRINSIC_FIRST = 'intrinsic path where a contour crosses itself';
+/** What the intrinsic step appends to another candidate's change. */
+const SELF_INTRINSIC = `, ${SELF_INTRINSIC_FIRST}`;
 
 /** The change the crossing-parts step records (an option-free change, like a pairing's). */
 const FADE_CHANGE = 'crossing parts vanish and appear';
@@ -49,6 +56,11 @@ const spanChange = (s: number) => `vanish span ${s}`;
  * answers a request (the CLI's batch).
  */
 export function optionsAfterChange(o: ResolvedBlendOptions, change: string): ResolvedBlendOptions | undefined {
+  // A candidate whose crossing contours were given the intrinsic path records the same options
+  // (the path is per contour in the document).
+  if (change === SELF_INTRINSIC_FIRST) return o;
+  if (change.endsWith(SELF_INTRINSIC)) return optionsAfterChange(o, change.slice(0, -SELF_INTRINSIC.length));
+  if (change === INTRINSIC_CHANGE) return { ...o, path: 'intrinsic' };
   if (change.startsWith('pairing: ') || change === FADE_CHANGE) return o;
   const span = /^vanish span ([\d.]+)$/.exec(change);
   if (span) return { ...o, vanishSpan: Number(span[1]) };
@@ -86,7 +98,11 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  *    assignment, an encoding and an analysis per round);
  * 3. where parts vanish or appear, other vanish spans: half the span, then the whole blend
  *    (the same pairing, other timing; an encoding each);
- * 4. the option presets above, each a whole new blend.
+ * 4. the option presets above, each a whole new blend;
+ * 5. the intrinsic pass, last because its documents need `shapeblend/player/intrinsic`: every
+ *    candidate so far (the least-work blend first) whose only fault is a contour crossing
+ *    itself, with those contours on the intrinsic vertex path (an edit of its document), then
+ *    every contour of the least-work plan intrinsic (an encoding).
  * If none passes, the candidate with the fewest crossing frames is kept (holes keeping their
  * winding first, then an area above 1/4 of the ends'; the least-work blend on a tie), so the
  * result is as orderly as found. The returned document carries `quality`: the final check and
@@ -129,15 +145,49 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
       })),
       ...ALTERNATIVES.map((alt) => ({ change: alt.change, make: () => reblend(alt.apply(first.plan.options)) })),
     ];
+    // Candidates whose only faults are contours crossing themselves: the intrinsic pass below
+    // gives those contours the intrinsic path.
+    const selfOnly: Candidate[] = selfCrossingOnly(firstCheck) ? [{ blend: first, check: firstCheck, change: null }] : [];
+    let found = false;
     for (const attempt of attempts) {
       const b = attempt.make();
       const c = check(b.doc);
       tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
       if (c.good) {
         kept = { blend: b, check: c, change: attempt.change };
+        found = true;
         break;
       }
       if (c.q.endsClean && moreOrderly(c, kept.check)) kept = { blend: b, check: c, change: attempt.change };
+      if (selfCrossingOnly(c)) selfOnly.push({ blend: b, check: c, change: attempt.change });
+    }
+    // The intrinsic pass, last because its documents need `shapeblend/player/intrinsic`: each
+    // candidate above that only crossed itself, its crossing contours on the intrinsic path (an
+    // edit of the document each, no new encoding); then every contour of the least-work plan.
+    if (!found) {
+      const intrinsicAttempts = [
+        ...selfOnly.map((cand) => ({
+          change: cand.change === null ? SELF_INTRINSIC_FIRST : cand.change + SELF_INTRINSIC,
+          make: () => withIntrinsic(cand.blend, selfCrossing(cand.check)),
+        })),
+        {
+          change: INTRINSIC_CHANGE,
+          make: () => {
+            const plan = { ...first.plan, options: { ...first.plan.options, path: 'intrinsic' as const } };
+            return { plan, doc: encodeBlend(plan) };
+          },
+        },
+      ];
+      for (const attempt of intrinsicAttempts) {
+        const b = attempt.make();
+        const c = check(b.doc);
+        tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+        if (c.good) {
+          kept = { blend: b, check: c, change: attempt.change };
+          break;
+        }
+        if (c.q.endsClean && moreOrderly(c, kept.check)) kept = { blend: b, check: c, change: attempt.change };
+      }
     }
   }
   return withQuality(kept, tried);
@@ -151,6 +201,21 @@ function spanAlternatives(plan: BlendPlan): number[] {
   if (plan.pairs.every((p) => p.a && p.b)) return [];
   const s = plan.options.vanishSpan;
   return [...new Set([Math.round((s / 2) * 1000) / 1000, 1])].filter((x) => x !== s);
+}
+
+/** Whether a check's only faults are contours crossing themselves (ends clean, holes kept, area kept). */
+function selfCrossingOnly(c: Check): boolean {
+  return c.q.endsClean && c.q.holesKeepWinding && keepsArea(c) && !c.q.clean && !mutualCrossings(c);
+}
+
+/** The contours that cross themselves in some frame of a check. */
+function selfCrossing(c: Check): Set<number> {
+  return new Set(c.q.frames.flatMap((f) => f.crossings.filter((x) => x.contours[0] === x.contours[1]).map((x) => x.contours[0])));
+}
+
+/** The same blend with the listed contours on the intrinsic vertex path (the plan unchanged). */
+function withIntrinsic(b: PlannedBlend, contours: Set<number>): PlannedBlend {
+  return { plan: b.plan, doc: { ...b.doc, contours: b.doc.contours.map((c, k) => (contours.has(k) ? { ...c, path: 'intrinsic' } : c)) } };
 }
 
 /** Rounds of fadeCrossing: unpairing some parts can make others cross. */

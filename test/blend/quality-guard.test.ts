@@ -7,6 +7,8 @@ import { optionsAfterChange } from '../../src/blend/quality-guard.js';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
+import { FormatError, pathAt } from '../../src/player/index.js';
+import { intrinsic } from '../../src/player/intrinsic.js';
 
 /** An icon of @mdi/svg (a devDependency) as its joined path data. */
 const mdi = (name: string) => [...readFileSync(createRequire(import.meta.url).resolve(`@mdi/svg/svg/${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
@@ -23,7 +25,8 @@ describe('blend() quality guard', () => {
   });
 
   test('an unclean blend gets alternatives tried in order; a chosen one is clean, or the most orderly found', () => {
-    const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4', 'intrinsic vertex path'];
+    const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4'];
+    const SELF = 'intrinsic path where a contour crosses itself';
     const crossingFrames = (a: ReturnType<typeof analyzeBlend>) => a.frames.filter((f) => !f.clean).length;
     // Pairs the least-work blend does not make clean: a glyph, and two of the icon corpus's tune
     // half (bench/icon-sets.ts), one with parts that vanish and appear.
@@ -33,6 +36,7 @@ describe('blend() quality guard', () => {
       expect(plain.clean).toBe(false);
       const doc = blend(from, to);
       const q = doc.quality!;
+      const check = analyzeBlend(doc);
       expect(q.tried.length).toBeGreaterThan(0);
       // Next-best pairings first (at most six), then (where two contours cross) the crossing
       // parts unpaired, then other vanish spans where a part vanishes or appears (half the
@@ -42,9 +46,19 @@ describe('blend() quality guard', () => {
       expect(q.tried.slice(0, pairings.length)).toEqual(pairings);
       const unpaired = blend(from, to, { guard: false }).contours.some((c) => c.source.from === null || c.source.to === null);
       const mutual = plain.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]));
-      const after = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
-      expect(q.tried.slice(pairings.length).map((x) => x.change)).toEqual(after.slice(0, q.tried.length - pairings.length));
-      const check = analyzeBlend(doc);
+      const linear = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
+      const rest = q.tried.slice(pairings.length).map((x) => x.change);
+      expect(rest.slice(0, linear.length)).toEqual(linear.slice(0, rest.length));
+      // Then the intrinsic pass: candidates tried before (the least-work blend first), in their
+      // order, with their self-crossing contours intrinsic; last, every contour intrinsic.
+      const intrinsicPass = rest.slice(linear.length);
+      const bases = intrinsicPass.filter((c) => c !== 'intrinsic vertex path').map((c) => (c === SELF ? null : c.slice(0, -`, ${SELF}`.length)));
+      const earlier = [null, ...q.tried.map((x) => x.change)];
+      expect(bases.map((b) => earlier.indexOf(b))).toEqual(bases.map((b) => earlier.indexOf(b)).sort((x, y) => x - y));
+      for (const b of bases) expect(earlier).toContain(b);
+      expect(intrinsicPass.slice(0, -1).every((c) => c.endsWith(SELF))).toBe(true);
+      const after = [...linear, ...intrinsicPass];
+      if (!check.clean) expect(intrinsicPass.at(-1)).toBe('intrinsic vertex path');
       expect(check.clean).toBe(q.clean);
       if (check.clean) {
         expect(q.tried.at(-1)!.change).toBe(q.chosen);
@@ -80,6 +94,30 @@ describe('blend() quality guard', () => {
     for (const c of doc.contours) if (c.source.from === null) expect(c.time).toEqual([0.7, 1]);
   });
 
+  test('where a candidate only crosses itself, its crossing contours alone go intrinsic: Simple Icons Firefox → mdi fire', () => {
+    const si = (name: string) => readFileSync(createRequire(import.meta.url).resolve(`simple-icons/icons/${name}.svg`), 'utf8').match(/ d="([^"]+)"/)![1];
+    const [from, to] = [si('firefox'), mdi('fire')];
+    const doc = blend(from, to);
+    const q = doc.quality!;
+    const SUFFIX = ', intrinsic path where a contour crosses itself';
+    expect(q.chosen?.endsWith(SUFFIX)).toBe(true);
+    expect(q.clean).toBe(true);
+    // The candidate it edits: the same blend with the base change's options, every path linear.
+    const base = q.chosen!.slice(0, -SUFFIX.length);
+    const o = optionsAfterChange(resolveBlendOptions({}), base)!;
+    const plainDoc = blend(from, to, { ...o.work, softKnots: o.softKnots, vanishSpan: o.vanishSpan, guard: false });
+    const plain = analyzeBlend(plainDoc);
+    expect(plain.clean).toBe(false);
+    expect(plain.frames.every((f) => f.crossings.every((x) => x.contours[0] === x.contours[1]))).toBe(true);
+    const crossing = new Set(plain.frames.flatMap((f) => f.crossings.map((x) => x.contours[0])));
+    expect(doc.contours.flatMap((c, k) => (c.path === 'intrinsic' ? [k] : []))).toEqual([...crossing].sort((a, b) => a - b));
+    expect(doc.contours.map(({ path, ...c }) => c)).toEqual(plainDoc.contours.map(({ path, ...c }) => c));
+    expect(analyzeBlend(doc).clean).toBe(true);
+    // Its frames need the intrinsic module.
+    expect(() => pathAt(doc, 0.5)).toThrow(FormatError);
+    expect(pathAt(doc, 0.5, { intrinsic })).toMatch(/^M/);
+  });
+
   test('every change the guard records maps back to the options its document records (optionsAfterChange)', () => {
     const asked = resolveBlendOptions({});
     for (const [from, to] of [[mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')], [glyph(courier, 'g'), glyph(tinos, 'g')]]) {
@@ -91,7 +129,11 @@ describe('blend() quality guard', () => {
     }
     expect(optionsAfterChange(asked, 'vanish span 0.15')!.vanishSpan).toBe(0.15);
     expect(optionsAfterChange(asked, 'kink c_k = 1')!.work.kink).toBe(1);
+    expect(optionsAfterChange(asked, 'kink c_k = 1, intrinsic path where a contour crosses itself')).toEqual({ ...asked, work: { ...asked.work, kink: 1 } });
+    expect(optionsAfterChange(asked, 'intrinsic path where a contour crosses itself')).toEqual(asked);
+    expect(optionsAfterChange(asked, 'intrinsic vertex path')!.path).toBe('intrinsic');
     expect(optionsAfterChange(asked, 'something new')).toBeUndefined();
+    expect(optionsAfterChange(asked, 'something new, intrinsic path where a contour crosses itself')).toBeUndefined();
   });
 
   test('ends that cross already: nothing is promised, no check recorded', () => {
