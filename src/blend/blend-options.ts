@@ -52,6 +52,13 @@ export interface BlendOptions extends Partial<WorkParams> {
    */
   readonly vanishSpan?: number;
   /**
+   * Lean documents: once the correspondence is fixed, every knot is removed (the same one from
+   * both ends) that moves neither end nor the frames at t = 1/4, 1/2, 3/4 by more than this
+   * fraction of the larger bounding-box extent of the two shapes, in [0, 0.01] [0.001: a pixel
+   * on a 1000 px drawing]. 0 keeps every knot the search placed.
+   */
+  readonly lean?: number;
+  /**
    * The quality guard: if the least-work blend's frames cross or collapse while both ends are
    * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
    */
@@ -72,6 +79,7 @@ export interface ResolvedBlendOptions {
   /** The stroke recorded when paint is 'stroke' (null for fills). */
   readonly stroke: StrokeV1 | null;
   readonly vanishSpan: number;
+  readonly lean: number;
   readonly guard: boolean;
 }
 
@@ -80,6 +88,9 @@ export interface ResolvedBlendOptions {
  * the tune half of the icon corpus (bench/icon-sets.ts; docs/design.md §6.7).
  */
 export const DEFAULT_VANISH_SPAN = 0.3;
+
+/** Default knot-removal tolerance, a fraction of the larger bounding-box extent (BlendOptions.lean). */
+export const DEFAULT_LEAN = 0.001;
 
 /**
  * Checks and completes the options.
@@ -122,9 +133,11 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   if (paint === 'fill' && o.stroke !== undefined) throw new RangeError('option "stroke" needs paint "stroke"');
   const vanishSpan = o.vanishSpan ?? DEFAULT_VANISH_SPAN;
   if (typeof vanishSpan !== 'number' || !(vanishSpan > 0 && vanishSpan <= 1)) throw new RangeError(`option "vanishSpan" must be a number in (0, 1], got ${String(vanishSpan)}`);
+  const lean = o.lean ?? DEFAULT_LEAN;
+  if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw new RangeError(`option "lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, guard };
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard };
 }
 
 /**

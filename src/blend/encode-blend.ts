@@ -11,6 +11,7 @@ import { addWork, roundWork, zeroWork } from '../work/work-breakdown.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
 import { encodeSplinePair } from './encode-spline.js';
 import { collapsedSpline, equalizePair } from './equalize-pair.js';
+import { removeKnotsPair } from '../bspline/remove-knot.js';
 import type { BlendPlan } from './plan-blend.js';
 
 /** The blend document (format "shapeblend", version 1) of a plan. Deterministic. */
@@ -19,7 +20,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
   const total = zeroWork();
   const contours = plan.pairs.map((p) => {
     addWork(total, p.work);
-    return encodePair(p, plan.decimals, opts);
+    return encodePair(p, plan.decimals, opts, opts.lean * plan.extent);
   });
   return {
     format: FORMAT_NAME,
@@ -36,6 +37,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
       guard: opts.guard,
       ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
       ...(opts.vanishSpan < 1 ? { vanishSpan: opts.vanishSpan } : {}),
+      ...(opts.lean > 0 ? { lean: opts.lean } : {}),
     },
     fillRule: 'nonzero',
     work: roundWork(total),
@@ -44,9 +46,13 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
   };
 }
 
-/** One contour pair of the document. */
-function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions): ContourPairV1 {
-  const [sa, sb] = pairSplines(p);
+/**
+ * One contour pair of the document: its splines with every knot removed that moves no end and
+ * no checked frame by more than `tol` (removeKnotsPair; the search's soft knots are for the
+ * search, a frame need not draw them).
+ */
+function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions, tol: number): ContourPairV1 {
+  const [sa, sb] = removeKnotsPair(...pairSplines(p), tol);
   const live = [p.a, p.b].filter((x) => x !== undefined);
   const range = live.reduce((s, c) => s + c.length, 0) / live.length;
   const [from, to] = encodeSplinePair(sa, sb, range, decimals);

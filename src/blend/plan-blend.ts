@@ -28,6 +28,8 @@ export interface BlendPlan {
   readonly options: ResolvedBlendOptions;
   /** Decimal places of the document's coordinates. */
   readonly decimals: number;
+  /** The larger bounding-box extent of the two shapes (the unit of relative tolerances). */
+  readonly extent: number;
   /** What every pair's search used: coefficients, the unit of length (`scale`), runs, band. */
   readonly settings: PairSearchSettings;
   /** What the pairing used (with every correspondence it searched), to pair again differently. */
@@ -50,7 +52,7 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
   const pairing: PairingContext = { settings, diag, forced, searched: new Map(), paint: opts.paint };
   const pairs = pairContours(from, to, pairing);
-  return { options: opts, decimals: opts.precision ?? defaultPrecision(extent), settings, pairing, from, to, pairs };
+  return { options: opts, decimals: opts.precision ?? defaultPrecision(extent), extent, settings, pairing, from, to, pairs };
 }
 
 /** The plan with another pairing of the same prepared contours (the guard's next-best pairings). */

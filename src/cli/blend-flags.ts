@@ -1,7 +1,7 @@
 // The blend options as command-line flags and as manifest JSON: one table, its help text, parsing.
 // Reference: src/blend/blend-options.ts (the options, their defaults and validation).
 
-import { DEFAULT_VANISH_SPAN, DEFAULT_WORK_PARAMS, resolveBlendOptions, type Anchor, type BlendOptions } from '../blend/blend-options.js';
+import { DEFAULT_LEAN, DEFAULT_VANISH_SPAN, DEFAULT_WORK_PARAMS, resolveBlendOptions, type Anchor, type BlendOptions } from '../blend/blend-options.js';
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import { InputError, UsageError } from './cli-error.js';
 
@@ -32,6 +32,7 @@ export const BLEND_FLAGS: readonly FlagSpec[] = [
   { flag: 'precision', key: 'precision', kind: 'integer', value: 'N', default: 'auto', meaning: 'decimal places kept in the document, 0–15; auto = 6 minus the digits of the shapes\' extent' },
   { flag: 'anchor', key: 'anchors', kind: 'anchor', value: 'X1,Y1:X2,Y2', default: 'none', meaning: 'pin point (X1,Y1) of FROM to point (X2,Y2) of TO; repeatable; negative values need --anchor=…' },
   { flag: 'vanish-span', key: 'vanishSpan', kind: 'number', value: 'S', default: String(DEFAULT_VANISH_SPAN), meaning: 'share of the timeline, in (0, 1], in which a part with no partner vanishes (from the start) or appears (until the end); 1 = over the whole blend' },
+  { flag: 'lean', key: 'lean', kind: 'number', value: 'F', default: String(DEFAULT_LEAN), meaning: 'knot removal: drop every knot that moves neither end nor the frames at t = 1/4, 1/2, 3/4 by more than F times the shapes\' extent, in [0, 0.01]; 0 keeps every knot' },
   { flag: 'no-guard', key: 'guard', kind: 'off-switch', value: '', default: 'guard on', meaning: 'turn off the quality guard, which tries a few alternatives (other pairings, vanish spans, finer soft knots, travel, kink, stretch, the intrinsic path) when frames cross or collapse between clean ends' },
   { flag: 'paint', key: 'paint', kind: 'paint', value: 'P', default: 'fill', meaning: 'how the outlines are painted: "fill" (every subpath closed, as a renderer fills it) or "stroke" (centre lines; open subpaths stay open)' },
   { flag: 'fill-rule', key: 'fillRule', kind: 'fill-rule', value: 'R', default: 'nonzero', meaning: 'fill rule of raw path data (--from-d/--to-d): "nonzero" or "evenodd"; SVG files use their own fill-rule' },

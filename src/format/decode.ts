@@ -45,6 +45,10 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
   if (span !== undefined && !(typeof span === 'number' && span > 0 && span <= 1)) {
     throw new FormatError('bad-value', '$.options.vanishSpan', `expected a number in (0, 1], got ${show(span)}`);
   }
+  const lean = doc.options.lean;
+  if (lean !== undefined && !(typeof lean === 'number' && lean >= 0 && lean <= 0.01)) {
+    throw new FormatError('bad-value', '$.options.lean', `expected a number in [0, 0.01], got ${show(lean)}`);
+  }
   if (doc.fillRule !== 'nonzero' && doc.fillRule !== 'evenodd') {
     throw new FormatError('bad-value', '$.fillRule', `expected "nonzero" or "evenodd", got ${show(doc.fillRule)}`);
   }

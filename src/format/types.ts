@@ -85,6 +85,8 @@ export interface BlendOptionsV1 {
   paint?: PaintModeV1;
   /** Share of the timeline in which unpaired parts vanish or appear (absent: 1, the whole blend). */
   vanishSpan?: number;
+  /** Knot-removal tolerance the document was made with, a fraction of the shapes' extent (absent: 0, every knot kept). */
+  lean?: number;
 }
 
 /** What the quality guard checked (19 frames, t = 0.05 … 0.95) and what it tried. */

@@ -205,9 +205,14 @@ describe('analyzeBlend: real glyph and icon blends', () => {
       expect(a.ends.from.clean).toBe(fa.clean);
       expect(a.ends.to.clean).toBe(fb.clean);
       expect(a.endsClean).toBe(true); // these fixtures are clean outlines
-      // Exact ends: the ends' filled areas are the inputs' (up to the document's rounding).
-      expect(Math.abs(a.areaFrom - fa.area) / fa.area).toBeLessThan(1e-4);
-      expect(Math.abs(a.areaTo - fb.area) / fb.area).toBeLessThan(1e-4);
+      // Exact ends with every knot kept: the ends' filled areas are the inputs' (up to the
+      // document's rounding). A lean document's ends move by at most its tolerance (1/1000 of
+      // the size): the area by a little more than that share.
+      const full = analyzeBlend(blend(from, to, { lean: 0 }));
+      expect(Math.abs(full.areaFrom - fa.area) / fa.area).toBeLessThan(1e-4);
+      expect(Math.abs(full.areaTo - fb.area) / fb.area).toBeLessThan(1e-4);
+      expect(Math.abs(a.areaFrom - fa.area) / fa.area).toBeLessThan(1e-3);
+      expect(Math.abs(a.areaTo - fb.area) / fb.area).toBeLessThan(1e-3);
       expect(a.holesKeepWinding).toBe(true);
       expect(a.minAreaRatio).toBeGreaterThan(0);
       expect(Number.isFinite(a.minAreaRatio)).toBe(true);

@@ -123,6 +123,20 @@ function endError(doc: BlendDocumentV1, from: string, to: string): number {
   return worst;
 }
 
+/**
+ * How far a document's ends may lie from its inputs: rounding (2e-3 at 3 decimals) plus the
+ * knot-removal tolerance it was made with (`options.lean`, a fraction of the larger
+ * control-point box side of the two inputs).
+ */
+function endTolerance(doc: BlendDocumentV1, ...inputs: string[]): number {
+  const side = (d: string) => {
+    const p = parsePath(d).flatMap((c) => c.points);
+    const xs = p.filter((_, i) => i % 2 === 0), ys = p.filter((_, i) => i % 2 === 1);
+    return Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
+  };
+  return 2e-3 + (doc.options.lean ?? 0) * Math.max(...inputs.map(side));
+}
+
 function rotateStart(d: string, k: number): string {
   return contoursToPathData(parsePath(d).map((c) => {
     const p = c.points;
@@ -158,11 +172,25 @@ describe('blend() on every glyph pair (Courier Prime → Tinos) and the icon pai
   test('t = 0 and t = 1 reproduce the inputs, every input contour used once', () => {
     for (const ch of GLYPH_CHARS) {
       const doc = glyphDocs.get(ch)!;
-      // 3 decimals at this size: rounding moves a point by at most 0.0007 units.
-      expect(endError(doc, glyph(courier, ch), glyph(tinos, ch)), ch).toBeLessThan(2e-3);
+      // 3 decimals at this size: rounding moves a point by at most 0.0007 units; knot removal
+      // (lean documents) by at most its tolerance.
+      expect(doc.options.lean).toBe(0.001);
+      expect(endError(doc, glyph(courier, ch), glyph(tinos, ch)), ch).toBeLessThan(endTolerance(doc, glyph(courier, ch), glyph(tinos, ch)));
     }
     for (const [a, b] of ICON_PAIRS) {
-      expect(endError(iconDocs.get(`${a}>${b}`)!, iconPathData(a), iconPathData(b)), `${a}>${b}`).toBeLessThan(2e-3);
+      const doc = iconDocs.get(`${a}>${b}`)!;
+      expect(endError(doc, iconPathData(a), iconPathData(b)), `${a}>${b}`).toBeLessThan(endTolerance(doc, iconPathData(a), iconPathData(b)));
+    }
+  });
+
+  test('with lean: 0 every knot stays and the ends are the inputs up to rounding', () => {
+    for (const ch of 'aBgQ8') {
+      const doc = blend(glyph(courier, ch), glyph(tinos, ch), { lean: 0 });
+      expect(doc.options.lean).toBeUndefined();
+      expect(endError(doc, glyph(courier, ch), glyph(tinos, ch)), ch).toBeLessThan(2e-3);
+      // Lean documents carry fewer segments than the full one, never more.
+      const segments = (d: BlendDocumentV1) => d.contours.reduce((n, c) => n + c.from.points.length / 2 - 3, 0);
+      expect(segments(glyphDocs.get(ch)!), ch).toBeLessThan(segments(doc));
     }
   });
 
@@ -247,7 +275,7 @@ describe('blend() oracles', () => {
     expect(doc.work.total).toBeLessThan(1e-9);
     const mid = frameContours(doc, 0.5);
     const input = parsePath(A);
-    doc.contours.forEach((c, k) => expect(contourDistance(mid[k], input[c.source.from!])).toBeLessThan(2e-3));
+    doc.contours.forEach((c, k) => expect(contourDistance(mid[k], input[c.source.from!])).toBeLessThan(endTolerance(doc, A)));
   });
 
   test('a shape against itself with its start moved needs no work (the search finds the shift)', () => {
@@ -256,7 +284,7 @@ describe('blend() oracles', () => {
       expect(doc.work.total).toBeLessThan(1e-6);
       const mid = frameContours(doc, 0.5);
       const input = parsePath(d);
-      doc.contours.forEach((c, q) => expect(contourDistance(mid[q], input[c.source.from!])).toBeLessThan(2e-3));
+      doc.contours.forEach((c, q) => expect(contourDistance(mid[q], input[c.source.from!])).toBeLessThan(endTolerance(doc, d)));
     }
   });
 

@@ -208,12 +208,12 @@ describe('shapeblend blend FROM TO', () => {
   test('every blend option is a flag and lands in the document', () => {
     const r = cli(['blend', 'square.svg', 'triangle.svg', '--stretch', '2', '--bend', '0.5', '--kink', '3', '--kink-exponent', '1.5',
       '--travel', '0', '--soft-knots', '0.1', '--max-run', '2', '--band', '0.5', '--path', 'intrinsic', '--precision', '5',
-      '--anchor', '3,3:12,2', '--fill-rule', 'evenodd', '--vanish-span', '0.6', '--no-guard']);
+      '--anchor', '3,3:12,2', '--fill-rule', 'evenodd', '--vanish-span', '0.6', '--lean', '0.002', '--no-guard']);
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(doc(r.stdout).options).toEqual({
       stretch: 2, bend: 0.5, kink: 3, kinkExponent: 1.5, travel: 0, softKnots: 0.1, maxRun: 2, band: 0.5, path: 'intrinsic',
-      precision: 5, anchors: [{ from: [3, 3], to: [12, 2] }], guard: false, vanishSpan: 0.6,
+      precision: 5, anchors: [{ from: [3, 3], to: [12, 2] }], guard: false, vanishSpan: 0.6, lean: 0.002,
     });
     expect(doc(r.stdout).quality).toBeUndefined();
     expect(doc(cli(['blend', 'square.svg', 'triangle.svg']).stdout).options.guard).toBe(true);

@@ -51,6 +51,8 @@ describe('decodeDocument', () => {
     ['an empty time window', (d) => { d.contours[1].time = [0.5, 0.5]; return d; }, 'bad-value', '$.contours[1].time'],
     ['a time window beyond [0, 1]', (d) => { d.contours[1].time = [0, 1.5]; return d; }, 'bad-value', '$.contours[1].time'],
     ['a vanish span of 0', (d) => { d.options.vanishSpan = 0; return d; }, 'bad-value', '$.options.vanishSpan'],
+    ['a knot-removal tolerance above 0.01', (d) => { d.options.lean = 0.5; return d; }, 'bad-value', '$.options.lean'],
+    ['a knot-removal tolerance that is not a number', (d) => { (d.options as unknown as Record<string, unknown>).lean = '0.001'; return d; }, 'bad-value', '$.options.lean'],
   ];
   for (const [what, mutate, code, path] of cases) {
     test(`rejects ${what} with code ${code} at ${path}`, () => {

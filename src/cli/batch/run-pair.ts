@@ -97,6 +97,6 @@ function sameOptions(have: BlendOptionsV1, chosen: string | null, job: BatchJob)
     && have.kinkExponent === want.work.kinkExponent && have.travel === want.work.travel
     && have.softKnots === want.softKnots && have.maxRun === want.maxRun && have.band === want.band && have.path === want.path
     && (want.precision === undefined || have.precision === want.precision) && have.guard === want.guard
-    && (have.vanishSpan ?? 1) === want.vanishSpan
+    && (have.vanishSpan ?? 1) === want.vanishSpan && (have.lean ?? 0) === want.lean
     && same(have.anchors, want.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })));
 }

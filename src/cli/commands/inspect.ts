@@ -119,7 +119,7 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   const o = doc.options;
   const lines: string[] = [];
   lines.push(`${name}: format ${doc.format} ${doc.version}, written by ${doc.generator}, fill rule ${doc.fillRule}`);
-  lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, vanishSpan ${o.vanishSpan ?? 1}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
+  lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, vanishSpan ${o.vanishSpan ?? 1}, lean ${o.lean ?? 0}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
   lines.push(`work: ${workText(doc.work)}`);
   lines.push(`guard: ${guardText(doc)}`);
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
