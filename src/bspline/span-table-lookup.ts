@@ -60,3 +60,27 @@ export function tableParamAtLength(table: SpanTable, s: number): number {
 export function tableTurningAtLength(table: SpanTable, s: number): number {
   return interpolate(table.samples.s, table.samples.phi, s);
 }
+
+/**
+ * tableTurningAtLength for an arc length s inside span r (cumLength[r] < s < cumLength[r+1]):
+ * the same value, found among that span's samples only (the table has the same number of
+ * samples in every span, so span r's are at r·N … (r+1)·N), in about log₂ N steps instead of
+ * log₂ of the whole table. The multi-span moves of the search ask this for every piece.
+ */
+export function tableTurningInSpan(table: SpanTable, r: number, s: number): number {
+  const { s: xs, phi } = table.samples;
+  const R = table.spanLength.length;
+  const N = (xs.length - 1) / R;
+  let lo = r * N, hi = lo + N;
+  // Invariant: xs[lo] < s ≤ xs[hi]; find the first index with xs ≥ s, as firstAtLeast does.
+  if (!(xs[lo] < s) || !(s <= xs[hi])) return tableTurningAtLength(table, s);
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (xs[mid] >= s) hi = mid;
+    else lo = mid;
+  }
+  if (xs[hi] === s) return phi[hi];
+  const dx = xs[hi] - xs[hi - 1];
+  if (!(dx > 0)) return phi[hi];
+  return phi[hi - 1] + ((s - xs[hi - 1]) / dx) * (phi[hi] - phi[hi - 1]);
+}

@@ -2,7 +2,7 @@
 // the dynamic programme over the lattice is exact for its move set (docs/design.md §4.3).
 
 import type { SpanTable } from '../bspline/span-table.js';
-import { tableTurningAtLength } from '../bspline/span-table-lookup.js';
+import { tableTurningInSpan } from '../bspline/span-table-lookup.js';
 import { sumTerms, zeroWork, type WorkBreakdown } from '../work/work-breakdown.js';
 import type { WorkParams } from '../work/work-params.js';
 import { bendWork, kinkWork, stretchWork } from '../work/work-terms.js';
@@ -114,7 +114,7 @@ export function runWork(
     // zero-length span (several samples at the same arc length) cannot leak into a piece.
     const phi = !(l1 > 0) || sigma <= 0 ? phiPrev
       : last || sigma >= 1 ? one.cumTurning[ri] + one.turning[ri]
-      : tableTurningAtLength(one, s0 + sigma * l1);
+      : tableTurningInSpan(one, ri, s0 + sigma * l1);
     out.bend += bendWork(phi - phiPrev, lj > 0 ? many.turning[cj] : 0, ((sigma - sigmaPrev) * l1) / scale, lj / scale, params);
     if (j > 0) out.kink += kinkWork(0, many.kink[cj], params);
     sigmaPrev = sigma;

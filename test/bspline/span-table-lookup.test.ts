@@ -8,7 +8,7 @@ import { insertSoftKnots } from '../../src/bspline/insert-soft-knots.js';
 import { spanArcLength } from '../../src/bspline/span-arc-length.js';
 import { splineFromCubics } from '../../src/bspline/spline-from-cubics.js';
 import type { SpanTable } from '../../src/bspline/span-table.js';
-import { tableParamAtLength, tableTurningAtLength } from '../../src/bspline/span-table-lookup.js';
+import { tableParamAtLength, tableTurningAtLength, tableTurningInSpan } from '../../src/bspline/span-table-lookup.js';
 import { findSpan } from '../../src/bspline/find-span.js';
 import { spanToCubic } from '../../src/bspline/spline-to-cubics.js';
 import { cubicTurning } from '../../src/geom/cubic-turning.js';
@@ -35,6 +35,21 @@ const R = table.u.length - 1;
 const total = table.cumLength[R];
 
 describe('span table lookups', () => {
+  test('tableTurningInSpan gives exactly tableTurningAtLength, at any length inside the span (and falls back outside it)', () => {
+    // A glyph with soft knots, and one with zero-length spans and fewer samples per span.
+    const degenerate = buildSpanTable({ knots: [0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3], points: [0, 0, 0, 0, 0, 0, 10, 0, 10, 10, 0, 10, 0, 0] }, true, { samplesPerSpan: 5 });
+    for (const t of [table, degenerate]) {
+      const spans = t.spanLength.length;
+      fc.assert(
+        fc.property(fc.integer({ min: 0, max: spans - 1 }), fc.oneof(fc.double({ min: 0, max: 1, noNaN: true }), fc.constantFrom(0, 1, 1e-12, 1 - 1e-12, -0.5, 1.5)), (r, w) => {
+          const s = t.cumLength[r] + w * t.spanLength[r];
+          expect(tableTurningInSpan(t, r, s)).toBe(tableTurningAtLength(t, s));
+        }),
+        { numRuns: 500 },
+      );
+    }
+  });
+
   test('are exact at every knot', () => {
     for (let r = 0; r <= R; r++) {
       expect(tableLengthAtParam(table, table.u[r])).toBe(table.cumLength[r]);
