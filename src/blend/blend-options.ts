@@ -13,7 +13,7 @@ export type Anchor = AnchorPoints;
 export interface BlendOptions extends Partial<WorkParams> {
   /**
    * Soft-knot spacing L_max as a fraction of the larger bounding-box extent of the two shapes
-   * (paper §5: 3–10 % of the width) [0.05]. 0 disables soft knots.
+   * (paper §5: 3–10 % of the width) [0.1]. 0 disables soft knots.
    */
   readonly softKnots?: number;
   /** Longest run K of the multi-span moves (1,k), (k,1); 1 = the paper's unit moves [3]. */

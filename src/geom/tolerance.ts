@@ -28,9 +28,11 @@ export const ZERO_LENGTH_RELATIVE_TOLERANCE = 1e-12;
 
 /**
  * Soft-knot spacing (docs/design.md §2.7): L_max as a fraction of the larger bounding-box extent
- * of the two shapes. The paper suggests 3–10% of the width; we default to 5%.
+ * of the two shapes. The paper suggests 3–10% of the width; we default to 10% (5% until knot
+ * removal: the search costs about the square of the knot count, 10% halves a glyph's blend time
+ * and, on the glyphs and the icon corpus's tune half, blends as cleanly or more so).
  */
-export const DEFAULT_SOFT_KNOT_FRACTION = 0.05;
+export const DEFAULT_SOFT_KNOT_FRACTION = 0.1;
 
 /**
  * Relative size (times the hodograph scale M = max|Q_{i+1} − Q_i| of one cubic) under which the

@@ -100,11 +100,13 @@ describe('blend() quality guard', () => {
     const doc = blend(from, to);
     const q = doc.quality!;
     const SUFFIX = ', intrinsic path where a contour crosses itself';
-    expect(q.chosen?.endsWith(SUFFIX)).toBe(true);
+    // The least-work blend itself, or another candidate, with its crossing contours intrinsic.
+    const SELF = SUFFIX.slice(2);
+    expect(q.chosen === SELF || q.chosen?.endsWith(SUFFIX)).toBe(true);
     expect(q.clean).toBe(true);
     // The candidate it edits: the same blend with the base change's options, every path linear.
-    const base = q.chosen!.slice(0, -SUFFIX.length);
-    const o = optionsAfterChange(resolveBlendOptions({}), base)!;
+    const asked = resolveBlendOptions({});
+    const o = q.chosen === SELF ? asked : optionsAfterChange(asked, q.chosen!.slice(0, -SUFFIX.length))!;
     const plainDoc = blend(from, to, { ...o.work, softKnots: o.softKnots, vanishSpan: o.vanishSpan, guard: false });
     const plain = analyzeBlend(plainDoc);
     expect(plain.clean).toBe(false);

@@ -80,11 +80,11 @@ describe('insertSoftKnots(spline, lMax, options)', () => {
     expect(new Bezier([0, 0, 1, 1, 2, -1, 3, 0]).inflections()).toEqual([0.5]);
   });
 
-  test('real glyphs: at 5% of the extent, every span of Tinos "g" is ≤ L_max and the outline is unchanged', () => {
+  test('real glyphs: at the default 10% of the extent, every span of Tinos "g" is ≤ L_max and the outline is unchanged', () => {
     for (const contour of glyphContours('tinos-g')) {
       const s = splineFromCubics(contour).spline;
       const lMax = DEFAULT_SOFT_KNOT_FRACTION * Math.max(1200, 1500);
-      expect(lMax).toBe(75);
+      expect(lMax).toBe(150);
       const r = insertSoftKnots(s, lMax);
       for (const x of spanLengths(r)) expect(x.L).toBeLessThanOrEqual(lMax + 2e-6);
       for (const u of domainSamples(s, 50)) expectClose(evaluateAt(r, u), evaluateAt(s, u), { abs: 1e-9 });
