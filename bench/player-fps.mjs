@@ -1,6 +1,6 @@
 // How many glyph morphs, animating at once on one canvas, hold 60 fps in headless Chromium?
-// Not a test and not wired into npm scripts: run it by hand,
-//   node bench/player-fps.mjs [--seconds 2] [--size 64]
+// Not a test. `npm run bench` runs it last (scripts/run-bench.mjs; `npm run bench player-fps`
+// alone), or by hand: node bench/player-fps.mjs [--seconds 2] [--size 64]
 // It blends 16 Tinos glyph pairs with the core (bundled by esbuild), bundles the player for the
 // browser, and in a page with an uncapped requestAnimationFrame loop (--disable-frame-rate-limit
 // --disable-gpu-vsync, so the loop runs as fast as it can rather than at the display's 60 Hz)
@@ -9,7 +9,7 @@
 // bisection) for the largest count whose frame rate (median of 3 runs) is still ≥ 60 fps. Glyphs
 // are drawn `size` CSS px tall, tiled over a 1280×720 canvas at device pixel ratio 1 (CPU raster:
 // --disable-gpu, as in the tests).
-import { mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -113,6 +113,8 @@ try {
   }
   console.log(`\n${docs.length} Tinos glyph morphs (${Math.min(...spans)}–${Math.max(...spans)} cubic spans each; blended in ${Math.round(blendMs)} ms), drawn ${SIZE} px tall:`);
   console.log(`empty loop ${empty.toFixed(0)} fps; largest N holding ≥ 60 fps: ${lo} (first failing: ${hi}); load average ${loadavg()[0].toFixed(1)}`);
+  mkdirSync(join(root, 'bench/results'), { recursive: true });
+  writeFileSync(join(root, 'bench/results/player-fps.json'), `${JSON.stringify({ pairs: docs.length, spans: [Math.min(...spans), Math.max(...spans)], size: SIZE, emptyFps: Math.round(empty), largestAt60: lo, firstFailing: hi, load: loadavg()[0], probes: log }, null, 2)}\n`);
 } finally {
   await context.close();
   rmSync(profile, { recursive: true, force: true });

@@ -24,3 +24,13 @@ for (const f of files) {
     process.exitCode = 1;
   }
 }
+// The frame-rate bench drives headless Chromium (bench/player-fps.mjs), so it is a plain script.
+if (!only || 'player-fps'.includes(only)) {
+  console.log('\n## player-fps.mjs\n');
+  try {
+    execFileSync(process.execPath, [join(root, 'bench/player-fps.mjs')], { stdio: 'inherit', cwd: root });
+  } catch {
+    console.error('benchmark player-fps.mjs failed');
+    process.exitCode = 1;
+  }
+}
