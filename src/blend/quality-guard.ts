@@ -2,6 +2,8 @@
 // collapse while both ends are clean, a few principled alternatives are tried.
 
 import { analyzeBlend } from '../analyze/analyze-blend.js';
+import type { BlendAnalysis } from '../analyze/types.js';
+import { resolveTimes } from '../analyze/analyze-options.js';
 import type { BlendDocumentV1, QualityV1 } from '../format/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
@@ -67,21 +69,57 @@ export function optionsAfterChange(o: ResolvedBlendOptions, change: string): Res
   return ALTERNATIVES.find((a) => a.change === change)?.apply(o);
 }
 
+/** The 19 frames the guard judges (analyzeBlend's default times), split for screening. */
+const ALL_TIMES = resolveTimes({});
+/** Every other frame (t = 0.1, 0.2, …, 0.9): a candidate that crosses usually crosses in one of them. */
+const SCREEN_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 1);
+const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
+
 /**
  * The guard's verdict on one document (19 sampled frames): good when both ends and every frame
- * are clean, holes keep their winding and the area stays above 1/4.
+ * are clean, holes keep their winding and the area stays above 1/4. Screened: the 9 frames
+ * t = 0.1 … 0.9 first; only a document that passes them is analysed at the other 10, so a
+ * failing candidate costs about half an analysis. A failed candidate's figures (crossing frames,
+ * area, flips) are those of the frames analysed.
  */
 function check(doc: BlendDocumentV1) {
-  const q = analyzeBlend(doc);
+  const first = analyzeBlend(doc, { times: SCREEN_TIMES });
+  const q = verdict(first).good ? mergeAnalyses(first, analyzeBlend(doc, { times: REST_TIMES })) : first;
+  return verdict(q);
+}
+
+function verdict(q: BlendAnalysis) {
   const minAreaRatio = Number.isFinite(q.minAreaRatio) ? Number(q.minAreaRatio.toPrecision(4)) : null;
   const good = q.endsClean && q.clean && q.holesKeepWinding && !(minAreaRatio !== null && minAreaRatio < MIN_AREA_RATIO);
   return { q, good, minAreaRatio };
 }
 
+/** One analysis of the frames of two analyses of the same document (frames in time order). */
+function mergeAnalyses(a: BlendAnalysis, b: BlendAnalysis): BlendAnalysis {
+  const frames = [...a.frames, ...b.frames].sort((x, y) => x.t - y.t);
+  const firstOf = <T extends { t: number }>(x: T | null, y: T | null) => (x === null ? y : y === null ? x : y.t < x.t ? y : x);
+  const minAt = b.minAreaRatio < a.minAreaRatio ? b : a;
+  return {
+    ...a,
+    clean: a.clean && b.clean,
+    frames,
+    selfCrossingFrames: a.selfCrossingFrames + b.selfCrossingFrames,
+    mutualCrossingFrames: a.mutualCrossingFrames + b.mutualCrossingFrames,
+    selfCrossings: a.selfCrossings + b.selfCrossings,
+    mutualCrossings: a.mutualCrossings + b.mutualCrossings,
+    firstCrossing: firstOf(a.firstCrossing, b.firstCrossing),
+    minAreaRatio: Number.isNaN(a.minAreaRatio) ? b.minAreaRatio : Number.isNaN(b.minAreaRatio) ? a.minAreaRatio : minAt.minAreaRatio,
+    minAreaRatioAt: Number.isNaN(a.minAreaRatio) ? b.minAreaRatioAt : Number.isNaN(b.minAreaRatio) ? a.minAreaRatioAt : minAt.minAreaRatioAt,
+    holesKeepWinding: a.holesKeepWinding && b.holesKeepWinding,
+    flips: a.flips + b.flips,
+    firstFlip: firstOf(a.firstFlip, b.firstFlip),
+  };
+}
+
 /** How many next-best pairings the guard tries (each costs an encoding and an analysis). */
 const PAIRING_ALTERNATIVES = 6;
 
-type Check = ReturnType<typeof check>;
+type Check = ReturnType<typeof verdict>;
 interface Candidate { readonly blend: PlannedBlend; readonly check: Check; readonly change: string | null }
 
 /**
@@ -271,6 +309,8 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 
 /** The kept candidate's document with the guard's record. */
 function withQuality(kept: Candidate, tried: QualityV1['tried']): PlannedBlend {
+  // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
+  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(kept.blend.doc)) };
   return {
     plan: kept.blend.plan,
     doc: {

@@ -112,25 +112,31 @@ function solveSmall(N: number[][], rhs: number[]): number[] {
   return x;
 }
 
-/** The spline with knot index r removed and rows first … last − 1 replaced by q. */
-function withoutKnot(s: { knots: number[]; points: number[] }, r: number, rows: Rows, q: number[]): { knots: number[]; points: number[] } {
-  const knots = [...s.knots.slice(0, r), ...s.knots.slice(r + 1)];
-  const points = [...s.points.slice(0, 2 * rows.first), ...q, ...s.points.slice(2 * (rows.last + 1))];
-  return { knots, points };
+/** Removes knot index r from `s` in place, rows first … last of its points becoming q. */
+function removeInPlace(s: { knots: number[]; points: number[] }, r: number, rows: Rows, q: number[]): void {
+  s.knots.splice(r, 1);
+  s.points.splice(2 * rows.first, 2 * (rows.last - rows.first + 1), ...q);
 }
 
-/** The largest residual of the removal rows of a frame: how far its curve moves. */
-function frameResidual(Ka: number[], Kb: number[], Pa: number[], Pb: number[], Qa: number[], Qb: number[], r: number, t: number): number {
+/**
+ * The largest residual of the removal rows of a frame: how far its curve moves. The frame's
+ * knots are interpolated only where the rows need them (indices r − 4 … r + 4), not copied whole.
+ */
+function frameResidual(Ka: number[], Kb: number[], Pa: number[], Pb: number[], Qa: number[], Qb: number[], r: number, rows: Rows, t: number): number {
   const lerp = (x: number, y: number) => (1 - t) * x + t * y;
-  const U = Ka.map((k, i) => lerp(k, Kb[i]));
-  const rows = removalRows(U, r);
-  if (!rows) return Infinity;
-  const { first, last, alpha } = rows;
+  const U = (i: number) => lerp(Ka[i], Kb[i]);
+  const n = Ka.length - 4;
+  const u = U(r);
+  if (!(u < U(r + 1)) || !(u > U(3)) || !(u < U(n))) return Infinity;
+  let s = 1;
+  while (U(r - s) === u) s++;
+  const { first, last } = rows;
+  if (r - s !== last) return Infinity;
   // The frame's points: old P_t = lerp(Pa, Pb); new Q_t = lerp(Qa, Qb), with the boundary points unchanged.
   const Q = (i: number, d: number) => (i < first ? lerp(Pa[2 * i + d], Pb[2 * i + d]) : i >= last ? lerp(Pa[2 * (i + 1) + d], Pb[2 * (i + 1) + d]) : lerp(Qa[2 * (i - first) + d], Qb[2 * (i - first) + d]));
   let worst = 0;
   for (let i = first; i <= last; i++) {
-    const a = alpha[i - first];
+    const a = (u - U(i)) / (U(i + 4) - U(i));
     const dx = a * Q(i, 0) + (1 - a) * Q(i - 1, 0) - lerp(Pa[2 * i], Pb[2 * i]);
     const dy = a * Q(i, 1) + (1 - a) * Q(i - 1, 1) - lerp(Pa[2 * i + 1], Pb[2 * i + 1]);
     worst = Math.max(worst, Math.hypot(dx, dy));
@@ -154,9 +160,9 @@ export const LEAN_CHECK_TIMES: readonly number[] = [0.25, 0.5, 0.75];
  */
 export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, BSpline] {
   if (!(tol > 0) || a.knots.length !== b.knots.length) return [a, b];
-  let A = { knots: unitKnots(a.knots), points: [...a.points] };
-  let B = { knots: unitKnots(b.knots), points: [...b.points] };
-  let err = new Array<number>(A.points.length / 2).fill(0);
+  const A = { knots: unitKnots(a.knots), points: [...a.points] };
+  const B = { knots: unitKnots(b.knots), points: [...b.points] };
+  const err = new Array<number>(A.points.length / 2).fill(0);
   for (const share of [1 / 8, 1 / 4, 1 / 2, 1, 1]) {
     let removed = false;
     for (let r = 4; r < A.knots.length - 4; r++) {
@@ -173,14 +179,14 @@ export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, 
       if (!(sb.residual <= budget)) continue;
       let e = Math.max(sa.residual, sb.residual);
       for (const t of LEAN_CHECK_TIMES) {
-        e = Math.max(e, frameResidual(A.knots, B.knots, A.points, B.points, sa.q, sb.q, r, t));
+        e = Math.max(e, frameResidual(A.knots, B.knots, A.points, B.points, sa.q, sb.q, r, ra, t));
         if (!(e <= budget)) break;
       }
       if (!(e <= budget)) continue;
-      A = withoutKnot(A, r, ra, sa.q);
-      B = withoutKnot(B, r, rb, sb.q);
+      removeInPlace(A, r, ra, sa.q);
+      removeInPlace(B, r, rb, sb.q);
       const m = ra.last - ra.first;
-      err = [...err.slice(0, ra.first), ...new Array<number>(m).fill(carried + e), ...err.slice(ra.last + 1)];
+      err.splice(ra.first, m + 1, ...new Array<number>(m).fill(carried + e));
       removed = true;
       r--; // the next knot now sits at index r
     }

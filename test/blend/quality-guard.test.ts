@@ -120,6 +120,18 @@ describe('blend() quality guard', () => {
     expect(pathAt(doc, 0.5, { intrinsic })).toMatch(/^M/);
   });
 
+  test('the guard screens at every other frame, but what it keeps is judged on all 19: its record equals a full analysis', () => {
+    // Clean at once, clean through an alternative, and never clean (a many-part pair).
+    for (const [from, to] of [[glyph(courier, 'o'), glyph(tinos, 'o')], [mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')], [glyph(courier, 'g'), glyph(tinos, 'g')]]) {
+      const doc = blend(from, to);
+      const q = doc.quality!;
+      const full = analyzeBlend(doc);
+      expect(q.clean).toBe(full.clean);
+      expect(q.holesKeepWinding).toBe(full.holesKeepWinding);
+      expect(q.minAreaRatio).toBe(Number.isFinite(full.minAreaRatio) ? Number(full.minAreaRatio.toPrecision(4)) : null);
+    }
+  });
+
   test('every change the guard records maps back to the options its document records (optionsAfterChange)', () => {
     const asked = resolveBlendOptions({});
     for (const [from, to] of [[mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')], [glyph(courier, 'g'), glyph(tinos, 'g')]]) {
