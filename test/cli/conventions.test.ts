@@ -50,7 +50,8 @@ describe('--help and --version', () => {
     }
     expect(block('stretch')).toMatch(/^--stretch C .*\[default: 1\]$/);
     expect(block('kink')).toMatch(/^--kink C .*\[default: 4\]$/);
-    expect(block('soft-knots')).toMatch(/^--soft-knots F .*\[default: 0\.05\]$/);
+    expect(block('soft-knots')).toMatch(/^--soft-knots F .*\[default: 0\.1\]$/);
+    expect(block('lean')).toMatch(/^--lean F .*\[default: 0\.001\]$/);
     expect(block('travel')).toMatch(/^--travel C .*\[default: 0\.5\]$/);
     expect(Math.max(...lines.map((l) => l.length))).toBeLessThanOrEqual(100);
   });
