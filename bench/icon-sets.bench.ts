@@ -249,8 +249,22 @@ function nonFiniteInJson(doc: unknown): number {
   return n + (text.match(/NaN/g)?.length ?? 0);
 }
 
-/** Largest distance allowed between a document's end and its input, in the 0 … 1000 box (3 decimals are kept). */
+/**
+ * Largest distance allowed between a document's end and its input, in the 0 … 1000 box (3
+ * decimals are kept), for a document with every knot (lean 0); a lean document may also move an
+ * end by its knot-removal tolerance, lean × the shapes' extent (docs/design.md §5.6).
+ */
 const END_TOLERANCE = 0.01;
+
+/** The larger side of the control-point box of both inputs (the extent lean is relative to). */
+function extentOf(...ds: string[]): number {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const d of ds) for (const c of parsePath(d)) for (let i = 0; i < c.points.length; i += 2) {
+    x0 = Math.min(x0, c.points[i]); x1 = Math.max(x1, c.points[i]);
+    y0 = Math.min(y0, c.points[i + 1]); y1 = Math.max(y1, c.points[i + 1]);
+  }
+  return Math.max(x1 - x0, y1 - y0);
+}
 
 /**
  * How far the `end` of every contour of `doc` lies from the input contour it came from (the
@@ -294,8 +308,10 @@ interface StrokeRecord {
   paint: { from: string; to: string };
   loaded: boolean;
   loadErrors: string[];
-  /** blend() (paint "stroke") returned a document without NaN / Infinity whose ends reproduce the inputs (null when the pair did not load). */
+  /** blend() (paint "stroke") returned a document without NaN / Infinity whose ends reproduce the inputs within its tolerance (null when the pair did not load). */
   blendOk: boolean | null;
+  /** The same with lean 0 (every knot kept): ends within END_TOLERANCE. */
+  exactOk: boolean | null;
   blendError: string | null;
 }
 
@@ -304,24 +320,27 @@ const stroke: StrokeRecord[] = STROKE_PAIRS.map((p) => {
   const b = load(p.to);
   const base = { name: p.name, set: p.set, category: p.category, half: p.half, from: p.from, to: p.to, paint: { from: a.paint, to: b.paint } };
   if (!isLoaded(a) || !isLoaded(b)) {
-    return { ...base, loaded: false, loadErrors: [a, b].flatMap((x) => (isLoaded(x) ? [] : [x.error])), blendOk: null, blendError: null };
+    return { ...base, loaded: false, loadErrors: [a, b].flatMap((x) => (isLoaded(x) ? [] : [x.error])), blendOk: null, exactOk: null, blendError: null };
   }
   try {
     const doc = blend(a.d, b.d, { paint: 'stroke' });
     const bad = nonFiniteInJson(doc);
     const off = Math.max(endError(doc, 'from', a.d), endError(doc, 'to', b.d));
-    const ok = bad === 0 && off <= END_TOLERANCE;
-    return { ...base, loaded: true, loadErrors: [], blendOk: ok, blendError: bad ? `${bad} non-finite numbers in the document` : off > END_TOLERANCE ? `an end is ${off.toPrecision(3)} units from its input` : null };
+    const allowed = END_TOLERANCE + (doc.options.lean ?? 0) * extentOf(a.d, b.d);
+    const ok = bad === 0 && off <= allowed;
+    const full = blend(a.d, b.d, { paint: 'stroke', lean: 0 });
+    const exactOk = nonFiniteInJson(full) === 0 && Math.max(endError(full, 'from', a.d), endError(full, 'to', b.d)) <= END_TOLERANCE;
+    return { ...base, loaded: true, loadErrors: [], blendOk: ok, exactOk, blendError: bad ? `${bad} non-finite numbers in the document` : off > allowed ? `an end is ${off.toPrecision(3)} units from its input` : null };
   } catch (e) {
-    return { ...base, loaded: true, loadErrors: [], blendOk: false, blendError: message(e) };
+    return { ...base, loaded: true, loadErrors: [], blendOk: false, exactOk: false, blendError: message(e) };
   }
 });
 
-console.log(`STROKE pairs (fill="none" line icons, blended as centre lines): how many load through readSvg, and whether blend() then returns a document without NaN whose ends are within ${END_TOLERANCE} of the inputs.\n`);
+console.log(`STROKE pairs (fill="none" line icons, blended as centre lines): how many load through readSvg, and whether blend() then returns a document without NaN whose ends are within ${END_TOLERANCE} of the inputs plus its knot-removal tolerance (lean × extent); "exact": the same with lean 0, within ${END_TOLERANCE}.\n`);
 const strokeSets = [...new Set(stroke.map((r) => r.set))];
-table(['set', 'half', 'pairs', 'both ends load', 'blend ok'], strokeSets.flatMap((s) => STROKE_HALVES.map((h) => {
+table(['set', 'half', 'pairs', 'both ends load', 'blend ok', 'exact (lean 0)'], strokeSets.flatMap((s) => STROKE_HALVES.map((h) => {
   const rs = stroke.filter((r) => r.set === s && r.half === h);
-  return [s, h, rs.length, rs.filter((r) => r.loaded).length, rs.filter((r) => r.blendOk === true).length];
+  return [s, h, rs.length, rs.filter((r) => r.loaded).length, rs.filter((r) => r.blendOk === true).length, rs.filter((r) => r.exactOk === true).length];
 })));
 const strokeFiles = [...new Set(STROKE_PAIRS.flatMap((p) => [p.from, p.to]))];
 const byCode = new Map<string, number>();
