@@ -56,19 +56,22 @@ describe('packed package under plain Node ESM', () => {
     expect(r.same).toBe(true);
   });
 
-  test('shapeblend/player and shapeblend/player/decode import under plain Node and draw a decoded stroke document', () => {
+  test('shapeblend/player, shapeblend/player/decode and shapeblend/player/fast import under plain Node and draw a decoded stroke document', () => {
     const out = runNode(`
       import { blend } from 'shapeblend';
       import * as player from 'shapeblend/player';
       import { decodeDrawable, FormatError } from 'shapeblend/player/decode';
+      import { pathAtFast } from 'shapeblend/player/fast';
       const doc = decodeDrawable(JSON.stringify(blend('M0 0L10 0', 'M0 0L5 5L10 0', { paint: 'stroke', stroke: { width: [1, 3] } })));
       const widths = [];
       player.createPlayer(doc, (d, t, w) => widths.push(w), { autoplay: false, reducedMotion: false, easing: 'linear', scheduler: { request: () => 0, cancel() {}, now: () => 0 } }).seek(0.5);
       let code = '';
       try { decodeDrawable('{'); } catch (e) { code = e instanceof FormatError && e instanceof player.FormatError ? e.code : 'other'; }
-      console.log(JSON.stringify({ names: Object.keys(player).sort(), d: player.pathAt(doc, 1), widths, code }));
+      const same = [0, 0.25, 0.5, 1].every((t) => pathAtFast(doc, t) === player.pathAt(doc, t));
+      console.log(JSON.stringify({ names: Object.keys(player).sort(), d: player.pathAt(doc, 1), widths, code, same }));
     `);
     const r = JSON.parse(out);
+    expect(r.same).toBe(true);
     expect(r.names).toEqual(['FormatError', 'createPlayer', 'drawAt', 'easings', 'pathAt']);
     expect(r.d.startsWith('M0 0C')).toBe(true);
     expect(r.widths).toEqual([1, 2]);

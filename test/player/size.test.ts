@@ -33,9 +33,16 @@ test('shapeblend/player/decode stays within 1024 bytes gzipped', async () => {
   expect(bytes).toBeLessThanOrEqual(1024);
 });
 
-test('the package exports the player, its decoder and its intrinsic path', () => {
+test('shapeblend/player/fast (the byte writer with its own copy of the drawing code) stays within 2048 bytes gzipped', async () => {
+  const { bytes, imports } = await gzipped('src/player/fast.ts');
+  expect(imports).toEqual([]);
+  expect(bytes).toBeLessThanOrEqual(2048);
+});
+
+test('the package exports the player, its decoder, its intrinsic path and its fast writer', () => {
   const pkg = JSON.parse(readFileSync(resolve(root, 'package.json'), 'utf8'));
   expect(pkg.exports['./player/decode'].import).toBe('./dist/player/decode.js');
   expect(pkg.exports['./player'].import).toBe('./dist/player/index.js');
   expect(pkg.exports['./player/intrinsic'].import).toBe('./dist/player/intrinsic.js');
+  expect(pkg.exports['./player/fast'].import).toBe('./dist/player/fast.js');
 });
