@@ -34,7 +34,12 @@ const docs = PAIRS.map(([a, b]) => blend(byChar(a), byChar(b)));
 const blendMs = performance.now() - t0;
 const spans = docs.map((d) => d.contours.reduce((s, c) => s + (c.from.points.length / 2 - 3), 0));
 
-const player = await build({ entryPoints: [join(root, 'src/player/index.ts')], bundle: true, format: 'iife', globalName: 'SB', write: false, minify: true, logLevel: 'error' });
+// The player and its intrinsic path: the quality guard gives a contour that would cross itself
+// the intrinsic path, and such a document cannot be drawn without it.
+const player = await build({
+  stdin: { contents: "export * from './src/player/index.ts'; export { intrinsic } from './src/player/intrinsic.ts';", resolveDir: root, loader: 'ts' },
+  bundle: true, format: 'iife', globalName: 'SB', write: false, minify: true, logLevel: 'error',
+});
 const playerJs = player.outputFiles[0].text;
 
 const profile = mkdtempSync(join(tmpdir(), 'shapeblend-fps-'));
@@ -64,6 +69,9 @@ try {
     window.run = (n, ms) => new Promise((done) => {
       let frames = 0, start = 0, work = 0;
       const frame = (now) => {
+        try { draw(now); } catch (e) { done({ fps: NaN, scriptMsPerFrame: NaN, error: String(e) }); }
+      };
+      const draw = (now) => {
         const w0 = performance.now();
         ctx.setTransform(1, 0, 0, 1, 0, 0);
         ctx.clearRect(0, 0, 1280, 720);
@@ -74,7 +82,7 @@ try {
           const t = 0.5 - 0.5 * Math.cos(2 * Math.PI * (now / 1000 + i / n));
           ctx.setTransform(c.s, 0, 0, c.s, ox - c.x0 * c.s, oy - c.y0 * c.s);
           ctx.beginPath();
-          SB.drawAt(ctx, docs[k], t);
+          SB.drawAt(ctx, docs[k], t, { intrinsic: SB.intrinsic });
           ctx.fill(docs[k].fillRule);
         }
         work += performance.now() - w0;
@@ -87,7 +95,11 @@ try {
     });
   }, { docs, size: SIZE });
 
-  const measure = (n) => page.evaluate(({ n, ms }) => window.run(n, ms), { n, ms: SECONDS * 1000 });
+  const measure = async (n) => {
+    const r = await page.evaluate(({ n, ms }) => window.run(n, ms), { n, ms: SECONDS * 1000 });
+    if (r.error) throw new Error(`a frame threw in the page: ${r.error}`);
+    return r;
+  };
   const log = [];
   // Median of three runs: the machines are small and shared, single runs are noisy.
   const probe = async (n) => {

@@ -25,7 +25,7 @@ for (const f of files) {
   }
 }
 // The frame-rate bench drives headless Chromium (bench/player-fps.mjs), so it is a plain script.
-if (!only || 'player-fps'.includes(only)) {
+if (!only || only === 'player-fps') {
   console.log('\n## player-fps.mjs\n');
   try {
     execFileSync(process.execPath, [join(root, 'bench/player-fps.mjs')], { stdio: 'inherit', cwd: root });
