@@ -61,7 +61,7 @@ table(['corpus', 'spans', 'reference µs', 'pathAt µs', '× faster', 'drawAt (c
   ['glyph', 'icon'].map((k) => [k, m(k, 'spans'), m(k, 'reference'), m(k, 'pathAt'), m(k, 'reference') / m(k, 'pathAt'), m(k, 'drawAt'), m(k, 'reference') / m(k, 'drawAt'), m(k, 'intrinsic')]));
 // Ratios per pair, then the median (not a ratio of medians).
 const mr = (kind: string, a: string, b: string) => median(rows.filter((r) => r.kind === kind).map((r) => (r[a] as number) / (r[b] as number)));
-console.log(`pathAt's writers, and GSAP MorphSVG ${GSAP_VERSION} (shapeIndex 'auto', bench/gsap-peer.ts) on the same pairs, µs per frame (median over pairs; ratios: median of each pair's ratio). The byte writer (src/player/path-at-fast.ts) writes the same text; it is not in shapeblend/player (size below).\n`);
+console.log(`pathAt's writers, and GSAP MorphSVG ${GSAP_VERSION} (shapeIndex 'auto', bench/gsap-peer.ts) on the same pairs, µs per frame (median over pairs; ratios: median of each pair's ratio). The byte writer (src/player/path-at-fast.ts, shipped as shapeblend/player/fast) writes the same text; it is not the player's pathAt (size below).\n`);
 table(['corpus', 'pathAt µs', 'byte writer µs', '× faster', 'GSAP µs', 'pathAt ÷ GSAP', 'byte writer ÷ GSAP'],
   ['glyph', 'icon'].map((k) => [k, m(k, 'pathAt'), m(k, 'pathAtFast'), mr(k, 'pathAt', 'pathAtFast'), m(k, 'gsap'), mr(k, 'pathAt', 'gsap'), mr(k, 'pathAtFast', 'gsap')]));
 
