@@ -176,56 +176,40 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
       ...spanAlternatives(first.plan).map((s) => ({
         change: spanChange(s),
-        make: () => {
-          const plan = { ...first.plan, options: { ...first.plan.options, vanishSpan: s } };
-          return { plan, doc: encodeBlend(plan) };
-        },
+        make: () => encodedWith(first, { vanishSpan: s }),
       })),
       ...ALTERNATIVES.map((alt) => ({ change: alt.change, make: () => reblend(alt.apply(first.plan.options)) })),
     ];
     // Candidates whose only faults are contours crossing themselves: the intrinsic pass below
     // gives those contours the intrinsic path.
     const selfOnly: Candidate[] = selfCrossingOnly(firstCheck) ? [{ blend: first, check: firstCheck, change: null }] : [];
-    let found = false;
-    for (const attempt of attempts) {
-      const b = attempt.make();
-      const c = check(b.doc);
-      tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-      if (c.good) {
-        kept = { blend: b, check: c, change: attempt.change };
-        found = true;
-        break;
+    /** Tries the attempts in order; keeps the first that passes (true) or the most orderly so far. */
+    const tryInTurn = (list: Array<{ change: string; make: () => PlannedBlend }>): boolean => {
+      for (const attempt of list) {
+        const b = attempt.make();
+        const c = check(b.doc);
+        tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+        const cand = { blend: b, check: c, change: attempt.change };
+        if (c.good) {
+          kept = cand;
+          return true;
+        }
+        if (c.q.endsClean && moreOrderly(c, kept.check)) kept = cand;
+        if (selfCrossingOnly(c)) selfOnly.push(cand);
       }
-      if (c.q.endsClean && moreOrderly(c, kept.check)) kept = { blend: b, check: c, change: attempt.change };
-      if (selfCrossingOnly(c)) selfOnly.push({ blend: b, check: c, change: attempt.change });
-    }
+      return false;
+    };
     // The intrinsic pass, last because its documents need `shapeblend/player/intrinsic`: each
     // candidate above that only crossed itself, its crossing contours on the intrinsic path (an
     // edit of the document each, no new encoding); then every contour of the least-work plan.
-    if (!found) {
-      const intrinsicAttempts = [
+    if (!tryInTurn(attempts)) {
+      tryInTurn([
         ...selfOnly.map((cand) => ({
           change: cand.change === null ? SELF_INTRINSIC_FIRST : cand.change + SELF_INTRINSIC,
           make: () => withIntrinsic(cand.blend, selfCrossing(cand.check)),
         })),
-        {
-          change: INTRINSIC_CHANGE,
-          make: () => {
-            const plan = { ...first.plan, options: { ...first.plan.options, path: 'intrinsic' as const } };
-            return { plan, doc: encodeBlend(plan) };
-          },
-        },
-      ];
-      for (const attempt of intrinsicAttempts) {
-        const b = attempt.make();
-        const c = check(b.doc);
-        tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-        if (c.good) {
-          kept = { blend: b, check: c, change: attempt.change };
-          break;
-        }
-        if (c.q.endsClean && moreOrderly(c, kept.check)) kept = { blend: b, check: c, change: attempt.change };
-      }
+        { change: INTRINSIC_CHANGE, make: () => encodedWith(first, { path: 'intrinsic' }) },
+      ]);
     }
   }
   return withQuality(kept, tried);
@@ -299,6 +283,12 @@ function fadeCrossing(first: PlannedBlend, c: Check): PlannedBlend {
     last = check(blend.doc);
   }
   return blend;
+}
+
+/** The blend of the same plan with some options changed that need no new search (timing, vertex path): an encoding. */
+function encodedWith(first: PlannedBlend, change: Partial<ResolvedBlendOptions>): PlannedBlend {
+  const plan = { ...first.plan, options: { ...first.plan.options, ...change } };
+  return { plan, doc: encodeBlend(plan) };
 }
 
 /** The blend of the same plan with other pairs: no new search, only an encoding. */

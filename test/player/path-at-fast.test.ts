@@ -1,4 +1,4 @@
-// The byte writer (src/player/path-at-fast.ts) against pathAt's string writer, kept here as the
+// The byte writer (src/player/path-at-fast.ts) against pathAt's string writer, the
 // oracle: the same text for every document and t, on real blends and on numbers chosen where
 // String() is hardest to imitate (signed zero, exponent notation, the integer limits).
 import { readFileSync, readdirSync } from 'node:fs';
@@ -8,28 +8,15 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
 import type { BlendDocumentV1, ContourPairV1 } from '../../src/format/types.js';
-import { drawAt } from '../../src/player/draw-at.js';
 import { pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { pathAtFast } from '../../src/player/path-at-fast.js';
-import type { PathSink } from '../../src/player/path-sink.js';
 import { prepare } from '../../src/player/prepare.js';
 import type { VertexPathOptions } from '../../src/player/vertex-path.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 
-/** pathAt as src/player/path-at.ts writes it (string concatenation of Math.round(x·f)/f): the oracle. */
-function oracle(doc: BlendDocumentV1, t: number, o?: VertexPathOptions): string {
-  const f = 10 ** prepare(doc).digits;
-  const r = (x: number) => Math.round(x * f) / f;
-  let d = '';
-  const sink: PathSink = {
-    moveTo: (x, y) => (d += 'M' + r(x) + ' ' + r(y)),
-    bezierCurveTo: (a, b, c, e, x, y) => (d += 'C' + r(a) + ' ' + r(b) + ' ' + r(c) + ' ' + r(e) + ' ' + r(x) + ' ' + r(y)),
-    closePath: () => (d += 'Z'),
-  };
-  drawAt(sink, doc, t, o);
-  return d;
-}
+/** The oracle: the player's own pathAt (string concatenation of Math.round(x·f)/f). */
+const oracle = pathAt;
 
 /** An icon of @mdi/svg (a devDependency) as its joined path data. */
 const mdi = (name: string) => [...readFileSync(createRequire(import.meta.url).resolve(`@mdi/svg/svg/${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
@@ -47,11 +34,6 @@ function agree(doc: BlendDocumentV1, times: readonly number[], o?: VertexPathOpt
 }
 
 describe('pathAtFast writes exactly what pathAt writes', () => {
-  test('the shipped pathAt is the oracle (so the oracle is what users get today)', () => {
-    const doc = blend(glyph(courier, 'e'), glyph(tinos, 'e'));
-    for (const t of TIMES) expect(pathAt(doc, t)).toBe(oracle(doc, t));
-  });
-
   test('glyph blends, Courier Prime → Tinos, at 75 t each', () => {
     for (const ch of 'ABgkoQRSWz28') agree(blend(glyph(courier, ch), glyph(tinos, ch)), TIMES, undefined, ch);
   });
