@@ -2,10 +2,11 @@
 // correspondence of a closed curve (rotating the rows only re-indexes them).
 
 import { spanCount, type SpanTable } from '../bspline/span-table.js';
-import { zeroWork } from '../work/work-breakdown.js';
 import { kinkWork } from '../work/work-terms.js';
-import { type EdgeCostContext, runWork, spanTurning } from './edge-cost.js';
+import { type EdgeCostContext, spanTurning } from './edge-cost.js';
 import type { Move } from './moves.js';
+import { tableTurningInSpan } from '../bspline/span-table-lookup.js';
+import type { WorkParams } from '../work/work-params.js';
 
 /**
  * Costs indexed by actual span/knot indices. Row r is span r of curve a, column c span c of
@@ -75,13 +76,19 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
     lb[c] = b.spanLength[c] / scale;
     tb[c] = spanTurning(b, c);
   }
+  const kinkRow = new Float64Array(R + 1);
+  const kinkCol = new Float64Array(C + 1);
+  for (let r = 0; r <= R; r++) kinkRow[r] = kinkWork(knotKink(a, r), 0, params);
+  for (let c = 0; c <= C; c++) kinkCol[c] = kinkWork(0, knotKink(b, c), params);
   const diagMoves = moves.filter((m) => m.dr > 0 && m.dc > 0);
   const nd = diagMoves.length;
   const dr = Int32Array.from(diagMoves, (m) => m.dr);
   const dc = Int32Array.from(diagMoves, (m) => m.dc);
   const rowsIn = a.closed ? R : R + 1;
   const diag = new Float64Array(Math.max(1, rowsIn) * W * nd).fill(Infinity);
-  const scratch = zeroWork();
+  // Multi-span entries: one span of a onto mc spans of b (runA), or one of b onto mr of a (runB).
+  const runA = new RunShape(a, b, params, scale, kinkCol);
+  const runB = new RunShape(b, a, params, scale, kinkRow);
   for (let m = 0; m < nd; m++) {
     const mr = dr[m];
     const mc = dc[m];
@@ -101,10 +108,7 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
           const dt = tb[c] - ta[r];
           shape = sum > 0 ? (cs * dl * dl + cb * dt * dt) / sum : 0;
         } else {
-          scratch.stretch = scratch.bend = scratch.kink = 0;
-          if (mr === 1) runWork(a, r, b, c, mc, params, scale, scratch);
-          else runWork(b, c, a, r, mr, params, scale, scratch);
-          shape = scratch.stretch + scratch.bend + scratch.kink;
+          shape = mr === 1 ? runA.shape(r, c, mc) : runB.shape(c, r, mr);
           l1 = 0;
           for (let q = 0; q < mr; q++) l1 += la[knotA(r + q)];
           l2 = 0;
@@ -132,10 +136,6 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
     }
   }
   const kinkBoth = new Float64Array((R + 1) * W);
-  const kinkRow = new Float64Array(R + 1);
-  const kinkCol = new Float64Array(C + 1);
-  for (let r = 0; r <= R; r++) kinkRow[r] = kinkWork(knotKink(a, r), 0, params);
-  for (let c = 0; c <= C; c++) kinkCol[c] = kinkWork(0, knotKink(b, c), params);
   for (let r = 0; r <= R; r++) {
     const t1 = knotKink(a, r);
     for (let c = 0; c <= C; c++) kinkBoth[r * W + c] = kinkWork(t1, knotKink(b, c), params);
@@ -145,4 +145,110 @@ export function buildCostTables(ctx: EdgeCostContext, moves: readonly Move[]): C
 
 function knotKink(t: SpanTable, i: number): number {
   return t.kink[i];
+}
+
+/**
+ * The shape work (stretch + bend + interior kinks, travel excluded) of one span of `one` mapped
+ * onto k spans of `many`: runWork's value, bit for bit (the same operations in the same order),
+ * without its per-call overhead: the tables are read as typed arrays, the interior kinks
+ * W_k(0, θ) come precomputed (`kinkMany`, the same function of the same angle), and Φ is looked
+ * up among the span's own samples inline. About four fifths of the cost-table entries are these.
+ */
+class RunShape {
+  private readonly closed: boolean;
+  private readonly nOne: number;
+  private readonly nMany: number;
+  private readonly lenOne: Float64Array;
+  private readonly lenMany: Float64Array;
+  private readonly turnMany: Float64Array;
+  private readonly cumLen: Float64Array;
+  private readonly cumTurn: Float64Array;
+  private readonly turnOne: Float64Array;
+  private readonly xs: Float64Array;
+  private readonly phi: Float64Array;
+  /** Samples per span of `one`'s dense table. */
+  private readonly perSpan: number;
+  private readonly cs: number;
+  private readonly cb: number;
+
+  constructor(private readonly one: SpanTable, many: SpanTable, params: WorkParams, private readonly scale: number, private readonly kinkMany: Float64Array) {
+    this.closed = many.closed;
+    this.nOne = one.spanLength.length;
+    this.nMany = many.spanLength.length;
+    this.lenOne = Float64Array.from(one.spanLength);
+    this.lenMany = Float64Array.from(many.spanLength);
+    this.turnMany = Float64Array.from(many.turning);
+    this.cumLen = Float64Array.from(one.cumLength);
+    this.cumTurn = Float64Array.from(one.cumTurning);
+    this.turnOne = Float64Array.from(one.turning);
+    this.xs = Float64Array.from(one.samples.s);
+    this.phi = Float64Array.from(one.samples.phi);
+    this.perSpan = this.nOne > 0 ? (this.xs.length - 1) / this.nOne : 0;
+    this.cs = params.stretch;
+    this.cb = params.bend;
+  }
+
+  /** runWork(one, r, many, c, k) as stretch + bend + kink (see edge-cost.ts). */
+  shape(r: number, c: number, k: number): number {
+    const nOne = this.nOne, nMany = this.nMany, closed = this.closed, scale = this.scale, cb = this.cb;
+    const lengths = this.lenMany;
+    const ri = this.one.closed && r >= nOne ? r - nOne : r;
+    const l1 = this.lenOne[ri];
+    let l2 = 0;
+    for (let j = 0; j < k; j++) {
+      const cj = c + j;
+      l2 += lengths[closed && cj >= nMany ? cj - nMany : cj];
+    }
+    // stretchWork(l1 / scale, l2 / scale)
+    const a1 = l1 / scale, a2 = l2 / scale;
+    const sum = a1 + a2;
+    let stretch = 0;
+    if (sum > 0) {
+      const d = a2 - a1;
+      stretch = (this.cs * d * d) / sum;
+    }
+    const s0 = this.cumLen[ri];
+    const phiEnd = this.cumTurn[ri] + this.turnOne[ri];
+    let sigmaPrev = 0;
+    let phiPrev = this.cumTurn[ri];
+    let acc = 0;
+    let bend = 0;
+    let kink = 0;
+    for (let j = 0; j < k; j++) {
+      const cj0 = c + j;
+      const cj = closed && cj0 >= nMany ? cj0 - nMany : cj0;
+      const lj = lengths[cj];
+      acc += lj;
+      const last = j === k - 1;
+      const sigma = last ? 1 : l2 > 0 ? acc / l2 : (j + 1) / k;
+      const phi = !(l1 > 0) || sigma <= 0 ? phiPrev : last || sigma >= 1 ? phiEnd : this.turningIn(ri, s0 + sigma * l1);
+      // bendWork(phi − phiPrev, α_cj, (σ − σprev)·l1 / scale, lj / scale)
+      const p1 = ((sigma - sigmaPrev) * l1) / scale, p2 = lj / scale;
+      const ps = p1 + p2;
+      if (ps > 0) {
+        const d = (lj > 0 ? this.turnMany[cj] : 0) - (phi - phiPrev);
+        bend += (cb * d * d) / ps;
+      }
+      if (j > 0) kink += this.kinkMany[cj];
+      sigmaPrev = sigma;
+      phiPrev = phi;
+    }
+    return stretch + bend + kink;
+  }
+
+  /** tableTurningInSpan(one, r, s), on the typed copies. */
+  private turningIn(r: number, s: number): number {
+    const xs = this.xs, phi = this.phi;
+    let lo = r * this.perSpan, hi = lo + this.perSpan;
+    if (!(xs[lo] < s) || !(s <= xs[hi])) return tableTurningInSpan(this.one, r, s);
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (xs[mid] >= s) hi = mid;
+      else lo = mid;
+    }
+    if (xs[hi] === s) return phi[hi];
+    const dx = xs[hi] - xs[hi - 1];
+    if (!(dx > 0)) return phi[hi];
+    return phi[hi - 1] + ((s - xs[hi - 1]) / dx) * (phi[hi] - phi[hi - 1]);
+  }
 }
