@@ -4,7 +4,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import { windingNumber } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-import { bestGridPoint, clearance } from './grid-search.js';
+import { bestGridPoint, ClearanceField } from './grid-search.js';
 
 /**
  * The point a vanishing (or appearing) part collapses to, chosen inside the part's own outline
@@ -29,9 +29,10 @@ export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedConto
   // (a bar's whole centre line), the one nearest the box's centre, so that a bar shrinks to its
   // middle, not to one end: a hundredth of the distance to the centre breaks the near-ties.
   const cx = (b.minX + b.maxX) / 2, cy = (b.minY + b.maxY) / 2;
+  const field = new ClearanceField([self]);
   return bestGridPoint(b, (x, y) => {
     if (windingNumber(self, x, y) === 0) return null;
     const covered = others.some((o) => windingNumber(o, x, y) !== 0);
-    return -(clearance([self], x, y) - (covered ? 2 * size : 0)) + 0.01 * Math.hypot(x - cx, y - cy);
+    return -(field.at(x, y) - (covered ? 2 * size : 0)) + 0.01 * Math.hypot(x - cx, y - cy);
   });
 }

@@ -3,7 +3,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import { windingNumber } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-import { bestGridPoint, clearance, GRID } from './grid-search.js';
+import { bestGridPoint, ClearanceField, GRID } from './grid-search.js';
 
 /**
  * A point of the other shape's solid region (inside `region`, outside every contour in
@@ -24,11 +24,11 @@ export function vanishingPoint(
   const tol = size * 1e-3;
   const outer = flattenContour(region.cubics, tol);
   const holes = avoid.map((c) => flattenContour(c.cubics, tol));
-  const all = [outer, ...holes];
   const solid = (x: number, y: number) => windingNumber(outer, x, y) !== 0 && holes.every((h) => windingNumber(h, x, y) === 0);
-  if (solid(candidate[0], candidate[1]) && clearance(all, candidate[0], candidate[1]) >= size / GRID) {
+  const field = new ClearanceField([outer, ...holes]);
+  if (solid(candidate[0], candidate[1]) && field.at(candidate[0], candidate[1]) >= size / GRID) {
     return [candidate[0], candidate[1]];
   }
-  const best = bestGridPoint(b, (x, y) => (solid(x, y) ? Math.hypot(x - candidate[0], y - candidate[1]) - clearance(all, x, y) : null));
+  const best = bestGridPoint(b, (x, y) => (solid(x, y) ? Math.hypot(x - candidate[0], y - candidate[1]) - field.at(x, y) : null));
   return best ?? [candidate[0], candidate[1]];
 }
