@@ -50,7 +50,7 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band };
   const softLength = opts.softKnots * extent;
   const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
-  const pairing: PairingContext = { settings, diag, forced, searched: new Map(), paint: opts.paint };
+  const pairing: PairingContext = { settings, diag, forced, searched: new Map(), collapsePoints: new Map(), paint: opts.paint };
   const pairs = pairContours(from, to, pairing);
   return { options: opts, decimals: opts.precision ?? defaultPrecision(extent), extent, settings, pairing, from, to, pairs };
 }

@@ -38,6 +38,12 @@ export interface PairingContext {
    */
   readonly searched?: Map<string, PairCorrespondence>;
   /**
+   * Collapse points already found (see `rootPoint`), keyed by the subtree's root and its parent's
+   * partner: like `searched`, valid for the one pair of shapes the context belongs to, so that
+   * pairing again does not repeat the grid searches.
+   */
+  readonly collapsePoints?: Map<string, [number, number]>;
+  /**
    * 'stroke': the contours are centre lines, with no inside to grow in; a line with no partner
    * grows from (or shrinks to) the nearest point of the other shape's lines. ['fill']
    */
@@ -312,9 +318,22 @@ function placeVanishing(vanishing: readonly ContourPairing[], p: Placement): voi
     let root = (v.a ?? v.b)!;
     while (root.parent >= 0 && set.has(root.parent)) root = own[root.parent];
     const key = `${fromA ? 'a' : 'b'}${root.index}`;
-    if (!points.has(key)) points.set(key, rootPoint(root, fromA, p));
+    if (!points.has(key)) points.set(key, cachedRootPoint(root, fromA, p));
     v.point = points.get(key)!;
   }
+}
+
+/** rootPoint, looked up in (and added to) the context's collapse points when it keeps them. */
+function cachedRootPoint(root: PreparedContour, fromA: boolean, p: Placement): [number, number] {
+  const cache = p.ctx.collapsePoints;
+  if (!cache) return rootPoint(root, fromA, p);
+  // The point depends on the root and on its parent's partner (rootPoint's cases).
+  const parent = root.parent >= 0 ? (fromA ? p.A : p.B)[root.parent] : undefined;
+  const partner = parent ? (fromA ? p.partnerOfA : p.partnerOfB).get(parent.index) : undefined;
+  const key = `${fromA ? 'a' : 'b'}${root.index}:${partner?.index ?? '-'}`;
+  let point = cache.get(key);
+  if (!point) cache.set(key, (point = rootPoint(root, fromA, p)));
+  return [point[0], point[1]];
 }
 
 /**

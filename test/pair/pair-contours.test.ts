@@ -55,6 +55,20 @@ describe('next-best pairings', () => {
     expect(p.pairing.searched!.size).toBe(searched);
   });
 
+  test('collapse points kept in the context are the points a fresh context finds, for every next-best pairing', () => {
+    // Parts that vanish at the top and holes that vanish inside a paired outline, paired several ways.
+    const sun = circle(50, 50, 40) + circle(50, 50, 25, true) + circle(50, 50, 15) + sq(100, 0, 10) + sq(100, 40, 6);
+    const p = plan(sun, circle(60, 50, 35) + sq(100, 20, 8));
+    const alts = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6);
+    expect(alts.length).toBeGreaterThan(1);
+    expect(p.pairing.collapsePoints!.size).toBeGreaterThan(0);
+    const points = (pairs: typeof p.pairs) => pairs.filter((x) => !x.a || !x.b).map((x) => [x.a?.index, x.b?.index, x.point]);
+    for (const alt of [{ pairs: p.pairs, constraint: {} }, ...alts]) {
+      const fresh = pairContours(p.from, p.to, { ...p.pairing, searched: new Map(), collapsePoints: undefined }, alt.constraint);
+      expect(points(alt.pairs)).toEqual(points(fresh));
+    }
+  });
+
   test('the guard keeps the next-best pairing when the least-work pairing crosses', () => {
     const unguarded = blend(A, B, { guard: false });
     expect(unguarded.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
