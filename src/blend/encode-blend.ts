@@ -66,7 +66,15 @@ function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOpti
     source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
     work: roundWork(p.work),
     ...timeOf(p, opts.vanishSpan),
+    ...searchOf(p, opts.maxRun),
   };
+}
+
+/** The record of a search its work bounds cut short (fewer starts tried, or shorter runs), or nothing. */
+function searchOf(p: ContourPairing, maxRun: number): Pick<ContourPairV1, 'search'> {
+  const st = p.corr?.stats;
+  if (!st || (st.tried >= st.starts && st.maxRun >= maxRun)) return {};
+  return { search: { starts: st.starts, tried: st.tried, maxRun: st.maxRun } };
 }
 
 /** A part with no partner vanishes in [0, s] or appears in [1 − s, 1]; others move in [0, 1]. */

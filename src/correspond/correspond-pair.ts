@@ -11,6 +11,26 @@ import { findAnchoredPath } from './find-anchored-path.js';
 import { findLeastWorkPath, type LeastWorkPath } from './find-least-work-path.js';
 import type { Move } from './moves.js';
 
+/**
+ * Node relaxations after which a closed pair's search tries no further start (about 40 ms of
+ * lattice search on the bench machine). No pair of the bench corpus comes near it (the most,
+ * 'm' of Courier → Tinos, relaxes 190,000); a nearly symmetric closed curve of a few hundred
+ * spans, whose bound prunes little, needs millions (docs/design.md §4.6).
+ */
+export const SEARCH_NODE_BUDGET = 1_000_000;
+
+/**
+ * Lattice nodes (R + 1)(C + 1) above which a pair is searched with unit moves only (maxRun 1):
+ * the multi-span entries of the cost tables are most of their cost, and a lattice this fine
+ * (over 400 × 400 spans) has spans short enough for unit moves to follow any correspondence.
+ */
+export const UNIT_MOVES_LATTICE = 160_000;
+
+/** The longest run a pair of R and C spans is searched with, given the one asked for. */
+export function pairMaxRun(R: number, C: number, maxRun: number): number {
+  return (R + 1) * (C + 1) > UNIT_MOVES_LATTICE ? 1 : maxRun;
+}
+
 /** What the search needs besides the two contours. */
 export interface PairSearchSettings {
   readonly work: WorkParams;
@@ -40,6 +60,10 @@ export interface PairCorrespondence {
 /**
  * The least-work correspondence of two prepared contours (both closed or both open).
  *
+ * Bounded work: a lattice over UNIT_MOVES_LATTICE nodes is searched with unit moves, and a
+ * closed pair tries no further start once SEARCH_NODE_BUDGET nodes are relaxed; the document
+ * records either (ContourPairV1.search).
+ *
  * Closed pairs search every start of the contour with fewer spans against the other's seam
  * (the work model is symmetric, so either may be rotated; fewer rows means fewer starts),
  * trying first the starts whose point sits where the other's seam sits relative to the
@@ -51,7 +75,8 @@ export function correspondPair(a: PreparedContour, b: PreparedContour, s: PairSe
   const rows = transposed ? b : a;
   const cols = transposed ? a : b;
   const path = findLeastWorkPath(rows.table, cols.table, s.work, s.scale, {
-    maxRun: s.maxRun,
+    maxRun: pairMaxRun(rows.table.spanLength.length, cols.table.spanLength.length, s.maxRun),
+    nodeBudget: SEARCH_NODE_BUDGET,
     band: s.band ?? undefined,
     startOrder: rows.closed ? startOrder(rows, cols) : undefined,
     positions: { a: rows.knotPositions, b: cols.knotPositions },
@@ -110,7 +135,7 @@ function correspondAnchored(
   const nodes = sorted.map((an) => [ta.u.indexOf(mapA(an.a)), tb.u.indexOf(mapB(an.b))] as const);
   if (nodes.some(([i, j]) => i < 0 || j < 0)) throw new Error('anchor is not a knot of its prepared contour (a bug)');
   const path = findAnchoredPath(ta, tb, s.work, s.scale, nodes, {
-    maxRun: s.maxRun,
+    maxRun: pairMaxRun(ta.spanLength.length, tb.spanLength.length, s.maxRun),
     band: s.band ?? undefined,
     positions: { a: pa, b: pb },
   });

@@ -57,7 +57,7 @@ export function findAnchoredPath(
     addTerms(work, seg.work);
     nodesRelaxed += seg.stats.nodes;
   }
-  return { start: 0, nodes, moves, work: sumTerms(work), stats: { starts: 1, pruned: 0, nodes: nodesRelaxed } };
+  return { start: 0, nodes, moves, work: sumTerms(work), stats: { starts: 1, tried: 1, pruned: 0, nodes: nodesRelaxed, maxRun: options.maxRun ?? 3 } };
 }
 
 /**

@@ -39,6 +39,29 @@ export interface SearchOptions {
    * last segment of a closed pair.
    */
   readonly exemptEnd?: boolean;
+  /**
+   * Closed curves: node relaxations after which no further start is tried (the best path so far
+   * is returned, `stats.tried < stats.starts`). Checked between starts, so the search relaxes at
+   * most this many nodes plus one start's (R + 1)(C + 1). Default: no limit (exact).
+   */
+  readonly nodeBudget?: number;
+}
+
+/** What a search did. */
+export interface SearchStats {
+  /** Starting correspondences there were. */
+  readonly starts: number;
+  /**
+   * Starts searched or ruled out by the bound; fewer than `starts` when the node budget ran
+   * out first (the path is then the least-work one among these, not proven least).
+   */
+  readonly tried: number;
+  /** Starts abandoned by the bound. */
+  readonly pruned: number;
+  /** Node relaxations. */
+  readonly nodes: number;
+  /** Longest run of the multi-span moves searched. */
+  readonly maxRun: number;
 }
 
 /** The least-work path through the lattice. */
@@ -54,8 +77,8 @@ export interface LeastWorkPath {
   readonly moves: readonly Move[];
   /** Total work of the path, split into its terms. */
   readonly work: WorkBreakdown;
-  /** Search statistics: starts tried, starts abandoned by the bound, node relaxations. */
-  readonly stats: { readonly starts: number; readonly pruned: number; readonly nodes: number };
+  /** Search statistics (see SearchStats). */
+  readonly stats: SearchStats;
 }
 
 /**
@@ -83,7 +106,8 @@ export function findLeastWorkPath(
 ): LeastWorkPath {
   if (a.closed !== b.closed) throw new RangeError('both curves must be closed, or both open');
   if (!(scale > 0) || !Number.isFinite(scale)) throw new RangeError(`scale must be a positive finite number, got ${scale}`);
-  const moves = moveSet(options.maxRun ?? 3);
+  const maxRun = options.maxRun ?? 3;
+  const moves = moveSet(maxRun);
   const ctx: EdgeCostContext = { a, b, params, scale, positions: options.positions };
   const tables = buildCostTables(ctx, moves);
   const R = tables.R;
@@ -101,7 +125,11 @@ export function findLeastWorkPath(
   let best = Infinity;
   let bestStart = -1;
   let pruned = 0;
+  let tried = 0;
+  const budget = options.nodeBudget ?? Infinity;
   for (const k of starts) {
+    if (bestStart >= 0 && solver.relaxed >= budget) break;
+    tried++;
     if (startBound(k) >= best) {
       pruned++;
       continue;
@@ -118,7 +146,7 @@ export function findLeastWorkPath(
   if (bestStart < 0) throw new Error('no path through the correspondence lattice (band too narrow?)');
   const { nodes, moveList } = solver.tracePath(moves);
   const work = pathWork(ctx, bestStart, nodes, moveList, a.closed, exemptEnd);
-  return { start: bestStart, nodes, moves: moveList, work, stats: { starts: starts.length, pruned, nodes: solver.relaxed } };
+  return { start: bestStart, nodes, moves: moveList, work, stats: { starts: starts.length, tried, pruned, nodes: solver.relaxed, maxRun } };
 }
 
 /** Every start once: the requested order first, then the rest ascending. */

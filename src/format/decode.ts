@@ -87,6 +87,17 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
       throw new FormatError('bad-value', `${path}.time`, `expected 0 ≤ t0 < t1 ≤ 1, got ${show(w)}`);
     }
   }
+  if (c.search !== undefined) {
+    const q = c.search;
+    if (!isObject(q)) throw new FormatError('bad-structure', `${path}.search`, 'expected { starts, tried, maxRun }');
+    for (const k of Object.keys(q)) {
+      if (k !== 'starts' && k !== 'tried' && k !== 'maxRun') throw new FormatError('bad-structure', `${path}.search.${k}`, 'unknown field');
+    }
+    for (const k of ['starts', 'tried', 'maxRun'] as const) {
+      if (!Number.isInteger(q[k]) || (q[k] as number) < 1) throw new FormatError('bad-value', `${path}.search.${k}`, `expected an integer ≥ 1, got ${show(q[k])}`);
+    }
+    if ((q.tried as number) > (q.starts as number)) throw new FormatError('bad-value', `${path}.search.tried`, `expected at most starts (${show(q.starts)}), got ${show(q.tried)}`);
+  }
 }
 
 function stroke(s: unknown): void {

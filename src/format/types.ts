@@ -58,6 +58,13 @@ export interface ContourPairV1 {
    * Written for contours that appear (ending at 1) or vanish (starting at 0).
    */
   time?: [number, number];
+  /**
+   * Present when the least-work search of this pair was bounded (docs/design.md §4.6): `tried` of
+   * its `starts` starting correspondences were searched before the node budget ran out, and
+   * multi-span moves ran to at most `maxRun` spans (less than options.maxRun on a very fine
+   * lattice). The correspondence is the least-work one among those searched. Absent: exact.
+   */
+  search?: { starts: number; tried: number; maxRun: number };
 }
 
 /** The options that produced a document, recorded so the document is reproducible. */

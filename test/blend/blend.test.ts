@@ -393,3 +393,47 @@ describe('blend() and the fill rule', () => {
     }
   });
 });
+
+describe('blend() bounds its search on curves the bound cannot prune', () => {
+  /** A circle of n cubics about (500, 500), radius r: every start looks alike to the search. */
+  const circleOf = (n: number, r: number) => {
+    const k = (4 / 3) * Math.tan(Math.PI / (2 * n));
+    const at = (i: number) => [500 + r * Math.cos((2 * Math.PI * i) / n), 500 + r * Math.sin((2 * Math.PI * i) / n)];
+    const f = (v: number) => v.toFixed(2);
+    let d = `M${f(at(0)[0])} ${f(at(0)[1])}`;
+    for (let i = 0; i < n; i++) {
+      const a0 = (2 * Math.PI * i) / n, a1 = (2 * Math.PI * (i + 1)) / n;
+      const [x0, y0] = at(i), [x1, y1] = at(i + 1);
+      d += `C${f(x0 - k * r * Math.sin(a0))} ${f(y0 + k * r * Math.cos(a0))} ${f(x1 + k * r * Math.sin(a1))} ${f(y1 - k * r * Math.cos(a1))} ${f(x1)} ${f(y1)}`;
+    }
+    return `${d}Z`;
+  };
+
+  test('320 against 320 cubics: the node budget stops the starts, the document says so, and the ends are the inputs', async () => {
+    const { blendWithPlan } = await import('../../src/blend/blend.js');
+    const { SEARCH_NODE_BUDGET } = await import('../../src/correspond/correspond-pair.js');
+    const { decodeDocument } = await import('../../src/format/decode.js');
+    const A = circleOf(320, 400), B = circleOf(320, 300);
+    const { doc, plan } = blendWithPlan(A, B, { guard: false });
+    const st = plan.pairs[0].corr!.stats;
+    expect(st.tried).toBeLessThan(st.starts);
+    expect(st.nodes).toBeLessThanOrEqual(SEARCH_NODE_BUDGET + 321 * 321);
+    expect(doc.contours[0].search).toEqual({ starts: st.starts, tried: st.tried, maxRun: 3 });
+    expect(decodeDocument(JSON.parse(JSON.stringify(doc)))).toEqual(doc);
+    expect(endError(doc, A, B)).toBeLessThan(endTolerance(doc, A, B));
+  });
+
+  test('600 against 590 cubics: a lattice over the limit is searched with unit moves, recorded as maxRun 1', async () => {
+    const { blendWithPlan } = await import('../../src/blend/blend.js');
+    const A = circleOf(600, 400), B = circleOf(590, 300);
+    const { doc, plan } = blendWithPlan(A, B, { guard: false });
+    expect(plan.pairs[0].corr!.stats.maxRun).toBe(1);
+    expect(doc.contours[0].search?.maxRun).toBe(1);
+    expect(doc.options.maxRun).toBe(3);
+    expect(endError(doc, A, B)).toBeLessThan(endTolerance(doc, A, B));
+  });
+
+  test('pairs the bench corpus holds are searched exactly: no glyph document records a bounded search', () => {
+    for (const doc of glyphDocs.values()) for (const c of doc.contours) expect(c.search).toBeUndefined();
+  });
+});

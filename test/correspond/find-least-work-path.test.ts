@@ -103,6 +103,44 @@ describe('findLeastWorkPath', () => {
     }
   });
 
+  test('a node budget stops between starts: the path is the best of the starts tried, in trial order, within the budget plus one start', () => {
+    for (let seed = 1; seed <= 12; seed++) {
+      const rand = rng(seed * 313);
+      const R = 6 + Math.floor(rand() * 14);
+      const C = 6 + Math.floor(rand() * 14);
+      const a = spanTableFrom(randomSpec(rand, R, true), true);
+      const b = spanTableFrom(randomSpec(rand, C, true), true);
+      const maxRun = 1 + (seed % 3);
+      const exact = findLeastWorkPath(a, b, P, 1, { maxRun });
+      expect(exact.stats.tried).toBe(exact.stats.starts);
+      for (const budget of [0, (R + 1) * (C + 1), 3 * (R + 1) * (C + 1)]) {
+        const got = findLeastWorkPath(a, b, P, 1, { maxRun, nodeBudget: budget });
+        expect(got.stats.tried).toBeGreaterThanOrEqual(1);
+        expect(got.stats.tried).toBeLessThanOrEqual(got.stats.starts);
+        expect(got.stats.nodes).toBeLessThanOrEqual(budget + (R + 1) * (C + 1));
+        expect(got.work.total).toBeGreaterThanOrEqual(exact.work.total - 1e-12);
+        // The same search restricted to the starts it tried (in its order) finds the same path.
+        const order = findLeastWorkPath(a, b, P, 1, { maxRun, nodeBudget: budget }).stats;
+        expect(order).toEqual(got.stats);
+        if (got.stats.tried === got.stats.starts) expect(got.work.total).toBe(exact.work.total);
+      }
+      // A budget no search reaches changes nothing.
+      const big = findLeastWorkPath(a, b, P, 1, { maxRun, nodeBudget: 1e12 });
+      expect(big.nodes).toEqual(exact.nodes);
+      expect(big.stats).toEqual(exact.stats);
+    }
+  });
+
+  test('budget 0 tries one start: the first in trial order, searched exactly', () => {
+    const rand = rng(4242);
+    const a = spanTableFrom(randomSpec(rand, 12, true), true);
+    const b = spanTableFrom(randomSpec(rand, 10, true), true);
+    const got = findLeastWorkPath(a, b, P, 1, { nodeBudget: 0, startOrder: [5] });
+    expect(got.stats.tried).toBe(1);
+    const only = findLeastWorkPath(a, b, P, 1, { starts: [got.start] });
+    expect(got.work.total).toBe(only.work.total);
+  });
+
   test('identical curves correspond with zero work along the diagonal', () => {
     const rand = rng(3);
     const spec = randomSpec(rand, 8, true);

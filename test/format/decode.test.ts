@@ -26,6 +26,12 @@ describe('decodeDocument', () => {
     expect(decodeDocument(clone())).toEqual(golden);
   });
 
+  test('accepts a bounded-search record', () => {
+    const d = clone();
+    d.contours[1].search = { starts: 40, tried: 12, maxRun: 1 };
+    expect(decodeDocument(JSON.stringify(d)).contours[1].search).toEqual({ starts: 40, tried: 12, maxRun: 1 });
+  });
+
   const cases: Array<[string, (d: any) => unknown, string, string]> = [
     ['not JSON', () => '{"format": ', 'not-json', '$'],
     ['an array', () => [], 'not-a-document', '$'],
@@ -50,6 +56,10 @@ describe('decodeDocument', () => {
     ['a time window that is not a pair', (d) => { d.contours[1].time = [0.2]; return d; }, 'bad-structure', '$.contours[1].time'],
     ['an empty time window', (d) => { d.contours[1].time = [0.5, 0.5]; return d; }, 'bad-value', '$.contours[1].time'],
     ['a time window beyond [0, 1]', (d) => { d.contours[1].time = [0, 1.5]; return d; }, 'bad-value', '$.contours[1].time'],
+    ['a bounded-search record that is not an object', (d) => { (d.contours[1] as any).search = 3; return d; }, 'bad-structure', '$.contours[1].search'],
+    ['a bounded-search record with more starts tried than there are', (d) => { d.contours[1].search = { starts: 4, tried: 5, maxRun: 3 }; return d; }, 'bad-value', '$.contours[1].search.tried'],
+    ['a bounded-search record with a fractional run', (d) => { d.contours[1].search = { starts: 4, tried: 2, maxRun: 1.5 }; return d; }, 'bad-value', '$.contours[1].search.maxRun'],
+    ['a bounded-search record with an unknown field', (d) => { (d.contours[1] as any).search = { starts: 4, tried: 2, maxRun: 1, nodes: 9 }; return d; }, 'bad-structure', '$.contours[1].search.nodes'],
     ['a vanish span of 0', (d) => { d.options.vanishSpan = 0; return d; }, 'bad-value', '$.options.vanishSpan'],
     ['a knot-removal tolerance above 0.01', (d) => { d.options.lean = 0.5; return d; }, 'bad-value', '$.options.lean'],
     ['a knot-removal tolerance that is not a number', (d) => { (d.options as unknown as Record<string, unknown>).lean = '0.001'; return d; }, 'bad-value', '$.options.lean'],
