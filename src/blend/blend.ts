@@ -10,7 +10,7 @@ import { shapeFromPathData } from '../svg/shape-from-path-data.js';
 import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, type BlendPlan } from './plan-blend.js';
-import { guardBlend, type PlannedBlend } from './quality-guard.js';
+import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -45,8 +45,9 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
 /**
  * {@link blend}, returning the plan of the document it kept as well: the prepared contours,
  * the pairing and every pair's correspondence (what the demo's inspector draws).
+ * @param guardBudget the quality guard's work budget (tests and tools; see GUARD_BUDGET)
  */
-export function blendWithPlan(from: string | Shape, to: string | Shape, options: BlendOptions = {}): PlannedBlend {
+export function blendWithPlan(from: string | Shape, to: string | Shape, options: BlendOptions = {}, guardBudget = GUARD_BUDGET): PlannedBlend {
   const opts = resolveBlendOptions(options);
   const shapeA = toShape(from, opts, 'from');
   const shapeB = toShape(to, opts, 'to');
@@ -55,7 +56,7 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     return { plan, doc: encodeBlend(plan) };
   };
   const first = once(opts);
-  return opts.guard ? guardBlend(first, once) : first;
+  return opts.guard ? guardBlend(first, once, guardBudget) : first;
 }
 
 /**

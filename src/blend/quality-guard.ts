@@ -119,6 +119,39 @@ function mergeAnalyses(a: BlendAnalysis, b: BlendAnalysis): BlendAnalysis {
 /** How many next-best pairings the guard tries (each costs an encoding and an analysis). */
 const PAIRING_ALTERNATIVES = 6;
 
+/**
+ * The guard's work budget for its alternatives, in work units: one unit is one segment of a
+ * document analysed in one frame (about 4 µs on the bench machine, so the budget is about 100 ms
+ * there). Every alternative's cost is estimated from the least-work blend before it is tried,
+ * and one that would take the total past the budget is skipped (recorded in quality.skipped);
+ * later, cheaper ones are still tried. The estimates depend on the input only, so the guard
+ * makes the same choices on any machine (docs/design.md §9.3).
+ */
+export const GUARD_BUDGET = 25_000;
+
+/** Work units of encoding a document, per segment (knot removal, rounding). */
+const ENCODE_UNITS = 15;
+/** Work units of the search per prepared span, and per lattice node of every pair it searched. */
+const PLAN_UNITS_PER_SPAN = 8.5;
+const PLAN_UNITS_PER_NODE = 0.36;
+
+/** Segments the document draws (each contour's ends have the same count). */
+function segmentsOf(doc: BlendDocumentV1): number {
+  return doc.contours.reduce((n, c) => n + Math.max(1, (c.from.points.length / 2 - 1) / 3), 0);
+}
+
+/** Estimated work units of planning again like `plan`: preparing its contours and the searches its pairing made. */
+function planUnits(plan: BlendPlan): number {
+  const spans = (cs: BlendPlan['from']) => cs.reduce((n, c) => n + c.table.spanLength.length, 0);
+  let lattice = 0;
+  for (const key of plan.pairing.searched?.keys() ?? []) {
+    const [i, j] = key.split(':').map(Number);
+    const a = plan.from[i], b = plan.to[j];
+    if (a && b) lattice += (a.table.spanLength.length + 1) * (b.table.spanLength.length + 1);
+  }
+  return PLAN_UNITS_PER_SPAN * (spans(plan.from) + spans(plan.to)) + PLAN_UNITS_PER_NODE * lattice;
+}
+
 type Check = ReturnType<typeof verdict>;
 interface Candidate { readonly blend: PlannedBlend; readonly check: Check; readonly change: string | null }
 
@@ -149,43 +182,72 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  *
  * Cost: one analysis (about 7 ms for a glyph) per blend; the alternatives only when needed.
  *
+ * Bounded work: each alternative's cost is estimated before it is tried, and one that would take
+ * the guard past `budget` work units is skipped (GUARD_BUDGET; recorded in quality.skipped).
+ *
  * @param reblend plans and encodes the same shapes with other options
+ * @param budget work units the alternatives may take (default GUARD_BUDGET)
  */
-export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend): PlannedBlend {
+export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend, budget = GUARD_BUDGET): PlannedBlend {
   const firstCheck = check(first.doc);
   if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
+  const skipped: string[] = [];
   let kept: Candidate = { blend: first, check: firstCheck, change: null };
+  // The estimated cost of each kind of alternative (see GUARD_BUDGET).
+  const S = segmentsOf(first.doc);
+  const screen = SCREEN_TIMES.length * S;
+  const encodeAndScreen = ENCODE_UNITS * S + screen;
+  const replan = planUnits(first.plan);
+  let spent = 0;
+  /** Whether an alternative of estimated cost `units` fits in the budget (then it is charged), else it is skipped. */
+  const affordable = (change: string, units: number): boolean => {
+    if (spent + units > budget) {
+      skipped.push(change);
+      return false;
+    }
+    spent += units;
+    return true;
+  };
   // Contours that could pair but vanish and appear instead: pair them if that is clean too.
   const all = pairAllPairing(first.plan);
-  if (all) {
+  if (all && affordable(all.change, encodeAndScreen)) {
     const b = repaired(first, all.pairs);
     const c = check(b.doc);
     tried.push({ change: all.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-    if (c.good) return withQuality({ blend: b, check: c, change: all.change }, tried);
+    if (c.good) return withQuality({ blend: b, check: c, change: all.change }, tried, skipped);
   }
   if (!firstCheck.good) {
-    const attempts: Array<{ change: string; make: () => PlannedBlend }> = [
+    const attempts: Attempt[] = [
       // The pair-all pairing was tried above.
       ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll).map((alt) => ({
         change: alt.change,
+        units: encodeAndScreen,
         make: () => repaired(first, alt.pairs),
       })),
-      // Parts that pass through each other fade out and in instead (assignments and encodings).
-      ...(mutualCrossings(firstCheck) ? [{ change: FADE_CHANGE, make: () => fadeCrossing(first, firstCheck) }] : []),
+      // Parts that pass through each other fade out and in instead (assignments and encodings,
+      // two rounds of them on average).
+      ...(mutualCrossings(firstCheck) ? [{ change: FADE_CHANGE, units: 2 * encodeAndScreen, make: () => fadeCrossing(first, firstCheck) }] : []),
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
       ...spanAlternatives(first.plan).map((s) => ({
         change: spanChange(s),
+        units: encodeAndScreen,
         make: () => encodedWith(first, { vanishSpan: s }),
       })),
-      ...ALTERNATIVES.map((alt) => ({ change: alt.change, make: () => reblend(alt.apply(first.plan.options)) })),
+      // A whole new blend each; soft knots at half the spacing double the spans (four times the lattice).
+      ...ALTERNATIVES.map((alt, k) => ({
+        change: alt.change,
+        units: k === 0 ? 4 * replan + 2 * encodeAndScreen : replan + encodeAndScreen,
+        make: () => reblend(alt.apply(first.plan.options)),
+      })),
     ];
     // Candidates whose only faults are contours crossing themselves: the intrinsic pass below
     // gives those contours the intrinsic path.
     const selfOnly: Candidate[] = selfCrossingOnly(firstCheck) ? [{ blend: first, check: firstCheck, change: null }] : [];
     /** Tries the attempts in order; keeps the first that passes (true) or the most orderly so far. */
-    const tryInTurn = (list: Array<{ change: string; make: () => PlannedBlend }>): boolean => {
+    const tryInTurn = (list: Attempt[]): boolean => {
       for (const attempt of list) {
+        if (!affordable(attempt.change, attempt.units)) continue;
         const b = attempt.make();
         const c = check(b.doc);
         tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
@@ -206,13 +268,21 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
       tryInTurn([
         ...selfOnly.map((cand) => ({
           change: cand.change === null ? SELF_INTRINSIC_FIRST : cand.change + SELF_INTRINSIC,
+          units: screen,
           make: () => withIntrinsic(cand.blend, selfCrossing(cand.check)),
         })),
-        { change: INTRINSIC_CHANGE, make: () => encodedWith(first, { path: 'intrinsic' }) },
+        { change: INTRINSIC_CHANGE, units: encodeAndScreen, make: () => encodedWith(first, { path: 'intrinsic' }) },
       ]);
     }
   }
-  return withQuality(kept, tried);
+  return withQuality(kept, tried, skipped);
+}
+
+/** An alternative the guard may try: what it changes, its estimated cost in work units, and how to make it. */
+interface Attempt {
+  readonly change: string;
+  readonly units: number;
+  readonly make: () => PlannedBlend;
 }
 
 /**
@@ -298,7 +368,7 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 }
 
 /** The kept candidate's document with the guard's record. */
-function withQuality(kept: Candidate, tried: QualityV1['tried']): PlannedBlend {
+function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[]): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
   if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(kept.blend.doc)) };
   return {
@@ -310,6 +380,7 @@ function withQuality(kept: Candidate, tried: QualityV1['tried']): PlannedBlend {
         minAreaRatio: kept.check.minAreaRatio,
         holesKeepWinding: kept.check.q.holesKeepWinding,
         tried,
+        ...(skipped.length > 0 ? { skipped } : {}),
         chosen: kept.change,
       },
     },

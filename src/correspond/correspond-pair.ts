@@ -15,7 +15,7 @@ import type { Move } from './moves.js';
  * Node relaxations after which a closed pair's search tries no further start (about 40 ms of
  * lattice search on the bench machine). No pair of the bench corpus comes near it (the most,
  * 'm' of Courier → Tinos, relaxes 190,000); a nearly symmetric closed curve of a few hundred
- * spans, whose bound prunes little, needs millions (docs/design.md §4.6).
+ * spans, whose bound prunes little, needs millions (docs/design.md §4.8).
  */
 export const SEARCH_NODE_BUDGET = 1_000_000;
 

@@ -59,7 +59,7 @@ export interface ContourPairV1 {
    */
   time?: [number, number];
   /**
-   * Present when the least-work search of this pair was bounded (docs/design.md §4.6): `tried` of
+   * Present when the least-work search of this pair was bounded (docs/design.md §4.8): `tried` of
    * its `starts` starting correspondences were searched before the node budget ran out, and
    * multi-span moves ran to at most `maxRun` spans (less than options.maxRun on a very fine
    * lattice). The correspondence is the least-work one among those searched. Absent: exact.
@@ -105,6 +105,11 @@ export interface QualityV1 {
   holesKeepWinding: boolean;
   /** The alternatives tried, in order, each with its own check; empty when the first blend passed. */
   tried: Array<{ change: string; clean: boolean; minAreaRatio: number | null }>;
+  /**
+   * Alternatives not tried because they would have taken the guard past its work budget
+   * (docs/design.md §9.3), in the order they came. Absent: none skipped.
+   */
+  skipped?: string[];
   /** The alternative kept, or null: the least-work blend itself (clean, or nothing better found). */
   chosen: string | null;
 }

@@ -1,9 +1,9 @@
 // The quality guard: alternatives only when the least-work blend crosses or collapses.
 import { describe, expect, test } from 'vitest';
 import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
-import { blend } from '../../src/blend/blend.js';
+import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
-import { optionsAfterChange } from '../../src/blend/quality-guard.js';
+import { GUARD_BUDGET, optionsAfterChange } from '../../src/blend/quality-guard.js';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
@@ -148,6 +148,39 @@ describe('blend() quality guard', () => {
     expect(optionsAfterChange(asked, 'intrinsic vertex path')!.path).toBe('intrinsic');
     expect(optionsAfterChange(asked, 'something new')).toBeUndefined();
     expect(optionsAfterChange(asked, 'something new, intrinsic path where a contour crosses itself')).toBeUndefined();
+  });
+
+  test('a work budget bounds the alternatives: the ones that do not fit are skipped, in order, and recorded', () => {
+    for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [mdi('coffee'), mdi('glass-wine')]]) {
+      const free = blendWithPlan(from, to, {}, Infinity).doc.quality!;
+      expect(free.skipped).toBeUndefined();
+      // Budget 0: nothing is tried, everything is skipped, the least-work blend is kept.
+      const none = blendWithPlan(from, to, {}, 0).doc;
+      expect(none.quality!.tried).toEqual([]);
+      expect(none.quality!.chosen).toBeNull();
+      expect(none.quality!.skipped!.length).toBeGreaterThan(0);
+      const { quality, ...rest } = none;
+      const { quality: _q, ...plain } = blend(from, to, { guard: false });
+      expect({ ...rest, options: { ...rest.options, guard: false } }).toEqual(plain);
+      expect(quality!.clean).toBe(analyzeBlend(none).clean);
+      // A budget in between: what is tried is what the free guard tries, less what is skipped,
+      // in the same order, until one passes.
+      let skippedSome = false;
+      for (const budget of [1_000, 4_000, 10_000]) {
+        const q = blendWithPlan(from, to, {}, budget).doc.quality!;
+        skippedSome ||= (q.skipped ?? []).length > 0;
+        const order = [...free.tried.map((x) => x.change)];
+        const done = q.tried.map((x) => x.change);
+        for (const c of q.skipped ?? []) expect(done).not.toContain(c);
+        expect(done.filter((c) => order.includes(c))).toEqual(order.filter((c) => done.includes(c)));
+        if (q.chosen !== null) expect(q.tried.at(-1)!.change).toBe(q.chosen);
+      }
+      expect(skippedSome).toBe(true);
+    }
+    // The default is the budget blend() uses, and it is deterministic.
+    const a = blend(mdi('coffee'), mdi('glass-wine'));
+    expect(blendWithPlan(mdi('coffee'), mdi('glass-wine'), {}, GUARD_BUDGET).doc).toEqual(a);
+    expect(blend(mdi('coffee'), mdi('glass-wine'))).toEqual(a);
   });
 
   test('ends that cross already: nothing is promised, no check recorded', () => {
