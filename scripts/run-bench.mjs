@@ -24,13 +24,15 @@ for (const f of files) {
     process.exitCode = 1;
   }
 }
-// The frame-rate bench drives headless Chromium (bench/player-fps.mjs), so it is a plain script.
-if (!only || only === 'player-fps') {
-  console.log('\n## player-fps.mjs\n');
+// The frame-rate and cold-start benches drive headless Chromium (bench/player-fps.mjs,
+// bench/cold-start.mjs), so they are plain scripts.
+for (const name of ['cold-start', 'player-fps']) {
+  if (only && only !== name) continue;
+  console.log(`\n## ${name}.mjs\n`);
   try {
-    execFileSync(process.execPath, [join(root, 'bench/player-fps.mjs')], { stdio: 'inherit', cwd: root });
+    execFileSync(process.execPath, [join(root, `bench/${name}.mjs`)], { stdio: 'inherit', cwd: root });
   } catch {
-    console.error('benchmark player-fps.mjs failed');
+    console.error(`benchmark ${name}.mjs failed`);
     process.exitCode = 1;
   }
 }
