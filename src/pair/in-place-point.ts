@@ -2,7 +2,7 @@
 // own outline, clear of what the other shape paints.
 
 import { flattenContour } from '../shape/flatten-contour.js';
-import { windingNumber } from '../shape/winding-number.js';
+import { WindingRows } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
 import { bestGridPoint, ClearanceField } from './grid-search.js';
 
@@ -30,9 +30,11 @@ export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedConto
   // middle, not to one end: a hundredth of the distance to the centre breaks the near-ties.
   const cx = (b.minX + b.maxX) / 2, cy = (b.minY + b.maxY) / 2;
   const field = new ClearanceField([self]);
+  const inSelf = new WindingRows(self);
+  const inOthers = others.map((o) => new WindingRows(o));
   return bestGridPoint(b, (x, y) => {
-    if (windingNumber(self, x, y) === 0) return null;
-    const covered = others.some((o) => windingNumber(o, x, y) !== 0);
+    if (inSelf.at(x, y) === 0) return null;
+    const covered = inOthers.some((o) => o.at(x, y) !== 0);
     return -(field.at(x, y) - (covered ? 2 * size : 0)) + 0.01 * Math.hypot(x - cx, y - cy);
   });
 }

@@ -1,7 +1,7 @@
 // Where a contour that has no partner shrinks to (or grows from).
 
 import { flattenContour } from '../shape/flatten-contour.js';
-import { windingNumber } from '../shape/winding-number.js';
+import { WindingRows } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
 import { bestGridPoint, ClearanceField, GRID } from './grid-search.js';
 
@@ -24,7 +24,9 @@ export function vanishingPoint(
   const tol = size * 1e-3;
   const outer = flattenContour(region.cubics, tol);
   const holes = avoid.map((c) => flattenContour(c.cubics, tol));
-  const solid = (x: number, y: number) => windingNumber(outer, x, y) !== 0 && holes.every((h) => windingNumber(h, x, y) === 0);
+  const inOuter = new WindingRows(outer);
+  const inHoles = holes.map((h) => new WindingRows(h));
+  const solid = (x: number, y: number) => inOuter.at(x, y) !== 0 && inHoles.every((h) => h.at(x, y) === 0);
   const field = new ClearanceField([outer, ...holes]);
   if (solid(candidate[0], candidate[1]) && field.at(candidate[0], candidate[1]) >= size / GRID) {
     return [candidate[0], candidate[1]];

@@ -1,6 +1,7 @@
 // Tests of windingNumber: orientation sign, multiple windings, rays through vertices.
 import { describe, expect, test } from 'vitest';
-import { windingNumber } from '../../src/shape/winding-number.js';
+import fc from 'fast-check';
+import { WindingRows, windingNumber } from '../../src/shape/winding-number.js';
 import type { Polyline } from '../../src/shape/polyline.js';
 
 const square: Polyline = { closed: true, vertices: [0, 0, 10, 0, 10, 10, 0, 10, 0, 0] };
@@ -41,5 +42,24 @@ describe('windingNumber', () => {
 
   test('windingNumber of an open polyline is 0', () => {
     expect(windingNumber({ closed: false, vertices: square.vertices }, 5, 5)).toBe(0);
+  });
+});
+
+describe('WindingRows', () => {
+  // Vertices on a coarse lattice half the time, so that the queries run through vertices and
+  // along horizontal edges (the half-open rule's cases), anywhere otherwise.
+  const coord = fc.oneof(fc.integer({ min: -3, max: 3 }).map((k) => k * 10), fc.double({ min: -40, max: 40, noNaN: true }));
+  test('gives exactly windingNumber()\'s answer at every query, heights repeated as on a grid (seeded property)', () => {
+    fc.assert(fc.property(
+      fc.array(coord, { minLength: 2, maxLength: 30 }), fc.boolean(),
+      fc.array(fc.tuple(coord, fc.integer({ min: 0, max: 4 })), { minLength: 1, maxLength: 40 }),
+      fc.array(coord, { minLength: 5, maxLength: 5 }),
+      (xs, closed, queries, heights) => {
+        const vertices = xs.length % 2 ? xs.slice(1) : xs;
+        const p = { closed, vertices };
+        const rows = new WindingRows(p);
+        for (const [x, h] of queries) expect(rows.at(x, heights[h])).toBe(windingNumber(p, x, heights[h]));
+      },
+    ), { numRuns: 500 });
   });
 });
