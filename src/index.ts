@@ -6,6 +6,7 @@
 // Blending
 export { blend } from './blend/blend.js';
 export type { BlendOptions, Anchor } from './blend/blend-options.js';
+export { BlendInputError, type BlendInputErrorCode } from './shape/blend-input-error.js';
 
 // Quality analysis of a blend's frames
 export { analyzeBlend, analyzeFrame } from './analyze/index.js';

@@ -5,6 +5,7 @@ import type { AnchorPoints } from '../pair/anchored-pairs.js';
 import type { FillRule } from '../shape/types.js';
 import { DEFAULT_WORK_PARAMS, resolveWorkParams, type WorkParams } from '../work/work-params.js';
 import type { PaintModeV1, StrokeV1, VertexPathV1 } from '../format/types.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 
 /** An anchor: a point of the first shape that must correspond to a point of the second (the pairing's type). */
 export type Anchor = AnchorPoints;
@@ -63,7 +64,38 @@ export interface BlendOptions extends Partial<WorkParams> {
    * clean, try the alternatives of quality-guard.ts and keep the first clean one [true].
    */
   readonly guard?: boolean;
+  /**
+   * Size limits of the work blend() takes on: `contours` and `segments` (cubics, after arcs and
+   * quadratics are converted) per input [1000, 10000], and `lattice`, the nodes (R + 1)(C + 1) of
+   * one pair's correspondence lattice, R and C its contours' spans after soft knots [4,000,000].
+   * An input over a limit is a BlendInputError ('too-large') that names it. Raise them for
+   * larger inputs, knowing that the search grows with the lattice.
+   */
+  readonly limits?: { readonly contours?: number; readonly segments?: number; readonly lattice?: number };
 }
+
+/** Resolved size limits (BlendOptions.limits). */
+export interface BlendLimits {
+  readonly contours: number;
+  readonly segments: number;
+  readonly lattice: number;
+}
+
+/** Default size limits (BlendOptions.limits). */
+export const DEFAULT_LIMITS: BlendLimits = { contours: 1000, segments: 10_000, lattice: 4_000_000 };
+
+/**
+ * Least soft-knot spacing, a fraction of the extent (besides 0, no soft knots): closer knots
+ * make lattices of millions of nodes on ordinary shapes. The guard's "soft knots at half the
+ * spacing" is not tried below twice this.
+ */
+export const MIN_SOFT_KNOTS = 0.002;
+
+/** The options blend() knows (any other key is an 'unknown-option' error). */
+const KNOWN_OPTIONS = [
+  'stretch', 'bend', 'kink', 'kinkExponent', 'travel', 'softKnots', 'maxRun', 'band', 'path', 'precision', 'anchors',
+  'fillRule', 'paint', 'stroke', 'vanishSpan', 'lean', 'guard', 'limits',
+] as const;
 
 /** Options with every default filled in (precision still possibly undefined = automatic). */
 export interface ResolvedBlendOptions {
@@ -81,6 +113,7 @@ export interface ResolvedBlendOptions {
   readonly vanishSpan: number;
   readonly lean: number;
   readonly guard: boolean;
+  readonly limits: BlendLimits;
 }
 
 /**
@@ -97,11 +130,39 @@ export const DEFAULT_LEAN = 0.001;
  * @throws RangeError naming the option and the bad value
  */
 export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions {
-  if (o === null || typeof o !== 'object') throw new TypeError('blend options must be an object');
+  if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new BlendInputError('bad-option', 'options', `expected an object of options, got ${o === null ? 'null' : Array.isArray(o) ? 'an array' : typeof o}`);
+  for (const key of Object.keys(o)) {
+    if (!(KNOWN_OPTIONS as readonly string[]).includes(key)) {
+      const near = KNOWN_OPTIONS.filter((k) => editDistance(k.toLowerCase(), key.toLowerCase()) <= 2);
+      throw new BlendInputError('unknown-option', `options.${key}`, `blend() has no option "${key}"${near.length ? ` (did you mean "${near[0]}"?)` : ''}; its options are ${KNOWN_OPTIONS.join(', ')}`);
+    }
+  }
+  try {
+    return resolveKnown(o);
+  } catch (e) {
+    if (!(e instanceof RangeError) || e instanceof BlendInputError) throw e;
+    // The checks below name their option: `option "x"`, `work coefficient "x"`.
+    const name = /(?:option|coefficient) "([^"\[.]+)/.exec(e.message)?.[1];
+    throw new BlendInputError('bad-option', name ? `options.${name}` : 'options', e.message);
+  }
+}
+
+/** Levenshtein distance of two short strings (for "did you mean"). */
+function editDistance(a: string, b: string): number {
+  let prev = Array.from({ length: b.length + 1 }, (_, j) => j);
+  for (let i = 1; i <= a.length; i++) {
+    const cur = [i];
+    for (let j = 1; j <= b.length; j++) cur[j] = Math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+    prev = cur;
+  }
+  return prev[b.length];
+}
+
+function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
   const work = resolveWorkParams({ stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent, travel: o.travel });
   const softKnots = o.softKnots ?? DEFAULT_SOFT_KNOT_FRACTION;
-  if (typeof softKnots !== 'number' || !Number.isFinite(softKnots) || softKnots < 0) {
-    throw new RangeError(`option "softKnots" must be a finite number ≥ 0, got ${String(softKnots)}`);
+  if (typeof softKnots !== 'number' || !(softKnots === 0 || (softKnots >= MIN_SOFT_KNOTS && softKnots <= 1))) {
+    throw new RangeError(`option "softKnots" must be 0 (none) or a number from ${MIN_SOFT_KNOTS} to 1, got ${String(softKnots)}`);
   }
   const maxRun = o.maxRun ?? 3;
   if (!Number.isInteger(maxRun) || maxRun < 1 || maxRun > 8) throw new RangeError(`option "maxRun" must be an integer from 1 to 8, got ${String(maxRun)}`);
@@ -137,7 +198,27 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
   if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw new RangeError(`option "lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard };
+  const limits = resolveLimits(o.limits);
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits };
+}
+
+/** The size limits, each a positive integer (Infinity allowed: no limit). */
+function resolveLimits(l: BlendOptions['limits']): BlendLimits {
+  if (l === undefined) return DEFAULT_LIMITS;
+  if (l === null || typeof l !== 'object') throw new BlendInputError('bad-option', 'options.limits', 'expected { contours?, segments?, lattice? }');
+  for (const key of Object.keys(l)) {
+    if (!(key in DEFAULT_LIMITS)) throw new BlendInputError('unknown-option', `options.limits.${key}`, `no limit "${key}"; the limits are contours, segments, lattice`);
+  }
+  const out = { ...DEFAULT_LIMITS };
+  for (const key of ['contours', 'segments', 'lattice'] as const) {
+    const v = l[key];
+    if (v === undefined) continue;
+    if (typeof v !== 'number' || !(v === Infinity || (Number.isInteger(v) && v >= 1))) {
+      throw new BlendInputError('bad-option', `options.limits.${key}`, `expected a positive integer or Infinity, got ${String(v)}`);
+    }
+    out[key] = v;
+  }
+  return out;
 }
 
 /**

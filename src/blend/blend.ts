@@ -4,10 +4,12 @@
 import type { BlendDocumentV1 } from '../format/types.js';
 import { buildShape } from '../shape/build-shape.js';
 import { paintedDepths } from '../shape/painted-depths.js';
-import type { Shape } from '../shape/types.js';
+import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import { closeSubpaths } from '../svg/close-subpaths.js';
-import { shapeFromPathData } from '../svg/shape-from-path-data.js';
+import { parsePath } from '../svg/parse-path.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
+import { canonicalFrame, toCanonical } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
@@ -49,10 +51,14 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
  */
 export function blendWithPlan(from: string | Shape, to: string | Shape, options: BlendOptions = {}, guardBudget = GUARD_BUDGET): PlannedBlend {
   const opts = resolveBlendOptions(options);
-  const shapeA = toShape(from, opts, 'from');
-  const shapeB = toShape(to, opts, 'to');
+  const inA = inputContours(from, opts, 'from');
+  const inB = inputContours(to, opts, 'to');
+  // The core works in one canonical frame of both shapes; the document is written back in theirs.
+  const frame = canonicalFrame(inA.contours, inB.contours);
+  const shapeA = toShape(toCanonical(inA.contours, frame), inA.fillRule, opts);
+  const shapeB = toShape(toCanonical(inB.contours, frame), inB.fillRule, opts);
   const once = (o: ResolvedBlendOptions): PlannedBlend => {
-    const plan: BlendPlan = planBlend(shapeA, shapeB, o);
+    const plan: BlendPlan = planBlend(shapeA, shapeB, o, frame);
     return { plan, doc: encodeBlend(plan) };
   };
   const first = once(opts);
@@ -60,16 +66,69 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
 }
 
 /**
- * The input as the shape blend() works on: parsed, every subpath closed when filled (what the
- * renderer paints), depths as painted; stroked, every centre line at depth 0.
+ * The contours of an input as a fill paints them (every subpath closed) or as centre lines,
+ * checked: path data, or a Shape whose every contour has `closed` and cubic `points`
+ * (2 + 6n finite numbers); at most `limits.contours` contours and `limits.segments` cubics.
+ * @throws SvgPathError for malformed path data; BlendInputError for anything else
  */
-function toShape(x: string | Shape, opts: ResolvedBlendOptions, which: 'from' | 'to'): Shape {
+function inputContours(x: unknown, opts: ResolvedBlendOptions, which: 'from' | 'to'): { contours: CubicContour[]; fillRule: FillRule } {
   const fill = opts.paint === 'fill';
-  let shape = typeof x === 'string' ? shapeFromPathData(x, opts.fillRule, { closeSubpaths: fill }) : x;
-  if (!shape || !Array.isArray(shape.contours)) throw new TypeError(`blend: "${which}" must be SVG path data or a Shape`);
-  if (shape.contours.length === 0) throw new RangeError(`blend: "${which}" has no contour to blend (empty path data?)`);
-  if (fill && shape.contours.some((c) => !c.closed)) shape = buildShape(closeSubpaths(shape.contours), shape.fillRule);
-  // Centre lines have no inside: a stroked circle in a stroked square is no hole.
-  if (!fill) return { ...shape, contours: shape.contours.map((c) => ({ ...c, depth: 0, parent: -1 })) };
+  let contours: CubicContour[];
+  let fillRule: FillRule = opts.fillRule;
+  if (typeof x === 'string') {
+    contours = parsePath(x, { closeSubpaths: fill });
+  } else {
+    if (x === null || typeof x !== 'object' || !Array.isArray((x as Shape).contours)) {
+      throw new BlendInputError('not-a-shape', which, `expected SVG path data (a string) or a Shape ({ contours, fillRule }), got ${describe(x)}`);
+    }
+    const shape = x as Shape;
+    if (shape.fillRule !== undefined) {
+      if (shape.fillRule !== 'nonzero' && shape.fillRule !== 'evenodd') throw new BlendInputError('not-a-shape', `${which}.fillRule`, `expected "nonzero" or "evenodd", got ${describe(shape.fillRule)}`);
+      fillRule = shape.fillRule;
+    }
+    contours = shape.contours.map((c, k) => {
+      const where = `${which}.contours[${k}]`;
+      if (c === null || typeof c !== 'object') throw new BlendInputError('not-a-shape', where, `expected a contour { closed, points }, got ${describe(c)}`);
+      if (typeof c.closed !== 'boolean') throw new BlendInputError('not-a-shape', `${where}.closed`, `expected true or false, got ${describe(c.closed)}`);
+      const p = c.points as unknown;
+      if (!Array.isArray(p) && !ArrayBuffer.isView(p)) throw new BlendInputError('not-a-shape', `${where}.points`, `expected an array of numbers, got ${describe(p)}`);
+      const n = (p as ArrayLike<unknown>).length;
+      if (n < 2 || (n - 2) % 6 !== 0) throw new BlendInputError('not-a-shape', `${where}.points`, `expected 2 + 6n numbers (a start point, then three points per cubic), got ${n}`);
+      for (let i = 0; i < n; i++) {
+        const v = (p as ArrayLike<unknown>)[i];
+        if (typeof v !== 'number' || !Number.isFinite(v)) throw new BlendInputError('not-finite', `${where}.points[${i}]`, `expected a finite number, got ${describe(v)}`);
+      }
+      return { closed: c.closed, points: Array.from(p as ArrayLike<number>) };
+    });
+    if (fill && contours.some((c) => !c.closed)) contours = closeSubpaths(contours);
+  }
+  if (contours.length === 0) throw new BlendInputError('not-a-shape', which, 'has no contour to blend (empty path data?)');
+  const { contours: maxContours, segments: maxSegments } = opts.limits;
+  if (contours.length > maxContours) {
+    throw new BlendInputError('too-large', which, `has ${contours.length} contours, more than the limit of ${maxContours} (option limits.contours raises it)`);
+  }
+  const segments = contours.reduce((n, c) => n + (c.points.length - 2) / 6, 0);
+  if (segments > maxSegments) {
+    throw new BlendInputError('too-large', which, `has ${segments} cubic segments, more than the limit of ${maxSegments} (option limits.segments raises it)`);
+  }
+  return { contours, fillRule };
+}
+
+/**
+ * The shape blend() works on, from canonical contours: nested (depths as painted) when filled;
+ * stroked, every centre line at depth 0 (a stroked circle in a stroked square is no hole).
+ */
+function toShape(contours: CubicContour[], fillRule: FillRule, opts: ResolvedBlendOptions): Shape {
+  const shape = buildShape(contours, fillRule);
+  if (opts.paint !== 'fill') return { ...shape, contours: shape.contours.map((c) => ({ ...c, depth: 0, parent: -1 })) };
   return paintedDepths(shape);
+}
+
+/** A value for an error message: its type, and the value itself when short. */
+function describe(v: unknown): string {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return `an array of ${v.length}`;
+  if (typeof v === 'object') return 'an object';
+  if (typeof v === 'string') return v.length > 40 ? `a string of ${v.length} characters` : JSON.stringify(v);
+  return `${typeof v} ${String(v)}`;
 }

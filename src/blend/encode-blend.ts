@@ -13,6 +13,10 @@ import { encodeSplinePair } from './encode-spline.js';
 import { collapsedSpline, equalizePair } from './equalize-pair.js';
 import { removeKnotsPair } from '../bspline/remove-knot.js';
 import type { BlendPlan } from './plan-blend.js';
+import { fromCanonical, type CanonicalFrame } from './canonical-frame.js';
+
+/** Largest knot range of a contour pair (its knots are on [0, mean length], up to this). */
+const KNOT_RANGE = 1e12;
 
 /** The blend document (format "shapeblend", version 1) of a plan. Deterministic. */
 export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
@@ -20,7 +24,7 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
   const total = zeroWork();
   const contours = plan.pairs.map((p) => {
     addWork(total, p.work);
-    return encodePair(p, plan.decimals, opts, opts.lean * plan.extent);
+    return encodePair(p, plan.decimals, opts, opts.lean * plan.extent, plan.frame);
   });
   return {
     format: FORMAT_NAME,
@@ -51,11 +55,14 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
  * no checked frame by more than `tol` (removeKnotsPair; the search's soft knots are for the
  * search, a frame need not draw them).
  */
-function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions, tol: number): ContourPairV1 {
+function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions, tol: number, frame: CanonicalFrame): ContourPairV1 {
   const [sa, sb] = removeKnotsPair(...pairSplines(p), tol);
   const live = [p.a, p.b].filter((x) => x !== undefined);
-  const range = live.reduce((s, c) => s + c.length, 0) / live.length;
-  const [from, to] = encodeSplinePair(sa, sb, range, decimals);
+  // Written in the caller's frame: points mapped back, knots on the mean length in its units
+  // (at most KNOT_RANGE, so that a huge shape's knots stay numbers a document holds exactly).
+  const range = Math.min(KNOT_RANGE, live.reduce((s, c) => s + c.length, 0) / live.length / frame.scale);
+  const back = (s: BSpline): BSpline => ({ ...s, points: fromCanonical(s.points, frame) });
+  const [from, to] = encodeSplinePair(back(sa), back(sb), range, decimals);
   const c = (p.a ?? p.b)!;
   return {
     closed: c.closed,

@@ -9,6 +9,7 @@ import { prepareContour, type PreparedContour } from '../prepare/prepare-contour
 import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
 import type { Shape } from '../shape/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
+import { IDENTITY_FRAME, pointToCanonical, type CanonicalFrame } from './canonical-frame.js';
 
 /**
  * The work model's unit of length as a fraction of the mean bounding-box diagonal.
@@ -26,8 +27,13 @@ export const WIRE_UNIT_FRACTION = 1 / 20;
 /** Everything decided about a blend before it is encoded. */
 export interface BlendPlan {
   readonly options: ResolvedBlendOptions;
-  /** Decimal places of the document's coordinates. */
+  /** Decimal places of the document's coordinates (in the caller's frame). */
   readonly decimals: number;
+  /**
+   * The canonical frame the shapes were planned in (canonical-frame.ts): every length and point
+   * of the plan is canonical; the document is written back in the caller's frame.
+   */
+  readonly frame: CanonicalFrame;
   /** The larger bounding-box extent of the two shapes (the unit of relative tolerances). */
   readonly extent: number;
   /** What every pair's search used: coefficients, the unit of length (`scale`), runs, band. */
@@ -42,17 +48,18 @@ export interface BlendPlan {
 }
 
 /** Plans the blend of two shapes (depths as painted) with resolved options. */
-export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions): BlendPlan {
+export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame = IDENTITY_FRAME): BlendPlan {
   const boxA = shapeBounds(shapeA);
   const boxB = shapeBounds(shapeB);
   const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
   const diag = (meanDiagonal(boxA, boxB) || 1);
-  const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band };
+  const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band, maxLattice: opts.limits.lattice };
   const softLength = opts.softKnots * extent;
-  const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, opts);
+  const anchors = opts.anchors.map((an) => ({ from: pointToCanonical(an.from, frame), to: pointToCanonical(an.to, frame) }));
+  const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, anchors);
   const pairing: PairingContext = { settings, diag, forced, searched: new Map(), collapsePoints: new Map(), paint: opts.paint };
   const pairs = pairContours(from, to, pairing);
-  return { options: opts, decimals: opts.precision ?? defaultPrecision(extent), extent, settings, pairing, from, to, pairs };
+  return { options: opts, decimals: opts.precision ?? defaultPrecision(extent / frame.scale), frame, extent, settings, pairing, from, to, pairs };
 }
 
 /** The plan with another pairing of the same prepared contours (the guard's next-best pairings). */
@@ -83,10 +90,10 @@ export function nextBestPairings(plan: BlendPlan, limit: number) {
  * point of the second: their contours must pair, and the anchor points become knots that the
  * correspondence passes through, so anchored contours are prepared again with those knots.
  */
-function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, opts: ResolvedBlendOptions) {
+function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, anchors: ResolvedBlendOptions['anchors']) {
   let from = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
   let to = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
-  const forced: ReadonlyMap<number, ForcedPair> = locateAnchors(from, to, opts.anchors);
+  const forced: ReadonlyMap<number, ForcedPair> = locateAnchors(from, to, anchors);
   if (forced.size > 0) {
     const knots = anchorKnots(forced);
     from = shapeA.contours.map((c, i) => (knots.a.has(i) ? prepareContour(c, i, softLength, knots.a.get(i)) : from[i]));
@@ -109,5 +116,5 @@ function shapeBounds(s: Shape): Bounds {
 /** Decimal places so that rounding stays under a millionth of the extent. */
 export function defaultPrecision(extent: number): number {
   if (!(extent > 0)) return 6;
-  return Math.min(12, Math.max(0, Math.ceil(6 - Math.log10(extent))));
+  return Math.min(15, Math.max(0, Math.ceil(6 - Math.log10(extent))));
 }

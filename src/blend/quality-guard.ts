@@ -4,8 +4,9 @@
 import { analyzeBlend } from '../analyze/analyze-blend.js';
 import type { BlendAnalysis } from '../analyze/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
-import type { BlendDocumentV1, QualityV1 } from '../format/types.js';
-import type { ResolvedBlendOptions } from './blend-options.js';
+import type { BlendDocumentV1, QualityV1, SplineV1 } from '../format/types.js';
+import { isIdentity, pointsToCanonical } from './canonical-frame.js';
+import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
@@ -82,10 +83,23 @@ const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
  * failing candidate costs about half an analysis. A failed candidate's figures (crossing frames,
  * area, flips) are those of the frames analysed.
  */
-function check(doc: BlendDocumentV1) {
+function check(b: PlannedBlend) {
+  const doc = canonicalDocument(b);
   const first = analyzeBlend(doc, { times: SCREEN_TIMES });
   const q = verdict(first).good ? mergeAnalyses(first, analyzeBlend(doc, { times: REST_TIMES })) : first;
   return verdict(q);
+}
+
+/**
+ * The document in its plan's canonical frame, for the analysis: far from the origin, or at an
+ * extreme scale, the caller's coordinates would leave the analysis too little precision. Its
+ * verdicts (crossings, winding, area ratios) do not depend on the frame.
+ */
+function canonicalDocument(b: PlannedBlend): BlendDocumentV1 {
+  const f = b.plan.frame;
+  if (isIdentity(f)) return b.doc;
+  const map = (s: SplineV1): SplineV1 => ({ knots: s.knots, points: pointsToCanonical(s.points, f) });
+  return { ...b.doc, contours: b.doc.contours.map((c) => ({ ...c, from: map(c.from), to: map(c.to) })) };
 }
 
 function verdict(q: BlendAnalysis) {
@@ -189,7 +203,7 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  * @param budget work units the alternatives may take (default GUARD_BUDGET)
  */
 export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend, budget = GUARD_BUDGET): PlannedBlend {
-  const firstCheck = check(first.doc);
+  const firstCheck = check(first);
   if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
   const skipped: string[] = [];
@@ -213,7 +227,7 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
   const all = pairAllPairing(first.plan);
   if (all && affordable(all.change, encodeAndScreen)) {
     const b = repaired(first, all.pairs);
-    const c = check(b.doc);
+    const c = check(b);
     tried.push({ change: all.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
     if (c.good) return withQuality({ blend: b, check: c, change: all.change }, tried, skipped);
   }
@@ -235,9 +249,13 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
         make: () => encodedWith(first, { vanishSpan: s }),
       })),
       // A whole new blend each; soft knots at half the spacing double the spans (four times the lattice).
-      ...ALTERNATIVES.map((alt, k) => ({
+      ...ALTERNATIVES.filter((alt) => {
+        // Soft knots no closer than MIN_SOFT_KNOTS (and none stays none: nothing would change).
+        const k = alt.apply(first.plan.options).softKnots;
+        return k === first.plan.options.softKnots ? alt !== ALTERNATIVES[0] : k >= MIN_SOFT_KNOTS;
+      }).map((alt) => ({
         change: alt.change,
-        units: k === 0 ? 4 * replan + 2 * encodeAndScreen : replan + encodeAndScreen,
+        units: alt === ALTERNATIVES[0] ? 4 * replan + 2 * encodeAndScreen : replan + encodeAndScreen,
         make: () => reblend(alt.apply(first.plan.options)),
       })),
     ];
@@ -249,7 +267,7 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
       for (const attempt of list) {
         if (!affordable(attempt.change, attempt.units)) continue;
         const b = attempt.make();
-        const c = check(b.doc);
+        const c = check(b);
         tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
         const cand = { blend: b, check: c, change: attempt.change };
         if (c.good) {
@@ -350,7 +368,7 @@ function fadeCrossing(first: PlannedBlend, c: Check): PlannedBlend {
     const forbid: Array<[number, number]> = [];
     for (const a of from) for (const b of to) if (unpairA.has(a.index) || unpairB.has(b.index)) forbid.push([a.index, b.index]);
     blend = repaired(first, pairingWithout(first.plan, forbid));
-    last = check(blend.doc);
+    last = check(blend);
   }
   return blend;
 }
@@ -370,7 +388,7 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 /** The kept candidate's document with the guard's record. */
 function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[]): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
-  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(kept.blend.doc)) };
+  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(canonicalDocument(kept.blend))) };
   return {
     plan: kept.blend.plan,
     doc: {

@@ -1,6 +1,7 @@
 // One pair of corresponding contours: the least-work search between two prepared contours,
 // closed pairs over every start, anchored pairs through their anchors.
 
+import { BlendInputError } from '../shape/blend-input-error.js';
 import { buildSpanTable } from '../bspline/build-span-table.js';
 import { evaluateAt } from '../bspline/evaluate-at.js';
 import { rotateClosedSpline } from '../bspline/rotate-closed-spline.js';
@@ -38,6 +39,8 @@ export interface PairSearchSettings {
   readonly scale: number;
   readonly maxRun: number;
   readonly band: number | null;
+  /** Most lattice nodes (R + 1)(C + 1) a pair may have (BlendOptions.limits.lattice) [no limit]. */
+  readonly maxLattice?: number;
   /**
    * Anchors of this pair: parameter values (knots of the prepared splines) that must
    * correspond, one on each contour.
@@ -70,6 +73,10 @@ export interface PairCorrespondence {
  * contours' centroids and sizes: a good first bound lets the exact search prune the rest.
  */
 export function correspondPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): PairCorrespondence {
+  const R = a.table.spanLength.length, C = b.table.spanLength.length;
+  if (s.maxLattice !== undefined && (R + 1) * (C + 1) > s.maxLattice) {
+    throw new BlendInputError('too-large', 'limits.lattice', `contour ${a.index} of "from" (${R} spans) and contour ${b.index} of "to" (${C} spans) make a lattice of ${(R + 1) * (C + 1)} nodes, more than the limit of ${s.maxLattice} (option limits.lattice raises it; fewer soft knots, option softKnots, make fewer spans)`);
+  }
   if (s.anchors && s.anchors.length > 0) return correspondAnchored(a, b, s, s.anchors);
   const transposed = a.closed && b.table.spanLength.length < a.table.spanLength.length;
   const rows = transposed ? b : a;
