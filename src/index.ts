@@ -17,7 +17,7 @@ export type {
   BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1, QualityV1, StrokeV1, PaintModeV1,
 } from './format/types.js';
 export { FORMAT_NAME, FORMAT_VERSION } from './format/version.js';
-export { decodeDocument, FormatError } from './format/index.js';
+export { decodeDocument, FormatError, DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from './format/index.js';
 export type { FormatErrorCode } from './format/index.js';
 
 // What blend() accepts besides path data, and the error it throws on bad path data

@@ -6,6 +6,7 @@ import type { WorkParams } from '../work/work-params.js';
 import { addTerms, sumTerms, zeroWork } from '../work/work-breakdown.js';
 import { findLeastWorkPath, type LeastWorkPath, type SearchOptions } from './find-least-work-path.js';
 import type { Move } from './moves.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 
 /**
  * Least-work path through the lattice of two curves that passes through every anchor node
@@ -31,7 +32,7 @@ export function findAnchoredPath(
     const [i0, j0] = stops[k - 1];
     const [i1, j1] = stops[k];
     if (i1 < i0 || j1 < j0 || (i1 === i0 && j1 === j0)) {
-      throw new RangeError('anchors must follow each other in the same order along both contours');
+      throw new BlendInputError('bad-option', 'options.anchors', 'anchors must follow each other in the same order along both contours');
     }
   }
   const nodes: Array<readonly [number, number]> = [[0, 0]];

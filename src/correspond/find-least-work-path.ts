@@ -10,6 +10,7 @@ import { buildCostTables, type CostTables } from './cost-tables.js';
 import { relaxedCostToGo } from './relaxed-cost-to-go.js';
 import { arrivalKink, type EdgeCostContext, moveWork, spanTurning } from './edge-cost.js';
 import { type Move, moveSet } from './moves.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 
 /** Options of the search. */
 export interface SearchOptions {
@@ -143,7 +144,7 @@ export function findLeastWorkPath(
       pruned++;
     }
   }
-  if (bestStart < 0) throw new Error('no path through the correspondence lattice (band too narrow?)');
+  if (bestStart < 0) throw new BlendInputError('bad-option', 'options.band', `no path through the correspondence lattice within a band of ${String(options.band)}: widen it`);
   const { nodes, moveList } = solver.tracePath(moves);
   const work = pathWork(ctx, bestStart, nodes, moveList, a.closed, exemptEnd);
   return { start: bestStart, nodes, moves: moveList, work, stats: { starts: starts.length, tried, pruned, nodes: solver.relaxed, maxRun } };

@@ -4,6 +4,7 @@
 
 import { FormatError } from './format-error.js';
 import { checkDrawable } from './check-drawable.js';
+import { checkSize, type DocumentLimits } from './check-size.js';
 import type { BlendDocumentV1, ContourPairV1, WorkV1 } from './types.js';
 import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
 
@@ -17,10 +18,14 @@ import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
  * non-decreasing vectors with non-empty domains, so they are non-decreasing with a non-empty
  * domain too, and every Bézier extraction divides by a positive span width.
  *
+ * Size: at most `limits.contours` contours (10,000) and `limits.numbers` knots and coordinates
+ * (4,000,000), checked first ('too-large').
+ *
  * @param input a JSON string or the value JSON.parse returned
+ * @param limits size limits (DEFAULT_DOCUMENT_LIMITS)
  * @throws FormatError with `code` and a JSON `path`
  */
-export function decodeDocument(input: unknown): BlendDocumentV1 {
+export function decodeDocument(input: unknown, limits: DocumentLimits = {}): BlendDocumentV1 {
   let doc = input;
   if (typeof input === 'string') {
     try {
@@ -36,6 +41,7 @@ export function decodeDocument(input: unknown): BlendDocumentV1 {
   if (doc.version !== FORMAT_VERSION) {
     throw new FormatError('unsupported-version', '$.version', `this reader knows format version ${FORMAT_VERSION}, got ${show(doc.version)}`);
   }
+  checkSize(doc, limits);
   str(doc.generator, '$.generator');
   if (!isObject(doc.options)) throw new FormatError('bad-structure', '$.options', 'expected an object');
   if (doc.options.paint !== undefined && doc.options.paint !== 'fill' && doc.options.paint !== 'stroke') {

@@ -3,6 +3,7 @@
 
 import { locatePoint } from '../prepare/locate-point.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 
 /** A point of the first shape that must correspond to a point of the second. */
 export interface AnchorPoints {
@@ -34,11 +35,11 @@ export function locateAnchors(
     const cb = B[lb.contour];
     if (ca.depth !== cb.depth || ca.closed !== cb.closed) {
       const kind = (c: PreparedContour) => `${c.closed ? 'closed' : 'open'} ${c.depth % 2 ? 'hole' : 'outline'} (depth ${c.depth})`;
-      throw new RangeError(`anchors[${k}] joins contour ${la.contour} of "from", a ${kind(ca)}, to contour ${lb.contour} of "to", a ${kind(cb)}: they cannot correspond`);
+      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `anchors[${k}] joins contour ${la.contour} of "from", a ${kind(ca)}, to contour ${lb.contour} of "to", a ${kind(cb)}: they cannot correspond`);
     }
     const prev = out.get(la.contour);
     if ((prev && prev.b !== lb.contour) || (partnerOfB.has(lb.contour) && partnerOfB.get(lb.contour) !== la.contour)) {
-      throw new RangeError(`anchors[${k}] pairs contour ${la.contour} of "from" with contour ${lb.contour} of "to", but another anchor pairs one of them differently`);
+      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `anchors[${k}] pairs contour ${la.contour} of "from" with contour ${lb.contour} of "to", but another anchor pairs one of them differently`);
     }
     partnerOfB.set(lb.contour, la.contour);
     const f = prev ?? { b: lb.contour, anchors: [] };

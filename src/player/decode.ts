@@ -4,17 +4,21 @@
 // Named apart from the core's decodeDocument, which checks the metadata as well.
 
 import { checkDrawable } from '../format/check-drawable.js';
+import { checkSize, type DocumentLimits } from '../format/check-size.js';
 import { FormatError } from '../format/format-error.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 
 export { FormatError, type FormatErrorCode } from '../format/format-error.js';
+export { DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from '../format/check-size.js';
 
 /**
  * Parses (if given a string) and checks a blend document for drawing: the checks that keep
- * every frame finite (see checkDrawable). The core's `decodeDocument` checks the metadata too.
+ * every frame finite (see checkDrawable), after the size limits (check-size.ts: 10,000 contours,
+ * 4,000,000 numbers, unless `limits` says otherwise). The core's `decodeDocument` checks the
+ * metadata too.
  * @throws FormatError with `code` and JSON `path`
  */
-export function decodeDrawable(input: unknown): BlendDocumentV1 {
+export function decodeDrawable(input: unknown, limits: DocumentLimits = {}): BlendDocumentV1 {
   let d = input;
   if (typeof d === 'string') {
     try {
@@ -23,6 +27,7 @@ export function decodeDrawable(input: unknown): BlendDocumentV1 {
       throw new FormatError('not-json', '$');
     }
   }
+  checkSize(d, limits);
   checkDrawable(d);
   return d;
 }

@@ -12,7 +12,8 @@ const clone = () => JSON.parse(JSON.stringify(golden));
 
 function failure(doc: unknown): FormatError {
   try {
-    decodeDocument(doc);
+    if (typeof doc === 'function') doc();
+    else decodeDocument(doc);
   } catch (e) {
     if (e instanceof FormatError) return e;
     throw e;
@@ -24,6 +25,24 @@ describe('decodeDocument', () => {
   test('accepts a golden document, as a string or as a value', () => {
     expect(decodeDocument(JSON.stringify(golden))).toEqual(golden);
     expect(decodeDocument(clone())).toEqual(golden);
+  });
+
+  test('100,000 contours are refused at once, before any check (was: accepted, then one pathAt took 25 s and 455 MB)', async () => {
+    const { decodeDrawable } = await import('../../src/player/decode.js');
+    const d = clone();
+    d.contours = Array.from({ length: 100_000 }, () => d.contours[0]);
+    for (const decode of [decodeDocument, decodeDrawable]) {
+      const e = failure(() => decode(d));
+      expect(e).toBeInstanceOf(FormatError);
+      expect(e.code).toBe('too-large');
+      expect(e.path).toBe('$.contours');
+      expect(e.message).toMatch(/100000 contours, more than the limit of 10000 \(the decoder's limits\.contours raises it\)/);
+    }
+    // The limits can be raised, or lowered.
+    expect(decodeDocument(clone(), { contours: golden.contours.length }).contours.length).toBe(golden.contours.length);
+    const numbers = golden.contours.reduce((n: number, c: any) => n + c.from.knots.length + c.from.points.length + c.to.knots.length + c.to.points.length, 0);
+    expect(failure(() => decodeDocument(clone(), { numbers: numbers - 1 })).message).toMatch(/knots and coordinates, more than the limit/);
+    expect(decodeDrawable(clone(), { numbers }).contours.length).toBe(golden.contours.length);
   });
 
   test('accepts a bounded-search record', () => {
