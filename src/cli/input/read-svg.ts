@@ -191,7 +191,9 @@ function parseXml(text: string, file: string): XmlNode[] {
   const valid = XMLValidator.validate(text, { allowBooleanAttributes: false });
   if (valid !== true) {
     const { line, col, msg } = valid.err;
-    throw new InputError('xml', `${file}:${line}:${col}: not well-formed XML: ${msg}`);
+    // The validator gives no column for some errors (an empty file): name what it gives.
+    const place = Number.isInteger(line) ? (Number.isInteger(col) ? `${file}:${line}:${col}` : `${file}:${line}`) : file;
+    throw new InputError('xml', `${place}: not well-formed XML: ${msg}`);
   }
   const parser = new XMLParser({
     preserveOrder: true, ignoreAttributes: false, attributeNamePrefix: '', captureMetaData: true,
