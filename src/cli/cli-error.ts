@@ -73,6 +73,11 @@ export function fileErrorReason(e: unknown): string {
     case 'EACCES': case 'EPERM': return 'permission denied';
     case 'EISDIR': return 'is a directory';
     case 'ENOTDIR': return 'a part of the path is not a directory';
+    case 'ENOSPC': return 'no space left on the device';
+    case 'EROFS': return 'read-only file system';
+    case 'EPIPE': return 'the reading end was closed';
+    case 'ELOOP': return 'too many levels of symbolic links';
+    case 'ENXIO': return 'no reader, or no such device';
     default: return (e as Error | undefined)?.message ?? String(e);
   }
 }

@@ -20,6 +20,13 @@ const INPUTS = `Inputs (FROM, TO, and "from"/"to" in a manifest):
   -                   an SVG document on standard input
   --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)`;
 
+const OUTPUT_FILES = `Output files (-o, --meta, a manifest's "out" and "meta"):
+  A regular file is written atomically: a temporary file beside it is renamed over it, so a
+  reader sees the old file or the new one. A symbolic link is written through to its target
+  the same way (the link stays a link); a dangling link creates its target if the target's
+  folder exists. A FIFO, a character device (/dev/null) or /dev/stdout is opened and written,
+  never replaced; a full device (/dev/full) is an error [file-unwritable], exit code 2.`;
+
 const COMMON = `  --quiet             no warnings on stderr
   --debug             print the stack of any error
   -h, --help          this help`;
@@ -48,10 +55,12 @@ Finds the least-work correspondence between two outlines and writes the blend do
 ${INPUTS}
 
 Output:
-  -o, --output FILE   where to write the document; "-" or omitted: stdout. Written atomically
+  -o, --output FILE   where to write the document; "-" or omitted: stdout. See "Output files"
   --meta FILE         also write a sidecar JSON with each input's viewBox and a box containing
                       every frame (the document format has no place for a viewBox)
   --pretty            indent the JSON
+
+${OUTPUT_FILES}
 
 Frame:
   TO is drawn in FROM's frame: its viewBox is mapped onto FROM's as SVG fits a viewBox

@@ -1,4 +1,4 @@
-// One batch entry: skip it when its output is up to date, else load, blend and write atomically.
+// One batch entry: skip it when its output is up to date, else load, blend and write (atomically).
 // Reference: `shapeblend batch --help` (src/cli/usage.ts).
 
 import { readFileSync, statSync } from 'node:fs';
@@ -10,7 +10,7 @@ import type { BlendOptionsV1 } from '../../format/types.js';
 import { blendInputs, blendMeta } from '../blend-inputs.js';
 import { CliError } from '../cli-error.js';
 import { loadInput, parseInputSpec, type InputSpec } from '../input/load-input.js';
-import { writeFileAtomic } from '../io.js';
+import { writeOutputFile } from '../io.js';
 import type { BatchJob } from './manifest.js';
 
 /** What became of one entry (structured-cloneable: it crosses the worker boundary). */
@@ -37,8 +37,8 @@ export async function runPair(job: BatchJob, force: boolean, debug: boolean): Pr
     const to = await loadInput(specs[1], job.to, noStdin);
     warnings.push(...from.warnings, ...to.warnings);
     const doc = blendInputs(from, to, job.options, job.rawCoordinates);
-    writeFileAtomic(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
-    if (job.metaPath) writeFileAtomic(job.metaPath, `${JSON.stringify(blendMeta(from, to, doc, job.out), null, 2)}\n`, job.meta ?? job.metaPath);
+    await writeOutputFile(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
+    if (job.metaPath) await writeOutputFile(job.metaPath, `${JSON.stringify(blendMeta(from, to, doc, job.out), null, 2)}\n`, job.meta ?? job.metaPath);
     return { index: job.index, status: 'written', ms: Date.now() - start, warnings };
   } catch (e) {
     const ms = Date.now() - start;

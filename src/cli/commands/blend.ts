@@ -6,7 +6,7 @@ import { blendInputs, blendMeta } from '../blend-inputs.js';
 import { UsageError } from '../cli-error.js';
 import { parseCommandArgs, stringFlag, type Command } from '../command.js';
 import { type InputArg, loadInputArgs } from '../input-args.js';
-import { writeFileAtomic, writeOutput } from '../io.js';
+import { writeOutput, writeOutputFile } from '../io.js';
 import { printUsage } from '../usage.js';
 
 /** Runs `blend`; see `shapeblend blend --help`. */
@@ -44,7 +44,7 @@ export const runBlend: Command = async (argv, ctx) => {
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
   if (metaFile !== undefined) {
     const meta = blendMeta(from, to, doc, out === undefined || out === '-' ? null : out);
-    writeFileAtomic(metaFile, `${JSON.stringify(meta, null, 2)}\n`);
+    await writeOutputFile(metaFile, `${JSON.stringify(meta, null, 2)}\n`);
   }
   return 0;
 };

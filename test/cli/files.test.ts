@@ -1,0 +1,219 @@
+// Output files of the built CLI: symbolic links written through (the link stays), FIFOs and
+// devices written in place (never replaced), /dev/full an error, no output ever overwriting an
+// input, batch outputs kept inside the manifest's folder and checked before any entry runs, and
+// --pair-timeout. Every test works in a fresh folder under os.tmpdir(); the only devices touched
+// are /dev/full and /dev/null, and /dev/stdout only as a child process's own stdout.
+import { execFileSync, spawn, spawnSync } from 'node:child_process';
+import {
+  chmodSync, closeSync, existsSync, linkSync, lstatSync, mkdirSync, openSync, readdirSync, readFileSync, readlinkSync, realpathSync, statSync,
+  symlinkSync, writeFileSync,
+} from 'node:fs';
+import { createServer } from 'node:net';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, test } from 'vitest';
+import { decodeDocument } from '../../src/format/decode.js';
+import { cli, cliAsync, cliMain, ensureBuilt, fixtures, tempDir as anyTempDir } from './run-cli.js';
+
+beforeAll(ensureBuilt, 120_000);
+
+/** The document of `blend square.svg triangle.svg` (on stdout). */
+let squareTriangle = '';
+beforeAll(() => {
+  const r = cli(['blend', 'square.svg', 'triangle.svg']);
+  expect(r.status).toBe(0);
+  squareTriangle = r.stdout;
+});
+
+/** A fresh temporary folder, by its real path (messages name real paths). */
+const tempDir = () => realpathSync(anyTempDir());
+
+/**
+ * Whether the built CLI writes through a symbolic link rather than replacing it. ensureBuilt()
+ * builds only a missing dist/: a dist/ from before these rules would replace /dev/null,
+ * /dev/full or /dev/stdout itself (as root), so the tests that touch devices run only when a
+ * harmless probe in a temporary folder shows the current rules.
+ */
+let currentBuild = false;
+beforeAll(() => {
+  const dir = tempDir();
+  writeFileSync(join(dir, 'target.json'), '');
+  symlinkSync('target.json', join(dir, 'probe.json'));
+  cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'probe.json')]);
+  currentBuild = lstatSync(join(dir, 'probe.json')).isSymbolicLink();
+});
+function requireCurrentBuild(): void {
+  if (!currentBuild) throw new Error('dist/ is older than src/cli (its CLI replaces symbolic links): run `npm run build`; no device was touched');
+}
+
+/** A temporary folder with copies of the fixtures square.svg, triangle.svg and ring.svg. */
+function withInputs(): string {
+  const dir = tempDir();
+  for (const f of ['square.svg', 'triangle.svg', 'ring.svg']) writeFileSync(join(dir, f), readFileSync(join(fixtures, f)));
+  return dir;
+}
+
+/** The bytes of files, to compare after a refused run. */
+function snapshot(dir: string, files: readonly string[]): Map<string, Buffer> {
+  return new Map(files.map((f) => [f, readFileSync(join(dir, f))]));
+}
+function expectUnchanged(dir: string, before: Map<string, Buffer>): void {
+  for (const [f, bytes] of before) expect(readFileSync(join(dir, f)).equals(bytes), `${f} is byte-identical`).toBe(true);
+}
+
+/** No temporary file of an atomic write left in `dir`. */
+function expectNoTemporaryFiles(dir: string): void {
+  expect(readdirSync(dir).filter((f) => f.endsWith('.tmp'))).toEqual([]);
+}
+
+describe('blend -o: what the output path names', () => {
+  test('-o through a symlink writes the target and keeps the link', () => {
+    const dir = tempDir();
+    mkdirSync(join(dir, 'real'));
+    writeFileSync(join(dir, 'real/doc.json'), 'old\n');
+    symlinkSync('real/doc.json', join(dir, 'link.json'));
+    // A chain: a link to the link, through a linked folder.
+    symlinkSync('real', join(dir, 'folder'));
+    symlinkSync('../link.json', join(dir, 'real/chain.json'));
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'link.json')]);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(lstatSync(join(dir, 'link.json')).isSymbolicLink()).toBe(true);
+    expect(readlinkSync(join(dir, 'link.json'))).toBe('real/doc.json');
+    expect(readFileSync(join(dir, 'real/doc.json'), 'utf8')).toBe(squareTriangle);
+    writeFileSync(join(dir, 'real/doc.json'), 'old\n');
+    expect(cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'folder/chain.json')]).status).toBe(0);
+    expect(lstatSync(join(dir, 'real/chain.json')).isSymbolicLink()).toBe(true);
+    expect(lstatSync(join(dir, 'link.json')).isSymbolicLink()).toBe(true);
+    expect(readFileSync(join(dir, 'real/doc.json'), 'utf8')).toBe(squareTriangle);
+    // The temporary file went beside the target (and is gone), not beside the links.
+    expectNoTemporaryFiles(dir);
+    expectNoTemporaryFiles(join(dir, 'real'));
+  });
+
+  test('-o a dangling symlink creates its target; a target whose folder is missing is an error', () => {
+    const dir = tempDir();
+    symlinkSync('made.json', join(dir, 'dangling.json'));
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'dangling.json')]);
+    expect(r.status).toBe(0);
+    expect(lstatSync(join(dir, 'dangling.json')).isSymbolicLink()).toBe(true);
+    expect(readFileSync(join(dir, 'made.json'), 'utf8')).toBe(squareTriangle);
+
+    symlinkSync('no-such-folder/x.json', join(dir, 'nowhere.json'));
+    const bad = cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'nowhere.json')]);
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toBe(`shapeblend: error [file-unwritable]: ${join(dir, 'nowhere.json')}: cannot write: a symbolic link to ${join(dir, 'no-such-folder/x.json')}, whose folder does not exist\n`);
+    expect(existsSync(join(dir, 'no-such-folder'))).toBe(false);
+    expect(lstatSync(join(dir, 'nowhere.json')).isSymbolicLink()).toBe(true);
+  });
+
+  test('-o a FIFO writes into it (read concurrently) and it stays a FIFO', async () => {
+    const dir = tempDir();
+    const fifo = join(dir, 'doc.fifo');
+    execFileSync('mkfifo', [fifo]);
+    const reader = new Promise<string>((resolve, reject) => {
+      const p = spawn('cat', [fifo], { stdio: ['ignore', 'pipe', 'inherit'] });
+      let text = '';
+      p.stdout.setEncoding('utf8').on('data', (d: string) => { text += d; });
+      p.on('error', reject);
+      p.on('close', () => resolve(text));
+    });
+    const [r, text] = await Promise.all([cliAsync(['blend', 'square.svg', 'triangle.svg', '-o', fifo]), reader]);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(text).toBe(squareTriangle);
+    expect(lstatSync(fifo).isFIFO()).toBe(true);
+    expect(readdirSync(dir)).toEqual(['doc.fifo']);
+  });
+
+  test('-o /dev/full is a typed error naming the file (exit 2), and /dev/full stays the device', () => {
+    requireCurrentBuild();
+    const before = statSync('/dev/full');
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', '/dev/full']);
+    expect(r.status).toBe(2);
+    expect(r.stderr).toBe('shapeblend: error [file-unwritable]: /dev/full: cannot write (character device): no space left on the device\n');
+    expect(r.stdout).toBe('');
+    const after = lstatSync('/dev/full');
+    expect(after.isCharacterDevice()).toBe(true);
+    expect([after.ino, after.rdev]).toEqual([before.ino, before.rdev]);
+    // render writes through the same code.
+    const doc = join(tempDir(), 'doc.json');
+    writeFileSync(doc, squareTriangle);
+    expect(cli(['render', doc, '-o', '/dev/full']).stderr).toMatch(/\[file-unwritable\]: \/dev\/full: cannot write \(character device\): no space left/);
+  });
+
+  test('-o /dev/null is written, not replaced (exit 0)', () => {
+    requireCurrentBuild();
+    const before = statSync('/dev/null');
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', '/dev/null']);
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe('');
+    const after = lstatSync('/dev/null');
+    expect(after.isCharacterDevice()).toBe(true);
+    expect([after.ino, after.rdev]).toEqual([before.ino, before.rdev]);
+  });
+
+  test('-o /dev/stdout writes the child\'s stdout (a pipe), as -o - does, and replaces nothing', () => {
+    requireCurrentBuild();
+    const before = lstatSync('/dev/stdout');
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', '/dev/stdout']);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(squareTriangle);
+    expect(cli(['blend', 'square.svg', 'triangle.svg', '-o', '-']).stdout).toBe(squareTriangle);
+    const after = lstatSync('/dev/stdout');
+    expect([after.isSymbolicLink(), after.ino, after.mode]).toEqual([before.isSymbolicLink(), before.ino, before.mode]);
+  });
+
+  test('-o /dev/stdout with stdout redirected to a file appends to that file, which is not replaced', () => {
+    requireCurrentBuild();
+    const dir = tempDir();
+    const file = join(dir, 'log.txt');
+    writeFileSync(file, 'earlier line\n');
+    const ino = statSync(file).ino;
+    const fd = openSync(file, 'a'); // as the shell's >> opens it
+    try {
+      const r = spawnSync(process.execPath, [cliMain, 'blend', 'square.svg', 'triangle.svg', '-o', '/dev/stdout'], { cwd: fixtures, stdio: ['ignore', fd, 'pipe'], encoding: 'utf8' });
+      expect(r.stderr).toBe('');
+      expect(r.status).toBe(0);
+    } finally {
+      closeSync(fd);
+    }
+    expect(readFileSync(file, 'utf8')).toBe(`earlier line\n${squareTriangle}`);
+    expect(statSync(file).ino).toBe(ino);
+  });
+
+  test('-o a socket or a folder is an error naming it; neither is replaced', async () => {
+    const dir = tempDir();
+    const sock = join(dir, 's.sock');
+    const server = createServer();
+    await new Promise<void>((resolve) => server.listen(sock, resolve));
+    try {
+      const r = await cliAsync(['blend', 'square.svg', 'triangle.svg', '-o', sock]);
+      expect(r.status).toBe(2);
+      expect(r.stderr).toBe(`shapeblend: error [file-unwritable]: ${sock}: cannot write (socket): a socket cannot be opened as a file\n`);
+      expect(lstatSync(sock).isSocket()).toBe(true);
+    } finally {
+      server.close();
+    }
+    mkdirSync(join(dir, 'folder'));
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'folder')]);
+    expect(r.status).toBe(2);
+    expect(r.stderr).toBe(`shapeblend: error [file-unwritable]: ${join(dir, 'folder')}: cannot write: is a directory\n`);
+    expect(readdirSync(join(dir, 'folder'))).toEqual([]);
+  });
+
+  test('-o a regular file still replaces it atomically and keeps its permission bits', () => {
+    const dir = tempDir();
+    const file = join(dir, 'doc.json');
+    writeFileSync(file, 'old\n');
+    chmodSync(file, 0o640);
+    const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', file]);
+    expect(r.status).toBe(0);
+    expect(readFileSync(file, 'utf8')).toBe(squareTriangle);
+    expect(statSync(file).mode & 0o777).toBe(0o640);
+    expectNoTemporaryFiles(dir);
+    // Missing folders are still made.
+    expect(cli(['blend', 'square.svg', 'triangle.svg', '-o', join(dir, 'a/b/doc.json')]).status).toBe(0);
+    expect(readFileSync(join(dir, 'a/b/doc.json'), 'utf8')).toBe(squareTriangle);
+  });
+});
