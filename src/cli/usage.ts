@@ -25,7 +25,9 @@ const OUTPUT_FILES = `Output files (-o, --meta, a manifest's "out" and "meta"):
   reader sees the old file or the new one. A symbolic link is written through to its target
   the same way (the link stays a link); a dangling link creates its target if the target's
   folder exists. A FIFO, a character device (/dev/null) or /dev/stdout is opened and written,
-  never replaced; a full device (/dev/full) is an error [file-unwritable], exit code 2.`;
+  never replaced; a full device (/dev/full) is an error [file-unwritable], exit code 2.
+  An output that is the same file as an input (after symbolic links, or the same inode) is
+  refused before any work, naming both [output-is-input]: exit code 1.`;
 
 const COMMON = `  --quiet             no warnings on stderr
   --debug             print the stack of any error

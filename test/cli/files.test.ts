@@ -217,3 +217,83 @@ describe('blend -o: what the output path names', () => {
     expect(readFileSync(join(dir, 'a/b/doc.json'), 'utf8')).toBe(squareTriangle);
   });
 });
+
+describe('an output never overwrites an input', () => {
+  const INPUTS = ['square.svg', 'triangle.svg', 'ring.svg'];
+
+  test('-o equal to the input is refused and the input is unchanged', () => {
+    const dir = withInputs();
+    const before = snapshot(dir, INPUTS);
+    for (const [out, input, role] of [['square.svg', 'square.svg', 'FROM'], ['triangle.svg', 'triangle.svg', 'TO'], [join(dir, 'square.svg'), 'square.svg', 'FROM']]) {
+      const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', out], { cwd: dir });
+      expect(r.status, out).toBe(1);
+      expect(r.stderr).toMatch(new RegExp(`^shapeblend: usage error: -o ${out.replace(/[.*+?^${}()|[\]\\/]/g, '\\$&')} is the same file as the input ${input.replace('.', '\\.')} \\(${role}\\)`));
+      expect(r.stderr).toContain('an output never overwrites an input');
+      expect(r.stdout).toBe('');
+    }
+    expectUnchanged(dir, before);
+    expectNoTemporaryFiles(dir);
+  });
+
+  test('-o naming the input through a symlink, a "..", or a hard link is refused and the input is unchanged', () => {
+    const dir = withInputs();
+    symlinkSync('square.svg', join(dir, 'alias.svg'));
+    linkSync(join(dir, 'triangle.svg'), join(dir, 'hard.svg'));
+    mkdirSync(join(dir, 'sub'));
+    const before = snapshot(dir, INPUTS);
+    const cases: Array<[string, RegExp]> = [
+      ['alias.svg', /-o alias\.svg is the same file as the input square\.svg \(FROM\) \(both are .*\/square\.svg\)/],
+      ['sub/../square.svg', /-o sub\/\.\.\/square\.svg is the same file as the input square\.svg \(FROM\)/],
+      ['missing/../alias.svg', /-o missing\/\.\.\/alias\.svg is the same file as the input square\.svg \(FROM\) \(both are .*\/square\.svg\)/],
+      ['hard.svg', /-o hard\.svg is the same file as the input triangle\.svg \(TO\) \(.*\/hard\.svg and .*\/triangle\.svg are hard links to one file\)/],
+    ];
+    for (const [out, message] of cases) {
+      const r = cli(['blend', 'square.svg', 'triangle.svg', '-o', out], { cwd: dir });
+      expect(r.status, out).toBe(1);
+      expect(r.stderr).toMatch(message);
+    }
+    expectUnchanged(dir, before);
+    expect(lstatSync(join(dir, 'alias.svg')).isSymbolicLink()).toBe(true);
+    expect(existsSync(join(dir, 'missing'))).toBe(false);
+  });
+
+  test('--meta equal to an input, or to -o, is refused before any work', () => {
+    const dir = withInputs();
+    const before = snapshot(dir, INPUTS);
+    const meta = cli(['blend', 'square.svg', 'triangle.svg', '-o', 'doc.json', '--meta', 'triangle.svg'], { cwd: dir });
+    expect(meta.status).toBe(1);
+    expect(meta.stderr).toMatch(/--meta triangle\.svg is the same file as the input triangle\.svg \(TO\)/);
+    const same = cli(['blend', 'square.svg', 'triangle.svg', '-o', 'doc.json', '--meta', './doc.json'], { cwd: dir });
+    expect(same.status).toBe(1);
+    expect(same.stderr).toMatch(/--meta \.\/doc\.json is the same file as the output -o doc\.json: an output never overwrites another output/);
+    // Refused before the blend: not even -o was written.
+    expect(existsSync(join(dir, 'doc.json'))).toBe(false);
+    expectUnchanged(dir, before);
+  });
+
+  test('an input read from a font or an #id is an input too; stdin and raw path data are not files', () => {
+    const dir = withInputs();
+    const before = snapshot(dir, INPUTS);
+    const r = cli(['blend', 'square.svg#nope', 'triangle.svg', '-o', 'square.svg'], { cwd: dir });
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(/-o square\.svg is the same file as the input square\.svg#nope \(FROM\)/);
+    expectUnchanged(dir, before);
+    const d = cli(['blend', '--from-d', 'M0 0H10V10H0Z', '-', '-o', 'doc.json'], { cwd: dir, input: readFileSync(join(dir, 'square.svg'), 'utf8') });
+    expect(d.status).toBe(0);
+  });
+
+  test('render -o equal to its document is refused and the document is unchanged', () => {
+    const dir = tempDir();
+    writeFileSync(join(dir, 'doc.json'), squareTriangle);
+    symlinkSync('doc.json', join(dir, 'link.svg'));
+    const before = snapshot(dir, ['doc.json']);
+    for (const out of ['doc.json', 'link.svg']) {
+      const r = cli(['render', 'doc.json', '-o', out], { cwd: dir });
+      expect(r.status, out).toBe(1);
+      expect(r.stderr).toMatch(new RegExp(`^shapeblend: usage error: -o ${out.replace('.', '\\.')} is the same file as the input doc\\.json \\(DOC\\.json\\)`));
+    }
+    expectUnchanged(dir, before);
+    expect(cli(['render', 'doc.json', '-o', 'sheet.svg'], { cwd: dir }).status).toBe(0);
+    expect(readFileSync(join(dir, 'sheet.svg'), 'utf8')).toMatch(/^<svg /);
+  });
+});

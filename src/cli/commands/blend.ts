@@ -5,8 +5,10 @@ import { blendFlagOptions, blendOptionsFromFlags } from '../blend-flags.js';
 import { blendInputs, blendMeta } from '../blend-inputs.js';
 import { UsageError } from '../cli-error.js';
 import { parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { parseInputSpec } from '../input/load-input.js';
 import { type InputArg, loadInputArgs } from '../input-args.js';
 import { writeOutput, writeOutputFile } from '../io.js';
+import { refuseOverwritingInputs, type NamedFile } from '../output-guard.js';
 import { printUsage } from '../usage.js';
 
 /** Runs `blend`; see `shapeblend blend --help`. */
@@ -35,12 +37,25 @@ export const runBlend: Command = async (argv, ctx) => {
   };
   const args = [take('from-d', 'FROM'), take('to-d', 'TO')];
   if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}" (blend takes FROM and TO; see "shapeblend blend --help")`);
+  const out = stringFlag(values, 'output');
+  const metaFile = stringFlag(values, 'meta');
+
+  // Before any work: no output may be an input, or the other output.
+  const inputs: NamedFile[] = [];
+  args.forEach((a, i) => {
+    if (!('arg' in a) || a.arg === '-') return;
+    const spec = parseInputSpec(a.arg);
+    if (spec.kind === 'svg' || spec.kind === 'glyph') inputs.push({ name: `${a.arg} (${i === 0 ? 'FROM' : 'TO'})`, file: spec.file });
+  });
+  const outputs: NamedFile[] = [];
+  if (out !== undefined && out !== '-') outputs.push({ name: `-o ${out}`, file: out });
+  if (metaFile !== undefined) outputs.push({ name: `--meta ${metaFile}`, file: metaFile });
+  refuseOverwritingInputs(outputs, inputs);
+
   const [from, to] = await loadInputArgs(args, options.fillRule ?? 'nonzero');
   for (const w of [...from.warnings, ...to.warnings]) ctx.warn(w);
 
   const doc = blendInputs(from, to, options, values['raw-coordinates'] === true);
-  const out = stringFlag(values, 'output');
-  const metaFile = stringFlag(values, 'meta');
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
   if (metaFile !== undefined) {
     const meta = blendMeta(from, to, doc, out === undefined || out === '-' ? null : out);

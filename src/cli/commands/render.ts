@@ -4,6 +4,7 @@
 import { CliError, UsageError } from '../cli-error.js';
 import { integerFlag, parseCommandArgs, positiveFlag, stringFlag, type Command, onePositional } from '../command.js';
 import { writeOutput } from '../io.js';
+import { refuseOverwritingInputs } from '../output-guard.js';
 import { readDocument } from '../read-document.js';
 import { contactSheet } from '../render/contact-sheet.js';
 import { printUsage } from '../usage.js';
@@ -45,6 +46,7 @@ export const runRender: Command = async (argv) => {
   };
   const fill = color('fill', '#1f2937');
   const background = color('background', 'white');
+  if (out !== '-') refuseOverwritingInputs([{ name: `-o ${out}`, file: out }], file === '-' ? [] : [{ name: `${file} (DOC.json)`, file }]);
 
   const { doc, name } = await readDocument(file);
   const svg = contactSheet(doc, { frames, lines: values.lines === true, size, columns, fill, background, title: `${name}: ${frames} frames` });
