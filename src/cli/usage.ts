@@ -85,15 +85,24 @@ travel, softKnots, maxRun, band (number or null), path, precision, anchors
 guard off), paint ("fill" or "stroke"). "meta" is optional; "rawCoordinates": true blends the
 files' coordinates as they are (by default TO's viewBox is mapped onto FROM's, as for blend).
 
-Each output is written atomically (a temporary file renamed over it). An output is skipped when
-it is newer than its inputs and was written by this version with the same options, unless
---force. A failing entry is reported with its file and the reason and does not stop the others.
-Progress: a bar on a terminal (stderr), else one line per entry; a summary at the end.
+Each output is written atomically (a temporary file renamed over it; see "Output files" in
+"shapeblend blend --help"). An output is skipped when it is newer than its inputs and was
+written by this version with the same options, unless --force. A failing entry is reported
+with its file and the reason and does not stop the others. Progress: a bar on a terminal
+(stderr), else one line per entry; a summary at the end.
+
+Before the first entry runs, every entry's files are checked; an entry that fails a check is
+reported with its JSON path ($[3].out) and not run: an "out" or "meta" that is absolute or
+resolves (after "..", symbolic links and linked folders) outside the manifest's folder
+[output-outside]; one that is an input of any entry or the manifest itself [output-is-input],
+or another entry's output; one that is not a regular file, or an input that is not one (a
+FIFO, a device) [output-not-regular, input-not-regular].
 
   -j, --jobs N        worker threads [default: the number of CPUs, at most the entries]
   -f, --force         rebuild every output
   --progress MODE     auto (a bar when stderr is a terminal, else lines), bar or lines
                       [default: auto]
+  --allow-outside     allow outputs outside the manifest's folder (absolute paths, "../")
 ${COMMON}
 
 Exit code: 0 if every entry was written or up to date; 2 if any entry failed on its input (or

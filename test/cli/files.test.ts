@@ -297,3 +297,129 @@ describe('an output never overwrites an input', () => {
     expect(readFileSync(join(dir, 'sheet.svg'), 'utf8')).toMatch(/^<svg /);
   });
 });
+
+describe('batch: outputs inside the manifest folder, never an input, checked before any entry runs', () => {
+  /** root/a/b/ holds the manifest and its inputs; root/etc is outside it. */
+  function nested(): { root: string; dir: string } {
+    const root = tempDir();
+    const dir = join(root, 'a/b');
+    mkdirSync(dir, { recursive: true });
+    mkdirSync(join(root, 'etc'));
+    for (const f of ['square.svg', 'triangle.svg', 'ring.svg']) writeFileSync(join(dir, f), readFileSync(join(fixtures, f)));
+    return { root, dir };
+  }
+  const ok = { from: 'square.svg', to: 'triangle.svg' };
+
+  test('batch out escaping the manifest folder is refused', () => {
+    const { root, dir } = nested();
+    symlinkSync('../../etc', join(dir, 'linked'));
+    symlinkSync('../../etc/via-link.json', join(dir, 'link-out.json'));
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([
+      { ...ok, out: 'out/fine.json' },
+      { ...ok, out: '../../etc/x.json' },
+      { ...ok, out: join(root, 'etc/absolute.json') },
+      { ...ok, out: join(dir, 'out/absolute-inside.json') },
+      { ...ok, out: 'linked/through-folder.json' },
+      { ...ok, out: 'link-out.json' },
+      { ...ok, out: 'out/fine.meta-doc.json', meta: '../meta.json' },
+      { ...ok, out: 'out/../../b/out/fine2.json' },
+    ]));
+    const r = cli(['batch', 'm.json'], { cwd: dir });
+    expect(r.status).toBe(2);
+    expect(r.stdout).toMatch(/8 entries: 2 written, 0 up to date, 6 failed/);
+    expect(readFileSync(join(dir, 'out/fine.json'), 'utf8')).toBe(squareTriangle);
+    expect(readFileSync(join(dir, 'out/fine2.json'), 'utf8')).toBe(squareTriangle);
+    const e = r.stderr;
+    expect(e).toContain(`FAILED   ../../etc/x.json (entry 2, $[1]): [output-outside] m.json: $[1].out: "../../etc/x.json" resolves to ${join(root, 'etc/x.json')}, outside the manifest's folder ${dir} (--allow-outside allows it)`);
+    expect(e).toContain(`[output-outside] m.json: $[2].out: "${join(root, 'etc/absolute.json')}" is an absolute path`);
+    expect(e).toContain(`[output-outside] m.json: $[3].out: "${join(dir, 'out/absolute-inside.json')}" is an absolute path`);
+    expect(e).toContain(`[output-outside] m.json: $[4].out: "linked/through-folder.json" resolves to ${join(root, 'etc/through-folder.json')}, outside`);
+    expect(e).toContain(`[output-outside] m.json: $[5].out: "link-out.json" resolves to ${join(root, 'etc/via-link.json')}, outside`);
+    expect(e).toContain(`[output-outside] m.json: $[6].meta: "../meta.json" resolves to ${join(root, 'a/meta.json')}, outside`);
+    // Nothing was written outside the folder, and the refused entries wrote nothing inside it.
+    expect(readdirSync(join(root, 'etc'))).toEqual([]);
+    expect(readdirSync(join(root, 'a')).sort()).toEqual(['b']);
+    expect(readdirSync(join(dir, 'out')).sort()).toEqual(['fine.json', 'fine2.json']);
+    expect(lstatSync(join(dir, 'link-out.json')).isSymbolicLink()).toBe(true);
+  });
+
+  test('batch --allow-outside writes outside the folder (an absolute path, "..", a linked folder)', () => {
+    const { root, dir } = nested();
+    symlinkSync('../../etc', join(dir, 'linked'));
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([
+      { ...ok, out: '../../etc/x.json' },
+      { ...ok, out: join(root, 'etc/absolute.json') },
+      { ...ok, out: 'linked/through-folder.json' },
+    ]));
+    const r = cli(['batch', 'm.json', '--allow-outside'], { cwd: dir });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(readdirSync(join(root, 'etc')).sort()).toEqual(['absolute.json', 'through-folder.json', 'x.json']);
+    for (const f of readdirSync(join(root, 'etc'))) expect(readFileSync(join(root, 'etc', f), 'utf8')).toBe(`${squareTriangle}`);
+    expect(lstatSync(join(dir, 'linked')).isSymbolicLink()).toBe(true);
+  });
+
+  test('batch out equal to an input of any entry, or to the manifest, is refused and those files are unchanged', () => {
+    const { dir } = nested();
+    symlinkSync('ring.svg', join(dir, 'ring-alias.svg'));
+    const manifest = JSON.stringify([
+      { from: 'square.svg', to: 'triangle.svg', out: 'square.svg' },
+      { from: 'square.svg', to: 'triangle.svg', out: './sub/../triangle.svg' },
+      // ring.svg is an input of a later entry only: every entry is checked before the first runs.
+      { from: 'square.svg', to: 'triangle.svg', out: 'ring-alias.svg' },
+      { from: 'square.svg', to: 'triangle.svg', out: 'out/doc.json', meta: 'm.json' },
+      { from: 'square.svg', to: 'triangle.svg', out: 'm.json' },
+      { from: 'square.svg', to: 'triangle.svg', out: 'out/doc.json', meta: 'out/doc.json' },
+      { from: 'ring.svg', to: 'square.svg', out: 'out/ring-square.json' },
+    ]);
+    writeFileSync(join(dir, 'm.json'), manifest);
+    const before = snapshot(dir, ['square.svg', 'triangle.svg', 'ring.svg', 'm.json']);
+    const r = cli(['batch', 'm.json', '--jobs', '1'], { cwd: dir });
+    expect(r.status).toBe(2);
+    expect(r.stdout).toMatch(/7 entries: 1 written, 0 up to date, 6 failed/);
+    const e = r.stderr;
+    expect(e).toContain('FAILED   square.svg (entry 1, $[0]): [output-is-input] m.json: $[0].out: "square.svg" is the same file as the input $[0].from ("square.svg"): an output never overwrites an input');
+    expect(e).toContain('[output-is-input] m.json: $[1].out: "./sub/../triangle.svg" is the same file as the input $[0].to ("triangle.svg")');
+    expect(e).toContain('[output-is-input] m.json: $[2].out: "ring-alias.svg" is the same file as the input $[6].from ("ring.svg")');
+    expect(e).toContain('[output-is-input] m.json: $[3].meta: "m.json" is the manifest itself');
+    expect(e).toContain('[output-is-input] m.json: $[4].out: "m.json" is the manifest itself');
+    expect(e).toContain('[manifest-entry] m.json: $[5].meta: the same file as the entry\'s "out"');
+    expectUnchanged(dir, before);
+    expect(lstatSync(join(dir, 'ring-alias.svg')).isSymbolicLink()).toBe(true);
+    expect(existsSync(join(dir, 'sub'))).toBe(false);
+    expect(readdirSync(join(dir, 'out'))).toEqual(['ring-square.json']);
+  });
+
+  test('batch out through a symlink inside the folder writes the target and keeps the link', () => {
+    const { dir } = nested();
+    mkdirSync(join(dir, 'docs'));
+    writeFileSync(join(dir, 'docs/target.json'), 'old\n');
+    symlinkSync('docs/target.json', join(dir, 'link.json'));
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([{ ...ok, out: 'link.json' }]));
+    const r = cli(['batch', 'm.json'], { cwd: dir });
+    expect(r.status).toBe(0);
+    expect(lstatSync(join(dir, 'link.json')).isSymbolicLink()).toBe(true);
+    expect(readFileSync(join(dir, 'docs/target.json'), 'utf8')).toBe(squareTriangle);
+    expectNoTemporaryFiles(join(dir, 'docs'));
+  });
+
+  test('batch refuses an out that is a FIFO or a device, and an input FIFO, without blocking', () => {
+    const { dir } = nested();
+    execFileSync('mkfifo', [join(dir, 'out.fifo'), join(dir, 'in.svg')]);
+    symlinkSync('/dev/null', join(dir, 'null.json'));
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([
+      { ...ok, out: 'out.fifo' },
+      { ...ok, out: 'null.json' },
+      { from: 'in.svg', to: 'triangle.svg', out: 'from-fifo.json' },
+      { ...ok, out: 'fine.json' },
+    ]));
+    const r = cli(['batch', 'm.json', '--allow-outside'], { cwd: dir });
+    expect(r.status).toBe(2);
+    expect(r.stderr).toContain('[output-not-regular] m.json: $[0].out: "out.fifo" is a FIFO: batch writes regular files only');
+    expect(r.stderr).toContain('[output-not-regular] m.json: $[1].out: "null.json" is a character device: batch writes regular files only');
+    expect(r.stderr).toContain('[input-not-regular] m.json: $[2].from: "in.svg" is a FIFO: batch reads regular files only');
+    expect(readFileSync(join(dir, 'fine.json'), 'utf8')).toBe(squareTriangle);
+    expect(lstatSync(join(dir, 'out.fifo')).isFIFO()).toBe(true);
+    expect(lstatSync(join(dir, 'null.json')).isSymbolicLink()).toBe(true);
+  });
+});

@@ -35,7 +35,8 @@ const KEYS = new Set(['from', 'to', 'out', 'options', 'meta', 'rawCoordinates'])
 
 /**
  * Parses a manifest. The whole manifest fails only when it is not JSON or not an array; a bad
- * entry becomes a BadEntry so that the others still run.
+ * entry becomes a BadEntry so that the others still run. What the entries name on disk (outputs
+ * inside the folder, no output an input or another output) is checkJobs' (check-jobs.ts).
  *
  * @param text the manifest's content
  * @param file its path (the base for relative paths) and `shown` its name in messages
@@ -54,7 +55,6 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
   const baseDir = dirname(resolve(file));
   const jobs: BatchJob[] = [];
   const bad: BadEntry[] = [];
-  const outs = new Map<string, number>();
   value.forEach((entry: unknown, index) => {
     const at = `$[${index}]`;
     const fail = (path: string, msg: string, out: string | null = null) => {
@@ -72,11 +72,6 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     if (e.rawCoordinates !== undefined && typeof e.rawCoordinates !== 'boolean') return fail(`${at}.rawCoordinates`, 'expected true or false', out);
     const outPath = resolve(baseDir, e.out as string);
     const metaPath = typeof e.meta === 'string' ? resolve(baseDir, e.meta) : null;
-    for (const [p, field] of [[outPath, 'out'], [metaPath, 'meta']] as const) {
-      if (p === null) continue;
-      const first = outs.get(p);
-      if (first !== undefined) return fail(`${at}.${field}`, `the same file as an output of entry $[${first}]`, out);
-    }
     let options: BlendOptions;
     try {
       options = blendOptionsFromJson(e.options, `${at}.options`, shown);
@@ -87,8 +82,6 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
       }
       throw err;
     }
-    outs.set(outPath, index);
-    if (metaPath) outs.set(metaPath, index);
     jobs.push({
       index, from: e.from as string, to: e.to as string, baseDir, out: e.out as string, outPath,
       meta: typeof e.meta === 'string' ? e.meta : null, metaPath, options, rawCoordinates: e.rawCoordinates === true,

@@ -1,5 +1,6 @@
 // `shapeblend batch MANIFEST.json`: many blends in parallel worker threads, each written
-// atomically, up-to-date outputs skipped, failures reported without stopping the others.
+// atomically, up-to-date outputs skipped, failures reported without stopping the others; every
+// entry's files checked before the first runs.
 // Reference: Node.js worker_threads; `shapeblend batch --help` (src/cli/usage.ts).
 
 import { availableParallelism } from 'node:os';
@@ -8,6 +9,7 @@ import { UsageError } from '../cli-error.js';
 import { integerFlag, parseCommandArgs, stringFlag, type Command, onePositional } from '../command.js';
 import { readInputFile } from '../input/load-input.js';
 import type { WorkerSettings } from '../batch/batch-worker.js';
+import { checkJobs } from '../batch/check-jobs.js';
 import { parseManifest, type BatchJob } from '../batch/manifest.js';
 import { Progress, type ProgressMode } from '../batch/progress.js';
 import type { PairResult } from '../batch/run-pair.js';
@@ -19,6 +21,7 @@ export const runBatch: Command = async (argv, ctx) => {
     jobs: { type: 'string', short: 'j' },
     force: { type: 'boolean', short: 'f' },
     progress: { type: 'string' },
+    'allow-outside': { type: 'boolean' },
   });
   if (values.help) {
     printUsage('batch');
@@ -33,7 +36,10 @@ export const runBatch: Command = async (argv, ctx) => {
   const force = values.force === true;
 
   const shown = file;
-  const { jobs, bad } = parseManifest(readInputFile(shown, shown).toString('utf8'), shown, shown);
+  const parsed = parseManifest(readInputFile(shown, shown).toString('utf8'), shown, shown);
+  // Every entry's files are checked before the first entry runs.
+  const { jobs, bad: refused } = checkJobs(parsed.jobs, file, shown, values['allow-outside'] === true);
+  const bad = [...parsed.bad, ...refused].sort((a, b) => a.index - b.index);
   const total = jobs.length + bad.length;
   const start = Date.now();
   const progress = new Progress(total, mode, process.stdout, process.stderr, ctx.warn);
