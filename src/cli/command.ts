@@ -85,3 +85,17 @@ export function onePositional(command: string, positionals: readonly string[], n
   }
   return positionals[0];
 }
+
+/** Longest time limit in seconds (setTimeout's largest delay, 2^31 − 1 ms, about 24 days). */
+const MAX_SECONDS = Math.floor((2 ** 31 - 1) / 1000);
+
+/**
+ * A time limit in seconds, or undefined when the flag is not given.
+ * @throws UsageError unless a positive number of seconds up to about 24 days
+ */
+export function secondsFlag(name: string, value: string | undefined): number | undefined {
+  if (value === undefined) return undefined;
+  const s = positiveFlag(name, value, 0);
+  if (s > MAX_SECONDS) throw new UsageError(`--${name} "${value}": at most ${MAX_SECONDS} seconds`);
+  return s;
+}

@@ -61,6 +61,8 @@ Output:
   --meta FILE         also write a sidecar JSON with each input's viewBox and a box containing
                       every frame (the document format has no place for a viewBox)
   --pretty            indent the JSON
+  --pair-timeout S    stop the blend after S seconds (it then runs in a worker thread):
+                      exit code 2, [pair-timeout] [default: no limit]
 
 ${OUTPUT_FILES}
 
@@ -102,6 +104,9 @@ FIFO, a device) [output-not-regular, input-not-regular].
   -f, --force         rebuild every output
   --progress MODE     auto (a bar when stderr is a terminal, else lines), bar or lines
                       [default: auto]
+  --pair-timeout S    stop an entry still running after S seconds: its worker thread is
+                      terminated, the entry fails [pair-timeout] and the others go on
+                      [default: no limit]
   --allow-outside     allow outputs outside the manifest's folder (absolute paths, "../")
 ${COMMON}
 

@@ -65,6 +65,27 @@ function expectNoTemporaryFiles(dir: string): void {
   expect(readdirSync(dir).filter((f) => f.endsWith('.tmp'))).toEqual([]);
 }
 
+/**
+ * A pair that takes tens of seconds (16 contours of 300 segments each, two different wobbles),
+ * for the time limit's tests: they stop it after a second or so.
+ */
+function slowSvg(seed: number, wobble: number): string {
+  let state = seed;
+  const random = () => ((state = (state * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const paths: string[] = [];
+  for (let c = 0; c < 16; c++) {
+    const cx = (c % 4) * 120 + 60, cy = Math.floor(c / 4) * 120 + 60;
+    const pts: string[] = [];
+    for (let i = 0; i < 300; i++) {
+      const a = (2 * Math.PI * i) / 300;
+      const r = 40 + wobble * Math.sin(a * 7 + seed) + (random() - 0.5) * 4;
+      pts.push(`${(cx + r * Math.cos(a)).toFixed(2)} ${(cy + r * Math.sin(a)).toFixed(2)}`);
+    }
+    paths.push(`<path d="M${pts[0]} ${pts.slice(1).map((p) => `L${p}`).join(' ')}Z"/>`);
+  }
+  return `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 500 500">${paths.join('')}</svg>`;
+}
+
 describe('blend -o: what the output path names', () => {
   test('-o through a symlink writes the target and keeps the link', () => {
     const dir = tempDir();
@@ -421,5 +442,66 @@ describe('batch: outputs inside the manifest folder, never an input, checked bef
     expect(readFileSync(join(dir, 'fine.json'), 'utf8')).toBe(squareTriangle);
     expect(lstatSync(join(dir, 'out.fifo')).isFIFO()).toBe(true);
     expect(lstatSync(join(dir, 'null.json')).isSymbolicLink()).toBe(true);
+  });
+});
+
+describe('--pair-timeout', () => {
+  test('batch --pair-timeout fails the slow pair, naming it and the limit; the others are written', async () => {
+    const dir = tempDir();
+    for (const f of ['square.svg', 'triangle.svg', 'ring.svg']) writeFileSync(join(dir, f), readFileSync(join(fixtures, f)));
+    writeFileSync(join(dir, 'slow-a.svg'), slowSvg(1, 10));
+    writeFileSync(join(dir, 'slow-b.svg'), slowSvg(2, 15));
+    writeFileSync(join(dir, 'm.json'), JSON.stringify([
+      { from: 'square.svg', to: 'triangle.svg', out: 'out/first.json' },
+      { from: 'slow-a.svg', to: 'slow-b.svg', out: 'out/slow.json', meta: 'out/slow.meta.json' },
+      { from: 'square.svg', to: 'triangle.svg', out: 'out/after.json' },
+      { from: 'ring.svg', to: 'square.svg', out: 'out/ring-square.json' },
+    ]));
+    const start = Date.now();
+    const r = await cliAsync(['batch', 'm.json', '--jobs', '1', '--pair-timeout', '3'], { cwd: dir });
+    expect(Date.now() - start).toBeLessThan(25_000); // the slow pair alone takes longer
+    expect(r.status).toBe(2);
+    expect(r.stdout).toMatch(/4 entries: 3 written, 0 up to date, 1 failed/);
+    expect(r.stderr).toContain('FAILED   out/slow.json (entry 2, $[1]): [pair-timeout] slow-a.svg → slow-b.svg: stopped after the time limit of 3 s (--pair-timeout)');
+    for (const f of ['first', 'after']) expect(readFileSync(join(dir, `out/${f}.json`), 'utf8')).toBe(squareTriangle);
+    expect(decodeDocument(readFileSync(join(dir, 'out/ring-square.json'), 'utf8')).format).toBe('shapeblend');
+    expect(readdirSync(join(dir, 'out')).sort()).toEqual(['after.json', 'first.json', 'ring-square.json']);
+  }, 60_000);
+
+  test('blend --pair-timeout stops a slow pair (exit 2, naming the pair and the limit); a fast one gives the same document', async () => {
+    const dir = tempDir();
+    writeFileSync(join(dir, 'slow-a.svg'), slowSvg(1, 10));
+    writeFileSync(join(dir, 'slow-b.svg'), slowSvg(2, 15));
+    const start = Date.now();
+    const r = await cliAsync(['blend', 'slow-a.svg', 'slow-b.svg', '-o', 'doc.json', '--pair-timeout', '1'], { cwd: dir });
+    expect(Date.now() - start).toBeLessThan(20_000);
+    expect(r.status).toBe(2);
+    expect(r.stderr).toBe('shapeblend: error [pair-timeout]: slow-a.svg → slow-b.svg: stopped after the time limit of 1 s (--pair-timeout)\n');
+    expect(readdirSync(dir).sort()).toEqual(['slow-a.svg', 'slow-b.svg']);
+    const fast = cli(['blend', 'square.svg', 'triangle.svg', '--pair-timeout', '60']);
+    expect(fast.status).toBe(0);
+    expect(fast.stdout).toBe(squareTriangle);
+  }, 60_000);
+
+  test('--pair-timeout takes a positive number of seconds (usage error, exit 1)', () => {
+    for (const cmd of [['blend', 'square.svg', 'triangle.svg'], ['batch', 'batch/manifest.json']]) {
+      for (const v of ['0', '-1', 'soon', '1e9']) {
+        const r = cli([...cmd, `--pair-timeout=${v}`]);
+        expect(r.status, `${cmd[0]} ${v}`).toBe(1);
+        expect(r.stderr).toMatch(/^shapeblend: usage error: --pair-timeout "/);
+      }
+    }
+  });
+
+  test('help documents --pair-timeout, --allow-outside and the output rules', () => {
+    const blendHelp = cli(['blend', '--help']).stdout;
+    expect(blendHelp).toMatch(/--pair-timeout S {4}stop the blend after S seconds/);
+    expect(blendHelp).toMatch(/Output files \(-o, --meta, a manifest's "out" and "meta"\):/);
+    expect(blendHelp).toContain('A symbolic link is written through to its target');
+    const batchHelp = cli(['batch', '--help']).stdout;
+    expect(batchHelp).toMatch(/--pair-timeout S {4}stop an entry still running after S seconds/);
+    expect(batchHelp).toMatch(/--allow-outside {5}allow outputs outside the manifest's folder/);
+    const added = batchHelp.slice(batchHelp.indexOf('Before the first entry runs'));
+    expect(Math.max(...`${blendHelp}\n${added}`.split('\n').map((l) => l.length))).toBeLessThanOrEqual(100);
   });
 });

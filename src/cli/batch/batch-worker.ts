@@ -1,4 +1,5 @@
-// A batch worker thread: runs the entries the main thread sends, one at a time.
+// Batch worker thread: runs the entries the main thread sends, one at a time. It says "ready"
+// once loaded, so that a pair's time limit (--pair-timeout) does not count the thread's start.
 // Reference: Node.js worker_threads (https://nodejs.org/api/worker_threads.html).
 
 import { parentPort, workerData } from 'node:worker_threads';
@@ -17,3 +18,4 @@ const port = parentPort;
 port.on('message', (job: BatchJob) => {
   void runPair(job, settings.force, settings.debug).then((r) => port.postMessage(r));
 });
+port.postMessage('ready');

@@ -1,13 +1,18 @@
 // `shapeblend batch MANIFEST.json`: many blends in parallel worker threads, each written
 // atomically, up-to-date outputs skipped, failures reported without stopping the others; every
-// entry's files checked before the first runs.
+// entry's files checked before the first runs; a pair over --pair-timeout stopped.
 // Reference: Node.js worker_threads; `shapeblend batch --help` (src/cli/usage.ts).
 
+import { readdirSync, unlinkSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
+import { dirname, join } from 'node:path';
 import { Worker } from 'node:worker_threads';
 import { UsageError } from '../cli-error.js';
-import { integerFlag, parseCommandArgs, stringFlag, type Command, onePositional } from '../command.js';
+import { integerFlag, parseCommandArgs, secondsFlag, stringFlag, type Command, onePositional } from '../command.js';
 import { readInputFile } from '../input/load-input.js';
+import { tempPrefix } from '../io.js';
+import { outputTarget } from '../output-target.js';
+import { timeoutMessage } from '../timed-blend.js';
 import type { WorkerSettings } from '../batch/batch-worker.js';
 import { checkJobs } from '../batch/check-jobs.js';
 import { parseManifest, type BatchJob } from '../batch/manifest.js';
@@ -21,6 +26,7 @@ export const runBatch: Command = async (argv, ctx) => {
     jobs: { type: 'string', short: 'j' },
     force: { type: 'boolean', short: 'f' },
     progress: { type: 'string' },
+    'pair-timeout': { type: 'string' },
     'allow-outside': { type: 'boolean' },
   });
   if (values.help) {
@@ -34,6 +40,7 @@ export const runBatch: Command = async (argv, ctx) => {
   if (!['auto', 'bar', 'lines'].includes(progressFlag)) throw new UsageError(`--progress "${progressFlag}": expected auto, bar or lines`);
   const mode: ProgressMode = progressFlag === 'auto' ? (process.stderr.isTTY ? 'bar' : 'lines') : (progressFlag as ProgressMode);
   const force = values.force === true;
+  const timeout = secondsFlag('pair-timeout', stringFlag(values, 'pair-timeout'));
 
   const shown = file;
   const parsed = parseManifest(readInputFile(shown, shown).toString('utf8'), shown, shown);
@@ -52,7 +59,7 @@ export const runBatch: Command = async (argv, ctx) => {
     progress.report({ index: b.index, status: 'failed', ms: 0, warnings: [], exitCode: 2, code: b.error.code, message: b.error.message }, b.out ?? '(no out)', text);
   }
 
-  const results = await runPool(jobs, Math.max(1, Math.min(jobsFlag, jobs.length)), { force, debug: ctx.debug }, (job, r) => {
+  const results = await runPool(jobs, Math.max(1, Math.min(jobsFlag, jobs.length)), { force, debug: ctx.debug }, timeout, (job, r) => {
     let text: string | undefined;
     if (r.status === 'failed') {
       text = `${entryName(job.index, job.out)}: [${r.code}] ${r.message}${r.stack ? `\n${r.stack}` : ''}`;
@@ -76,59 +83,105 @@ export const runBatch: Command = async (argv, ctx) => {
 
 /**
  * Runs the jobs on `size` worker threads, each taking the next job when it is done. A worker that
- * dies fails its job (internal error) and is replaced.
+ * dies fails its job (internal error) and is replaced. With a time limit (`seconds`), a job still
+ * running after it is failed (`pair-timeout`) and its worker is terminated and replaced; the
+ * others go on. The limit counts from when the job is handed to a ready worker.
  * @returns the results, in completion order
  */
 function runPool(
-  jobs: readonly BatchJob[], size: number, settings: WorkerSettings, onResult: (job: BatchJob, r: PairResult) => void,
+  jobs: readonly BatchJob[], size: number, settings: WorkerSettings, seconds: number | undefined,
+  onResult: (job: BatchJob, r: PairResult) => void,
 ): Promise<PairResult[]> {
   const results: PairResult[] = [];
   if (jobs.length === 0) return Promise.resolve(results);
   const workerUrl = new URL('../batch/batch-worker.js', import.meta.url);
   let next = 0;
-  let running = 0;
+  let live = 0;
   return new Promise((resolve) => {
     const finish = (job: BatchJob, r: PairResult) => {
       results.push(r);
       onResult(job, r);
     };
+    const doneIfIdle = () => {
+      if (live === 0 && next >= jobs.length) resolve(results);
+    };
     const startWorker = () => {
-      if (next >= jobs.length) return;
+      if (next >= jobs.length) return doneIfIdle();
       const worker = new Worker(workerUrl, { workerData: settings });
-      running++;
+      live++;
       let current: BatchJob | undefined;
-      let settled = false;
+      let timer: NodeJS.Timeout | undefined;
+      let retired = false;
+      /** Takes this worker out of the pool (once); false if it already was. */
+      const retire = () => {
+        if (retired) return false;
+        retired = true;
+        live--;
+        clearTimeout(timer);
+        return true;
+      };
       const feed = () => {
+        clearTimeout(timer);
         if (next < jobs.length) {
-          current = jobs[next++];
-          worker.postMessage(current);
+          const job = jobs[next++];
+          current = job;
+          worker.postMessage(job);
+          if (seconds !== undefined) timer = setTimeout(() => timedOut(job), seconds * 1000);
         } else {
           current = undefined;
-          settled = true;
+          retire();
           void worker.terminate();
+          doneIfIdle();
         }
       };
-      const died = (reason: string) => {
-        if (settled) return;
-        settled = true;
-        if (current) {
-          finish(current, { index: current.index, status: 'failed', ms: 0, warnings: [], exitCode: 3, code: 'internal', message: `internal error: the worker thread ${reason}` });
-          current = undefined;
-        }
+      const timedOut = (job: BatchJob) => {
+        if (current !== job || !retire()) return;
+        current = undefined;
+        // A thread stuck in a system call would not end: it no longer keeps the pool waiting.
+        worker.unref();
+        void worker.terminate().then(() => removeTemporaryFiles(job), () => removeTemporaryFiles(job));
+        finish(job, {
+          index: job.index, status: 'failed', ms: seconds! * 1000, warnings: [], exitCode: 2, code: 'pair-timeout',
+          message: timeoutMessage(job.from, job.to, seconds!),
+        });
         startWorker();
       };
-      worker.on('message', (r: PairResult) => {
-        if (current) finish(current, r);
+      let ready = false;
+      const died = (reason: string) => {
+        // A worker that dies before it is ready fails the next job, so that a broken worker
+        // cannot be restarted forever.
+        const job = current ?? (!ready && !retired && next < jobs.length ? jobs[next++] : undefined);
+        current = undefined;
+        if (!retire()) return;
+        if (job) finish(job, { index: job.index, status: 'failed', ms: 0, warnings: [], exitCode: 3, code: 'internal', message: `internal error: the worker thread ${reason}` });
+        startWorker();
+      };
+      worker.on('message', (m: 'ready' | PairResult) => {
+        if (retired) return;
+        if (m === 'ready') {
+          ready = true;
+          return feed();
+        }
+        if (current) finish(current, m);
         feed();
       });
       worker.on('error', (e) => died(`failed: ${e.message}`));
-      worker.on('exit', (code) => {
-        died(`exited with code ${code}`);
-        running--;
-        if (running === 0 && next >= jobs.length) resolve(results);
-      });
-      feed();
+      worker.on('exit', (code) => died(`exited with code ${code}`));
     };
     for (let i = 0; i < size; i++) startWorker();
   });
+}
+
+/** Removes what a terminated worker may have left of its job's atomic writes. */
+function removeTemporaryFiles(job: BatchJob): void {
+  for (const p of [job.outPath, job.metaPath]) {
+    if (p === null) continue;
+    try {
+      const target = outputTarget(p);
+      if (target.kind === 'stream') continue;
+      const dir = dirname(target.path);
+      const prefix = tempPrefix(target.path);
+      for (const f of readdirSync(dir)) if (f.startsWith(prefix) && f.endsWith('.tmp')) unlinkSync(join(dir, f));
+    } catch { /* nothing there */ }
+  }
 }

@@ -2,13 +2,14 @@
 // Reference: docs/design.md §10.4; src/blend/blend.ts.
 
 import { blendFlagOptions, blendOptionsFromFlags } from '../blend-flags.js';
-import { blendInputs, blendMeta } from '../blend-inputs.js';
+import { blendMeta } from '../blend-inputs.js';
 import { UsageError } from '../cli-error.js';
-import { parseCommandArgs, stringFlag, type Command } from '../command.js';
+import { parseCommandArgs, secondsFlag, stringFlag, type Command } from '../command.js';
 import { parseInputSpec } from '../input/load-input.js';
 import { type InputArg, loadInputArgs } from '../input-args.js';
 import { writeOutput, writeOutputFile } from '../io.js';
 import { refuseOverwritingInputs, type NamedFile } from '../output-guard.js';
+import { timedBlend } from '../timed-blend.js';
 import { printUsage } from '../usage.js';
 
 /** Runs `blend`; see `shapeblend blend --help`. */
@@ -20,6 +21,7 @@ export const runBlend: Command = async (argv, ctx) => {
     meta: { type: 'string' },
     pretty: { type: 'boolean' },
     'raw-coordinates': { type: 'boolean' },
+    'pair-timeout': { type: 'string' },
     ...blendFlagOptions(),
   });
   if (values.help) {
@@ -27,6 +29,7 @@ export const runBlend: Command = async (argv, ctx) => {
     return 0;
   }
   const options = blendOptionsFromFlags(values);
+  const timeout = secondsFlag('pair-timeout', stringFlag(values, 'pair-timeout'));
   const rest = [...positionals];
   const take = (flag: 'from-d' | 'to-d', name: string): InputArg => {
     const d = stringFlag(values, flag);
@@ -55,7 +58,7 @@ export const runBlend: Command = async (argv, ctx) => {
   const [from, to] = await loadInputArgs(args, options.fillRule ?? 'nonzero');
   for (const w of [...from.warnings, ...to.warnings]) ctx.warn(w);
 
-  const doc = blendInputs(from, to, options, values['raw-coordinates'] === true);
+  const doc = await timedBlend(from, to, options, values['raw-coordinates'] === true, timeout);
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
   if (metaFile !== undefined) {
     const meta = blendMeta(from, to, doc, out === undefined || out === '-' ? null : out);
