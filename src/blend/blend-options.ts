@@ -66,10 +66,12 @@ export interface BlendOptions extends Partial<WorkParams> {
   readonly guard?: boolean;
   /**
    * Size limits of the work blend() takes on: `contours` and `segments` (cubics, after arcs and
-   * quadratics are converted) per input [1000, 10000], and `lattice`, the nodes (R + 1)(C + 1) of
+   * quadratics are converted) per input [200, 10000], and `lattice`, the nodes (R + 1)(C + 1) of
    * one pair's correspondence lattice, R and C its contours' spans after soft knots [4,000,000].
    * An input over a limit is a BlendInputError ('too-large') that names it. Raise them for
-   * larger inputs, knowing that the search grows with the lattice.
+   * larger inputs, knowing the cost: pairing searches every two contours of a kind (300 small
+   * contours against 300 take about 8 s), and one pair's search grows with its lattice (2000
+   * against 2000 spans, the lattice limit, about 1.5 s).
    */
   readonly limits?: { readonly contours?: number; readonly segments?: number; readonly lattice?: number };
 }
@@ -82,7 +84,7 @@ export interface BlendLimits {
 }
 
 /** Default size limits (BlendOptions.limits). */
-export const DEFAULT_LIMITS: BlendLimits = { contours: 1000, segments: 10_000, lattice: 4_000_000 };
+export const DEFAULT_LIMITS: BlendLimits = { contours: 200, segments: 10_000, lattice: 4_000_000 };
 
 /**
  * Least soft-knot spacing, a fraction of the extent (besides 0, no soft knots): closer knots

@@ -15,10 +15,14 @@ export interface CanonicalFrame {
 export const IDENTITY_FRAME: CanonicalFrame = { scale: 1, offset: [0, 0] };
 
 /**
- * Largest magnitude of a coordinate blend() accepts: the largest a document holds (the player
- * refuses values beyond ±1e15, where a double no longer holds every integer's neighbours).
+ * Largest magnitude of a coordinate blend() accepts: a tenth of the largest a document holds
+ * (the player refuses values beyond ±1e15, where a double no longer holds every integer's
+ * neighbours), since the B-spline control points of a contour can reach beyond its Bézier ones.
  */
-export const MAX_COORDINATE = 1e15;
+export const MAX_COORDINATE = 1e14;
+
+/** Largest magnitude of a coordinate a document holds (the player's bound). */
+export const MAX_DOCUMENT_COORDINATE = 1e15;
 
 /**
  * Smallest extent (the larger side of both shapes' control-point box) blend() accepts: the

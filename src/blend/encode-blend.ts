@@ -13,7 +13,8 @@ import { encodeSplinePair } from './encode-spline.js';
 import { collapsedSpline, equalizePair } from './equalize-pair.js';
 import { removeKnotsPair } from '../bspline/remove-knot.js';
 import type { BlendPlan } from './plan-blend.js';
-import { fromCanonical, type CanonicalFrame } from './canonical-frame.js';
+import { fromCanonical, MAX_DOCUMENT_COORDINATE, type CanonicalFrame } from './canonical-frame.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
 
 /** Largest knot range of a contour pair (its knots are on [0, mean length], up to this). */
 const KNOT_RANGE = 1e12;
@@ -59,10 +60,19 @@ function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOpti
   const [sa, sb] = removeKnotsPair(...pairSplines(p), tol);
   const live = [p.a, p.b].filter((x) => x !== undefined);
   // Written in the caller's frame: points mapped back, knots on the mean length in its units
-  // (at most KNOT_RANGE, so that a huge shape's knots stay numbers a document holds exactly).
-  const range = Math.min(KNOT_RANGE, live.reduce((s, c) => s + c.length, 0) / live.length / frame.scale);
+  // (at most KNOT_RANGE, so that a huge shape's knots stay numbers a document holds exactly; at
+  // least a thousand units of the last decimal, so that a sliver's knots stay apart when rounded).
+  const mean = live.reduce((s, c) => s + c.length, 0) / live.length / frame.scale;
+  const range = Math.min(KNOT_RANGE, Math.max(mean, 10 ** (3 - decimals)));
   const back = (s: BSpline): BSpline => ({ ...s, points: fromCanonical(s.points, frame) });
   const [from, to] = encodeSplinePair(back(sa), back(sb), range, decimals);
+  for (const [which, s] of [['from', from], ['to', to]] as const) {
+    const i = s.points.findIndex((v) => !(Math.abs(v) <= MAX_DOCUMENT_COORDINATE));
+    if (i >= 0) {
+      const k = which === 'from' ? p.a?.index : p.b?.index;
+      throw new BlendInputError('out-of-range', `${which}.contours[${k ?? '?'}]`, `its B-spline control points reach ${s.points[i]}, beyond ±${MAX_DOCUMENT_COORDINATE.toExponential()}, the largest a blend document holds: scale the input down`);
+    }
+  }
   const c = (p.a ?? p.b)!;
   return {
     closed: c.closed,

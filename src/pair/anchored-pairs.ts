@@ -35,11 +35,11 @@ export function locateAnchors(
     const cb = B[lb.contour];
     if (ca.depth !== cb.depth || ca.closed !== cb.closed) {
       const kind = (c: PreparedContour) => `${c.closed ? 'closed' : 'open'} ${c.depth % 2 ? 'hole' : 'outline'} (depth ${c.depth})`;
-      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `anchors[${k}] joins contour ${la.contour} of "from", a ${kind(ca)}, to contour ${lb.contour} of "to", a ${kind(cb)}: they cannot correspond`);
+      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `joins contour ${la.contour} of "from", a ${kind(ca)}, to contour ${lb.contour} of "to", a ${kind(cb)}: they cannot correspond`);
     }
     const prev = out.get(la.contour);
     if ((prev && prev.b !== lb.contour) || (partnerOfB.has(lb.contour) && partnerOfB.get(lb.contour) !== la.contour)) {
-      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `anchors[${k}] pairs contour ${la.contour} of "from" with contour ${lb.contour} of "to", but another anchor pairs one of them differently`);
+      throw new BlendInputError('bad-option', `options.anchors[${k}]`, `pairs contour ${la.contour} of "from" with contour ${lb.contour} of "to", but another anchor pairs one of them differently`);
     }
     partnerOfB.set(lb.contour, la.contour);
     const f = prev ?? { b: lb.contour, anchors: [] };

@@ -7,7 +7,7 @@
  * - 'bad-option': an option's value out of its documented range;
  * - 'not-a-shape': neither path data nor a Shape, or a contour without its fields;
  * - 'not-finite': a coordinate that is not a finite number;
- * - 'out-of-range': a coordinate beyond ±1e15;
+ * - 'out-of-range': a coordinate beyond ±1e14 (or control points beyond what a document holds);
  * - 'too-small': shapes smaller than 1e-9;
  * - 'too-large': more contours, segments or lattice nodes than the limits allow (option `limits`).
  */

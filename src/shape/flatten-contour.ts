@@ -28,6 +28,7 @@ const MAX_DEPTH = 18;
  *
  * @param contour - cubic contour (`points` interleaved: start, then c1, c2, end per segment)
  * @param tolerance - largest allowed distance between curve and polyline, in user units; > 0
+ *   (raised to 2^-40 of the largest coordinate: finer only measures rounding)
  * @returns a new polyline that starts at the contour's start and passes through every segment
  *   end point (so a closed contour gives a closed polyline whose last vertex equals its first)
  * @throws RangeError if `tolerance` is not a positive finite number
@@ -40,7 +41,12 @@ export function flattenContour(contour: CubicContour, tolerance: number): Polyli
   }
   const p = contour.points;
   const out: number[] = [p[0], p[1]];
-  const limit = 16 * tolerance * tolerance;
+  // No finer than the coordinates' own rounding (about 1e-12 of their magnitude): below it the
+  // flatness test only measures rounding noise, and every cubic would split to MAX_DEPTH.
+  let m = 0;
+  for (let i = 0; i < p.length; i++) m = Math.max(m, Math.abs(p[i]));
+  const tol = Math.max(tolerance, m * 2 ** -40);
+  const limit = 16 * tol * tol;
   const segments = (p.length - 2) / 6;
   for (let s = 0; s < segments; s++) {
     const k = 6 * s;

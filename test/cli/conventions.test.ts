@@ -102,7 +102,7 @@ describe('exit codes and error messages', () => {
     [['blend', `${tinosWoff}:U+10FFFF`, 'ring.svg'], 'font-no-glyph', /tinos-latin-400-normal\.woff: the font has no glyph for U\+10FFFF/],
     [['blend', `${tinosWoff}: `, 'ring.svg'], 'font-empty-glyph', /glyph U\+0020 " " \(space\) has no outline/],
     [['blend', `${tinosWoff.replace(/\.woff$/, '.woff2')}:A`, 'ring.svg'], 'font-parse', /WOFF2 fonts are not supported/],
-    [['blend', 'ring.svg', 'ring.svg', '--anchor', '12,2:12,6'], 'blend', /ring\.svg → ring\.svg: anchors\[0\] joins contour 0 of "from", a closed outline \(depth 0\), to contour 1 of "to", a closed hole/],
+    [['blend', 'ring.svg', 'ring.svg', '--anchor', '12,2:12,6'], 'blend', /ring\.svg → ring\.svg: options\.anchors\[0\]: joins contour 0 of "from", a closed outline \(depth 0\), to contour 1 of "to", a closed hole/],
     [['inspect', 'ring.svg'], 'format-not-json', /ring\.svg: \$: not valid JSON/],
   ];
   for (const [args, code, message] of input) {

@@ -145,7 +145,7 @@ describe('parts that appear and vanish', () => {
       expect(Math.min(...end.map((_, i) => (i % 2 ? Infinity : Math.hypot(end[i] - x, end[i + 1] - y))))).toBeLessThan(1e-3);
     }
     // An anchor cannot pin an open line to a closed one (its parameters belong to the uncut line).
-    expect(() => blend(circle, check, { paint: 'stroke', anchors: [{ from: [22, 12], to: [20, 6] }] })).toThrow(/anchors\[0\] joins contour 0 of "from", .* cannot correspond/);
+    expect(() => blend(circle, check, { paint: 'stroke', anchors: [{ from: [22, 12], to: [20, 6] }] })).toThrow(/anchors\[0\]: joins contour 0 of "from", .* cannot correspond/);
     // Filled, the same inputs cannot pair (a closed outline and an open subpath closed into a triangle do, as two fills).
     expect(blend(circle, check).contours.every((x) => x.closed)).toBe(true);
   });
