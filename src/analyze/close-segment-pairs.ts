@@ -344,44 +344,56 @@ function treePairs(soup: SegmentSoup, box: Float64Array, tolerance: number, work
   }
 
   let nodeTests = 0, boxTests = 0, classified = 0;
-  /** The edges at tree positions a and b: grown boxes, neighbours, then the classification. */
-  const test = (a: number, b: number): void => {
-    boxTests++;
-    const ka = 4 * a, kb = 4 * b;
-    // Grown boxes must overlap.
-    if (leafBox[ka] > leafBox[kb + 2] || leafBox[kb] > leafBox[ka + 2] || leafBox[ka + 1] > leafBox[kb + 3] || leafBox[kb + 1] > leafBox[ka + 3]) return;
-    const e = order[a], f = order[b];
-    const p = e < f ? e : f, q = e < f ? f : e;
-    if (owner[p] === owner[q] && areNeighbourEdges(soup, p, q, tolerance)) return;
-    classified++;
-    const r = classifySegmentPair(x0[p], y0[p], x1[p], y1[p], x0[q], y0[q], x1[q], y1[q], tolerance);
-    if (r === 'crossing') crossings.push(p, q);
-    else if (r === 'contact') contacts.push(p, q);
-  };
-
-  // The tree against itself: a stack of node pairs (u, w).
-  const stack: number[] = [0, 0];
-  while (stack.length > 0) {
-    const w = stack.pop()!, u = stack.pop()!;
-    const cu = left[u];
-    if (u === w) {
-      if (cu < 0) {
-        for (let a = lo[u]; a < hi[u] - 1; a++) for (let b = a + 1; b < hi[u]; b++) test(a, b);
+  // The tree against itself: a stack of node pairs (u, w), u = w for a node with itself.
+  let stack = new Int32Array(256);
+  let top = 0;
+  stack[top++] = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const w = stack[--top], u = stack[--top];
+    const cu = left[u], cw = left[w];
+    if (u !== w) {
+      nodeTests++;
+      const ku = 4 * u, kw = 4 * w;
+      if (nodeBox[ku] > nodeBox[kw + 2] || nodeBox[kw] > nodeBox[ku + 2] || nodeBox[ku + 1] > nodeBox[kw + 3] || nodeBox[kw + 1] > nodeBox[ku + 3]) continue;
+    }
+    if (cu >= 0 || cw >= 0) {
+      if (top + 6 > stack.length) {
+        const grown = new Int32Array(2 * stack.length);
+        grown.set(stack);
+        stack = grown;
+      }
+      if (u === w) {
+        stack[top++] = cu; stack[top++] = cu + 1;
+        stack[top++] = cu + 1; stack[top++] = cu + 1;
+        stack[top++] = cu; stack[top++] = cu;
+      } else if (cw < 0 || (cu >= 0 && hi[u] - lo[u] >= hi[w] - lo[w])) {
+        stack[top++] = cu; stack[top++] = w;
+        stack[top++] = cu + 1; stack[top++] = w;
       } else {
-        stack.push(cu, cu + 1, cu + 1, cu + 1, cu, cu);
+        stack[top++] = u; stack[top++] = cw;
+        stack[top++] = u; stack[top++] = cw + 1;
       }
       continue;
     }
-    nodeTests++;
-    const ku = 4 * u, kw = 4 * w;
-    if (nodeBox[ku] > nodeBox[kw + 2] || nodeBox[kw] > nodeBox[ku + 2] || nodeBox[ku + 1] > nodeBox[kw + 3] || nodeBox[kw + 1] > nodeBox[ku + 3]) continue;
-    const cw = left[w];
-    if (cu < 0 && cw < 0) {
-      for (let a = lo[u]; a < hi[u]; a++) for (let b = lo[w]; b < hi[w]; b++) test(a, b);
-    } else if (cw < 0 || (cu >= 0 && hi[u] - lo[u] >= hi[w] - lo[w])) {
-      stack.push(cu, w, cu + 1, w);
-    } else {
-      stack.push(u, cw, u, cw + 1);
+    // Two leaves, or a leaf with itself: the edges at tree positions a and b.
+    const self = u === w, bEnd = hi[w];
+    for (let a = lo[u]; a < hi[u]; a++) {
+      const ka = 4 * a;
+      const alx = leafBox[ka], aly = leafBox[ka + 1], ahx = leafBox[ka + 2], ahy = leafBox[ka + 3];
+      for (let b = self ? a + 1 : lo[w]; b < bEnd; b++) {
+        boxTests++;
+        const kb = 4 * b;
+        // Grown boxes must overlap.
+        if (alx > leafBox[kb + 2] || leafBox[kb] > ahx || aly > leafBox[kb + 3] || leafBox[kb + 1] > ahy) continue;
+        const e = order[a], f = order[b];
+        const p = e < f ? e : f, q = e < f ? f : e;
+        if (owner[p] === owner[q] && areNeighbourEdges(soup, p, q, tolerance)) continue;
+        classified++;
+        const r = classifySegmentPair(x0[p], y0[p], x1[p], y1[p], x0[q], y0[q], x1[q], y1[q], tolerance);
+        if (r === 'crossing') crossings.push(p, q);
+        else if (r === 'contact') contacts.push(p, q);
+      }
     }
   }
   if (work) {
