@@ -1,12 +1,13 @@
 // Where polylines cross themselves or each other, at a tolerance below which they only touch.
 // Reference: exact predicates after J. R. Shewchuk (1997); uniform-grid pair search after
-// W. R. Franklin et al. (1989) and C. Ericson (2005); contact classification after the
+// W. R. Franklin et al. (1989) and C. Ericson (2005), with a box tree (Ericson §6) where the
+// edges are unevenly spread; contact classification after the
 // degenerate-case handling of polygon clippers (Greiner & Hormann 1998; Foster, Hormann & Popa
 // 2019).
 
 import type { Polyline } from '../shape/polyline.js';
-import { closeSegmentPairs } from './close-segment-pairs.js';
-import { resolveContacts } from './resolve-contacts.js';
+import { closeSegmentPairs, type PairSearchWork } from './close-segment-pairs.js';
+import { DEFAULT_CONTACT_SEARCH, resolveContacts, type ContactWork } from './resolve-contacts.js';
 import { buildSegmentSoup } from './segment-soup.js';
 import type { Crossing } from './types.js';
 
@@ -34,12 +35,15 @@ import type { Crossing } from './types.js';
  * Robustness: every side decision uses the exact orientation predicate `orient2d`; distances
  * are compared with τ in floating point.
  *
- * Speed: edges are bucketed in a uniform grid (`closeSegmentPairs`), so the cost is about linear
- * in the number of edges for outlines: some 40 µs for the few hundred edges of a glyph frame,
- * about 0.1 ms for a thousand.
+ * Speed: close edge pairs come from a uniform grid, or a tree of boxes where the edges are
+ * unevenly spread (`closeSegmentPairs`), and contacts are joined into runs by a sweep along the
+ * polylines (`resolveContacts`), so the cost is about linear in the number of edges for
+ * outlines, never a test of every pair: some 40 µs for the few hundred edges of a glyph frame,
+ * about 0.1 ms for a thousand, some 0.1 s for a hundred thousand.
  *
  * @param polylines - the polylines (closed ones get their closing edge); not modified
  * @param tolerance - τ ≥ 0, user units
+ * @param work - if given, the work done is added to it (for tests of the cost)
  * @returns new crossings, ordered by (first polyline, second polyline); within a pair the edge
  *   crossings in edge order, then those found at contact runs
  * @throws RangeError if `tolerance` is negative or not finite
@@ -48,13 +52,16 @@ import type { Crossing } from './types.js';
  * @see E. L. Foster, K. Hormann & R. T. Popa, "Clipping simple polygons with degenerate
  *   intersections", Computers & Graphics: X 2, 2019 (touching versus crossing at shared points).
  */
-export function findCrossings(polylines: readonly Polyline[], tolerance: number): Crossing[] {
+export function findCrossings(polylines: readonly Polyline[], tolerance: number, work?: CrossingWork): Crossing[] {
   if (!(tolerance >= 0 && Number.isFinite(tolerance))) {
     throw new RangeError(`findCrossings: tolerance must be a finite number ≥ 0, got ${String(tolerance)}`);
   }
   const soup = buildSegmentSoup(polylines);
-  const pairs = closeSegmentPairs(soup, tolerance);
-  const found = resolveContacts(soup, pairs, tolerance);
+  const pairs = closeSegmentPairs(soup, tolerance, work);
+  const found = resolveContacts(soup, pairs, tolerance, DEFAULT_CONTACT_SEARCH, work);
   const rank = (x: Crossing) => x.contours[0] * polylines.length + x.contours[1];
   return found.sort((x, y) => rank(x) - rank(y));
 }
+
+/** The work done by {@link findCrossings}: the pair search's and the contacts'. */
+export interface CrossingWork extends PairSearchWork, ContactWork {}

@@ -7,7 +7,7 @@
 
 import type { Point } from '../shape/types.js';
 import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js';
-import { edgeWindingNumber } from './edge-winding-number.js';
+import { edgeWindingNumber, edgeWindingRows, rowsWindingNumber, type EdgeWindingRows } from './edge-winding-number.js';
 import { sideOfChain } from './side-of-chain.js';
 import type { CloseSegmentPairs } from './close-segment-pairs.js';
 import type { SegmentSoup } from './segment-soup.js';
@@ -28,7 +28,7 @@ const MAX_STEPS = 48;
 const GAP_FRACTION = 1e-12;
 
 /** An arc-length interval [lo, hi] of a polyline (hi may exceed the length of a closed one: it wraps). */
-type Interval = [number, number];
+export type Interval = [number, number];
 
 /**
  * All crossings of two polylines (or of one with itself) from the close edge pairs that
@@ -52,19 +52,31 @@ type Interval = [number, number];
  *   stretch, and a walk that leaves an open polyline or reaches the partner stretch makes it a
  *   touching.
  *
- * Cost: O(k²) for the k close pairs of two polylines that touch (there are few: contacts are
- * where outlines touch; pairs of polylines without contacts cost O(k log k)), plus O(edges)
- * per winding number.
+ * Cost: O(k log k) for the k close pairs of two polylines, plus the pairs of them whose
+ * stretches overlap (runs are found by a sweep, {@link unite}: few pairs, since contacts are
+ * where outlines touch); plus per winding number O(edges) of the partner for its first
+ * WINDING_ROWS_AFTER ones, then O(edges of the partner crossing a row) (its edges binned by
+ * height once, {@link edgeWindingRows}). Neither changes a result: the same links are tested,
+ * and every winding number is the same integer.
  *
  * @param soup - the edges
  * @param pairs - the robust crossings and contacts from `closeSegmentPairs`
  * @param tolerance - τ ≥ 0, user units (the same as for `closeSegmentPairs`)
+ * @param search - how runs and winding numbers are found (for tests: Infinity for both is the
+ *   reference, every pair linked by testing it, every winding number over all edges); the
+ *   result is the same
+ * @param work - if given, the work done is added to it
  * @returns the crossings, grouped by pair of polylines: the robust ones in edge order, then
  *   those found at runs
  */
-export function resolveContacts(soup: SegmentSoup, pairs: CloseSegmentPairs, tolerance: number): Crossing[] {
+export function resolveContacts(
+  soup: SegmentSoup, pairs: CloseSegmentPairs, tolerance: number,
+  search: ContactSearch = DEFAULT_CONTACT_SEARCH, work?: ContactWork,
+): Crossing[] {
   const out: Crossing[] = [];
   const { owner, closed } = soup;
+  const done: ContactWork = { links: 0, windingEdges: 0 };
+  const ctx: Context = { uniteAllPairsUpTo: search.uniteAllPairsUpTo, winding: windingNumbers(soup, search.windingRowsAfter, done), work: done };
   // Group the pairs by the pair of polylines: [e, f, isContact] per member.
   const groups = new Map<string, Member[]>();
   const add = (list: readonly number[], contact: boolean) => {
@@ -87,16 +99,75 @@ export function resolveContacts(soup: SegmentSoup, pairs: CloseSegmentPairs, tol
     if (pa !== pb && (closed[pb] === 1 || closed[pa] === 1)) {
       // Walk the polyline whose partner is closed: the first one unless only it is closed.
       const swap = closed[pb] !== 1;
-      out.push(...ringCrossings(soup, swap ? g.map(([e, f, c]): Member => [f, e, c]) : g, tolerance, pa, pb));
+      for (const x of ringCrossings(soup, swap ? g.map(([e, f, c]): Member => [f, e, c]) : g, tolerance, pa, pb, ctx)) out.push(x);
     } else {
-      out.push(...chainCrossings(soup, g, tolerance));
+      for (const x of chainCrossings(soup, g, tolerance, ctx)) out.push(x);
     }
+  }
+  if (work) {
+    work.links += ctx.work.links;
+    work.windingEdges += ctx.work.windingEdges;
   }
   return out;
 }
 
+/** How {@link resolveContacts} finds runs and winding numbers; the result is the same. */
+export interface ContactSearch {
+  /** Groups of up to this many close pairs have every pair tested for a link ({@link unite}). */
+  readonly uniteAllPairsUpTo: number;
+  /** Winding numbers around one polyline over all its edges for this many, then from its rows. */
+  readonly windingRowsAfter: number;
+}
+
+/** Up to 24 close pairs (a few touchings) testing every pair is cheaper than a sweep. */
+export const DEFAULT_CONTACT_SEARCH: ContactSearch = { uniteAllPairsUpTo: 24, windingRowsAfter: 8 };
+
+/** The work done by {@link resolveContacts}, for tests of its cost: added to by each call given it. */
+export interface ContactWork {
+  /** Pairs of close pairs considered for a link (in a group of at least one contact). */
+  links: number;
+  /** Edges tested for winding numbers. */
+  windingEdges: number;
+}
+
+/** What the walks share within one call. */
+interface Context {
+  readonly uniteAllPairsUpTo: number;
+  /** The winding number of polyline p around (x, y): edgeWindingNumber's. */
+  readonly winding: (p: number, x: number, y: number) => number;
+  readonly work: ContactWork;
+}
+
+/**
+ * Winding numbers around the polylines of a soup, each {@link edgeWindingNumber}'s integer:
+ * over all edges of the polyline for its first `rowsAfter` points, then from its edges binned
+ * by height ({@link edgeWindingRows}, built once; over all edges if its coordinates do not allow
+ * rows).
+ */
+function windingNumbers(soup: SegmentSoup, rowsAfter: number, work: ContactWork): (p: number, x: number, y: number) => number {
+  const asked = new Map<number, number>();
+  const rowsOf = new Map<number, EdgeWindingRows | null>();
+  return function winding(this: void, p: number, x: number, y: number): number {
+    let rows = rowsOf.get(p);
+    if (rows === undefined) {
+      const n = (asked.get(p) ?? 0) + 1;
+      asked.set(p, n);
+      if (n > rowsAfter) rowsOf.set(p, (rows = edgeWindingRows(soup, p)));
+    }
+    if (!rows) {
+      work.windingEdges += soup.first[p + 1] - soup.first[p];
+      return edgeWindingNumber(soup, p, x, y);
+    }
+    if (y >= rows.low && y < rows.high) {
+      const r = Math.min(Math.floor((y - rows.low) * rows.scale), rows.rows - 1);
+      work.windingEdges += rows.start[r + 1] - rows.start[r];
+    }
+    return rowsWindingNumber(soup, rows, x, y);
+  };
+}
+
 /** A close pair: edge of the walker, edge of the partner, whether it is a contact (else a robust crossing). */
-type Member = [number, number, boolean];
+export type Member = [number, number, boolean];
 
 /** An event along the walker: a run of contacts (with the robust crossings it absorbed) or one robust crossing. */
 interface WalkEvent {
@@ -106,7 +177,7 @@ interface WalkEvent {
 }
 
 /** Crossings of a walker with a closed partner, decided by the partner's winding number. */
-function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number, pa: number, pb: number): Crossing[] {
+function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number, pa: number, pb: number, ctx: Context): Crossing[] {
   const { owner, first, closed, arcEnd } = soup;
   const w = owner[g[0][0]], p = owner[g[0][1]];
   const fw = first[w], mw = first[w + 1] - fw;
@@ -115,7 +186,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
   const onW: Interval[] = g.map(([e, f]) => stretch(soup, e, f, tolerance));
   // Runs: contacts whose stretches on the walker meet; robust crossings join through contacts.
   const gap = tolerance + GAP_FRACTION * length;
-  const groups = unite(g, (n, q) => meet(onW[n], onW[q], gap, length, cw));
+  const groups = unite(g, (n, q) => meet(onW[n], onW[q], gap, length, cw), onW, gap, length, cw, ctx.uniteAllPairsUpTo, ctx.work);
   const events: WalkEvent[] = [];
   for (const members of groups) {
     const run = members.some((n) => g[n][2]);
@@ -134,7 +205,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
     const last = clusters[clusters.length - 1];
     if (last && ev.hull[0] <= last.hull[1]) {
       last.hull[1] = Math.max(last.hull[1], ev.hull[1]);
-      last.members.push(...ev.members);
+      for (const n of ev.members) last.members.push(n);
       last.run = last.run || ev.run;
     } else {
       clusters.push({ hull: [ev.hull[0], ev.hull[1]], members: [...ev.members], run: ev.run });
@@ -144,7 +215,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
     const last = clusters[clusters.length - 1], head = clusters[0];
     if (last.hull[1] >= head.hull[0] + length) {
       head.hull = [last.hull[0] - length, Math.max(head.hull[1], last.hull[1] - length)];
-      head.members.push(...last.members);
+      for (const n of last.members) head.members.push(n);
       head.run = head.run || last.run;
       clusters.pop();
     }
@@ -159,7 +230,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
   const windingAt = (a: number): number | null => {
     if (!cw && !(a > 0 && a < length)) return null;
     const [x, y] = pointAtArc(soup, w, cw ? ((a % length) + length) % length : a);
-    return edgeWindingNumber(soup, p, x, y);
+    return ctx.winding(p, x, y);
   };
   const k = clusters.length;
   for (let i = 0; i < k; i++) {
@@ -181,7 +252,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
 }
 
 /** Crossings of a polyline with itself, or of two open polylines, decided by local sides. */
-function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number): Crossing[] {
+function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: number, ctx: Context): Crossing[] {
   const { owner, first, closed, arcStart, arcEnd } = soup;
   const out: Crossing[] = [];
   const pa = owner[g[0][0]], pb = owner[g[0][1]];
@@ -194,7 +265,7 @@ function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numb
   const onB: Interval[] = g.map(([e, f]) => stretch(soup, f, e, tolerance));
   // Runs: contacts whose stretches meet on both polylines; robust crossings join through contacts.
   const gapA = tolerance + GAP_FRACTION * lengthA, gapB = tolerance + GAP_FRACTION * lengthB;
-  const groups = unite(g, (n, q) => meet(onA[n], onA[q], gapA, lengthA, ca) && meet(onB[n], onB[q], gapB, lengthB, cb));
+  const groups = unite(g, (n, q) => meet(onA[n], onA[q], gapA, lengthA, ca) && meet(onB[n], onB[q], gapB, lengthB, cb), onA, gapA, lengthA, ca, ctx.uniteAllPairsUpTo, ctx.work);
   const runs: number[][] = [];
   for (const members of groups) {
     if (members.some((n) => g[n][2])) runs.push(members);
@@ -242,24 +313,86 @@ function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numb
 }
 
 /**
+ * Relative size (times the polyline's length) by which the candidates of `unite` on a closed
+ * polyline are searched beyond the gap: far above the rounding of `meet`'s modular arithmetic
+ * (a few units in the last place of the length).
+ */
+const UNITE_SLACK = 1e-9;
+
+/**
  * Groups of members joined by `linked` (transitively), robust crossings never linked directly
  * to each other. Each group lists member indices in increasing order; groups in order of their
  * first member.
+ *
+ * `linked(n, q)` must imply `meet(arcs[n], arcs[q], gap, length, closed)`: only pairs whose arcs
+ * come within the gap are tested. They are found by a sweep over the arcs in increasing start
+ * order (on a closed polyline each arc also shifted by the length, so that arcs meeting across
+ * the start are found too), keeping the arcs that may still meet a later one: about linear in
+ * the members where few arcs overlap, instead of testing every pair. On an open polyline the
+ * sweep's test is `meet`'s own (a later arc j meets an earlier i iff j₀ ≤ i₁ + gap); on a
+ * closed one it searches UNITE_SLACK × length further, which holds `meet`'s rounding. Arcs that
+ * are not finite numbers, and groups of up to `allPairsUpTo` members, are tested pair by pair.
+ * The groups are those of testing every pair: union–find over the same links.
  */
-function unite(g: readonly Member[], linked: (n: number, q: number) => boolean): number[][] {
+export function unite(
+  g: readonly Member[], linked: (n: number, q: number) => boolean,
+  arcs: readonly Interval[], gap: number, length: number, closed: boolean,
+  allPairsUpTo: number, work?: ContactWork,
+): number[][] {
+  const k = g.length;
   const parent = g.map((_, n) => n);
   const find = (n: number): number => {
     while (parent[n] !== n) n = parent[n] = parent[parent[n]];
     return n;
   };
-  for (let n = 0; n < g.length; n++) {
-    for (let q = n + 1; q < g.length; q++) {
-      if (!g[n][2] && !g[q][2]) continue;
-      if (find(n) !== find(q) && linked(n, q)) parent[find(q)] = find(n);
+  /** Links n < q if they may be linked and are not joined yet. */
+  let links = 0;
+  const join = (n: number, q: number) => {
+    if (!g[n][2] && !g[q][2]) return;
+    links++;
+    if (find(n) !== find(q) && linked(n, q)) parent[find(q)] = find(n);
+  };
+  let finite = true;
+  for (const [a, b] of arcs) if (!(Number.isFinite(a) && Number.isFinite(b))) finite = false;
+  if (k <= allPairsUpTo || !finite) {
+    for (let n = 0; n < k; n++) for (let q = n + 1; q < k; q++) join(n, q);
+  } else {
+    const pad = closed ? gap + UNITE_SLACK * length + 64 * Number.MIN_VALUE : gap;
+    const m = closed ? 2 * k : k;
+    const lo = new Float64Array(m), hi = new Float64Array(m);
+    const entries: number[] = [];
+    for (let n = 0; n < k; n++) {
+      lo[n] = arcs[n][0];
+      hi[n] = arcs[n][1];
+      entries.push(n);
+    }
+    for (let n = 0; closed && n < k; n++) {
+      lo[k + n] = arcs[n][0] + length;
+      hi[k + n] = arcs[n][1] + length;
+      entries.push(k + n);
+    }
+    // (Members come in edge order, so their arcs are nearly sorted: runs for the merge sort.)
+    entries.sort((a, b) => lo[a] - lo[b]);
+    // The entries seen whose arc may still meet a later one (end + pad ≥ the later start).
+    const active: number[] = [];
+    for (const a of entries) {
+      const start = lo[a], n = a % k;
+      let kept = 0;
+      for (let r = 0; r < active.length; r++) {
+        const b = active[r];
+        if (hi[b] + pad < start) continue;
+        active[kept++] = b;
+        const q = b % k;
+        if (q < n) join(q, n);
+        else if (q > n) join(n, q);
+      }
+      active.length = kept;
+      active.push(a);
     }
   }
+  if (work) work.links += links;
   const byRoot = new Map<number, number[]>();
-  for (let n = 0; n < g.length; n++) {
+  for (let n = 0; n < k; n++) {
     const r = find(n);
     const list = byRoot.get(r);
     if (list) list.push(n);
@@ -348,7 +481,7 @@ function linear(alpha: number, beta: number, lo: number, hi: number): [number, n
 }
 
 /** Whether two arc intervals of a polyline of length L overlap or lie within `gap` of each other. */
-function meet(i: Interval, j: Interval, gap: number, length: number, closed: boolean): boolean {
+export function meet(i: Interval, j: Interval, gap: number, length: number, closed: boolean): boolean {
   if (!closed) return i[0] <= j[1] + gap && j[0] <= i[1] + gap;
   const m = (x: number) => ((x % length) + length) % length;
   return m(j[0] - i[0]) <= i[1] - i[0] + gap || m(i[0] - j[0]) <= j[1] - j[0] + gap ||
@@ -365,7 +498,16 @@ function overlaps(i: Interval, j: Interval, length: number, closed: boolean): bo
  * one the complement of the largest gap between them. Null when they cover a closed polyline.
  */
 function hull(intervals: readonly Interval[], length: number, closed: boolean): Interval | null {
-  if (!closed) return [Math.min(...intervals.map((x) => x[0])), Math.max(...intervals.map((x) => x[1]))];
+  if (!closed) {
+    // Math.min / Math.max folded (the same values, NaN and −0 included) without spreading a
+    // long list into arguments.
+    let lo = Infinity, hi = -Infinity;
+    for (const x of intervals) {
+      lo = Math.min(lo, x[0]);
+      hi = Math.max(hi, x[1]);
+    }
+    return [lo, hi];
+  }
   const norm = intervals.map(([a, b]): Interval => {
     const s = ((a % length) + length) % length;
     return [s, s + (b - a)];
