@@ -4,6 +4,7 @@
 
 import opentype, { type Font, type Glyph, type PathCommand } from 'opentype.js'; // CJS/UMD: default import only (docs/design.md §10.6)
 import { InputError } from '../cli-error.js';
+import { isWoff, woffToSfnt } from './woff-to-sfnt.js';
 
 /** The frame: y down, 1 em = 1000 units, baseline at y = 800, pen origin at x = 0. */
 const EM = 1000;
@@ -33,7 +34,9 @@ export function parseFont(bytes: Uint8Array, file: string, cacheKey?: string): F
   if (cached) return cached;
   let font: Font;
   try {
-    font = opentype.parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer);
+    // WOFF is unwrapped with Node's zlib first (opentype.js's inflater can loop on a damaged stream).
+    const sfnt = isWoff(bytes) ? woffToSfnt(bytes) : bytes;
+    font = opentype.parse(sfnt.buffer.slice(sfnt.byteOffset, sfnt.byteOffset + sfnt.byteLength) as ArrayBuffer);
   } catch (e) {
     const msg = (e as Error).message ?? String(e);
     const detail = /WOFF2/i.test(msg) ? 'WOFF2 fonts are not supported (opentype.js needs them decompressed): use the .woff, .ttf or .otf file' : msg;
@@ -53,7 +56,8 @@ export function parseFont(bytes: Uint8Array, file: string, cacheKey?: string): F
  * @param font a parsed font
  * @param spec `G` (one character), `U+0047` (a code point in hex) or a glyph name (`A.alt`)
  * @param file the font's name, for messages
- * @throws InputError `font-no-glyph` (the font lacks it) or `font-empty-glyph` (no outline, e.g. a space)
+ * @throws InputError `font-no-glyph` (the font lacks it), `font-empty-glyph` (no outline, e.g. a
+ *   space) or `font-parse` (the glyph's outline data is damaged)
  */
 export function readGlyph(font: Font, spec: string, file: string): GlyphOutline {
   let glyph: Glyph | null | undefined;
@@ -78,8 +82,14 @@ export function readGlyph(font: Font, spec: string, file: string): GlyphOutline 
     const hint = codePoint === null ? ' (a glyph is one character, U+XXXX, or a glyph name the font has)' : '';
     throw new InputError('font-no-glyph', `${file}: the font has no glyph for ${label}${hint}`);
   }
-  const s = (1 / (glyph.path.unitsPerEm || 1e3)) * EM;
-  const d = pathData(glyph.path.commands, s);
+  let d: string;
+  try {
+    // opentype.js parses a glyph's outline on first use: a damaged font fails here.
+    const s = (1 / (glyph.path.unitsPerEm || 1e3)) * EM;
+    d = pathData(glyph.path.commands, s);
+  } catch (e) {
+    throw new InputError('font-parse', `${file}: glyph ${label}: the font's outline data is damaged (${(e as Error)?.message ?? String(e)})`, { cause: e });
+  }
   if (d === '') throw new InputError('font-empty-glyph', `${file}: glyph ${label} (${glyph.name ?? `#${glyph.index}`}) has no outline`);
   return { d, name: glyph.name ?? null, codePoint, advance: (glyph.advanceWidth ?? 0) * (EM / font.unitsPerEm), unitsPerEm: font.unitsPerEm };
 }
