@@ -1,0 +1,69 @@
+// The fuzzing harness in `npm test`: a few thousand seeded cases (FC_SEED to explore others),
+// biased toward what has broken before (generators.ts). Every case must end in a result or a
+// typed error, with no NaN anywhere (targets.ts). The long run, 100,000 cases with a watchdog
+// for hangs, is scripts/fuzz.mjs (`npm run fuzz`).
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { blend } from '../../src/blend/blend.js';
+import { courier, glyph, tinos } from '../helpers/fixtures.js';
+import { blendOptions, damagedFont, hostileJson, hostileSvg, pathData } from './generators.js';
+import { blendCase, decodeCase, fontCase, svgCase, type Outcome } from './targets.js';
+
+/** Runs of each target (FUZZ_SCALE multiplies them). */
+const scale = Number(process.env.FUZZ_SCALE ?? 1);
+const runs = (n: number) => Math.max(1, Math.round(n * scale));
+
+/** Tallies outcomes, and fails the property on a violation (fast-check then shrinks it). */
+function tally() {
+  const counts = { result: 0, typed: 0 };
+  const check = (o: Outcome) => {
+    if (o.kind === 'violation') throw new Error(o.what);
+    counts[o.kind]++;
+  };
+  return { counts, check };
+}
+
+const require = createRequire(import.meta.url);
+const mdi = (name: string) => readFileSync(require.resolve(`@mdi/svg/svg/${name}.svg`), 'utf8');
+
+describe('fuzzing: every case ends in a result or a typed error, never NaN', () => {
+  test('blend() on hostile path data and options', () => {
+    const t = tally();
+    fc.assert(fc.property(pathData, pathData, blendOptions, (a, b, o) => t.check(blendCase(a, b, o))), { numRuns: runs(250) });
+    // Both kinds of ending were reached: the generators are not all-valid or all-invalid.
+    expect(t.counts.result).toBeGreaterThan(5);
+    expect(t.counts.typed).toBeGreaterThan(25);
+  }, 300_000);
+
+  test('blend() on real glyphs with odd options, and on shapes that are not shapes', () => {
+    const t = tally();
+    const [a, b] = [glyph(courier, 'e'), glyph(tinos, 'e')];
+    fc.assert(fc.property(blendOptions, (o) => t.check(blendCase(a, b, o))), { numRuns: runs(150) });
+    const notShape = fc.oneof(fc.anything(), fc.record({ contours: fc.array(fc.anything(), { maxLength: 3 }) }), fc.record({ contours: fc.array(fc.record({ closed: fc.anything(), points: fc.array(fc.anything(), { maxLength: 14 }) }), { maxLength: 2 }) }));
+    fc.assert(fc.property(notShape, (s) => t.check(blendCase(s, a, {}))), { numRuns: runs(400) });
+    expect(t.counts.typed).toBeGreaterThan(100);
+  }, 300_000);
+
+  test('decodeDocument on mutated documents (truncated, bytes changed, values replaced, prototype keys, deep nesting)', () => {
+    const t = tally();
+    const doc = blend(glyph(courier, 'o'), glyph(tinos, 'o')) as unknown as Record<string, unknown>;
+    fc.assert(fc.property(hostileJson(doc), (text) => t.check(decodeCase(text))), { numRuns: runs(1500) });
+    expect(t.counts.result).toBeGreaterThan(10);
+    expect(t.counts.typed).toBeGreaterThan(500);
+  }, 300_000);
+
+  test('readSvg on hostile XML (entity bombs, external entities, deep nesting, truncation, odd viewBoxes)', () => {
+    const t = tally();
+    fc.assert(fc.property(hostileSvg(mdi('cat')), (text) => t.check(svgCase(text))), { numRuns: runs(600) });
+    expect(t.counts.typed).toBeGreaterThan(50);
+  }, 300_000);
+
+  test('fonts: truncated and damaged WOFF and TTF files', () => {
+    const t = tally();
+    const woff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
+    fc.assert(fc.property(damagedFont(woff), (bytes) => t.check(fontCase(bytes))), { numRuns: runs(200) });
+    expect(t.counts.typed).toBeGreaterThan(20);
+  }, 300_000);
+});
