@@ -33,7 +33,7 @@ describe('WOFF through zlib', () => {
     const font = parseFont(woff, 'tinos.woff');
     expect(isWoff(woffToSfnt(woff))).toBe(false);
     for (const ch of 'aBg8&') {
-      expect(font.charToGlyph(ch).path.commands).toEqual(direct.charToGlyph(ch).path.commands);
+      expect(font.charToGlyph(ch)!.path.commands).toEqual(direct.charToGlyph(ch)!.path.commands);
       expect(readGlyph(font, ch, 'tinos.woff').d.length).toBeGreaterThan(10);
     }
   });
