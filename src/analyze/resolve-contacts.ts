@@ -345,8 +345,8 @@ export function unite(
     while (parent[n] !== n) n = parent[n] = parent[parent[n]];
     return n;
   };
-  /** Links n < q if they may be linked and are not joined yet. */
   let links = 0;
+  /** Links n < q if they may be linked and are not joined yet. */
   const join = (n: number, q: number) => {
     if (!g[n][2] && !g[q][2]) return;
     links++;
