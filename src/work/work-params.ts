@@ -33,19 +33,27 @@ export interface WorkParams {
 export const DEFAULT_WORK_PARAMS: WorkParams = Object.freeze({ stretch: 1, bend: 1, kink: 4, kinkExponent: 1, travel: 0.5 });
 
 /**
- * Fills in defaults and checks every coefficient is a finite number ≥ 0 (the exponent > 0).
+ * Largest work coefficient (and kink exponent): the paper's useful range is 0.01–16; far larger
+ * ones make the work of ordinary pairs overflow to +∞, and no pairing is left to choose.
+ */
+export const MAX_WORK_COEFFICIENT = 1e6;
+export const MAX_KINK_EXPONENT = 8;
+
+/**
+ * Fills in defaults and checks every coefficient is a number from 0 to MAX_WORK_COEFFICIENT
+ * (the exponent in (0, MAX_KINK_EXPONENT]).
  * @throws RangeError naming the offending coefficient and its value.
  */
 export function resolveWorkParams(p: Partial<WorkParams> = {}): WorkParams {
   const r = { ...DEFAULT_WORK_PARAMS, ...stripUndefined(p) };
   for (const key of ['stretch', 'bend', 'kink', 'travel'] as const) {
     const v = r[key];
-    if (typeof v !== 'number' || !Number.isFinite(v) || v < 0) {
-      throw new RangeError(`work coefficient "${key}" must be a finite number ≥ 0, got ${String(v)}`);
+    if (typeof v !== 'number' || !(v >= 0 && v <= MAX_WORK_COEFFICIENT)) {
+      throw new RangeError(`work coefficient "${key}" must be a number from 0 to ${MAX_WORK_COEFFICIENT}, got ${String(v)}`);
     }
   }
-  if (typeof r.kinkExponent !== 'number' || !Number.isFinite(r.kinkExponent) || r.kinkExponent <= 0) {
-    throw new RangeError(`work coefficient "kinkExponent" must be a finite number > 0, got ${String(r.kinkExponent)}`);
+  if (typeof r.kinkExponent !== 'number' || !(r.kinkExponent > 0 && r.kinkExponent <= MAX_KINK_EXPONENT)) {
+    throw new RangeError(`work coefficient "kinkExponent" must be a number in (0, ${MAX_KINK_EXPONENT}], got ${String(r.kinkExponent)}`);
   }
   return r;
 }

@@ -154,6 +154,8 @@ describe('blend() rejects what it cannot use with a typed error saying where and
     expect(e.code).toBe('bad-option');
     expect(e.path).toBe('options.maxRun');
     expect(inputError(() => blend(sq(0, 0, 1), sq(0, 0, 2), { stretch: -1 })).path).toBe('options.stretch');
+    // Coefficients so large that work overflows (found by fuzzing: "no finite assignment exists").
+    expect(inputError(() => blend(sq(0, 0, 1), sq(0, 0, 2), { bend: 1.7e308 })).message).toMatch(/from 0 to 1000000/);
   });
 
   test('softKnots of 1e-9 or 0.0001 is refused (was: a hang, then 9.9 GB and "Invalid typed array length")', () => {

@@ -74,7 +74,7 @@ describe('exit codes and error messages', () => {
     [['blend', 'a.svg', 'b.svg', 'c.svg'], /unexpected argument "c\.svg"/],
     [['blend', 'square.svg', 'ring.svg', '--bogus'], /Unknown option '--bogus'/],
     [['blend', 'square.svg', 'ring.svg', '--stretch', 'lots'], /--stretch "lots": not a number/],
-    [['blend', 'square.svg', 'ring.svg', '--stretch=-1'], /--stretch must be a finite number ≥ 0, got -1/],
+    [['blend', 'square.svg', 'ring.svg', '--stretch=-1'], /--stretch must be a number from 0 to 1000000, got -1/],
     [['blend', 'square.svg', 'ring.svg', '--max-run', '2.5'], /--max-run "2\.5": not an integer/],
     [['blend', 'square.svg', 'ring.svg', '--path', 'curvy'], /--path "curvy": expected "linear" or "intrinsic"/],
     [['blend', 'square.svg', 'ring.svg', '--anchor', '1,2'], /--anchor #1 "1,2": expected X1,Y1:X2,Y2/],
