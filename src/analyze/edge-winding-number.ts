@@ -23,17 +23,20 @@ import type { SegmentSoup } from './segment-soup.js';
  * @see D. Sunday, "Inclusion of a point in a polygon", 2001 (`wn_PnPoly`).
  */
 export function edgeWindingNumber(soup: SegmentSoup, p: number, x: number, y: number): number {
-  const { x0, y0, x1, y1 } = soup;
   let wn = 0;
-  for (let e = soup.first[p]; e < soup.first[p + 1]; e++) {
-    const ay = y0[e], by = y1[e];
-    if (ay <= y) {
-      if (by > y && orient2d(x0[e], ay, x1[e], by, x, y) > 0) wn++;
-    } else if (by <= y && orient2d(x0[e], ay, x1[e], by, x, y) < 0) {
-      wn--;
-    }
-  }
+  for (let e = soup.first[p]; e < soup.first[p + 1]; e++) wn += edgeCrossing(soup, e, x, y);
   return wn;
+}
+
+/**
+ * What edge e of the soup adds to the winding number around (x, y): +1 if it goes up across the
+ * ray towards +x with the point on its left, −1 if it goes down with the point on its right
+ * (half-open in y, exact orient2d), else 0.
+ */
+function edgeCrossing(soup: SegmentSoup, e: number, x: number, y: number): number {
+  const ay = soup.y0[e], by = soup.y1[e];
+  if (ay <= y) return by > y && orient2d(soup.x0[e], ay, soup.x1[e], by, x, y) > 0 ? 1 : 0;
+  return by <= y && orient2d(soup.x0[e], ay, soup.x1[e], by, x, y) < 0 ? -1 : 0;
 }
 
 /**
@@ -127,18 +130,9 @@ export function edgeWindingRows(soup: SegmentSoup, p: number): EdgeWindingRows |
 export function rowsWindingNumber(soup: SegmentSoup, rows: EdgeWindingRows, x: number, y: number): number {
   // Below the lowest end point, at or above the highest (or NaN), no edge counts.
   if (!(y >= rows.low && y < rows.high)) return 0;
-  const { x0, y0, x1, y1 } = soup;
   let r = Math.floor((y - rows.low) * rows.scale);
   if (r >= rows.rows) r = rows.rows - 1;
   let wn = 0;
-  for (let k = rows.start[r]; k < rows.start[r + 1]; k++) {
-    const e = rows.edges[k];
-    const ay = y0[e], by = y1[e];
-    if (ay <= y) {
-      if (by > y && orient2d(x0[e], ay, x1[e], by, x, y) > 0) wn++;
-    } else if (by <= y && orient2d(x0[e], ay, x1[e], by, x, y) < 0) {
-      wn--;
-    }
-  }
+  for (let k = rows.start[r]; k < rows.start[r + 1]; k++) wn += edgeCrossing(soup, rows.edges[k], x, y);
   return wn;
 }
