@@ -139,13 +139,23 @@ export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions 
       throw new BlendInputError('unknown-option', `options.${key}`, `blend() has no option "${key}"${near.length ? ` (did you mean "${near[0]}"?)` : ''}; its options are ${KNOWN_OPTIONS.join(', ')}`);
     }
   }
+  return resolveKnown(o);
+}
+
+/** The error of option `name`'s bad value (its message names the option and the value). */
+function badOption(name: string, message: string): BlendInputError {
+  return new BlendInputError('bad-option', `options.${name}`, message);
+}
+
+/** The work coefficients, their range errors (from the work layer) as bad-option errors. */
+function resolveWork(o: BlendOptions): WorkParams {
+  const p = { stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent, travel: o.travel };
   try {
-    return resolveKnown(o);
+    return resolveWorkParams(p);
   } catch (e) {
-    if (!(e instanceof RangeError) || e instanceof BlendInputError) throw e;
-    // The checks below name their option: `option "x"`, `work coefficient "x"`.
-    const name = /(?:option|coefficient) "([^"\[.]+)/.exec(e.message)?.[1];
-    throw new BlendInputError('bad-option', name ? `options.${name}` : 'options', e.message);
+    const name = (Object.keys(p) as Array<keyof typeof p>).find((k) => e instanceof RangeError && e.message.includes(`"${k}"`));
+    if (!name) throw e;
+    throw badOption(name, (e as Error).message);
   }
 }
 
@@ -161,45 +171,45 @@ function editDistance(a: string, b: string): number {
 }
 
 function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
-  const work = resolveWorkParams({ stretch: o.stretch, bend: o.bend, kink: o.kink, kinkExponent: o.kinkExponent, travel: o.travel });
+  const work = resolveWork(o);
   const softKnots = o.softKnots ?? DEFAULT_SOFT_KNOT_FRACTION;
   if (typeof softKnots !== 'number' || !(softKnots === 0 || (softKnots >= MIN_SOFT_KNOTS && softKnots <= 1))) {
-    throw new RangeError(`option "softKnots" must be 0 (none) or a number from ${MIN_SOFT_KNOTS} to 1, got ${String(softKnots)}`);
+    throw badOption('softKnots', `option \"softKnots" must be 0 (none) or a number from ${MIN_SOFT_KNOTS} to 1, got ${String(softKnots)}`);
   }
   const maxRun = o.maxRun ?? 3;
-  if (!Number.isInteger(maxRun) || maxRun < 1 || maxRun > 8) throw new RangeError(`option "maxRun" must be an integer from 1 to 8, got ${String(maxRun)}`);
+  if (!Number.isInteger(maxRun) || maxRun < 1 || maxRun > 8) throw badOption('maxRun', `option \"maxRun" must be an integer from 1 to 8, got ${String(maxRun)}`);
   const band = o.band ?? null;
   if (band !== null && (typeof band !== 'number' || !(band > 0) || !Number.isFinite(band))) {
-    throw new RangeError(`option "band" must be a positive number or null, got ${String(band)}`);
+    throw badOption('band', `option \"band" must be a positive number or null, got ${String(band)}`);
   }
   const path = o.path ?? 'linear';
-  if (path !== 'linear' && path !== 'intrinsic') throw new RangeError(`option "path" must be "linear" or "intrinsic", got ${String(path)}`);
+  if (path !== 'linear' && path !== 'intrinsic') throw badOption('path', `option \"path" must be "linear" or "intrinsic", got ${String(path)}`);
   const precision = o.precision;
   if (precision !== undefined && (!Number.isInteger(precision) || precision < 0 || precision > 15)) {
-    throw new RangeError(`option "precision" must be an integer from 0 to 15, got ${String(precision)}`);
+    throw badOption('precision', `option \"precision" must be an integer from 0 to 15, got ${String(precision)}`);
   }
   const anchors = o.anchors ?? [];
-  if (!Array.isArray(anchors)) throw new RangeError('option "anchors" must be an array of { from: [x, y], to: [x, y] }');
+  if (!Array.isArray(anchors)) throw badOption('anchors', 'option \"anchors" must be an array of { from: [x, y], to: [x, y] }');
   anchors.forEach((an, i) => {
     for (const end of ['from', 'to'] as const) {
       const p = an?.[end];
       if (!Array.isArray(p) || p.length !== 2 || !p.every((x) => typeof x === 'number' && Number.isFinite(x))) {
-        throw new RangeError(`option "anchors[${i}].${end}" must be a point [x, y] of finite numbers`);
+        throw badOption('anchors', `option \"anchors[${i}].${end}" must be a point [x, y] of finite numbers`);
       }
     }
   });
   const fillRule = o.fillRule ?? 'nonzero';
-  if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
+  if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw badOption('fillRule', `option \"fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
   const paint = o.paint ?? 'fill';
-  if (paint !== 'fill' && paint !== 'stroke') throw new RangeError(`option "paint" must be "fill" or "stroke", got ${String(paint)}`);
+  if (paint !== 'fill' && paint !== 'stroke') throw badOption('paint', `option \"paint" must be "fill" or "stroke", got ${String(paint)}`);
   const stroke = paint === 'stroke' ? resolveStroke(o.stroke) : null;
-  if (paint === 'fill' && o.stroke !== undefined) throw new RangeError('option "stroke" needs paint "stroke"');
+  if (paint === 'fill' && o.stroke !== undefined) throw badOption('stroke', 'option \"stroke" needs paint "stroke"');
   const vanishSpan = o.vanishSpan ?? DEFAULT_VANISH_SPAN;
-  if (typeof vanishSpan !== 'number' || !(vanishSpan > 0 && vanishSpan <= 1)) throw new RangeError(`option "vanishSpan" must be a number in (0, 1], got ${String(vanishSpan)}`);
+  if (typeof vanishSpan !== 'number' || !(vanishSpan > 0 && vanishSpan <= 1)) throw badOption('vanishSpan', `option \"vanishSpan" must be a number in (0, 1], got ${String(vanishSpan)}`);
   const lean = o.lean ?? DEFAULT_LEAN;
-  if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw new RangeError(`option "lean" must be a number in [0, 0.01], got ${String(lean)}`);
+  if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw badOption('lean', `option \"lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
-  if (typeof guard !== 'boolean') throw new RangeError(`option "guard" must be true or false, got ${String(guard)}`);
+  if (typeof guard !== 'boolean') throw badOption('guard', `option \"guard" must be true or false, got ${String(guard)}`);
   const limits = resolveLimits(o.limits);
   return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits };
 }
@@ -228,16 +238,16 @@ function resolveLimits(l: BlendOptions['limits']): BlendLimits {
  * @throws RangeError naming the field and the bad value
  */
 function resolveStroke(s: BlendOptions['stroke']): StrokeV1 {
-  if (s !== undefined && (s === null || typeof s !== 'object')) throw new RangeError('option "stroke" must be an object { width, cap, join }');
+  if (s !== undefined && (s === null || typeof s !== 'object')) throw badOption('stroke', 'option \"stroke" must be an object { width, cap, join }');
   const w = s?.width ?? 1;
   const width: [number, number] = Array.isArray(w) ? [w[0], w[1]] : [w as number, w as number];
   if (!(Array.isArray(w) ? w.length === 2 : true) || !width.every((x) => typeof x === 'number' && Number.isFinite(x) && x >= 0)) {
-    throw new RangeError(`option "stroke.width" must be a finite number ≥ 0 or two of them, got ${JSON.stringify(w)}`);
+    throw badOption('stroke', `option \"stroke.width" must be a finite number ≥ 0 or two of them, got ${JSON.stringify(w)}`);
   }
   const cap = s?.cap ?? 'round';
-  if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw new RangeError(`option "stroke.cap" must be "butt", "round" or "square", got ${String(cap)}`);
+  if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw badOption('stroke', `option \"stroke.cap" must be "butt", "round" or "square", got ${String(cap)}`);
   const join = s?.join ?? 'round';
-  if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw new RangeError(`option "stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
+  if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw badOption('stroke', `option \"stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
   return { width, cap, join };
 }
 

@@ -80,8 +80,8 @@ export function canonicalFrame(a: readonly CubicContour[], b: readonly CubicCont
 
 /** The contours in the canonical frame. */
 export function toCanonical<C extends CubicContour>(contours: readonly C[], f: CanonicalFrame): CubicContour[] {
-  if (f === IDENTITY_FRAME) return [...contours];
-  return contours.map((c) => ({ closed: c.closed, points: c.points.map((v, i) => (v - f.offset[i % 2]) * f.scale) }));
+  if (isIdentity(f)) return [...contours];
+  return contours.map((c) => ({ closed: c.closed, points: pointsToCanonical(c.points, f) }));
 }
 
 /** A point of the caller's frame in the canonical frame. */

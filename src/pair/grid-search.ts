@@ -165,13 +165,11 @@ export class ClearanceField {
     return d;
   }
 
-  /** `nearest`'s distance from (x, y) to edge e, the same operations in the same order. */
+  /** `nearest`'s distance from (x, y) to edge e: the same foot (edgeFoot), the same hypot. */
   private edgeDistance(e: number, x: number, y: number): number {
     const x0 = this.x0[e], y0 = this.y0[e], dx = this.dx[e], dy = this.dy[e];
-    const len2 = dx * dx + dy * dy;
-    const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
-    const px = x0 + t * dx, py = y0 + t * dy;
-    return Math.hypot(x - px, y - py);
+    const t = edgeFoot(x0, y0, dx, dy, x, y);
+    return Math.hypot(x - (x0 + t * dx), y - (y0 + t * dy));
   }
 }
 
@@ -199,8 +197,7 @@ function nearest(polys: readonly Polyline[], x: number, y: number, wrap: boolean
       const j = (i + 1) % n;
       const x0 = v[2 * i], y0 = v[2 * i + 1];
       const dx = v[2 * j] - x0, dy = v[2 * j + 1] - y0;
-      const len2 = dx * dx + dy * dy;
-      const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
+      const t = edgeFoot(x0, y0, dx, dy, x, y);
       const px = x0 + t * dx, py = y0 + t * dy;
       const e = Math.hypot(x - px, y - py);
       if (e < d) {
@@ -211,4 +208,10 @@ function nearest(polys: readonly Polyline[], x: number, y: number, wrap: boolean
     }
   }
   return { d, x: bx, y: by };
+}
+
+/** Parameter in [0, 1] of the point of edge (x0, y0) + t·(dx, dy) nearest (x, y); 0 for a point. */
+function edgeFoot(x0: number, y0: number, dx: number, dy: number, x: number, y: number): number {
+  const len2 = dx * dx + dy * dy;
+  return len2 > 0 ? Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / len2)) : 0;
 }

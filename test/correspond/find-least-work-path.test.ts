@@ -119,9 +119,10 @@ describe('findLeastWorkPath', () => {
         expect(got.stats.tried).toBeLessThanOrEqual(got.stats.starts);
         expect(got.stats.nodes).toBeLessThanOrEqual(budget + (R + 1) * (C + 1));
         expect(got.work.total).toBeGreaterThanOrEqual(exact.work.total - 1e-12);
-        // The same search restricted to the starts it tried (in its order) finds the same path.
-        const order = findLeastWorkPath(a, b, P, 1, { maxRun, nodeBudget: budget }).stats;
-        expect(order).toEqual(got.stats);
+        // Deterministic: the budget counts nodes, not time, so a second search stops at the same start.
+        const again = findLeastWorkPath(a, b, P, 1, { maxRun, nodeBudget: budget });
+        expect(again.stats).toEqual(got.stats);
+        expect(again.nodes).toEqual(got.nodes);
         if (got.stats.tried === got.stats.starts) expect(got.work.total).toBe(exact.work.total);
       }
       // A budget no search reaches changes nothing.
