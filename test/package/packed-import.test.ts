@@ -1,27 +1,35 @@
 // The built package, packed as npm would publish it and installed into a fresh project, must
-// import under plain Node ESM (catches CommonJS named-import traps that tsc and vitest miss).
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync, readdirSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
-import { beforeAll, describe, expect, test } from 'vitest';
+// import under plain Node ESM (catches CommonJS named-import traps that tsc and vitest miss),
+// and every entry of package.json's exports must load both ways a consumer can write it:
+// `import` and `require()` (one ESM build; require() of ES modules is unflagged from Node
+// 20.19 and 22.12, process.features.require_module says so), with the names its declarations
+// promise. The components' peer dependencies are installed into the consumer from npm's cache.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import ts from 'typescript';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { exportEntries, pack, packageJson, removePacked, root, type ExportEntry, type Packed } from './pack.js';
 
-const root = resolve(import.meta.dirname, '../..');
+let packed: Packed | undefined;
 let project = '';
+const entries: ExportEntry[] = exportEntries();
+
+/** Each peer dependency at the version this repository's own tests run (so npm finds it in its cache). */
+function peerSpecs(): string[] {
+  const peers = Object.keys((packageJson().peerDependencies as Record<string, string> | undefined) ?? {});
+  return peers.map((name) => `${name}@${JSON.parse(readFileSync(join(root, 'node_modules', name, 'package.json'), 'utf8')).version}`);
+}
 
 beforeAll(() => {
-  if (!existsSync(join(root, 'dist/index.js'))) {
-    execFileSync('npm', ['run', 'build'], { cwd: root, stdio: 'pipe' });
-  }
-  const work = mkdtempSync(join(tmpdir(), 'shapeblend-pack-'));
-  execFileSync('npm', ['pack', '--pack-destination', work], { cwd: root, stdio: 'pipe' });
-  const tgz = readdirSync(work).find((f) => f.endsWith('.tgz'));
-  if (!tgz) throw new Error('npm pack produced no tarball');
-  project = join(work, 'consumer');
-  execFileSync('mkdir', ['-p', project]);
+  packed = pack();
+  project = join(packed.work, 'consumer');
+  mkdirSync(project);
   writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
-  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', join(work, tgz)], { cwd: project, stdio: 'pipe' });
-}, 180_000);
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', packed.tarball, ...peerSpecs()], { cwd: project, stdio: 'pipe' });
+}, 240_000);
+
+afterAll(() => removePacked(packed));
 
 function runNode(code: string): string {
   return execFileSync(process.execPath, ['--input-type=module', '-e', code], { cwd: project, encoding: 'utf8' });
@@ -101,5 +109,138 @@ describe('packed package under plain Node ESM', () => {
       }
     })();
     expect(out).toBe('');
+  });
+});
+
+/** What loading one specifier gave: the namespace's (or JSON value's) keys, the JSON value, or the error. */
+interface Loaded {
+  ok: boolean;
+  names?: string[];
+  value?: unknown;
+  sameAsImport?: boolean;
+  code?: string;
+  error?: string;
+}
+
+// Both probes load every specifier in a fresh process of the consumer project, outside vitest.
+const IMPORT_PROBE = `
+const specs = JSON.parse(process.argv[2]);
+const out = {};
+for (const { specifier, json } of specs) {
+  try {
+    const ns = json ? await import(specifier, { with: { type: 'json' } }) : await import(specifier);
+    out[specifier] = json ? { ok: true, names: Object.keys(ns), value: ns.default } : { ok: true, names: Object.keys(ns).sort() };
+  } catch (e) {
+    out[specifier] = { ok: false, code: e.code, error: String(e) };
+  }
+}
+console.log(JSON.stringify(out));
+`;
+
+const REQUIRE_PROBE = `
+const specs = JSON.parse(process.argv[2]);
+(async () => {
+  const out = {};
+  for (const { specifier, json } of specs) {
+    try {
+      const m = require(specifier);
+      out[specifier] = json ? { ok: true, value: m } : { ok: true, names: Object.keys(m).sort(), sameAsImport: m === (await import(specifier)) };
+    } catch (e) {
+      out[specifier] = { ok: false, code: e.code, error: String(e) };
+    }
+  }
+  console.log(JSON.stringify({ requireModule: process.features.require_module === true, out }));
+})();
+`;
+
+function probe(file: string, source: string): { stdout: string; stderr: string } {
+  writeFileSync(join(project, file), source);
+  const specs = JSON.stringify(entries.map(({ specifier, json }) => ({ specifier, json })));
+  const r = spawnSync(process.execPath, [file, specs], { cwd: project, encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`node ${file} exited with ${r.status}: ${r.stderr}`);
+  return { stdout: r.stdout, stderr: r.stderr };
+}
+
+/** The value exports each JS entry's declarations promise, read with the TypeScript compiler as a nodenext consumer resolves them. */
+function declaredValueExports(specifiers: string[]): Record<string, string[]> {
+  const file = join(project, 'declared-exports.ts');
+  writeFileSync(file, specifiers.map((s, i) => `import * as e${i} from '${s}';\nexport { e${i} };`).join('\n'));
+  const program = ts.createProgram([file], { module: ts.ModuleKind.NodeNext, moduleResolution: ts.ModuleResolutionKind.NodeNext, target: ts.ScriptTarget.ES2022, noEmit: true, types: [] });
+  const checker = program.getTypeChecker();
+  const out: Record<string, string[]> = {};
+  for (const statement of program.getSourceFile(file)!.statements) {
+    if (!ts.isImportDeclaration(statement) || !ts.isStringLiteral(statement.moduleSpecifier)) continue;
+    const spec = statement.moduleSpecifier.text;
+    const moduleSymbol = checker.getSymbolAtLocation(statement.moduleSpecifier);
+    if (!moduleSymbol) throw new Error(`TypeScript (nodenext) finds no declarations for '${spec}'`);
+    out[spec] = checker
+      .getExportsOfModule(moduleSymbol)
+      .filter((s) => ((s.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(s) : s).flags & ts.SymbolFlags.Value) !== 0)
+      .map((s) => s.name)
+      .sort();
+  }
+  return out;
+}
+
+describe('every entry of package.json exports, installed from the tarball', () => {
+  let imported: Record<string, Loaded> = {};
+  let required: { requireModule: boolean; out: Record<string, Loaded> } = { requireModule: false, out: {} };
+  let requireStderr = '';
+
+  beforeAll(() => {
+    imported = JSON.parse(probe('import-probe.mjs', IMPORT_PROBE).stdout);
+    const r = probe('require-probe.cjs', REQUIRE_PROBE);
+    required = JSON.parse(r.stdout);
+    requireStderr = r.stderr;
+  }, 60_000);
+
+  test('the manifest lists the entries this package promises, each with types first and a default last', () => {
+    const subpaths = entries.map((e) => e.subpath);
+    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './export', './vite', './schema/blend-v1.schema.json', './package.json']) {
+      expect(subpaths, s).toContain(s);
+    }
+    for (const e of entries.filter((x) => !x.json)) {
+      const conditions = Object.keys(e.targets);
+      expect(conditions[0], `${e.subpath}: "types" first`).toBe('types');
+      expect(conditions.at(-1), `${e.subpath}: "default" last`).toBe('default');
+      expect(e.targets.import, `${e.subpath}: import and default are the one ESM build`).toBe(e.targets.default);
+      expect(e.targets.types, `${e.subpath}: declarations beside the code`).toBe(e.runtime.replace(/\.js$/, '.d.ts'));
+    }
+  });
+
+  test.each(entries.map((e) => [e.specifier, e] as const))('%s imports under plain Node ESM', (specifier, entry) => {
+    const r = imported[specifier];
+    expect(r, `${specifier}: ${r?.error}`).toMatchObject({ ok: true });
+    if (entry.json) expect(r.value).toEqual(JSON.parse(readFileSync(join(root, entry.runtime), 'utf8')));
+    else expect(r.names!.length, `${specifier} exports something`).toBeGreaterThan(0);
+  });
+
+  test.each(entries.map((e) => [e.specifier, e] as const))('%s loads with require() as the same module', (specifier, entry) => {
+    const r = required.out[specifier];
+    if (!required.requireModule) {
+      // A Node without require(esm) (before 20.19, or 22.0–22.11 without the flag): JSON still loads, ESM refuses clearly.
+      if (entry.json) expect(r).toMatchObject({ ok: true });
+      else expect(r.code, specifier).toBe('ERR_REQUIRE_ESM');
+      return;
+    }
+    expect(r, `${specifier}: ${r?.error}`).toMatchObject({ ok: true });
+    if (entry.json) {
+      expect(r.value).toEqual(JSON.parse(readFileSync(join(root, entry.runtime), 'utf8')));
+    } else {
+      // require() gives the very namespace import() gives: one module instance, no dual-package copy.
+      expect(r.sameAsImport, specifier).toBe(true);
+      expect(r.names).toEqual(imported[specifier].names);
+    }
+  });
+
+  test('the runtime names of every code entry are the value exports its declarations promise', () => {
+    const code = entries.filter((e) => !e.json && imported[e.specifier]?.ok);
+    const declared = declaredValueExports(code.map((e) => e.specifier));
+    for (const e of code) expect(imported[e.specifier].names, e.specifier).toEqual(declared[e.specifier]);
+    expect(code.length).toBe(entries.filter((e) => !e.json).length);
+  });
+
+  test('require() of the package prints no warning on this Node', () => {
+    if (required.requireModule) expect(requireStderr).toBe('');
   });
 });
