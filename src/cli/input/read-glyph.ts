@@ -1,7 +1,10 @@
-// A font glyph as SVG path data, via opentype.js, in the frame of test/fixtures/glyphs.
+// A font glyph as SVG path data, via opentype.js, in the frame of test/fixtures/glyphs. A .woff or
+// .woff2 is first unwrapped to the sfnt it holds, so every format gives the same outlines.
 // Reference: opentype.js 2.0.0 (Glyph.getPath); scripts/extract-glyphs.mjs (the same frame and the
 // Z that getPath drops).
 
+// The WOFF2 decoder first: its WebAssembly compiles while opentype.js loads.
+import { isWoff2, woff2ToSfnt } from './woff2-to-sfnt.js';
 import opentype, { type Font, type Glyph, type PathCommand } from 'opentype.js'; // CJS/UMD: default import only (docs/design.md §10.6)
 import { InputError } from '../cli-error.js';
 import { isWoff, woffToSfnt } from './woff-to-sfnt.js';
@@ -26,21 +29,21 @@ export interface GlyphOutline {
 const fonts = new Map<string, Font>();
 
 /**
- * Parses a font file's content (cached by `cacheKey`).
- * @throws InputError `font-parse` (also for WOFF2, which opentype.js cannot decompress)
+ * Parses a font file's content (cached by `cacheKey`): TrueType or OpenType (.ttf, .otf), WOFF
+ * (unwrapped with Node's zlib: opentype.js's inflater can loop on a damaged stream) or WOFF2
+ * (decompressed by Google's woff2 decoder, after its header's sizes are checked: see woff2-to-sfnt).
+ * @throws InputError `font-parse` naming the file and what is wrong
  */
 export function parseFont(bytes: Uint8Array, file: string, cacheKey?: string): Font {
   const cached = cacheKey !== undefined ? fonts.get(cacheKey) : undefined;
   if (cached) return cached;
   let font: Font;
   try {
-    // WOFF is unwrapped with Node's zlib first (opentype.js's inflater can loop on a damaged stream).
-    const sfnt = isWoff(bytes) ? woffToSfnt(bytes) : bytes;
+    const sfnt = isWoff2(bytes) ? woff2ToSfnt(bytes) : isWoff(bytes) ? woffToSfnt(bytes) : bytes;
     font = opentype.parse(sfnt.buffer.slice(sfnt.byteOffset, sfnt.byteOffset + sfnt.byteLength) as ArrayBuffer);
   } catch (e) {
-    const msg = (e as Error).message ?? String(e);
-    const detail = /WOFF2/i.test(msg) ? 'WOFF2 fonts are not supported (opentype.js needs them decompressed): use the .woff, .ttf or .otf file' : msg;
-    throw new InputError('font-parse', `${file}: cannot read the font: ${detail}`, { cause: e });
+    const msg = e instanceof Error ? e.message : String(e);
+    throw new InputError('font-parse', `${file}: cannot read the font: ${msg}`, { cause: e });
   }
   if (cacheKey !== undefined) fonts.set(cacheKey, font);
   return font;
