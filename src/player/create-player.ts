@@ -22,6 +22,9 @@ export interface Scheduler {
   now(): number;
 }
 
+/** How a player honours reduced motion: see PlayerOptions.reducedMotion. */
+export type ReducedMotion = 'user' | 'always' | 'never' | boolean;
+
 export interface PlayerOptions extends VertexPathOptions {
   /** Milliseconds for the whole timeline (all documents) [1000]. */
   duration?: number;
@@ -33,8 +36,14 @@ export interface PlayerOptions extends VertexPathOptions {
   alternate?: boolean;
   /** Start playing at once [true]. */
   autoplay?: boolean;
-  /** Honour prefers-reduced-motion by showing the last frame instead of animating [true]. */
-  reducedMotion?: boolean;
+  /**
+   * Reduced motion ['user']: 'user' (or true) follows the reader's prefers-reduced-motion, read
+   * whenever a run starts; 'always' reduces; 'never' (or false) always animates. Reduced, a run
+   * shows no in-between frames: play() (and autoplay) jumps straight to the timeline's end in the
+   * direction of travel, draws it and calls onEnd; a timeline that loops forever stays on the
+   * frame it shows (one still frame). seek() still shows the frame asked for.
+   */
+  reducedMotion?: ReducedMotion;
   /** Called after each frame is drawn, with the eased timeline progress in [0, 1]. */
   onFrame?: (t: number) => void;
   /** Called when the timeline ends (never while looping forever). */
@@ -67,20 +76,17 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
   // Check every document (and its vertex paths) before the first frame: errors surface here.
   list.forEach((d) => pathAt(d, 0.5, o));
   const sch: Scheduler = o.scheduler ?? { request: (cb) => requestAnimationFrame(cb), cancel: (id) => cancelAnimationFrame(id), now: () => performance.now() };
-  const ease = typeof o.easing === 'function' ? o.easing : easings[o.easing ?? 'easeInOut'];
-  const reps = o.loop === true ? Infinity : Math.max(1, +(o.loop || 1));
+  // A name is looked up; a function is not a key of `easings` (bytes count: no typeof test).
+  const ease = (easings[(o.easing ?? 'easeInOut') as 'linear'] ?? o.easing) as Easing;
+  const reps = o.loop === true ? Infinity : (o.loop as number) > 1 ? +o.loop! : 1;
   let pos = 0; // position in repetitions, 0 … reps
   let dir = 1;
   let id = 0;
   let last = 0;
-  let alive = true;
-  const progress = () => {
-    const rep = Math.min(Math.floor(pos), reps - 1);
-    return o.alternate && rep % 2 ? 1 + rep - pos : pos - rep;
-  };
+  let alive = 1; // 0 once destroyed
   const draw = () => {
-    const e = ease(progress());
-    const x = Math.min(Math.max(e, 0), 1) * list.length;
+    const e = ease(p.progress);
+    const x = (e > 0 ? (e < 1 ? e : 1) : 0) * list.length;
     const i = Math.min(list.length - 1, Math.floor(x));
     const doc = list[i];
     const t = x - i;
@@ -104,25 +110,34 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
     pos = Math.min(Math.max(pos + (dir * (now - last)) / (o.duration ?? 1000), 0), reps);
     last = now;
     draw();
-    // Ends only at the far end in the direction of travel (a first frame stamped no later than
-    // play() leaves pos where it was, which must not count as the end).
-    id = (dir > 0 ? pos < reps : pos > 0) ? sch.request(tick) : 0;
+    // Ends only at the far end in the direction of travel (pos is clamped to [0, reps]; a first
+    // frame stamped no later than play() leaves pos where it was, which must not count as the end).
+    id = pos !== (dir > 0 ? reps : 0) ? sch.request(tick) : 0;
     if (!id) o.onEnd?.();
   };
+  // Reduced motion from the option's text (bytes count here): 'always' < 'b'; 'true', 'user' and
+  // 'undefined' > 'o' follow the media query; 'never' and 'false' lie between and never reduce.
+  const m = '' + o.reducedMotion;
   const p: Player = {
     play() {
       if (id || !alive) return;
-      if (pos === (dir > 0 ? reps : 0)) pos = dir > 0 ? 0 : reps;
+      // At the end in the direction of travel, start over from the other end.
+      if (pos === (dir > 0 ? reps : 0)) pos = reps - pos;
       last = sch.now();
-      id = sch.request(tick);
+      // Reduced motion (see PlayerOptions): the bare player has one path to draw into, so the
+      // change is an instant jump: one tick at t = ∞ covers any distance, lands on the end,
+      // draws it and ends the run. A timeline looping forever has no end: it stays put.
+      if (!(m > 'o' ? globalThis.matchMedia?.('(prefers-reduced-motion:reduce)').matches : m < 'b')) id = sch.request(tick);
+      else if (reps < Infinity) tick(Infinity);
     },
     pause() {
       if (id) sch.cancel(id);
       id = 0;
     },
     seek(q) {
-      // NaN counts as 0, like every t the player is given.
-      pos = (Math.min(Math.max(q, 0), 1) || 0) * (reps < Infinity ? reps : 1);
+      // NaN counts as 0, like every t the player is given. Reduced motion or not, seek shows the
+      // frame asked for: the caller chose it (a slider, scroll position, a static picture).
+      pos = (q > 0 ? (q < 1 ? q : 1) : 0) * (reps < Infinity ? reps : 1);
       if (alive) draw();
     },
     reverse() {
@@ -130,19 +145,18 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
     },
     destroy() {
       p.pause();
-      alive = false;
+      alive = 0;
     },
     get playing() {
       return id > 0;
     },
     get progress() {
-      return progress();
+      // Within the current repetition; every other one backwards when alternating.
+      const rep = Math.min(Math.floor(pos), reps - 1);
+      return o.alternate && rep % 2 ? 1 + rep - pos : pos - rep;
     },
   };
-  if (o.reducedMotion !== false && globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches) p.seek(1);
-  else {
-    draw();
-    if (o.autoplay !== false) p.play();
-  }
+  draw();
+  if (o.autoplay !== false) p.play();
   return p;
 }

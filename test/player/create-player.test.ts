@@ -165,15 +165,91 @@ describe('createPlayer', () => {
     expect(Object.keys(attrs)).toEqual(['d']);
   });
 
-  test('prefers-reduced-motion shows the last frame without animating, unless told otherwise', () => {
-    vi.stubGlobal('matchMedia', (q: string) => ({ matches: q.includes('reduce') }));
+  test('prefers-reduced-motion: a run jumps to its end at once (no in-between frame), unless told otherwise', () => {
+    let reduce = true;
+    vi.stubGlobal('matchMedia', (q: string) => ({ matches: reduce && q.replace(/\s/g, '') === '(prefers-reduced-motion:reduce)' }));
+    const ends = [pathAt(doc, 0), pathAt(doc, 1)];
+    for (const reducedMotion of [undefined, 'user', true] as const) {
+      const c = clock();
+      const frames: string[] = [];
+      const end = vi.fn();
+      const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch, reducedMotion, onEnd: end });
+      // Both frames are drawn within createPlayer, so only the last one is ever painted.
+      expect(frames, String(reducedMotion)).toEqual(ends);
+      expect(p.playing).toBe(false);
+      expect(end).toHaveBeenCalledTimes(1);
+      expect(c.pending.size).toBe(0);
+      c.advance(500);
+      expect(frames).toHaveLength(2);
+    }
+    for (const reducedMotion of ['never', false] as const) {
+      const c = clock();
+      const q = createPlayer(doc, () => {}, { scheduler: c.sch, reducedMotion });
+      expect(q.playing, String(reducedMotion)).toBe(true);
+    }
+    reduce = false;
+    expect(createPlayer(doc, () => {}, { scheduler: clock().sch }).playing).toBe(true);
+    expect(createPlayer(doc, () => {}, { scheduler: clock().sch, reducedMotion: 'always' }).playing).toBe(false);
+  });
+
+  test("reducedMotion 'always' needs no matchMedia (a server, a test); 'user' without one animates", () => {
+    expect(globalThis.matchMedia).toBeUndefined();
+    const frames: string[] = [];
+    createPlayer([doc, other], (d) => frames.push(d), { scheduler: clock().sch, reducedMotion: 'always' });
+    expect(frames).toEqual([pathAt(doc, 0), pathAt(other, 1)]);
+    expect(createPlayer(doc, () => {}, { scheduler: clock().sch, reducedMotion: 'user' }).playing).toBe(true);
+  });
+
+  test('reduced motion is read whenever a run starts; an icon toggle shows only its two ends', () => {
+    let reduce = false;
+    vi.stubGlobal('matchMedia', () => ({ matches: reduce }));
     const c = clock();
     const frames: string[] = [];
-    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch });
-    expect(frames).toEqual([pathAt(doc, 1)]);
+    const end = vi.fn();
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch, autoplay: false, onEnd: end, duration: 300 });
+    reduce = true;
+    p.play();
+    expect(frames.at(-1)).toBe(pathAt(doc, 1));
+    p.reverse();
+    p.play();
+    expect(frames.at(-1)).toBe(pathAt(doc, 0));
+    p.reverse();
+    p.play();
+    expect(frames.at(-1)).toBe(pathAt(doc, 1));
+    expect(new Set(frames)).toEqual(new Set([pathAt(doc, 0), pathAt(doc, 1)]));
+    expect(end).toHaveBeenCalledTimes(3);
+    expect(c.pending.size).toBe(0);
+    // Played again at its end, it starts over and lands on the end again.
+    p.play();
+    expect(frames.at(-1)).toBe(pathAt(doc, 1));
+    expect(end).toHaveBeenCalledTimes(4);
+    // seek shows what it is asked for, reduced or not.
+    p.seek(0.4);
+    expect(frames.at(-1)).toBe(pathAt(doc, easings.easeInOut(0.4)));
+    // The reader turns reduced motion off: the next run animates.
+    reduce = false;
+    p.play();
+    expect(p.playing).toBe(true);
+    c.advance(100);
+    expect(frames.at(-1)).toBe(pathAt(doc, easings.easeInOut(0.4 + 100 / 300)));
+  });
+
+  test('reduced motion: a timeline looping forever shows one still frame; a counted loop jumps to where it ends', () => {
+    vi.stubGlobal('matchMedia', () => ({ matches: true }));
+    const c = clock();
+    const frames: string[] = [];
+    const end = vi.fn();
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch, loop: true, alternate: true, onEnd: end });
+    p.play();
+    c.advance(5000, 5);
+    expect(frames).toEqual([pathAt(doc, 0)]);
     expect(p.playing).toBe(false);
-    const q = createPlayer(doc, () => {}, { scheduler: c.sch, reducedMotion: false });
-    expect(q.playing).toBe(true);
+    expect(end).not.toHaveBeenCalled();
+    for (const [loop, last] of [[3, 1], [2, 0]] as const) {
+      const got: string[] = [];
+      createPlayer(doc, (d) => got.push(d), { scheduler: c.sch, loop, alternate: true, easing: 'linear' });
+      expect(got, `loop ${loop}`).toEqual([pathAt(doc, 0), pathAt(doc, last)]);
+    }
   });
 
   test('a first frame stamped no later than play() does not end the run (looping and once)', () => {
