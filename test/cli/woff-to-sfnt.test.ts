@@ -7,6 +7,7 @@ import { describe, expect, test } from 'vitest';
 import { InputError } from '../../src/cli/cli-error.js';
 import { parseFont, readGlyph } from '../../src/cli/input/read-glyph.js';
 import { isWoff, woffToSfnt } from '../../src/cli/input/woff-to-sfnt.js';
+import { isWoff2 } from '../../src/cli/input/woff2-to-sfnt.js';
 
 const require = createRequire(import.meta.url);
 const woff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
@@ -51,6 +52,15 @@ describe('WOFF through zlib', () => {
       expect((err as InputError).code).toBe('font-parse');
       expect((err as Error).message).toMatch(/^bad\.woff: /);
     }
+  });
+
+  test('WOFF and WOFF2 are told apart by their signatures (they differ in the fourth byte only)', () => {
+    const woff2 = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff2')));
+    expect([isWoff(woff), isWoff2(woff)]).toEqual([true, false]);
+    expect([isWoff(woff2), isWoff2(woff2)]).toEqual([false, true]);
+    const sfnt = woffToSfnt(woff);
+    expect([isWoff(sfnt), isWoff2(sfnt)]).toEqual([false, false]);
+    expect(() => woffToSfnt(woff2)).toThrow();
   });
 
   test('a truncated WOFF names what lies outside the file', () => {
