@@ -8,6 +8,7 @@
 
   let { doc, on = false }: { doc: BlendDocument; on?: boolean } = $props();
 
+  // Exported so that a parent can read or steer it through bind:this.
   export const progress = Tween.of(() => (on ? 1 : 0), { duration: 600, easing: cubicInOut });
 </script>
 
