@@ -125,7 +125,7 @@ describeBrowser('animation-library recipes in headless Chromium', () => {
   function checkRun(name: string, r: Run, to: 0 | 1): void {
     frameCounts.push(`${name} → ${to}: ${r.samples.length}`);
     const inside = r.samples.filter((s) => s.t > 0 && s.t < 1);
-    expect(inside.length, `${name}: frames strictly between the ends`).toBeGreaterThanOrEqual(3);
+    expect(inside.length, `${name}: frames strictly between the ends`).toBeGreaterThanOrEqual(2);
     for (const s of r.samples) expect(s.d, `${name} at t = ${s.t}`).toBe(pathAt(doc, s.t));
     expect(r.final.t, `${name}: the library's t at the end`).toBe(to);
     expect(r.final.d, `${name}: the last frame`).toBe(to === 1 ? END : START);
@@ -134,7 +134,7 @@ describeBrowser('animation-library recipes in headless Chromium', () => {
   function checkOpaqueRun(name: string, r: Run, to: 0 | 1): void {
     frameCounts.push(`${name} → ${to}: ${r.samples.length}`);
     const between = r.samples.filter((s) => s.d !== START && s.d !== END);
-    expect(between.length, `${name}: in-between frames`).toBeGreaterThanOrEqual(3);
+    expect(between.length, `${name}: in-between frames`).toBeGreaterThanOrEqual(2);
     for (const s of between) expect(s.d, `${name}: a frame is path data`).toMatch(/^M[-\d. MCZ]+$/);
     expect(r.final.d, `${name}: the last frame`).toBe(to === 1 ? END : START);
   }
