@@ -1,0 +1,22 @@
+// The typed error of the exporters (CSS keyframes, SMIL, Lottie): a bad option, or a document
+// that has nothing the engines could animate. A document that cannot be drawn at all is the
+// player's FormatError, passed through unchanged.
+
+/** Stable codes of ExportError. */
+export type ExportErrorCode = 'bad-option' | 'empty-document';
+
+/**
+ * An export that cannot be made. `path` names the offending value: an option
+ * (`options.frames`) or a place in the document (`$.contours`); `code` is the stable reason.
+ * The message starts with the path, then says what is wrong and what is expected.
+ */
+export class ExportError extends Error {
+  declare readonly code: ExportErrorCode;
+  declare readonly path: string;
+  constructor(code: ExportErrorCode, path: string, detail: string) {
+    super(`${path}: ${detail}`);
+    this.name = 'ExportError';
+    this.code = code;
+    this.path = path;
+  }
+}
