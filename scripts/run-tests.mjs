@@ -1,6 +1,8 @@
 // The test command (`npm test`): type-checks, runs every vitest suite, then prints the plain
 // closing line `N passed, N failed[, N skipped]` that CI reads (vitest's own summary is not
-// recognised there). Exit code: 0 only if the type-check and every test passed.
+// recognised there). Exit code: 0 only if the type-check and every test passed. Where Chromium is
+// missing and CI is not set, the browser suites skip (test/helpers/browser.ts) and a one-line
+// notice before the closing line says so and how to install it.
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -35,12 +37,18 @@ if (existsSync(out)) {
   passed = r.numPassedTests;
   failed = r.numFailedTests;
   skipped = r.numPendingTests + r.numTodoTests;
-  // A suite that fails to load has no test results of its own: count it as a failure.
-  for (const f of r.testResults) if (f.status === 'failed' && f.assertionResults.length === 0) failed++;
+  // A file that failed without a failing test (it did not load, or a beforeAll threw and its
+  // tests were reported skipped) counts as one failure.
+  for (const f of r.testResults) if (f.status === 'failed' && !f.assertionResults.some((a) => a.status === 'failed')) failed++;
 } else {
   failed++;
 }
 if (!typecheckOk) failed++;
 if (!buildOk) failed++;
+// The same path and install command as test/helpers/browser.ts (CHROMIUM, INSTALL_CHROMIUM).
+const chromium = process.env.SHAPEBLEND_CHROMIUM || '/usr/bin/chromium';
+if (!existsSync(chromium) && !process.env.CI) {
+  console.log(`notice: no Chromium at ${chromium}, so the browser suites were skipped; install it with: apt-get install -y chromium`);
+}
 console.log(`${passed} passed, ${failed} failed${skipped ? `, ${skipped} skipped` : ''}`);
 process.exit(vt.status === 0 && typecheckOk && buildOk && failed === 0 ? 0 : 1);

@@ -1,18 +1,19 @@
 // End-to-end test of the demo page in headless Chromium: the demo is built with Vite into a
 // temporary directory, served from node:http on 127.0.0.1 (port 0, inside this process), and
 // driven with playwright-core through Debian's /usr/bin/chromium (docs/design.md §10.6). Screenshots
-// are written to /tmp/demo-*.png.
+// are written to /tmp/demo-*.png. Without Chromium the suite is skipped, unless CI is set
+// (test/helpers/browser.ts).
 
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve } from 'node:path';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, expect, test } from 'vitest';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { build } from 'vite';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
 
-const CHROMIUM = '/usr/bin/chromium';
 const root = resolve(import.meta.dirname, '../..');
 
 const TYPES: Record<string, string> = {
@@ -88,11 +89,9 @@ async function shot(name: string, selector?: string): Promise<Buffer> {
   return buf;
 }
 
-describe('demo page (headless Chromium)', () => {
+describeBrowser('demo page (headless Chromium)', () => {
   beforeAll(async () => {
-    if (!existsSync(CHROMIUM)) {
-      throw new Error(`${CHROMIUM} is missing: the demo's end-to-end test drives Debian's Chromium (apt-get install -y chromium; CI installs it)`);
-    }
+    requireChromium("the demo's end-to-end suite");
     tmp = mkdtempSync(join(tmpdir(), 'shapeblend-demo-'));
     const outDir = join(tmp, 'dist');
     await build({ root: join(root, 'demo'), configFile: false, build: { outDir, emptyOutDir: true }, logLevel: 'error' });
@@ -102,7 +101,7 @@ describe('demo page (headless Chromium)', () => {
       executablePath: CHROMIUM,
       headless: true,
       viewport: { width: 1360, height: 900 },
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+      args: CHROMIUM_ARGS,
     });
     page = context.pages()[0] ?? (await context.newPage());
     page.on('console', (m) => {

@@ -1,7 +1,8 @@
 // End to end in headless Chromium: a Vite-built page renders every golden document (one stroked) at a fixed
 // progress with the React and Vue components (svg and canvas). The <path d> of both must equal
 // pathAt computed here in Node, the canvases must not be blank and must cover the same pixels as
-// the SVG, and nothing may log an error. Screenshots go to /tmp/shapeblend-e2e/.
+// the SVG, and nothing may log an error. Screenshots go to /tmp/shapeblend-e2e/. Without Chromium
+// the suite is skipped, unless CI is set (test/helpers/browser.ts).
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
@@ -9,13 +10,12 @@ import { tmpdir } from 'node:os';
 import { extname, join, resolve } from 'node:path';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { build } from 'vite';
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
 
-const CHROMIUM = '/usr/bin/chromium';
-const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const SHOTS = '/tmp/shapeblend-e2e';
 const P = 0.37;
 const pageDir = resolve(import.meta.dirname, '../e2e-page');
@@ -48,16 +48,8 @@ function need(): void {
   if (setupError) throw setupError;
 }
 
-beforeAll(async () => {
-  try {
-    await setUp();
-  } catch (e) {
-    setupError = e;
-  }
-}, 90_000);
-
 async function setUp(): Promise<void> {
-  if (!existsSync(CHROMIUM)) throw new Error(`end-to-end tests need Chromium at ${CHROMIUM} (apt-get install -y chromium); it is missing`);
+  requireChromium('the components end-to-end suite');
   mkdirSync(SHOTS, { recursive: true });
   const outDir = mkdtempSync(join(tmpdir(), 'shapeblend-e2e-build-'));
   const profile = mkdtempSync(join(tmpdir(), 'shapeblend-e2e-profile-'));
@@ -91,7 +83,7 @@ async function setUp(): Promise<void> {
   await new Promise<void>((ok) => server!.listen(0, '127.0.0.1', ok));
   const { port } = server.address() as AddressInfo;
   context = await since('chromium launch', () =>
-    chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: ARGS, deviceScaleFactor: 2, viewport: { width: 900, height: 1100 } }),
+    chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS, deviceScaleFactor: 2, viewport: { width: 900, height: 1100 } }),
   );
   page = context.pages()[0] ?? (await context.newPage());
   page.on('console', (m) => {
@@ -106,13 +98,6 @@ async function setUp(): Promise<void> {
     });
   });
 }
-
-afterAll(async () => {
-  await context?.close();
-  await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
-  for (const t of temps) rmSync(t, { recursive: true, force: true });
-  console.log(`e2e timings (ms): ${JSON.stringify(timings)}`);
-});
 
 /** Decodes PNGs in the page: per image, the fraction of dark pixels and of pixels differing from the first. */
 async function compare(pngs: Buffer[]): Promise<Array<{ w: number; h: number; dark: number; differs: number }>> {
@@ -144,9 +129,20 @@ async function compare(pngs: Buffer[]): Promise<Array<{ w: number; h: number; da
   }, pngs.map((p) => p.toString('base64')));
 }
 
-describe('components in headless Chromium', () => {
-  test(`Chromium is installed at ${CHROMIUM}`, () => {
-    expect(existsSync(CHROMIUM), `end-to-end tests need ${CHROMIUM} (apt-get install -y chromium)`).toBe(true);
+describeBrowser('components in headless Chromium', () => {
+  beforeAll(async () => {
+    try {
+      await setUp();
+    } catch (e) {
+      setupError = e;
+    }
+  }, 90_000);
+
+  afterAll(async () => {
+    await context?.close();
+    await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
+    for (const t of temps) rmSync(t, { recursive: true, force: true });
+    console.log(`e2e timings (ms): ${JSON.stringify(timings)}`);
   });
 
   test('the page renders 4 pictures per golden document and logs no errors', async () => {
