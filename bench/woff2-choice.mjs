@@ -16,7 +16,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join, resolve, dirname } from 'node:path';
-import { gzipSync } from 'node:zlib';
+import zlib, { brotliCompressSync, gzipSync } from 'node:zlib';
 import { parseArgs } from 'node:util';
 import { build } from 'esbuild';
 
@@ -135,6 +135,34 @@ async function fuzzChild(which, file, seed, n) {
   return { ...counts, maxMs };
 }
 
+/** A WOFF2 with an honest small header whose brotli stream inflates to 256 MiB of zeros. */
+function bomb() {
+  const good = new Uint8Array(readFileSync(nm(FUZZ_FILES[0])));
+  const start = good.length - new DataView(good.buffer).getUint32(20);
+  const z = brotliCompressSync(Buffer.alloc(256 * 2 ** 20), { params: { [zlib.constants.BROTLI_PARAM_QUALITY]: 5 } });
+  const b = new Uint8Array(start + z.length);
+  b.set(good.subarray(0, start));
+  b.set(z, start);
+  const v = new DataView(b.buffer);
+  v.setUint32(8, b.length);
+  v.setUint32(20, z.length);
+  return b;
+}
+
+if (values.child === 'bomb-a' || values.child === 'bomb-b') {
+  const b = bomb();
+  const t = performance.now();
+  let outcome = 'read';
+  try {
+    if (values.child === 'bomb-a') fontkit.create(Buffer.from(b)).getGlyph(5).path.commands;
+    else await viaWawoff2(b);
+  } catch (e) {
+    outcome = `threw "${String(e?.message ?? e).slice(0, 60)}"`;
+  }
+  process.stdout.write(JSON.stringify({ outcome, ms: performance.now() - t, rssMiB: process.resourceUsage().maxRSS / 1024 }));
+  process.exit(0);
+}
+
 if (values.child) {
   const [which, file, seed, n] = values.child.split(',');
   const r = await fuzzChild(which, file, Number(seed), Number(n));
@@ -181,6 +209,15 @@ for (const p of [FONTS[0].base + '.woff2', FONTS[4].base + '.woff2', CFF[0]]) {
     aOne: await timeIt(() => fontkit.create(Buffer.from(bytes)).getGlyph(5).path.commands, RUNS),
     bOne: await timeIt(async () => (await viaWawoff2(bytes)).glyphs.get(5).path.commands, RUNS),
   });
+}
+/** The CLI's loader (this tree's read-glyph.ts): parseFont and one glyph, .woff against .woff2. */
+const loaderRows = [];
+for (const f of [FONTS[0], FONTS[4]]) {
+  const woff = new Uint8Array(readFileSync(nm(f.base + '.woff')));
+  const woff2 = new Uint8Array(readFileSync(nm(f.base + '.woff2')));
+  const one = (bytes, file) => parseFont(bytes, file).glyphs.get(5).path.commands;
+  one(woff, 'w'), one(woff2, 'w2'); // warm
+  loaderRows.push({ font: f.name, woff: await timeIt(() => one(woff, 'x.woff'), RUNS), woff2: await timeIt(() => one(woff2, 'x.woff2'), RUNS) });
 }
 /** First decode in a fresh node process (module load included), median of a few processes. */
 function coldMs(which) {
@@ -253,6 +290,12 @@ for (const which of ['a', 'b']) {
   }
 }
 
+const bombs = {};
+for (const w of ['a', 'b']) {
+  const r = spawnSync(process.execPath, [import.meta.filename, '--child', `bomb-${w}`], { encoding: 'utf8', timeout: 300_000 });
+  bombs[w] = r.status === 0 ? JSON.parse(r.stdout) : { outcome: `child ended: status ${r.status} signal ${r.signal}`, ms: NaN, rssMiB: NaN };
+}
+
 // --- report ----------------------------------------------------------------------------------
 const ms = (v) => `${v.toFixed(1)} ms`;
 console.log('## Exactness: glyphs whose commands equal the .woff\'s through the CLI loader\n');
@@ -267,6 +310,10 @@ console.log(`\n## Time (median of ${RUNS} runs, warm)\n`);
 console.log('| file | KiB | (b) decompress only | (b) decompress + parse + every glyph | (b) + one glyph | (a) create + every glyph | (a) create + one glyph |');
 console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of timeRows) console.log(`| ${r.font} | ${r.kb} | ${ms(r.bDecode)} | ${ms(r.bAll)} | ${ms(r.bOne)} | ${ms(r.aAll)} | ${ms(r.aOne)} |`);
+console.log('\nThe CLI loader (src/cli/input/read-glyph.ts: parseFont + one glyph), .woff against .woff2:\n');
+console.log('| font | .woff (zlib → opentype.js) | .woff2 (wawoff2 → opentype.js) |');
+console.log('| --- | ---: | ---: |');
+for (const r of loaderRows) console.log(`| ${r.font} | ${ms(r.woff)} | ${ms(r.woff2)} |`);
 console.log(`\nCold, fresh process, first glyph of Tinos (median of 5): (a) ${ms(cold.a)}, (b) ${ms(cold.b)}; opentype.js require alone ${ms(coldOt)}; wawoff2 load + WebAssembly instantiation alone ${ms(coldWasm)}`);
 console.log('\n## Install size (package + dependencies, du) and bundle size (esbuild, minified)\n');
 console.log('| package | deps | installed | bundle, node | bundle, browser |');
@@ -281,3 +328,5 @@ for (const w of ['a', 'b']) for (const r of fuzz[w]) {
   if (r.outcome) console.log(`| ${w} | ${r.file.split('/').pop()} | ${r.outcome} | | | | | ${r.stderrLines} |`);
   else console.log(`| ${w} | ${r.file.split('/').pop()} | ${r.threw} | ${r.result} | ${r.recovered} | ${r.notRecovered} | ${ms(r.maxMs)} | ${r.stderrLines} |`);
 }
+console.log('\nA brotli bomb (small honest header, a 0.4 KiB stream of 256 MiB of zeros), fresh process:\n');
+for (const w of ['a', 'b']) console.log(`- (${w}) ${bombs[w].outcome} after ${ms(bombs[w].ms)}, peak RSS ${bombs[w].rssMiB.toFixed(0)} MiB`);
