@@ -1,0 +1,236 @@
+// shapeblend/vite: a Vite (and Rollup, Rolldown) plugin that blends two outlines at build time.
+//
+//   import doc from './cat.svg?to=./dog.svg&stretch=2&morph';
+//
+// becomes a module `export default <the blend document>`: the bundle gets the document, and the
+// page draws it with shapeblend/player; the core never reaches the browser. Both inputs are read
+// by the command line's loader (SVG files, elements by #id, font glyphs as FONT.woff:G) and
+// blended as `shapeblend blend` blends them; both files are watched, and each document is cached
+// by the hash of the files' bytes, the options and the package version.
+//
+// This module imports no bundler (the plugin's types are structural, so it fits Vite's and
+// Rollup's plugin types alike) and none of the core: the core is loaded by the first morph import.
+// Types of the imports: shapeblend/vite/client (src/vite/client.d.ts).
+
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
+import type { BlendOptions } from '../blend/blend-options.js';
+import { ShapeblendImportError } from './import-error.js';
+import type { MorphJob } from './morph.js';
+import { canonicalId, isMorphSpecifier, MorphSpecifierError, parseMorphSpecifier } from './specifier.js';
+
+export { ShapeblendImportError, type ShapeblendImportErrorCode } from './import-error.js';
+
+/** The plugin's configuration. */
+export interface ShapeblendPluginOptions {
+  /** blend() options for every morph import; an import's query overrides them one by one. */
+  readonly options?: BlendOptions;
+  /**
+   * The files a morph may read: folders (absolute, or relative to the root) and regular
+   * expressions tested on absolute paths. Default: Vite's `server.fs.allow` (the workspace
+   * around the root), or the working directory under plain Rollup. A file elsewhere is an
+   * `outside-include` error, so a dev server's URL cannot make the plugin read any file.
+   */
+  readonly include?: string | RegExp | ReadonlyArray<string | RegExp>;
+  /**
+   * Where documents are cached: a folder (relative to the root), or false for no cache.
+   * Default `<Vite's cacheDir>/shapeblend` (node_modules/.vite/shapeblend), or
+   * node_modules/.vite/shapeblend in the working directory under plain Rollup.
+   */
+  readonly cacheDir?: string | false;
+  /**
+   * Blend the files' coordinates as they are, instead of mapping the second SVG's viewBox onto
+   * the first's (the CLI's --raw-coordinates) [false]. An import's `rawCoordinates` overrides it.
+   */
+  readonly rawCoordinates?: boolean;
+}
+
+/** What the plugin uses of a bundler's plugin context (Vite's, Rollup's and Rolldown's have it). */
+export interface MorphPluginContext {
+  resolve(source: string, importer?: string, options?: { skipSelf?: boolean }): Promise<{ id: string; external?: boolean | string } | null>;
+  addWatchFile(id: string): void;
+  warn(message: string): void;
+  error(error: Error | string): never;
+  getModuleInfo?(id: string): { readonly importers: readonly string[] } | null;
+}
+
+/** What the plugin reads of Vite's resolved configuration. */
+export interface MorphViteConfig {
+  readonly root: string;
+  readonly cacheDir?: string;
+  readonly server?: { readonly fs?: { readonly allow?: readonly string[] } };
+}
+
+/** The plugin object (a Vite plugin and a Rollup plugin). */
+export interface ShapeblendPlugin {
+  readonly name: 'shapeblend';
+  readonly enforce: 'pre';
+  configResolved(config: MorphViteConfig): void;
+  resolveId(this: MorphPluginContext, source: string, importer: string | undefined): Promise<string | null>;
+  load(this: MorphPluginContext, id: string): Promise<{ code: string; map: { mappings: '' }; moduleType: 'js' } | null>;
+}
+
+/** Extensions a morph input may have: SVG files and the fonts the CLI reads. */
+const INPUT_EXTENSIONS = new Set(['.svg', '.otf', '.ttf', '.woff', '.woff2', '.ttc', '.otc']);
+
+/** The package's version (part of every cache key): src/vite and dist/vite are two levels down. */
+function packageVersion(): string {
+  try {
+    const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as { version?: unknown };
+    return typeof pkg.version === 'string' ? pkg.version : 'unknown';
+  } catch {
+    return 'unknown';
+  }
+}
+
+function checkConfig(config: ShapeblendPluginOptions): void {
+  if (config === null || typeof config !== 'object' || Array.isArray(config)) throw new TypeError('shapeblend(): expected an object { options?, include?, cacheDir?, rawCoordinates? }');
+  const known = ['options', 'include', 'cacheDir', 'rawCoordinates'];
+  for (const k of Object.keys(config)) if (!known.includes(k)) throw new TypeError(`shapeblend(): unknown setting "${k}" (settings: ${known.join(', ')}; blend options go in "options")`);
+  const o = config.options;
+  if (o !== undefined && (o === null || typeof o !== 'object' || Array.isArray(o))) throw new TypeError('shapeblend(): "options" must be an object of blend() options');
+  const inc = config.include;
+  if (inc !== undefined && !(Array.isArray(inc) ? inc : [inc]).every((x) => typeof x === 'string' || x instanceof RegExp)) {
+    throw new TypeError('shapeblend(): "include" must be a folder, a RegExp, or an array of them');
+  }
+  if (config.cacheDir !== undefined && config.cacheDir !== false && typeof config.cacheDir !== 'string') throw new TypeError('shapeblend(): "cacheDir" must be a folder or false');
+  if (config.rawCoordinates !== undefined && typeof config.rawCoordinates !== 'boolean') throw new TypeError('shapeblend(): "rawCoordinates" must be true or false');
+}
+
+/** The path part of a module id (no query, no hash). */
+function cleanId(id: string): string {
+  return id.replace(/[?#].*$/s, '');
+}
+
+/**
+ * The Vite (or Rollup) plugin: `import doc from './a.svg?to=./b.svg&morph'` becomes the blend
+ * document of the two (see the README's "Vite and Rollup" section).
+ * @throws TypeError for a configuration that is not one (its blend options are checked by the first morph)
+ */
+export default function shapeblend(config: ShapeblendPluginOptions = {}): ShapeblendPlugin {
+  checkConfig(config);
+  let root = process.cwd();
+  let viteCacheDir: string | undefined;
+  let viteAllow: readonly string[] | undefined;
+  const version = packageVersion();
+  /** Who imported each morph id, and how they wrote it (for messages). */
+  const importers = new Map<string, { importer: string; source: string }>();
+  let core: Promise<typeof import('./morph.js')> | undefined;
+
+  const shown = (file: string) => {
+    const r = relative(root, file);
+    return r !== '' && !r.startsWith('..') && !isAbsolute(r) ? r.split(sep).join('/') : file;
+  };
+  const fence = (): ReadonlyArray<string | RegExp> => {
+    const inc = config.include;
+    if (inc !== undefined) return (Array.isArray(inc) ? inc : [inc]).map((x) => (typeof x === 'string' ? resolve(root, x) : x));
+    return viteAllow && viteAllow.length > 0 ? viteAllow.map((d) => resolve(d)) : [root];
+  };
+  const allowed = (file: string) => fence().some((f) => (typeof f === 'string' ? file === f || file.startsWith(f.endsWith(sep) ? f : f + sep) : f.test(file)));
+  const cacheDir = (): string | null => {
+    if (config.cacheDir === false) return null;
+    if (typeof config.cacheDir === 'string') return resolve(root, config.cacheDir);
+    return viteCacheDir !== undefined ? join(viteCacheDir, 'shapeblend') : join(root, 'node_modules', '.vite', 'shapeblend');
+  };
+  const whereOf = (id: string, ctx: MorphPluginContext) => {
+    const known = importers.get(id);
+    const importer = known?.importer ?? ctx.getModuleInfo?.(id)?.importers[0] ?? null;
+    const what = known?.source ?? shown(cleanId(id)) + id.slice(cleanId(id).length);
+    return { importer, where: importer !== null ? `${shown(cleanId(importer))} imports "${what}"` : `the import "${what}"` };
+  };
+
+  /** An input's file: relative to the importer (or the root), else through the bundler's resolver (aliases, packages). */
+  async function resolveFile(ctx: MorphPluginContext, file: string, importer: string | undefined): Promise<string> {
+    const base = importer && !importer.startsWith('\0') && isAbsolute(cleanId(importer)) ? dirname(cleanId(importer)) : root;
+    if (file.startsWith('./') || file.startsWith('../') || file === '.' || file === '..') return resolve(base, file);
+    if (isAbsolute(file)) {
+      // Vite reads "/src/a.svg" from the root; a path that exists as it is stays as it is.
+      const fromRoot = join(root, file);
+      return !existsSync(file) && existsSync(fromRoot) ? fromRoot : file;
+    }
+    const r = await ctx.resolve(file, importer, { skipSelf: true });
+    if (r && !r.external) return cleanId(r.id);
+    return resolve(base, file);
+  }
+
+  return {
+    name: 'shapeblend',
+    enforce: 'pre',
+
+    configResolved(c) {
+      root = c.root;
+      viteCacheDir = c.cacheDir;
+      viteAllow = c.server?.fs?.allow;
+    },
+
+    async resolveId(source, importer) {
+      if (!isMorphSpecifier(source)) return null;
+      let spec;
+      try {
+        spec = parseMorphSpecifier(source);
+      } catch (e) {
+        if (!(e instanceof MorphSpecifierError)) throw e;
+        const by = importer ? `${shown(cleanId(importer))} imports "${source}"` : `the import "${source}"`;
+        return this.error(new ShapeblendImportError(e.code, `${by}: ${e.message}`, { importer: importer ?? null, file: null, option: e.option }));
+      }
+      if (spec.canonical) return canonicalId(spec.from.file, spec.from.pick, spec.to.file, spec.to.pick, spec.options);
+      const fromFile = await resolveFile(this, spec.from.file, importer);
+      const toFile = await resolveFile(this, spec.to.file, importer);
+      const id = canonicalId(fromFile, spec.from.pick, toFile, spec.to.pick, spec.options);
+      if (importer && !importers.has(id)) importers.set(id, { importer: cleanId(importer), source });
+      return id;
+    },
+
+    async load(id) {
+      if (!isMorphSpecifier(id)) return null;
+      const { importer, where } = whereOf(id, this);
+      const fail = (code: string, message: string, file: string | null, option: string | null) =>
+        this.error(new ShapeblendImportError(code, `${where}: ${message}`, { importer, file, option }));
+      let spec;
+      try {
+        spec = parseMorphSpecifier(id);
+      } catch (e) {
+        if (!(e instanceof MorphSpecifierError)) throw e;
+        return fail(e.code, e.message, null, e.option);
+      }
+      const inputs = [spec.from, spec.to].map((p) => ({ file: resolve(p.file), pick: p.pick, shown: shown(resolve(p.file)) }));
+      for (const input of inputs) {
+        // Watched first: an input that fails now is rebuilt when it is fixed.
+        this.addWatchFile(input.file);
+      }
+      for (const input of inputs) {
+        if (!INPUT_EXTENSIONS.has(extname(input.file).toLowerCase())) {
+          return fail('morph-bad-input', `${input.shown}: a morph reads SVG files and fonts (${[...INPUT_EXTENSIONS].join(', ')}), not "${extname(input.file) || 'no extension'}"`, input.file, null);
+        }
+        if (!allowed(input.file)) {
+          const fences = fence().map((f) => String(f)).join(', ');
+          return fail('outside-include', `${input.file} is outside the folders the plugin may read (${fences}); add it to shapeblend({ include })`, input.file, null);
+        }
+      }
+      core ??= import('./morph.js');
+      const { morph } = await core;
+      const job: MorphJob = {
+        from: inputs[0],
+        to: inputs[1],
+        query: spec.options,
+        config: config.options,
+        rawCoordinates: config.rawCoordinates ?? false,
+        cacheDir: cacheDir(),
+        version,
+        importer,
+        where,
+      };
+      let result;
+      try {
+        result = await morph(job);
+      } catch (e) {
+        if (e instanceof ShapeblendImportError) return this.error(e);
+        return fail('internal', `blending failed unexpectedly (please report it with both files): ${e instanceof Error ? e.message : String(e)}`, null, null);
+      }
+      for (const w of result.warnings) this.warn(`${where}: ${w}`);
+      return { code: `export default /* @__PURE__ */ JSON.parse(${JSON.stringify(result.json)});\n`, map: { mappings: '' }, moduleType: 'js' };
+    },
+  };
+}
+
+export { shapeblend };
