@@ -12,6 +12,7 @@ const LOADERS: Record<(typeof COMMANDS)[number], () => Promise<Command>> = {
   inspect: async () => (await import('./commands/inspect.js')).runInspect,
   render: async () => (await import('./commands/render.js')).runRender,
   outline: async () => (await import('./commands/outline.js')).runOutline,
+  export: async () => (await import('./commands/export.js')).runExport,
 };
 
 /**

@@ -42,6 +42,7 @@ Usage:
   shapeblend inspect DOC.json [--json]               contours, pairing, work, quality
   shapeblend render DOC.json -o SHEET.svg|.png       contact sheet of frames
   shapeblend outline INPUT [--digits N]              the path data shapeblend reads from an input
+  shapeblend export DOC.json --to css|smil|lottie    the blend as CSS keyframes, SMIL or Lottie
   shapeblend help COMMAND | COMMAND --help           help on one command
   shapeblend --version
 
@@ -154,6 +155,35 @@ what an SVG file or a glyph gives before blending it.
   --d D               raw path data ("-": stdin) instead of INPUT
   --fill-rule R       fill rule of --d: nonzero or evenodd [default: nonzero]
 ${COMMON}`,
+
+  export: `Usage: shapeblend export DOC.json --to css|smil|lottie [--frames N] [--duration MS] [--out FILE]
+
+Writes a blend document ("-" reads it from stdin) as an animation that other engines play:
+  css      a standalone SVG whose <style> holds @keyframes animating the d property (path())
+           and a class rule playing them (Chromium, Firefox); with --out FILE.css, the
+           stylesheet alone (its first comment names the elements it animates)
+  smil     a standalone SVG with <animate attributeName="d"> (every browser, no script)
+  lottie   Lottie JSON: a shape layer with path keyframes (lottie-web and other players)
+The easing is sampled into the keyframes and the engine interpolates linearly between them.
+By default keyframes go where they are needed, until linear interpolation stays within
+--tolerance of the true frames; every keyframe is the player's frame at its time. A stroke
+document's width is animated, and a part the player does not draw (a vanished part) is hidden.
+
+  --to ENGINE         css, smil or lottie (required)
+  -o, --out FILE      where to write; "-" or omitted: stdout. See "Output files" in
+                      "shapeblend blend --help"; an output never overwrites DOC.json
+  --frames N          N keyframes, evenly spaced (2–100000) [default: as many as needed]
+  --tolerance PX      deviation the default keyframes allow, in output pixels [default: 0.25]
+  --duration MS       one run from the first shape to the second [default: 1000]
+  --easing E          linear, easeIn, easeOut or easeInOut [default: linear]
+  --iterations N      runs in all (a run is one way), or infinite [default: infinite]
+  --direction D       alternate (every other run backwards) or normal [default: alternate]
+  --color C           paint [default: currentColor; Lottie: #000000, which needs #rgb/#rrggbb]
+  --name NAME         CSS class and @keyframes name, Lottie nm [default: shapeblend]
+  --width PX          output width (the height keeps the aspect) [default: the view box's
+                      width, one unit a pixel; the view box encloses every keyframe]
+  --fps N             Lottie frame rate [default: 60]
+${COMMON}`,
 };
 
 /** The usage text of a command, or of the program when `command` is undefined. */
@@ -167,4 +197,4 @@ export function printUsage(command?: string): void {
 }
 
 /** Names of the commands. */
-export const COMMANDS = ['blend', 'batch', 'inspect', 'render', 'outline'] as const;
+export const COMMANDS = ['blend', 'batch', 'inspect', 'render', 'outline', 'export'] as const;

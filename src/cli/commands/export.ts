@@ -1,0 +1,119 @@
+// `shapeblend export DOC.json --to css|smil|lottie`: a blend document as an animation other
+// engines play (CSS keyframes of `d`, SMIL in a standalone SVG, Lottie JSON).
+// Reference: src/export (toCssKeyframes, toSmil, toLottie).
+
+import { ExportError } from '../../export/export-error.js';
+import { toCssKeyframes, toLottie, toSmil, type ExportOptions } from '../../export/index.js';
+import { CSS_COLOR } from '../../export/options.js';
+import { InputError, locateError, UsageError } from '../cli-error.js';
+import { integerFlag, onePositional, parseCommandArgs, positiveFlag, stringFlag, type Command } from '../command.js';
+import { writeOutput } from '../io.js';
+import { refuseOverwritingInputs } from '../output-guard.js';
+import { readDocument } from '../read-document.js';
+import { printUsage } from '../usage.js';
+
+/** The engines, as --to names them. */
+const TARGETS = ['css', 'smil', 'lottie'] as const;
+const EASINGS = ['linear', 'easeIn', 'easeOut', 'easeInOut'] as const;
+
+/** The flag each export option comes from (for the messages of options the library refuses). */
+const FLAG_OF: Record<string, string> = {
+  'options.duration': '--duration', 'options.frames': '--frames', 'options.tolerance': '--tolerance', 'options.easing': '--easing',
+  'options.iterations': '--iterations', 'options.color': '--color', 'options.name': '--name', 'options.width': '--width', 'options.frameRate': '--fps',
+};
+
+/** Runs `export`; see `shapeblend export --help`. */
+export const runExport: Command = async (argv, ctx) => {
+  const { values, positionals } = parseCommandArgs('export', argv, {
+    to: { type: 'string' },
+    out: { type: 'string', short: 'o' },
+    output: { type: 'string' },
+    frames: { type: 'string' },
+    duration: { type: 'string' },
+    tolerance: { type: 'string' },
+    easing: { type: 'string' },
+    iterations: { type: 'string' },
+    direction: { type: 'string' },
+    color: { type: 'string' },
+    name: { type: 'string' },
+    width: { type: 'string' },
+    fps: { type: 'string' },
+  });
+  if (values.help) {
+    printUsage('export');
+    return 0;
+  }
+  const file = onePositional('export', positionals, 'DOC.json');
+  const to = stringFlag(values, 'to');
+  if (to === undefined) throw new UsageError(`missing --to ${TARGETS.join('|')} (see "shapeblend export --help")`);
+  if (!(TARGETS as readonly string[]).includes(to)) throw new UsageError(`--to "${to}": expected ${TARGETS.join(', ')}`);
+  const outFlag = stringFlag(values, 'out'), outputFlag = stringFlag(values, 'output');
+  if (outFlag !== undefined && outputFlag !== undefined) throw new UsageError('give the output once: --out FILE (or -o, --output)');
+  const out = outFlag ?? outputFlag;
+
+  const o: ExportOptions = {};
+  const frames = stringFlag(values, 'frames');
+  if (frames !== undefined) o.frames = integerFlag('frames', frames, 0, 2, 100000);
+  const duration = stringFlag(values, 'duration');
+  if (duration !== undefined) o.duration = positiveFlag('duration', duration, 1000);
+  const tolerance = stringFlag(values, 'tolerance');
+  if (tolerance !== undefined) o.tolerance = positiveFlag('tolerance', tolerance, 0.25);
+  const width = stringFlag(values, 'width');
+  if (width !== undefined) o.width = positiveFlag('width', width, 1);
+  const fps = stringFlag(values, 'fps');
+  if (fps !== undefined) {
+    if (to !== 'lottie') throw new UsageError('--fps is for --to lottie (CSS and SMIL have no frame rate)');
+    o.frameRate = positiveFlag('fps', fps, 60);
+  }
+  const easing = stringFlag(values, 'easing');
+  if (easing !== undefined) {
+    if (!(EASINGS as readonly string[]).includes(easing)) throw new UsageError(`--easing "${easing}": expected ${EASINGS.join(', ')}`);
+    o.easing = easing as (typeof EASINGS)[number];
+  }
+  const iterations = stringFlag(values, 'iterations');
+  if (iterations !== undefined) o.iterations = iterations === 'infinite' ? 'infinite' : positiveFlag('iterations', iterations, 1);
+  const direction = stringFlag(values, 'direction');
+  if (direction !== undefined) {
+    if (direction !== 'alternate' && direction !== 'normal') throw new UsageError(`--direction "${direction}": expected alternate or normal`);
+    o.alternate = direction === 'alternate';
+  }
+  const color = stringFlag(values, 'color');
+  if (color !== undefined) {
+    const hex = /^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/.test(color);
+    if (to === 'lottie' ? !hex : !CSS_COLOR.test(color)) throw new UsageError(`--color "${color}": expected ${to === 'lottie' ? 'a colour as #rgb or #rrggbb (Lottie)' : 'a colour like #1f2937, red or rgb(31,41,55)'}`);
+    o.color = color;
+  }
+  const name = stringFlag(values, 'name');
+  if (name !== undefined) o.name = name;
+  if (out !== undefined && out !== '-') refuseOverwritingInputs([{ name: `--out ${out}`, file: out }], file === '-' ? [] : [{ name: `${file} (DOC.json)`, file }]);
+
+  const { doc, name: shown } = await readDocument(file);
+  let text: string;
+  let deviation: number;
+  try {
+    if (to === 'lottie') {
+      const r = toLottie(doc, o);
+      text = r.json;
+      deviation = r.sampling.maxDeviationPx;
+    } else if (to === 'smil') {
+      const r = toSmil(doc, o);
+      text = r.svg;
+      deviation = r.sampling.maxDeviationPx;
+    } else {
+      const r = toCssKeyframes(doc, o);
+      // An output named *.css gets the stylesheet alone; anything else the standalone SVG.
+      text = out !== undefined && /\.css$/i.test(out) ? r.css : r.svg;
+      deviation = r.sampling.maxDeviationPx;
+    }
+  } catch (e) {
+    if (e instanceof ExportError && e.code === 'bad-option') throw new UsageError(`${FLAG_OF[e.path] ?? e.path}: ${e.message.slice(e.path.length + 2)}`, { cause: e });
+    if (e instanceof ExportError) throw new InputError(`export-${e.code}`, `${shown}: ${e.message}`, { cause: e });
+    throw locateError(e, shown);
+  }
+  const tol = o.tolerance ?? 0.25;
+  if (o.frames !== undefined && deviation > tol) {
+    ctx.warn(`--frames ${o.frames}: between keyframes the ${to} animation strays up to ${Number(deviation.toPrecision(3))} px from the true frames (more than --tolerance ${tol}); leave out --frames to place as many as needed`);
+  }
+  await writeOutput(out, text);
+  return 0;
+};
