@@ -1,11 +1,15 @@
-// Framework-neutral glue of the React and Vue components: the view box of a document, its static
-// frame, and a player attached to an SVG <path> or a <canvas>. No geometry beyond a bounding
-// box of control points. It lives with the player (both components may import the player, not
+// Framework-neutral glue of the React and Vue components and the <shape-blend> element: the view
+// box of a document, its static frame, a player attached to an SVG <path> or a <canvas> (with
+// reduced motion as a cross-fade), and the accessibility attributes of a decorative or labelled
+// morph. No geometry beyond a bounding box of control points. It lives with the player (both components may import the player, not
 // each other) but is not part of the player's entry point, so it does not count against its
 // 2 KB budget.
 
 import type { StrokeV1 } from '../format/types.js';
+import type { ReducedMotion } from './create-player.js';
 import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from './index.js';
+
+export type { ReducedMotion };
 
 /** A view box: min-x, min-y, width, height, in the document's user units. */
 export type ViewBox = [number, number, number, number];
@@ -31,8 +35,13 @@ export interface PlayProps {
   path?: 'linear' | 'intrinsic';
   /** The intrinsic vertex path (`intrinsic` from 'shapeblend/player/intrinsic'). */
   intrinsic?: VertexPathFn;
-  /** Honour prefers-reduced-motion by showing the last frame [true]. */
-  reducedMotion?: boolean;
+  /**
+   * Reduced motion ['user']: 'user' (or true) follows prefers-reduced-motion, 'always' reduces,
+   * 'never' (or false) animates. Reduced, no in-between shape is shown: a run cross-fades its
+   * start frame into its end frame (at most FADE_MS), a timeline looping forever shows one still
+   * frame. See attachBlend.
+   */
+  reducedMotion?: ReducedMotion;
   /** Called when the timeline ends (never while looping forever). */
   onEnd?: () => void;
   /** Called after each frame with the eased progress. */
@@ -150,19 +159,26 @@ const inert: Scheduler = { request: () => 0, cancel: () => {}, now: () => 0 };
  */
 export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): { d: string; strokeWidth?: number } {
   let frame: { d: string; strokeWidth?: number } = { d: '' };
-  const player = createPlayer(docsOf(data), (d, _t, w) => (frame = { d, strokeWidth: w }), { autoplay: false, reducedMotion: false, easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
+  const player = createPlayer(docsOf(data), (d, _t, w) => (frame = { d, strokeWidth: w }), { autoplay: false, reducedMotion: 'never', easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
   const q = clampProgress(p);
   if (q) player.seek(q);
   player.destroy();
   return frame;
 }
 
+/** How the next frame goes onto a canvas: `keep` draws over what is there (no clearing), at `alpha`. */
+interface CanvasLayer {
+  keep: boolean;
+  alpha: number;
+}
+
 /**
  * A 2-D context stand-in for the player: the player clears the whole canvas, then fills with the
  * document's fill rule or, for a stroke document, strokes with its width, caps and joins; this
- * clears in device pixels, draws in view-box units, and paints per `look`.
+ * clears in device pixels (unless `layer.keep`), draws in view-box units at `layer.alpha`, and
+ * paints per `look`.
  */
-function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRenderingContext2D {
+function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook, layer: CanvasLayer): CanvasRenderingContext2D {
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('ShapeBlend: this canvas has no 2-D context');
   const r = look.pixelRatio! > 0 ? look.pixelRatio! : globalThis.devicePixelRatio > 0 ? globalThis.devicePixelRatio : 1;
@@ -193,10 +209,13 @@ function canvasTarget(canvas: HTMLCanvasElement, look: CanvasLook): CanvasRender
     canvas,
     clearRect() {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, canvas.width, canvas.height);
+      if (!layer.keep) ctx.clearRect(0, 0, canvas.width, canvas.height);
       ctx.setTransform(s, 0, 0, s, tx, ty);
     },
-    beginPath: () => ctx.beginPath(),
+    beginPath() {
+      ctx.globalAlpha = layer.alpha;
+      ctx.beginPath();
+    },
     moveTo: (a: number, b: number) => ctx.moveTo(a, b),
     bezierCurveTo: (a: number, b: number, c: number, d: number, e: number, f: number) => ctx.bezierCurveTo(a, b, c, d, e, f),
     closePath: () => ctx.closePath(),
@@ -237,35 +256,220 @@ function frameClock(): Scheduler {
 
 const resolveEasing = (e: PlayProps['easing']): Easing => (typeof e === 'function' ? e : easings[e as keyof typeof easings] ?? easings.easeInOut);
 
+/** The longest cross-fade of a reduced-motion run, in ms (shorter when the whole timeline is). */
+export const FADE_MS = 200;
+
+const REDUCE = '(prefers-reduced-motion: reduce)';
+
+/** Whether a run starting now is reduced: 'always', or 'user' (true, absent) while the reader prefers it. */
+export function motionReduced(m: ReducedMotion | undefined): boolean {
+  return m === 'always' || (m !== 'never' && m !== false && Boolean(globalThis.matchMedia?.(REDUCE).matches));
+}
+
 /**
  * A player drawing `data` into `el`: an SVG element gets its `d` set, a canvas is drawn per
  * `look`. `live()` returns the current props: duration, easing, alternate and the callbacks are
  * read from it on every frame; the rest is fixed for this player (recreate it when they change).
- * With `progress` set the player is paused, linear and shows that progress.
+ * With `progress` set the player is paused, linear and shows that progress, reduced motion or
+ * not (the page drives it: a slider, a scroll position).
+ *
+ * Reduced motion (`reducedMotion`, read whenever a run starts; see motionReduced). A run (play(),
+ * autoplay, a `playing` prop turning true) shows no in-between shape: the player goes straight to
+ * the run's end in its direction of travel (starting over first if it was there already, as
+ * play() does), and the change is made visible by a linear cross-fade of min(FADE_MS, duration)
+ * from the run's start frame to its end frame: on an SVG path, a copy of the path showing the
+ * start frame is laid under it (aria-hidden) and fades out while the path fades in (inline
+ * `opacity`, restored afterwards); on a canvas both frames are drawn each fade frame at
+ * complementary alpha. onFrame sees the end frame once; onEnd fires at once. A timeline looping
+ * forever has no end: it shows one still frame (the one it shows, the first unless sought).
+ * If the reader turns reduced motion on while a run animates, it stops on its end (looping
+ * forever: on the first frame) without a fade. seek() shows what it is asked for and ends a fade.
  */
 export function attachBlend(el: Element, data: BlendData, live: () => PlayProps, look?: CanvasLook): Player {
   const init = live();
   const controlled = init.progress !== undefined && init.progress !== null;
-  const target = isCanvas(el) ? canvasTarget(el, look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 }) : (el as SVGPathElement);
+  const docs = docsOf(data);
+  const canvas = isCanvas(el);
+  const layer: CanvasLayer = { keep: false, alpha: 1 };
+  const target = canvas ? canvasTarget(el, look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 }, layer) : (el as SVGPathElement);
+  const sch = init.scheduler ?? frameClock();
+  const ease: Easing = controlled ? easings.linear : (x) => resolveEasing(live().easing)(x);
   const o: PlayerOptions = {
     get duration() {
       const d = live().duration;
       return d! > 0 ? d : undefined;
     },
-    easing: controlled ? 'linear' : (x) => resolveEasing(live().easing)(x),
+    easing: ease,
     loop: controlled ? false : init.loop,
     get alternate() {
       return !controlled && Boolean(live().alternate);
     },
-    autoplay: !controlled && init.playing !== false,
-    reducedMotion: controlled ? false : init.reducedMotion,
+    autoplay: false,
+    // Reduced motion is done here (below), with a fade the bare player cannot draw.
+    reducedMotion: 'never',
     path: init.path,
     intrinsic: init.intrinsic,
     onFrame: (t) => live().onFrame?.(t),
     onEnd: () => live().onEnd?.(),
-    scheduler: init.scheduler ?? frameClock(),
+    scheduler: sch,
   };
-  const player = createPlayer(docsOf(data), target, o);
-  if (controlled) player.seek(clampProgress(init.progress));
-  return player;
+  const inner = createPlayer(docs, target, o);
+  if (controlled) {
+    inner.seek(clampProgress(init.progress));
+    return inner;
+  }
+
+  const forever = init.loop === true;
+  const reduced = () => motionReduced(init.reducedMotion);
+  let dir = 1;
+  let alive = true;
+
+  // Frames at a given progress within a repetition (the same easing, no loop), drawn by a second
+  // player: into the ghost path (SVG) or as one layer of the canvas.
+  let ghostFrame: ((d: string, w?: number) => void) | undefined;
+  let helper: Player | undefined;
+  const frameAt = () => {
+    if (!helper) {
+      // Made on first use; the frame it draws when made leaves no trace (kept, at alpha 0).
+      const { keep, alpha } = layer;
+      Object.assign(layer, { keep: true, alpha: 0 });
+      helper = createPlayer(docs, canvas ? target : (d, _t, w) => ghostFrame?.(d, w), { autoplay: false, reducedMotion: 'never', easing: ease, path: init.path, intrinsic: init.intrinsic, scheduler: inert });
+      Object.assign(layer, { keep, alpha });
+    }
+    return helper;
+  };
+
+  let fade: { id: number; done: () => void } | undefined;
+  /** Ends a running fade at once: the end frame alone, as without one. */
+  const settle = () => {
+    const f = fade;
+    fade = undefined;
+    if (f) sch.cancel(f.id), f.done();
+  };
+  /** Cross-fades from the frame at progress `from` to the one the player shows now. */
+  const crossFade = (from: number) => {
+    const to = inner.progress;
+    if (from === to) return;
+    let paint: (a: number) => void;
+    let done: () => void;
+    if (canvas) {
+      const h = frameAt();
+      paint = (a) => {
+        (target as CanvasRenderingContext2D).clearRect(0, 0, 0, 0);
+        layer.keep = true;
+        layer.alpha = 1 - a;
+        h.seek(from);
+        layer.alpha = a;
+        h.seek(to);
+        layer.keep = false;
+        layer.alpha = 1;
+      };
+      done = () => h.seek(to);
+    } else {
+      const parent = el.parentNode;
+      if (!parent) return;
+      const path = el as SVGElement;
+      const ghost = path.cloneNode(false) as SVGElement;
+      ghost.removeAttribute('id');
+      ghost.setAttribute('aria-hidden', 'true');
+      ghostFrame = (d, w) => {
+        ghost.setAttribute('d', d);
+        if (w !== undefined) ghost.setAttribute('stroke-width', String(w));
+      };
+      frameAt().seek(from);
+      ghostFrame = undefined;
+      parent.insertBefore(ghost, el);
+      const before = path.style.opacity;
+      paint = (a) => {
+        ghost.style.opacity = String(1 - a);
+        path.style.opacity = String(a);
+      };
+      done = () => {
+        ghost.remove();
+        path.style.opacity = before;
+      };
+    }
+    const d = live().duration;
+    const ms = Math.min(FADE_MS, d! > 0 ? d! : 1000);
+    const t0 = sch.now();
+    const step = (now: number) => {
+      const a = (now - t0) / ms;
+      if (a < 1) {
+        paint(a > 0 ? a : 0);
+        fade!.id = sch.request(step);
+      } else settle();
+    };
+    paint(0);
+    fade = { id: sch.request(step), done };
+  };
+
+  const api: Player = {
+    play() {
+      if (!alive || inner.playing) return;
+      settle();
+      if (!reduced()) return inner.play();
+      if (forever) return;
+      // Start the run (from the other end if it is at its end) to learn where it starts, then
+      // show its end instead of the frames in between.
+      inner.play();
+      const from = inner.progress;
+      inner.pause();
+      inner.seek(dir > 0 ? 1 : 0);
+      crossFade(from);
+      live().onEnd?.();
+    },
+    pause() {
+      settle();
+      inner.pause();
+    },
+    seek(p) {
+      settle();
+      inner.seek(p);
+    },
+    reverse() {
+      dir = -dir;
+      inner.reverse();
+    },
+    destroy() {
+      settle();
+      alive = false;
+      inner.destroy();
+      media?.removeEventListener?.('change', onMedia);
+    },
+    get playing() {
+      return inner.playing;
+    },
+    get progress() {
+      return inner.progress;
+    },
+  };
+
+  // The reader turns reduced motion on while a run animates: stop it where no shape is half-way.
+  const media = init.reducedMotion === 'always' || init.reducedMotion === 'never' || init.reducedMotion === false ? undefined : globalThis.matchMedia?.(REDUCE);
+  const onMedia = () => {
+    if (!inner.playing || !reduced()) return;
+    inner.pause();
+    inner.seek(forever ? 0 : dir > 0 ? 1 : 0);
+    if (!forever) live().onEnd?.();
+  };
+  media?.addEventListener?.('change', onMedia);
+
+  if (init.playing !== false) api.play();
+  return api;
+}
+
+/**
+ * Accessibility attributes of a component's root element. A morph is decorative unless it is
+ * labelled: an aria-label, aria-labelledby or title (non-empty) makes it a picture (role="img",
+ * unless a role is given); a role alone leaves it to the author. A decorative one is hidden from
+ * assistive technology (aria-hidden="true" unless aria-hidden is given, and focusable="false" on
+ * an <svg>, which old Edge and IE would otherwise put in the tab order).
+ */
+export function a11yAttrs(given: Readonly<Record<string, unknown>>, title: string | undefined, svg: boolean): Record<string, string> {
+  const has = (k: string) => typeof given[k] === 'string' && (given[k] as string).trim() !== '';
+  if (has('aria-label') || has('aria-labelledby') || (title ?? '').trim() !== '') return given.role === undefined ? { role: 'img' } : {};
+  if (given.role !== undefined) return {};
+  const out: Record<string, string> = given['aria-hidden'] === undefined ? { 'aria-hidden': 'true' } : {};
+  if (svg) out.focusable = 'false';
+  return out;
 }

@@ -1,7 +1,7 @@
 // <ShapeBlend>: a blend document drawn as an <svg><path> (default) or on a <canvas>.
 
 import type { AriaAttributes, AriaRole, CSSProperties } from 'react';
-import { canvasSize, type BlendData } from '../player/attach-blend.js';
+import { a11yAttrs, canvasSize, type BlendData } from '../player/attach-blend.js';
 import { useShapeBlend, type UseShapeBlendOptions } from './use-shape-blend.js';
 
 export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
@@ -12,8 +12,13 @@ export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
   className?: string;
   style?: CSSProperties;
   id?: string;
-  /** 'img' with an aria-label is recommended for a meaningful picture. */
+  /**
+   * Without aria-label, aria-labelledby, title or role the morph is decorative: aria-hidden="true"
+   * (and focusable="false" on the <svg>). A label makes it role="img" unless a role is given.
+   */
   role?: AriaRole;
+  /** An accessible name (and tooltip): the <svg>'s <title>, or the <canvas>'s title attribute. */
+  title?: string;
   tabIndex?: number;
   [data: `data-${string}`]: string | number | boolean | undefined;
 }
@@ -24,24 +29,28 @@ export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
  * `viewBox` is given; its <path> has `d` = pathAt(doc, progress) and the document's paint: a fill
  * document is filled (`fill`, currentColor) with its fill rule; a stroke document is stroked
  * (`stroke`, currentColor) with its width at that frame, its caps and joins. Other attributes
- * (className, style, role, aria-*, data-*) go to the root element. A server render emits the
- * static frame (progress ?? 0).
+ * (className, style, role, aria-*, data-*) go to the root element; an unlabelled morph is
+ * decorative (aria-hidden, see a11yAttrs). A server render emits the static frame (progress ?? 0).
+ * Reduced motion (`reducedMotion`, 'user' by default): a run cross-fades from its start frame to
+ * its end frame instead of morphing; a morph looping forever stands still (attachBlend).
  */
 export function ShapeBlend(props: ShapeBlendProps) {
   const {
     data, renderer = 'svg',
     progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler,
     viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio,
-    style, ...rest
+    title, style, ...rest
   } = props;
   const opts = { progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler, viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio };
   const { ref, d, viewBox, paint } = useShapeBlend(data, opts);
+  const a11y = a11yAttrs(rest as Record<string, unknown>, title, renderer !== 'canvas');
   if (renderer === 'canvas') {
     const [w, h] = canvasSize(viewBox, width, height);
-    return <canvas ref={ref} width={Math.round(w)} height={Math.round(h)} style={{ width: `${w}px`, height: `${h}px`, ...style }} {...rest} />;
+    return <canvas ref={ref} width={Math.round(w)} height={Math.round(h)} style={{ width: `${w}px`, height: `${h}px`, ...style }} title={title} {...a11y} {...rest} />;
   }
   return (
-    <svg viewBox={viewBox.join(' ')} width={width} height={height} style={style} {...rest}>
+    <svg viewBox={viewBox.join(' ')} width={width} height={height} style={style} {...a11y} {...rest}>
+      {title ? <title>{title}</title> : null}
       <path
         ref={ref}
         d={d}

@@ -27,7 +27,10 @@ export interface UseShapeBlendOptions extends PlayProps {
 }
 
 export interface UseShapeBlendResult {
-  /** Put it on the <path> or <canvas> to draw into. */
+  /**
+   * Put it on the <path> or <canvas> to draw into. Under reduced motion a fade lays a second,
+   * aria-hidden <path> under yours for up to 200 ms, in the same parent (attachBlend).
+   */
   ref: (el: Element | null) => void;
   /** The live player (stable object; does nothing before the element mounts). */
   player: Player;

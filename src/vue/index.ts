@@ -2,5 +2,5 @@
 // entry imports only vue and the player.
 
 export { ShapeBlend } from './shape-blend.js';
-export type { BlendData, PlayProps, ViewBox } from '../player/attach-blend.js';
+export type { BlendData, PlayProps, ReducedMotion, ViewBox } from '../player/attach-blend.js';
 export type { BlendDocument, Player } from '../player/index.js';

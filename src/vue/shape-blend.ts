@@ -3,7 +3,7 @@
 
 import { computed, defineComponent, h, onBeforeUnmount, shallowRef, toRaw, watch, type PropType } from 'vue';
 import type { Player, Scheduler, VertexPathFn } from '../player/index.js';
-import { attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps } from '../player/attach-blend.js';
+import { a11yAttrs, attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ReducedMotion } from '../player/attach-blend.js';
 
 /**
  * `<ShapeBlend :data="doc" :progress="0.5" />`: the document at `progress` (0…1, linear) or,
@@ -12,8 +12,13 @@ import { attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBo
  * <path> has `d` = pathAt(doc, progress) and the document's paint: a fill document is filled
  * (`fill`, currentColor) with its fill rule, a stroke document stroked (`stroke`, currentColor)
  * with its width at that frame, its caps and joins. Other attributes (class, style, role,
- * aria-*) fall through to the root element. A server render emits the static frame
- * (progress ?? 0). The exposed `player` controls playback.
+ * aria-*) fall through to the root element; without aria-label, aria-labelledby, title or role
+ * the morph is decorative (aria-hidden="true", focusable="false" on the <svg>; a label makes it
+ * role="img"; see a11yAttrs). `title` is the <svg>'s <title> (a canvas's title attribute). A
+ * server render emits the static frame (progress ?? 0). The exposed `player` controls playback.
+ * `reduced-motion` ('user' by default, 'always', 'never', or a boolean): reduced, a run
+ * cross-fades from its start frame to its end frame instead of morphing, and a morph looping
+ * forever stands still (attachBlend).
  * Changing data, loop, path, intrinsic, reduced-motion or scheduler (and, for a canvas, its size,
  * view box or paint) starts a new player; duration, easing and alternate are read every frame.
  */
@@ -30,7 +35,8 @@ export const ShapeBlend = defineComponent({
     alternate: { type: Boolean, default: false },
     path: { type: String as PropType<'linear' | 'intrinsic'>, default: undefined },
     intrinsic: { type: Function as PropType<VertexPathFn>, default: undefined },
-    reducedMotion: { type: Boolean, default: true },
+    reducedMotion: { type: [Boolean, String] as PropType<ReducedMotion>, default: 'user' },
+    title: { type: String, default: undefined },
     scheduler: { type: Object as PropType<Scheduler>, default: undefined },
     renderer: { type: String as PropType<'svg' | 'canvas'>, default: 'svg' },
     viewBox: { type: [String, Array] as PropType<string | readonly number[]>, default: undefined },
@@ -45,7 +51,7 @@ export const ShapeBlend = defineComponent({
     end: () => true,
     frame: (t: number) => typeof t === 'number',
   },
-  setup(props, { emit, expose }) {
+  setup(props, { emit, expose, attrs }) {
     const el = shallowRef<Element | null>(null);
     let current: Player | null = null;
     // Documents unwrapped: a reactive proxy would make every frame's reads slow and tracked.
@@ -110,11 +116,13 @@ export const ShapeBlend = defineComponent({
 
     return () => {
       const vb = viewBox.value;
+      const a11y = a11yAttrs(attrs, props.title, props.renderer !== 'canvas');
       if (props.renderer === 'canvas') {
         const [w, hh] = canvasSize(vb, props.width, props.height);
-        return h('canvas', { ref: el, width: Math.round(w), height: Math.round(hh), style: { width: `${w}px`, height: `${hh}px` } });
+        return h('canvas', { ref: el, width: Math.round(w), height: Math.round(hh), style: { width: `${w}px`, height: `${hh}px` }, title: props.title, ...a11y });
       }
-      return h('svg', { viewBox: vb.join(' '), width: props.width, height: props.height }, [
+      return h('svg', { viewBox: vb.join(' '), width: props.width, height: props.height, ...a11y }, [
+        props.title ? h('title', props.title) : null,
         h('path', { ref: el, d: d.value.d, ...pathPaint(docs(), props, d.value.strokeWidth) }),
       ]);
     };

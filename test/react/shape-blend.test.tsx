@@ -9,7 +9,7 @@ import { afterEach, describe, expect, test, vi } from 'vitest';
 import { easings, pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend, useShapeBlend } from '../../src/react/index.js';
-import { viewBoxOf } from '../../src/player/attach-blend.js';
+import { FADE_MS, viewBoxOf } from '../../src/player/attach-blend.js';
 import { clock, load, mockCanvas } from '../helpers/player-doubles.js';
 
 // Tell React that act() is in use (testing-library does this on import too).
@@ -205,18 +205,6 @@ describe('<ShapeBlend> playing', () => {
     onFrame.mockClear();
     act(() => c.advance(16));
     expect(onFrame).toHaveBeenCalledTimes(1);
-  });
-
-  test('prefers-reduced-motion shows the last frame unless reducedMotion={false}', () => {
-    const mm = vi.spyOn(window, 'matchMedia').mockImplementation((q: string) => ({ matches: q.includes('reduce'), media: q }) as MediaQueryList);
-    const c = clock();
-    const a = render(<ShapeBlend data={doc} scheduler={c.sch} />);
-    expect(dOf(a.container)).toBe(pathAt(doc, 1));
-    expect(c.pending.size).toBe(0);
-    const b = render(<ShapeBlend data={doc} scheduler={c.sch} reducedMotion={false} />);
-    expect(dOf(b.container)).toBe(pathAt(doc, 0));
-    expect(c.pending.size).toBe(1);
-    mm.mockRestore();
   });
 
   test('without a scheduler it runs on requestAnimationFrame', () => {
@@ -440,5 +428,225 @@ describe('hydration', () => {
     act(() => root!.unmount());
     expect(c.pending.size).toBe(0);
     host.remove();
+  });
+});
+
+/** matchMedia answering prefers-reduced-motion with `reduce.on`; `fire()` tells its listeners of a change. */
+function stubReducedMotion(on: boolean) {
+  const state = { on, listeners: new Set<() => void>() };
+  vi.spyOn(window, 'matchMedia').mockImplementation(
+    (q: string) =>
+      ({
+        media: q,
+        get matches() {
+          return state.on && q.replace(/\s/g, '') === '(prefers-reduced-motion:reduce)';
+        },
+        addEventListener: (_: string, f: () => void) => state.listeners.add(f),
+        removeEventListener: (_: string, f: () => void) => state.listeners.delete(f),
+      }) as unknown as MediaQueryList,
+  );
+  return { state, fire: () => state.listeners.forEach((f) => f()) };
+}
+
+const pathsOf = (c: HTMLElement) => [...c.querySelectorAll('path')];
+
+describe('<ShapeBlend> under reduced motion', () => {
+  test("'user' (default) with prefers-reduced-motion: the end frame at once, cross-faded from the start frame within FADE_MS, never an in-between shape", () => {
+    stubReducedMotion(true);
+    const c = clock();
+    const onEnd = vi.fn();
+    const { container } = render(<ShapeBlend data={doc} duration={900} scheduler={c.sch} onEnd={onEnd} />);
+    const ends = [pathAt(doc, 0), pathAt(doc, 1)];
+    // The component's own path shows the end; a copy under it, hidden from assistive technology, the start.
+    let [ghost, main] = pathsOf(container);
+    expect(pathsOf(container)).toHaveLength(2);
+    expect(main).toBe(container.querySelector('svg > path:last-child'));
+    expect(main.getAttribute('d')).toBe(ends[1]);
+    expect(ghost.getAttribute('d')).toBe(ends[0]);
+    expect(ghost.getAttribute('aria-hidden')).toBe('true');
+    expect(ghost.getAttribute('fill-rule')).toBe(main.getAttribute('fill-rule'));
+    expect([ghost.style.opacity, main.style.opacity]).toEqual(['1', '0']);
+    expect(onEnd).toHaveBeenCalledTimes(1);
+    const steps = 10;
+    for (let k = 1; k < steps; k++) {
+      act(() => c.advance(FADE_MS / steps));
+      [ghost, main] = pathsOf(container);
+      expect(Number(main.style.opacity)).toBeCloseTo(k / steps, 9);
+      expect(Number(ghost.style.opacity)).toBeCloseTo(1 - k / steps, 9);
+      expect([ghost.getAttribute('d'), main.getAttribute('d')]).toEqual(ends);
+    }
+    act(() => c.advance(FADE_MS / steps));
+    expect(pathsOf(container)).toHaveLength(1);
+    expect(dOf(container)).toBe(ends[1]);
+    expect(pathOf(container).style.opacity).toBe('');
+    expect(c.pending.size).toBe(0);
+    expect(onEnd).toHaveBeenCalledTimes(1);
+  });
+
+  test("a timeline shorter than FADE_MS fades over its duration; 'always' needs no media query; 'never' and false animate", () => {
+    const c = clock();
+    const a = render(<ShapeBlend data={doc} duration={100} reducedMotion="always" scheduler={c.sch} />);
+    act(() => c.advance(50));
+    expect(Number(pathsOf(a.container)[1].style.opacity)).toBeCloseTo(0.5, 9);
+    act(() => c.advance(50));
+    expect(pathsOf(a.container)).toHaveLength(1);
+    stubReducedMotion(true);
+    for (const reducedMotion of ['never', false] as const) {
+      const c2 = clock();
+      const b = render(<ShapeBlend data={doc} duration={1000} easing="linear" reducedMotion={reducedMotion} scheduler={c2.sch} />);
+      act(() => c2.advance(400));
+      expect(dOf(b.container), String(reducedMotion)).toBe(pathAt(doc, 0.4));
+      expect(pathsOf(b.container)).toHaveLength(1);
+      b.unmount();
+    }
+  });
+
+  test('an icon toggle (playing, then reverse + play) fades between its two ends each time', () => {
+    stubReducedMotion(true);
+    const c = clock();
+    let player: ReturnType<typeof useShapeBlend>['player'] | undefined;
+    function Toggle({ playing }: { playing: boolean }) {
+      const r = useShapeBlend(doc, { playing, duration: 300, scheduler: c.sch });
+      player = r.player;
+      return (
+        <svg viewBox={r.viewBox.join(' ')}>
+          <path ref={r.ref} d={r.d} />
+        </svg>
+      );
+    }
+    const { container, rerender } = render(<Toggle playing={false} />);
+    expect(dOf(container)).toBe(pathAt(doc, 0));
+    expect(pathsOf(container)).toHaveLength(1);
+    rerender(<Toggle playing />);
+    expect(pathsOf(container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, 0), pathAt(doc, 1)]);
+    act(() => c.advance(FADE_MS));
+    expect(pathsOf(container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, 1)]);
+    act(() => {
+      player!.reverse();
+      player!.play();
+    });
+    expect(pathsOf(container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, 1), pathAt(doc, 0)]);
+    // A seek in the middle of a fade ends it: the frame asked for, alone.
+    act(() => c.advance(FADE_MS / 2));
+    act(() => player!.seek(0.5));
+    expect(pathsOf(container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, easings.easeInOut(0.5))]);
+    expect(pathOf(container).style.opacity).toBe('');
+  });
+
+  test('a morph looping forever shows one still frame; turning reduced motion on mid-run stops it on a real shape', () => {
+    const mm = stubReducedMotion(true);
+    const c = clock();
+    const a = render(<ShapeBlend data={doc} duration={500} loop alternate scheduler={c.sch} />);
+    act(() => c.advance(2000, 8));
+    expect(pathsOf(a.container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, 0)]);
+    expect(c.pending.size).toBe(0);
+    a.unmount();
+
+    mm.state.on = false;
+    const onEnd = vi.fn();
+    const b = render(<ShapeBlend data={doc} duration={1000} easing="linear" scheduler={c.sch} onEnd={onEnd} />);
+    const f = render(<ShapeBlend data={doc} duration={1000} easing="linear" loop scheduler={c.sch} />);
+    act(() => c.advance(300));
+    expect(dOf(b.container)).toBe(pathAt(doc, 0.3));
+    mm.state.on = true;
+    act(() => mm.fire());
+    expect(dOf(b.container)).toBe(pathAt(doc, 1));
+    expect(onEnd).toHaveBeenCalledTimes(1);
+    expect(dOf(f.container)).toBe(pathAt(doc, 0));
+    expect(c.pending.size).toBe(0);
+    b.unmount();
+    f.unmount();
+    expect(mm.state.listeners.size).toBe(0);
+  });
+
+  test('a progress prop is shown as given under reduced motion (the page drives it)', () => {
+    stubReducedMotion(true);
+    const { container } = render(<ShapeBlend data={doc} progress={0.4} />);
+    expect(pathsOf(container).map((p) => p.getAttribute('d'))).toEqual([pathAt(doc, 0.4)]);
+  });
+
+  test('on a canvas both frames are drawn each fade frame at complementary alpha, then the end frame alone', () => {
+    stubReducedMotion(true);
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      const c = clock();
+      render(<ShapeBlend data={doc} renderer="canvas" width={100} duration={800} scheduler={c.sch} />);
+      const { calls } = m.made.at(-1)!;
+      /** The fills of the last frame (since its last clearRect), each with the alpha set before it and the points it moved to. */
+      const lastFrame = () => {
+        const from = calls.map((x) => x[0]).lastIndexOf('clearRect');
+        const fills: number[] = [];
+        const moves: string[][] = [[]];
+        let alpha = NaN;
+        for (const [name, ...v] of calls.slice(from)) {
+          if (name === 'set globalAlpha') alpha = v[0] as number;
+          if (name === 'moveTo') moves.at(-1)!.push(`M${(v as number[]).map((x) => Math.round(x * 1e4) / 1e4).join(' ')}`);
+          if (name === 'fill') fills.push(alpha), moves.push([]);
+        }
+        return { fills, clears: calls.slice(from).filter((x) => x[0] === 'clearRect').length, moves: moves.slice(0, -1) };
+      };
+      /** The subpath starts of pathAt(doc, t). */
+      const starts = (t: number) => pathAt(doc, t).match(/M[-\d.]+ [-\d.]+/g);
+      expect(lastFrame()).toEqual({ fills: [1, 0], clears: 1, moves: [starts(0), starts(1)] });
+      act(() => c.advance(FADE_MS / 4));
+      const f = lastFrame();
+      expect(f.fills[0]).toBeCloseTo(0.75, 9);
+      expect(f.fills[1]).toBeCloseTo(0.25, 9);
+      // The two layers are the two ends, nothing in between.
+      expect(f.moves).toEqual([starts(0), starts(1)]);
+      act(() => c.advance(FADE_MS));
+      expect(lastFrame()).toEqual({ fills: [1], clears: 1, moves: [starts(1)] });
+      expect(c.pending.size).toBe(0);
+    } finally {
+      m.restore();
+    }
+  });
+});
+
+describe('<ShapeBlend> accessibility', () => {
+  test('unlabelled it is decorative: aria-hidden="true" and focusable="false" on the <svg>, no role', () => {
+    const { container } = render(<ShapeBlend data={doc} progress={0.5} />);
+    const svg = container.querySelector('svg')!;
+    expect(svg.getAttribute('aria-hidden')).toBe('true');
+    expect(svg.getAttribute('focusable')).toBe('false');
+    expect(svg.hasAttribute('role')).toBe(false);
+  });
+
+  test('aria-label, aria-labelledby or title make it a picture (role="img", not hidden); a given role or aria-hidden wins', () => {
+    for (const props of [{ 'aria-label': 'B into D' }, { 'aria-labelledby': 'cap' }, { title: 'B into D' }]) {
+      const { container, unmount } = render(<ShapeBlend data={doc} progress={0.5} {...props} />);
+      const svg = container.querySelector('svg')!;
+      expect(svg.getAttribute('role'), JSON.stringify(props)).toBe('img');
+      expect(svg.hasAttribute('aria-hidden')).toBe(false);
+      expect(svg.hasAttribute('focusable')).toBe(false);
+      unmount();
+    }
+    const t = render(<ShapeBlend data={doc} progress={0.5} title="B into D" />);
+    expect(t.container.querySelector('svg > title')!.textContent).toBe('B into D');
+    expect(t.container.querySelector('svg')!.firstElementChild!.tagName.toLowerCase()).toBe('title');
+    const r = render(<ShapeBlend data={doc} progress={0.5} role="presentation" />);
+    expect(r.container.querySelector('svg')!.getAttribute('role')).toBe('presentation');
+    expect(r.container.querySelector('svg')!.hasAttribute('aria-hidden')).toBe(false);
+    const l = render(<ShapeBlend data={doc} progress={0.5} role="button" aria-label="morph" />);
+    expect(l.container.querySelector('svg')!.getAttribute('role')).toBe('button');
+    const h = render(<ShapeBlend data={doc} progress={0.5} aria-hidden={false} />);
+    expect(h.container.querySelector('svg')!.getAttribute('aria-hidden')).toBe('false');
+    const blank = render(<ShapeBlend data={doc} progress={0.5} aria-label="  " />);
+    expect(blank.container.querySelector('svg')!.getAttribute('aria-hidden')).toBe('true');
+  });
+
+  test('a canvas: aria-hidden when unlabelled (no focusable); a title is its title attribute and makes it role="img"', () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      const a = render(<ShapeBlend data={doc} renderer="canvas" progress={0.5} width={50} />);
+      const c1 = a.container.querySelector('canvas')!;
+      expect(c1.getAttribute('aria-hidden')).toBe('true');
+      expect(c1.hasAttribute('focusable')).toBe(false);
+      const b = render(<ShapeBlend data={doc} renderer="canvas" progress={0.5} width={50} title="B into D" />);
+      const c2 = b.container.querySelector('canvas')!;
+      expect([c2.getAttribute('title'), c2.getAttribute('role'), c2.hasAttribute('aria-hidden')]).toEqual(['B into D', 'img', false]);
+    } finally {
+      m.restore();
+    }
   });
 });

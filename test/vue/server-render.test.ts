@@ -37,3 +37,15 @@ test('intrinsic documents and the canvas renderer render on the server too', asy
   expect(await ssr({ data: wave, progress: 0.5, intrinsic })).toContain(`d="${pathAt(wave, 0.5, { intrinsic })}"`);
   expect(await ssr({ data: doc, renderer: 'canvas', width: 100, height: 50 })).toMatch(/^<canvas width="100" height="50" style="width:100px;height:50px;?"/);
 });
+
+test('the server markup carries the accessibility attributes: decorative hidden, a title labels it', async () => {
+  const plain = await ssr({ data: doc, progress: 0.5 });
+  expect(plain).toMatch(/^<svg [^>]*aria-hidden="true"/);
+  expect(plain).toMatch(/^<svg [^>]*focusable="false"/);
+  const titled = await ssr({ data: doc, progress: 0.5, title: 'B to D' });
+  expect(titled).toMatch(/^<svg [^>]*role="img"[^>]*><title>B to D<\/title>(<!---->)?<path /);
+  expect(titled).not.toContain('aria-hidden');
+  const labelled = await ssr({ data: doc, progress: 0.5, 'aria-labelledby': 'cap' });
+  expect(labelled).toMatch(/^<svg [^>]*role="img"/);
+  expect(labelled).not.toContain('aria-hidden');
+});

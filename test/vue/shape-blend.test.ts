@@ -8,6 +8,7 @@ import { createSSRApp, defineComponent, h, nextTick, reactive, ref } from 'vue';
 import { renderToString } from 'vue/server-renderer';
 import { afterEach, describe, expect, test, vi } from 'vitest';
 import { easings, pathAt, type Player } from '../../src/player/index.js';
+import { FADE_MS } from '../../src/player/attach-blend.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { ShapeBlend } from '../../src/vue/index.js';
 import { clock, load, mockCanvas } from '../helpers/player-doubles.js';
@@ -295,5 +296,148 @@ describe('hydration', () => {
     a.unmount();
     expect(c.pending.size).toBe(0);
     host.remove();
+  });
+});
+
+/** matchMedia answering prefers-reduced-motion with `state.on`; `fire()` tells its listeners of a change. */
+function stubReducedMotion(on: boolean) {
+  const state = { on, listeners: new Set<() => void>() };
+  vi.spyOn(window, 'matchMedia').mockImplementation(
+    (q: string) =>
+      ({
+        media: q,
+        get matches() {
+          return state.on && q.replace(/\s/g, '') === '(prefers-reduced-motion:reduce)';
+        },
+        addEventListener: (_: string, f: () => void) => state.listeners.add(f),
+        removeEventListener: (_: string, f: () => void) => state.listeners.delete(f),
+      }) as unknown as MediaQueryList,
+  );
+  return { state, fire: () => state.listeners.forEach((f) => f()) };
+}
+
+const ds = (w: ReturnType<typeof mountSB>) => w.findAll('path').map((p) => p.attributes('d'));
+
+describe('ShapeBlend (Vue) under reduced motion', () => {
+  test("default 'user' with prefers-reduced-motion: the end frame at once, cross-faded from the start within FADE_MS; end emitted", async () => {
+    stubReducedMotion(true);
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 700, scheduler: c.sch });
+    await nextTick();
+    expect(ds(w)).toEqual([pathAt(doc, 0), pathAt(doc, 1)]);
+    const [ghost, main] = w.findAll('path').map((p) => p.element as SVGPathElement);
+    expect(ghost.getAttribute('aria-hidden')).toBe('true');
+    expect(w.emitted('end')).toHaveLength(1);
+    c.advance(FADE_MS / 2);
+    expect(Number(main.style.opacity)).toBeCloseTo(0.5, 9);
+    expect(Number(ghost.style.opacity)).toBeCloseTo(0.5, 9);
+    expect(ds(w)).toEqual([pathAt(doc, 0), pathAt(doc, 1)]);
+    c.advance(FADE_MS / 2);
+    expect(ds(w)).toEqual([pathAt(doc, 1)]);
+    expect(main.style.opacity).toBe('');
+    expect(c.pending.size).toBe(0);
+    // A re-render (new paint) leaves the one path in place.
+    await w.setProps({ fill: '#345' });
+    expect(ds(w)).toEqual([pathAt(doc, 1)]);
+  });
+
+  test("reduced-motion 'never' (or false) animates; 'always' reduces without a media query; looping forever stands still", async () => {
+    const c = clock();
+    const a = mountSB({ data: doc, duration: 1000, easing: 'linear', reducedMotion: 'always', scheduler: c.sch });
+    await nextTick();
+    expect(ds(a)).toEqual([pathAt(doc, 0), pathAt(doc, 1)]);
+    stubReducedMotion(true);
+    for (const reducedMotion of ['never', false]) {
+      const c2 = clock();
+      const b = mountSB({ data: doc, duration: 1000, easing: 'linear', reducedMotion, scheduler: c2.sch });
+      await nextTick();
+      c2.advance(250);
+      expect(ds(b), String(reducedMotion)).toEqual([pathAt(doc, 0.25)]);
+    }
+    const c3 = clock();
+    const f = mountSB({ data: doc, duration: 300, loop: true, alternate: true, scheduler: c3.sch });
+    await nextTick();
+    c3.advance(1000, 4);
+    expect(ds(f)).toEqual([pathAt(doc, 0)]);
+    expect(c3.pending.size).toBe(0);
+  });
+
+  test('playing turning true fades; reverse + play fades back; turning reduced motion on mid-run stops on the end', async () => {
+    const mm = stubReducedMotion(true);
+    const c = clock();
+    const w = mountSB({ data: doc, duration: 300, playing: false, scheduler: c.sch });
+    await nextTick();
+    expect(ds(w)).toEqual([pathAt(doc, 0)]);
+    await w.setProps({ playing: true });
+    expect(ds(w)).toEqual([pathAt(doc, 0), pathAt(doc, 1)]);
+    c.advance(FADE_MS);
+    const player = (w.vm as unknown as { player: Player }).player;
+    player.reverse();
+    player.play();
+    expect(ds(w)).toEqual([pathAt(doc, 1), pathAt(doc, 0)]);
+    c.advance(FADE_MS);
+    expect(ds(w)).toEqual([pathAt(doc, 0)]);
+
+    mm.state.on = false;
+    const c2 = clock();
+    const r = mountSB({ data: doc, duration: 1000, easing: 'linear', scheduler: c2.sch });
+    await nextTick();
+    c2.advance(400);
+    expect(ds(r)).toEqual([pathAt(doc, 0.4)]);
+    mm.state.on = true;
+    mm.fire();
+    expect(ds(r)).toEqual([pathAt(doc, 1)]);
+    expect(r.emitted('end')).toHaveLength(1);
+    r.unmount();
+    w.unmount();
+    expect(mm.state.listeners.size).toBe(0);
+  });
+});
+
+describe('ShapeBlend (Vue) accessibility', () => {
+  test('unlabelled it is decorative: aria-hidden="true", focusable="false" on the <svg>', async () => {
+    const w = mountSB({ data: doc, progress: 0.5 });
+    await nextTick();
+    expect(w.attributes('aria-hidden')).toBe('true');
+    expect(w.attributes('focusable')).toBe('false');
+    expect(w.attributes('role')).toBeUndefined();
+  });
+
+  test('aria-label, aria-labelledby or title label it (role="img"); a role given or aria-hidden given wins', async () => {
+    for (const attrs of [{ 'aria-label': 'B into D' }, { 'aria-labelledby': 'cap' }]) {
+      const w = mountSB({ data: doc, progress: 0.5 }, attrs);
+      await nextTick();
+      expect(w.attributes('role'), JSON.stringify(attrs)).toBe('img');
+      expect(w.attributes('aria-hidden')).toBeUndefined();
+      expect(w.attributes('focusable')).toBeUndefined();
+    }
+    const t = mountSB({ data: doc, progress: 0.5, title: 'B into D' });
+    await nextTick();
+    expect(t.attributes('role')).toBe('img');
+    expect(t.find('title').text()).toBe('B into D');
+    expect(t.attributes('title')).toBeUndefined();
+    const r = mountSB({ data: doc, progress: 0.5 }, { role: 'presentation' });
+    await nextTick();
+    expect([r.attributes('role'), r.attributes('aria-hidden')]).toEqual(['presentation', undefined]);
+    const b = mountSB({ data: doc, progress: 0.5 }, { role: 'button', 'aria-label': 'morph' });
+    await nextTick();
+    expect(b.attributes('role')).toBe('button');
+    const h2 = mountSB({ data: doc, progress: 0.5 }, { 'aria-hidden': 'false' });
+    await nextTick();
+    expect(h2.attributes('aria-hidden')).toBe('false');
+  });
+
+  test('a canvas: aria-hidden when unlabelled; a title is its title attribute and makes it role="img"', async () => {
+    const m = mockCanvas(HTMLCanvasElement.prototype);
+    try {
+      const a = mountSB({ data: doc, renderer: 'canvas', progress: 0.5, width: 40 });
+      await nextTick();
+      expect([a.attributes('aria-hidden'), a.attributes('focusable')]).toEqual(['true', undefined]);
+      const b = mountSB({ data: doc, renderer: 'canvas', progress: 0.5, width: 40, title: 'B into D' });
+      await nextTick();
+      expect([b.attributes('title'), b.attributes('role'), b.attributes('aria-hidden')]).toEqual(['B into D', 'img', undefined]);
+    } finally {
+      m.restore();
+    }
   });
 });
