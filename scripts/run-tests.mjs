@@ -19,14 +19,16 @@ if (!existsSync('node_modules/.bin/vitest')) {
   }
 }
 
-const tsc = run('npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']);
-const typecheckOk = tsc.status === 0;
-if (!typecheckOk) console.error('type-check failed');
-
-// The built dist/ is what the packaging and CLI tests exercise under plain Node.
+// The built dist/ is what the packaging and CLI tests exercise under plain Node. It comes first:
+// the type-check includes examples/ that import 'shapeblend/…' by name, which resolves through
+// package.json's exports to the built declarations (absent in a fresh clone).
 const build = run('npm', ['run', 'build', '--silent']);
 const buildOk = build.status === 0;
 if (!buildOk) console.error('build failed');
+
+const tsc = run('npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']);
+const typecheckOk = tsc.status === 0;
+if (!typecheckOk) console.error('type-check failed');
 
 const out = join(mkdtempSync(join(tmpdir(), 'shapeblend-test-')), 'results.json');
 const vt = run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${out}`, ...process.argv.slice(2)]);
