@@ -28,14 +28,15 @@ export interface ShapeblendPluginOptions {
   /**
    * The files a morph may read: folders (absolute, or relative to the root) and regular
    * expressions tested on absolute paths. Default: Vite's `server.fs.allow` (the workspace
-   * around the root), or the working directory under plain Rollup. A file elsewhere is an
-   * `outside-include` error, so a dev server's URL cannot make the plugin read any file.
+   * around the root), or the working directory under plain Rollup (Rolldown: its `cwd`). A
+   * file elsewhere is an `outside-include` error, so a dev server's URL cannot make the plugin
+   * read any file.
    */
   readonly include?: string | RegExp | ReadonlyArray<string | RegExp>;
   /**
    * Where documents are cached: a folder (relative to the root), or false for no cache.
    * Default `<Vite's cacheDir>/shapeblend` (node_modules/.vite/shapeblend), or
-   * node_modules/.vite/shapeblend in the working directory under plain Rollup.
+   * node_modules/.vite/shapeblend in that working directory under plain Rollup or Rolldown.
    */
   readonly cacheDir?: string | false;
   /**
@@ -66,6 +67,7 @@ export interface ShapeblendPlugin {
   readonly name: 'shapeblend';
   readonly enforce: 'pre';
   configResolved(config: MorphViteConfig): void;
+  buildStart(options: { readonly cwd?: string }): void;
   resolveId(this: MorphPluginContext, source: string, importer: string | undefined): Promise<string | null>;
   load(this: MorphPluginContext, id: string): Promise<{ code: string; map: { mappings: '' }; moduleType: 'js' } | null>;
 }
@@ -110,6 +112,7 @@ function cleanId(id: string): string {
 export default function shapeblend(config: ShapeblendPluginOptions = {}): ShapeblendPlugin {
   checkConfig(config);
   let root = process.cwd();
+  let underVite = false;
   let viteCacheDir: string | undefined;
   let viteAllow: readonly string[] | undefined;
   const version = packageVersion();
@@ -158,9 +161,15 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
     enforce: 'pre',
 
     configResolved(c) {
+      underVite = true;
       root = c.root;
       viteCacheDir = c.cacheDir;
       viteAllow = c.server?.fs?.allow;
+    },
+
+    buildStart(options) {
+      // Plain Rolldown has a working directory option (Rollup has none: there it is the process's).
+      if (!underVite && typeof options?.cwd === 'string') root = resolve(options.cwd);
     },
 
     async resolveId(source, importer) {
