@@ -139,7 +139,8 @@ export function toLottie(doc: BlendDocumentV1, options?: ExportOptions): LottieE
   const animation = {
     v: '5.7.4', fr: o.frameRate, ip: 0, op, w, h, nm: o.name, ddd: 0, assets: [],
     layers: [{
-      ddd: 0, ind: 1, ty: 4, nm: o.name, sr: 1, ao: 0, bm: 0, ip: 0, op, st: 0,
+      // A layer shows for ip ≤ frame < op: it lasts one frame past the end, so that the last frame (op) shows too.
+      ddd: 0, ind: 1, ty: 4, nm: o.name, sr: 1, ao: 0, bm: 0, ip: 0, op: op + 1, st: 0,
       ks: { o: still(100), r: still(0), p: still([0, 0, 0]), a: still([0, 0, 0]), s: still([100, 100, 100]) },
       shapes: groups,
     }],

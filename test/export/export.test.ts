@@ -257,7 +257,7 @@ describe('the three texts', () => {
       expect(a).toEqual(r.animation);
       expect(a).toMatchObject({ fr: 30, ip: 0, op: 60, w: r.sampling.viewBox[2], h: r.sampling.viewBox[3] });
       const layer = a.layers[0];
-      expect(layer).toMatchObject({ ty: 4, ip: 0, op: 60 });
+      expect(layer).toMatchObject({ ty: 4, ip: 0, op: 61 });
       const shapes = layer.shapes.flatMap((g: { it: Array<{ ty: string }> }) => g.it.filter((x) => x.ty === 'sh'));
       expect(shapes).toHaveLength(doc.contours.length);
       shapes.forEach((sh: { ks: { a: number; k: Array<{ t: number; s: LottieShape[] }> } }, i: number) => {

@@ -7,7 +7,9 @@ export interface Subpath {
   closed: boolean;
 }
 
-/** Parses path data made of M, C and Z (what pathAt and the exports write, in any spacing, with or without commas). */
+/**
+ * Parses path data made of M, C and Z (what pathAt and the exports write, in any spacing, with or without commas).
+ */
 export function subpaths(d: string): Subpath[] {
   const out: Subpath[] = [];
   const tokens = d.match(/[MCZmcz]|-?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?/gi) ?? [];
@@ -15,8 +17,9 @@ export function subpaths(d: string): Subpath[] {
   let cmd = '';
   for (const tok of tokens) {
     if (/^[MCZ]$/i.test(tok)) {
-      if (tok !== tok.toUpperCase()) throw new Error(`relative command ${tok} in ${d.slice(0, 60)}`);
-      cmd = tok;
+      // z closes like Z (lottie-web writes it); relative m and c are not expected.
+      if (tok === 'm' || tok === 'c') throw new Error(`relative command ${tok} in ${d.slice(0, 60)}`);
+      cmd = tok.toUpperCase();
       if (cmd === 'M') out.push((cur = { pts: [], closed: false }));
       else if (cmd === 'Z') cur!.closed = true;
       continue;
@@ -24,7 +27,14 @@ export function subpaths(d: string): Subpath[] {
     if (!cur || cmd === 'Z') throw new Error(`number outside a subpath in ${d.slice(0, 60)}`);
     cur.pts.push(Number(tok));
   }
-  for (const s of out) if ((s.pts.length - 2) % 6 !== 0) throw new Error(`subpath with ${s.pts.length} numbers`);
+  for (const s of out) {
+    if ((s.pts.length - 2) % 6 !== 0) throw new Error(`subpath with ${s.pts.length} numbers`);
+    // A closed subpath's closing line written out as a last cubic (previous end, start, start),
+    // as Lottie draws it, is dropped: Z draws that line anyway.
+    const n = s.pts.length;
+    const near = (i: number, j: number) => Math.abs(s.pts[i] - s.pts[j]) < 1e-3 && Math.abs(s.pts[i + 1] - s.pts[j + 1]) < 1e-3;
+    if (s.closed && n >= 14 && near(n - 6, n - 8) && near(n - 4, 0) && near(n - 2, 0)) s.pts.length = n - 6;
+  }
   return out;
 }
 
