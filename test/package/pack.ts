@@ -26,18 +26,22 @@ export interface ExportEntry {
   specifier: string;
   /** Condition → target; a plain string target is listed under 'default'. */
   targets: Record<string, string>;
-  /** The file Node loads for import and require (the 'default' target). */
+  /** code: a module with types; json: a JSON file; types: declarations only (a "types" target and no code, like vite/client). */
+  kind: 'code' | 'json' | 'types';
+  /** The file Node loads for import and require (the 'default' target); '' for a types-only entry. */
   runtime: string;
-  json: boolean;
 }
 
 export function exportEntries(pkg: PackageJson = packageJson()): ExportEntry[] {
   return Object.entries(pkg.exports).map(([subpath, value]) => {
     if (subpath.includes('*')) throw new Error(`package.json exports["${subpath}"]: the packaging tests do not expand subpath patterns`);
     const targets = typeof value === 'string' ? { default: value } : { ...value };
+    const specifier = subpath === '.' ? pkg.name : `${pkg.name}/${subpath.slice(2)}`;
+    const conditions = Object.keys(targets);
+    if (conditions.length === 1 && conditions[0] === 'types') return { subpath, specifier, targets, kind: 'types', runtime: '' };
     const runtime = targets.default;
-    if (!runtime) throw new Error(`package.json exports["${subpath}"] has no "default" target`);
-    return { subpath, specifier: subpath === '.' ? pkg.name : `${pkg.name}/${subpath.slice(2)}`, targets, runtime, json: runtime.endsWith('.json') };
+    if (!runtime) throw new Error(`package.json exports["${subpath}"] has no "default" target (conditions: ${conditions.join(', ')})`);
+    return { subpath, specifier, targets, kind: runtime.endsWith('.json') ? 'json' : 'code', runtime };
   });
 }
 

@@ -13,7 +13,9 @@ import { exportEntries, pack, packageJson, removePacked, root, type ExportEntry,
 
 let packed: Packed | undefined;
 let project = '';
-const entries: ExportEntry[] = exportEntries();
+const all: ExportEntry[] = exportEntries();
+/** The entries Node can load (code and JSON; a types-only entry has nothing to run). */
+const entries = all.filter((e) => e.kind !== 'types');
 
 /** Each peer dependency at the version this repository's own tests run (so npm finds it in its cache). */
 function peerSpecs(): string[] {
@@ -117,7 +119,7 @@ interface Loaded {
   ok: boolean;
   names?: string[];
   value?: unknown;
-  sameAsImport?: boolean;
+  sameValues?: boolean;
   code?: string;
   error?: string;
 }
@@ -144,7 +146,11 @@ const specs = JSON.parse(process.argv[2]);
   for (const { specifier, json } of specs) {
     try {
       const m = require(specifier);
-      out[specifier] = json ? { ok: true, value: m } : { ok: true, names: Object.keys(m).sort(), sameAsImport: m === (await import(specifier)) };
+      if (json) out[specifier] = { ok: true, value: m };
+      else {
+        const ns = await import(specifier);
+        out[specifier] = { ok: true, names: Object.keys(m).sort(), sameValues: Object.keys(ns).every((k) => m[k] === ns[k]) };
+      }
     } catch (e) {
       out[specifier] = { ok: false, code: e.code, error: String(e) };
     }
@@ -155,7 +161,7 @@ const specs = JSON.parse(process.argv[2]);
 
 function probe(file: string, source: string): { stdout: string; stderr: string } {
   writeFileSync(join(project, file), source);
-  const specs = JSON.stringify(entries.map(({ specifier, json }) => ({ specifier, json })));
+  const specs = JSON.stringify(entries.map(({ specifier, kind }) => ({ specifier, json: kind === 'json' })));
   const r = spawnSync(process.execPath, [file, specs], { cwd: project, encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`node ${file} exited with ${r.status}: ${r.stderr}`);
   return { stdout: r.stdout, stderr: r.stderr };
@@ -195,11 +201,11 @@ describe('every entry of package.json exports, installed from the tarball', () =
   }, 60_000);
 
   test('the manifest lists the entries this package promises, each with types first and a default last', () => {
-    const subpaths = entries.map((e) => e.subpath);
-    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './export', './vite', './schema/blend-v1.schema.json', './package.json']) {
+    const subpaths = all.map((e) => e.subpath);
+    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
       expect(subpaths, s).toContain(s);
     }
-    for (const e of entries.filter((x) => !x.json)) {
+    for (const e of entries.filter((x) => x.kind === 'code')) {
       const conditions = Object.keys(e.targets);
       expect(conditions[0], `${e.subpath}: "types" first`).toBe('types');
       expect(conditions.at(-1), `${e.subpath}: "default" last`).toBe('default');
@@ -211,7 +217,7 @@ describe('every entry of package.json exports, installed from the tarball', () =
   test.each(entries.map((e) => [e.specifier, e] as const))('%s imports under plain Node ESM', (specifier, entry) => {
     const r = imported[specifier];
     expect(r, `${specifier}: ${r?.error}`).toMatchObject({ ok: true });
-    if (entry.json) expect(r.value).toEqual(JSON.parse(readFileSync(join(root, entry.runtime), 'utf8')));
+    if (entry.kind === 'json') expect(r.value).toEqual(JSON.parse(readFileSync(join(root, entry.runtime), 'utf8')));
     else expect(r.names!.length, `${specifier} exports something`).toBeGreaterThan(0);
   });
 
@@ -219,25 +225,38 @@ describe('every entry of package.json exports, installed from the tarball', () =
     const r = required.out[specifier];
     if (!required.requireModule) {
       // A Node without require(esm) (before 20.19, or 22.0–22.11 without the flag): JSON still loads, ESM refuses clearly.
-      if (entry.json) expect(r).toMatchObject({ ok: true });
+      if (entry.kind === 'json') expect(r).toMatchObject({ ok: true });
       else expect(r.code, specifier).toBe('ERR_REQUIRE_ESM');
       return;
     }
     expect(r, `${specifier}: ${r?.error}`).toMatchObject({ ok: true });
-    if (entry.json) {
+    if (entry.kind === 'json') {
       expect(r.value).toEqual(JSON.parse(readFileSync(join(root, entry.runtime), 'utf8')));
     } else {
-      // require() gives the very namespace import() gives: one module instance, no dual-package copy.
-      expect(r.sameAsImport, specifier).toBe(true);
-      expect(r.names).toEqual(imported[specifier].names);
+      // require() gives the values import() gives, the very same objects: one module instance, no
+      // dual-package copy. For a module with a default export Node adds __esModule: true (so that
+      // transpiled CommonJS reads .default), and only then.
+      expect(r.sameValues, specifier).toBe(true);
+      expect(r.names!.filter((n) => n !== '__esModule')).toEqual(imported[specifier].names);
+      expect(r.names!.includes('__esModule'), `${specifier}: __esModule only beside a default export`).toBe(imported[specifier].names!.includes('default'));
     }
   });
 
   test('the runtime names of every code entry are the value exports its declarations promise', () => {
-    const code = entries.filter((e) => !e.json && imported[e.specifier]?.ok);
+    const code = entries.filter((e) => e.kind === 'code' && imported[e.specifier]?.ok);
     const declared = declaredValueExports(code.map((e) => e.specifier));
     for (const e of code) expect(imported[e.specifier].names, e.specifier).toEqual(declared[e.specifier]);
-    expect(code.length).toBe(entries.filter((e) => !e.json).length);
+    expect(code.length).toBe(entries.filter((e) => e.kind === 'code').length);
+  });
+
+  test.each(all.filter((e) => e.kind === 'types').map((e) => [e.specifier, e] as const))('%s resolves as a types reference to the packed declarations', (specifier, entry) => {
+    // What `/// <reference types="…" />` or compilerOptions.types finds, under nodenext and bundler resolution.
+    const from = join(project, 'main.ts');
+    for (const moduleResolution of [ts.ModuleResolutionKind.NodeNext, ts.ModuleResolutionKind.Bundler]) {
+      const options = { module: moduleResolution === ts.ModuleResolutionKind.Bundler ? ts.ModuleKind.ESNext : ts.ModuleKind.NodeNext, moduleResolution };
+      const r = ts.resolveTypeReferenceDirective(specifier, from, options, ts.sys).resolvedTypeReferenceDirective;
+      expect(r?.resolvedFileName, `${specifier} (${ts.ModuleResolutionKind[moduleResolution]})`).toBe(join(project, 'node_modules', packageJson().name, entry.targets.types));
+    }
   });
 
   test('require() of the package prints no warning on this Node', () => {

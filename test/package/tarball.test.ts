@@ -9,7 +9,7 @@ import { publint } from 'publint';
 import { formatMessage } from 'publint/utils';
 import ts from 'typescript';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { pack, packageJson, removePacked, root, unpack, type Packed } from './pack.js';
+import { exportEntries, pack, packageJson, removePacked, root, unpack, type Packed } from './pack.js';
 
 let packed: Packed | undefined;
 let dir = '';
@@ -128,7 +128,8 @@ describe('source maps and declaration maps', () => {
         expect(line < lines[source].length && column <= lines[source][line].length, where).toBe(true);
       }
     }
-    // src/ ships exactly the files the build compiled: no tests, nothing the maps do not use.
+    // src/ ships exactly the files the build compiled and the declarations an export names: no tests, nothing else.
+    for (const e of exportEntries(pkg)) if (e.kind === 'types' && e.targets.types.startsWith('./src/')) mapped.add(e.targets.types.slice(2));
     expect([...files].filter((f) => f.startsWith('src/')).sort()).toEqual([...mapped].sort());
     expect([...files].filter((f) => /\.test\.tsx?$/.test(f))).toEqual([]);
   });
