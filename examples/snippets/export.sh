@@ -1,0 +1,5 @@
+# A blend document as an animation for engines without the shapeblend player.
+shapeblend export square-to-circle.json --to css --out morph.svg        # CSS keyframes inside an SVG
+shapeblend export square-to-circle.json --to css --out morph.css        # the stylesheet alone
+shapeblend export square-to-circle.json --to smil --out morph-smil.svg  # SMIL: plays with no script
+shapeblend export square-to-circle.json --to lottie --easing easeInOut --out morph.json  # Lottie JSON
