@@ -7,6 +7,7 @@
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { build } from 'esbuild';
 import ts from 'typescript';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { exportEntries, pack, packageJson, removePacked, root, type ExportEntry, type Packed } from './pack.js';
@@ -202,7 +203,7 @@ describe('every entry of package.json exports, installed from the tarball', () =
 
   test('the manifest lists the entries this package promises, each with types first and a default last', () => {
     const subpaths = all.map((e) => e.subpath);
-    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
+    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './element/define', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
       expect(subpaths, s).toContain(s);
     }
     for (const e of entries.filter((x) => x.kind === 'code')) {
@@ -261,5 +262,21 @@ describe('every entry of package.json exports, installed from the tarball', () =
 
   test('require() of the package prints no warning on this Node', () => {
     if (required.requireModule) expect(requireStderr).toBe('');
+  });
+
+  test('a bundler keeps a bare import only of the modules "sideEffects" names', async () => {
+    const pkg = packageJson();
+    const declared = pkg.sideEffects;
+    expect(Array.isArray(declared), 'sideEffects lists the modules with side effects').toBe(true);
+    const listed = new Set((declared as string[]).map((f) => f.replace(/^\.\//, '')));
+    for (const f of listed) expect(existsSync(join(project, 'node_modules', pkg.name, f)), `${f} ships`).toBe(true);
+    const external = ['dependencies', 'optionalDependencies', 'peerDependencies'].flatMap((k) => Object.keys((pkg[k] as Record<string, string> | undefined) ?? {}));
+    const kept: string[] = [];
+    for (const e of entries.filter((x) => x.kind === 'code')) {
+      // esbuild reads "sideEffects" as webpack and Rollup do: a module it does not name is dropped when nothing of it is used.
+      const r = await build({ stdin: { contents: `import '${e.specifier}';`, resolveDir: project }, absWorkingDir: project, bundle: true, write: false, minify: true, format: 'esm', platform: 'node', external, logLevel: 'silent' });
+      if (r.outputFiles[0].text.trim() !== '') kept.push(e.runtime.replace(/^\.\//, ''));
+    }
+    expect(kept.sort()).toEqual([...listed].sort());
   });
 });
