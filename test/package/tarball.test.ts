@@ -128,9 +128,10 @@ describe('source maps and declaration maps', () => {
         expect(line < lines[source].length && column <= lines[source][line].length, where).toBe(true);
       }
     }
-    // src/ ships exactly the files the build compiled and the declarations an export names: no tests, nothing else.
-    for (const e of exportEntries(pkg)) if (e.kind === 'types' && e.targets.types.startsWith('./src/')) mapped.add(e.targets.types.slice(2));
-    expect([...files].filter((f) => f.startsWith('src/')).sort()).toEqual([...mapped].sort());
+    // src/ ships exactly the modules the build compiled (beside the hand-written declaration files
+    // it read, one of them an export): no tests, nothing else.
+    expect([...files].filter((f) => f.startsWith('src/') && !f.endsWith('.d.ts')).sort()).toEqual([...mapped].sort());
+    for (const e of exportEntries(pkg)) if (e.kind === 'types') expect(files.has(e.targets.types.replace(/^\.\//, '')), e.targets.types).toBe(true);
     expect([...files].filter((f) => /\.test\.tsx?$/.test(f))).toEqual([]);
   });
 });
