@@ -53,9 +53,10 @@ const needsIntrinsic = (data: BlendData, path: ElementSettings['path']): boolean
  * Reduced motion (attachBlend): under reduced motion a run cross-fades from its start shape to
  * its end shape in at most 200 ms, and a morph looping forever stands still.
  *
- * Accessibility: the picture inside is aria-hidden. Unlabelled, the element is decorative
- * (aria-hidden by default semantics); with aria-label, aria-labelledby or title it is an image
- * (role img by default semantics, unless a role attribute is given), per a11yAttrs.
+ * Accessibility: the picture inside is aria-hidden (and focusable="false"). Unlabelled, the
+ * element is decorative: it sets aria-hidden="true" on itself; with aria-label, aria-labelledby
+ * or title it is an image: it sets role="img" (per a11yAttrs). A role or aria-hidden the page
+ * gives wins, and what it set itself goes when it no longer applies.
  *
  * It renders into an open shadow root: `svg`, `path` and `canvas` parts for styling
  * (`shape-blend::part(path) { fill: teal }`); the paint defaults to currentColor.
@@ -79,7 +80,8 @@ export class ShapeBlendElement extends Base {
   #player: Player | null = null;
   #loading: AbortController | null = null;
   #pending: { seek?: number; paused?: boolean } = {};
-  #internals: ElementInternals | null = null;
+  /** The accessibility attributes this element set on itself (see #a11y). */
+  #own = new Map<string, string>();
   #root: ShadowRoot | null = null;
 
   /** What attachBlend reads, live: duration, easing and alternate on every frame. */
@@ -99,11 +101,6 @@ export class ShapeBlendElement extends Base {
       onEnd: () => el.dispatchEvent(new CustomEvent('shapeblend-end', { bubbles: true })),
     };
   })();
-
-  constructor() {
-    super();
-    this.#internals = typeof this.attachInternals === 'function' ? this.attachInternals() : null;
-  }
 
   connectedCallback(): void {
     // Properties set before the element was upgraded (a framework may do that) are own
@@ -337,17 +334,28 @@ export class ShapeBlendElement extends Base {
     queueMicrotask(() => this.dispatchEvent(new ErrorEvent('error', { error: e, message })));
   }
 
-  /** Default semantics of the host (no attributes sprouted): decorative or an image. */
+  /**
+   * The host's semantics as attributes (so that every tool that reads roles from the DOM agrees):
+   * decorative, aria-hidden="true"; labelled, role="img"; never overriding one the page gave.
+   * The ones set here are remembered, and removed when they no longer apply.
+   */
   #a11y(): void {
     const given: Record<string, string> = {};
     for (const a of A11Y_ATTRIBUTES) {
       const v = this.getAttribute(a);
-      if (v !== null) given[a] = v;
+      if (v !== null && this.#own.get(a) !== v) given[a] = v;
     }
     const out = a11yAttrs(given, given.title, false);
-    if (this.#internals) {
-      this.#internals.role = out.role ?? null;
-      this.#internals.ariaHidden = out['aria-hidden'] ?? null;
+    for (const a of ['role', 'aria-hidden'] as const) {
+      const want = given[a] === undefined ? out[a] : undefined;
+      if (want !== undefined && this.getAttribute(a) !== want) {
+        this.#own.set(a, want);
+        this.setAttribute(a, want);
+      } else if (want === undefined && this.#own.has(a)) {
+        const mine = this.#own.get(a) === this.getAttribute(a);
+        this.#own.delete(a);
+        if (mine) this.removeAttribute(a);
+      }
     }
   }
 

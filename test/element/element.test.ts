@@ -355,6 +355,26 @@ describe('<shape-blend> accessibility and canvas', () => {
     expect([svg.getAttribute('aria-hidden'), svg.getAttribute('focusable')]).toEqual(['true', 'false']);
   });
 
+  test('unlabelled it hides itself (aria-hidden="true"); a label makes it role="img"; what it set goes when it no longer applies; the page\'s own wins', () => {
+    const { el } = make({ progress: '0.5' }, doc);
+    const state = () => [el.getAttribute('role'), el.getAttribute('aria-hidden')];
+    expect(state()).toEqual([null, 'true']);
+    el.setAttribute('aria-label', 'B into D');
+    expect(state()).toEqual(['img', null]);
+    el.removeAttribute('aria-label');
+    expect(state()).toEqual([null, 'true']);
+    el.setAttribute('title', 'B into D');
+    expect(state()).toEqual(['img', null]);
+    el.setAttribute('role', 'button');
+    expect(state()).toEqual(['button', null]);
+    el.removeAttribute('title');
+    expect(state()).toEqual(['button', null]);
+    const l = make({ 'aria-labelledby': 'cap', role: 'figure' }, doc).el;
+    expect([l.getAttribute('role'), l.getAttribute('aria-hidden')]).toEqual(['figure', null]);
+    const h = make({ 'aria-hidden': 'false' }, doc).el;
+    expect([h.getAttribute('role'), h.getAttribute('aria-hidden')]).toEqual([null, 'false']);
+  });
+
   test('renderer="canvas" draws the frame with the fill rule onto a canvas sized by width/height', () => {
     const m = mockCanvas(HTMLCanvasElement.prototype);
     try {
