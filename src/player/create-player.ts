@@ -121,8 +121,9 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
   const p: Player = {
     play() {
       if (id || !alive) return;
-      // At the end in the direction of travel, start over from the other end.
-      if (pos === (dir > 0 ? reps : 0)) pos = reps - pos;
+      // At the end in the direction of travel, start over from the other end (running back
+      // through a timeline looping forever starts from the end of its first repetition).
+      if (pos === (dir > 0 ? reps : 0)) pos = (reps < Infinity ? reps : 1) - pos;
       last = sch.now();
       // Reduced motion (see PlayerOptions): the bare player has one path to draw into, so the
       // change is an instant jump: one tick at t = ∞ covers any distance, lands on the end,

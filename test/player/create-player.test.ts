@@ -252,6 +252,17 @@ describe('createPlayer', () => {
     }
   });
 
+  test('a timeline looping forever, reversed at its start, runs back from the end of its first repetition', () => {
+    const c = clock();
+    const frames: string[] = [];
+    const p = createPlayer(doc, (d) => frames.push(d), { scheduler: c.sch, loop: true, autoplay: false, easing: 'linear', reducedMotion: 'never' });
+    p.reverse();
+    p.play();
+    c.advance(250);
+    expect(frames.at(-1)).toBe(pathAt(doc, 0.75));
+    expect(p.progress).toBeCloseTo(0.75, 12);
+  });
+
   test('a first frame stamped no later than play() does not end the run (looping and once)', () => {
     const c = clock();
     const end = vi.fn();
