@@ -39,7 +39,9 @@ import type { Crossing } from './types.js';
  * unevenly spread (`closeSegmentPairs`), and contacts are joined into runs by a sweep along the
  * polylines (`resolveContacts`), so the cost is about linear in the number of edges for
  * outlines, never a test of every pair: some 40 µs for the few hundred edges of a glyph frame,
- * about 0.1 ms for a thousand, some 0.1 s for a hundred thousand.
+ * about 0.1 ms for a thousand, some 0.1 s for a hundred thousand. Bounded where contacts pile
+ * up: a group of close pairs too deep for the sweep's budget (one contour lying on itself over
+ * thousands of overlapping edges) counts as one crossing at its first contact.
  *
  * @param polylines - the polylines (closed ones get their closing edge); not modified
  * @param tolerance - τ ≥ 0, user units

@@ -57,7 +57,10 @@ export type Interval = [number, number];
  * where outlines touch); plus per winding number O(edges) of the partner for its first
  * WINDING_ROWS_AFTER ones, then O(edges of the partner crossing a row) (its edges binned by
  * height once, {@link edgeWindingRows}). Neither changes a result: the same links are tested,
- * and every winding number is the same integer.
+ * and every winding number is the same integer. The sweep is bounded ({@link uniteBudget}): a
+ * group of close pairs piled so deep that it would look at more candidates is reported as one
+ * crossing at its first contact (a frame that lies on itself that much is not clean), and
+ * counted in `work.undecided`.
  *
  * @param soup - the edges
  * @param pairs - the robust crossings and contacts from `closeSegmentPairs`
@@ -75,7 +78,7 @@ export function resolveContacts(
 ): Crossing[] {
   const out: Crossing[] = [];
   const { owner, closed } = soup;
-  const done: ContactWork = { links: 0, windingEdges: 0 };
+  const done: ContactWork = { links: 0, windingEdges: 0, undecided: 0 };
   const ctx: Context = { uniteAllPairsUpTo: search.uniteAllPairsUpTo, winding: windingNumbers(soup, search.windingRowsAfter, done), work: done };
   // Group the pairs by the pair of polylines: [e, f, isContact] per member.
   const groups = new Map<string, Member[]>();
@@ -107,6 +110,7 @@ export function resolveContacts(
   if (work) {
     work.links += ctx.work.links;
     work.windingEdges += ctx.work.windingEdges;
+    work.undecided = (work.undecided ?? 0) + ctx.work.undecided!;
   }
   return out;
 }
@@ -128,6 +132,11 @@ export interface ContactWork {
   links: number;
   /** Edges tested for winding numbers. */
   windingEdges: number;
+  /**
+   * Groups of close pairs whose runs were too costly to find ({@link uniteBudget}): each is
+   * reported as one crossing at its first contact, so such a frame is never clean.
+   */
+  undecided?: number;
 }
 
 /** What the walks share within one call. */
@@ -187,6 +196,7 @@ function ringCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numbe
   // Runs: contacts whose stretches on the walker meet; robust crossings join through contacts.
   const gap = tolerance + GAP_FRACTION * length;
   const groups = unite(g, (n, q) => meet(onW[n], onW[q], gap, length, cw), onW, gap, length, cw, ctx.uniteAllPairsUpTo, ctx.work);
+  if (!groups) return [undecided(soup, g, pa, pb)];
   const events: WalkEvent[] = [];
   for (const members of groups) {
     const run = members.some((n) => g[n][2]);
@@ -266,6 +276,7 @@ function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numb
   // Runs: contacts whose stretches meet on both polylines; robust crossings join through contacts.
   const gapA = tolerance + GAP_FRACTION * lengthA, gapB = tolerance + GAP_FRACTION * lengthB;
   const groups = unite(g, (n, q) => meet(onA[n], onA[q], gapA, lengthA, ca) && meet(onB[n], onB[q], gapB, lengthB, cb), onA, gapA, lengthA, ca, ctx.uniteAllPairsUpTo, ctx.work);
+  if (!groups) return [undecided(soup, g, pa, pb)];
   const runs: number[][] = [];
   for (const members of groups) {
     if (members.some((n) => g[n][2])) runs.push(members);
@@ -312,6 +323,12 @@ function chainCrossings(soup: SegmentSoup, g: readonly Member[], tolerance: numb
   return out;
 }
 
+/** The one crossing reported for a group whose runs {@link unite} could not afford: at its first contact. */
+function undecided(soup: SegmentSoup, g: readonly Member[], pa: number, pb: number): Crossing {
+  const m = g.find((x) => x[2])!;
+  return { contours: [Math.min(pa, pb), Math.max(pa, pb)], point: closestPoint(soup, m[0], m[1]) };
+}
+
 /**
  * Relative size (times the polyline's length) by which the candidates of `unite` on a closed
  * polyline are searched beyond the gap: far above the rounding of `meet`'s modular arithmetic
@@ -332,14 +349,18 @@ const UNITE_SLACK = 1e-9;
  * sweep's test is `meet`'s own (a later arc j meets an earlier i iff j₀ ≤ i₁ + gap); on a
  * closed one it searches UNITE_SLACK × length further, which holds `meet`'s rounding. Arcs that
  * are not finite numbers, and groups of up to `allPairsUpTo` members, are tested pair by pair.
- * The groups are those of testing every pair: union–find over the same links.
+ * The groups are those of testing every pair: union–find over the same links. Bounded: null
+ * (and `work.undecided` counted) when the sweep would look at more than {@link uniteBudget}(k)
+ * candidates, or the pair-by-pair test of non-finite arcs at more pairs than that.
  */
 export function unite(
   g: readonly Member[], linked: (n: number, q: number) => boolean,
   arcs: readonly Interval[], gap: number, length: number, closed: boolean,
   allPairsUpTo: number, work?: ContactWork,
-): number[][] {
+): number[][] | null {
   const k = g.length;
+  const budget = uniteBudget(k);
+  let scans = 0;
   const parent = g.map((_, n) => n);
   const find = (n: number): number => {
     while (parent[n] !== n) n = parent[n] = parent[parent[n]];
@@ -355,6 +376,9 @@ export function unite(
   let finite = true;
   for (const [a, b] of arcs) if (!(Number.isFinite(a) && Number.isFinite(b))) finite = false;
   if (k <= allPairsUpTo || !finite) {
+    // Arcs that are not finite force this path whatever k is: bounded too. (Groups of up to
+    // allPairsUpTo are not: the default is 24, and the tests' reference, Infinity, must be exact.)
+    if (k > allPairsUpTo && (k * (k - 1)) / 2 > budget) return over(work, links);
     for (let n = 0; n < k; n++) for (let q = n + 1; q < k; q++) join(n, q);
   } else {
     const pad = closed ? gap + UNITE_SLACK * length + 64 * Number.MIN_VALUE : gap;
@@ -378,6 +402,7 @@ export function unite(
     for (const a of entries) {
       const start = lo[a], n = a % k;
       let kept = 0;
+      if ((scans += active.length) > budget) return over(work, links);
       for (let r = 0; r < active.length; r++) {
         const b = active[r];
         if (hi[b] + pad < start) continue;
@@ -399,6 +424,28 @@ export function unite(
     else byRoot.set(r, [n]);
   }
   return [...byRoot.values()];
+}
+
+/**
+ * The most candidate pairs {@link unite}'s sweep looks at for k members: 16 per member, at
+ * least 2²⁰ (a few milliseconds). Outlines never come near it (an edge is close to a few others: no frame of the bench
+ * corpus has a group of more than 24 close pairs, which are tested pair by pair); it is reached
+ * where a contour lies on itself in a pile of overlapping edges, e.g. a zigzag of a thousand
+ * teeth a unit apart at the τ of a shape a million units wide (128,000 close pairs, whose runs
+ * took minutes per frame to find). 400 seeded random walks of 40–200 unit steps, piled on
+ * themselves at τ up to 1.5 steps (test/analyze/contacts-search.test.ts), never reach it.
+ */
+export function uniteBudget(k: number): number {
+  return Math.max(2 ** 20, 16 * k);
+}
+
+/** unite's result when its budget is spent: the work done so far is recorded, and no groups. */
+function over(work: ContactWork | undefined, links: number): null {
+  if (work) {
+    work.links += links;
+    work.undecided = (work.undecided ?? 0) + 1;
+  }
+  return null;
 }
 
 /** The arc-length interval of edge e within τ of edge f. */

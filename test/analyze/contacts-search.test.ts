@@ -11,7 +11,8 @@ import { describe, expect, test } from 'vitest';
 import { closeSegmentPairs, closeSegmentPairsAllPairs } from '../../src/analyze/close-segment-pairs.js';
 import { edgeWindingNumber, edgeWindingRows, rowsWindingNumber } from '../../src/analyze/edge-winding-number.js';
 import { findCrossings } from '../../src/analyze/find-crossings.js';
-import { meet, resolveContacts, unite, type Interval, type Member } from '../../src/analyze/resolve-contacts.js';
+import { meet, resolveContacts, unite, uniteBudget, type ContactWork, type Interval, type Member } from '../../src/analyze/resolve-contacts.js';
+import type { CrossingWork } from '../../src/analyze/find-crossings.js';
 import { buildSegmentSoup } from '../../src/analyze/segment-soup.js';
 import type { Crossing } from '../../src/analyze/types.js';
 import type { Polyline } from '../../src/shape/polyline.js';
@@ -171,3 +172,39 @@ describe('findCrossings: the fast search gives the reference crossings, in the s
     ), { numRuns: 80 });
   });
 });
+
+describe('the sweep is bounded: piles of contacts too deep for it are one undecided crossing', () => {
+  // k identical arcs that are never linked: the sweep keeps every earlier arc, so it looks at
+  // k(k − 1)/2 candidates. Below the budget it gives the reference's groups, above it null.
+  const pile = (k: number) => {
+    const onA: Interval[] = Array.from({ length: k }, (): Interval => [0, 1]);
+    const g: Member[] = onA.map((_, n): Member => [n, n, true]);
+    return { onA, g };
+  };
+  test('at the budget the groups, past it null and counted', () => {
+    let small = 2;
+    while (((small + 1) * small) / 2 <= uniteBudget(small + 1)) small++;
+    const under = pile(small), over = pile(small + 1);
+    expect((small * (small - 1)) / 2).toBeLessThanOrEqual(uniteBudget(small));
+    const work: ContactWork = { links: 0, windingEdges: 0, undecided: 0 };
+    const groups = unite(under.g, () => false, under.onA, 0, 1, false, 0, work);
+    expect(groups).toEqual(unite(under.g, () => false, under.onA, 0, 1, false, Infinity));
+    expect(groups).toHaveLength(small);
+    expect(work.undecided).toBe(0);
+    expect(unite(over.g, () => false, over.onA, 0, 1, false, 0, work)).toBeNull();
+    expect(work.undecided).toBe(1);
+  });
+
+  test('a zigzag of 1000 teeth squashed onto itself (the fuzzing hang): not clean, in bounded work', () => {
+    // The teeth a unit apart, at the τ of a shape 10⁶ wide: every edge is within τ of hundreds.
+    const v: number[] = [];
+    for (let i = 0; i <= 2000; i++) v.push(i, i % 2 ? 7 + (i % 13) : i % 11);
+    const work: CrossingWork = { grid: 0, tree: 0, nodeTests: 0, boxTests: 0, classified: 0, links: 0, windingEdges: 0, undecided: 0 };
+    const crossings = findCrossings([{ closed: true, vertices: v }], 40, work);
+    expect(work.undecided).toBeGreaterThan(0);
+    expect(crossings.length).toBeGreaterThan(0);
+    expect(crossings.every((c) => c.contours[0] === 0 && c.contours[1] === 0 && c.point.every(Number.isFinite))).toBe(true);
+    expect(work.links).toBeLessThanOrEqual(uniteBudget(work.classified) * 4);
+  });
+});
+
