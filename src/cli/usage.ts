@@ -14,8 +14,9 @@ const INPUTS = `Inputs (FROM, TO, and "from"/"to" in a manifest):
                       composed) applied; fill="none" elements and <line> are skipped
   FILE.svg#ID         one element, or a group and its children; a picked shape with fill="none"
                       gives its (possibly open) curve
-  FONT.woff:G         glyph of character G from a .woff, .ttf or .otf font (opentype.js); also
-  FONT.ttf:U+0047     by code point, or FONT.otf:name by glyph name. Frame: y down, 1 em = 1000,
+  FONT.woff2:G        glyph of character G from a .woff2, .woff, .ttf or .otf font (opentype.js;
+  FONT.ttf:U+0047     a .woff2 is decompressed by Google's woff2 decoder first); also by code
+                      point, or FONT.otf:name by glyph name. Frame: y down, 1 em = 1000,
                       baseline at y = 800, pen origin at x = 0
   -                   an SVG document on standard input
   --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)`;

@@ -20,7 +20,7 @@ describe('import layering of src/', () => {
   test('there are source files to check, and every area of src/ is in a layer or the runtime', () => {
     expect(all.length).toBeGreaterThan(5);
     const areas = new Set(all.map((f) => relative(src, f).split('/')[0].replace(/\.tsx?$/, '')));
-    const known = new Set([...CORE_LAYERS.flat(), 'player', 'react', 'vue', 'cli']);
+    const known = new Set([...CORE_LAYERS.flat(), 'player', 'react', 'vue', 'cli', 'element', 'export', 'vite']);
     expect([...areas].filter((a) => !known.has(a))).toEqual([]);
   });
   for (const file of all) {
@@ -87,5 +87,19 @@ describe('the layering rule itself', () => {
     expect(layeringViolations(src, at('react'), "import { pathAt } from '../player/index.js';\nimport { useRef } from 'react';")).toEqual([]);
     expect(layeringViolations(src, at('react'), "import { blend } from '../blend/blend.js';")).toHaveLength(1);
     expect(layeringViolations(src, at('vue'), "import { x } from '../frame/x.js';")).toHaveLength(1);
+  });
+
+  test('the element and the exporters import only the player (no core); the build plugin no runtime and no bundler', () => {
+    expect(layeringViolations(src, at('element'), "import { attachBlend } from '../player/attach-blend.js';")).toEqual([]);
+    expect(layeringViolations(src, at('export'), "import { pathAt } from '../player/index.js';\nimport type { X } from '../format/x.js';")).toEqual([]);
+    for (const core of ['shape', 'blend', 'analyze']) {
+      expect(layeringViolations(src, at('element'), `import { x } from '../${core}/x.js';`), `element → ${core}`).toHaveLength(1);
+      expect(layeringViolations(src, at('export'), `import { x } from '../${core}/x.js';`), `export → ${core}`).toHaveLength(1);
+    }
+    expect(layeringViolations(src, at('element'), "import React from 'react';")).toHaveLength(1);
+    expect(layeringViolations(src, at('vite'), "import { blend } from '../blend/blend.js';\nimport { loadInput } from '../cli/input/load-input.js';\nimport { createHash } from 'node:crypto';")).toEqual([]);
+    for (const bad of ["import { pathAt } from '../player/index.js';", "import { x } from '../element/x.js';", "import type { Plugin } from 'vite';", "import { rollup } from 'rollup';"]) {
+      expect(layeringViolations(src, at('vite'), bad), bad).toHaveLength(1);
+    }
   });
 });

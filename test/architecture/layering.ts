@@ -30,6 +30,10 @@ const RUNTIME: Readonly<Record<string, readonly string[]>> = {
   player: ['player', 'format', 'motion'],
   react: ['react', 'player', 'format', 'pkg:react', 'pkg:react/jsx-runtime'],
   vue: ['vue', 'player', 'format', 'pkg:vue'],
+  // The custom element: the player only (and the browser's own APIs).
+  element: ['element', 'player'],
+  // Export to other engines: sampled by the player, so usable wherever it is.
+  export: ['export', 'player', 'format', 'motion'],
 };
 
 /** Packages the core must never import (framework runtimes; font parsing is the CLI's). */
@@ -72,6 +76,11 @@ function violation(from: string, target: string): string | null {
   const allowed = RUNTIME[from];
   if (allowed) return allowed.includes(target) ? null : `${from} may import only ${allowed.join(', ')}`;
   if (from === 'cli') return null; // the command line sits on top of everything
+  // The build plugin runs in Node on top of the CLI's loaders; it never imports a runtime wrapper
+  // or a bundler (its types are structural, so it works under Vite, Rollup and Rolldown alike).
+  if (from === 'vite') {
+    return ['player', 'react', 'vue', 'element', 'export'].includes(target) || /^pkg:(vite|rollup|rolldown|react|vue)(\/|$)/.test(target) ? `vite may not import ${target}` : null;
+  }
   const rank = RANK.get(from);
   if (rank === undefined) return `${from} is not a known area of src/ (add it to CORE_LAYERS)`;
   if (target.startsWith('pkg:')) return CORE_FORBIDDEN_PACKAGES.test(target) ? `the core may not import ${target.slice(4)}` : null;

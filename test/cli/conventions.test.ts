@@ -101,7 +101,7 @@ describe('exit codes and error messages', () => {
     [['blend', '--from-d', 'M0 0 L 5', 'ring.svg'], 'svg-path-syntax', /--from-d, offset 8: Invalid SVG path data/],
     [['blend', `${tinosWoff}:U+10FFFF`, 'ring.svg'], 'font-no-glyph', /tinos-latin-400-normal\.woff: the font has no glyph for U\+10FFFF/],
     [['blend', `${tinosWoff}: `, 'ring.svg'], 'font-empty-glyph', /glyph U\+0020 " " \(space\) has no outline/],
-    [['blend', `${tinosWoff.replace(/\.woff$/, '.woff2')}:A`, 'ring.svg'], 'font-parse', /WOFF2 fonts are not supported/],
+    [['blend', 'truncated.woff2:A', 'ring.svg'], 'font-parse', /truncated\.woff2: cannot read the font: the WOFF2 header says the file is \d+ bytes, it has 4096 \(truncated\?\)/],
     [['blend', 'ring.svg', 'ring.svg', '--anchor', '12,2:12,6'], 'blend', /ring\.svg → ring\.svg: options\.anchors\[0\]: joins contour 0 of "from", a closed outline \(depth 0\), to contour 1 of "to", a closed hole/],
     [['inspect', 'ring.svg'], 'format-not-json', /ring\.svg: \$: not valid JSON/],
   ];

@@ -44,4 +44,14 @@ describe('the installed shapeblend bin', () => {
     expect(r.status).toBe(0);
     expect(readFileSync(join(project, 'ring-o.png')).subarray(1, 4).toString()).toBe('PNG');
   });
+
+  test('reads a .woff2 glyph with the installed dependencies (the WOFF2 decoder is a dependency, not a dev one): the .woff\'s outline', () => {
+    const woff2 = bin(['outline', `${tinosWoff.replace(/\.woff$/, '.woff2')}:a`]);
+    expect(woff2.stderr).toBe('');
+    expect(woff2.status).toBe(0);
+    const woff = bin(['outline', `${tinosWoff}:a`]);
+    expect(woff.status).toBe(0);
+    expect(woff2.stdout).toBe(woff.stdout);
+    expect(woff2.stdout.length).toBeGreaterThan(20);
+  });
 });
