@@ -4,9 +4,9 @@
 // missing and CI is not set, the browser suites skip (test/helpers/browser.ts) and a one-line
 // notice before the closing line says so and how to install it.
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
+import { mkdtempSync, readFileSync, existsSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 
 const run = (cmd, args) => spawnSync(cmd, args, { stdio: 'inherit', shell: false });
 
@@ -45,6 +45,7 @@ if (existsSync(out)) {
 } else {
   failed++;
 }
+rmSync(dirname(out), { recursive: true, force: true });
 if (!typecheckOk) failed++;
 if (!buildOk) failed++;
 // The same path and install command as test/helpers/browser.ts (CHROMIUM, INSTALL_CHROMIUM).

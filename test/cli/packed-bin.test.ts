@@ -2,17 +2,18 @@
 // would have it: the shebang, the bin link, and the runtime dependencies (opentype.js,
 // fast-xml-parser, @resvg/resvg-js) resolved from the install, not from this repository.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, readFileSync, writeFileSync, mkdirSync, copyFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, writeFileSync, mkdirSync, copyFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { beforeAll, describe, expect, test } from 'vitest';
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { ensureBuilt, fixtures, root, tinosWoff } from './run-cli.js';
 
 let project = '';
+let work = '';
 
 beforeAll(() => {
   ensureBuilt();
-  const work = mkdtempSync(join(tmpdir(), 'shapeblend-bin-'));
+  work = mkdtempSync(join(tmpdir(), 'shapeblend-bin-'));
   execFileSync('npm', ['pack', '--pack-destination', work], { cwd: root, stdio: 'pipe' });
   const tgz = readdirSync(work).find((f) => f.endsWith('.tgz'));
   if (!tgz) throw new Error('npm pack produced no tarball');
@@ -21,6 +22,10 @@ beforeAll(() => {
   writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'site', private: true, type: 'module' }));
   execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', join(work, tgz)], { cwd: project, stdio: 'pipe' });
 }, 240_000);
+
+afterAll(() => {
+  if (work) rmSync(work, { recursive: true, force: true });
+});
 
 function bin(args: string[]) {
   return spawnSync(join(project, 'node_modules/.bin/shapeblend'), args, { cwd: project, encoding: 'utf8' });

@@ -1,9 +1,10 @@
 // Runs the BUILT CLI (dist/cli/main.js) under plain node, as users and build scripts do: this is
 // what catches CommonJS default-import traps (docs/design.md §10.6) that tsc and vitest miss.
 import { execFileSync, spawn, spawnSync } from 'node:child_process';
-import { cpSync, existsSync, mkdtempSync } from 'node:fs';
+import { cpSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { afterAll } from 'vitest';
 
 export const root = resolve(import.meta.dirname, '../..');
 export const fixtures = resolve(root, 'test/fixtures/cli');
@@ -46,9 +47,19 @@ export function cliAsync(args: readonly string[], opts: { cwd?: string } = {}): 
   });
 }
 
-/** A fresh temporary folder, optionally a copy of a fixture folder. */
+/**
+ * The temporary folders made by {@link tempDir}: removed after the test file that imports this
+ * module (the hook is registered while the file is collected, so it belongs to the file's suite).
+ */
+const made: string[] = [];
+afterAll(() => {
+  for (const d of made.splice(0)) rmSync(d, { recursive: true, force: true });
+});
+
+/** A fresh temporary folder, optionally a copy of a fixture folder (removed after the test file). */
 export function tempDir(copyOf?: string): string {
   const dir = mkdtempSync(join(tmpdir(), 'shapeblend-cli-'));
+  made.push(dir);
   if (copyOf) cpSync(copyOf, dir, { recursive: true });
   return dir;
 }
