@@ -66,4 +66,11 @@ describe('fuzzing: every case ends in a result or a typed error, never NaN', () 
     fc.assert(fc.property(damagedFont(woff), (bytes) => t.check(fontCase(bytes))), { numRuns: runs(200) });
     expect(t.counts.typed).toBeGreaterThan(20);
   }, 300_000);
+
+  test('fonts: truncated and damaged WOFF2 files (the brotli stream and the glyf transform decoded by wawoff2)', () => {
+    const t = tally();
+    const woff2 = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff2')));
+    fc.assert(fc.property(damagedFont(woff2), (bytes) => t.check(fontCase(bytes))), { numRuns: runs(200) });
+    expect(t.counts.typed).toBeGreaterThan(20);
+  }, 300_000);
 });

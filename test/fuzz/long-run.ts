@@ -17,6 +17,7 @@ const g = (set: typeof courier, c: string) => set.find((x) => x.char === c)!.d;
 const doc = blend(g(courier, 'o'), g(tinos, 'o')) as unknown as Record<string, unknown>;
 const cat = readFileSync(require.resolve('@mdi/svg/svg/cat.svg'), 'utf8');
 const woff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
+const woff2 = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff2')));
 const notShape = fc.oneof(fc.anything(), fc.record({ contours: fc.array(fc.anything(), { maxLength: 3 }) }));
 
 /** The targets and their share of the cases (out of 100). */
@@ -26,7 +27,8 @@ const TARGETS: Array<[string, number, fc.Arbitrary<() => Outcome>]> = [
   ['not-a-shape', 5, notShape.map((s) => () => blendCase(s, g(tinos, 'e'), {}))],
   ['decode', 50, hostileJson(doc).map((t) => () => decodeCase(t))],
   ['svg', 30, hostileSvg(cat).map((t) => () => svgCase(t))],
-  ['font', 10, damagedFont(woff).map((b) => () => fontCase(b))],
+  ['font', 5, damagedFont(woff).map((b) => () => fontCase(b))],
+  ['font-woff2', 5, damagedFont(woff2).map((b) => () => fontCase(b))],
 ];
 
 /** Target of case i: a fixed pattern of 100, so any case can be rerun alone. */
