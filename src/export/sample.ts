@@ -178,28 +178,28 @@ function deviation(a: Keyframe, b: Keyframe, m: Keyframe, stroked: boolean): num
 
 /** The largest s in [0, 1] where `p` holds, for a predicate true up to some s and false after (bisection). */
 function lastTrue(p: (s: number) => boolean): number {
-  if (p(1)) return 1;
-  let lo = 0, hi = 1;
-  for (let i = 0; i < 60 && hi - lo > 0; i++) {
-    const m = (lo + hi) / 2;
-    if (m === lo || m === hi) break;
-    if (p(m)) lo = m;
-    else hi = m;
-  }
-  return lo;
+  return p(1) ? 1 : bisect(p, true)[0];
 }
 
 /** The smallest s in [0, 1] where `p` holds, for a predicate false up to some s and true after. */
 function firstTrue(p: (s: number) => boolean): number {
-  if (p(0)) return 0;
+  return p(0) ? 0 : bisect(p, false)[1];
+}
+
+/**
+ * Bisection of [0, 1] for a predicate that changes once, taken to be `start` at 0 and not at 1
+ * (neither end is evaluated): [lo, hi] with p(lo) = start ≠ p(hi), as close as the numbers allow
+ * (60 halvings at most).
+ */
+function bisect(p: (s: number) => boolean, start: boolean): [number, number] {
   let lo = 0, hi = 1;
   for (let i = 0; i < 60 && hi - lo > 0; i++) {
     const m = (lo + hi) / 2;
     if (m === lo || m === hi) break;
-    if (p(m)) hi = m;
-    else lo = m;
+    if (p(m) === start) lo = m;
+    else hi = m;
   }
-  return hi;
+  return [lo, hi];
 }
 
 /** Probes of an interval, as fractions of it. */

@@ -4,48 +4,22 @@
 // are written to /tmp/demo-*.png. Without Chromium the suite is skipped, unless CI is set
 // (test/helpers/browser.ts).
 
-import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { build } from 'vite';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 
 const root = resolve(import.meta.dirname, '../..');
 
-const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.json': 'application/json',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
-};
-
 let tmp = '';
-let server: Server | undefined;
+let served: ServedFolder | undefined;
 let context: BrowserContext | undefined;
 let page: Page;
 let base = '';
 const problems: string[] = [];
-
-/** Serves `dir` (GET only; unknown paths are 404). */
-function serve(dir: string): Promise<Server> {
-  const s = createServer((req, res) => {
-    const url = new URL(req.url ?? '/', 'http://x');
-    const rel = normalize(decodeURIComponent(url.pathname)).replace(/^([/\\])+/, '');
-    const file = join(dir, rel === '' ? 'index.html' : rel);
-    if (!file.startsWith(dir) || !existsSync(file) || !/\.[a-z]+$/.test(file)) {
-      res.writeHead(404).end('not found');
-      return;
-    }
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-  });
-  return new Promise((ok) => s.listen(0, '127.0.0.1', () => ok(s)));
-}
 
 const state = () => page.locator('#status').getAttribute('data-state');
 const stageD = () => page.locator('#stage-path').getAttribute('d');
@@ -95,8 +69,8 @@ describeBrowser('demo page (headless Chromium)', () => {
     tmp = mkdtempSync(join(tmpdir(), 'shapeblend-demo-'));
     const outDir = join(tmp, 'dist');
     await build({ root: join(root, 'demo'), configFile: false, build: { outDir, emptyOutDir: true }, logLevel: 'error' });
-    server = await serve(outDir);
-    base = `http://127.0.0.1:${(server.address() as AddressInfo).port}/`;
+    served = await serveFolder(outDir);
+    base = served.url;
     context = await chromium.launchPersistentContext(join(tmp, 'profile'), {
       executablePath: CHROMIUM,
       headless: true,
@@ -104,17 +78,14 @@ describeBrowser('demo page (headless Chromium)', () => {
       args: CHROMIUM_ARGS,
     });
     page = context.pages()[0] ?? (await context.newPage());
-    page.on('console', (m) => {
-      if (m.type() === 'error') problems.push(`console: ${m.text()}`);
-    });
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    recordPageProblems(page, problems, { requests: false });
     await page.goto(base);
     await ready();
   }, 90_000);
 
   afterAll(async () => {
     await context?.close();
-    await new Promise<void>((ok) => (server ? server.close(() => ok()) : ok()));
+    await served?.close();
     if (tmp) rmSync(tmp, { recursive: true, force: true });
   });
 

@@ -3,18 +3,16 @@
 // pathAt computed here in Node, the canvases must not be blank and must cover the same pixels as
 // the SVG, and nothing may log an error. Screenshots go to /tmp/shapeblend-e2e/. Without Chromium
 // the suite is skipped, unless CI is set (test/helpers/browser.ts).
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { build } from 'vite';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 
 const SHOTS = '/tmp/shapeblend-e2e';
 const P = 0.37;
@@ -26,12 +24,10 @@ const docs = Object.fromEntries(NAMES.map((n) => [n, JSON.parse(readFileSync(joi
 
 const timings: Record<string, number> = {};
 const errors: string[] = [];
-let server: Server | undefined;
+let served: ServedFolder | undefined;
 let context: BrowserContext | undefined;
 let page: Page;
 const temps: string[] = [];
-
-const MIME: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.svg': 'image/svg+xml' };
 
 async function since<T>(name: string, f: () => Promise<T>): Promise<T> {
   const t = performance.now();
@@ -71,28 +67,14 @@ async function setUp(): Promise<void> {
       build: { outDir, emptyOutDir: true, reportCompressedSize: false },
     }),
   );
-  server = createServer((req, res) => {
-    const url = new URL(req.url ?? '/', 'http://x');
-    const file = join(outDir, url.pathname === '/' ? 'index.html' : decodeURIComponent(url.pathname));
-    if (!file.startsWith(outDir) || !existsSync(file)) {
-      res.writeHead(404).end();
-      return;
-    }
-    res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-  });
-  await new Promise<void>((ok) => server!.listen(0, '127.0.0.1', ok));
-  const { port } = server.address() as AddressInfo;
+  served = await serveFolder(outDir);
   context = await since('chromium launch', () =>
     chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS, deviceScaleFactor: 2, viewport: { width: 900, height: 1100 } }),
   );
   page = context.pages()[0] ?? (await context.newPage());
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
-  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  recordPageProblems(page, errors);
   await since('page load', async () => {
-    await page.goto(`http://127.0.0.1:${port}/?p=${P}`);
+    await page.goto(`${served!.url}?p=${P}`);
     await page.waitForFunction(() => window.__ready === true, undefined, { timeout: 15_000 }).catch((e: Error) => {
       throw new Error(`the page did not get ready: ${e.message}; errors: ${JSON.stringify(errors)}`);
     });
@@ -140,7 +122,7 @@ describeBrowser('components in headless Chromium', () => {
 
   afterAll(async () => {
     await context?.close();
-    await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
+    await served?.close();
     for (const t of temps) rmSync(t, { recursive: true, force: true });
     console.log(`e2e timings (ms): ${JSON.stringify(timings)}`);
   });

@@ -60,17 +60,13 @@ describe('fuzzing: every case ends in a result or a typed error, never NaN', () 
     expect(t.counts.typed).toBeGreaterThan(50);
   }, 300_000);
 
-  test('fonts: truncated and damaged WOFF and TTF files', () => {
+  test.each([
+    ['WOFF', 'tinos-latin-400-normal.woff'],
+    ['WOFF2 (the brotli stream and the glyf transform decoded by wawoff2)', 'tinos-latin-400-normal.woff2'],
+  ])('fonts: truncated and damaged %s files', (_, file) => {
     const t = tally();
-    const woff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
-    fc.assert(fc.property(damagedFont(woff), (bytes) => t.check(fontCase(bytes))), { numRuns: runs(200) });
-    expect(t.counts.typed).toBeGreaterThan(20);
-  }, 300_000);
-
-  test('fonts: truncated and damaged WOFF2 files (the brotli stream and the glyf transform decoded by wawoff2)', () => {
-    const t = tally();
-    const woff2 = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff2')));
-    fc.assert(fc.property(damagedFont(woff2), (bytes) => t.check(fontCase(bytes))), { numRuns: runs(200) });
+    const bytes = new Uint8Array(readFileSync(require.resolve(`@fontsource/tinos/files/${file}`)));
+    fc.assert(fc.property(damagedFont(bytes), (b) => t.check(fontCase(b))), { numRuns: runs(200) });
     expect(t.counts.typed).toBeGreaterThan(20);
   }, 300_000);
 });

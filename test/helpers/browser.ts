@@ -1,8 +1,13 @@
 // Browser tests drive Debian's Chromium through playwright-core. On a machine without it, a
 // newcomer's `npm test` must still pass: those suites are skipped (scripts/run-tests.mjs prints
 // a one-line notice naming the install command). With CI set they are required: a missing
-// Chromium then fails them with a message that says so.
-import { existsSync } from 'node:fs';
+// Chromium then fails them with a message that says so. Also what every browser suite needs:
+// a built page served from a folder, and a record of what went wrong in it.
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { extname, resolve, sep } from 'node:path';
+import type { Page } from 'playwright-core';
 import { describe } from 'vitest';
 
 /** Debian's Chromium; SHAPEBLEND_CHROMIUM overrides it (pointing it at a missing file shows the skip). */
@@ -19,4 +24,49 @@ export const describeBrowser: typeof describe = browserTestsRun ? describe : (de
 /** Throws the error a required but missing Chromium gives (call first in a browser suite's setup). */
 export function requireChromium(what: string): void {
   if (!existsSync(CHROMIUM)) throw new Error(`${what} needs Chromium at ${CHROMIUM} (${INSTALL_CHROMIUM}); it is missing`);
+}
+
+const CONTENT_TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8', '.json': 'application/json', '.svg': 'image/svg+xml', '.png': 'image/png', '.wasm': 'application/wasm',
+};
+
+/** A folder served over HTTP on 127.0.0.1 (see {@link serveFolder}). */
+export interface ServedFolder {
+  readonly server: Server;
+  /** `http://127.0.0.1:PORT/` */
+  readonly url: string;
+  close(): Promise<void>;
+}
+
+/**
+ * Serves the files of `dir` on 127.0.0.1 at a free port, as a built page needs them: GET of a
+ * file (`/` is index.html); anything else, a folder, or a path leading out of `dir` is 404.
+ */
+export async function serveFolder(dir: string): Promise<ServedFolder> {
+  const root = resolve(dir);
+  const server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const file = resolve(root, `.${path === '/' ? '/index.html' : path}`);
+    if (!file.startsWith(root + sep) || !existsSync(file) || !statSync(file).isFile()) {
+      res.writeHead(404).end('not found');
+      return;
+    }
+    res.writeHead(200, { 'content-type': CONTENT_TYPES[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+  });
+  await new Promise<void>((ok) => server.listen(0, '127.0.0.1', ok));
+  const { port } = server.address() as AddressInfo;
+  return { server, url: `http://127.0.0.1:${port}/`, close: () => new Promise<void>((ok) => server.close(() => ok())) };
+}
+
+/**
+ * Records in `into` what goes wrong in a page: console errors (and warnings, if asked),
+ * uncaught errors, failed requests; a suite then expects the list to stay empty.
+ */
+export function recordPageProblems(page: Page, into: string[], options: { warnings?: boolean; requests?: boolean } = {}): void {
+  page.on('console', (m) => {
+    if (m.type() === 'error' || (options.warnings && m.type() === 'warning')) into.push(`console ${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => into.push(`page: ${e.message}`));
+  if (options.requests !== false) page.on('requestfailed', (r) => into.push(`request failed: ${r.url()}`));
 }

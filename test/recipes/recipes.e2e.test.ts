@@ -6,11 +6,9 @@
 // react-spring's SpringValue.set), in every animation frame of a run the library plays itself
 // (started by a hover, a click, a prop or its own start call), and at the end of the run, which
 // must be pathAt(doc, 1) (and pathAt(doc, 0) on the way back). Nothing may log an error.
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { eases } from 'animejs';
 import { gsap } from 'gsap';
 import { chromium, type Browser, type Page } from 'playwright-core';
@@ -20,7 +18,7 @@ import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { pathAt } from '../../src/player/index.js';
 import type { Probe, Run, Sample } from '../fixtures/recipes-page/main.js';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 
 const repo = resolve(import.meta.dirname, '../..');
 const pageDir = resolve(repo, 'test/fixtures/recipes-page');
@@ -39,13 +37,11 @@ const svelte: Plugin = {
   },
 };
 
-const MIME: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
-
 describeBrowser('animation-library recipes in headless Chromium', () => {
   const errors: string[] = [];
   const frameCounts: string[] = [];
   const temps: string[] = [];
-  let server: Server | undefined;
+  let served: ServedFolder | undefined;
   let browser: Browser | undefined;
   let page: Page;
 
@@ -73,25 +69,11 @@ describeBrowser('animation-library recipes in headless Chromium', () => {
         rollupOptions: { onwarn: (w, warn) => (w.code === 'MODULE_LEVEL_DIRECTIVE' ? undefined : warn(w)) },
       },
     });
-    server = createServer((req, res) => {
-      const url = new URL(req.url ?? '/', 'http://x');
-      const file = join(outDir, url.pathname === '/' ? 'index.html' : decodeURIComponent(url.pathname));
-      if (!file.startsWith(outDir) || !existsSync(file)) {
-        res.writeHead(404).end();
-        return;
-      }
-      res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-    });
-    await new Promise<void>((ok) => server!.listen(0, '127.0.0.1', ok));
-    const { port } = server.address() as AddressInfo;
+    served = await serveFolder(outDir);
     browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
     page = await browser.newPage({ viewport: { width: 700, height: 1400 } });
-    page.on('console', (m) => {
-      if (m.type() === 'error' || m.type() === 'warning') errors.push(`console ${m.type()}: ${m.text()}`);
-    });
-    page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
-    page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
-    await page.goto(`http://127.0.0.1:${port}/`);
+    recordPageProblems(page, errors, { warnings: true });
+    await page.goto(served.url);
     await page.waitForFunction(() => window.__ready === true, undefined, { timeout: 15_000 }).catch((e: Error) => {
       throw new Error(`the recipes page did not get ready: ${e.message}; errors: ${JSON.stringify(errors)}`);
     });
@@ -99,7 +81,7 @@ describeBrowser('animation-library recipes in headless Chromium', () => {
 
   afterAll(async () => {
     await browser?.close();
-    await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
+    await served?.close();
     for (const t of temps) rmSync(t, { recursive: true, force: true });
     console.log(`recipe runs, frames sampled: ${frameCounts.join(', ')}`);
   });

@@ -4,19 +4,16 @@
 // files and options and none of the core; served and opened in headless Chromium, the snippet's
 // player draws at every seeked progress exactly pathAt(doc, eased progress) computed here.
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
-import { extname, join } from 'node:path';
+import { join } from 'node:path';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { build } from 'vite';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { easings, pathAt } from '../../src/player/index.js';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 import { cliBlend, fonts, icons, removeTemps, repo, tempDir, writeProject } from './helpers.js';
 
 const app = join(repo, 'test/fixtures/vite-app');
-const MIME: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript' };
 /** The snippets import 'shapeblend/player' as a user would; here it is this checkout's source. */
 const alias = [{ find: /^shapeblend\/player$/, replacement: join(repo, 'src/player/index.ts') }];
 
@@ -35,7 +32,7 @@ function bundleOf(outDir: string): string {
 }
 
 describeBrowser('a Vite app importing morphs, in headless Chromium', () => {
-  let server: Server | undefined;
+  let served: ServedFolder | undefined;
   let browser: Browser | undefined;
   let page: Page;
   let outDir = '';
@@ -73,25 +70,11 @@ describeBrowser('a Vite app importing morphs, in headless Chromium', () => {
     want.heartToStar = cliBlend([join(icons, 'heart.svg'), join(icons, 'star-fill.svg'), '--travel', '1']);
     want.glyphA = cliBlend([`${fonts.courier}:a`, `${fonts.tinos}:a`, '--travel', '1', '--stretch', '2']);
 
-    server = createServer((req, res) => {
-      const url = new URL(req.url ?? '/', 'http://x');
-      const file = join(outDir, url.pathname === '/' ? 'index.html' : decodeURIComponent(url.pathname));
-      if (!file.startsWith(outDir) || !existsSync(file)) {
-        res.writeHead(404).end();
-        return;
-      }
-      res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-    });
-    await new Promise<void>((ok) => server!.listen(0, '127.0.0.1', ok));
-    const { port } = server.address() as AddressInfo;
+    served = await serveFolder(outDir);
     browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
     page = await browser.newPage();
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-    });
-    page.on('pageerror', (e) => errors.push(`page: ${e.message}`));
-    page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
-    await page.goto(`http://127.0.0.1:${port}/`);
+    recordPageProblems(page, errors);
+    await page.goto(served.url);
     await page.waitForFunction(() => window.__app !== undefined, undefined, { timeout: 15_000 }).catch((e: Error) => {
       throw new Error(`the app did not start: ${e.message}; errors: ${JSON.stringify(errors)}`);
     });
@@ -99,7 +82,7 @@ describeBrowser('a Vite app importing morphs, in headless Chromium', () => {
 
   afterAll(async () => {
     await browser?.close();
-    await new Promise((ok) => (server ? server.close(ok) : ok(undefined)));
+    await served?.close();
     const sizes = { bundle: bundle.length, coreControl: control.length, documents: Object.values(want).map((d) => JSON.stringify(d).length) };
     console.log(`vite app bundle: ${JSON.stringify(sizes)} bytes`);
     removeTemps();

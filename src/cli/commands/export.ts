@@ -4,7 +4,8 @@
 
 import { ExportError } from '../../export/export-error.js';
 import { toCssKeyframes, toLottie, toSmil, type ExportOptions } from '../../export/index.js';
-import { CSS_COLOR } from '../../export/options.js';
+import { CSS_COLOR, type EasingName } from '../../export/options.js';
+import { easings } from '../../player/easing.js';
 import { InputError, locateError, UsageError } from '../cli-error.js';
 import { integerFlag, onePositional, parseCommandArgs, positiveFlag, stringFlag, type Command } from '../command.js';
 import { writeOutput } from '../io.js';
@@ -14,7 +15,8 @@ import { printUsage } from '../usage.js';
 
 /** The engines, as --to names them. */
 const TARGETS = ['css', 'smil', 'lottie'] as const;
-const EASINGS = ['linear', 'easeIn', 'easeOut', 'easeInOut'] as const;
+/** The player's easing names (what --easing takes). */
+const EASINGS = Object.keys(easings) as EasingName[];
 
 /** The flag each export option comes from (for the messages of options the library refuses). */
 const FLAG_OF: Record<string, string> = {
@@ -67,8 +69,8 @@ export const runExport: Command = async (argv, ctx) => {
   }
   const easing = stringFlag(values, 'easing');
   if (easing !== undefined) {
-    if (!(EASINGS as readonly string[]).includes(easing)) throw new UsageError(`--easing "${easing}": expected ${EASINGS.join(', ')}`);
-    o.easing = easing as (typeof EASINGS)[number];
+    if (!(EASINGS as string[]).includes(easing)) throw new UsageError(`--easing "${easing}": expected ${EASINGS.join(', ')}`);
+    o.easing = easing as EasingName;
   }
   const iterations = stringFlag(values, 'iterations');
   if (iterations !== undefined) o.iterations = iterations === 'infinite' ? 'infinite' : positiveFlag('iterations', iterations, 1);
