@@ -43,3 +43,7 @@ export type { ResolvedBlendOptions } from './blend/blend-options.js';
 
 // Frames of a document on the core side
 export { frameContours, splineAt } from './frame/frame-contours.js';
+
+// Judging any blend by its ink (ends and a frame function: peers' frames too)
+export { judgeInk } from './analyze/index.js';
+export type { InkJudgeOptions, InkJudgement, InkFrameJudgement } from './analyze/index.js';

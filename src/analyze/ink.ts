@@ -1,0 +1,302 @@
+// Judging a blend by its ink, the painted area a viewer sees (docs/design.md §9.1–9.2): how much
+// of the ink both ends paint stays painted in every frame, and, for line icons, how far the
+// stroke-like thickness of the frames drifts from the ends'.
+
+import { resolveTimes } from './analyze-options.js';
+import {
+  fillEdges, inkPolylines, intersectSpans, overlapArea, scanEdges, strokeEdges,
+  type InkEdges, type InkLattice, type InkSpans, type InkStroke,
+} from './ink-raster.js';
+import type { Polyline } from '../shape/polyline.js';
+import type { CubicContour } from '../shape/types.js';
+
+/**
+ * Default lattice: 512 lines across the larger side of the ends' box, so a 2-unit line of a
+ * 24-unit icon is about 43 lines wide (its intervals along each line are exact; across lines a
+ * horizontal edge is off by at most h/2, 2.3 % of such a line's width). About 0.1 ms per frame
+ * of an icon (bench/ink.bench.ts); 256 halves that and doubles the error.
+ */
+export const DEFAULT_INK_RESOLUTION = 512;
+
+/**
+ * The shared-ink measure applies when the ends share at least this fraction of the smaller
+ * end's ink. Below it, the ink both ends paint is a sliver (two parts that barely touch, an
+ * icon and its mirror image that meet in a corner): a sliver may move aside by its own width and
+ * lose everything without anyone seeing a change, so its share kept means nothing.
+ */
+export const SHARED_INK_MIN_FRACTION = 0.02;
+
+/**
+ * An end is band-like (drawn as bands of about one thickness, like a line icon's 2-unit
+ * outlines) when its thickness w = 2·area/perimeter is at most this fraction of √area. For a
+ * band of width w and length L, w/√area = √(w/L): 0.3 means bands at least 11 times as long
+ * as they are wide. A filled disc or square gives 0.5–0.56. Of about 200 icons of each set
+ * (every k-th file), these were band-like: Carbon 97.6 %, Fluent regular 99.5 %, Material
+ * Symbols outlined 98.6 %, CoreUI 100 % (medians 0.13–0.14); mdi, filled, 80 % (median 0.23:
+ * many of its filled icons are drawn in bands too).
+ */
+export const BAND_MAX_SLENDERNESS = 0.3;
+
+/** Options of {@link judgeInk}. */
+export interface InkJudgeOptions {
+  /** The fill rule the contours are painted with. Ignored (non-zero union) when `stroke` is given. */
+  readonly fillRule: 'nonzero' | 'evenodd';
+  /** Frame times in [0, 1] [t = 0.05, 0.10, …, 0.95, as analyzeBlend]. */
+  readonly times?: readonly number[];
+  /** Lines of the lattice across the larger side of the ends' box [DEFAULT_INK_RESOLUTION = 512]; an integer 8 … 4096. */
+  readonly resolution?: number;
+  /**
+   * The contours are centre lines stroked at width (1 − t)·w₀ + t·w₁ (the ends at w₀ and w₁):
+   * the ink is the stroked area (a union of a rectangle per flattened edge and the caps and
+   * joins; miter joins as bevels) [absent: the contours are filled].
+   */
+  readonly stroke?: {
+    readonly width: readonly [number, number];
+    readonly cap?: 'butt' | 'round' | 'square';
+    readonly join?: 'miter' | 'round' | 'bevel';
+  };
+}
+
+/** The ink of one frame. */
+export interface InkFrameJudgement {
+  readonly t: number;
+  /** |F(t) ∩ A ∩ B| / |A ∩ B|: the share of the ends' common ink still painted (1 when the measure does not apply). */
+  readonly sharedKept: number;
+  /** Thickness 2·area/perimeter of the frame's ink, user units; null unless `lineLike` (not measured). */
+  readonly weight: number | null;
+  /** |weight / ((1 − t)·w₀ + t·w₁) − 1|; null unless `lineLike`. */
+  readonly weightDrift: number | null;
+  /** The frame's painted area, user units². */
+  readonly area: number;
+}
+
+/** What {@link judgeInk} finds. */
+export interface InkJudgement {
+  /** The rule the ink was judged under ('nonzero' for strokes: a stroke paints the union of its pieces). */
+  readonly fillRule: 'nonzero' | 'evenodd';
+  /** Lines of the lattice across the larger side of the ends' box. */
+  readonly resolution: number;
+  /** The lattice spacing, user units. */
+  readonly cell: number;
+  /** Painted area of the ends, user units². */
+  readonly areaFrom: number;
+  readonly areaTo: number;
+  /** |A ∩ B|, user units². */
+  readonly sharedArea: number;
+  /** |A ∩ B| ≥ SHARED_INK_MIN_FRACTION · min(|A|, |B|), and > 0. */
+  readonly sharedApplies: boolean;
+  /** min over the frames of sharedKept (1 when !sharedApplies or no frame). */
+  readonly minSharedKept: number;
+  /** Time of that frame (NaN when !sharedApplies or no frame). */
+  readonly minSharedKeptAt: number;
+  /** Both ends band-like (see BAND_MAX_SLENDERNESS). */
+  readonly lineLike: boolean;
+  /** Thickness 2·area/perimeter of each end's ink, user units (NaN when an end paints nothing). */
+  readonly weightFrom: number;
+  readonly weightTo: number;
+  /** max over the frames of weightDrift (0 when !lineLike or no frame). */
+  readonly maxWeightDrift: number;
+  /** Time of that frame (NaN when !lineLike or no frame). */
+  readonly maxWeightDriftAt: number;
+  readonly frames: InkFrameJudgement[];
+}
+
+/** One painted set and its measures, on the judgement's lattice. */
+interface Ink {
+  readonly spans: InkSpans;
+  readonly area: number;
+  /** Boundary length, or NaN when not measured. */
+  readonly perimeter: number;
+}
+
+/** The prepared lattice of one judgement: where the ends are, how to flatten and paint. */
+export interface InkContext {
+  readonly lattice: InkLattice;
+  readonly rule: 'nonzero' | 'evenodd';
+  readonly tolerance: number;
+  readonly eps: number;
+  readonly stroke: InkStroke | null;
+}
+
+/**
+ * Judges any blend given by its ends and a frame function (used for peers too: GSAP or flubber
+ * frames given as contours), by the ink painted under the fill rule:
+ *
+ * - shared ink: S = A ∩ B, the ink both ends paint; for each frame F(t), sharedKept =
+ *   |F(t) ∩ S| / |S|, and minSharedKept its minimum. A blend that moves what both ends agree on
+ *   loses it; a blend of a shape with itself keeps 1 everywhere. Only judged when |S| is at
+ *   least SHARED_INK_MIN_FRACTION of the smaller end's ink (`sharedApplies`);
+ * - line weight: w = 2·area/perimeter of the painted set (exactly R − r for an annulus, w·L/(L + w)
+ *   for a w × L bar, about the width of any long band, junctions and ends aside). Where both ends
+ *   are band-like (`lineLike`), weightDrift = |w(t) / ((1 − t)·w₀ + t·w₁) − 1| per frame, and
+ *   maxWeightDrift its maximum: a line icon whose lines fatten or thin in between.
+ *
+ * The painted sets are scanned on one lattice for the whole judgement: horizontal lines through
+ * cell centres, spacing h = (larger side of the ends' control box) / resolution, each line
+ * painted exactly (its intervals between the sorted crossings of the flattened edges, by
+ * winding number under the fill rule), areas by the midpoint rule across lines; the perimeter
+ * by a second scan along columns (see `scanEdges`). Curves are flattened to h/8. A frame is
+ * scanned over its own box on the same lattice, so parts that travel outside the ends' box
+ * are counted.
+ *
+ * Cost: one fill of each end, one per frame (two scans per frame when lineLike); about
+ * 0.1 ms per frame for an icon at the default resolution (bench/ink.bench.ts).
+ *
+ * @param from - the contours at t = 0; not modified
+ * @param to - the contours at t = 1; not modified
+ * @param frameAt - the contours at time t
+ * @param options - fill rule, times, resolution, stroke
+ * @returns a new judgement
+ * @throws RangeError for bad options (naming the option)
+ * @throws TypeError when `frameAt` does not return an array
+ */
+export function judgeInk(
+  from: readonly CubicContour[], to: readonly CubicContour[],
+  frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
+): InkJudgement {
+  const ctx = inkContext(from, to, options);
+  const times = options.times === undefined ? resolveTimes({}) : resolveTimes({ times: options.times });
+  if (typeof frameAt !== 'function') throw new TypeError('judgeInk: frameAt must be a function');
+  const widths = options.stroke?.width;
+  const polylinesAt = (t: number): readonly CubicContour[] => {
+    const f = frameAt(t);
+    if (!Array.isArray(f)) throw new TypeError(`judgeInk: frameAt(${t}) must return an array of contours`);
+    return f;
+  };
+  return judgeInkPrepared(
+    ctx,
+    inkPolylines(from, ctx.tolerance), inkPolylines(to, ctx.tolerance),
+    (t) => inkPolylines(polylinesAt(t), ctx.tolerance),
+    times,
+    widths ? (t) => (1 - t) * widths[0] + t * widths[1] : null,
+    resolutionOf(options),
+  );
+}
+
+function resolutionOf(options: InkJudgeOptions): number {
+  const r = options.resolution ?? DEFAULT_INK_RESOLUTION;
+  if (!Number.isInteger(r) || r < 8 || r > 4096) {
+    throw new RangeError(`option "resolution" must be an integer from 8 to 4096, got ${String(options.resolution)}`);
+  }
+  return r;
+}
+
+/**
+ * Checks the options and lays the lattice over the ends.
+ *
+ * @throws RangeError for bad options
+ */
+export function inkContext(from: readonly CubicContour[], to: readonly CubicContour[], options: InkJudgeOptions): InkContext {
+  if (options === null || typeof options !== 'object') throw new TypeError('judgeInk options must be an object');
+  const rule = options.fillRule;
+  if (rule !== 'nonzero' && rule !== 'evenodd') {
+    throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(rule)}`);
+  }
+  const resolution = resolutionOf(options);
+  let stroke: InkStroke | null = null;
+  if (options.stroke !== undefined) {
+    const s = options.stroke;
+    const w = s?.width;
+    if (!Array.isArray(w) || w.length !== 2 || !w.every((x) => typeof x === 'number' && x >= 0 && Number.isFinite(x))) {
+      throw new RangeError(`option "stroke.width" must be two finite numbers ≥ 0, got ${String(w)}`);
+    }
+    const cap = s.cap ?? 'butt', join = s.join ?? 'miter';
+    if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw new RangeError(`option "stroke.cap" must be "butt", "round" or "square", got ${String(cap)}`);
+    if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw new RangeError(`option "stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
+    stroke = { cap, join };
+  }
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const c of [...from, ...to]) {
+    const p = c.points;
+    for (let i = 0; i + 1 < p.length; i += 2) {
+      if (p[i] < minX) minX = p[i];
+      if (p[i] > maxX) maxX = p[i];
+      if (p[i + 1] < minY) minY = p[i + 1];
+      if (p[i + 1] > maxY) maxY = p[i + 1];
+    }
+  }
+  if (stroke && options.stroke) {
+    const reach = Math.max(...options.stroke.width) / 2;
+    minX -= reach; minY -= reach; maxX += reach; maxY += reach;
+  }
+  if (!(minX <= maxX) || !Number.isFinite(minX + maxX + minY + maxY)) { minX = 0; minY = 0; maxX = 0; maxY = 0; }
+  const size = Math.max(maxX - minX, maxY - minY) || Math.max(1, Math.abs(minX), Math.abs(minY));
+  const h = size / resolution;
+  return { lattice: { ox: minX, oy: minY, h }, rule: stroke ? 'nonzero' : rule, tolerance: h / 8, eps: size * 1e-12, stroke };
+}
+
+/**
+ * The ink judgement on already flattened polylines (analyzeBlend shares them with its crossing
+ * tests when their tolerance is finer than the context's).
+ *
+ * @param ctx - from {@link inkContext}
+ * @param from - the ends, flattened
+ * @param to - the ends, flattened
+ * @param frameAt - the flattened frame at t
+ * @param times - frame times
+ * @param width - the stroke width at t, or null for fills
+ * @param resolution - recorded in the judgement
+ */
+export function judgeInkPrepared(
+  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
+  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
+  width: ((t: number) => number) | null, resolution: number,
+): InkJudgement {
+  const { h } = ctx.lattice;
+  const a = paint(ctx, from, width ? width(0) : 0, true);
+  const b = paint(ctx, to, width ? width(1) : 0, true);
+  const shared = intersectSpans(a.spans, b.spans, h);
+  const sharedArea = shared.area;
+  const sharedApplies = sharedArea > 0 && sharedArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
+  const weightFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
+  const weightTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
+  const lineLike = bandLike(a.area, weightFrom) && bandLike(b.area, weightTo);
+
+  const frames: InkFrameJudgement[] = [];
+  let minSharedKept = 1, minSharedKeptAt = NaN, maxWeightDrift = 0, maxWeightDriftAt = NaN;
+  for (const t of times) {
+    const f = paint(ctx, frameAt(t), width ? width(t) : 0, lineLike);
+    const sharedKept = sharedApplies ? Math.min(1, overlapArea(f.spans, shared, h) / sharedArea) : 1;
+    let weight: number | null = null, weightDrift: number | null = null;
+    if (lineLike) {
+      weight = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
+      weightDrift = Math.abs(weight / ((1 - t) * weightFrom + t * weightTo) - 1);
+      if (weightDrift > maxWeightDrift || Number.isNaN(maxWeightDriftAt)) {
+        maxWeightDrift = Math.max(maxWeightDrift, weightDrift);
+        maxWeightDriftAt = t;
+      }
+    }
+    if (sharedApplies && (sharedKept < minSharedKept || Number.isNaN(minSharedKeptAt))) {
+      minSharedKept = Math.min(minSharedKept, sharedKept);
+      minSharedKeptAt = t;
+    }
+    frames.push({ t, sharedKept, weight, weightDrift, area: f.area });
+  }
+  return {
+    fillRule: ctx.rule, resolution, cell: h,
+    areaFrom: a.area, areaTo: b.area,
+    sharedArea, sharedApplies, minSharedKept, minSharedKeptAt,
+    lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt,
+    frames,
+  };
+}
+
+/** Whether ink of this area and thickness is band-like. */
+function bandLike(area: number, weight: number): boolean {
+  return area > 0 && weight > 0 && weight <= BAND_MAX_SLENDERNESS * Math.sqrt(area);
+}
+
+/** Paints flattened contours (filled, or stroked at `width`) on the context's lattice. */
+function paint(ctx: InkContext, polylines: readonly Polyline[], width: number, perimeter: boolean): Ink {
+  const edges: InkEdges = ctx.stroke ? strokeEdges(polylines, width / 2, ctx.stroke) : fillEdges(polylines);
+  const { h, oy, ox } = ctx.lattice;
+  if (edges.count === 0) return { spans: scanEdges(edges, ctx.lattice, 0, 0, ctx.rule, false, ctx.eps), area: 0, perimeter: 0 };
+  const r0 = Math.floor((edges.minY - oy) / h) - 1, r1 = Math.ceil((edges.maxY - oy) / h) + 1;
+  const spans = scanEdges(edges, ctx.lattice, r0, r1, ctx.rule, false, ctx.eps);
+  let p = NaN;
+  if (perimeter) {
+    const c0 = Math.floor((edges.minX - ox) / h) - 1, c1 = Math.ceil((edges.maxX - ox) / h) + 1;
+    p = spans.boundary + scanEdges(edges, ctx.lattice, c0, c1, ctx.rule, true, ctx.eps).boundary;
+  }
+  return { spans, area: spans.area, perimeter: p };
+}
