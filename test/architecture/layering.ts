@@ -17,6 +17,7 @@ export const CORE_LAYERS: readonly (readonly string[])[] = [
   ['correspond'],
   ['frame'],
   ['analyze'],
+  ['overlap'], // overlapping contours united (paper.js), above the analysis that finds them
   ['pair'],
   ['blend'],
   ['index', 'kernel'], // the package's core entry points
