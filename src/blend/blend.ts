@@ -13,6 +13,7 @@ import { canonicalFrame, toCanonical } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
+import { sharedInkShape } from './shared-ink.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -62,7 +63,11 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     return { plan, doc: encodeBlend(plan) };
   };
   const first = once(opts);
-  return opts.guard ? guardBlend(first, once, guardBudget) : first;
+  if (!opts.guard) return first;
+  // The ink both shapes paint, for the guard's ink-keeping step (computed only if it runs).
+  let common: Shape | null | undefined;
+  const sharedInk = () => (common === undefined ? (common = opts.paint === 'fill' && opts.anchors.length === 0 ? sharedInkShape(shapeA, shapeB) : null) : common);
+  return guardBlend(first, once, guardBudget, { sharedInk });
 }
 
 /**

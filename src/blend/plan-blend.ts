@@ -4,6 +4,7 @@
 
 import type { PairSearchSettings } from '../correspond/correspond-pair.js';
 import { anchorKnots, locateAnchors, type ForcedPair } from '../pair/anchored-pairs.js';
+import { sharedBoundaryPairs } from '../pair/shared-boundary.js';
 import { alternativePairings, pairAllAlternative, pairContours, type ContourPairing, type PairingContext } from '../pair/pair-contours.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
 import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
@@ -47,8 +48,17 @@ export interface BlendPlan {
   readonly pairs: readonly ContourPairing[];
 }
 
+/** How a plan pins contours to each other besides the caller's anchors. */
+export interface PlanPins {
+  /**
+   * Pin the runs of outline that two contours share (sharedBoundaryPairs): the ink-keeping
+   * alternative of the quality guard (docs/design.md §6.8). Ignored when the caller gave anchors.
+   */
+  readonly sharedRuns?: boolean;
+}
+
 /** Plans the blend of two shapes (depths as painted) with resolved options. */
-export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame = IDENTITY_FRAME): BlendPlan {
+export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame = IDENTITY_FRAME, pins: PlanPins = {}): BlendPlan {
   const boxA = shapeBounds(shapeA);
   const boxB = shapeBounds(shapeB);
   const extent = Math.max(boundsExtent(boxA), boundsExtent(boxB));
@@ -56,7 +66,7 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const settings: PairSearchSettings = { work: opts.work, scale: diag * WIRE_UNIT_FRACTION, maxRun: opts.maxRun, band: opts.band, maxLattice: opts.limits.lattice };
   const softLength = opts.softKnots * extent;
   const anchors = opts.anchors.map((an) => ({ from: pointToCanonical(an.from, frame), to: pointToCanonical(an.to, frame) }));
-  const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, anchors);
+  const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, anchors, pins.sharedRuns === true ? extent : 0);
   const pairing: PairingContext = { settings, diag, forced, searched: new Map(), collapsePoints: new Map(), paint: opts.paint };
   const pairs = pairContours(from, to, pairing);
   return { options: opts, decimals: opts.precision ?? defaultPrecision(extent / frame.scale), frame, extent, settings, pairing, from, to, pairs };
@@ -90,10 +100,13 @@ export function nextBestPairings(plan: BlendPlan, limit: number) {
  * point of the second: their contours must pair, and the anchor points become knots that the
  * correspondence passes through, so anchored contours are prepared again with those knots.
  */
-function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, anchors: ResolvedBlendOptions['anchors']) {
+function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, anchors: ResolvedBlendOptions['anchors'], sharedRunsExtent: number) {
   let from = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
   let to = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
-  const forced: ReadonlyMap<number, ForcedPair> = locateAnchors(from, to, anchors);
+  // The caller's anchors, else (for the ink-keeping alternative) the runs of outline both shapes share.
+  const forced: ReadonlyMap<number, ForcedPair> = anchors.length === 0 && sharedRunsExtent > 0
+    ? sharedBoundaryPairs(from, to, sharedRunsExtent)
+    : locateAnchors(from, to, anchors);
   if (forced.size > 0) {
     const knots = anchorKnots(forced);
     from = shapeA.contours.map((c, i) => (knots.a.has(i) ? prepareContour(c, i, softLength, knots.a.get(i)) : from[i]));

@@ -4,12 +4,16 @@
 import { analyzeBlend } from '../analyze/analyze-blend.js';
 import type { BlendAnalysis } from '../analyze/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
-import type { BlendDocumentV1, QualityV1, SplineV1 } from '../format/types.js';
+import type { BlendDocumentV1, InkV1, QualityV1, SplineV1 } from '../format/types.js';
 import { isIdentity, pointsToCanonical } from './canonical-frame.js';
 import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
+import { judgeInk, type InkJudgement } from '../analyze/ink.js';
+import { frameContours } from '../frame/frame-contours.js';
+import type { Shape } from '../shape/types.js';
+import { withSharedInk } from './shared-ink.js';
 
 /** A document together with the plan it was encoded from. */
 export interface PlannedBlend {
@@ -48,6 +52,24 @@ const SELF_INTRINSIC = `, ${SELF_INTRINSIC_FIRST}`;
 /** The change the crossing-parts step records (an option-free change, like a pairing's). */
 const FADE_CHANGE = 'crossing parts vanish and appear';
 
+/** What the ink-keeping step appends to the change it was laid under (or names alone). */
+const SHARED_INK_FIRST = 'shared ink kept still';
+const SHARED_INK = `, ${SHARED_INK_FIRST}`;
+
+/**
+ * Least share of the ink both ends paint that every frame must keep (docs/design.md §9.1): a
+ * toggle a person draws keeps all of it; a blend that melts the common body keeps half.
+ */
+export const MIN_SHARED_KEPT = 0.9;
+
+/**
+ * The ink rules decide only where one end is nearly the other plus or minus a part: the ink both
+ * paint is at least this share of the smaller end's. Elsewhere (two letters of different faces,
+ * a cat and a dog) the common ink is incidental overlap, and keeping it still would be a
+ * cross-fade, not a blend. Tuned on the tune half of the toggle corpus (bench/toggles.ts).
+ */
+export const NEAR_SHARE = 0.7;
+
 /** The `quality.tried[].change` of another vanish span s. */
 const spanChange = (s: number) => `vanish span ${s}`;
 
@@ -61,7 +83,8 @@ const spanChange = (s: number) => `vanish span ${s}`;
 export function optionsAfterChange(o: ResolvedBlendOptions, change: string): ResolvedBlendOptions | undefined {
   // A candidate whose crossing contours were given the intrinsic path records the same options
   // (the path is per contour in the document).
-  if (change === SELF_INTRINSIC_FIRST) return o;
+  if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST) return o;
+  if (change.endsWith(SHARED_INK)) return optionsAfterChange(o, change.slice(0, -SHARED_INK.length));
   if (change.endsWith(SELF_INTRINSIC)) return optionsAfterChange(o, change.slice(0, -SELF_INTRINSIC.length));
   if (change === INTRINSIC_CHANGE) return { ...o, path: 'intrinsic' };
   if (change.startsWith('pairing: ') || change === FADE_CHANGE) return o;
@@ -202,7 +225,9 @@ interface Candidate { readonly blend: PlannedBlend; readonly check: Check; reado
  * @param reblend plans and encodes the same shapes with other options
  * @param budget work units the alternatives may take (default GUARD_BUDGET)
  */
-export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend, budget = GUARD_BUDGET): PlannedBlend {
+export function guardBlend(
+  first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend, budget = GUARD_BUDGET, extras: GuardExtras = {},
+): PlannedBlend {
   const firstCheck = check(first);
   if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
@@ -229,7 +254,18 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
     const b = repaired(first, all.pairs);
     const c = check(b);
     tried.push({ change: all.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-    if (c.good) return withQuality({ blend: b, check: c, change: all.change }, tried, skipped);
+    if (c.good) return keepingInk({ blend: b, check: c, change: all.change }, tried, skipped, extras, affordable, encodeAndScreen);
+  }
+  // Where one end is nearly the other plus or minus a part, the common ink laid still under the
+  // least-work blend comes first: the alternatives below judge crossings, not ink, and some
+  // (crossing parts fading) keep the body even less.
+  const firstInk = inkOf(first);
+  if (firstInk && needsInk(firstInk, extras)) {
+    const b = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
+    if (b && (b.check.good || !firstCheck.good)) {
+      if (b.check.good) return withQuality(b, tried, skipped, inkOf(b.blend));
+      if (b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
+    }
   }
   if (!firstCheck.good) {
     const attempts: Attempt[] = [
@@ -293,7 +329,69 @@ export function guardBlend(first: PlannedBlend, reblend: (o: ResolvedBlendOption
       ]);
     }
   }
-  return withQuality(kept, tried, skipped);
+  return keepingInk(kept, tried, skipped, extras, affordable, encodeAndScreen);
+}
+
+/** What the guard may use besides the plan: the shapes' common ink, for the ink-keeping step. */
+export interface GuardExtras {
+  /** The ink both shapes paint as a shape of its own (canonical frame), or null; called at most once. */
+  readonly sharedInk?: () => Shape | null;
+}
+
+/**
+ * The ink-keeping step, after the alternatives: the kept candidate's ink is judged, and where
+ * one end is nearly the other plus or minus a part (NEAR_SHARE) but a frame keeps less than
+ * MIN_SHARED_KEPT of the ink both ends paint, the common ink is laid under the blend as still
+ * contours (withSharedInk: the moving parts move over it, the body stays). That candidate is
+ * kept if it passes the check, or if the kept one failed and it is no less orderly. One
+ * encoding, a search per contour of the common ink and one analysis, charged like an encoding.
+ * The document records the rule judged and the ink of the blend it keeps.
+ */
+function keepingInk(
+  kept: Candidate, tried: QualityV1['tried'], skipped: string[], extras: GuardExtras,
+  affordable: (change: string, units: number) => boolean, units: number,
+): PlannedBlend {
+  let ink = inkOf(kept.blend);
+  // The least-work blend had its turn before the alternatives.
+  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && needsInk(ink, extras)) {
+    const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
+    if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
+      kept = b;
+      ink = inkOf(b.blend);
+    }
+  }
+  return withQuality(kept, tried, skipped, ink);
+}
+
+/** The blend with the common ink laid still under it (one encoding and check), or null when not affordable or nothing is shared. */
+function sharedInkCandidate(
+  under: PlannedBlend, extras: GuardExtras, tried: QualityV1['tried'],
+  affordable: (change: string, units: number) => boolean, units: number, base: string | null = null,
+): Candidate | null {
+  const change = base === null ? SHARED_INK_FIRST : base + SHARED_INK;
+  if (!affordable(change, units)) return null;
+  const common = extras.sharedInk?.() ?? null;
+  if (!common) return null;
+  const b = withSharedInk(under.plan, common);
+  const c = check(b);
+  tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+  return { blend: b, check: c, change };
+}
+
+/** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
+function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
+  return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT
+    && ink.sharedArea >= NEAR_SHARE * Math.min(ink.areaFrom, ink.areaTo);
+}
+
+/**
+ * The ink of a blend at the guard's 19 frames (judgeInk), for filled documents; null for stroked
+ * centre lines, whose ink the guard does not judge yet.
+ */
+function inkOf(b: PlannedBlend): InkJudgement | null {
+  const doc = canonicalDocument(b);
+  if (doc.stroke || doc.contours.some((c) => !c.closed)) return null;
+  return judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: ALL_TIMES });
 }
 
 /** An alternative the guard may try: what it changes, its estimated cost in work units, and how to make it. */
@@ -386,7 +484,7 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 }
 
 /** The kept candidate's document with the guard's record. */
-function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[]): PlannedBlend {
+function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[], ink: InkJudgement | null): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
   if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(canonicalDocument(kept.blend))) };
   return {
@@ -400,8 +498,18 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
         tried,
         ...(skipped.length > 0 ? { skipped } : {}),
         chosen: kept.change,
+        fillRule: kept.blend.doc.fillRule,
+        ...(ink ? { ink: inkRecord(ink) } : {}),
       },
     },
+  };
+}
+
+/** The document's record of a judgement: four significant digits, null where a measure does not apply. */
+function inkRecord(ink: InkJudgement): InkV1 {
+  return {
+    sharedKept: ink.sharedApplies ? Number(ink.minSharedKept.toPrecision(4)) : null,
+    weightDrift: ink.lineLike ? Number(ink.maxWeightDrift.toPrecision(4)) : null,
   };
 }
 

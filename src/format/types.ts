@@ -112,6 +112,22 @@ export interface QualityV1 {
   skipped?: string[];
   /** The alternative kept, or null: the least-work blend itself (clean, or nothing better found). */
   chosen: string | null;
+  /**
+   * The fill rule the frames were judged under (under 'nonzero' outlines of one orientation that
+   * overlap paint their union and are no crossing; 'evenodd' counts every crossing). Absent in
+   * documents written before the ink rules.
+   */
+  fillRule?: 'nonzero' | 'evenodd';
+  /** The ink of the kept blend (docs/design.md §9.1), where the guard judged it. */
+  ink?: InkV1;
+}
+
+/** The ink of a blend as the guard judged it (19 frames). */
+export interface InkV1 {
+  /** Least share of the ink both ends paint (A ∩ B) that a frame still paints; null where the ends share too little ink to judge. */
+  sharedKept: number | null;
+  /** Largest drift of the line weight from the ends' (line icons); null where the ends are not band-like. */
+  weightDrift: number | null;
 }
 
 /** A blend document, format version 1. */
