@@ -1,0 +1,94 @@
+// The common ink laid still under a blend (src/blend/shared-ink.ts): A ∩ B as its own shape, and
+// a plan with it added as contours that do not move.
+import fc from 'fast-check';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { describe, expect, test } from 'vitest';
+import { judgeInk } from '../../src/analyze/ink.js';
+import { resolveBlendOptions } from '../../src/blend/blend-options.js';
+import { blend } from '../../src/blend/blend.js';
+import { encodeBlend } from '../../src/blend/encode-blend.js';
+import { planBlend } from '../../src/blend/plan-blend.js';
+import { sharedInkShape, withSharedInk } from '../../src/blend/shared-ink.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
+import { buildShape } from '../../src/shape/build-shape.js';
+import { paintedDepths } from '../../src/shape/painted-depths.js';
+import type { FillRule, Shape } from '../../src/shape/types.js';
+import { parsePath } from '../../src/svg/parse-path.js';
+
+const shape = (d: string, rule: FillRule = 'nonzero'): Shape => paintedDepths(buildShape(parsePath(d, { closeSubpaths: true }), rule));
+const inkArea = (s: Shape) => Math.abs(s.contours.reduce((sum, c) => sum + c.area, 0));
+const rect = (x: number, y: number, w: number, h: number) => `M${x} ${y}H${x + w}V${y + h}H${x}Z`;
+const mdi = (name: string) => [...readFileSync(createRequire(import.meta.url).resolve(`@mdi/svg/svg/${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
+
+describe('sharedInkShape', () => {
+  test('two overlapping squares share their intersection, exactly', () => {
+    const s = sharedInkShape(shape(rect(0, 0, 100, 100)), shape(rect(40, 30, 100, 100)))!;
+    expect(s.contours).toHaveLength(1);
+    expect(inkArea(s)).toBeCloseTo(60 * 70, 6);
+  });
+
+  test('a ring and the disc it bounds share the ring: the hole stays a hole', () => {
+    const ring = shape(`${rect(0, 0, 100, 100)} ${'M30 30V70H70V30Z'}`);
+    const s = sharedInkShape(ring, shape(rect(-10, -10, 120, 120)))!;
+    expect(s.contours.map((c) => c.depth).sort()).toEqual([0, 1]);
+    expect(inkArea(s)).toBeCloseTo(100 * 100 - 40 * 40, 6);
+  });
+
+  test('nothing to lay under: disjoint shapes, even-odd shapes, open contours', () => {
+    expect(sharedInkShape(shape(rect(0, 0, 10, 10)), shape(rect(20, 0, 10, 10)))).toBeNull();
+    expect(sharedInkShape(shape(rect(0, 0, 10, 10), 'evenodd'), shape(rect(5, 0, 10, 10), 'evenodd'))).toBeNull();
+    const open = buildShape(parsePath('M0 0L10 10'), 'nonzero');
+    expect(sharedInkShape(open, shape(rect(0, 0, 10, 10)))).toBeNull();
+  });
+
+  test('property: the common ink is never larger than either end and equals |A| + |B| − |A ∪ B| (seeded)', () => {
+    fc.assert(fc.property(
+      fc.tuple(fc.integer({ min: 0, max: 50 }), fc.integer({ min: 0, max: 50 }), fc.integer({ min: 1, max: 60 }), fc.integer({ min: 1, max: 60 })),
+      ([x, y, w, h]) => {
+        const a = shape(rect(0, 0, 50, 50));
+        const b = shape(rect(x, y, w, h));
+        const s = sharedInkShape(a, b);
+        const ix = Math.max(0, Math.min(50, x + w) - x), iy = Math.max(0, Math.min(50, y + h) - y);
+        // Touching edges (ix or iy zero) share no ink.
+        if (ix * iy === 0) expect(s).toBeNull();
+        else expect(inkArea(s!)).toBeCloseTo(ix * iy, 6);
+      },
+    ), { numRuns: 60 });
+  });
+});
+
+describe('withSharedInk', () => {
+  const opts = resolveBlendOptions({ guard: false });
+
+  test('the still contours do not move, so every frame paints the common ink; the ends paint the inputs', () => {
+    for (const [from, to] of [[mdi('wifi-off'), mdi('wifi')], [mdi('bell-off'), mdi('bell')], [mdi('eye'), mdi('eye-off')]]) {
+      const A = shape(from), B = shape(to);
+      const plan = planBlend(A, B, opts);
+      const common = sharedInkShape(A, B)!;
+      const { doc } = withSharedInk(plan, common);
+      const plain = encodeBlend(plan);
+      expect(doc.contours).toHaveLength(plain.contours.length + common.contours.length);
+      for (const c of doc.contours.slice(plain.contours.length)) {
+        expect(c.from).toEqual(c.to);
+        expect(c.source.from).not.toBeNull();
+        expect(c.source.to).not.toBeNull();
+      }
+      const ink = judgeInk(frameContours(plain, 0), frameContours(plain, 1), (t) => frameContours(doc, t), { fillRule: 'nonzero' });
+      // Every frame keeps all the common ink (up to the lattice's resolution).
+      expect(ink.minSharedKept).toBeGreaterThan(0.995);
+      // The ends: the same ink as the plain blend's, which are the inputs.
+      const ends = judgeInk(frameContours(plain, 0), frameContours(plain, 0), () => frameContours(doc, 0), { fillRule: 'nonzero', times: [0.5] });
+      expect(Math.abs(ends.frames[0].area - ends.areaFrom) / ends.areaFrom).toBeLessThan(1e-3);
+      const ends1 = judgeInk(frameContours(plain, 1), frameContours(plain, 1), () => frameContours(doc, 1), { fillRule: 'nonzero', times: [0.5] });
+      expect(Math.abs(ends1.frames[0].area - ends1.areaFrom) / ends1.areaFrom).toBeLessThan(1e-3);
+    }
+  });
+
+  test('blend() leaves a shape with itself as it is: nothing to keep that is not kept already', () => {
+    const d = mdi('bell');
+    const doc = blend(d, d);
+    expect(doc.quality?.chosen).toBeNull();
+    expect(doc.quality?.ink?.sharedKept).toBe(1);
+  });
+});
