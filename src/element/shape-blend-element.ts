@@ -5,7 +5,8 @@
 
 import { a11yAttrs, attachBlend, canvasSize, clampProgress, paintPad, parseViewBox, pathPaint, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ReducedMotion, type ViewBox } from '../player/attach-blend.js';
 import { decodeDrawable } from '../player/decode.js';
-import { FormatError, type BlendDocument, type Easing, type Player, type Scheduler, type VertexPathFn } from '../player/index.js';
+import { loadIntrinsic, needsIntrinsic } from '../player/load-intrinsic.js';
+import { FormatError, type Easing, type Player, type Scheduler, type VertexPathFn } from '../player/index.js';
 import { A11Y_ATTRIBUTES, DEFAULT_SETTINGS, READERS, type ElementSettings } from './attributes.js';
 import { ShapeBlendElementError } from './element-error.js';
 
@@ -21,12 +22,6 @@ const Base: typeof HTMLElement = typeof HTMLElement === 'undefined' ? (class {} 
 export interface ShapeBlendLoadDetail {
   data: BlendData;
 }
-
-const docsOf = (data: BlendData): BlendDocument[] => ([] as BlendDocument[]).concat(data as BlendDocument[]);
-
-/** Whether drawing `data` needs the intrinsic vertex path (forced, or chosen by a contour). */
-const needsIntrinsic = (data: BlendData, path: ElementSettings['path']): boolean =>
-  path === 'intrinsic' || (path !== 'linear' && docsOf(data).some((d) => d.contours?.some?.((c) => c?.path === 'intrinsic')));
 
 /**
  * `<shape-blend src="a.json" duration="800" loop alternate>`, or `el.data = doc`.
@@ -375,9 +370,9 @@ export class ShapeBlendElement extends Base {
     const s = this.#settings;
     if (!this.#intrinsic && !this.#loadedIntrinsic && needsIntrinsic(data, s.path)) {
       // Only documents that chose the intrinsic path pay for it (0.9 KB), once.
-      import('../player/intrinsic.js').then(
-        (m) => {
-          this.#loadedIntrinsic = m.intrinsic;
+      loadIntrinsic().then(
+        (fn) => {
+          this.#loadedIntrinsic = fn;
           if (this.#data === data) this.#build();
         },
         (e) => this.#fail(e),

@@ -19,7 +19,7 @@ export function checkDrawable(d: unknown): asserts d is BlendDocumentV1 {
   check(doc?.format === 'shapeblend', 'not-a-document', '$');
   check(doc.version === 1, 'unsupported-version', '$.version');
   check(Array.isArray(doc.contours), 'bad-structure', '$.contours');
-  doc.contours.forEach((c: any, i: number) => {
+  doc.contours.map((c: any, i: number) => {
     let n = 0;
     for (const end of ['from', 'to']) {
       const q = `$.contours[${i}].${end}`;
@@ -39,6 +39,7 @@ export function checkDrawable(d: unknown): asserts d is BlendDocumentV1 {
   });
 }
 
-function check(ok: boolean, code: FormatErrorCode, path: string): void {
+/** FormatError `code` at `path` unless `ok` (shared with checkFields). */
+export function check(ok: boolean, code: FormatErrorCode, path: string): void {
   if (!ok) throw new FormatError(code, path);
 }

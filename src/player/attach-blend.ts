@@ -5,17 +5,24 @@
 // each other) but is not part of the player's entry point, so it does not count against its
 // 2 KB budget.
 
+import { checkDrawable } from '../format/check-drawable.js';
+import { checkFields } from '../format/check-fields.js';
+import type { BlendDocumentJson } from '../format/json-types.js';
 import type { StrokeV1 } from '../format/types.js';
 import type { ReducedMotion } from './create-player.js';
 import { createPlayer, easings, type BlendDocument, type Easing, type Player, type PlayerOptions, type Scheduler, type VertexPathFn } from './index.js';
+import { loadedIntrinsic, needsIntrinsic } from './load-intrinsic.js';
 
 export type { ReducedMotion };
 
 /** A view box: min-x, min-y, width, height, in the document's user units. */
 export type ViewBox = [number, number, number, number];
 
-/** One document, or several played as one timeline (A→B, B→C, …). */
-export type BlendData = BlendDocument | readonly BlendDocument[];
+/**
+ * One document, or several played as one timeline (A→B, B→C, …): from blend(), JSON.parse or a
+ * JSON import (BlendDocumentJson: JSON's types, checked when first drawn).
+ */
+export type BlendData = BlendDocument | BlendDocumentJson | readonly (BlendDocument | BlendDocumentJson)[];
 
 /** The playback props shared by the components and the hook. */
 export interface PlayProps {
@@ -33,7 +40,11 @@ export interface PlayProps {
   alternate?: boolean;
   /** Force one vertex path for every contour (default: each contour's own). */
   path?: 'linear' | 'intrinsic';
-  /** The intrinsic vertex path (`intrinsic` from 'shapeblend/player/intrinsic'). */
+  /**
+   * The intrinsic vertex path (`intrinsic` from 'shapeblend/player/intrinsic'). Not needed: a
+   * document that needs it loads it on demand (load-intrinsic.ts); give it to draw such a
+   * document's in-between frames from the first render on (a server render included).
+   */
   intrinsic?: VertexPathFn;
   /**
    * Reduced motion ['user']: 'user' (or true) follows prefers-reduced-motion, 'always' reduces,
@@ -69,6 +80,24 @@ export interface CanvasLook {
 }
 
 const docsOf = (data: BlendData): BlendDocument[] => ([] as BlendDocument[]).concat(data as BlendDocument[]);
+
+const checked = new WeakSet<object>();
+
+/**
+ * Checks every document of `data` for drawing (checkDrawable, then checkFields: what a loosely
+ * typed JSON document may get wrong), once per document object, and returns them typed.
+ * @throws FormatError naming the value (a JSON path)
+ */
+export function checkData(data: BlendData): BlendDocument[] {
+  const docs = docsOf(data);
+  for (const d of docs) {
+    if (checked.has(d)) continue;
+    checkDrawable(d);
+    checkFields(d);
+    checked.add(d);
+  }
+  return docs;
+}
 
 /** The stroke of a timeline: the first document's (its paint decides, as its fill rule does). */
 export const strokeOf = (data: BlendData): StrokeV1 | undefined => docsOf(data)[0]?.stroke;
@@ -155,14 +184,37 @@ const inert: Scheduler = { request: () => 0, cancel: () => {}, now: () => 0 };
  * SVG path data of the timeline at progress p (linear), and a stroke document's width there:
  * what a server renders and the first client render shows. Uses a throw-away player so that
  * chains map exactly as when playing.
+ *
+ * A document that needs the intrinsic vertex path, drawn without an implementation (`o.intrinsic`
+ * absent: a server render, the first render in a browser before the module has loaded): the ends do not depend on
+ * the vertex path, so at progress 0 and 1 (and where a chain passes from one document to the
+ * next) the frame is exact; strictly in between it is the nearer end (`pending` is then true).
+ * Not the linear in-between, which is a different shape (for a document the quality guard sent
+ * to the intrinsic path, the crossing or collapsed one it rejected); the components draw the
+ * true frame as soon as the module is there (load-intrinsic.ts).
  * @throws FormatError if a document cannot be drawn
  */
-export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): { d: string; strokeWidth?: number } {
-  let frame: { d: string; strokeWidth?: number } = { d: '' };
-  const player = createPlayer(docsOf(data), (d, _t, w) => (frame = { d, strokeWidth: w }), { autoplay: false, reducedMotion: 'never', easing: 'linear', path: o.path, intrinsic: o.intrinsic, scheduler: inert });
-  const q = clampProgress(p);
+export function staticFrame(data: BlendData, p: number, o: Pick<PlayProps, 'path' | 'intrinsic'> = {}): { d: string; strokeWidth?: number; pending?: boolean } {
+  const docs = checkData(data);
+  let frame: { d: string; strokeWidth?: number; pending?: boolean } = { d: '' };
+  let q = clampProgress(p);
+  let path = o.path;
+  // Only what the caller gives: a server render and the client's first render (hydration) must
+  // agree, so a module loaded meanwhile must not change this frame.
+  const { intrinsic } = o;
+  let pending = false;
+  if (!intrinsic && needsIntrinsic(docs, path)) {
+    // Where the timeline's progress q lands (as createPlayer maps it), moved to the nearer end of
+    // its document; an end is drawn exactly by the linear path.
+    const x = q * docs.length;
+    pending = x % 1 !== 0;
+    q = Math.round(x) / docs.length;
+    path = 'linear';
+  }
+  const player = createPlayer(docs, (d, _t, w) => (frame = { d, strokeWidth: w }), { autoplay: false, reducedMotion: 'never', easing: 'linear', path, intrinsic, scheduler: inert });
   if (q) player.seek(q);
   player.destroy();
+  if (pending) frame.pending = true;
   return frame;
 }
 
@@ -288,7 +340,8 @@ export function motionReduced(m: ReducedMotion | undefined): boolean {
 export function attachBlend(el: Element, data: BlendData, live: () => PlayProps, look?: CanvasLook): Player {
   const init = live();
   const controlled = init.progress !== undefined && init.progress !== null;
-  const docs = docsOf(data);
+  const docs = checkData(data);
+  const intrinsic = init.intrinsic ?? loadedIntrinsic();
   const canvas = isCanvas(el);
   const layer: CanvasLayer = { keep: false, alpha: 1 };
   const target = canvas ? canvasTarget(el, look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 }, layer) : (el as SVGPathElement);
@@ -308,7 +361,7 @@ export function attachBlend(el: Element, data: BlendData, live: () => PlayProps,
     // Reduced motion is done here (below), with a fade the bare player cannot draw.
     reducedMotion: 'never',
     path: init.path,
-    intrinsic: init.intrinsic,
+    intrinsic,
     onFrame: (t) => live().onFrame?.(t),
     onEnd: () => live().onEnd?.(),
     scheduler: sch,
@@ -333,7 +386,7 @@ export function attachBlend(el: Element, data: BlendData, live: () => PlayProps,
       // Made on first use; the frame it draws when made leaves no trace (kept, at alpha 0).
       const { keep, alpha } = layer;
       Object.assign(layer, { keep: true, alpha: 0 });
-      helper = createPlayer(docs, canvas ? target : (d, _t, w) => ghostFrame?.(d, w), { autoplay: false, reducedMotion: 'never', easing: ease, path: init.path, intrinsic: init.intrinsic, scheduler: inert });
+      helper = createPlayer(docs, canvas ? target : (d, _t, w) => ghostFrame?.(d, w), { autoplay: false, reducedMotion: 'never', easing: ease, path: init.path, intrinsic, scheduler: inert });
       Object.assign(layer, { keep, alpha });
     }
     return helper;

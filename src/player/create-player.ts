@@ -1,6 +1,7 @@
 // Animation control: a timeline over one or more blend documents, drawn into an SVG <path>, a
 // canvas, or a callback.
 
+import type { BlendDocumentJson } from '../format/json-types.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { drawAt } from './draw-at.js';
 import { type Easing, easings } from './easing.js';
@@ -71,14 +72,17 @@ export interface Player {
  * (FormatError if one cannot be drawn, or asks for the intrinsic path without `o.intrinsic`):
  * the first frame is drawn before this returns, and frames never throw afterwards.
  */
-export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: PlayerTarget, o: PlayerOptions = {}): Player {
-  const list = ([] as BlendDocumentV1[]).concat(docs);
+export function createPlayer(docs: BlendDocumentV1 | BlendDocumentJson | readonly (BlendDocumentV1 | BlendDocumentJson)[], target: PlayerTarget, o: PlayerOptions = {}): Player {
+  // Checked below (pathAt checks each document on first use), then used as the strict type.
+  const list = ([] as BlendDocumentV1[]).concat(docs as BlendDocumentV1[]);
   // Check every document (and its vertex paths) before the first frame: errors surface here.
-  list.forEach((d) => pathAt(d, 0.5, o));
+  list.map((d) => pathAt(d, 0.5, o));
   const sch: Scheduler = o.scheduler ?? { request: (cb) => requestAnimationFrame(cb), cancel: (id) => cancelAnimationFrame(id), now: () => performance.now() };
   // A name is looked up; a function is not a key of `easings` (bytes count: no typeof test).
   const ease = (easings[(o.easing ?? 'easeInOut') as 'linear'] ?? o.easing) as Easing;
   const reps = o.loop === true ? Infinity : (o.loop as number) > 1 ? +o.loop! : 1;
+  // The repetitions a seek spans: all of them, or the first of a timeline looping forever.
+  const span = reps < Infinity ? reps : 1;
   let pos = 0; // position in repetitions, 0 … reps
   let dir = 1;
   let id = 0;
@@ -123,13 +127,13 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
       if (id || !alive) return;
       // At the end in the direction of travel, start over from the other end (running back
       // through a timeline looping forever starts from the end of its first repetition).
-      if (pos === (dir > 0 ? reps : 0)) pos = (reps < Infinity ? reps : 1) - pos;
+      if (pos === (dir > 0 ? reps : 0)) pos = span - pos;
       last = sch.now();
       // Reduced motion (see PlayerOptions): the bare player has one path to draw into, so the
       // change is an instant jump: one tick at t = ∞ covers any distance, lands on the end,
       // draws it and ends the run. A timeline looping forever has no end: it stays put.
       if (!(m > 'o' ? globalThis.matchMedia?.('(prefers-reduced-motion:reduce)').matches : m < 'b')) id = sch.request(tick);
-      else if (reps < Infinity) tick(Infinity);
+      else if (span === reps) tick(Infinity);
     },
     pause() {
       if (id) sch.cancel(id);
@@ -138,7 +142,7 @@ export function createPlayer(docs: BlendDocumentV1 | BlendDocumentV1[], target: 
     seek(q) {
       // NaN counts as 0, like every t the player is given. Reduced motion or not, seek shows the
       // frame asked for: the caller chose it (a slider, scroll position, a static picture).
-      pos = (q > 0 ? (q < 1 ? q : 1) : 0) * (reps < Infinity ? reps : 1);
+      pos = (q > 0 ? (q < 1 ? q : 1) : 0) * span;
       if (alive) draw();
     },
     reverse() {

@@ -4,6 +4,7 @@
 // Named apart from the core's decodeDocument, which checks the metadata as well.
 
 import { checkDrawable } from '../format/check-drawable.js';
+import { checkFields } from '../format/check-fields.js';
 import { checkSize, type DocumentLimits } from '../format/check-size.js';
 import { FormatError } from '../format/format-error.js';
 import type { BlendDocumentV1 } from '../format/types.js';
@@ -13,7 +14,8 @@ export { DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from '../format/check-si
 
 /**
  * Parses (if given a string) and checks a blend document for drawing: the checks that keep
- * every frame finite (see checkDrawable), after the size limits (check-size.ts: 10,000 contours,
+ * every frame finite (see checkDrawable) and the named values drawing reads (fill rule, vertex
+ * paths, time windows, stroke: checkFields), after the size limits (check-size.ts: 10,000 contours,
  * 4,000,000 numbers, unless `limits` says otherwise). The core's `decodeDocument` checks the
  * metadata too.
  * @throws FormatError with `code` and JSON `path`
@@ -29,5 +31,6 @@ export function decodeDrawable(input: unknown, limits: DocumentLimits = {}): Ble
   }
   checkSize(d, limits);
   checkDrawable(d);
+  checkFields(d);
   return d;
 }

@@ -1,6 +1,7 @@
 // Drawing a frame of a blend document.
 
 import { FormatError } from '../format/format-error.js';
+import type { BlendDocumentJson } from '../format/json-types.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { emitSpline } from './emit-spline.js';
 import type { PathSink } from './path-sink.js';
@@ -8,18 +9,20 @@ import { prepare } from './prepare.js';
 import type { VertexPathOptions } from './vertex-path.js';
 
 function fail(i: number): never {
-  throw new FormatError('bad-value', `$.contours[${i}].path`, 'needs option intrinsic');
+  throw new FormatError('bad-value', `$.contours[${i}].path`, 'needs option intrinsic from shapeblend/player/intrinsic');
 }
 
 /**
  * Draws the blend at time t (clamped to [0, 1]; NaN counts as 0) into `sink`: every contour as
  * moveTo + bezierCurveTo… + closePath. Fill the result with the document's `fillRule`. The
  * document is checked on first use (FormatError if it cannot be drawn), never again after.
- * @throws FormatError if a contour is to be drawn intrinsically and `o.intrinsic` is missing
+ * @throws FormatError if a contour is to be drawn intrinsically and `o.intrinsic` is missing: the
+ *   message names the option and the entry it comes from (`intrinsic` from
+ *   'shapeblend/player/intrinsic'); the components and <shape-blend> load it themselves
  */
-export function drawAt(sink: PathSink, doc: BlendDocumentV1, t: number, o: VertexPathOptions = {}): void {
-  prepare(doc).pairs.forEach(({ c, k, p }, i) => {
-    const fn = (o.path ?? c.path) === 'intrinsic' ? o.intrinsic ?? fail(i) : undefined;
+export function drawAt(sink: PathSink, doc: BlendDocumentV1 | BlendDocumentJson, t: number, o: VertexPathOptions = {}): void {
+  prepare(doc).pairs.map(({ c, k, p }, i) => {
+    const fn = (o.path ?? c.path) == 'intrinsic' && (o.intrinsic ?? fail(i));
     // The contour's own time over its `time` [t₀, t₁] (absent: [0, 1]), clamped; NaN counts as
     // 0. Indexed, not destructured, so that no malformed value can throw in a frame.
     const w = c.time || [0, 1];
@@ -31,14 +34,13 @@ export function drawAt(sink: PathSink, doc: BlendDocumentV1, t: number, o: Verte
       // Knots always linearly; control points linearly (the paper's path) or along the vertex
       // path between the ends. At t = 0 and t = 1 this is the stored end exactly (1·x + 0·y = x).
       lerp(k, c.from.knots, c.to.knots, u);
-      if (fn && u % 1) fn(p, c.from.points, c.to.points, u, c.closed);
-      else lerp(p, c.from.points, c.to.points, u);
+      (fn && u % 1 ? fn : lerp)(p, c.from.points, c.to.points, u, c.closed);
       emitSpline(sink, k, p, c.closed);
     }
   });
 }
 
-/** out = (1 − t)·a + t·b, element by element. */
-function lerp(out: Float64Array, a: readonly number[], b: readonly number[], t: number): void {
+/** out = (1 − t)·a + t·b, element by element (a VertexPathFn: `closed` does not matter to it). */
+function lerp(out: Float64Array, a: readonly number[], b: readonly number[], t: number, _closed?: boolean): void {
   for (let i = 0; i < out.length; i++) out[i] = (1 - t) * a[i] + t * b[i];
 }

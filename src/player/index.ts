@@ -9,3 +9,4 @@ export { createPlayer, type Player, type PlayerOptions, type PlayerTarget, type 
 export { easings, type Easing } from './easing.js';
 export { FormatError, type FormatErrorCode } from '../format/format-error.js';
 export type { BlendDocument, BlendDocumentV1 } from '../format/types.js';
+export type { BlendDocumentJson, ContourPairJson, SplineJson } from '../format/json-types.js';

@@ -1,6 +1,7 @@
 // Per-document buffers of the player, made once per document and reused by every frame.
 
 import { checkDrawable } from '../format/check-drawable.js';
+import type { BlendDocumentJson } from '../format/json-types.js';
 import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
 
 /** One contour of a document with the frame's knot and point buffers (written by `evaluate`). */
@@ -23,14 +24,14 @@ const cache = new WeakMap<object, Prepared>();
  * must not be mutated after it was first drawn).
  * @throws FormatError if the document cannot be drawn (checked once, never in a frame)
  */
-export function prepare(doc: BlendDocumentV1): Prepared {
+export function prepare(doc: BlendDocumentV1 | BlendDocumentJson): Prepared {
   let p = cache.get(doc);
   if (!p) {
     checkDrawable(doc);
     const d = doc.options?.precision;
     p = {
       digits: d >= 0 && d < 16 ? d | 0 : 3,
-      pairs: doc.contours.map((c) => ({ c, k: Float64Array.from(c.from.knots), p: Float64Array.from(c.from.points) })),
+      pairs: (doc as BlendDocumentV1).contours.map((c) => ({ c, k: new Float64Array(c.from.knots), p: new Float64Array(c.from.points) })),
     };
     cache.set(doc, p);
   }

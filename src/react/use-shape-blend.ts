@@ -2,7 +2,8 @@
 // by props, destroyed on unmount and recreated when the document changes.
 
 import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState } from 'react';
-import type { Player } from '../player/index.js';
+import type { Player, VertexPathFn } from '../player/index.js';
+import { loadedIntrinsic, loadIntrinsic, needsIntrinsic } from '../player/load-intrinsic.js';
 import { attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ViewBox } from '../player/attach-blend.js';
 
 /** Layout effects in the browser (the first frame is drawn before paint); nothing on a server. */
@@ -47,7 +48,10 @@ export interface UseShapeBlendResult {
 /**
  * Drives a player from props. With `progress` set the frame follows it (linear, no easing);
  * otherwise the timeline plays, pauses while `playing` is false, and resumes when it turns
- * true. Changing `data`, `loop`, `path`, `intrinsic`, `reducedMotion` or `scheduler` (and, for a
+ * true. A document that needs the intrinsic vertex path loads shapeblend/player/intrinsic on
+ * demand (a dynamic import, its own chunk) unless `intrinsic` is given; until it is there the
+ * static frame is staticFrame's (exact at progress 0 and 1, else the nearer end) and nothing
+ * plays. Changing `data`, `loop`, `path`, `intrinsic`, `reducedMotion` or `scheduler` (and, for a
  * canvas, its size, view box or paint) starts a new player; duration, easing, alternate and the
  * callbacks are read on every frame. Pass stable (memoised) documents: a new object is a new
  * document.
@@ -59,7 +63,15 @@ export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {
   const current = useRef<Player | null>(null);
   const live = useRef(options);
   const fresh = useRef(false);
-  const { progress, path, intrinsic, loop, reducedMotion, scheduler, stroke, strokeWidth } = options;
+  const { progress, path, loop, reducedMotion, scheduler, stroke, strokeWidth } = options;
+  // The intrinsic vertex path: given, or loaded on demand (after the first render, so that a
+  // server render and the hydrating render agree: both draw staticFrame's stand-in).
+  const need = needsIntrinsic(data, path);
+  const [lazy, setLazy] = useState<{ fn?: VertexPathFn; error?: unknown }>({});
+  const intrinsic = options.intrinsic ?? (need ? lazy.fn : undefined);
+  const waiting = need && !intrinsic;
+  // A failed load (a chunk that could not be fetched) is thrown while rendering, for an error boundary.
+  if (waiting && lazy.error !== undefined) throw lazy.error;
   const controlled = progress !== undefined && progress !== null;
   const playing = options.playing !== false;
   const prevPlaying = useRef(playing);
@@ -96,10 +108,24 @@ export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {
 
   // Effects run in this order within a commit.
   useIsoLayoutEffect(() => {
-    live.current = options;
+    live.current = intrinsic === options.intrinsic ? options : { ...options, intrinsic };
   });
   useIsoLayoutEffect(() => {
-    if (!el) return;
+    if (!waiting) return;
+    const have = loadedIntrinsic();
+    if (have) return setLazy({ fn: have });
+    let alive = true;
+    loadIntrinsic().then(
+      (fn) => alive && setLazy({ fn }),
+      (error: unknown) => alive && setLazy({ error }),
+    );
+    return () => {
+      alive = false;
+    };
+  }, [waiting]);
+  useIsoLayoutEffect(() => {
+    // Until the intrinsic path is there the element shows the static frame and nothing plays.
+    if (!el || waiting) return;
     const p = attachBlend(el, data, () => live.current, canvas ? look : undefined);
     current.current = p;
     fresh.current = true;
@@ -109,7 +135,7 @@ export function useShapeBlend(data: BlendData, options: UseShapeBlendOptions = {
     };
     // `look` is covered by lookKey.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [el, data, controlled, loop, path, intrinsic, reducedMotion, scheduler, lookKey]);
+  }, [el, data, controlled, loop, path, intrinsic, waiting, reducedMotion, scheduler, lookKey]);
   useIsoLayoutEffect(() => {
     if (controlled && !fresh.current) current.current?.seek(clampProgress(progress));
   }, [controlled, progress]);

@@ -1,8 +1,9 @@
 // ShapeBlend for Vue 3: a blend document drawn as an <svg><path> (default) or on a <canvas>.
 // A render function (defineComponent + h), so no SFC compiler is needed.
 
-import { computed, defineComponent, h, onBeforeUnmount, shallowRef, toRaw, watch, type PropType } from 'vue';
+import { computed, defineComponent, h, onBeforeUnmount, onMounted, shallowRef, toRaw, watch, type PropType } from 'vue';
 import type { Player, Scheduler, VertexPathFn } from '../player/index.js';
+import { loadedIntrinsic, loadIntrinsic, needsIntrinsic } from '../player/load-intrinsic.js';
 import { a11yAttrs, attachBlend, canvasSize, clampProgress, isCanvas, paintPad, parseViewBox, pathPaint, staticFrame, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ReducedMotion } from '../player/attach-blend.js';
 
 /**
@@ -19,6 +20,9 @@ import { a11yAttrs, attachBlend, canvasSize, clampProgress, isCanvas, paintPad, 
  * `reduced-motion` ('user' by default, 'always', 'never', or a boolean): reduced, a run
  * cross-fades from its start frame to its end frame instead of morphing, and a morph looping
  * forever stands still (attachBlend).
+ * A document that needs the intrinsic vertex path loads shapeblend/player/intrinsic on demand (a
+ * dynamic import, its own chunk) once mounted, unless `intrinsic` is given; until then (and in a
+ * server render) the static frame is staticFrame's: exact at progress 0 and 1, else the nearer end.
  * Changing data, loop, path, intrinsic, reduced-motion or scheduler (and, for a canvas, its size,
  * view box or paint) starts a new player; duration, easing and alternate are read every frame.
  */
@@ -59,6 +63,25 @@ export const ShapeBlend = defineComponent({
       const d = toRaw(props.data) as BlendData;
       return Array.isArray(d) ? d.map((x) => toRaw(x)) : d;
     };
+    // The intrinsic vertex path: the prop, or loaded on demand after mounting (a server render and
+    // the hydrating render must agree, so neither uses a module loaded meanwhile).
+    const lazy = shallowRef<VertexPathFn | undefined>();
+    const lazyError = shallowRef<unknown>();
+    const need = () => needsIntrinsic(docs(), props.path);
+    const intrinsic = () => props.intrinsic ?? (need() ? lazy.value : undefined);
+    const waiting = () => need() && !intrinsic();
+    const fetchIntrinsic = () => {
+      if (!waiting()) return;
+      const have = loadedIntrinsic();
+      if (have) lazy.value = have;
+      else loadIntrinsic().then((fn) => (lazy.value = fn), (e: unknown) => (lazyError.value = e));
+    };
+    let mounted = false;
+    onMounted(() => {
+      mounted = true;
+      fetchIntrinsic();
+    });
+    watch([() => props.data, () => props.path, () => props.intrinsic], () => mounted && fetchIntrinsic());
     const live: PlayProps = {
       get progress() { return props.progress; },
       get playing() { return props.playing; },
@@ -67,17 +90,17 @@ export const ShapeBlend = defineComponent({
       get loop() { return props.loop; },
       get alternate() { return props.alternate; },
       get path() { return props.path; },
-      get intrinsic() { return props.intrinsic; },
+      get intrinsic() { return intrinsic(); },
       get reducedMotion() { return props.reducedMotion; },
       get scheduler() { return props.scheduler; },
       onEnd: () => emit('end'),
       onFrame: (t: number) => emit('frame', t),
     };
     const controlled = computed(() => props.progress !== undefined && props.progress !== null);
-    const frame = () => staticFrame(docs(), props.progress ?? 0, { path: props.path, intrinsic: props.intrinsic });
+    const frame = () => staticFrame(docs(), props.progress ?? 0, { path: props.path, intrinsic: intrinsic() });
     // Progress is read, not watched: later progress goes to the player, not to the vnode's `d`.
     const d = shallowRef(frame());
-    watch([() => props.data, () => props.path, () => props.intrinsic], () => (d.value = frame()));
+    watch([() => props.data, () => props.path, () => props.intrinsic, lazy], () => (d.value = frame()));
     const viewBox = computed(() => parseViewBox(props.viewBox, () => viewBoxOf(docs(), paintPad(docs(), props))));
     const look = computed((): CanvasLook | undefined => {
       if (!isCanvas(el.value)) return undefined;
@@ -88,9 +111,10 @@ export const ShapeBlend = defineComponent({
 
     const create = () => {
       current?.destroy();
-      current = el.value ? attachBlend(el.value, docs(), () => live, look.value) : null;
+      // Until the intrinsic path is there the path shows the static frame and nothing plays.
+      current = el.value && !waiting() ? attachBlend(el.value, docs(), () => live, look.value) : null;
     };
-    const recreateOn = [el, () => props.data, controlled, () => props.loop, () => props.path, () => props.intrinsic, () => props.reducedMotion, () => props.scheduler, lookKey];
+    const recreateOn = [el, () => props.data, controlled, () => props.loop, () => props.path, () => props.intrinsic, lazy, () => props.reducedMotion, () => props.scheduler, lookKey];
     watch(recreateOn, create, { flush: 'post' });
     watch(() => props.progress, (p) => controlled.value && current?.seek(clampProgress(p)), { flush: 'post' });
     watch(() => props.playing, (p) => {
@@ -115,6 +139,8 @@ export const ShapeBlend = defineComponent({
     expose({ player });
 
     return () => {
+      // A failed load (a chunk that could not be fetched) is thrown while rendering (errorCaptured, app.config.errorHandler).
+      if (lazyError.value !== undefined && waiting()) throw lazyError.value;
       const vb = viewBox.value;
       const a11y = a11yAttrs(attrs, props.title, props.renderer !== 'canvas');
       if (props.renderer === 'canvas') {

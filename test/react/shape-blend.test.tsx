@@ -106,7 +106,8 @@ describe('<ShapeBlend progress>', () => {
 
   test('a document that cannot be drawn throws a FormatError while rendering', () => {
     vi.spyOn(console, 'error').mockImplementation(() => {});
-    expect(() => render(<ShapeBlend data={wave} progress={0.5} />)).toThrow(/intrinsic/);
+    expect(() => render(<ShapeBlend data={{ ...wave, version: 2 }} progress={0.5} />)).toThrow(/\$\.version: unsupported-version/);
+    expect(() => render(<ShapeBlend data={{ ...wave, fillRule: 'even-odd' }} progress={0.5} />)).toThrow(/\$\.fillRule: bad-value/);
   });
 });
 
