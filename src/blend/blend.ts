@@ -67,7 +67,11 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   // The ink both shapes paint, for the guard's ink-keeping step (computed only if it runs).
   let common: Shape | null | undefined;
   const sharedInk = () => (common === undefined ? (common = opts.paint === 'fill' && opts.anchors.length === 0 ? sharedInkShape(shapeA, shapeB) : null) : common);
-  return guardBlend(first, once, guardBudget, { sharedInk });
+  const pinned = (): PlannedBlend => {
+    const plan = planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true });
+    return { plan, doc: encodeBlend(plan) };
+  };
+  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.paint === 'fill' && opts.anchors.length === 0 ? pinned : undefined });
 }
 
 /**

@@ -52,6 +52,9 @@ const SELF_INTRINSIC = `, ${SELF_INTRINSIC_FIRST}`;
 /** The change the crossing-parts step records (an option-free change, like a pairing's). */
 const FADE_CHANGE = 'crossing parts vanish and appear';
 
+/** The change of the plan whose contours' shared runs of outline are pinned to each other. */
+const PINNED_CHANGE = 'shared outline pinned';
+
 /** What the ink-keeping step appends to the change it was laid under (or names alone). */
 const SHARED_INK_FIRST = 'shared ink kept still';
 const SHARED_INK = `, ${SHARED_INK_FIRST}`;
@@ -83,7 +86,7 @@ const spanChange = (s: number) => `vanish span ${s}`;
 export function optionsAfterChange(o: ResolvedBlendOptions, change: string): ResolvedBlendOptions | undefined {
   // A candidate whose crossing contours were given the intrinsic path records the same options
   // (the path is per contour in the document).
-  if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST) return o;
+  if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST || change === PINNED_CHANGE) return o;
   if (change.endsWith(SHARED_INK)) return optionsAfterChange(o, change.slice(0, -SHARED_INK.length));
   if (change.endsWith(SELF_INTRINSIC)) return optionsAfterChange(o, change.slice(0, -SELF_INTRINSIC.length));
   if (change === INTRINSIC_CHANGE) return { ...o, path: 'intrinsic' };
@@ -259,12 +262,21 @@ export function guardBlend(
   // Where one end is nearly the other plus or minus a part, the common ink laid still under the
   // least-work blend comes first: the alternatives below judge crossings, not ink, and some
   // (crossing parts fading) keep the body even less.
+  // Failing that, the runs of outline both ends draw pinned to each other (a new plan), alone
+  // and then with the common ink under it.
   const firstInk = inkOf(first);
   if (firstInk && needsInk(firstInk, extras)) {
     const b = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
-    if (b && (b.check.good || !firstCheck.good)) {
-      if (b.check.good) return withQuality(b, tried, skipped, inkOf(b.blend));
-      if (b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
+    if (b?.check.good) return withQuality(b, tried, skipped, inkOf(b.blend));
+    if (b && !firstCheck.good && b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
+    if (extras.pinned && affordable(PINNED_CHANGE, replan + encodeAndScreen)) {
+      const p = extras.pinned();
+      const c = check(p);
+      tried.push({ change: PINNED_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+      const pInk = c.good ? inkOf(p) : null;
+      if (c.good && pInk && pInk.minSharedKept >= MIN_SHARED_KEPT) return withQuality({ blend: p, check: c, change: PINNED_CHANGE }, tried, skipped, pInk);
+      const u = sharedInkCandidate(p, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
+      if (u?.check.good) return withQuality(u, tried, skipped, inkOf(u.blend));
     }
   }
   if (!firstCheck.good) {
@@ -336,6 +348,8 @@ export function guardBlend(
 export interface GuardExtras {
   /** The ink both shapes paint as a shape of its own (canonical frame), or null; called at most once. */
   readonly sharedInk?: () => Shape | null;
+  /** The blend planned again with the runs of outline both shapes draw pinned to each other (PlanPins.sharedRuns). */
+  readonly pinned?: () => PlannedBlend;
 }
 
 /**
@@ -353,7 +367,7 @@ function keepingInk(
 ): PlannedBlend {
   let ink = inkOf(kept.blend);
   // The least-work blend had its turn before the alternatives.
-  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && needsInk(ink, extras)) {
+  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && !kept.change.startsWith(PINNED_CHANGE) && needsInk(ink, extras)) {
     const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
     if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
       kept = b;
@@ -380,18 +394,28 @@ function sharedInkCandidate(
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
 function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
-  return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT
-    && ink.sharedArea >= NEAR_SHARE * Math.min(ink.areaFrom, ink.areaTo);
+  return extras.sharedInk !== undefined && nearlyAlike(ink) && ink.minSharedKept < MIN_SHARED_KEPT;
 }
 
 /**
- * The ink of a blend at the guard's 19 frames (judgeInk), for filled documents; null for stroked
+ * The ink of a blend at the guard's 19 frames (judgeInk), where the ink rules decide: ends
+ * nearly alike (NEAR_SHARE: the shared-ink measure) or both band-like (the line-weight
+ * measure). The ends are judged first, alone (two scans), so that other blends (two letters of
+ * different faces) cost no frame scan. Null where the rules do not apply, and for stroked
  * centre lines, whose ink the guard does not judge yet.
  */
 function inkOf(b: PlannedBlend): InkJudgement | null {
   const doc = canonicalDocument(b);
   if (doc.stroke || doc.contours.some((c) => !c.closed)) return null;
-  return judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: ALL_TIMES });
+  const from = frameContours(doc, 0), to = frameContours(doc, 1);
+  const ends = judgeInk(from, to, () => [], { fillRule: doc.fillRule, times: [] });
+  if (!nearlyAlike(ends) && !ends.lineLike) return null;
+  return judgeInk(from, to, (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: ALL_TIMES });
+}
+
+/** Whether the ends share at least NEAR_SHARE of the smaller end's ink. */
+function nearlyAlike(ink: InkJudgement): boolean {
+  return ink.sharedApplies && ink.sharedArea >= NEAR_SHARE * Math.min(ink.areaFrom, ink.areaTo);
 }
 
 /** An alternative the guard may try: what it changes, its estimated cost in work units, and how to make it. */
@@ -508,7 +532,7 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
 /** The document's record of a judgement: four significant digits, null where a measure does not apply. */
 function inkRecord(ink: InkJudgement): InkV1 {
   return {
-    sharedKept: ink.sharedApplies ? Number(ink.minSharedKept.toPrecision(4)) : null,
+    sharedKept: nearlyAlike(ink) ? Number(ink.minSharedKept.toPrecision(4)) : null,
     weightDrift: ink.lineLike ? Number(ink.maxWeightDrift.toPrecision(4)) : null,
   };
 }

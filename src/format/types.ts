@@ -118,13 +118,13 @@ export interface QualityV1 {
    * documents written before the ink rules.
    */
   fillRule?: 'nonzero' | 'evenodd';
-  /** The ink of the kept blend (docs/design.md §9.1), where the guard judged it. */
+  /** The ink of the kept blend (docs/design.md §9.1), where the ink rules apply (ends nearly alike, or band-like); absent elsewhere. */
   ink?: InkV1;
 }
 
 /** The ink of a blend as the guard judged it (19 frames). */
 export interface InkV1 {
-  /** Least share of the ink both ends paint (A ∩ B) that a frame still paints; null where the ends share too little ink to judge. */
+  /** Least share of the ink both ends paint (A ∩ B) that a frame still paints; null unless one end is nearly the other plus or minus a part (the common ink is at least 70 % of the smaller end's). */
   sharedKept: number | null;
   /** Largest drift of the line weight from the ends' (line icons); null where the ends are not band-like. */
   weightDrift: number | null;
