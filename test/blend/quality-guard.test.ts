@@ -36,24 +36,26 @@ describe('blend() quality guard', () => {
       expect(plain.clean).toBe(false);
       const doc = blend(from, to);
       const q = doc.quality!;
+      // The ink-keeping steps (docs/design.md §6.8, tested in shared-ink.test.ts) come first and last where the ends are nearly alike; the order below is of the others.
+      const seq = q.tried.filter((x) => !x.change.includes('shared ink kept still') && !x.change.startsWith('shared outline pinned'));
       const check = analyzeBlend(doc);
       expect(q.tried.length).toBeGreaterThan(0);
       // Next-best pairings first (at most six), then (where two contours cross) the crossing
       // parts unpaired, then other vanish spans where a part vanishes or appears (half the
       // default 0.3, then the whole blend), then the option presets in order.
-      const pairings = q.tried.filter((x) => x.change.startsWith('pairing: '));
+      const pairings = seq.filter((x) => x.change.startsWith('pairing: '));
       expect(pairings.length).toBeLessThanOrEqual(6);
-      expect(q.tried.slice(0, pairings.length)).toEqual(pairings);
+      expect(seq.slice(0, pairings.length)).toEqual(pairings);
       const unpaired = blend(from, to, { guard: false }).contours.some((c) => c.source.from === null || c.source.to === null);
       const mutual = plain.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]));
       const linear = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
-      const rest = q.tried.slice(pairings.length).map((x) => x.change);
+      const rest = seq.slice(pairings.length).map((x) => x.change);
       expect(rest.slice(0, linear.length)).toEqual(linear.slice(0, rest.length));
       // Then the intrinsic pass: candidates tried before (the least-work blend first), in their
       // order, with their self-crossing contours intrinsic; last, every contour intrinsic.
       const intrinsicPass = rest.slice(linear.length);
       const bases = intrinsicPass.filter((c) => c !== 'intrinsic vertex path').map((c) => (c === SELF ? null : c.slice(0, -`, ${SELF}`.length)));
-      const earlier = [null, ...q.tried.map((x) => x.change)];
+      const earlier = [null, ...seq.map((x) => x.change)];
       expect(bases.map((b) => earlier.indexOf(b))).toEqual(bases.map((b) => earlier.indexOf(b)).sort((x, y) => x - y));
       for (const b of bases) expect(earlier).toContain(b);
       expect(intrinsicPass.slice(0, -1).every((c) => c.endsWith(SELF))).toBe(true);
@@ -63,7 +65,7 @@ describe('blend() quality guard', () => {
       if (check.clean) {
         expect(q.tried.at(-1)!.change).toBe(q.chosen);
       } else {
-        expect(q.tried).toHaveLength(pairings.length + after.length);
+        expect(seq).toHaveLength(pairings.length + after.length);
         // Never a collapse where something kept its area: Courier "g" → Tinos "g" once chose to
         // shrink the whole g to nothing and grow the other (few crossings, no blend).
         const keeps = (r: number | null) => r === null || r >= 0.25;

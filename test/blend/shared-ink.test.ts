@@ -14,6 +14,8 @@ import { frameContours } from '../../src/frame/frame-contours.js';
 import { buildShape } from '../../src/shape/build-shape.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
 import type { FillRule, Shape } from '../../src/shape/types.js';
+import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
+import { courier, glyph, tinos } from '../helpers/fixtures.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 
 const shape = (d: string, rule: FillRule = 'nonzero'): Shape => paintedDepths(buildShape(parsePath(d, { closeSubpaths: true }), rule));
@@ -90,5 +92,34 @@ describe('withSharedInk', () => {
     const doc = blend(d, d);
     expect(doc.quality?.chosen).toBeNull();
     expect(doc.quality?.ink?.sharedKept).toBe(1);
+  });
+});
+
+describe('the guard keeps what both ends share still', () => {
+  test('mdi wifi-off → wifi and bell-off → bell: the least-work blend melts the common body; the guard lays it still', () => {
+    for (const [from, to] of [[mdi('wifi-off'), mdi('wifi')], [mdi('bell-off'), mdi('bell')]]) {
+      const plain = blend(from, to, { guard: false });
+      const plainInk = judgeInk(frameContours(plain, 0), frameContours(plain, 1), (t) => frameContours(plain, t), { fillRule: 'nonzero' });
+      expect(plainInk.minSharedKept).toBeLessThan(0.9);
+      const doc = blend(from, to);
+      const q = doc.quality!;
+      expect(q.chosen).toContain('shared ink kept still');
+      expect(q.fillRule).toBe('nonzero');
+      expect(q.ink!.sharedKept!).toBeGreaterThanOrEqual(0.9);
+      // The record is the analysis: clean under the nonzero rule, and the ink measured again.
+      const a = analyzeBlend(doc);
+      expect(a.clean).toBe(true);
+      expect(q.clean).toBe(true);
+      const ink = judgeInk(frameContours(plain, 0), frameContours(plain, 1), (t) => frameContours(doc, t), { fillRule: 'nonzero' });
+      expect(ink.minSharedKept).toBeGreaterThanOrEqual(0.9);
+    }
+  });
+
+  test('letters of two faces are not nearly alike: their blends are the least-work ones, with no ink record', () => {
+    for (const l of ['a', 'e', 'g']) {
+      const doc = blend(glyph(courier, l), glyph(tinos, l));
+      expect(doc.quality!.tried.some((x) => x.change.includes('shared ink') || x.change.includes('shared outline'))).toBe(false);
+      expect(doc.quality!.ink?.sharedKept ?? null).toBeNull();
+    }
   });
 });
