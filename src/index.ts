@@ -16,6 +16,8 @@ export type { BlendAnalysis, BlendFrameAnalysis, FrameAnalysis, Crossing } from 
 export type {
   BlendDocument, BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1, VertexPathV1, WorkV1, QualityV1, StrokeV1, PaintModeV1,
 } from './format/types.js';
+/** A document as a JSON import types it (strings, number[]): what the drawing entries accept. */
+export type { BlendDocumentJson } from './format/json-types.js';
 export { FORMAT_NAME, FORMAT_VERSION } from './format/version.js';
 export { decodeDocument, FormatError, DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from './format/index.js';
 export type { FormatErrorCode } from './format/index.js';

@@ -8,7 +8,7 @@ export { ShapeBlendElement, type ShapeBlendLoadDetail } from './shape-blend-elem
 export { ShapeBlendElementError, type ShapeBlendElementErrorCode } from './element-error.js';
 export { FormatError } from '../player/index.js';
 export type { BlendData, ReducedMotion } from '../player/attach-blend.js';
-export type { BlendDocument, Player } from '../player/index.js';
+export type { BlendDocument, BlendDocumentJson, Player } from '../player/index.js';
 
 declare global {
   interface HTMLElementTagNameMap {

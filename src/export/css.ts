@@ -4,7 +4,7 @@
 // SVG 2, §9.4.1 (the d property); CSS Values 4, interpolation of path() (number by number when
 // the commands match, which every keyframe's do).
 
-import type { BlendDocumentV1 } from '../player/index.js';
+import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
 import { resolveOptions, type ExportOptions } from './options.js';
 import { paintAttributes, partsOf, svgOpen } from './paint.js';
 import { pathData, sampleBlend, type Sampling } from './sample.js';
@@ -33,9 +33,11 @@ const pct = (s: number) => `${fixed(s * 100, 6)}%`;
  * Browsers that animate `d` in CSS: Chromium and Firefox; Safari does not (use SMIL there).
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options or an empty document
  */
-export function toCssKeyframes(doc: BlendDocumentV1, options?: ExportOptions): CssExport {
+export function toCssKeyframes(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): CssExport {
   const o = resolveOptions(options);
-  const sampling = sampleBlend(doc, o);
+  const sampling = sampleBlend(input, o);
+  // Checked by sampleBlend: from here on the strict type.
+  const doc = input as BlendDocumentV1;
   const { keyframes, closed } = sampling;
   const timing = `${fixed(o.duration, 3)}ms linear 0s ${o.iterations === Infinity ? 'infinite' : fixed(o.iterations, 6)} ${o.alternate ? 'alternate' : 'normal'} both`;
   const rules: string[] = [];

@@ -9,3 +9,4 @@ export { toLottie, type LottieExport, type LottieShape } from './lottie.js';
 export { sampleBlend, pathData, type Sampling, type Keyframe, type ContourData, type Hidden } from './sample.js';
 export { resolveOptions, type ExportOptions, type ResolvedOptions, type EasingName } from './options.js';
 export { ExportError, type ExportErrorCode } from './export-error.js';
+export type { BlendDocumentJson } from '../player/index.js';

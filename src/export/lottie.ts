@@ -5,7 +5,7 @@
 // in and out tangents `i`, `o` relative to their vertex; fill `fl` (r: 1 nonzero, 2 even-odd),
 // stroke `st` (lc, lj: 1 butt/miter, 2 round, 3 square/bevel), group transform `tr`.
 
-import type { BlendDocumentV1 } from '../player/index.js';
+import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
 import { ExportError } from './export-error.js';
 import { resolveOptions, type ExportOptions } from './options.js';
 import { sampleBlend, type Sampling } from './sample.js';
@@ -57,10 +57,12 @@ const still = (k: number | number[]) => ({ a: 0, k });
  * op) runs there and back.
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options (a colour that is not hex) or an empty document
  */
-export function toLottie(doc: BlendDocumentV1, options?: ExportOptions): LottieExport {
+export function toLottie(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): LottieExport {
   const o = resolveOptions(options);
   const color = lottieColor(o.color);
-  const sampling = sampleBlend(doc, o);
+  const sampling = sampleBlend(input, o);
+  // Checked by sampleBlend: from here on the strict type.
+  const doc = input as BlendDocumentV1;
   const { keyframes, closed, viewBox, scale, digits } = sampling;
   const f = 10 ** digits;
   const r = (x: number) => Math.round(x * f) / f;

@@ -11,7 +11,8 @@
 // Apart from those, a keyframe is pathAt's frame number for number.
 
 import type { ContourPairV1 } from '../format/types.js';
-import { drawAt, pathAt, type BlendDocumentV1, type PathSink } from '../player/index.js';
+import { checkFields } from '../format/check-fields.js';
+import { drawAt, pathAt, type BlendDocumentJson, type BlendDocumentV1, type PathSink } from '../player/index.js';
 import { intrinsic } from '../player/intrinsic.js';
 import { ExportError } from './export-error.js';
 import type { ResolvedOptions } from './options.js';
@@ -209,9 +210,12 @@ const PROBES = [1, 2, 3, 4, 5, 6, 7].map((k) => k / 8);
  * Samples a document into keyframes (see the file's header and ExportOptions.frames).
  * @throws FormatError if the document cannot be drawn; ExportError if it has no contours or the easing misbehaves
  */
-export function sampleBlend(doc: BlendDocumentV1, o: ResolvedOptions): Sampling {
-  // Checks the whole document first, so that an error names its contour by its own index.
-  pathAt(doc, 0.5, { intrinsic });
+export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: ResolvedOptions): Sampling {
+  // Checks the whole document first, so that an error names its contour by its own index; a
+  // JSON document (JSON's types) is then the strict type.
+  pathAt(input, 0.5, { intrinsic });
+  checkFields(input);
+  const doc = input as BlendDocumentV1;
   if (doc.contours.length === 0) throw new ExportError('empty-document', '$.contours', 'the document has no contours: nothing to animate');
   const digits = digitsOf(doc);
   const f = 10 ** digits;

@@ -2,7 +2,7 @@
 // Reference: SVG Animations Level 2 (W3C) / SMIL 3.0 Animation: values, keyTimes, calcMode
 // (linear between values; discrete holds each value until the next key), dur, repeatCount, fill.
 
-import type { BlendDocumentV1 } from '../player/index.js';
+import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
 import { resolveOptions, type ExportOptions } from './options.js';
 import { paintAttributes, partsOf, svgOpen } from './paint.js';
 import { pathData, sampleBlend, type Sampling } from './sample.js';
@@ -28,9 +28,11 @@ const AFTER = 1e-7;
  * iterations / 2).
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options or an empty document
  */
-export function toSmil(doc: BlendDocumentV1, options?: ExportOptions): SmilExport {
+export function toSmil(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): SmilExport {
   const o = resolveOptions(options);
-  const sampling = sampleBlend(doc, o);
+  const sampling = sampleBlend(input, o);
+  // Checked by sampleBlend: from here on the strict type.
+  const doc = input as BlendDocumentV1;
   const { keyframes, closed } = sampling;
   const keys = cycleKeys(sampling, o.alternate);
   const cycles = o.alternate ? 2 : 1;

@@ -7,4 +7,4 @@
 export { ShapeBlend, type ShapeBlendProps } from './shape-blend.js';
 export { useShapeBlend, type UseShapeBlendOptions, type UseShapeBlendResult } from './use-shape-blend.js';
 export type { BlendData, PlayProps, ReducedMotion, ViewBox } from '../player/attach-blend.js';
-export type { BlendDocument, Player } from '../player/index.js';
+export type { BlendDocument, BlendDocumentJson, Player } from '../player/index.js';

@@ -3,4 +3,4 @@
 
 export { ShapeBlend } from './shape-blend.js';
 export type { BlendData, PlayProps, ReducedMotion, ViewBox } from '../player/attach-blend.js';
-export type { BlendDocument, Player } from '../player/index.js';
+export type { BlendDocument, BlendDocumentJson, Player } from '../player/index.js';
