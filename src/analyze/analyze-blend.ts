@@ -6,9 +6,12 @@ import { checkDrawable } from '../format/check-drawable.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { signedArea } from '../shape/signed-area.js';
 import type { CubicContour } from '../shape/types.js';
-import { analyzeFrame } from './analyze-frame.js';
+import type { Polyline } from '../shape/polyline.js';
+import { analyzeFlattened, flattenFrame, type ResolvedFrameOptions } from './analyze-frame.js';
 import { resolveTimes, resolveTolerance, type AnalyzeBlendOptions } from './analyze-options.js';
 import { documentExtent } from './document-extent.js';
+import { inkContext, judgeInkPrepared, DEFAULT_INK_RESOLUTION, type InkJudgeOptions } from './ink.js';
+import { inkPolylines } from './ink-raster.js';
 import type { BlendAnalysis, BlendFrameAnalysis, FirstCrossing } from './types.js';
 
 /**
@@ -17,20 +20,26 @@ import type { BlendAnalysis, BlendFrameAnalysis, FirstCrossing } from './types.j
  *
  * - clean: no contour crosses itself and no two contours cross in any sampled frame; the ends
  *   are analysed too (`endsClean`), because a blend can only be asked to be clean when its
- *   inputs are;
+ *   inputs are. Judged under the document's fill rule (`fillRule`): under 'nonzero', outlines
+ *   of the outline orientation may overlap (their union is painted; `overlaps`, see
+ *   `analyzeFrame`); under 'evenodd', and for stroke documents, every crossing is a defect;
  * - no collapse: minAreaRatio = min over the frames of |area(t)| / min(|area(0)|, |area(1)|),
  *   area being the filled area Σ signed areas, oriented so that the ends are positive;
  * - holes stay holes: every closed contour of odd depth keeps the orientation opposite to the
  *   outlines' in every frame, where the outline orientation is read from the document at t = 0
  *   (the depth-0 contours' summed area; at t = 1 if that is 0; `blend()` makes outlines
  *   positive). Contours collapsed to a point (|area| ≤ τ², e.g. at the degenerate end of a
- *   contour that grows from nothing) are not flips.
+ *   contour that grows from nothing) are not flips;
+ * - ink (`judgeInk` on the same frames, unless the option `ink` is false): the share of the
+ *   ink both ends paint that every frame keeps, and for line icons the drift of the line weight.
+ *   A stroke document's ink is the stroked area at each frame's width (caps and joins as
+ *   recorded; miters as bevels). The frames' polylines are shared with the crossing tests.
  *
  * Every frame is judged at the same resolution τ = tolerance × extent, the extent being that
  * of the whole document (`documentExtent`); see `findCrossings` for the tolerance policy.
  *
- * Cost: one `analyzeFrame` per time plus two; a 19-frame analysis of a glyph blend takes a few
- * milliseconds.
+ * Cost: one `analyzeFrame` per time plus two, and one ink scan each (about 0.1 ms per frame
+ * of an icon); a 19-frame analysis of a glyph blend takes a few milliseconds.
  *
  * @param doc - a blend document (format 1), e.g. from `blend()`; not modified
  * @param options - frames or times, and the resolution (see {@link AnalyzeBlendOptions})
@@ -43,31 +52,44 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
   if (options === null || typeof options !== 'object') throw new TypeError('analyzeBlend options must be an object');
   const times = resolveTimes(options);
   const tolerance = resolveTolerance(options.tolerance);
+  const inkOption = options.ink ?? true;
+  if (inkOption !== true && inkOption !== false && (inkOption === null || typeof inkOption !== 'object')) {
+    throw new RangeError(`option "ink" must be true, false or { resolution }, got ${String(inkOption)}`);
+  }
   const extent = documentExtent(doc) || 1;
   const depths = doc.contours.map((c) => c.depth);
+  const fillRule = doc.stroke ? 'evenodd' : doc.fillRule;
 
   const start = frameContours(doc, 0);
   const end = frameContours(doc, 1);
   const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
-  const frameOptions = { tolerance, extent, orientation } as const;
-  const from = analyzeFrame(start, depths, frameOptions);
-  const to = analyzeFrame(end, depths, frameOptions);
+  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule };
+  const startLines = flattenFrame(start, frameOptions.tau), endLines = flattenFrame(end, frameOptions.tau);
+  const from = analyzeFlattened(start, startLines, depths, frameOptions);
+  const to = analyzeFlattened(end, endLines, depths, frameOptions);
   const reference = Math.min(Math.abs(from.area), Math.abs(to.area));
 
   const frames: BlendFrameAnalysis[] = [];
+  const frameLines: Polyline[][] = [];
   let selfCrossingFrames = 0, mutualCrossingFrames = 0, selfCrossings = 0, mutualCrossings = 0;
+  let overlapFrames = 0, overlaps = 0;
   let firstCrossing: FirstCrossing | null = null;
   let minAreaRatio = Infinity, minAreaRatioAt = NaN;
   let holesKeepWinding = true, flips = 0;
   let firstFlip: { t: number; contour: number } | null = null;
   for (const t of times) {
-    const a = analyzeFrame(frameContours(doc, t), depths, frameOptions);
+    const contours = frameContours(doc, t);
+    const lines = flattenFrame(contours, frameOptions.tau);
+    frameLines.push(lines);
+    const a = analyzeFlattened(contours, lines, depths, frameOptions);
     const areaRatio = reference > 0 ? Math.abs(a.area) / reference : NaN;
     frames.push({ t, areaRatio, ...a });
     if (a.selfCrossings > 0) selfCrossingFrames++;
     if (a.mutualCrossings > 0) mutualCrossingFrames++;
+    if (a.overlaps > 0) overlapFrames++;
     selfCrossings += a.selfCrossings;
     mutualCrossings += a.mutualCrossings;
+    overlaps += a.overlaps;
     if (a.crossings.length > 0 && (firstCrossing === null || t < firstCrossing.t)) {
       const c = a.crossings[0];
       firstCrossing = { t, contours: c.contours, point: c.point, kind: c.contours[0] === c.contours[1] ? 'self' : 'mutual' };
@@ -82,12 +104,32 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
       if (firstFlip === null || t < firstFlip.t) firstFlip = { t, contour: i };
     }
   }
+  let ink = null;
+  if (inkOption !== false) {
+    const inkOptions: InkJudgeOptions = {
+      fillRule: doc.fillRule,
+      resolution: inkOption === true ? DEFAULT_INK_RESOLUTION : inkOption.resolution,
+      ...(doc.stroke ? { stroke: doc.stroke } : {}),
+    };
+    const ctx = inkContext(start, end, inkOptions);
+    // The crossing tests' polylines serve when they are at least as fine as the lattice needs.
+    const share = frameOptions.tau <= ctx.tolerance;
+    const lines = (cs: readonly Polyline[], t: number) => (share ? cs : inkPolylines(frameContours(doc, t), ctx.tolerance));
+    const byTime = new Map<number, Polyline[]>();
+    times.forEach((t, k) => byTime.set(t, frameLines[k]));
+    const w = doc.stroke?.width;
+    ink = judgeInkPrepared(
+      ctx, lines(startLines, 0), lines(endLines, 1), (t) => lines(byTime.get(t)!, t), times,
+      w ? (t) => (1 - t) * w[0] + t * w[1] : null, inkOptions.resolution ?? DEFAULT_INK_RESOLUTION,
+    );
+  }
   if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
     minAreaRatio = NaN;
     minAreaRatioAt = NaN;
   }
   return {
     clean: selfCrossingFrames === 0 && mutualCrossingFrames === 0,
+    fillRule,
     endsClean: from.clean && to.clean,
     ends: { from, to },
     frames,
@@ -95,6 +137,8 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
     mutualCrossingFrames,
     selfCrossings,
     mutualCrossings,
+    overlapFrames,
+    overlaps,
     firstCrossing,
     areaFrom: from.area,
     areaTo: to.area,
@@ -106,6 +150,7 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
     orientation,
     tolerance: tolerance * extent,
     extent,
+    ink,
   };
 }
 

@@ -6,9 +6,9 @@ import { flattenContour } from '../shape/flatten-contour.js';
 import type { Polyline } from '../shape/polyline.js';
 import { signedArea } from '../shape/signed-area.js';
 import type { CubicContour } from '../shape/types.js';
-import { resolveTolerance, type AnalyzeFrameOptions } from './analyze-options.js';
+import { resolveFillRule, resolveTolerance, type AnalyzeFrameOptions } from './analyze-options.js';
 import { findCrossings } from './find-crossings.js';
-import type { FrameAnalysis } from './types.js';
+import type { Crossing, FrameAnalysis } from './types.js';
 
 /**
  * Analyses one frame (or any set of cubic contours with their nesting depths):
@@ -18,6 +18,16 @@ import type { FrameAnalysis } from './types.js';
  *   any two contours by `findCrossings` at 2τ, so that contacts (shared vertices and edges,
  *   touching parts, and crossings no deeper than the flattening error of both curves) are not
  *   crossings;
+ * - overlaps: with `fillRule: 'nonzero'`, a crossing between two different closed contours
+ *   that both have the outline orientation (sign of their area = `orientation`, neither
+ *   collapsed) is an overlap: what is painted is their union, the way designers build an X from
+ *   two bars. Overlaps are listed apart (`overlaps`, `overlapCrossings`) and leave the frame
+ *   clean. Still defects: a contour crossing itself, contours of opposite orientation crossing
+ *   (an outline crossing a hole, or a reversed outline: the overlap is unpainted), and two
+ *   holes crossing (where both are, the winding number is that of a painted region again: an
+ *   island appears). Under 'evenodd' (and when no fill rule is given) every crossing is a
+ *   defect: there any two contours' overlap is unpainted. The depths stay the caller's (for a
+ *   frame of a document, the document's): overlapping outlines are both outlines;
  * - area: the exact signed area of every closed contour (`signedArea`), and the frame's filled
  *   area `orientation · Σ areas` (for contours that do not cross, outlines add and holes
  *   subtract: the drawn area under either fill rule);
@@ -34,13 +44,33 @@ import type { FrameAnalysis } from './types.js';
  * @param contours - the contours, e.g. `frameContours(doc, t)`; not modified
  * @param depths - nesting depth of each contour (0 outline, 1 hole, 2 island, …), e.g. the
  *   document's `contours[i].depth`
- * @param options - resolution, extent and outline orientation (see {@link AnalyzeFrameOptions})
+ * @param options - resolution, extent, outline orientation and fill rule (see {@link AnalyzeFrameOptions})
  * @returns a new analysis
  * @throws RangeError if `depths` does not give a non-negative integer per contour, or for bad options
  */
 export function analyzeFrame(
   contours: readonly CubicContour[], depths: readonly number[], options: AnalyzeFrameOptions = {},
 ): FrameAnalysis {
+  const o = resolveFrameOptions(contours, depths, options);
+  return analyzeFlattened(contours, flattenFrame(contours, o.tau), depths, o);
+}
+
+/** The checked options of {@link analyzeFrame}. */
+export interface ResolvedFrameOptions {
+  /** τ, user units. */
+  readonly tau: number;
+  readonly orientation: 1 | -1 | undefined;
+  readonly fillRule: 'nonzero' | 'evenodd' | undefined;
+}
+
+/**
+ * Checks the depths and options of {@link analyzeFrame}.
+ *
+ * @throws RangeError if `depths` does not give a non-negative integer per contour, or for bad options
+ */
+export function resolveFrameOptions(
+  contours: readonly CubicContour[], depths: readonly number[], options: AnalyzeFrameOptions,
+): ResolvedFrameOptions {
   if (!Array.isArray(depths) || depths.length !== contours.length) {
     throw new RangeError(`analyzeFrame: expected one depth per contour (${contours.length}), got ${Array.isArray(depths) ? depths.length : String(depths)}`);
   }
@@ -56,24 +86,39 @@ export function analyzeFrame(
   } else if (typeof extent !== 'number' || !(extent > 0) || !Number.isFinite(extent)) {
     throw new RangeError(`option "extent" must be a positive finite number, got ${String(extent)}`);
   }
-  const orientationOption = options.orientation;
-  if (orientationOption !== undefined && orientationOption !== 1 && orientationOption !== -1) {
-    throw new RangeError(`option "orientation" must be 1 or -1, got ${String(orientationOption)}`);
+  const orientation = options.orientation;
+  if (orientation !== undefined && orientation !== 1 && orientation !== -1) {
+    throw new RangeError(`option "orientation" must be 1 or -1, got ${String(orientation)}`);
   }
-  const tau = fraction * extent;
+  return { tau: fraction * extent, orientation, fillRule: resolveFillRule(options.fillRule) };
+}
 
-  const polylines: Polyline[] = contours.map((c) =>
+/** The contours flattened to τ, as the analysis tests them (and the ink scan may reuse them). */
+export function flattenFrame(contours: readonly CubicContour[], tau: number): Polyline[] {
+  return contours.map((c) =>
     c.points.length >= 2 ? flattenContour(c, tau) : { closed: c.closed, vertices: [] });
-  const crossings = findCrossings(polylines, 2 * tau);
-  let selfCrossings = 0;
-  for (const x of crossings) if (x.contours[0] === x.contours[1]) selfCrossings++;
+}
+
+/**
+ * {@link analyzeFrame} on contours already flattened by {@link flattenFrame} at the options' τ.
+ *
+ * @param contours - the contours
+ * @param polylines - `flattenFrame(contours, o.tau)`
+ * @param depths - checked depths
+ * @param o - from {@link resolveFrameOptions}
+ */
+export function analyzeFlattened(
+  contours: readonly CubicContour[], polylines: readonly Polyline[], depths: readonly number[], o: ResolvedFrameOptions,
+): FrameAnalysis {
+  const tau = o.tau;
+  const found = findCrossings(polylines, 2 * tau);
 
   const areas = contours.map((c) => signedArea(c));
   let outlineArea = 0;
   contours.forEach((c, i) => {
     if (c.closed && depths[i] % 2 === 0) outlineArea += areas[i];
   });
-  const orientation = orientationOption ?? (outlineArea < 0 ? -1 : 1);
+  const orientation = o.orientation ?? (outlineArea < 0 ? -1 : 1);
   let sum = 0;
   const flipped: number[] = [];
   const collapsed: number[] = [];
@@ -87,13 +132,34 @@ export function analyzeFrame(
     const expected = depths[i] % 2 === 0 ? orientation : -orientation;
     if (Math.sign(areas[i]) !== expected) flipped.push(i);
   });
+
+  // Under nonzero, two closed contours that both wind like the outlines (and are not collapsed)
+  // paint their union where they overlap: their crossings are overlaps, not defects.
+  const paints = (i: number) => contours[i].closed && Math.abs(areas[i]) > tau * tau && Math.sign(areas[i]) === orientation;
+  const crossings: Crossing[] = [];
+  const overlapCrossings: Crossing[] = [];
+  let selfCrossings = 0;
+  for (const x of found) {
+    const [i, j] = x.contours;
+    if (i === j) {
+      selfCrossings++;
+      crossings.push(x);
+    } else if (o.fillRule === 'nonzero' && paints(i) && paints(j)) {
+      overlapCrossings.push(x);
+    } else {
+      crossings.push(x);
+    }
+  }
   let edges = 0;
   for (const p of polylines) edges += Math.max(0, p.vertices.length / 2 - 1);
   return {
     clean: crossings.length === 0,
+    fillRule: o.fillRule ?? 'evenodd',
     selfCrossings,
     mutualCrossings: crossings.length - selfCrossings,
+    overlaps: overlapCrossings.length,
     crossings,
+    overlapCrossings,
     area: orientation * sum,
     areas,
     flipped,

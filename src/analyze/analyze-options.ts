@@ -29,6 +29,13 @@ export interface AnalyzeFrameOptions {
    * of the summed area of the closed depth-0 contours, +1 when that is 0].
    */
   readonly orientation?: 1 | -1;
+  /**
+   * The fill rule the contours are painted with [strict: every crossing between two contours is
+   * a defect, as under 'evenodd']. Under 'nonzero', two different closed contours that both wind
+   * like the outlines may cross: what is painted is their union (an X drawn as two bars), so
+   * their crossings are `overlaps`, not defects. See {@link analyzeFrame}.
+   */
+  readonly fillRule?: 'nonzero' | 'evenodd';
 }
 
 /** Options of {@link analyzeBlend}. Every field is optional; defaults in brackets. */
@@ -39,6 +46,24 @@ export interface AnalyzeBlendOptions {
   readonly times?: readonly number[];
   /** Resolution τ as a fraction of the document's extent [DEFAULT_ANALYSIS_TOLERANCE = 1e-4]; > 0. */
   readonly tolerance?: number;
+  /**
+   * Judge the ink too (`judgeInk` on the same frames) [true]; false skips it (`ink` is then
+   * null) for callers that only want crossings, area and winding; an object sets the lattice's
+   * resolution (see InkJudgeOptions).
+   */
+  readonly ink?: boolean | { readonly resolution?: number };
+}
+
+/**
+ * Checks a fill rule option.
+ *
+ * @param rule - the option's value
+ * @returns the rule, or undefined when none was given
+ * @throws RangeError unless it is undefined, 'nonzero' or 'evenodd'
+ */
+export function resolveFillRule(rule: unknown): 'nonzero' | 'evenodd' | undefined {
+  if (rule === undefined || rule === 'nonzero' || rule === 'evenodd') return rule;
+  throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(rule)}`);
 }
 
 /**

@@ -1,6 +1,7 @@
 // The results of the blend analysis: per frame and over a whole blend.
 
 import type { Point } from '../shape/types.js';
+import type { InkJudgement } from './ink.js';
 
 /** One place where contours cross. */
 export interface Crossing {
@@ -12,17 +13,30 @@ export interface Crossing {
 
 /** What {@link analyzeFrame} finds in one set of contours. */
 export interface FrameAnalysis {
-  /** No crossing of either kind. */
+  /** No crossing that is a defect under the judged rule (overlaps are not defects). */
   readonly clean: boolean;
+  /**
+   * The rule the crossings were judged under: 'nonzero' when asked for, else 'evenodd' (strict:
+   * every crossing between contours is a defect).
+   */
+  readonly fillRule: 'nonzero' | 'evenodd';
   /** Crossings of a contour with itself. */
   readonly selfCrossings: number;
-  /** Crossings between two different contours (outlines, holes, any pair). */
+  /** Crossings between two different contours that are defects (outlines, holes, any pair; not overlaps). */
   readonly mutualCrossings: number;
-  /** Every crossing, ordered by contour pair. */
+  /**
+   * Under 'nonzero': crossings between two different closed contours that both wind like the
+   * outlines (their union is painted, no defect). 0 under 'evenodd'.
+   */
+  readonly overlaps: number;
+  /** Every crossing that is a defect, ordered by contour pair. */
   readonly crossings: readonly Crossing[];
+  /** The overlaps' crossings, ordered by contour pair. */
+  readonly overlapCrossings: readonly Crossing[];
   /**
    * Filled area: Σ signed areas of the closed contours times the outline orientation (so it is
-   * positive for a well-formed frame). Equal to the area drawn when no contour crosses.
+   * positive for a well-formed frame). Equal to the area drawn when no contour crosses (where
+   * outlines overlap it counts the overlap twice; the ink judgement measures what is painted).
    */
   readonly area: number;
   /** Signed area of each contour (exact for the cubics; 0 for open contours). */
@@ -56,8 +70,17 @@ export interface FirstCrossing extends Crossing {
 
 /** What {@link analyzeBlend} finds in a blend document. */
 export interface BlendAnalysis {
-  /** No crossing of either kind in any sampled frame (the ends are not sampled frames). */
+  /**
+   * No crossing that is a defect under the judged rule (`fillRule`) in any sampled frame (the
+   * ends are not sampled frames). Overlaps of outlines under 'nonzero' are not defects.
+   */
   readonly clean: boolean;
+  /**
+   * The rule the crossings were judged under: the document's fill rule for a filled document;
+   * 'evenodd' (strict) for a stroke document, whose stroked lines show every crossing whichever
+   * way they run.
+   */
+  readonly fillRule: 'nonzero' | 'evenodd';
   /**
    * Neither end has a crossing. Cleanness can only be asked of a blend whose ends are clean:
    * when this is false, crossings in the frames may come from the inputs themselves.
@@ -73,6 +96,9 @@ export interface BlendAnalysis {
   /** Crossings summed over the sampled frames. */
   readonly selfCrossings: number;
   readonly mutualCrossings: number;
+  /** Sampled frames where outlines overlap (under 'nonzero'; no defect), and those overlaps summed. */
+  readonly overlapFrames: number;
+  readonly overlaps: number;
   /** The first crossing of the earliest sampled frame that has one, or null. */
   readonly firstCrossing: FirstCrossing | null;
   /** Filled area of the ends (positive: oriented by the outlines at t = 0). */
@@ -98,4 +124,10 @@ export interface BlendAnalysis {
   readonly tolerance: number;
   /** The document's extent: the larger side of the bounding box of both ends' control points. */
   readonly extent: number;
+  /**
+   * The ink judgement on the same frames (`judgeInk`: shared ink kept, line weight drift) under
+   * the document's fill rule; for a stroke document, of the stroked area at each frame's width.
+   * null when the option `ink` is false.
+   */
+  readonly ink: InkJudgement | null;
 }

@@ -27,7 +27,13 @@ function expectWellFormed(a: BlendAnalysis, doc: BlendDocumentV1): void {
   expect(a.frames.map((f) => f.t)).toEqual(Array.from({ length: 19 }, (_, k) => (k + 1) / 20));
   let self = 0, mutual = 0, selfFrames = 0, mutualFrames = 0, minRatio = Infinity, flips = 0;
   const reference = Math.min(Math.abs(a.areaFrom), Math.abs(a.areaTo));
+  let overlaps = 0, overlapFrames = 0;
   for (const f of a.frames) {
+    expect(f.fillRule).toBe(a.fillRule);
+    expect(f.overlaps).toBe(f.overlapCrossings.length);
+    if (a.fillRule === 'evenodd') expect(f.overlaps).toBe(0);
+    overlaps += f.overlaps;
+    if (f.overlaps) overlapFrames++;
     expect(f.clean).toBe(f.crossings.length === 0);
     expect(f.selfCrossings + f.mutualCrossings).toBe(f.crossings.length);
     expect(f.selfCrossings).toBe(f.crossings.filter((c) => c.contours[0] === c.contours[1]).length);
@@ -50,6 +56,13 @@ function expectWellFormed(a: BlendAnalysis, doc: BlendDocumentV1): void {
   }
   expect([a.selfCrossings, a.mutualCrossings, a.selfCrossingFrames, a.mutualCrossingFrames]).toEqual([self, mutual, selfFrames, mutualFrames]);
   expect(a.clean).toBe(self + mutual === 0);
+  expect([a.overlaps, a.overlapFrames]).toEqual([overlaps, overlapFrames]);
+  expect(a.fillRule).toBe(doc.stroke ? 'evenodd' : doc.fillRule);
+  if (a.ink) {
+    expect(a.ink.frames.map((f) => f.t)).toEqual(a.frames.map((f) => f.t));
+    expect(a.ink.minSharedKept).toBeGreaterThanOrEqual(0);
+    expect(a.ink.minSharedKept).toBeLessThanOrEqual(1);
+  }
   expect(a.minAreaRatio).toBe(minRatio);
   expect(a.frames.find((f) => f.t === a.minAreaRatioAt)!.areaRatio).toBe(minRatio);
   expect(a.flips).toBe(flips);
@@ -173,6 +186,59 @@ describe('analyzeBlend: oracles', () => {
     expect(a.firstFlip).toEqual({ t: 0.55, contour: h });
     expect(a.frames.filter((f) => f.flipped.includes(h)).map((f) => f.t)).toEqual(a.frames.filter((f) => f.t > 0.5).map((f) => f.t));
     expect(a.frames[9].collapsed).toEqual([h]); // at t = 0.5 the hole is flat
+  });
+});
+
+describe('analyzeBlend: fill rules and ink', () => {
+  // Two bars crossing as an X (one subpath each, both counter-clockwise), and a plus of two bars.
+  const bars = (phi: number) => [phi, phi + Math.PI / 2].map((a) => {
+    const c = Math.cos(a), s = Math.sin(a);
+    const p = [[-10, -1], [10, -1], [10, 1], [-10, 1]].map(([x, y]) => `${(x * c - y * s).toFixed(6)} ${(x * s + y * c).toFixed(6)}`);
+    return `M ${p.join(' L ')} Z`;
+  }).join(' ');
+  const X = bars(Math.PI / 4), PLUS = bars(0);
+
+  test('an X of two overlapping bars into a plus: clean under nonzero (overlaps, not crossings), unclean under evenodd', () => {
+    const doc = blend(X, PLUS, { guard: false });
+    expect(doc.fillRule).toBe('nonzero');
+    const a = analyzeBlend(doc);
+    expect(a.fillRule).toBe('nonzero');
+    expect(a.endsClean).toBe(true);
+    expect(a.clean).toBe(true);
+    expect(a.overlapFrames).toBe(19);
+    expect(a.overlaps).toBeGreaterThanOrEqual(19 * 4);
+    expectWellFormed(a, doc);
+    // The same document drawn with evenodd: the bars' overlap is a hole, every crossing counts.
+    const eo = analyzeBlend({ ...doc, fillRule: 'evenodd' });
+    expect(eo).toMatchObject({ fillRule: 'evenodd', endsClean: false, clean: false, overlaps: 0 });
+    expect(eo.ink!.fillRule).toBe('evenodd');
+    expect(eo.ink!.areaFrom).toBeLessThan(a.ink!.areaFrom);
+  });
+
+  test('ink: on the same frames, under the document\'s rule; a shape with itself keeps all its ink; ink: false skips it', () => {
+    const doc = blend(RING, RING);
+    const a = analyzeBlend(doc, { frames: 5 });
+    expect(a.ink).not.toBeNull();
+    expect(a.ink!.fillRule).toBe('nonzero');
+    expect(a.ink!.frames.map((f) => f.t)).toEqual(a.frames.map((f) => f.t));
+    expect(a.ink!.minSharedKept).toBeCloseTo(1, 9);
+    expect(a.ink!.sharedApplies).toBe(true);
+    expect(a.ink!.sharedArea / (Math.PI * (100 ** 2 - 50 ** 2))).toBeCloseTo(1, 2);
+    expect(analyzeBlend(doc, { ink: false }).ink).toBeNull();
+    expect(analyzeBlend(doc, { ink: { resolution: 64 } }).ink!.resolution).toBe(64);
+    expect(() => analyzeBlend(doc, { ink: { resolution: 3 } })).toThrow(/option "resolution"/);
+    expect(() => analyzeBlend(doc, { ink: 'yes' as unknown as boolean })).toThrow(/option "ink"/);
+  });
+
+  test('stroke documents: crossings judged strictly, ink is the stroked area at each frame\'s width', () => {
+    const doc = blend('M 0 0 L 100 0', 'M 0 0 L 100 0', { paint: 'stroke', stroke: { width: [4, 8], cap: 'butt' } });
+    expect(doc.stroke).toBeDefined();
+    const a = analyzeBlend(doc, { times: [0.5] });
+    expect(a.fillRule).toBe('evenodd');
+    expect(a.ink!.areaFrom / 400).toBeCloseTo(1, 1);
+    expect(a.ink!.areaTo / 800).toBeCloseTo(1, 1);
+    expect(a.ink!.frames[0].area / 600).toBeCloseTo(1, 1);
+    expect(a.ink!.minSharedKept).toBeCloseTo(1, 9);
   });
 });
 

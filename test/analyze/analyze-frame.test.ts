@@ -83,6 +83,47 @@ describe('analyzeFrame', () => {
     expect(analyzeFrame([rectContour(0, 0, 10, 10), rectContour(10, 10, 20, 20)], [0, 0]).clean).toBe(true);
   });
 
+  test('fill rules: under nonzero, outlines of one orientation may overlap (their union is painted); evenodd and the default stay strict', () => {
+    const two = [rectContour(0, 0, 10, 10), rectContour(5, 5, 15, 15)];
+    const nz = analyzeFrame(two, [0, 0], { fillRule: 'nonzero' });
+    expect(nz).toMatchObject({ clean: true, fillRule: 'nonzero', overlaps: 2, mutualCrossings: 0, selfCrossings: 0 });
+    expect(nz.crossings).toEqual([]);
+    expect(nz.overlapCrossings.map((c) => c.contours)).toEqual([[0, 1], [0, 1]]);
+    for (const strict of [analyzeFrame(two, [0, 0], { fillRule: 'evenodd' }), analyzeFrame(two, [0, 0])]) {
+      expect(strict).toMatchObject({ clean: false, fillRule: 'evenodd', overlaps: 0, mutualCrossings: 2 });
+      expect(strict.overlapCrossings).toEqual([]);
+    }
+    // An X built from two bars, as designers draw it: clean under nonzero.
+    const bar = (phi: number) => {
+      const c = Math.cos(phi), s = Math.sin(phi);
+      return polygonContour([[-10, -1], [10, -1], [10, 1], [-10, 1]].flatMap(([x, y]) => [x * c - y * s, x * s + y * c]));
+    };
+    expect(analyzeFrame([bar(Math.PI / 4), bar(-Math.PI / 4)], [0, 0], { fillRule: 'nonzero' }).clean).toBe(true);
+    // Reversed outlines (orientation −1) overlapping: the same, by the outline orientation.
+    expect(analyzeFrame(two.map(reverseContour), [0, 0], { fillRule: 'nonzero' }).overlaps).toBe(2);
+  });
+
+  test('fill rules: opposite orientations crossing, holes crossing, self-crossings and flipped holes stay defects under nonzero', () => {
+    const nz = { fillRule: 'nonzero' } as const;
+    // A hole poking out of its outline (the overlap would be unpainted).
+    const poke = analyzeFrame([rectContour(0, 0, 10, 10), rectContour(7, 3, 12, 7, false)], [0, 1], nz);
+    expect(poke).toMatchObject({ clean: false, mutualCrossings: 2, overlaps: 0 });
+    // An outline crossing a reversed outline: both depth 0, but they cancel where they overlap.
+    const reversed = analyzeFrame([rectContour(0, 0, 10, 10), rectContour(5, 5, 15, 15, false)], [0, 0], nz);
+    expect(reversed).toMatchObject({ clean: false, mutualCrossings: 2, overlaps: 0 });
+    expect(reversed.flipped).toEqual([1]);
+    // Two holes of one outline crossing: where both are, the winding is −1 (painted again).
+    const holes = analyzeFrame([rectContour(0, 0, 20, 20), rectContour(2, 2, 10, 10, false), rectContour(6, 6, 14, 14, false)], [0, 1, 1], nz);
+    expect(holes).toMatchObject({ clean: false, mutualCrossings: 2, overlaps: 0 });
+    // A figure-eight, and a hole that winds like its outline.
+    expect(analyzeFrame([polygonContour([0, 0, 2, 2, 2, 0, 0, 2])], [0], nz)).toMatchObject({ clean: false, selfCrossings: 1 });
+    expect(analyzeFrame([rectContour(0, 0, 10, 10), rectContour(3, 3, 7, 7)], [0, 1], nz).flipped).toEqual([1]);
+    // An open contour crossing an outline encloses nothing: a defect under either rule.
+    const open: CubicContour = { closed: false, points: [-1, 5, 3, 5, 7, 5, 11, 5] };
+    expect(analyzeFrame([rectContour(0, 0, 10, 10), open], [0, 0], nz).mutualCrossings).toBe(2);
+    expect(() => analyzeFrame([rectContour(0, 0, 1, 1)], [0], { fillRule: 'winding' as 'nonzero' })).toThrow(/option "fillRule"/);
+  });
+
   test('tangent circles (externally, and a hole internally tangent) are clean at any start angle; overlapping ones cross', () => {
     for (const phi of [0, 0.1, 0.5, 1, 2, 3]) {
       const outer = circleAt(0, 0, 100, phi);

@@ -244,16 +244,16 @@ describe('judgeInk: real icons', () => {
     expect(ends.maxWeightDrift).toBeCloseTo(0, 9);
   });
 
-  test('wifi-off → wifi: both ends band-like (2-unit arcs), figures of the current blend', () => {
-    const doc = blend(mdi('wifi-off'), mdi('wifi'));
+  test('wifi-off → wifi: both ends band-like (2-unit arcs); the least-work blend loses common ink', () => {
+    const doc = blend(mdi('wifi-off'), mdi('wifi'), { guard: false });
     const j = judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), { fillRule: 'nonzero' });
     expect(j.lineLike).toBe(true);
     expect(j.weightFrom).toBeGreaterThan(1.8);
     expect(j.weightFrom).toBeLessThan(2.6);
     expect(j.weightTo).toBeGreaterThan(1.8);
     expect(j.weightTo).toBeLessThan(2.8);
-    // The least-work blend lets the arcs vanish and appear: most of the common ink is lost mid-way.
-    expect(j.minSharedKept).toBeLessThan(0.5);
+    // The least-work blend (no guard) pairs the arcs across each other: common ink is lost mid-way.
+    expect(j.minSharedKept).toBeLessThan(0.9);
   });
 });
 

@@ -28,9 +28,11 @@ describe('blend() quality guard', () => {
     const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4'];
     const SELF = 'intrinsic path where a contour crosses itself';
     const crossingFrames = (a: ReturnType<typeof analyzeBlend>) => a.frames.filter((f) => !f.clean).length;
-    // Pairs the least-work blend does not make clean: a glyph, and two of the icon corpus's tune
-    // half (bench/icon-sets.ts), one with parts that vanish and appear.
-    for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [mdi('weather-sunny'), mdi('weather-night')], [mdi('coffee'), mdi('glass-wine')]]) {
+    // Pairs the least-work blend does not make clean: a glyph, and one of the icon corpus's tune
+    // half (bench/icon-sets.ts). (mdi weather-sunny → weather-night was one until frames were
+    // judged under the document's nonzero rule: its only crossing is a ray passing over the
+    // growing moon, two outlines of one orientation whose union is painted, no defect.)
+    for (const [from, to] of [[glyph(courier, 'g'), glyph(tinos, 'g')], [mdi('coffee'), mdi('glass-wine')]]) {
       const plain = analyzeBlend(blend(from, to, { guard: false }));
       expect(plain.endsClean).toBe(true);
       expect(plain.clean).toBe(false);
@@ -76,24 +78,29 @@ describe('blend() quality guard', () => {
     }
   });
 
-  test('parts that pass through each other vanish and appear instead: mdi weather-sunny → weather-night', () => {
+  test('a part passing over another of the same orientation is an overlap under nonzero, not a crossing: mdi weather-sunny → weather-night', () => {
     const sunny = mdi('weather-sunny'), night = mdi('weather-night');
-    // Least work pairs two rays with the stars; the top ray crosses the growing moon on its way.
+    // Least work pairs two rays with the stars; the top ray passes over the growing moon on its
+    // way. Both are outlines winding the same way, so under the document's nonzero rule their
+    // union is painted: an overlap, not a defect (this test once showed the guard making the
+    // crossing parts vanish and appear; that step now acts on crossings that are defects).
     const plain = blend(sunny, night, { guard: false });
     const a = analyzeBlend(plain);
-    expect(a.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]))).toBe(true);
+    expect(a.fillRule).toBe('nonzero');
+    expect(a.clean).toBe(true);
+    expect(a.overlapFrames).toBeGreaterThan(0);
+    for (const f of a.frames) {
+      for (const x of f.overlapCrossings) {
+        expect(x.contours.map((i) => plain.contours[i].depth)).toEqual([0, 0]);
+        expect(Math.sign(f.areas[x.contours[0]])).toBe(Math.sign(f.areas[x.contours[1]]));
+      }
+    }
+    // Judged strictly (as under evenodd), the same frames cross.
+    const strict = analyzeBlend({ ...plain, fillRule: 'evenodd' }, { ink: false });
+    expect(strict.mutualCrossingFrames).toBeGreaterThan(0);
     const doc = blend(sunny, night);
-    expect(doc.quality!.chosen).toBe('crossing parts vanish and appear');
     expect(analyzeBlend(doc).clean).toBe(true);
     expect(doc.quality!.minAreaRatio!).toBeGreaterThanOrEqual(0.25);
-    // The ring still becomes the moon (outline and hole stay paired); the part that crossed it
-    // now vanishes early and its star appears late, in their time windows.
-    const paired = doc.contours.filter((c) => c.source.from !== null && c.source.to !== null);
-    const plainPaired = plain.contours.filter((c) => c.source.from !== null && c.source.to !== null);
-    expect(paired.length).toBeLessThan(plainPaired.length);
-    expect(paired.some((c) => c.depth === 1)).toBe(true);
-    for (const c of doc.contours) if (c.source.to === null) expect(c.time).toEqual([0, 0.3]);
-    for (const c of doc.contours) if (c.source.from === null) expect(c.time).toEqual([0.7, 1]);
   });
 
   test('where a candidate only crosses itself, its crossing contours alone go intrinsic: Simple Icons Firefox → mdi fire', () => {
