@@ -398,19 +398,38 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
 }
 
 /**
- * The ink of a blend at the guard's 19 frames (judgeInk), where the ink rules decide: ends
- * nearly alike (NEAR_SHARE: the shared-ink measure) or both band-like (the line-weight
- * measure). The ends are judged first, alone (two scans), so that other blends (two letters of
- * different faces) cost no frame scan. Null where the rules do not apply, and for stroked
- * centre lines, whose ink the guard does not judge yet.
+ * The ink of a blend (judgeInk) at the guard's 9 screening frames t = 0.1 … 0.9, on a lattice of
+ * GUARD_INK_RESOLUTION lines, where the shared-ink rule decides: ends nearly alike (NEAR_SHARE).
+ * The ends are judged first, alone (two scans), so that other blends (two letters of different
+ * faces, a cat and a dog) cost no frame scan. Null where the rule does not apply, and for
+ * stroked centre lines, whose ink the guard does not judge yet. (The line weight is measured
+ * with it, and recorded, but no alternative acts on it yet.)
  */
 function inkOf(b: PlannedBlend): InkJudgement | null {
+  const hit = inks.get(b);
+  if (hit !== undefined) return hit;
+  const ink = judgedInk(b);
+  inks.set(b, ink);
+  return ink;
+}
+
+/** The guard's ink judgements, per candidate (a candidate is judged once, whichever step asks). */
+const inks = new WeakMap<PlannedBlend, InkJudgement | null>();
+
+/**
+ * Lattice lines of the guard's ink judgements: half the default, so a 2-unit line of a 24-unit
+ * icon is still about 10 lines wide, at about half the cost per frame.
+ */
+const GUARD_INK_RESOLUTION = 128;
+
+function judgedInk(b: PlannedBlend): InkJudgement | null {
   const doc = canonicalDocument(b);
   if (doc.stroke || doc.contours.some((c) => !c.closed)) return null;
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
-  const ends = judgeInk(from, to, () => [], { fillRule: doc.fillRule, times: [] });
-  if (!nearlyAlike(ends) && !ends.lineLike) return null;
-  return judgeInk(from, to, (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: ALL_TIMES });
+  const resolution = GUARD_INK_RESOLUTION;
+  const ends = judgeInk(from, to, () => [], { fillRule: doc.fillRule, times: [], resolution });
+  if (!nearlyAlike(ends)) return null;
+  return judgeInk(from, to, (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: SCREEN_TIMES, resolution });
 }
 
 /** Whether the ends share at least NEAR_SHARE of the smaller end's ink. */
