@@ -13,6 +13,8 @@ import { CliError } from '../cli/cli-error.js';
 import { loadInput, parseInputSpec, readInputFile, type LoadedInput } from '../cli/input/load-input.js';
 import { cacheKey, readCached, writeCached } from './cache.js';
 import { ShapeblendImportError } from './import-error.js';
+import { intrinsicNotice } from '../cli/intrinsic-notice.js';
+import type { BlendDocumentV1 } from '../format/types.js';
 
 /** One input of a morph. */
 export interface MorphInput {
@@ -193,18 +195,20 @@ export async function morph(job: MorphJob): Promise<MorphResult> {
   });
   if (job.cacheDir !== null) {
     const hit = readCached(job.cacheDir, key);
-    if (hit !== null) return { json: hit, cached: true, warnings: [] };
+    if (hit !== null) return { json: hit, cached: true, warnings: noticeOf(JSON.parse(hit) as BlendDocumentV1) };
   }
   const from = await load(job, job.from);
   const to = await load(job, job.to);
   let json: string;
+  let doc: BlendDocumentV1;
   try {
     stats.blends++;
-    json = JSON.stringify(blendInputs(from, to, options, rawCoordinates));
+    doc = blendInputs(from, to, options, rawCoordinates);
+    json = JSON.stringify(doc);
   } catch (e) {
     throw inputError(job, e, null);
   }
-  const warnings = [...from.warnings, ...to.warnings];
+  const warnings = [...from.warnings, ...to.warnings, ...noticeOf(doc)];
   // Stored only if the files did not change while they were read (else the key would lie).
   const same = (input: MorphInput, bytes: Buffer) => {
     try {
@@ -218,4 +222,10 @@ export async function morph(job: MorphJob): Promise<MorphResult> {
     if (failed) warnings.push(`the cache ${job.cacheDir} could not be written (${failed.message}); the next build blends again`);
   }
   return { json, cached: false, warnings };
+}
+
+/** The intrinsic-path warning of a document, if it needs one (also for a document from the cache). */
+function noticeOf(doc: BlendDocumentV1): string[] {
+  const n = intrinsicNotice(doc);
+  return n ? [n] : [];
 }

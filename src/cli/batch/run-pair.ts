@@ -12,6 +12,7 @@ import { CliError } from '../cli-error.js';
 import { loadInput, parseInputSpec, type InputSpec } from '../input/load-input.js';
 import { writeOutputFile } from '../io.js';
 import type { BatchJob } from './manifest.js';
+import { intrinsicNotice } from '../intrinsic-notice.js';
 
 /** What became of one entry (structured-cloneable: it crosses the worker boundary). */
 export type PairResult =
@@ -38,6 +39,8 @@ export async function runPair(job: BatchJob, force: boolean, debug: boolean): Pr
     warnings.push(...from.warnings, ...to.warnings);
     const doc = blendInputs(from, to, job.options, job.rawCoordinates);
     await writeOutputFile(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
+    const notice = intrinsicNotice(doc);
+    if (notice) warnings.push(notice);
     if (job.metaPath) await writeOutputFile(job.metaPath, `${JSON.stringify(blendMeta(from, to, doc, job.out), null, 2)}\n`, job.meta ?? job.metaPath);
     return { index: job.index, status: 'written', ms: Date.now() - start, warnings };
   } catch (e) {

@@ -11,6 +11,7 @@ import { writeOutput, writeOutputFile } from '../io.js';
 import { refuseOverwritingInputs, type NamedFile } from '../output-guard.js';
 import { timedBlend } from '../timed-blend.js';
 import { printUsage } from '../usage.js';
+import { intrinsicNotice } from '../intrinsic-notice.js';
 
 /** Runs `blend`; see `shapeblend blend --help`. */
 export const runBlend: Command = async (argv, ctx) => {
@@ -60,6 +61,8 @@ export const runBlend: Command = async (argv, ctx) => {
 
   const doc = await timedBlend(from, to, options, values['raw-coordinates'] === true, timeout);
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
+  const notice = intrinsicNotice(doc);
+  if (notice) ctx.warn(`${out === undefined || out === '-' ? 'the document' : out}: ${notice}`);
   if (metaFile !== undefined) {
     const meta = blendMeta(from, to, doc, out === undefined || out === '-' ? null : out);
     await writeOutputFile(metaFile, `${JSON.stringify(meta, null, 2)}\n`);

@@ -125,10 +125,15 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   lines.push('');
   lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear)`);
-  const header = ['#', 'kind', 'depth', 'closed', 'from → to', 'event', 'time', 'knots', 'points', 'spans', 'work'];
+  const intrinsic = contours.filter((c) => c.path === 'intrinsic').length;
+  if (intrinsic > 0) {
+    const asked = o.path === 'intrinsic' ? 'as options.path asks' : `options.path is ${o.path}: the quality guard chose it`;
+    lines.push(`vertex paths: ${intrinsic} of ${contours.length} contour${contours.length === 1 ? '' : 's'} intrinsic (${asked}); a player needs option intrinsic from shapeblend/player/intrinsic`);
+  }
+  const header = ['#', 'kind', 'depth', 'closed', 'from → to', 'event', 'path', 'time', 'knots', 'points', 'spans', 'work'];
   const rows = contours.map((c) => [
     String(c.index), c.kind, String(c.depth), c.closed ? 'closed' : 'open',
-    `${c.source.from ?? '·'} → ${c.source.to ?? '·'}`, c.event, `${c.time[0]}–${c.time[1]}`, String(c.knots), String(c.controlPoints), String(c.spans), workText(c.work),
+    `${c.source.from ?? '·'} → ${c.source.to ?? '·'}`, c.event, c.path, `${c.time[0]}–${c.time[1]}`, String(c.knots), String(c.controlPoints), String(c.spans), workText(c.work),
   ]);
   const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
   const fmt = (r: string[]) => `  ${r.map((x, i) => (i === r.length - 1 ? x : x.padEnd(widths[i]))).join('  ')}`.trimEnd();
@@ -136,7 +141,7 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   for (const r of rows) lines.push(fmt(r));
   lines.push('');
   const first = q.frames[0]?.t, last = q.frames[q.frames.length - 1]?.t;
-  lines.push(`quality: ${q.frames.length} frame${q.frames.length === 1 ? '' : 's'}, t = ${t2(first)} … ${t2(last)}, resolution ${num(q.tolerance, 3)} units${doc.contours.some((c) => c.path === 'intrinsic') ? ' (frames sampled on the linear vertex path)' : ''}`);
+  lines.push(`quality: ${q.frames.length} frame${q.frames.length === 1 ? '' : 's'}, t = ${t2(first)} … ${t2(last)}, resolution ${num(q.tolerance, 3)} units${intrinsic > 0 ? `, each contour on its own vertex path (${intrinsic} intrinsic, ${contours.length - intrinsic} linear)` : ''}`);
   const crossings = q.clean
     ? 'yes: no contour crosses itself or another'
     : `no: ${q.selfCrossingFrames} frame${q.selfCrossingFrames === 1 ? '' : 's'} with self-crossings (${q.selfCrossings}), ${q.mutualCrossingFrames} with crossings between contours (${q.mutualCrossings})`;
