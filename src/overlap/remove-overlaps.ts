@@ -79,20 +79,33 @@ export function removeOverlaps(input: Shape | string, fillRule: FillRule = 'nonz
  * left (none unless paper.js could not resolve one: the caller may warn, naming the contour).
  */
 export function uniteOverlaps(shape: Shape): UnitedShape {
-  const closed = shape.contours.filter((c) => c.closed);
+  const index = shape.contours.flatMap((c, i) => (c.closed ? [i] : []));
+  const closed = index.map((i) => shape.contours[i]);
   const open = shape.contours.filter((c) => !c.closed);
   if (closed.length === 0) return { shape, united: false, crossings: [] };
-  const before = crossingsOf(closed);
+  const before = crossingsOf(closed, index);
   if (before.length === 0) return { shape, united: false, crossings: [] };
   const united = uniteContours(closed, shape.fillRule);
   if (united === null) return { shape, united: false, crossings: before };
   const result = buildShape([...united, ...open], shape.fillRule);
-  const left = crossingsOf(result.contours.slice(0, united.length));
+  const left = crossingsOf(result.contours.slice(0, united.length), united.map((_, i) => i));
   return { shape: result, united: true, crossings: left };
 }
 
-function crossingsOf(contours: readonly CubicContour[]): readonly Crossing[] {
-  return analyzeFrame(contours, contours.map(() => 0)).crossings;
+/**
+ * Where closed contours cross each other or themselves, as the frame analysis judges it (contact
+ * within 2·10⁻⁴ of the extent is not crossing): what {@link removeOverlaps} removes. Indices are
+ * into `contours`; open contours are not looked at.
+ */
+export function closedCrossings(contours: readonly CubicContour[]): readonly Crossing[] {
+  const index = contours.flatMap((c, i) => (c.closed ? [i] : []));
+  return crossingsOf(index.map((i) => contours[i]), index);
+}
+
+/** Crossings of the closed contours, as the frame analysis finds them, each contour named by
+ * `index` (its place in the shape). */
+function crossingsOf(contours: readonly CubicContour[], index: readonly number[]): readonly Crossing[] {
+  return analyzeFrame(contours, contours.map(() => 0)).crossings.map((c) => ({ ...c, contours: [index[c.contours[0]], index[c.contours[1]]] as const }));
 }
 
 /** The closed contours traced by paper.js, in the input's frame: the first of the two ways below
@@ -117,7 +130,7 @@ function uniteContours(contours: readonly Contour[], fillRule: FillRule): CubicC
       continue; // paper.js failed on this input: try the other way
     }
     if (!paintsAlike(contours, fillRule, traced, 'nonzero')) continue;
-    if (crossingsOf(traced).length === 0) return traced;
+    if (crossingsOf(traced, []).length === 0) return traced;
     fallback ??= traced;
   }
   return fallback;

@@ -10,6 +10,7 @@ import type { FillRule, Shape } from '../../shape/types.js';
 import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
 import { normalizeSvg } from './normalize-svg.js';
 import { describe, readSvg, type SvgContour, type SvgReadResult, type SvgStroke } from './read-svg.js';
+import { uniteShape, uniteSvgContours } from './unite-input.js';
 
 /** What an input argument names. */
 export type InputSpec =
@@ -116,7 +117,8 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         throw locateError(e, spec.label);
       }
       if (shape.contours.length === 0) throw new InputError('path-data-empty', `${spec.label}: the path data draws nothing`);
-      return { label: spec.label, shape, viewBox: null, frame: 'raw', paint: 'fill', stroke: null, files: [], warnings: [] };
+      const united = uniteShape(shape, spec.label, 'user units');
+      return { label: spec.label, shape: united.shape, viewBox: null, frame: 'raw', paint: 'fill', stroke: null, files: [], warnings: united.warnings };
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
@@ -132,16 +134,19 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       } catch (e) {
         throw locateError(e, `${shown}: the glyph's outline`);
       }
-      return { label: shown, shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', stroke: null, files: [spec.file], warnings: [] };
+      // Fonts cut from variable masters draw overlapping contours (most Fontsource .woff2 files).
+      const united = uniteShape(shape, shown, 'units of a 1000-unit em, y down');
+      return { label: shown, shape: united.shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', stroke: null, files: [spec.file], warnings: united.warnings };
     }
     case 'svg':
     case 'svg-stdin': {
       const name = spec.kind === 'svg' ? shown.slice(0, spec.id !== undefined ? shown.length - spec.id.length - 1 : undefined) : '<stdin>';
       const text = spec.kind === 'svg' ? readInputFile(spec.file, name).toString('utf8') : await stdin();
       const r = await readSvgNormalizedIfNeeded(text, name, spec.kind === 'svg' ? spec.id : undefined);
-      const rules = new Set(r.contours.map((c) => c.fillRule));
+      const united = uniteSvgContours(r.contours, r.paint, name);
+      const rules = new Set(united.sources.map((c) => c.fillRule));
       const fillRule: FillRule = rules.size === 1 ? [...rules][0] : 'nonzero';
-      const shape = buildShape(r.contours.map((c) => c.contour), fillRule);
+      const shape = buildShape(united.sources.map((c) => c.contour), fillRule);
       return {
         label: spec.kind === 'svg' ? shown : '<stdin>',
         shape,
@@ -150,7 +155,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
         paint: r.paint,
         stroke: r.stroke,
         files: spec.kind === 'svg' ? [spec.file] : [],
-        warnings: [...r.warnings, ...holeWarnings(shape, r.contours, name)],
+        warnings: [...r.warnings, ...united.warnings, ...holeWarnings(shape, united.sources, name)],
       };
     }
   }
