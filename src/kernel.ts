@@ -12,6 +12,10 @@ export {
 } from './shape/index.js';
 export type { Point, CubicContour, Contour, Shape, FillRule, Polyline } from './shape/index.js';
 
+// Overlapping contours united (paper.js), before blending
+export { removeOverlaps, uniteOverlaps, closedCrossings } from './overlap/remove-overlaps.js';
+export type { UnitedShape } from './overlap/remove-overlaps.js';
+
 // Cubic B-splines
 export {
   splineFromCubics, splineToCubics, insertKnot, insertKnots, insertSoftKnots, evaluateAt, derivativeAt,
