@@ -120,8 +120,9 @@ the manifest is unreadable); 3 if any failed internally.`,
 Describes a blend document ("-" reads it from stdin): every contour pair with its source
 contours, depth (outline or hole), open/closed, whether it appears or vanishes, its knot and
 control point counts and its work; the total work by term; and a quality check of sampled
-frames (self-crossings, crossings between contours, smallest area relative to the ends, holes
-keeping their winding).
+frames under the document's fill rule (self-crossings, crossings between contours, overlaps of
+outlines under nonzero, smallest area relative to the ends, holes keeping their winding, the
+share of the ends' shared ink kept and the line-weight drift).
 
   --json              machine-readable output
   --frames N          frames sampled by the quality check, t = 1/(N+1) … N/(N+1)
@@ -130,8 +131,9 @@ ${COMMON}`,
 
   render: `Usage: shapeblend render DOC.json -o SHEET.svg [--frames 5] [--lines]
 
-Draws a contact sheet: frames t = 0, 1/(N−1), …, 1 side by side, each labelled with its t.
-DOC.json may be "-" (stdin). The output is SVG, or PNG when OUT ends in .png (rasterised by the
+Draws a contact sheet: frames t = 0, 1/(N−1), …, 1 side by side, each labelled with its t,
+and under them the pair's ink (the least share of the ends' shared ink kept, and the largest
+line-weight drift, over t = 0.05 … 0.95). DOC.json may be "-" (stdin). The output is SVG, or PNG when OUT ends in .png (rasterised by the
 optional dependency @resvg/resvg-js).
 
   -o, --output FILE   SHEET.svg, SHEET.png, or "-" for SVG on stdout

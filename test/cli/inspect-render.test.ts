@@ -7,6 +7,7 @@ import { analyzeBlend } from '../../src/analyze/index.js';
 import { blend } from '../../src/blend/blend.js';
 import { decodeDocument } from '../../src/format/decode.js';
 import { pathAt } from '../../src/player/path-at.js';
+import { inkLabel } from '../../src/cli/render/contact-sheet.js';
 import { cli, ensureBuilt, tempDir } from './run-cli.js';
 
 let dir = '';
@@ -45,6 +46,10 @@ describe('shapeblend inspect DOC.json', () => {
     const q = analyzeBlend(doc);
     expect(report.quality).toMatchObject({ frames: 19, clean: q.clean, holesKeepWinding: q.holesKeepWinding, minAreaRatio: q.minAreaRatio });
     expect(report.quality.perFrame.map((f: { t: number }) => f.t)).toEqual(q.frames.map((f) => f.t));
+    // The rule judged, and the ink per document and per frame (analyzeBlend's figures).
+    expect(report.quality).toMatchObject({ fillRule: 'nonzero', overlaps: q.overlaps });
+    expect(report.quality.ink).toMatchObject({ fillRule: 'nonzero', sharedApplies: q.ink!.sharedApplies, minSharedKept: q.ink!.minSharedKept, lineLike: q.ink!.lineLike });
+    expect(report.quality.perFrame.map((f: { sharedKept: number }) => f.sharedKept)).toEqual(q.ink!.frames.map((f) => f.sharedKept));
   });
 
   test('a contour that grows from a point "appears"; --frames N samples N frames', () => {
@@ -64,6 +69,9 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.stdout).toMatch(/holes stay holes: yes/);
     expect(r.stdout).toMatch(/\nguard: (the least-work blend passed|kept|no alternative passed)/);
     expect(r.stdout).toMatch(/smallest area: +\d/);
+    expect(r.stdout).toMatch(/clean: +(yes|no): .*judged under nonzero/);
+    expect(r.stdout).toMatch(/\n {2}shared ink: +(\d[\d.]* % kept at least, at t = 0\.\d+|n\/a)/);
+    expect(r.stdout).toMatch(/\n {2}line weight: +(drifts at most|n\/a)/);
   });
 
   test('a damaged document is bad input, named by its JSON path (exit 2)', () => {
@@ -94,6 +102,12 @@ describe('shapeblend render DOC.json -o SHEET', () => {
     const frames = [...text.matchAll(/<path d="([^"]*)" fill="#1f2937"/g)].map((m) => m[1]);
     expect(frames).toEqual([0, 1 / 3, 2 / 3, 1].map((t) => pathAt(doc, t)));
     expect([...text.matchAll(/>t = ([\d.]+)</g)].map((m) => m[1])).toEqual(['0', '0.333', '0.667', '1']);
+    // The pair labelled with its ink (the same figures as analyzeBlend's), in the strip and the <desc>.
+    const ink = analyzeBlend(doc).ink!;
+    const label = text.match(/<desc>([^<]*)<\/desc>/)![1];
+    expect(label).toBe(inkLabel(ink).replace(/&/g, '&amp;'));
+    expect(label).toMatch(ink.sharedApplies ? /^shared ink kept ≥ [\d.]+ %/ : /^shared ink n\/a/);
+    expect(text).toContain(`>${label}</text>`);
   });
 
   test('a stroked document renders as strokes: no fill, the width at each frame\'s t, its caps and joins', () => {
@@ -113,7 +127,8 @@ describe('shapeblend render DOC.json -o SHEET', () => {
     expect(r.stdout.startsWith('<svg')).toBe(true);
     expect(r.stdout).toContain('>correspondence<');
     const svg = parser.parse(r.stdout).svg;
-    expect([svg.width, svg.height]).toEqual(['100', String(2 * (50 + 22))]);
+    // Two rows of panels and their labels, then the strip with the pair's ink.
+    expect([svg.width, svg.height]).toEqual(['100', String(2 * (50 + 22) + 22)]);
   });
 
   test('PNG through @resvg/resvg-js: a real PNG of the sheet\'s size times --scale', () => {
@@ -123,7 +138,7 @@ describe('shapeblend render DOC.json -o SHEET', () => {
     expect(r.status).toBe(0);
     const png = readFileSync(out);
     expect([...png.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
-    expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([3 * 80 * 2, (80 + 22) * 2]);
+    expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([3 * 80 * 2, (80 + 22 + 22) * 2]); // panels, labels, the ink strip
   });
 
   test('usage mistakes exit 1: no -o, --frames out of range, a bad colour', () => {

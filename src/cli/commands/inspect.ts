@@ -88,10 +88,17 @@ function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
       frames: q.frames.length, clean: q.clean, endsClean: q.endsClean,
       selfCrossingFrames: q.selfCrossingFrames, mutualCrossingFrames: q.mutualCrossingFrames,
       selfCrossings: q.selfCrossings, mutualCrossings: q.mutualCrossings, firstCrossing: q.firstCrossing,
+      fillRule: q.fillRule, overlapFrames: q.overlapFrames, overlaps: q.overlaps,
       minAreaRatio: q.minAreaRatio, minAreaRatioAt: q.minAreaRatioAt, areaFrom: q.areaFrom, areaTo: q.areaTo,
       holesKeepWinding: q.holesKeepWinding, flips: q.flips, firstFlip: q.firstFlip, tolerance: q.tolerance,
-      perFrame: q.frames.map((f) => ({
-        t: f.t, clean: f.clean, selfCrossings: f.selfCrossings, mutualCrossings: f.mutualCrossings, areaRatio: f.areaRatio, flipped: f.flipped,
+      ink: q.ink && {
+        fillRule: q.ink.fillRule, resolution: q.ink.resolution, cell: q.ink.cell, areaFrom: q.ink.areaFrom, areaTo: q.ink.areaTo,
+        sharedArea: q.ink.sharedArea, sharedApplies: q.ink.sharedApplies, minSharedKept: q.ink.minSharedKept, minSharedKeptAt: q.ink.minSharedKeptAt,
+        lineLike: q.ink.lineLike, weightFrom: q.ink.weightFrom, weightTo: q.ink.weightTo, maxWeightDrift: q.ink.maxWeightDrift, maxWeightDriftAt: q.ink.maxWeightDriftAt,
+      },
+      perFrame: q.frames.map((f, k) => ({
+        t: f.t, clean: f.clean, selfCrossings: f.selfCrossings, mutualCrossings: f.mutualCrossings, overlaps: f.overlaps, areaRatio: f.areaRatio, flipped: f.flipped,
+        sharedKept: q.ink?.frames[k].sharedKept ?? null, weight: q.ink?.frames[k].weight ?? null, weightDrift: q.ink?.frames[k].weightDrift ?? null,
       })),
     },
   };
@@ -142,9 +149,11 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   lines.push('');
   const first = q.frames[0]?.t, last = q.frames[q.frames.length - 1]?.t;
   lines.push(`quality: ${q.frames.length} frame${q.frames.length === 1 ? '' : 's'}, t = ${t2(first)} … ${t2(last)}, resolution ${num(q.tolerance, 3)} units${intrinsic > 0 ? `, each contour on its own vertex path (${intrinsic} intrinsic, ${contours.length - intrinsic} linear)` : ''}`);
+  const judged = q.fillRule === 'nonzero' ? 'judged under nonzero: outlines may overlap' : doc.stroke ? 'judged strictly: stroked lines show every crossing' : 'judged under evenodd: every crossing counts';
+  const overlapText = q.overlaps > 0 ? `; outlines overlap in ${q.overlapFrames} frame${q.overlapFrames === 1 ? '' : 's'} (${q.overlaps} crossings of their union: no defect)` : '';
   const crossings = q.clean
-    ? 'yes: no contour crosses itself or another'
-    : `no: ${q.selfCrossingFrames} frame${q.selfCrossingFrames === 1 ? '' : 's'} with self-crossings (${q.selfCrossings}), ${q.mutualCrossingFrames} with crossings between contours (${q.mutualCrossings})`;
+    ? `yes: no contour crosses itself or another (${judged})${overlapText}`
+    : `no: ${q.selfCrossingFrames} frame${q.selfCrossingFrames === 1 ? '' : 's'} with self-crossings (${q.selfCrossings}), ${q.mutualCrossingFrames} with crossings between contours (${q.mutualCrossings}) (${judged})${overlapText}`;
   lines.push(`  clean:            ${crossings}${q.endsClean ? '' : ' — the ends themselves have crossings'}`);
   if (q.firstCrossing) {
     const c = q.firstCrossing;
@@ -153,5 +162,15 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   }
   lines.push(`  smallest area:    ${num(q.minAreaRatio, 3)} of the smaller end's${Number.isFinite(q.minAreaRatioAt) ? ` at t = ${t2(q.minAreaRatioAt)}` : ''} (ends: ${num(q.areaFrom, 6)}, ${num(q.areaTo, 6)})`);
   lines.push(`  holes stay holes: ${q.holesKeepWinding ? 'yes' : `no: ${q.flips} flipped contour-frames${q.firstFlip ? `, first contour ${q.firstFlip.contour} at t = ${t2(q.firstFlip.t)}` : ''}`}`);
+  const ink = q.ink;
+  if (ink) {
+    const pct = (x: number) => `${num(100 * x, 3)} %`;
+    lines.push(`  shared ink:       ${ink.sharedApplies
+      ? `${pct(ink.minSharedKept)} kept at least, at t = ${t2(ink.minSharedKeptAt)} (of ${num(ink.sharedArea, 4)} units² both ends paint${doc.stroke ? ', stroked' : ''})`
+      : `n/a: the ends share ${num(ink.sharedArea, 3)} units², too little to judge`}`);
+    lines.push(`  line weight:      ${ink.lineLike
+      ? `drifts at most ${pct(ink.maxWeightDrift)} from the ends' ${num(ink.weightFrom, 3)} → ${num(ink.weightTo, 3)}, at t = ${t2(ink.maxWeightDriftAt)}`
+      : `n/a: the ends are not line-like (weights ${num(ink.weightFrom, 3)}, ${num(ink.weightTo, 3)})`}`);
+  }
   return `${lines.join('\n')}\n`;
 }

@@ -49,7 +49,7 @@ export const runRender: Command = async (argv) => {
   if (out !== '-') refuseOverwritingInputs([{ name: `-o ${out}`, file: out }], file === '-' ? [] : [{ name: `${file} (DOC.json)`, file }]);
 
   const { doc, name } = await readDocument(file);
-  const svg = contactSheet(doc, { frames, lines: values.lines === true, size, columns, fill, background, title: `${name}: ${frames} frames` });
+  const svg = contactSheet(doc, { frames, lines: values.lines === true, size, columns, fill, background, title: `${name}: ${frames} frames`, ink: true });
   if (!png) {
     await writeOutput(out, svg);
     return 0;

@@ -2,6 +2,8 @@
 // showing the correspondence (both ends and lines joining corresponding knots).
 // Reference: W3C SVG 1.1 (Second Edition), 2011, §8 (paths), §7 (transform), §10 (text).
 
+import { analyzeBlend } from '../../analyze/analyze-blend.js';
+import type { InkJudgement } from '../../analyze/ink.js';
 import { evaluateAt } from '../../bspline/evaluate-at.js';
 import type { BlendDocumentV1, SplineV1 } from '../../format/types.js';
 import { intrinsic } from '../../player/intrinsic.js';
@@ -23,6 +25,12 @@ export interface ContactSheetOptions {
   readonly background: string;
   /** A title for the sheet's <title>. */
   readonly title: string;
+  /**
+   * Label the pair with its ink (analyzeBlend's judgement at t = 0.05 … 0.95): a strip under
+   * the panels with the least share of the shared ink kept and the largest line-weight drift,
+   * also in the sheet's <desc> [false: the sheet is the panels alone].
+   */
+  readonly ink?: boolean;
 }
 
 const LABEL = 22; // height of the label strip under each panel
@@ -57,7 +65,8 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
   const columns = Math.min(o.columns ?? panels, panels);
   const rows = Math.ceil(panels / columns);
   const sheetW = columns * o.size;
-  const sheetH = rows * (o.size + LABEL);
+  const ink = o.ink ? analyzeBlend(doc).ink : null;
+  const sheetH = rows * (o.size + LABEL) + (ink ? LABEL : 0);
   const n = (x: number) => String(Number(x.toFixed(4)));
   // Centre the drawing in its panel.
   const offX = (o.size - w * scale) / 2 - minX * scale;
@@ -67,6 +76,7 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
   const out: string[] = [];
   out.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${n(sheetW)}" height="${n(sheetH)}" viewBox="0 0 ${n(sheetW)} ${n(sheetH)}">`);
   out.push(`<title>${escapeXml(o.title)}</title>`);
+  if (ink) out.push(`<desc>${escapeXml(inkLabel(ink))}</desc>`);
   if (o.background !== 'none') out.push(`<rect width="100%" height="100%" fill="${escapeXml(o.background)}"/>`);
   const panel = (i: number, label: string, body: string) => {
     const px = (i % columns) * o.size, py = Math.floor(i / columns) * (o.size + LABEL);
@@ -81,8 +91,23 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
   times.forEach((t, k) => {
     panel(i++, `t = ${Number(t.toFixed(3))}`, framePath(doc, paths[k], t, o.fill));
   });
+  if (ink) {
+    out.push(`<text x="6" y="${n(rows * (o.size + LABEL) + LABEL * 0.7)}" font-family="sans-serif" font-size="13" fill="#374151">${escapeXml(inkLabel(ink))}</text>`);
+  }
   out.push('</svg>');
   return `${out.join('\n')}\n`;
+}
+
+/**
+ * The pair's ink in one line: "shared ink kept ≥ 97.3 % (t = 0.45) · weight drift ≤ 4.1 % (t = 0.55)",
+ * with "n/a" and the reason where a measure does not apply.
+ */
+export function inkLabel(ink: InkJudgement): string {
+  const pct = (x: number) => `${Number((100 * x).toFixed(1))} %`;
+  const at = (t: number) => (Number.isFinite(t) ? ` (t = ${Number(t.toFixed(3))})` : '');
+  const shared = ink.sharedApplies ? `shared ink kept ≥ ${pct(ink.minSharedKept)}${at(ink.minSharedKeptAt)}` : 'shared ink n/a (the ends share little)';
+  const weight = ink.lineLike ? `weight drift ≤ ${pct(ink.maxWeightDrift)}${at(ink.maxWeightDriftAt)}` : 'weight drift n/a (not line-like)';
+  return `${shared} · ${weight}`;
 }
 
 /** One frame's path, painted as the document says: filled, or stroked with the width at t, its caps and joins. */
