@@ -209,7 +209,8 @@ describe('shapeblend blend FROM TO', () => {
     const r = cli(['blend', 'square.svg', 'triangle.svg', '--stretch', '2', '--bend', '0.5', '--kink', '3', '--kink-exponent', '1.5',
       '--travel', '0', '--soft-knots', '0.1', '--max-run', '2', '--band', '0.5', '--path', 'intrinsic', '--precision', '5',
       '--anchor', '3,3:12,2', '--fill-rule', 'evenodd', '--vanish-span', '0.6', '--lean', '0.002', '--no-guard']);
-    expect(r.stderr).toBe('');
+    // The one warning: the document needs shapeblend/player/intrinsic (test/cli/intrinsic.test.ts).
+    expect(r.stderr).toMatch(/^shapeblend: warning: the document: needs the intrinsic vertex path \(every contour, as asked\): [^\n]*\n$/);
     expect(r.status).toBe(0);
     expect(doc(r.stdout).options).toEqual({
       stretch: 2, bend: 0.5, kink: 3, kinkExponent: 1.5, travel: 0, softKnots: 0.1, maxRun: 2, band: 0.5, path: 'intrinsic',
