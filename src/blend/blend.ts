@@ -13,7 +13,7 @@ import { canonicalFrame, toCanonical } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
-import { sharedInkShape } from './shared-ink.js';
+import { sharedInkShape, sharedLineShape } from './shared-ink.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -66,12 +66,16 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   if (!opts.guard) return first;
   // The ink both shapes paint, for the guard's ink-keeping step (computed only if it runs).
   let common: Shape | null | undefined;
-  const sharedInk = () => (common === undefined ? (common = opts.paint === 'fill' && opts.anchors.length === 0 ? sharedInkShape(shapeA, shapeB) : null) : common);
+  const commonInk = (): Shape | null => {
+    if (opts.anchors.length > 0) return null;
+    return opts.paint === 'fill' ? sharedInkShape(shapeA, shapeB) : sharedLineShape(first.plan.from, first.plan.to, first.plan.extent);
+  };
+  const sharedInk = () => (common === undefined ? (common = commonInk()) : common);
   const pinned = (): PlannedBlend => {
     const plan = planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true });
     return { plan, doc: encodeBlend(plan) };
   };
-  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.paint === 'fill' && opts.anchors.length === 0 ? pinned : undefined });
+  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined });
 }
 
 /**

@@ -111,8 +111,8 @@ const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
  */
 function check(b: PlannedBlend) {
   const doc = canonicalDocument(b);
-  const first = analyzeBlend(doc, { times: SCREEN_TIMES });
-  const q = verdict(first).good ? mergeAnalyses(first, analyzeBlend(doc, { times: REST_TIMES })) : first;
+  const first = analyzeBlend(doc, { times: SCREEN_TIMES, ink: false });
+  const q = verdict(first).good ? mergeAnalyses(first, analyzeBlend(doc, { times: REST_TIMES, ink: false })) : first;
   return verdict(q);
 }
 
@@ -401,9 +401,9 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
  * The ink of a blend (judgeInk) at the guard's 9 screening frames t = 0.1 … 0.9, on a lattice of
  * GUARD_INK_RESOLUTION lines, where the shared-ink rule decides: ends nearly alike (NEAR_SHARE).
  * The ends are judged first, alone (two scans), so that other blends (two letters of different
- * faces, a cat and a dog) cost no frame scan. Null where the rule does not apply, and for
- * stroked centre lines, whose ink the guard does not judge yet. (The line weight is measured
- * with it, and recorded, but no alternative acts on it yet.)
+ * faces, a cat and a dog) cost no frame scan. Stroked centre lines are judged as the strokes
+ * they paint. Null where the rule does not apply. (The line weight is measured with it, and
+ * recorded, but no alternative acts on it yet.)
  */
 function inkOf(b: PlannedBlend): InkJudgement | null {
   const hit = inks.get(b);
@@ -424,12 +424,15 @@ const GUARD_INK_RESOLUTION = 128;
 
 function judgedInk(b: PlannedBlend): InkJudgement | null {
   const doc = canonicalDocument(b);
-  if (doc.stroke || doc.contours.some((c) => !c.closed)) return null;
+  // A stroke document's ink is its stroked centre lines, at its width in the canonical frame.
+  const s = doc.stroke;
+  const stroke = s ? { width: [s.width[0] * b.plan.frame.scale, s.width[1] * b.plan.frame.scale] as const, cap: s.cap, join: s.join } : undefined;
+  if (!stroke && doc.contours.some((c) => !c.closed)) return null;
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
-  const resolution = GUARD_INK_RESOLUTION;
-  const ends = judgeInk(from, to, () => [], { fillRule: doc.fillRule, times: [], resolution });
+  const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
+  const ends = judgeInk(from, to, () => [], { ...options, times: [] });
   if (!nearlyAlike(ends)) return null;
-  return judgeInk(from, to, (t) => frameContours(doc, t), { fillRule: doc.fillRule, times: SCREEN_TIMES, resolution });
+  return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
 }
 
 /** Whether the ends share at least NEAR_SHARE of the smaller end's ink. */
@@ -529,7 +532,7 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 /** The kept candidate's document with the guard's record. */
 function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[], ink: InkJudgement | null): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
-  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(canonicalDocument(kept.blend))) };
+  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(canonicalDocument(kept.blend), { ink: false })) };
   return {
     plan: kept.blend.plan,
     doc: {

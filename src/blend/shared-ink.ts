@@ -10,6 +10,8 @@
 import paper from 'paper/dist/paper-core.js'; // CJS/UMD: default import only (docs/design.md §10.6)
 import { correspondPair } from '../correspond/correspond-pair.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
+import { sharedLineRuns } from '../pair/shared-boundary.js';
+import { lineToCubic } from '../svg/line-to-cubic.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
 import { buildShape } from '../shape/build-shape.js';
 import { paintedDepths } from '../shape/painted-depths.js';
@@ -65,6 +67,23 @@ export function sharedInkShape(A: Shape, B: Shape): Shape | null {
   return kept.length === shape.contours.length ? shape : paintedDepths(buildShape(kept, 'nonzero'));
 }
 
+/**
+ * The common ink of two stroked shapes (centre lines, at depth 0) as still lines of their own:
+ * the runs of centre line both shapes draw (sharedLineRuns), each an open contour of straight
+ * segments through samples every 0.5 % of the extent (knot removal, §5.6, thins them out when
+ * the document is encoded). Null when nothing is shared.
+ */
+export function sharedLineShape(A: readonly PreparedContour[], B: readonly PreparedContour[], extent: number): Shape | null {
+  const runs = sharedLineRuns(A, B, extent);
+  if (runs.length === 0) return null;
+  const contours = runs.map((pts) => {
+    const points: number[] = [pts[0][0], pts[0][1]];
+    for (let k = 1; k < pts.length; k++) lineToCubic(points, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
+    return { closed: false, points, area: 0, depth: 0, parent: -1 };
+  });
+  return { contours, fillRule: 'nonzero' };
+}
+
 /** The part of paper.js's PathItem the intersection uses. */
 interface PaperBoolean {
   intersect(other: PaperBoolean, options: { insert: boolean }): PaperBoolean;
@@ -73,16 +92,16 @@ interface PaperBoolean {
 
 /**
  * The plan with the common ink laid under it: every contour of `common` paired with itself
- * (a still contour, numbered after the inputs' contours in `source`), after the plan's own
- * pairs. An encoding and one search per contour of the common ink (a contour against itself:
+ * (a still contour, marked `shared` in the document, its `source` its index in `common`), after
+ * the plan's own pairs. An encoding and one search per contour of the common ink (a contour against itself:
  * zero work, found at the first start).
  */
 export function withSharedInk(plan: BlendPlan, common: Shape): { plan: BlendPlan; doc: ReturnType<typeof encodeBlend> } {
   const still: ContourPairing[] = common.contours.map((c, k) => {
-    const a: PreparedContour = prepareContour(c, plan.from.length + k, 0);
-    const b: PreparedContour = prepareContour(c, plan.to.length + k, 0);
+    const a: PreparedContour = prepareContour(c, k, 0);
+    const b: PreparedContour = prepareContour(c, k, 0);
     const corr = correspondPair(a, b, plan.settings);
-    return { a, b, corr, work: corr.work };
+    return { a, b, corr, work: corr.work, shared: true };
   });
   const next = withPairs(plan, [...plan.pairs, ...still]);
   return { plan: next, doc: encodeBlend(next) };

@@ -49,8 +49,17 @@ export interface ContourPairV1 {
   path: VertexPathV1;
   from: SplineV1;
   to: SplineV1;
-  /** Index of the source contour in each input shape, or null for the collapsed end. */
+  /**
+   * Index of the source contour in each input shape, or null for the collapsed end. For a
+   * `shared` contour, its index among the contours of the ink both inputs share.
+   */
   source: { from: number | null; to: number | null };
+  /**
+   * A still contour of the ink both ends share, laid under the blend by the quality guard
+   * (docs/design.md §6.8): `from` equals `to`, and it is no contour of either input. Absent:
+   * an input's contour.
+   */
+  shared?: true;
   work: WorkV1;
   /**
    * The part of the timeline in which this contour moves, [t₀, t₁] with 0 ≤ t₀ < t₁ ≤ 1: at

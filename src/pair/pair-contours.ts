@@ -23,6 +23,8 @@ export interface ContourPairing {
   /** Where a contour without a partner shrinks to (or grows from). */
   point?: readonly [number, number];
   readonly work: WorkBreakdown;
+  /** A still contour of the ink both shapes share (its indices number those contours, not the inputs'). */
+  readonly shared?: boolean;
 }
 
 /** What pairing needs besides the contours. */

@@ -73,6 +73,34 @@ export function sharedBoundaryPairs(A: readonly PreparedContour[], B: readonly P
   return out;
 }
 
+/**
+ * The runs of centre line that two stroked shapes share (the stroke analogue of the common ink):
+ * for each line of A, the runs of at least MIN_RUN × extent along which a line of B lies within
+ * ON_EDGE × extent, as open polylines through the samples (every SAMPLE_STEP × extent) of A's
+ * line. Stroked at the document's width they paint what both ends paint along those lines.
+ * Runs of one line of A with several lines of B are listed once per B line; overlapping runs are
+ * harmless (a stroke over a stroke paints the same).
+ */
+export function sharedLineRuns(A: readonly PreparedContour[], B: readonly PreparedContour[], extent: number): Array<Array<readonly [number, number]>> {
+  const out: Array<Array<readonly [number, number]>> = [];
+  if (!(extent > 0)) return out;
+  const flat = (c: PreparedContour) => flattenContour(c.cubics, extent * FLATNESS).vertices;
+  const gridB = B.map((b) => edgeGrid(flat(b)));
+  for (const a of A) {
+    const samples = resample(flat(a), extent * SAMPLE_STEP);
+    if (samples.length < 4) continue;
+    for (const b of B) {
+      if (!boxesMeet(a.bounds, b.bounds, extent * ON_EDGE)) continue;
+      for (const r of sharedRuns(samples, gridB[b.index], extent, a.closed)) {
+        const pts: Array<readonly [number, number]> = [];
+        for (let k = r.first; k <= r.last; k++) pts.push(samples[k % samples.length]);
+        out.push(pts);
+      }
+    }
+  }
+  return out;
+}
+
 interface Run {
   /** First and last sample index (last may pass the end on a closed contour: indices wrap). */
   readonly first: number;

@@ -65,7 +65,7 @@ describe('blend() quality guard', () => {
       if (!check.clean) expect(intrinsicPass.at(-1)).toBe('intrinsic vertex path');
       expect(check.clean).toBe(q.clean);
       if (check.clean) {
-        expect(q.tried.at(-1)!.change).toBe(q.chosen);
+        expect(q.chosen?.includes("shared ink kept still") ? q.tried.at(-1)!.change : seq.at(-1)!.change).toBe(q.chosen);
       } else {
         expect(seq).toHaveLength(pairings.length + after.length);
         // Never a collapse where something kept its area: Courier "g" → Tinos "g" once chose to

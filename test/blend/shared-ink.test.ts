@@ -71,7 +71,9 @@ describe('withSharedInk', () => {
       const { doc } = withSharedInk(plan, common);
       const plain = encodeBlend(plan);
       expect(doc.contours).toHaveLength(plain.contours.length + common.contours.length);
+      expect(doc.contours.slice(0, plain.contours.length).every((c) => c.shared === undefined)).toBe(true);
       for (const c of doc.contours.slice(plain.contours.length)) {
+        expect(c.shared).toBe(true);
         expect(c.from).toEqual(c.to);
         expect(c.source.from).not.toBeNull();
         expect(c.source.to).not.toBeNull();

@@ -63,7 +63,7 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/^<stdin>: format shapeblend 1, written by shapeblend \d/);
     expect(r.stdout).toMatch(/contours: 2 pairs \(1 matched, 1 vanish, 0 appear\)/);
-    expect(r.stdout).toMatch(/\n {2}1 {2}hole +1 +closed +1 → · +vanishes +0–0\.3 +\d+/);
+    expect(r.stdout).toMatch(/\n {2}1 {2}hole +1 +closed +1 → · +vanishes +linear +0–0\.3 +\d+/);
     expect(r.stdout).toMatch(/vanishSpan 0\.3/);
     expect(r.stdout).toMatch(/quality: 19 frames, t = 0\.05 … 0\.95/);
     expect(r.stdout).toMatch(/holes stay holes: yes/);
