@@ -16,11 +16,13 @@
 //   contact-sheet.svg/.png   ten Courier Prime → Tinos glyph pairs at t = 0, ¼, ½, ¾, 1
 //   correspondence.svg/.png  both ends of "R" overlaid, coloured lines between corresponding knots
 //   lattice.svg/.png         the lattice of the "R" outline pair with the least-work path
+//   toggles.svg/.png         four @mdi/svg toggles, the least-work blend over the guard's (which
+//                            keeps the ink both ends share still), with the shared ink kept
 //
 // `node scripts/make-figures.mjs --review DIR` also writes contact sheets of every glyph pair and
 // every icon pair into DIR (for looking at the blends; not committed).
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -39,6 +41,9 @@ const entry = [
   "export { glyphPair, iconPair, GLYPH_CHARS, ICON_PAIRS } from './demo/pairs.ts';",
   "export { heatColour, heatScale, linkColour } from './demo/colours.ts';",
   "export { pathAt } from './src/player/index.ts';",
+  "export { blend } from './src/blend/blend.ts';",
+  "export { judgeInk } from './src/analyze/ink.ts';",
+  "export { frameContours } from './src/frame/frame-contours.ts';",
 ].join('\n');
 execFileSync(join(root, 'node_modules/.bin/esbuild'), ['--bundle', '--platform=node', '--format=esm', '--loader=ts', `--sourcefile=figures-entry.ts`, `--outfile=${bundle}`, '--log-level=error', '--packages=external'], {
   input: entry,
@@ -250,7 +255,35 @@ function write(dir, name, svg, zoom = 2) {
   console.log(`${join(dir, name)}: svg ${(Buffer.byteLength(svg) / 1024).toFixed(0)} kB${note}`);
 }
 
+// ---- (e) toggles: the least-work blend and the guard's, by the ink they keep --------------------------
+
+function toggles() {
+  const mdi = (name) => [...readFileSync(join(root, 'node_modules/@mdi/svg/svg', `${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
+  const pairs = [['wifi-off', 'wifi'], ['bell-off', 'bell'], ['volume-off', 'volume-high'], ['microphone', 'microphone-off']];
+  const size = 76, gap = 6, pad = 18, n = 5, colGap = 34;
+  const colW = n * size + (n - 1) * gap;
+  const width = pad * 2 + 2 * colW + colGap;
+  const pair = { viewBox: [-1.5, -1.5, 27, 27] };
+  const body = [];
+  let y = pad - 4;
+  for (const [a, b] of pairs) {
+    const from = mdi(a), to = mdi(b);
+    const docs = [[sb.blend(from, to, { guard: false }), `${a} → ${b}: least work`], [sb.blend(from, to), 'with the guard']];
+    docs.forEach(([doc, how], c) => {
+      const x = pad + c * (colW + colGap);
+      const [parts] = strip(pair, doc, n, x, y, size, gap, how);
+      body.push(...parts);
+      const ink = sb.judgeInk(sb.frameContours(docs[0][0], 0), sb.frameContours(docs[0][0], 1), (t) => sb.frameContours(doc, t), { fillRule: 'nonzero' });
+      const kept = Math.round(ink.minSharedKept * 100);
+      body.push(text(x + colW, y + 14, `ink kept ${kept} %`, { size: 10.5, fill: kept < 90 ? '#b42318' : MUTED, anchor: 'end' }));
+    });
+    y += 24 + size + 22 + 10;
+  }
+  return svgDoc(width, Math.ceil(y + pad - 18), body);
+}
+
 write(outDir, 'blend-strip', blendStrip());
+write(outDir, 'toggles', toggles(), 1.5);
 write(outDir, 'contact-sheet', contactSheet(SHEET_GLYPHS.map((c) => [sb.glyphPair(c), `“${c}”`])), 1.5);
 const R = sb.glyphPair('R');
 const insR = insightOf(R);

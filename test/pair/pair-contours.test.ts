@@ -1,6 +1,7 @@
 // The pairing of contours: least-cost assignment per kind, the next-best pairings the guard tries,
 // and where unpaired parts collapse (in place at the top; one point per vanishing subtree).
 import fc from 'fast-check';
+import { analyzeFrame } from '../../src/analyze/analyze-frame.js';
 import { describe, expect, test } from 'vitest';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
@@ -69,15 +70,28 @@ describe('next-best pairings', () => {
     }
   });
 
-  test('the guard keeps the next-best pairing when the least-work pairing crosses', () => {
+  test('two squares that swap places pass over each other: a crossing when judged strictly, an overlap under nonzero, which the guard keeps', () => {
+    // The least-work pairing sends each square to the other's place. Judged strictly (even-odd:
+    // where they overlap nothing is painted) the frames cross, and the next-best pairing (each
+    // square grows or shrinks where it is) is clean. Blend documents are drawn with nonzero,
+    // where two outlines of one orientation paint their union (docs/design.md §9.1): their
+    // overlap is no crossing, so the guard keeps the least-work blend.
     const unguarded = blend(A, B, { guard: false });
     expect(unguarded.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
-    expect(analyzeBlend(unguarded).clean).toBe(false);
+    const depths = unguarded.contours.map((c) => c.depth);
+    const frames = Array.from({ length: 19 }, (_, k) => frameContours(unguarded, (k + 1) / 20));
+    expect(frames.some((f) => !analyzeFrame(f, depths, { fillRule: 'evenodd' }).clean)).toBe(true);
+    expect(frames.every((f) => analyzeFrame(f, depths, { fillRule: 'nonzero' }).clean)).toBe(true);
+    const strict = analyzeBlend(unguarded);
+    expect(strict.clean).toBe(true);
+    expect(strict.overlaps).toBeGreaterThan(0);
+    const p = plan(A, B);
+    const next = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6).find((x) => x.pairs.some((q) => q.a?.index === 0 && q.b?.index === 0));
+    expect(next).toBeDefined();
     const doc = blend(A, B);
-    expect(doc.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 0], [1, 1]]);
-    expect(doc.quality?.clean).toBe(true);
-    expect(doc.quality?.chosen).toMatch(/^pairing: /);
-    expect(analyzeBlend(doc).clean).toBe(true);
+    expect(doc.quality?.chosen).toBeNull();
+    expect(doc.quality?.fillRule).toBe('nonzero');
+    expect(doc.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
   });
 
   test('equal counts do not become vanish + appear where pairing is clean (the guard prefers the pairing)', () => {
