@@ -5,36 +5,34 @@
 // the nonzero fill outlines of one orientation paint their union, so every frame paints the
 // common ink, whatever the moving parts do over it, and the ends paint exactly A and B
 // (A ∩ B lies inside each). docs/design.md §6.8.
-// Reference: paper.js 0.12.20, PathItem#intersect (boolean operations on cubic paths).
+// Reference: polygon-clipping 0.15.7 (Martinez–Rueda–Feito sweep, robust predicates):
+// intersection and union of polygons with holes.
 
-import paper from 'paper/dist/paper-core.js'; // CJS/UMD: default import only (docs/design.md §10.6)
+import polygonClipping from 'polygon-clipping';
 import { correspondPair } from '../correspond/correspond-pair.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { sharedLineRuns } from '../pair/shared-boundary.js';
-import { lineToCubic } from '../svg/line-to-cubic.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
 import { buildShape } from '../shape/build-shape.js';
+import { boundsExtent, controlBounds } from '../shape/control-bounds.js';
+import { flattenContour } from '../shape/flatten-contour.js';
 import { paintedDepths } from '../shape/painted-depths.js';
-import type { Shape } from '../shape/types.js';
-import { parsePath } from '../svg/parse-path.js';
-import { contoursToPathData } from '../svg/serialize.js';
+import type { CubicContour, Shape } from '../shape/types.js';
+import { lineToCubic } from '../svg/line-to-cubic.js';
 import { encodeBlend } from './encode-blend.js';
 import { withPairs, type BlendPlan } from './plan-blend.js';
 
 /** A contour of the common ink smaller than this share of the ends' smaller ink is dropped (boolean noise). */
 const SLIVER = 1e-4;
 
-let scope: paper.PaperScope | null = null;
+/**
+ * Flattening tolerance of the common ink, a fraction of the shapes' extent: its outline lies
+ * within this of the ends' curves (a ten-thousandth: 0.0024 units of a 24-unit icon), and the
+ * document's knot removal (§5.6) thins out the segments again.
+ */
+const FLATNESS = 1e-4;
 
-/** A paper.js scope of our own, created once: items are never inserted into a project. */
-function paperScope(): paper.PaperScope {
-  if (scope === null) {
-    scope = new paper.PaperScope();
-    scope.setup(new scope.Size(1, 1));
-    scope.settings.insertItems = false;
-  }
-  return scope;
-}
+type Ring = Array<[number, number]>;
 
 /**
  * The common ink of two filled shapes, A ∩ B, as a shape of its own (its outlines and holes,
@@ -42,29 +40,58 @@ function paperScope(): paper.PaperScope {
  * closed contours only (under even-odd, parts that overlap cut holes, so ink cannot be laid
  * over ink), or the two share no ink.
  *
- * paper.js intersects the two paths (curves split where they cross, no flattening); its path
- * data, written at 10 decimals (the canonical frame's shapes are about 1000 units wide), is
- * read back by our own parser.
+ * Each shape's painted region is its outlines (even depth, as painted: paintedDepths) with the
+ * holes just inside them, flattened to FLATNESS × extent; polygon-clipping unites each shape's
+ * polygons and intersects the two. Polygons, not curves: the common ink is drawn under the
+ * blend and inside both ends, where a ten-thousandth of the extent is far below a pixel.
  */
 export function sharedInkShape(A: Shape, B: Shape): Shape | null {
   if (A.fillRule !== 'nonzero' || B.fillRule !== 'nonzero') return null;
   if (!A.contours.every((c) => c.closed) || !B.contours.every((c) => c.closed)) return null;
-  const ps = paperScope();
-  const item = (s: Shape) => {
-    const p = (ps as unknown as { PathItem: { create(d: string): paper.PathItem } }).PathItem.create(contoursToPathData(s.contours));
-    (p as unknown as { fillRule: string }).fillRule = 'nonzero';
-    return p as unknown as PaperBoolean;
-  };
-  const common = item(A).intersect(item(B), { insert: false });
-  const d = common.getPathData(null, 10);
-  if (d.trim() === '') return null;
+  const all: number[] = [];
+  for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
+  const tol = FLATNESS * (boundsExtent(controlBounds(all)) || 1);
+  const pa = polygonsOf(A, tol), pb = polygonsOf(B, tol);
+  if (pa.length === 0 || pb.length === 0) return null;
+  const common = polygonClipping.intersection(polygonClipping.union(pa[0], ...pa.slice(1)), polygonClipping.union(pb[0], ...pb.slice(1)));
   const inkOf = (s: Shape) => Math.abs(s.contours.reduce((sum, c) => sum + c.area, 0));
   const floor = SLIVER * Math.min(inkOf(A), inkOf(B));
-  const shape = paintedDepths(buildShape(parsePath(d, { closeSubpaths: true }), 'nonzero'));
-  // Slivers where the two outlines nearly coincide (and the curves of boolean noise) paint nothing visible.
+  const contours: CubicContour[] = [];
+  for (const polygon of common) for (const ring of polygon) if (ring.length >= 4) contours.push(ringContour(ring as Ring));
+  if (contours.length === 0) return null;
+  const shape = paintedDepths(buildShape(contours, 'nonzero'));
+  // Slivers where the two outlines nearly coincide paint nothing visible.
   const kept = shape.contours.filter((c) => Math.abs(c.area) > floor);
   if (kept.length === 0) return null;
   return kept.length === shape.contours.length ? shape : paintedDepths(buildShape(kept, 'nonzero'));
+}
+
+/** A shape's painted region as polygons: each painted contour (even depth) with the holes just inside it. */
+function polygonsOf(s: Shape, tol: number): Ring[][] {
+  const ring = (i: number): Ring => {
+    const v = flattenContour(s.contours[i], tol).vertices;
+    const out: Ring = [];
+    for (let k = 0; k + 1 < v.length; k += 2) out.push([v[k], v[k + 1]]);
+    return out;
+  };
+  const polygons: Ring[][] = [];
+  s.contours.forEach((c, i) => {
+    if (c.depth % 2 !== 0) return;
+    const outer = ring(i);
+    if (outer.length < 4) return;
+    const holes = s.contours.flatMap((h, j) => (h.parent === i && h.depth === c.depth + 1 ? [ring(j)] : [])).filter((r) => r.length >= 4);
+    polygons.push([outer, ...holes]);
+  });
+  return polygons;
+}
+
+/** A closed ring (first point repeated last) as a closed contour of straight segments. */
+function ringContour(ring: Ring): CubicContour {
+  const points: number[] = [ring[0][0], ring[0][1]];
+  for (let k = 1; k < ring.length; k++) lineToCubic(points, ring[k - 1][0], ring[k - 1][1], ring[k][0], ring[k][1]);
+  const n = points.length;
+  if (points[n - 2] !== points[0] || points[n - 1] !== points[1]) lineToCubic(points, points[n - 2], points[n - 1], points[0], points[1]);
+  return { closed: true, points };
 }
 
 /**
@@ -82,12 +109,6 @@ export function sharedLineShape(A: readonly PreparedContour[], B: readonly Prepa
     return { closed: false, points, area: 0, depth: 0, parent: -1 };
   });
   return { contours, fillRule: 'nonzero' };
-}
-
-/** The part of paper.js's PathItem the intersection uses. */
-interface PaperBoolean {
-  intersect(other: PaperBoolean, options: { insert: boolean }): PaperBoolean;
-  getPathData(matrix: null, precision: number): string;
 }
 
 /**

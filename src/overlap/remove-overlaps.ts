@@ -5,7 +5,9 @@
 // Reference: docs/design.md §2.1 (overlaps); paper.js 0.12.20, PathItem#resolveCrossings and
 // PathItem#reorient (the first step of every boolean operation of paper.js).
 
+import './paper-environment.js'; // first: paper.js must not load jsdom in Node (see there)
 import paper from 'paper/dist/paper-core.js'; // CJS/UMD: default import only (docs/design.md §10.6)
+import './paper-environment-end.js';
 import { analyzeFrame } from '../analyze/analyze-frame.js';
 import type { Crossing } from '../analyze/types.js';
 import { buildShape } from '../shape/build-shape.js';
