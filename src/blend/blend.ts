@@ -11,9 +11,9 @@ import { BlendInputError } from '../shape/blend-input-error.js';
 import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { canonicalFrame, toCanonical } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
-import { planBlend, type BlendPlan } from './plan-blend.js';
+import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
-import { sharedInkShape, sharedLineShape } from './shared-ink.js';
+import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -75,7 +75,16 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     const plan = planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true });
     return { plan, doc: encodeBlend(plan) };
   };
-  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined });
+  // The ends as pieces of ink: the shared ink still, each end's own ink vanishing or appearing in place.
+  const pieces = (): PlannedBlend | null => {
+    const p = opts.paint === 'fill' && opts.anchors.length === 0 ? inkPieces(shapeA, shapeB) : null;
+    if (!p) return null;
+    const only = Array.from({ length: p.shared }, (_, k) => [k, k] as [number, number]);
+    const planned = planBlend(p.a, p.b, opts, frame, { only });
+    const plan = withPairs(planned, planned.pairs.map((q) => ({ ...q, ink: q.a && q.b ? 'shared' as const : q.a ? 'from' as const : 'to' as const })));
+    return { plan, doc: encodeBlend(plan) };
+  };
+  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined, pieces });
 }
 
 /**

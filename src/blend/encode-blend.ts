@@ -81,7 +81,7 @@ function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOpti
     from,
     to,
     source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
-    ...(p.shared ? { shared: true as const } : {}),
+    ...(p.ink ? { ink: p.ink } : {}),
     work: roundWork(p.work),
     ...timeOf(p, opts.vanishSpan),
     ...searchOf(p, opts.maxRun),

@@ -55,6 +55,8 @@ export interface PlanPins {
    * alternative of the quality guard (docs/design.md §6.8). Ignored when the caller gave anchors.
    */
   readonly sharedRuns?: boolean;
+  /** Only these contour pairs ([index in the first shape, in the second]) may pair; every other contour vanishes or appears. */
+  readonly only?: ReadonlyArray<readonly [number, number]>;
 }
 
 /** Plans the blend of two shapes (depths as painted) with resolved options. */
@@ -68,7 +70,9 @@ export function planBlend(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptio
   const anchors = opts.anchors.map((an) => ({ from: pointToCanonical(an.from, frame), to: pointToCanonical(an.to, frame) }));
   const { from, to, forced } = prepareShapes(shapeA, shapeB, softLength, anchors, pins.sharedRuns === true ? extent : 0);
   const pairing: PairingContext = { settings, diag, forced, searched: new Map(), collapsePoints: new Map(), paint: opts.paint };
-  const pairs = pairContours(from, to, pairing);
+  const allowed = pins.only && new Set(pins.only.map(([a, b]) => `${a}:${b}`));
+  const forbid = allowed ? from.flatMap((a) => to.filter((b) => !allowed.has(`${a.index}:${b.index}`)).map((b) => [a.index, b.index] as [number, number])) : undefined;
+  const pairs = pairContours(from, to, pairing, forbid ? { forbid } : {});
   return { options: opts, decimals: opts.precision ?? defaultPrecision(extent / frame.scale), frame, extent, settings, pairing, from, to, pairs };
 }
 

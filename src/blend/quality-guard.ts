@@ -52,6 +52,15 @@ const SELF_INTRINSIC = `, ${SELF_INTRINSIC_FIRST}`;
 /** The change the crossing-parts step records (an option-free change, like a pairing's). */
 const FADE_CHANGE = 'crossing parts vanish and appear';
 
+/** The change of the blend of the ends cut into pieces of ink (inkPieces). */
+const PIECES_CHANGE = 'parts that differ vanish and appear in place';
+
+/**
+ * Largest drift of the line weight an ink-keeping candidate may add, for band-like ends (line
+ * icons): |w(t) / ((1 − t)·w₀ + t·w₁) − 1| in every judged frame.
+ */
+export const MAX_WEIGHT_DRIFT = 0.15;
+
 /** The change of the plan whose contours' shared runs of outline are pinned to each other. */
 const PINNED_CHANGE = 'shared outline pinned';
 
@@ -86,7 +95,7 @@ const spanChange = (s: number) => `vanish span ${s}`;
 export function optionsAfterChange(o: ResolvedBlendOptions, change: string): ResolvedBlendOptions | undefined {
   // A candidate whose crossing contours were given the intrinsic path records the same options
   // (the path is per contour in the document).
-  if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST || change === PINNED_CHANGE) return o;
+  if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST || change === PINNED_CHANGE || change === PIECES_CHANGE) return o;
   if (change.endsWith(SHARED_INK)) return optionsAfterChange(o, change.slice(0, -SHARED_INK.length));
   if (change.endsWith(SELF_INTRINSIC)) return optionsAfterChange(o, change.slice(0, -SELF_INTRINSIC.length));
   if (change === INTRINSIC_CHANGE) return { ...o, path: 'intrinsic' };
@@ -266,18 +275,46 @@ export function guardBlend(
   // and then with the common ink under it.
   const firstInk = inkOf(first);
   if (firstInk && needsInk(firstInk, extras)) {
-    const b = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
-    if (b?.check.good) return withQuality(b, tried, skipped, inkOf(b.blend));
-    if (b && !firstCheck.good && b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
+    // The first candidate that passes and keeps the line weight (no worse than MAX_WEIGHT_DRIFT,
+    // or than the least-work blend's) is kept; failing that, the first that passes.
+    let fallback: Candidate | null = null;
+    const weightKept = (b: Candidate) => {
+      const ink = inkOf(b.blend);
+      return !ink || !ink.lineLike || ink.maxWeightDrift <= Math.max(MAX_WEIGHT_DRIFT, firstInk.lineLike ? firstInk.maxWeightDrift : 0);
+    };
+    const consider = (b: Candidate | null): boolean => {
+      if (!b) return false;
+      const ink = b.check.good ? inkOf(b.blend) : null;
+      if (!ink || ink.minSharedKept < MIN_SHARED_KEPT) {
+        if (!firstCheck.good && b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
+        return false;
+      }
+      if (weightKept(b)) return true;
+      fallback ??= b;
+      return false;
+    };
+    const done = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
+    const under = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
+    if (consider(under)) return done(under!);
     if (extras.pinned && affordable(PINNED_CHANGE, replan + encodeAndScreen)) {
       const p = extras.pinned();
       const c = check(p);
       tried.push({ change: PINNED_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-      const pInk = c.good ? inkOf(p) : null;
-      if (c.good && pInk && pInk.minSharedKept >= MIN_SHARED_KEPT) return withQuality({ blend: p, check: c, change: PINNED_CHANGE }, tried, skipped, pInk);
+      const pinned: Candidate = { blend: p, check: c, change: PINNED_CHANGE };
+      if (consider(pinned)) return done(pinned);
       const u = sharedInkCandidate(p, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
-      if (u?.check.good) return withQuality(u, tried, skipped, inkOf(u.blend));
+      if (consider(u)) return done(u!);
     }
+    if (extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
+      const p = extras.pieces();
+      if (p) {
+        const c = check(p);
+        tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE };
+        if (consider(pieces)) return done(pieces);
+      }
+    }
+    if (fallback) return done(fallback);
   }
   if (!firstCheck.good) {
     const attempts: Attempt[] = [
@@ -350,6 +387,8 @@ export interface GuardExtras {
   readonly sharedInk?: () => Shape | null;
   /** The blend planned again with the runs of outline both shapes draw pinned to each other (PlanPins.sharedRuns). */
   readonly pinned?: () => PlannedBlend;
+  /** The blend of the ends cut into pieces of ink (shared ink still, each end's own ink vanishing or appearing in place), or null. */
+  readonly pieces?: () => PlannedBlend | null;
 }
 
 /**
@@ -367,7 +406,7 @@ function keepingInk(
 ): PlannedBlend {
   let ink = inkOf(kept.blend);
   // The least-work blend had its turn before the alternatives.
-  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && !kept.change.startsWith(PINNED_CHANGE) && needsInk(ink, extras)) {
+  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && !kept.change.startsWith(PINNED_CHANGE) && kept.change !== PIECES_CHANGE && needsInk(ink, extras)) {
     const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
     if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
       kept = b;

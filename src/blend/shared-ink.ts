@@ -6,8 +6,10 @@
 // common ink, whatever the moving parts do over it, and the ends paint exactly A and B
 // (A ∩ B lies inside each). docs/design.md §6.8.
 // Reference: polygon-clipping 0.15.7 (Martinez–Rueda–Feito sweep, robust predicates):
-// intersection and union of polygons with holes.
+// intersection and union of polygons with holes; clipper-lib 6.4.2 (Angus Johnson's Clipper):
+// polygon offsetting.
 
+import ClipperLib from 'clipper-lib';
 import polygonClipping from 'polygon-clipping';
 import { correspondPair } from '../correspond/correspond-pair.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
@@ -66,6 +68,129 @@ export function sharedInkShape(A: Shape, B: Shape): Shape | null {
   return kept.length === shape.contours.length ? shape : paintedDepths(buildShape(kept, 'nonzero'));
 }
 
+/** The ends cut into pieces of ink: what both paint, and what each paints alone. */
+export interface InkPieces {
+  /** The first end as pieces: the shared ink's contours first, then its own ink's. */
+  readonly a: Shape;
+  /** The second end: the shared ink's contours first (the same ones, in the same order), then its own. */
+  readonly b: Shape;
+  /** How many contours of each lead both shapes: the shared ink's. */
+  readonly shared: number;
+}
+
+/**
+ * Overlap of each end's own pieces onto the shared ink, a fraction of the extent: a piece that
+ * only abutted the shared ink would leave a seam where antialiased edges meet; overlapping by a
+ * fiftieth of the extent (half a pixel of a 24-pixel icon) the shared ink covers it.
+ */
+const SEAM_OVERLAP = 0.02;
+
+/**
+ * The ends as pieces of ink (docs/design.md §6.8): S = A ∩ B, and A's own ink A − B and B's own
+ * B − A, each own piece grown into the shared ink by SEAM_OVERLAP × extent (united with eight
+ * copies of itself moved that far, then cut back to its end's ink, so that the pieces still
+ * paint exactly the end). Blended with every shared contour paired with its twin and every own
+ * piece without partner, the shared ink stays still and what differs vanishes and appears in
+ * place: a slash shrinks away where it is, a badge grows, a ring that opens into a C loses the
+ * piece it opens at, with no line swelling on the way. Null where sharedInkShape is, or when
+ * neither end has ink of its own.
+ */
+export function inkPieces(A: Shape, B: Shape): InkPieces | null {
+  const common = sharedInkShape(A, B);
+  if (!common) return null;
+  const all: number[] = [];
+  for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
+  const extent = boundsExtent(controlBounds(all)) || 1;
+  const tol = FLATNESS * extent;
+  const pa = unite(polygonsOf(A, tol)), pb = unite(polygonsOf(B, tol));
+  const own = (p: MultiPolygon, q: MultiPolygon) => {
+    // Pieces thinner than MIN_PIECE_WIDTH are where the two outlines nearly coincide: dropped before growing.
+    const alone = polygonClipping.difference(p, q).filter((polygon) => widthOf(polygon[0]) >= extent * MIN_PIECE_WIDTH);
+    const d = SEAM_OVERLAP * extent;
+    const rings = d > 0 ? grownWithin(alone, p, d, tol) : alone.flatMap((polygon) => polygon);
+    return shapeOfRings(rings, SLIVER * Math.abs(areaOf(q)));
+  };
+  const fa = own(pa, pb), fb = own(pb, pa);
+  if (fa.contours.length + fb.contours.length === 0) return null;
+  return { a: concatShapes(common, fa), b: concatShapes(common, fb), shared: common.contours.length };
+}
+
+type MultiPolygon = Ring[][];
+
+/** Own pieces thinner than this (2·area/perimeter, a fraction of the extent) are where the two outlines nearly coincide: dropped. */
+const MIN_PIECE_WIDTH = 0.004;
+
+/**
+ * `pieces` grown by `d` (Clipper's polygon offset, round joins) and cut back to `within`
+ * (Clipper's intersection under the nonzero rule), as rings: outer rings and holes by their
+ * orientation. Coordinates are scaled to integers 1/tol per unit (Clipper works on integers).
+ */
+function grownWithin(pieces: MultiPolygon, within: MultiPolygon, d: number, tol: number): Ring[] {
+  const k = 1 / tol;
+  const toPaths = (mp: MultiPolygon): ClipperLib.Paths => mp.flatMap((polygon) => polygon.map((ring, i) => {
+    const path = ring.map(([x, y]) => ({ X: Math.round(x * k), Y: Math.round(y * k) }));
+    // Outer rings one way, holes the other, as Clipper reads orientation.
+    if (ClipperLib.Clipper.Orientation(path) !== (i === 0)) path.reverse();
+    return path;
+  }));
+  const grown: ClipperLib.Paths = [];
+  const offset = new ClipperLib.ClipperOffset(2, 0.25 * d * k);
+  offset.AddPaths(toPaths(pieces), ClipperLib.JoinType.jtRound, ClipperLib.EndType.etClosedPolygon);
+  offset.Execute(grown, d * k);
+  const clip = new ClipperLib.Clipper();
+  clip.AddPaths(grown, ClipperLib.PolyType.ptSubject, true);
+  clip.AddPaths(toPaths(within), ClipperLib.PolyType.ptClip, true);
+  const out: ClipperLib.Paths = [];
+  clip.Execute(ClipperLib.ClipType.ctIntersection, out, ClipperLib.PolyFillType.pftNonZero, ClipperLib.PolyFillType.pftNonZero);
+  return out.map((path) => {
+    const ring: Ring = path.map((pt) => [pt.X / k, pt.Y / k]);
+    if (ring.length > 0) ring.push([ring[0][0], ring[0][1]]);
+    return ring;
+  });
+}
+
+function unite(polygons: Ring[][]): MultiPolygon {
+  return polygons.length === 0 ? [] : polygonClipping.union(polygons[0], ...polygons.slice(1));
+}
+
+/** Painted area of a multipolygon (outer rings minus holes, by the shoelace formula). */
+function areaOf(mp: MultiPolygon): number {
+  let sum = 0;
+  for (const polygon of mp) {
+    polygon.forEach((ring, k) => {
+      let a = 0;
+      for (let i = 1; i < ring.length; i++) a += ring[i - 1][0] * ring[i][1] - ring[i][0] * ring[i - 1][1];
+      sum += (k === 0 ? 1 : -1) * Math.abs(a / 2);
+    });
+  }
+  return sum;
+}
+
+/** 2·area/perimeter of a closed ring: the width of a band, the radius of a disc. */
+function widthOf(r: Ring): number {
+  let a = 0, per = 0;
+  for (let i = 1; i < r.length; i++) {
+    a += r[i - 1][0] * r[i][1] - r[i][0] * r[i - 1][1];
+    per += Math.hypot(r[i][0] - r[i - 1][0], r[i][1] - r[i - 1][1]);
+  }
+  return per > 0 ? Math.abs(a) / per : 0;
+}
+
+/** Rings as a shape of closed contours, nested among themselves; contours under `floor` in area dropped. */
+function shapeOfRings(rings: Ring[], floor: number): Shape {
+  const contours = rings.filter((r) => r.length >= 4).map(ringContour);
+  if (contours.length === 0) return { contours: [], fillRule: 'nonzero' };
+  const shape = paintedDepths(buildShape(contours, 'nonzero'));
+  const kept = shape.contours.filter((c) => Math.abs(c.area) > floor);
+  return kept.length === shape.contours.length ? shape : paintedDepths(buildShape(kept, 'nonzero'));
+}
+
+/** Two shapes' contours as one shape, each keeping its own nesting (parents renumbered). */
+function concatShapes(x: Shape, y: Shape): Shape {
+  const n = x.contours.length;
+  return { fillRule: 'nonzero', contours: [...x.contours, ...y.contours.map((c) => ({ ...c, parent: c.parent < 0 ? -1 : c.parent + n }))] };
+}
+
 /** A shape's painted region as polygons: each painted contour (even depth) with the holes just inside it. */
 function polygonsOf(s: Shape, tol: number): Ring[][] {
   const ring = (i: number): Ring => {
@@ -113,7 +238,7 @@ export function sharedLineShape(A: readonly PreparedContour[], B: readonly Prepa
 
 /**
  * The plan with the common ink laid under it: every contour of `common` paired with itself
- * (a still contour, marked `shared` in the document, its `source` its index in `common`), after
+ * (a still contour, `ink: 'shared'` in the document, its `source` its index in `common`), after
  * the plan's own pairs. An encoding and one search per contour of the common ink (a contour against itself:
  * zero work, found at the first start).
  */
@@ -122,7 +247,7 @@ export function withSharedInk(plan: BlendPlan, common: Shape): { plan: BlendPlan
     const a: PreparedContour = prepareContour(c, k, 0);
     const b: PreparedContour = prepareContour(c, k, 0);
     const corr = correspondPair(a, b, plan.settings);
-    return { a, b, corr, work: corr.work, shared: true };
+    return { a, b, corr, work: corr.work, ink: 'shared' as const };
   });
   const next = withPairs(plan, [...plan.pairs, ...still]);
   return { plan: next, doc: encodeBlend(next) };

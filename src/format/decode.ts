@@ -86,7 +86,7 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
     if (v !== null && !(Number.isInteger(v) && (v as number) >= 0)) throw new FormatError('bad-value', `${path}.source.${end}`, `expected an index or null, got ${show(v)}`);
   }
   work(c.work, `${path}.work`);
-  if (c.shared !== undefined && c.shared !== true) throw new FormatError('bad-value', `${path}.shared`, `expected true (or no field), got ${show(c.shared)}`);
+  if (c.ink !== undefined && c.ink !== 'shared' && c.ink !== 'from' && c.ink !== 'to') throw new FormatError('bad-value', `${path}.ink`, `expected "shared", "from" or "to" (or no field), got ${show(c.ink)}`);
   if (c.time !== undefined) {
     const w = c.time;
     if (!Array.isArray(w) || w.length !== 2) throw new FormatError('bad-structure', `${path}.time`, 'expected [t0, t1]');

@@ -51,15 +51,16 @@ export interface ContourPairV1 {
   to: SplineV1;
   /**
    * Index of the source contour in each input shape, or null for the collapsed end. For a
-   * `shared` contour, its index among the contours of the ink both inputs share.
+   * contour with `ink`, its index among the pieces of that ink.
    */
   source: { from: number | null; to: number | null };
   /**
-   * A still contour of the ink both ends share, laid under the blend by the quality guard
-   * (docs/design.md §6.8): `from` equals `to`, and it is no contour of either input. Absent:
-   * an input's contour.
+   * A piece of the ends' ink made by the quality guard (docs/design.md §6.8), not a contour of
+   * either input: 'shared', a still contour of the ink both ends paint (`from` equals `to`);
+   * 'from', a piece of the ink only the first end paints (it vanishes in place); 'to', of the ink
+   * only the second end paints (it appears in place). Absent: an input's contour.
    */
-  shared?: true;
+  ink?: InkPieceV1;
   work: WorkV1;
   /**
    * The part of the timeline in which this contour moves, [t₀, t₁] with 0 ≤ t₀ < t₁ ≤ 1: at
@@ -130,6 +131,9 @@ export interface QualityV1 {
   /** The ink of the kept blend (docs/design.md §9.1), where the ink rules apply (ends nearly alike, or band-like); absent elsewhere. */
   ink?: InkV1;
 }
+
+/** Which ink a contour of the guard's ink pieces is a piece of (ContourPairV1.ink). */
+export type InkPieceV1 = 'shared' | 'from' | 'to';
 
 /** The ink of a blend as the guard judged it (19 frames). */
 export interface InkV1 {

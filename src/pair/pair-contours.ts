@@ -23,8 +23,8 @@ export interface ContourPairing {
   /** Where a contour without a partner shrinks to (or grows from). */
   point?: readonly [number, number];
   readonly work: WorkBreakdown;
-  /** A still contour of the ink both shapes share (its indices number those contours, not the inputs'). */
-  readonly shared?: boolean;
+  /** A piece of the guard's ink decomposition (its indices number those pieces, not the inputs' contours). */
+  readonly ink?: 'shared' | 'from' | 'to';
 }
 
 /** What pairing needs besides the contours. */
@@ -127,6 +127,8 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     for (let j = 0; j < nb; j++) {
       // An anchored contour pairs only with its anchor's partner.
       if (f ? f.b !== gb[j].index : forcedB.has(gb[j].index)) continue;
+      // A forbidden pair is never searched (it could not be chosen).
+      if (forbidden.has(`${ga[i].index}:${gb[j].index}`)) continue;
       const settings = f ? { ...s, anchors: f.anchors } : s;
       if (ga[i].closed !== gb[j].closed) {
         // (Never anchored: locateAnchors refuses an anchor joining an open and a closed contour.)
@@ -135,7 +137,6 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         corr[i][j] = m.corr;
       } else corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
       const c = corr[i][j]!;
-      if (forbidden.has(`${ga[i].index}:${gb[j].index}`)) continue;
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
     }
     if (!f) cost[i][nb + i] = collapseWork(ga[i].table, s.work, s.scale).total;

@@ -113,11 +113,11 @@ function endError(doc: BlendDocumentV1, from: string, to: string): number {
   const f0 = frameContours(doc, 0);
   const f1 = frameContours(doc, 1);
   let worst = 0;
-  // Still contours of the ink both ends share (docs/design.md §6.8) are no input's contours: at
-  // each end they lie inside the ink of the input's own, which is compared below.
-  const own = doc.contours.filter((c) => !c.shared);
+  // Pieces of the guard's ink decomposition (docs/design.md §6.8) are no input's contours (a
+  // document made of them is compared by its ink, in shared-ink.test.ts).
+  const own = doc.contours.filter((c) => c.ink === undefined);
   doc.contours.forEach((c, k) => {
-    if (c.shared) return;
+    if (c.ink !== undefined) return;
     if (c.source.from !== null) worst = Math.max(worst, contourDistance(f0[k], A[c.source.from]));
     if (c.source.to !== null) worst = Math.max(worst, contourDistance(f1[k], B[c.source.to]));
   });

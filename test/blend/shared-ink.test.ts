@@ -9,7 +9,7 @@ import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { blend } from '../../src/blend/blend.js';
 import { encodeBlend } from '../../src/blend/encode-blend.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
-import { sharedInkShape, withSharedInk } from '../../src/blend/shared-ink.js';
+import { inkPieces, sharedInkShape, withSharedInk } from '../../src/blend/shared-ink.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import { buildShape } from '../../src/shape/build-shape.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
@@ -71,9 +71,9 @@ describe('withSharedInk', () => {
       const { doc } = withSharedInk(plan, common);
       const plain = encodeBlend(plan);
       expect(doc.contours).toHaveLength(plain.contours.length + common.contours.length);
-      expect(doc.contours.slice(0, plain.contours.length).every((c) => c.shared === undefined)).toBe(true);
+      expect(doc.contours.slice(0, plain.contours.length).every((c) => c.ink === undefined)).toBe(true);
       for (const c of doc.contours.slice(plain.contours.length)) {
-        expect(c.shared).toBe(true);
+        expect(c.ink).toBe('shared');
         expect(c.from).toEqual(c.to);
         expect(c.source.from).not.toBeNull();
         expect(c.source.to).not.toBeNull();
@@ -122,6 +122,58 @@ describe('the guard keeps what both ends share still', () => {
       const doc = blend(glyph(courier, l), glyph(tinos, l));
       expect(doc.quality!.tried.some((x) => x.change.includes('shared ink') || x.change.includes('shared outline'))).toBe(false);
       expect(doc.quality!.ink?.sharedKept ?? null).toBeNull();
+    }
+  });
+});
+
+describe('inkPieces: the ends cut into the ink both paint and the ink each paints alone', () => {
+  const contoursOf = (s: Shape) => s.contours.map((c) => ({ closed: c.closed, points: c.points }));
+
+  test('two overlapping squares: the pieces of each end paint exactly that end, and its own piece overlaps the shared one', () => {
+    const A = shape(rect(0, 0, 100, 100)), B = shape(rect(40, 30, 100, 100));
+    const p = inkPieces(A, B)!;
+    expect(p.shared).toBe(1);
+    expect(p.a.contours[0].points).toEqual(p.b.contours[0].points);
+    for (const [end, pieces] of [[A, p.a], [B, p.b]] as const) {
+      const ink = judgeInk(contoursOf(end), contoursOf(end), () => contoursOf(pieces), { fillRule: 'nonzero', times: [0.5] });
+      expect(Math.abs(ink.frames[0].area - ink.areaFrom) / ink.areaFrom).toBeLessThan(1e-3);
+      expect(ink.frames[0].sharedKept).toBeGreaterThan(0.999);
+    }
+    // Grown into the shared ink, so no seam shows where they meet: the pieces' areas add up to more than the end's.
+    const sum = (s: Shape) => s.contours.reduce((a, c) => a + Math.abs(c.area) * (c.depth % 2 ? -1 : 1), 0);
+    expect(sum(p.a)).toBeGreaterThan(inkArea(A) * 1.01);
+  });
+
+  test('nothing to cut: a shape and itself share everything, and have no ink of their own', () => {
+    const A = shape(rect(0, 0, 10, 10));
+    expect(inkPieces(A, A)).toBeNull();
+  });
+});
+
+describe('line icons drawn as outlines keep their weight', () => {
+  const carbon = (name: string) => readFileSync(createRequire(import.meta.url).resolve(`@carbon/icons/svg/32/${name}.svg`), 'utf8');
+  const d = (svg: string) => [...svg.matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
+
+  test('Carbon bookmark → bookmark--add: the least-work blend fills the ring into a blob; the guard cuts the ends into pieces of ink instead', () => {
+    const from = d(carbon('bookmark')), to = d(carbon('bookmark--add'));
+    const plain = blend(from, to, { guard: false });
+    const judge = (doc: typeof plain) => judgeInk(frameContours(plain, 0), frameContours(plain, 1), (t) => frameContours(doc, t), { fillRule: 'nonzero' });
+    const before = judge(plain);
+    expect(before.lineLike).toBe(true);
+    expect(before.maxWeightDrift).toBeGreaterThan(0.5);
+    const doc = blend(from, to);
+    expect(doc.quality!.chosen).toBe('parts that differ vanish and appear in place');
+    expect(doc.contours.every((c) => c.ink !== undefined)).toBe(true);
+    const after = judge(doc);
+    expect(after.minSharedKept).toBeGreaterThanOrEqual(0.9);
+    expect(after.maxWeightDrift).toBeLessThan(0.15);
+    expect(analyzeBlend(doc).clean).toBe(true);
+    // The ends paint the inputs, but for the slivers thinner than 0.4 % of the extent where the
+    // two outlines nearly coincide (dropped as pieces: a tenth of a pixel of a 32-pixel icon).
+    for (const [t, ink] of [[0, before.areaFrom], [1, before.areaTo]] as const) {
+      const e = judgeInk(frameContours(plain, t), frameContours(plain, t), () => frameContours(doc, t), { fillRule: 'nonzero', times: [0.5] });
+      expect(Math.abs(e.frames[0].area - ink) / ink).toBeLessThan(5e-3);
+      expect(e.frames[0].sharedKept).toBeGreaterThan(0.995);
     }
   });
 });

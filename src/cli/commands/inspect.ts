@@ -10,7 +10,7 @@ import { readDocument } from '../read-document.js';
 import { printUsage } from '../usage.js';
 
 /** How a contour pair came about. */
-/** 'still': a contour of the ink both ends share, laid under the blend by the guard (design §6.8). */
+/** 'still': a contour of the ink both ends share, laid still by the guard (design §6.8). */
 export type PairEvent = 'matched' | 'vanishes' | 'appears' | 'still';
 
 /** One contour pair as `inspect --json` reports it. */
@@ -57,7 +57,7 @@ export const runInspect: Command = async (argv) => {
 };
 
 function contourReport(c: ContourPairV1, index: number): ContourReport {
-  const event: PairEvent = c.shared ? 'still' : c.source.from === null || isPoint(c.from) ? 'appears' : c.source.to === null || isPoint(c.to) ? 'vanishes' : 'matched';
+  const event: PairEvent = c.ink === 'shared' ? 'still' : c.source.from === null || isPoint(c.from) ? 'appears' : c.source.to === null || isPoint(c.to) ? 'vanishes' : 'matched';
   return {
     index, kind: c.depth % 2 === 0 ? 'outline' : 'hole', depth: c.depth, closed: c.closed,
     source: { from: c.source.from, to: c.source.to }, event,
