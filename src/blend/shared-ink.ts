@@ -48,6 +48,10 @@ type Ring = Array<[number, number]>;
  * blend and inside both ends, where a ten-thousandth of the extent is far below a pixel.
  */
 export function sharedInkShape(A: Shape, B: Shape): Shape | null {
+  return failSoft(() => commonInk(A, B));
+}
+
+function commonInk(A: Shape, B: Shape): Shape | null {
   if (A.fillRule !== 'nonzero' || B.fillRule !== 'nonzero') return null;
   if (!A.contours.every((c) => c.closed) || !B.contours.every((c) => c.closed)) return null;
   const all: number[] = [];
@@ -96,7 +100,11 @@ const SEAM_OVERLAP = 0.02;
  * neither end has ink of its own.
  */
 export function inkPieces(A: Shape, B: Shape): InkPieces | null {
-  const common = sharedInkShape(A, B);
+  return failSoft(() => piecesOf(A, B));
+}
+
+function piecesOf(A: Shape, B: Shape): InkPieces | null {
+  const common = commonInk(A, B);
   if (!common) return null;
   const all: number[] = [];
   for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
@@ -116,6 +124,20 @@ export function inkPieces(A: Shape, B: Shape): InkPieces | null {
 }
 
 type MultiPolygon = Ring[][];
+
+/**
+ * The result of a boolean step, or null where the polygon library gives up: polygon-clipping
+ * 0.15.7 throws ("Unable to complete output ring …") on some near-coincident edges (Bootstrap
+ * wifi-off → wifi). The step is an alternative of the guard; without it the guard keeps what it
+ * has, and no library's error reaches the caller.
+ */
+function failSoft<T>(f: () => T | null): T | null {
+  try {
+    return f();
+  } catch {
+    return null;
+  }
+}
 
 /** Own pieces thinner than this (2·area/perimeter, a fraction of the extent) are where the two outlines nearly coincide: dropped. */
 const MIN_PIECE_WIDTH = 0.004;
@@ -196,7 +218,16 @@ function polygonsOf(s: Shape, tol: number): Ring[][] {
   const ring = (i: number): Ring => {
     const v = flattenContour(s.contours[i], tol).vertices;
     const out: Ring = [];
-    for (let k = 0; k + 1 < v.length; k += 2) out.push([v[k], v[k + 1]]);
+    // On a power-of-two grid under a quarter of the flattening tolerance (integers and other
+    // dyadic coordinates stay exact): the polygon library copes worse with vertices a rounding
+    // error apart (near-coincident outlines of the two ends) than with shared ones.
+    const grid = 2 ** Math.floor(Math.log2(tol / 4));
+    const snap = (x: number) => Math.round(x / grid) * grid;
+    for (let k = 0; k + 1 < v.length; k += 2) {
+      const p: [number, number] = [snap(v[k]), snap(v[k + 1])];
+      const q = out[out.length - 1];
+      if (!q || q[0] !== p[0] || q[1] !== p[1]) out.push(p);
+    }
     return out;
   };
   const polygons: Ring[][] = [];

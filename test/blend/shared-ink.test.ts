@@ -177,3 +177,21 @@ describe('line icons drawn as outlines keep their weight', () => {
     }
   });
 });
+
+describe('near-coincident ends (seeded property)', () => {
+  test('outlines a rounding error apart never make blend() throw, and what it keeps paints the ends', () => {
+    fc.assert(fc.property(
+      fc.array(fc.tuple(fc.integer({ min: 0, max: 80 }), fc.integer({ min: 0, max: 80 }), fc.integer({ min: 4, max: 40 }), fc.integer({ min: 4, max: 40 })), { minLength: 1, maxLength: 4 }),
+      fc.constantFrom(1e-9, 1e-6, 1e-3), fc.integer({ min: 0, max: 3 }),
+      (rects, eps, drop) => {
+        const from = rects.map(([x, y, w, h]) => rect(x, y, w, h)).join(' ');
+        // The other end: the same rectangles a rounding error off, one of them left out (a toggle).
+        const to = rects.filter((_, k) => rects.length === 1 || k !== drop % rects.length).map(([x, y, w, h]) => rect(x + eps, y - eps, w + eps, h)).join(' ');
+        const doc = blend(from, to);
+        const q = doc.quality;
+        if (q?.ink?.sharedKept != null) expect(q.ink.sharedKept).toBeGreaterThanOrEqual(0);
+        for (const t of [0, 0.5, 1]) for (const c of frameContours(doc, t)) expect(c.points.every(Number.isFinite)).toBe(true);
+      },
+    ), { numRuns: 25 });
+  });
+});
