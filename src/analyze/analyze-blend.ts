@@ -22,7 +22,8 @@ import type { BlendAnalysis, BlendFrameAnalysis, FirstCrossing } from './types.j
  *   are analysed too (`endsClean`), because a blend can only be asked to be clean when its
  *   inputs are. Judged under the document's fill rule (`fillRule`): under 'nonzero', outlines
  *   of the outline orientation may overlap (their union is painted; `overlaps`, see
- *   `analyzeFrame`); under 'evenodd', and for stroke documents, every crossing is a defect;
+ *   `analyzeFrame`); under 'evenodd' every crossing is a defect; a stroke document paints the
+ *   union of its strokes, so two lines crossing overlap and only a line crossing itself is one;
  * - no collapse: minAreaRatio = min over the frames of |area(t)| / min(|area(0)|, |area(1)|),
  *   area being the filled area Σ signed areas, oriented so that the ends are positive;
  * - holes stay holes: every closed contour of odd depth keeps the orientation opposite to the
@@ -58,12 +59,14 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
   }
   const extent = documentExtent(doc) || 1;
   const depths = doc.contours.map((c) => c.depth);
-  const fillRule = doc.stroke ? 'evenodd' : doc.fillRule;
+  // A stroke document paints the union of its strokes: lines crossing each other overlap.
+  const fillRule = doc.fillRule;
+  const strokes = doc.stroke !== undefined;
 
   const start = frameContours(doc, 0);
   const end = frameContours(doc, 1);
   const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
-  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule };
+  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule, strokes };
   const startLines = flattenFrame(start, frameOptions.tau), endLines = flattenFrame(end, frameOptions.tau);
   const from = analyzeFlattened(start, startLines, depths, frameOptions);
   const to = analyzeFlattened(end, endLines, depths, frameOptions);

@@ -61,6 +61,12 @@ export interface ResolvedFrameOptions {
   readonly tau: number;
   readonly orientation: 1 | -1 | undefined;
   readonly fillRule: 'nonzero' | 'evenodd' | undefined;
+  /**
+   * The contours are stroked centre lines: what is painted is the union of the strokes, so two
+   * different lines crossing is an overlap, as two outlines of one orientation under nonzero;
+   * a line crossing itself stays a defect.
+   */
+  readonly strokes?: boolean;
 }
 
 /**
@@ -144,7 +150,7 @@ export function analyzeFlattened(
     if (i === j) {
       selfCrossings++;
       crossings.push(x);
-    } else if (o.fillRule === 'nonzero' && paints(i) && paints(j)) {
+    } else if (o.strokes || (o.fillRule === 'nonzero' && paints(i) && paints(j))) {
       overlapCrossings.push(x);
     } else {
       crossings.push(x);

@@ -76,11 +76,15 @@ export const MIN_SHARED_KEPT = 0.9;
 
 /**
  * The ink rules decide only where one end is nearly the other plus or minus a part: the ink both
- * paint is at least this share of the smaller end's. Elsewhere (two letters of different faces,
- * a cat and a dog) the common ink is incidental overlap, and keeping it still would be a
- * cross-fade, not a blend. Tuned on the tune half of the toggle corpus (bench/toggles.ts).
+ * paint is at least this share of the larger end's (so that a small shape lying inside a large
+ * one, a paw inside a ghost, is not "nearly" it). Elsewhere (two letters of different faces, a
+ * cat and a dog, menu → close) the common ink is incidental overlap, and keeping it still would
+ * be a cross-fade, not a blend. Chosen on toggles of the tune half of the toggle corpus
+ * (bench/toggles.ts) and mdi's: the "-off" variants share 0.67–0.86 of the larger end's ink,
+ * badges and locks 0.9 and more; menu → close 0.27, play → pause 0.36, Courier → Tinos letters
+ * about 0.5 of the smaller end's and less of the larger's.
  */
-export const NEAR_SHARE = 0.7;
+export const NEAR_SHARE = 0.6;
 
 /** The `quality.tried[].change` of another vanish span s. */
 const spanChange = (s: number) => `vanish span ${s}`;
@@ -474,9 +478,9 @@ function judgedInk(b: PlannedBlend): InkJudgement | null {
   return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
 }
 
-/** Whether the ends share at least NEAR_SHARE of the smaller end's ink. */
+/** Whether the ends share at least NEAR_SHARE of the larger end's ink. */
 function nearlyAlike(ink: InkJudgement): boolean {
-  return ink.sharedApplies && ink.sharedArea >= NEAR_SHARE * Math.min(ink.areaFrom, ink.areaTo);
+  return ink.sharedApplies && ink.sharedArea >= NEAR_SHARE * Math.max(ink.areaFrom, ink.areaTo);
 }
 
 /** An alternative the guard may try: what it changes, its estimated cost in work units, and how to make it. */

@@ -137,7 +137,7 @@ export type InkPieceV1 = 'shared' | 'from' | 'to';
 
 /** The ink of a blend as the guard judged it (19 frames). */
 export interface InkV1 {
-  /** Least share of the ink both ends paint (A ∩ B) that a frame still paints; null unless one end is nearly the other plus or minus a part (the common ink is at least 70 % of the smaller end's). */
+  /** Least share of the ink both ends paint (A ∩ B) that a frame still paints; null unless one end is nearly the other plus or minus a part (the common ink is at least 60 % of the larger end's). */
   sharedKept: number | null;
   /** Largest drift of the line weight from the ends' (line icons); null where the ends are not band-like. */
   weightDrift: number | null;

@@ -230,11 +230,18 @@ describe('analyzeBlend: fill rules and ink', () => {
     expect(() => analyzeBlend(doc, { ink: 'yes' as unknown as boolean })).toThrow(/option "ink"/);
   });
 
-  test('stroke documents: crossings judged strictly, ink is the stroked area at each frame\'s width', () => {
+  test('stroke documents: lines crossing each other overlap (the strokes\' union is painted), a line crossing itself crosses; ink is the stroked area at each frame\'s width', () => {
+    const x = blend('M 0 0 L 100 100 M 0 100 L 100 0', 'M 0 0 L 100 100 M 0 100 L 100 0', { paint: 'stroke' });
+    const ax = analyzeBlend(x);
+    expect(ax.endsClean).toBe(true);
+    expect(ax.clean).toBe(true);
+    expect(ax.overlaps).toBeGreaterThan(0);
+    const loop = blend('M 0 0 L 100 100 L 100 0 L 0 100', 'M 0 0 L 100 100 L 100 0 L 0 100', { paint: 'stroke' });
+    expect(analyzeBlend(loop).endsClean).toBe(false);
     const doc = blend('M 0 0 L 100 0', 'M 0 0 L 100 0', { paint: 'stroke', stroke: { width: [4, 8], cap: 'butt' } });
     expect(doc.stroke).toBeDefined();
     const a = analyzeBlend(doc, { times: [0.5] });
-    expect(a.fillRule).toBe('evenodd');
+    expect(a.fillRule).toBe('nonzero');
     expect(a.ink!.areaFrom / 400).toBeCloseTo(1, 1);
     expect(a.ink!.areaTo / 800).toBeCloseTo(1, 1);
     expect(a.ink!.frames[0].area / 600).toBeCloseTo(1, 1);
@@ -274,11 +281,17 @@ describe('analyzeBlend: real glyph and icon blends', () => {
       // Exact ends with every knot kept: the ends' filled areas are the inputs' (up to the
       // document's rounding). A lean document's ends move by at most its tolerance (1/1000 of
       // the size): the area by a little more than that share.
+      // A document the guard cut into pieces of ink (docs/design.md §6.8) has pieces that overlap
+      // where they meet: its ends paint the inputs (by the ink, up to the lattice and the slivers
+      // it drops), while its contours' summed areas count the overlaps twice.
+      const pieces = doc.contours.some((c) => c.ink === 'from' || c.ink === 'to');
       const full = analyzeBlend(blend(from, to, { lean: 0 }));
-      expect(Math.abs(full.areaFrom - fa.area) / fa.area).toBeLessThan(1e-4);
-      expect(Math.abs(full.areaTo - fb.area) / fb.area).toBeLessThan(1e-4);
-      expect(Math.abs(a.areaFrom - fa.area) / fa.area).toBeLessThan(1e-3);
-      expect(Math.abs(a.areaTo - fb.area) / fb.area).toBeLessThan(1e-3);
+      const ends = (x: typeof a) => (pieces ? [x.ink!.areaFrom, x.ink!.areaTo] : [x.areaFrom, x.areaTo]);
+      const [tight, loose] = pieces ? [5e-3, 5e-3] : [1e-4, 1e-3];
+      expect(Math.abs(ends(full)[0] - fa.area) / fa.area).toBeLessThan(tight);
+      expect(Math.abs(ends(full)[1] - fb.area) / fb.area).toBeLessThan(tight);
+      expect(Math.abs(ends(a)[0] - fa.area) / fa.area).toBeLessThan(loose);
+      expect(Math.abs(ends(a)[1] - fb.area) / fb.area).toBeLessThan(loose);
       expect(a.holesKeepWinding).toBe(true);
       expect(a.minAreaRatio).toBeGreaterThan(0);
       expect(Number.isFinite(a.minAreaRatio)).toBe(true);

@@ -1,5 +1,6 @@
 // blend(): the whole pipeline on real glyphs and icons, with invariant oracles.
 import { beforeAll, describe, expect, test } from 'vitest';
+import { judgeInk } from '../../src/analyze/ink.js';
 import { blend } from '../../src/blend/blend.js';
 import { frameContours, localTime, splineAt } from '../../src/frame/frame-contours.js';
 import { evaluateAt } from '../../src/bspline/evaluate-at.js';
@@ -113,8 +114,17 @@ function endError(doc: BlendDocumentV1, from: string, to: string): number {
   const f0 = frameContours(doc, 0);
   const f1 = frameContours(doc, 1);
   let worst = 0;
-  // Pieces of the guard's ink decomposition (docs/design.md §6.8) are no input's contours (a
-  // document made of them is compared by its ink, in shared-ink.test.ts).
+  // A document the guard cut into pieces of ink (docs/design.md §6.8) has no input contours of
+  // its own: its ends must paint the inputs' ink (up to the lattice and the dropped slivers).
+  if (doc.contours.some((c) => c.ink === 'from' || c.ink === 'to')) {
+    for (const [input, end] of [[A, f0], [B, f1]] as const) {
+      const ink = judgeInk(input, input, () => end, { fillRule: 'nonzero', times: [0.5] });
+      expect(Math.abs(ink.frames[0].area - ink.areaFrom) / ink.areaFrom).toBeLessThan(5e-3);
+      expect(ink.frames[0].sharedKept).toBeGreaterThan(0.99);
+    }
+    return 0;
+  }
+  // Still contours of the common ink are no input's contours; the inputs' own are compared.
   const own = doc.contours.filter((c) => c.ink === undefined);
   doc.contours.forEach((c, k) => {
     if (c.ink !== undefined) return;
@@ -240,7 +250,8 @@ describe('blend() on every glyph pair (Courier Prime → Tinos) and the icon pai
     for (const doc of [...glyphDocs.values(), ...iconDocs.values()]) {
       const w = doc.work;
       for (const v of [w.stretch, w.bend, w.kink, w.travel, w.total]) expect(Number.isFinite(v) && v >= 0).toBe(true);
-      expect(w.total).toBeCloseTo(w.stretch + w.bend + w.kink + w.travel, 2);
+      // Each term is rounded on its own (six significant digits): the sum agrees to that.
+      expect(Math.abs(w.total - (w.stretch + w.bend + w.kink + w.travel))).toBeLessThanOrEqual(1e-5 * Math.max(1, w.total));
       const sum = doc.contours.reduce((s, c) => s + c.work.total, 0);
       expect(Math.abs(sum - w.total)).toBeLessThanOrEqual(1e-4 * Math.max(1, w.total));
     }
@@ -264,7 +275,8 @@ describe('blend() on every glyph pair (Courier Prime → Tinos) and the icon pai
   });
 
   test('parts: an icon of 3 contours into one of 5 pairs what it can and grows the rest', () => {
-    const doc = iconDocs.get('mdi/ghost>mdi/paw')!;
+    // The pairing itself (the guard cuts this pair into pieces of ink: the paw's pads lie in the ghost).
+    const doc = blend(iconPathData('mdi/ghost'), iconPathData('mdi/paw'), { guard: false });
     expect(doc.contours.filter((c) => c.source.from !== null)).toHaveLength(3);
     expect(doc.contours.filter((c) => c.source.to !== null)).toHaveLength(5);
     // The ghost's outline pairs with one of the paw's pads; its two eye holes vanish.
