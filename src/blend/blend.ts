@@ -14,6 +14,7 @@ import { encodeBlend } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
 import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
+import { sharedOutlineShares } from '../pair/shared-boundary.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -84,7 +85,9 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     const plan = withPairs(planned, planned.pairs.map((q) => ({ ...q, ink: q.a && q.b ? 'shared' as const : q.a ? 'from' as const : 'to' as const })));
     return { plan, doc: encodeBlend(plan) };
   };
-  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined, pieces });
+  let shares: [number, number] | undefined;
+  const outlineShares = () => (shares ??= sharedOutlineShares(first.plan.from, first.plan.to, first.plan.extent));
+  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined, pieces, outlineShares });
 }
 
 /**

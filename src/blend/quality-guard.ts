@@ -86,6 +86,16 @@ export const MIN_SHARED_KEPT = 0.9;
  */
 export const NEAR_SHARE = 0.6;
 
+/**
+ * …and one end draws at least this share of its outline on the other's (sharedOutlineShares):
+ * toggles drawn from one base share 0.5–1 of their outlines (wifi-off → wifi 0.6–0.9, badges and
+ * locks 0.8–1, plus → minus 0.9), while silhouettes that only cover the same box share little
+ * (cat → dog 0.15–0.29, Python → Rust 0.16, sun → moon 0.05). Chosen on the tune half of the
+ * toggle corpus and the held-out and fresh icon-set pairs' timings (the ink steps are not tried
+ * where they cannot be wanted).
+ */
+export const OUTLINE_SHARE = 0.5;
+
 /** The `quality.tried[].change` of another vanish span s. */
 const spanChange = (s: number) => `vanish span ${s}`;
 
@@ -393,6 +403,8 @@ export interface GuardExtras {
   readonly pinned?: () => PlannedBlend;
   /** The blend of the ends cut into pieces of ink (shared ink still, each end's own ink vanishing or appearing in place), or null. */
   readonly pieces?: () => PlannedBlend | null;
+  /** The shares of each shape's outline that lie on the other's (sharedOutlineShares); called at most once. */
+  readonly outlineShares?: () => readonly [number, number];
 }
 
 /**
@@ -437,7 +449,9 @@ function sharedInkCandidate(
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
 function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
-  return extras.sharedInk !== undefined && nearlyAlike(ink) && ink.minSharedKept < MIN_SHARED_KEPT;
+  if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= MIN_SHARED_KEPT) return false;
+  const shares = extras.outlineShares?.();
+  return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
 }
 
 /**

@@ -101,6 +101,29 @@ export function sharedLineRuns(A: readonly PreparedContour[], B: readonly Prepar
   return out;
 }
 
+/**
+ * The share of each shape's outline that lies on the other's (within ON_EDGE × extent, sampled
+ * every SAMPLE_STEP × extent), [share of A's, share of B's]. Toggles drawn from one base share
+ * most of their outlines (wifi-off → wifi, a bell and the bell with a badge); two silhouettes
+ * that merely cover the same box (a cat and a dog) share little.
+ */
+export function sharedOutlineShares(A: readonly PreparedContour[], B: readonly PreparedContour[], extent: number): [number, number] {
+  if (!(extent > 0)) return [0, 0];
+  const flat = (c: PreparedContour) => flattenContour(c.cubics, extent * FLATNESS).vertices;
+  const share = (X: readonly PreparedContour[], Y: readonly PreparedContour[]) => {
+    const grids = Y.map((y) => ({ y, grid: edgeGrid(flat(y)) }));
+    let on = 0, all = 0;
+    for (const x of X) {
+      for (const p of resample(flat(x), extent * SAMPLE_STEP)) {
+        all++;
+        if (grids.some(({ y, grid }) => boxesMeet(x.bounds, y.bounds, extent * ON_EDGE) && nearestOnGrid(grid, p[0], p[1], extent * ON_EDGE) !== null)) on++;
+      }
+    }
+    return all > 0 ? on / all : 0;
+  };
+  return [share(A, B), share(B, A)];
+}
+
 interface Run {
   /** First and last sample index (last may pass the end on a closed contour: indices wrap). */
   readonly first: number;
