@@ -69,18 +69,25 @@ export function shapeblend(p: Ends, timing: Timing = TIMING): Verdict {
   return shapeblendJudged(p, timing).verdict;
 }
 
+/**
+ * flubber's interpolators for two lists of rings, as its README recommends: interpolate one ring,
+ * interpolateAll for equal counts, separate/combine for 1 ↔ n; null for n ↔ m (flubber declines).
+ */
+export function flubberInterpolators(ra: string[], rb: string[]): Array<(t: number) => string> | null {
+  const opts = { maxSegmentLength: 10 };
+  return ra.length === rb.length ? (ra.length === 1 ? [flubber.interpolate(ra[0], rb[0], opts)] : flubber.interpolateAll(ra, rb, opts))
+    : ra.length === 1 ? flubber.separate(ra[0], rb, opts)
+    : rb.length === 1 ? flubber.combine(ra, rb[0], opts)
+    : null;
+}
+
 /** flubber as its README recommends: interpolate one ring, interpolateAll for equal counts, separate/combine for 1 ↔ n. */
 export function flubberBlend(p: Ends, timing: Timing = TIMING): Verdict {
   const A = shapeFromPathData(p.from);
   const B = shapeFromPathData(p.to);
   const ra = ringsOf(A);
   const rb = ringsOf(B);
-  const opts = { maxSegmentLength: 10 };
-  const make = () =>
-    ra.length === rb.length ? (ra.length === 1 ? [flubber.interpolate(ra[0], rb[0], opts)] : flubber.interpolateAll(ra, rb, opts))
-    : ra.length === 1 ? flubber.separate(ra[0], rb, opts)
-    : rb.length === 1 ? flubber.combine(ra, rb[0], opts)
-    : null;
+  const make = () => flubberInterpolators(ra, rb);
   let f = make();
   if (!f) return { ok: false, clean: false, minArea: NaN, holesKept: false, prepMs: NaN, frameUs: NaN, note: 'declined (contour counts differ, both > 1)' };
   const prepMs = timeMs(() => (f = make()), timing.runs, timing.warmup);

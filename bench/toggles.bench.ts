@@ -19,7 +19,6 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { Resvg } from '@resvg/resvg-js';
-import flubber from 'flubber';
 import { analyzeBlend } from '../src/analyze/analyze-blend.js';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
 import { judgeInk, type InkJudgement, type InkJudgeOptions } from '../src/analyze/ink.js';
@@ -38,7 +37,7 @@ import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
 import { GSAP_VERSION, gsapMorph } from './gsap-peer.js';
 import { median, table, timeMs, writeResults } from './harness.js';
 import { BOX, isLoaded, loadIcon, type IconLoad } from './icon-sets.js';
-import { TIMES } from './judge.js';
+import { flubberInterpolators, TIMES } from './judge.js';
 import {
   KINDS, missingToggleFiles, TOGGLE_PAIRS, toggleProvenance,
   type Style, type ToggleHalf, type ToggleKind, type TogglePair, type ToggleSet,
@@ -196,12 +195,7 @@ function flubberRun(e: Ends): Outcome {
   const ringsOf = (d: string) => shapeFromPathData(d).contours.map((c) => contoursToPathData([c]));
   const ra = e.stroke ? parsePath(e.from).map((c) => contoursToPathData([c])) : ringsOf(e.from);
   const rb = e.stroke ? parsePath(e.to).map((c) => contoursToPathData([c])) : ringsOf(e.to);
-  const opts = { maxSegmentLength: 10 };
-  const make = () =>
-    ra.length === rb.length ? (ra.length === 1 ? [flubber.interpolate(ra[0], rb[0], opts)] : flubber.interpolateAll(ra, rb, opts))
-    : ra.length === 1 ? flubber.separate(ra[0], rb, opts)
-    : rb.length === 1 ? flubber.combine(ra, rb[0], opts)
-    : null;
+  const make = () => flubberInterpolators(ra, rb);
   let f = make();
   if (!f) return failedOutcome(null, `declined (contour counts ${ra.length} and ${rb.length}, both > 1)`);
   const prepMs = timeMs(() => (f = make()), RUNS, WARMUP);
