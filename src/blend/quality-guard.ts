@@ -134,9 +134,37 @@ const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
  */
 function check(b: PlannedBlend) {
   const doc = canonicalDocument(b);
-  const first = analyzeBlend(doc, { times: SCREEN_TIMES, ink: false });
-  const q = verdict(first).good ? mergeAnalyses(first, analyzeBlend(doc, { times: REST_TIMES, ink: false })) : first;
+  const first = withStrokeArea(b, doc, analyzeBlend(doc, { times: SCREEN_TIMES, ink: false }));
+  const q = verdict(first).good ? mergeAnalyses(first, withStrokeArea(b, doc, analyzeBlend(doc, { times: REST_TIMES, ink: false }))) : first;
   return verdict(q);
+}
+
+/**
+ * A stroke document's analysis with its area ratio taken from the ink: centre lines enclose no
+ * area, so the analysis has none (NaN), and a stroked blend that shrinks to a dot or vanishes
+ * whole in between (a chevron turned through a point, play → pause as two lines that shrink
+ * away) went unjudged. The ratio is the stroked ink's painted area over the smaller end's
+ * (judgeInk at the analysis's frames, GUARD_INK_RESOLUTION lines), so such a blend collapses
+ * (below MIN_AREA_RATIO) and the guard tries its alternatives.
+ */
+function withStrokeArea(b: PlannedBlend, doc: BlendDocumentV1, q: BlendAnalysis): BlendAnalysis {
+  const s = doc.stroke;
+  if (!s || q.frames.length === 0) return q;
+  const k = b.plan.frame.scale;
+  const ink = judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), {
+    fillRule: 'nonzero', times: q.frames.map((f) => f.t), resolution: GUARD_INK_RESOLUTION,
+    stroke: { width: [s.width[0] * k, s.width[1] * k], cap: s.cap, join: s.join },
+  });
+  const reference = Math.min(ink.areaFrom, ink.areaTo);
+  if (!(reference > 0)) return q;
+  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
+  for (const f of ink.frames) {
+    if (f.area / reference < minAreaRatio) {
+      minAreaRatio = f.area / reference;
+      minAreaRatioAt = f.t;
+    }
+  }
+  return { ...q, minAreaRatio, minAreaRatioAt };
 }
 
 /**
@@ -589,7 +617,10 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 /** The kept candidate's document with the guard's record. */
 function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[], ink: InkJudgement | null): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
-  if (kept.check.q.frames.length < ALL_TIMES.length) kept = { ...kept, check: verdict(analyzeBlend(canonicalDocument(kept.blend), { ink: false })) };
+  if (kept.check.q.frames.length < ALL_TIMES.length) {
+    const doc = canonicalDocument(kept.blend);
+    kept = { ...kept, check: verdict(withStrokeArea(kept.blend, doc, analyzeBlend(doc, { ink: false }))) };
+  }
   return {
     plan: kept.blend.plan,
     doc: {

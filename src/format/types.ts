@@ -110,7 +110,10 @@ export interface BlendOptionsV1 {
 export interface QualityV1 {
   /** No crossing in any sampled frame. */
   clean: boolean;
-  /** Least |area(t)| / min(|area(0)|, |area(1)|) over the sampled frames (null for open contours). */
+  /**
+   * Least |area(t)| / min(|area(0)|, |area(1)|) over the sampled frames; for a stroke document,
+   * of the stroked ink's painted area (null where neither end has any).
+   */
   minAreaRatio: number | null;
   holesKeepWinding: boolean;
   /** The alternatives tried, in order, each with its own check; empty when the first blend passed. */
