@@ -12,6 +12,7 @@ import type { ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
 import { judgeInk, type InkJudgement } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
+import { flattenContour } from '../shape/flatten-contour.js';
 import type { Shape } from '../shape/types.js';
 import { withSharedInk } from './shared-ink.js';
 
@@ -134,33 +135,40 @@ const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
  */
 function check(b: PlannedBlend) {
   const doc = canonicalDocument(b);
-  const first = withStrokeArea(b, doc, analyzeBlend(doc, { times: SCREEN_TIMES, ink: false }));
-  const q = verdict(first).good ? mergeAnalyses(first, withStrokeArea(b, doc, analyzeBlend(doc, { times: REST_TIMES, ink: false }))) : first;
+  const first = withStrokeArea(doc, analyzeBlend(doc, { times: SCREEN_TIMES, ink: false }));
+  const q = verdict(first).good ? mergeAnalyses(first, withStrokeArea(doc, analyzeBlend(doc, { times: REST_TIMES, ink: false }))) : first;
   return verdict(q);
 }
 
 /**
- * A stroke document's analysis with its area ratio taken from the ink: centre lines enclose no
- * area, so the analysis has none (NaN), and a stroked blend that shrinks to a dot or vanishes
+ * A stroke document's analysis with its area ratio taken from its strokes: centre lines enclose
+ * no area, so the analysis has none (NaN), and a stroked blend that shrinks to a dot or vanishes
  * whole in between (a chevron turned through a point, play → pause as two lines that shrink
- * away) went unjudged. The ratio is the stroked ink's painted area over the smaller end's
- * (judgeInk at the analysis's frames, GUARD_INK_RESOLUTION lines), so such a blend collapses
- * (below MIN_AREA_RATIO) and the guard tries its alternatives.
+ * away) went unjudged. A stroke paints about its length times its width, so the ratio is
+ * L(t)·w(t) over the smaller end's L·w (lengths of the frames flattened to the analysis's
+ * resolution; caps and overlaps aside, which a collapse does not need), and such a blend falls
+ * below MIN_AREA_RATIO and gets the alternatives. (The stroked ink itself, judgeInk, agrees but
+ * costs a raster per frame: a third more on the toggle corpus's median blend().)
  */
-function withStrokeArea(b: PlannedBlend, doc: BlendDocumentV1, q: BlendAnalysis): BlendAnalysis {
+function withStrokeArea(doc: BlendDocumentV1, q: BlendAnalysis): BlendAnalysis {
   const s = doc.stroke;
   if (!s || q.frames.length === 0) return q;
-  const k = b.plan.frame.scale;
-  const ink = judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), {
-    fillRule: 'nonzero', times: q.frames.map((f) => f.t), resolution: GUARD_INK_RESOLUTION,
-    stroke: { width: [s.width[0] * k, s.width[1] * k], cap: s.cap, join: s.join },
-  });
-  const reference = Math.min(ink.areaFrom, ink.areaTo);
+  const tau = q.tolerance;
+  const painted = (t: number) => {
+    let length = 0;
+    for (const c of frameContours(doc, t)) {
+      const v = flattenContour(c, tau).vertices;
+      for (let i = 2; i + 1 < v.length; i += 2) length += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]);
+    }
+    return length * ((1 - t) * s.width[0] + t * s.width[1]);
+  };
+  const reference = Math.min(painted(0), painted(1));
   if (!(reference > 0)) return q;
   let minAreaRatio = Infinity, minAreaRatioAt = NaN;
-  for (const f of ink.frames) {
-    if (f.area / reference < minAreaRatio) {
-      minAreaRatio = f.area / reference;
+  for (const f of q.frames) {
+    const r = painted(f.t) / reference;
+    if (r < minAreaRatio) {
+      minAreaRatio = r;
       minAreaRatioAt = f.t;
     }
   }
@@ -619,7 +627,7 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
   if (kept.check.q.frames.length < ALL_TIMES.length) {
     const doc = canonicalDocument(kept.blend);
-    kept = { ...kept, check: verdict(withStrokeArea(kept.blend, doc, analyzeBlend(doc, { ink: false }))) };
+    kept = { ...kept, check: verdict(withStrokeArea(doc, analyzeBlend(doc, { ink: false }))) };
   }
   return {
     plan: kept.blend.plan,

@@ -112,7 +112,7 @@ export interface QualityV1 {
   clean: boolean;
   /**
    * Least |area(t)| / min(|area(0)|, |area(1)|) over the sampled frames; for a stroke document,
-   * of the stroked ink's painted area (null where neither end has any).
+   * of what its strokes paint, length × width (null where neither end has any).
    */
   minAreaRatio: number | null;
   holesKeepWinding: boolean;
