@@ -9,10 +9,10 @@ import { closeSubpaths } from '../svg/close-subpaths.js';
 import { parsePath } from '../svg/parse-path.js';
 import { BlendInputError } from '../shape/blend-input-error.js';
 import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
-import { canonicalFrame, toCanonical } from './canonical-frame.js';
+import { canonicalFrame, toCanonical, type CanonicalFrame } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
-import { GUARD_BUDGET, guardBlend, type PlannedBlend } from './quality-guard.js';
+import { GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
 import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
 import { sharedOutlineShares } from '../pair/shared-boundary.js';
 
@@ -65,29 +65,37 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   };
   const first = once(opts);
   if (!opts.guard) return first;
-  // The ink both shapes paint, for the guard's ink-keeping step (computed only if it runs).
-  let common: Shape | null | undefined;
-  const commonInk = (): Shape | null => {
-    if (opts.anchors.length > 0) return null;
-    return opts.paint === 'fill' ? sharedInkShape(shapeA, shapeB) : sharedLineShape(first.plan.from, first.plan.to, first.plan.extent);
+  // The caller's anchors say what must correspond: the ink steps, which pin and cut by
+  // themselves, are not tried then.
+  return guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first));
+}
+
+/**
+ * What the guard's ink-keeping steps need (quality-guard.ts GuardExtras, docs/design.md §6.8),
+ * each made only when asked and at most once: the common ink (of filled shapes, or the shared
+ * runs of stroked centre lines), the plan with the shared outline pinned, the ends cut into
+ * pieces of ink (filled shapes only), and the shares of outline the ends have in common.
+ */
+function inkSteps(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame, first: PlannedBlend): GuardExtras {
+  const once = <T>(f: () => T): (() => T) => {
+    let done = false, value: T;
+    return () => (done ? value! : ((done = true), (value = f())));
   };
-  const sharedInk = () => (common === undefined ? (common = commonInk()) : common);
-  const pinned = (): PlannedBlend => {
-    const plan = planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true });
-    return { plan, doc: encodeBlend(plan) };
+  const fill = opts.paint === 'fill';
+  const encoded = (plan: BlendPlan): PlannedBlend => ({ plan, doc: encodeBlend(plan) });
+  return {
+    sharedInk: once(() => (fill ? sharedInkShape(shapeA, shapeB) : sharedLineShape(first.plan.from, first.plan.to, first.plan.extent))),
+    pinned: () => encoded(planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true })),
+    pieces: () => {
+      const p = fill ? inkPieces(shapeA, shapeB) : null;
+      if (!p) return null;
+      // Only the shared pieces pair, each with its twin; every own piece vanishes or appears in place.
+      const only = Array.from({ length: p.shared }, (_, k) => [k, k] as [number, number]);
+      const planned = planBlend(p.a, p.b, opts, frame, { only });
+      return encoded(withPairs(planned, planned.pairs.map((q) => ({ ...q, ink: q.a && q.b ? 'shared' as const : q.a ? 'from' as const : 'to' as const }))));
+    },
+    outlineShares: once(() => sharedOutlineShares(first.plan.from, first.plan.to, first.plan.extent)),
   };
-  // The ends as pieces of ink: the shared ink still, each end's own ink vanishing or appearing in place.
-  const pieces = (): PlannedBlend | null => {
-    const p = opts.paint === 'fill' && opts.anchors.length === 0 ? inkPieces(shapeA, shapeB) : null;
-    if (!p) return null;
-    const only = Array.from({ length: p.shared }, (_, k) => [k, k] as [number, number]);
-    const planned = planBlend(p.a, p.b, opts, frame, { only });
-    const plan = withPairs(planned, planned.pairs.map((q) => ({ ...q, ink: q.a && q.b ? 'shared' as const : q.a ? 'from' as const : 'to' as const })));
-    return { plan, doc: encodeBlend(plan) };
-  };
-  let shares: [number, number] | undefined;
-  const outlineShares = () => (shares ??= sharedOutlineShares(first.plan.from, first.plan.to, first.plan.extent));
-  return guardBlend(first, once, guardBudget, { sharedInk, pinned: opts.anchors.length === 0 ? pinned : undefined, pieces, outlineShares });
 }
 
 /**

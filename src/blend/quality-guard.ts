@@ -252,7 +252,13 @@ function planUnits(plan: BlendPlan): number {
 }
 
 type Check = ReturnType<typeof verdict>;
-interface Candidate { readonly blend: PlannedBlend; readonly check: Check; readonly change: string | null }
+interface Candidate {
+  readonly blend: PlannedBlend;
+  readonly check: Check;
+  readonly change: string | null;
+  /** Made by an ink-keeping step (§6.8): the common ink is not laid under it again. */
+  readonly inkStep?: true;
+}
 
 /**
  * Checks the document of `first`. Where it lets a contour vanish while another of the same kind
@@ -318,11 +324,11 @@ export function guardBlend(
     tried.push({ change: all.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
     if (c.good) return keepingInk({ blend: b, check: c, change: all.change }, tried, skipped, extras, affordable, encodeAndScreen);
   }
-  // Where one end is nearly the other plus or minus a part, the common ink laid still under the
-  // least-work blend comes first: the alternatives below judge crossings, not ink, and some
-  // (crossing parts fading) keep the body even less.
-  // Failing that, the runs of outline both ends draw pinned to each other (a new plan), alone
-  // and then with the common ink under it.
+  // Where one end is drawn from the other (needsInk), the ink-keeping candidates come first: the
+  // alternatives below judge crossings, not ink, and some (crossing parts fading) keep the body
+  // even less. In turn: the common ink laid still under the least-work blend; the runs of
+  // outline both ends draw pinned to each other (a new plan), alone and with the common ink
+  // under it; the ends cut into pieces of ink (docs/design.md §6.8).
   const firstInk = inkOf(first);
   if (firstInk && needsInk(firstInk, extras)) {
     // The first candidate that passes and keeps the line weight (no worse than MAX_WEIGHT_DRIFT,
@@ -350,7 +356,7 @@ export function guardBlend(
       const p = extras.pinned();
       const c = check(p);
       tried.push({ change: PINNED_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-      const pinned: Candidate = { blend: p, check: c, change: PINNED_CHANGE };
+      const pinned: Candidate = { blend: p, check: c, change: PINNED_CHANGE, inkStep: true };
       if (consider(pinned)) return done(pinned);
       const u = sharedInkCandidate(p, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
       if (consider(u)) return done(u!);
@@ -360,7 +366,7 @@ export function guardBlend(
       if (p) {
         const c = check(p);
         tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE };
+        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE, inkStep: true };
         if (consider(pieces)) return done(pieces);
       }
     }
@@ -444,11 +450,10 @@ export interface GuardExtras {
 }
 
 /**
- * The ink-keeping step, after the alternatives: the kept candidate's ink is judged, and where
- * one end is nearly the other plus or minus a part (NEAR_SHARE) but a frame keeps less than
- * MIN_SHARED_KEPT of the ink both ends paint, the common ink is laid under the blend as still
- * contours (withSharedInk: the moving parts move over it, the body stays). That candidate is
- * kept if it passes the check, or if the kept one failed and it is no less orderly. One
+ * The ink-keeping step after the alternatives: where the kept alternative (not the least-work
+ * blend, not an ink step's candidate: those had their turn) still loses the common ink
+ * (needsInk), the common ink is laid under it as still contours (withSharedInk). That candidate
+ * is kept if it passes the check, or if the kept one failed and it is no less orderly. One
  * encoding, a search per contour of the common ink and one analysis, charged like an encoding.
  * The document records the rule judged and the ink of the blend it keeps.
  */
@@ -457,8 +462,8 @@ function keepingInk(
   affordable: (change: string, units: number) => boolean, units: number,
 ): PlannedBlend {
   let ink = inkOf(kept.blend);
-  // The least-work blend had its turn before the alternatives.
-  if (ink && kept.change !== null && !kept.change.includes(SHARED_INK_FIRST) && !kept.change.startsWith(PINNED_CHANGE) && kept.change !== PIECES_CHANGE && needsInk(ink, extras)) {
+  // The least-work blend had its turn before the alternatives, and an ink step's candidate is one.
+  if (ink && kept.change !== null && !kept.inkStep && needsInk(ink, extras)) {
     const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
     if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
       kept = b;
@@ -474,13 +479,13 @@ function sharedInkCandidate(
   affordable: (change: string, units: number) => boolean, units: number, base: string | null = null,
 ): Candidate | null {
   const change = base === null ? SHARED_INK_FIRST : base + SHARED_INK;
-  if (!affordable(change, units)) return null;
+  // Nothing shared, nothing to try (or to charge).
   const common = extras.sharedInk?.() ?? null;
-  if (!common) return null;
+  if (!common || !affordable(change, units)) return null;
   const b = withSharedInk(under.plan, common);
   const c = check(b);
   tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-  return { blend: b, check: c, change };
+  return { blend: b, check: c, change, inkStep: true };
 }
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
@@ -495,8 +500,8 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
  * GUARD_INK_RESOLUTION lines, where the shared-ink rule decides: ends nearly alike (NEAR_SHARE).
  * The ends are judged first, alone (two scans), so that other blends (two letters of different
  * faces, a cat and a dog) cost no frame scan. Stroked centre lines are judged as the strokes
- * they paint. Null where the rule does not apply. (The line weight is measured with it, and
- * recorded, but no alternative acts on it yet.)
+ * they paint. Null where the rule does not apply. The line weight measured with it decides
+ * between ink-keeping candidates (MAX_WEIGHT_DRIFT) and is recorded.
  */
 function inkOf(b: PlannedBlend): InkJudgement | null {
   const hit = inks.get(b);

@@ -52,24 +52,45 @@ export function sharedInkShape(A: Shape, B: Shape): Shape | null {
 }
 
 function commonInk(A: Shape, B: Shape): Shape | null {
-  if (A.fillRule !== 'nonzero' || B.fillRule !== 'nonzero') return null;
-  if (!A.contours.every((c) => c.closed) || !B.contours.every((c) => c.closed)) return null;
-  const all: number[] = [];
-  for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
-  const tol = FLATNESS * (boundsExtent(controlBounds(all)) || 1);
-  const pa = polygonsOf(A, tol), pb = polygonsOf(B, tol);
-  if (pa.length === 0 || pb.length === 0) return null;
-  const common = polygonClipping.intersection(polygonClipping.union(pa[0], ...pa.slice(1)), polygonClipping.union(pb[0], ...pb.slice(1)));
+  const r = regionsOf(A, B);
+  if (!r) return null;
   const inkOf = (s: Shape) => Math.abs(s.contours.reduce((sum, c) => sum + c.area, 0));
-  const floor = SLIVER * Math.min(inkOf(A), inkOf(B));
-  const contours: CubicContour[] = [];
-  for (const polygon of common) for (const ring of polygon) if (ring.length >= 4) contours.push(ringContour(ring as Ring));
-  if (contours.length === 0) return null;
-  const shape = paintedDepths(buildShape(contours, 'nonzero'));
   // Slivers where the two outlines nearly coincide paint nothing visible.
-  const kept = shape.contours.filter((c) => Math.abs(c.area) > floor);
-  if (kept.length === 0) return null;
-  return kept.length === shape.contours.length ? shape : paintedDepths(buildShape(kept, 'nonzero'));
+  const shape = shapeOfRings(polygonClipping.intersection(r.pa, r.pb).flatMap((polygon) => polygon), SLIVER * Math.min(inkOf(A), inkOf(B)));
+  return shape.contours.length > 0 ? shape : null;
+}
+
+/** Both shapes' painted regions as united polygons, with the extent and flattening tolerance they were made at. */
+interface Regions {
+  readonly extent: number;
+  readonly tol: number;
+  readonly pa: MultiPolygon;
+  readonly pb: MultiPolygon;
+}
+
+/** regionsOf's results, per pair of shapes: the common ink and the pieces start from the same regions. */
+const regionsCache = new WeakMap<Shape, WeakMap<Shape, Regions | null>>();
+
+/**
+ * The painted regions of two filled shapes (each painted contour with the holes just inside it,
+ * flattened to FLATNESS × extent, united), or null when either is not filled under the nonzero
+ * rule with closed contours only, or paints nothing. Made once per pair of shapes.
+ */
+function regionsOf(A: Shape, B: Shape): Regions | null {
+  let byB = regionsCache.get(A);
+  if (!byB) regionsCache.set(A, (byB = new WeakMap()));
+  if (byB.has(B)) return byB.get(B)!;
+  let r: Regions | null = null;
+  if (A.fillRule === 'nonzero' && B.fillRule === 'nonzero' && A.contours.every((c) => c.closed) && B.contours.every((c) => c.closed)) {
+    const all: number[] = [];
+    for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
+    const extent = boundsExtent(controlBounds(all)) || 1;
+    const tol = FLATNESS * extent;
+    const pa = unite(polygonsOf(A, tol)), pb = unite(polygonsOf(B, tol));
+    if (pa.length > 0 && pb.length > 0) r = { extent, tol, pa, pb };
+  }
+  byB.set(B, r);
+  return r;
 }
 
 /** The ends cut into pieces of ink: what both paint, and what each paints alone. */
@@ -91,9 +112,9 @@ const SEAM_OVERLAP = 0.02;
 
 /**
  * The ends as pieces of ink (docs/design.md §6.8): S = A ∩ B, and A's own ink A − B and B's own
- * B − A, each own piece grown into the shared ink by SEAM_OVERLAP × extent (united with eight
- * copies of itself moved that far, then cut back to its end's ink, so that the pieces still
- * paint exactly the end). Blended with every shared contour paired with its twin and every own
+ * B − A, each own piece grown into the shared ink by SEAM_OVERLAP × extent (Clipper's offset,
+ * then cut back to its end's ink, so that the pieces still paint exactly the end; pieces thinner
+ * than MIN_PIECE_WIDTH, where the outlines nearly coincide, dropped). Blended with every shared contour paired with its twin and every own
  * piece without partner, the shared ink stays still and what differs vanishes and appears in
  * place: a slash shrinks away where it is, a badge grows, a ring that opens into a C loses the
  * piece it opens at, with no line swelling on the way. Null where sharedInkShape is, or when
@@ -105,12 +126,9 @@ export function inkPieces(A: Shape, B: Shape): InkPieces | null {
 
 function piecesOf(A: Shape, B: Shape): InkPieces | null {
   const common = commonInk(A, B);
-  if (!common) return null;
-  const all: number[] = [];
-  for (const c of [...A.contours, ...B.contours]) for (const v of c.points) all.push(v);
-  const extent = boundsExtent(controlBounds(all)) || 1;
-  const tol = FLATNESS * extent;
-  const pa = unite(polygonsOf(A, tol)), pb = unite(polygonsOf(B, tol));
+  const r = regionsOf(A, B);
+  if (!common || !r) return null;
+  const { extent, tol, pa, pb } = r;
   const own = (p: MultiPolygon, q: MultiPolygon) => {
     // Pieces thinner than MIN_PIECE_WIDTH are where the two outlines nearly coincide: dropped before growing.
     const alone = polygonClipping.difference(p, q).filter((polygon) => widthOf(polygon[0]) >= extent * MIN_PIECE_WIDTH);

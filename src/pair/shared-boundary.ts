@@ -21,7 +21,7 @@ const FLATNESS = 1e-3;
 const GRID = 32;
 
 /** A pair of contours with shared runs, and the anchors pinning them. */
-export interface SharedRuns {
+interface SharedRuns {
   readonly a: number;
   readonly b: number;
   /** Summed length of the shared runs (user units). */
