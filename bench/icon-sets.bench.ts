@@ -270,7 +270,8 @@ function extentOf(...ds: string[]): number {
  * How far the `end` of every contour of `doc` lies from the input contour it came from (the
  * largest distance from a point of one, 64 per segment, to the other's flattening, both ways):
  * t = 0 and t = 1 must reproduce the inputs. A contour that grows from a point is skipped at
- * its collapsed end; every input contour must be some contour's source.
+ * its collapsed end, and a piece of the guard's ink everywhere; every input contour must be some
+ * contour's source.
  */
 function endError(doc: BlendDocumentV1, end: 'from' | 'to', d: string): number {
   const input = parsePath(d);
@@ -278,7 +279,9 @@ function endError(doc: BlendDocumentV1, end: 'from' | 'to', d: string): number {
   const used = new Set<number>();
   for (const c of doc.contours) {
     const k = c.source[end];
-    if (k === null) continue;
+    // A piece of the guard's ink (a still run of the centre line both ends draw) is no input's
+    // contour: its source numbers the pieces (docs/design.md §6.8).
+    if (k === null || c.ink !== undefined) continue;
     used.add(k);
     const got = splineToCubics(c[end], c.closed);
     worst = Math.max(worst, oneWay(got, input[k]), oneWay(input[k], got));
