@@ -6,6 +6,7 @@
 
 import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
 import { resolveOptions, type ExportOptions } from './options.js';
+import { escapeXml, escapeXmlText } from './escape.js';
 import { paintAttributes, partsOf, svgOpen } from './paint.js';
 import { pathData, sampleBlend, type Sampling } from './sample.js';
 import { fixed, hiddenOnCycle, interpolatedVisibility } from './timeline.js';
@@ -22,7 +23,7 @@ export interface CssExport {
   readonly sampling: Sampling;
 }
 
-const pct = (s: number) => `${fixed(s * 100, 6)}%`;
+const pct = (s: number) => `${fixed(s * 100, 6, 'options.easing')}%`;
 
 /**
  * CSS keyframes of a blend: `@keyframes NAME { 0% { d: path("…") } … }` and `.NAME { animation:
@@ -39,7 +40,7 @@ export function toCssKeyframes(input: BlendDocumentV1 | BlendDocumentJson, optio
   // Checked by sampleBlend: from here on the strict type.
   const doc = input as BlendDocumentV1;
   const { keyframes, closed } = sampling;
-  const timing = `${fixed(o.duration, 3)}ms linear 0s ${o.iterations === Infinity ? 'infinite' : fixed(o.iterations, 6)} ${o.alternate ? 'alternate' : 'normal'} both`;
+  const timing = `${fixed(o.duration, 3, 'options.duration')}ms linear 0s ${o.iterations === Infinity ? 'infinite' : fixed(o.iterations, 6, 'options.iterations')} ${o.alternate ? 'alternate' : 'normal'} both`;
   const rules: string[] = [];
   const paths: string[] = [];
   for (const part of partsOf(doc)) {
@@ -60,12 +61,13 @@ export function toCssKeyframes(input: BlendDocumentV1 | BlendDocumentJson, optio
     rules.push(`.${name} { animation: ${animations.join(', ')}; }`);
     const first = keyframes[0];
     const width = first.strokeWidth !== undefined ? ` stroke-width="${first.strokeWidth}"` : '';
-    paths.push(`<path class="${name}" d="${pathData(first, closed, part.contours)}"${width}${startsHidden ? ' visibility="hidden"' : ''}/>`);
+    paths.push(`<path class="${escapeXml(name)}" d="${pathData(first, closed, part.contours)}"${width}${startsHidden ? ' visibility="hidden"' : ''}/>`);
   }
   const markup = `${svgOpen(sampling)}\n<g ${paintAttributes(doc, o.color)}>\n${paths.join('\n')}\n</g>\n</svg>\n`;
   const note = `shapeblend: ${keyframes.length} keyframes of a blend document, linear between them (at most ${fixed(sampling.maxDeviationPx, 3)} px from the true frames). Apply to: ${partsOf(doc).map((p) => `<path class="${o.name}${p.suffix}">`).join(', ')}`;
   const css = `/* ${note} */\n${rules.join('\n')}\n`;
-  // In <style> only & and < need escaping (element content, in XML and in inline SVG alike).
-  const svg = markup.replace(/>\n/, `>\n<style>\n${css.replace(/&/g, '&amp;').replace(/</g, '&lt;')}</style>\n`);
+  // Element content: & < > as references, in XML and in inline SVG alike (there entities are
+  // decoded in <style> too), so no text of the sheet can close the element.
+  const svg = markup.replace(/>\n/, `>\n<style>\n${escapeXmlText(css)}</style>\n`);
   return { css, markup, svg, sampling };
 }

@@ -1,9 +1,14 @@
-// The typed error of the exporters (CSS keyframes, SMIL, Lottie): a bad option, or a document
-// that has nothing the engines could animate. A document that cannot be drawn at all is the
+// The typed error of the exporters (CSS keyframes, SMIL, Lottie): a bad option, a document
+// that has nothing the engines could animate, an export that would hold a number that is not
+// finite, or one too large to make in seconds. A document that cannot be drawn at all is the
 // player's FormatError, passed through unchanged.
 
-/** Stable codes of ExportError. */
-export type ExportErrorCode = 'bad-option' | 'empty-document';
+/**
+ * Stable codes of ExportError: 'bad-option'; 'empty-document'; 'not-finite' (the options scale
+ * a value of the export past what a double holds: the exporters write no Infinity or NaN);
+ * 'too-large' (the keyframes asked for would take more than the sampling budget, see sample.ts).
+ */
+export type ExportErrorCode = 'bad-option' | 'empty-document' | 'not-finite' | 'too-large';
 
 /**
  * An export that cannot be made. `path` names the offending value: an option

@@ -8,6 +8,7 @@
 import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
 import { ExportError } from './export-error.js';
 import { resolveOptions, type ExportOptions } from './options.js';
+import { strokeStyle } from './paint.js';
 import { sampleBlend, type Sampling } from './sample.js';
 import { cycleKeys, fixed, heldVisibility, hiddenOnCycle, type CycleKey } from './timeline.js';
 
@@ -39,10 +40,6 @@ function lottieColor(color: string | undefined): [number, number, number, number
   const h = m[1].length === 3 ? [...m[1]].map((x) => x + x).join('') : m[1];
   return [0, 2, 4].map((k) => Number((parseInt(h.slice(k, k + 2), 16) / 255).toFixed(4))).concat(1) as [number, number, number, number];
 }
-
-/** Lottie's codes of caps and joins. */
-const CAP = { butt: 1, round: 2, square: 3 } as const;
-const JOIN = { miter: 1, round: 2, bevel: 3 } as const;
 
 const still = (k: number | number[]) => ({ a: 0, k });
 
@@ -120,6 +117,8 @@ export function toLottie(input: BlendDocumentV1 | BlendDocumentJson, options?: E
       ],
     });
   } else {
+    // Lottie's codes: 1 butt / miter, 2 round, 3 square / bevel (strokeStyle's index + 1).
+    const style = strokeStyle(s);
     doc.contours.forEach((_, i) => {
       const hidden = hiddenOnCycle(sampling.hidden[i], o.alternate);
       const opacity = hidden.length === 0 ? still(100) : {
@@ -129,7 +128,7 @@ export function toLottie(input: BlendDocumentV1 | BlendDocumentJson, options?: E
         ty: 'gr', nm: `${o.name}-${i}`, it: [
           path(i),
           {
-            ty: 'st', nm: 'Stroke', c: still(color), o: still(100), lc: CAP[s.cap] ?? 2, lj: JOIN[s.join] ?? 2, ml: 4,
+            ty: 'st', nm: 'Stroke', c: still(color), o: still(100), lc: style.cap + 1, lj: style.join + 1, ml: 4,
             w: animated((key) => r(keyframes[key.frame].strokeWidth! * scale)),
           },
           transform(opacity),
@@ -148,5 +147,25 @@ export function toLottie(input: BlendDocumentV1 | BlendDocumentJson, options?: E
     }],
     meta: { g: `shapeblend export: ${keyframes.length} keyframes, at most ${fixed(sampling.maxDeviationPx, 3)} px from the true frames` },
   };
+  // JSON writes Infinity and NaN as null, which a Lottie player reads as 0 or fails on: refuse.
+  const bad = nonFinite(animation, 'animation');
+  if (bad) throw new ExportError('not-finite', bad, 'the Lottie value would not be a finite number (the options width or viewBox scale the document past what numbers hold)');
   return { animation, json: `${JSON.stringify(animation)}\n`, mapping: { x0: viewBox[0], y0: viewBox[1], scale }, sampling };
+}
+
+/** The path of the first number in `v` that is not finite, or null. */
+function nonFinite(v: unknown, path: string): string | null {
+  if (typeof v === 'number') return Number.isFinite(v) ? null : path;
+  if (Array.isArray(v)) {
+    for (let i = 0; i < v.length; i++) {
+      const p = nonFinite(v[i], `${path}[${i}]`);
+      if (p) return p;
+    }
+  } else if (typeof v === 'object' && v !== null) {
+    for (const [k, x] of Object.entries(v)) {
+      const p = nonFinite(x, `${path}.${k}`);
+      if (p) return p;
+    }
+  }
+  return null;
 }

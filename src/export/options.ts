@@ -74,8 +74,13 @@ const positive = (x: unknown): x is number => typeof x === 'number' && Number.is
 /** A CSS identifier that is also safe in XML attributes and Lottie names. */
 const NAME = /^[A-Za-z_][A-Za-z0-9_-]{0,63}$/;
 
-/** Colours the CSS and SMIL exports accept: hex, a name, rgb()/hsl() (the render command's set). */
-export const CSS_COLOR = /^(?:#[0-9a-fA-F]{3,8}|[a-zA-Z]+|(?:rgb|hsl)a?\([\d\s.,%]+\))$/;
+/**
+ * Colours the CSS and SMIL exports accept: hex, a name, rgb()/hsl() of digits, spaces, points,
+ * commas and % (the render command's set). Nothing that could end an attribute, a declaration or
+ * a <style> element (no quote, ; } < or &), and no control character: only the space separates
+ * (`\s` let vertical tab and form feed through, which no XML document may hold).
+ */
+export const CSS_COLOR = /^(?:#[0-9a-fA-F]{3,8}|[a-zA-Z]+|(?:rgb|hsl)a?\([\d .,%]+\))$/;
 
 /**
  * Checks and completes export options.

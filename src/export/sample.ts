@@ -12,10 +12,24 @@
 
 import type { ContourPairV1 } from '../format/types.js';
 import { checkFields } from '../format/check-fields.js';
+import { finite } from './timeline.js';
 import { drawAt, pathAt, type BlendDocumentJson, type BlendDocumentV1, type PathSink } from '../player/index.js';
 import { intrinsic } from '../player/intrinsic.js';
 import { ExportError } from './export-error.js';
 import type { ResolvedOptions } from './options.js';
+
+/**
+ * The sampling budget: control points drawn over all the frames an export samples (every
+ * keyframe, the 65 frames of the preliminary box, 7 probes per interval). A sampled frame costs
+ * about 1 µs per control point, so an export samples for at most a few seconds whatever the
+ * document (a 20,000-point document, the decoder's largest, gets 200 frames: 17 keyframes; an
+ * icon of 500 points 20,000, past the default 2,000 keyframes). The output is bounded with it:
+ * keyframes × control points ≤ BUDGET / 8.
+ */
+export const SAMPLING_BUDGET = 2_000_000;
+
+/** Frames sampled besides the keyframes and their probes: the preliminary box's (k/64). */
+const PRELIMINARY = 65;
 
 /**
  * One contour of a keyframe: its start point, then six numbers per cubic segment (first and
@@ -217,6 +231,12 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
   checkFields(input);
   const doc = input as BlendDocumentV1;
   if (doc.contours.length === 0) throw new ExportError('empty-document', '$.contours', 'the document has no contours: nothing to animate');
+  // How many frames the budget allows, and from it how many keyframes (each new one samples
+  // itself and 7 probes).
+  const points = doc.contours.reduce((n, c) => n + c.from.points.length / 2, 0);
+  const affordable = Math.floor(SAMPLING_BUDGET / points);
+  const affordableKeyframes = Math.floor((affordable - PRELIMINARY + 7) / 8);
+  const maxKeyframes = Math.min(o.maxFrames, affordableKeyframes);
   const digits = digitsOf(doc);
   const f = 10 ** digits;
   const round = (x: number) => Math.round(x * f) / f;
@@ -246,6 +266,12 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
     return { until: c.source?.from === null ? a : null, from: c.source?.to === null ? b : null };
   });
 
+  // Every contour's start and end of motion is a keyframe of the default sampling.
+  const needed = o.frames ?? new Set([0, ...breaks, 1]).size;
+  if (affordableKeyframes < needed) {
+    throw new ExportError('too-large', o.frames !== undefined ? 'options.frames' : '$.contours', `${needed} keyframes of a document of ${points} control points would sample ${PRELIMINARY + 8 * needed - 7} frames, more than the sampling budget (${SAMPLING_BUDGET} control points drawn) allows: ${affordableKeyframes < 2 ? 'the document is too large to export' : `at most ${affordableKeyframes} keyframes`}`);
+  }
+
   // Preliminary box (every frame's control points hold its curves), for the pixel scale.
   const pre = box(Array.from({ length: 65 }, (_, k) => frame(k / 64)), doc);
   const vb = o.viewBox ? ([...o.viewBox] as [number, number, number, number]) : pre;
@@ -266,8 +292,8 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
     // or the keyframe budget is spent.
     for (;;) {
       const over = devs.map((d, i) => [d, i] as const).filter(([d, i]) => d > tol && times[i + 1] - times[i] > 1e-6).sort((x, y) => y[0] - x[0]);
-      if (over.length === 0 || times.length >= o.maxFrames) break;
-      const split = new Set(over.slice(0, o.maxFrames - times.length).map(([, i]) => i));
+      if (over.length === 0 || times.length >= maxKeyframes) break;
+      const split = new Set(over.slice(0, maxKeyframes - times.length).map(([, i]) => i));
       const nt: number[] = [], nd: number[] = [];
       for (let i = 0; i < times.length; i++) {
         nt.push(times[i]);
@@ -286,6 +312,14 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
   const viewBox = o.viewBox ? vb : box(keyframes, doc, pre);
   const s2 = (o.width ?? viewBox[2]) / viewBox[2];
   const maxDeviation = Math.max(0, ...devs);
+  // Every number the exporters write comes from these: none may be Infinity or NaN (the
+  // document's are bounded by its decoder, but the options scale them).
+  keyframes.forEach((k) => {
+    k.contours.forEach((c, j) => c.forEach((x) => finite(x, `$.contours[${j}]`)));
+    if (k.strokeWidth !== undefined) finite(k.strokeWidth, '$.stroke.width');
+  });
+  viewBox.forEach((x) => finite(x, o.viewBox ? 'options.viewBox' : '$.contours'));
+  for (const x of [s2, viewBox[2] * s2, viewBox[3] * s2]) finite(x, 'options.width');
   return {
     doc, digits, keyframes, closed: doc.contours.map((c) => c.closed), hidden, maxDeviation, maxDeviationPx: maxDeviation * s2,
     viewBox, scale: s2, width: viewBox[2] * s2, height: viewBox[3] * s2,

@@ -36,8 +36,8 @@ export function toSmil(input: BlendDocumentV1 | BlendDocumentJson, options?: Exp
   const { keyframes, closed } = sampling;
   const keys = cycleKeys(sampling, o.alternate);
   const cycles = o.alternate ? 2 : 1;
-  const dur = `${fixed(o.duration * cycles, 3)}ms`;
-  const repeat = o.iterations === Infinity ? 'indefinite' : fixed(o.iterations / cycles, 6);
+  const dur = `${fixed(o.duration * cycles, 3, 'options.duration')}ms`;
+  const repeat = o.iterations === Infinity ? 'indefinite' : fixed(o.iterations / cycles, 6, 'options.iterations');
   const timing = `dur="${dur}" repeatCount="${repeat}" fill="freeze"`;
   const keyTimes = keys.map((k) => fixed(k.k, 9)).join(';');
   const out: string[] = [svgOpen(sampling)];

@@ -2,6 +2,7 @@
 // alternates by itself) or a run there and back in one cycle (SMIL and Lottie, which have no
 // alternate direction), and text helpers shared by the exporters.
 
+import { ExportError } from './export-error.js';
 import type { Hidden, Sampling } from './sample.js';
 
 /** A keyframe on a cycle: its time k ∈ [0, 1] over the cycle and the index of its frame. */
@@ -73,13 +74,23 @@ export function heldVisibility(hidden: Array<[number, number]>, after: number): 
   return keys;
 }
 
-/** A number with at most `d` decimals, without trailing zeros or a negative zero. */
-export function fixed(x: number, d: number): string {
+/**
+ * A number with at most `d` decimals, without trailing zeros or a negative zero.
+ * @throws ExportError 'not-finite' at `path` for Infinity or NaN (no export writes either)
+ */
+export function fixed(x: number, d: number, path = 'options'): string {
+  finite(x, path);
   const s = String(Number(x.toFixed(d)));
   return s === '-0' ? '0' : s;
 }
 
-/** Text for XML attribute values and element content. */
-export function escapeXml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+/**
+ * `x`, unless it is not a finite number.
+ * @throws ExportError 'not-finite' at `path`
+ */
+export function finite(x: number, path: string): number {
+  if (typeof x !== 'number' || !Number.isFinite(x)) {
+    throw new ExportError('not-finite', path, `the export would hold ${String(x)} (the options or the document's numbers are too large for it)`);
+  }
+  return x;
 }

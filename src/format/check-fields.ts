@@ -12,14 +12,15 @@ import { check } from './check-drawable.js';
 /**
  * Throws FormatError 'bad-value' at the JSON path of the first value that is wrong: `fillRule`
  * (when present) nonzero or evenodd; a contour's `path` (when present) linear or intrinsic;
- * `stroke` (when present) `width` [w₀, w₁], `cap` butt, round or square and `join` miter, round
- * or bevel (a width that is not a number counts as 0 where a frame is drawn). Call after
- * checkDrawable (which makes `contours` an array of objects).
+ * `stroke` (when present) `width` [w₀, w₁] each from 0 to 1e15 (the bound of every number a
+ * document holds: a wider stroke made exports write Infinity), `cap` butt, round or square and
+ * `join` miter, round or bevel. Call after checkDrawable (which makes `contours` an array of
+ * objects).
  */
 export function checkFields(d: unknown): void {
   const doc = d as any;
   const s = doc.stroke;
   check(/^(nonzero|evenodd)?$/.test(doc.fillRule ?? ''), 'bad-value', '$.fillRule');
   doc.contours.map((c: any, i: number) => check(/^(linear|intrinsic)?$/.test(c.path ?? ''), 'bad-value', `$.contours[${i}].path`));
-  if (s) check(s.width?.length === 2 && /^(butt|round|square)$/.test(s.cap) && /^(miter|round|bevel)$/.test(s.join), 'bad-value', '$.stroke');
+  if (s) check(Array.isArray(s.width) && s.width.length === 2 && s.width.every((w: number) => w >= 0 && w * w <= 1e30) && /^(butt|round|square)$/.test(s.cap) && /^(miter|round|bevel)$/.test(s.join), 'bad-value', '$.stroke');
 }

@@ -1,5 +1,5 @@
 // Size limits of untrusted blend documents: checked before anything else, so that a document
-// too large to draw in reasonable time is refused at once rather than drawn for minutes.
+// too large to draw in reasonable time is refused at once rather than drawn for seconds.
 
 import { FormatError } from './format-error.js';
 
@@ -10,11 +10,16 @@ export interface DocumentLimits {
 }
 
 /**
- * Default limits: 10,000 contours and 4,000,000 numbers (32 MB as doubles). A glyph document
- * holds a few hundred numbers, an icon's a few thousand; a frame of the largest allowed
- * document is drawn in about a second.
+ * Default limits: 2,000 contours and 120,000 numbers. A contour of n control points holds
+ * 6n + 8 numbers (n + 4 knots and 2n coordinates at each end), so the documents allowed hold at
+ * most 20,000 control points, each a cubic segment of every frame. A frame costs 2 to 4 µs per
+ * segment (pathAt, this machine), so one frame of the largest document allowed takes well
+ * under 100 ms (measured 35 to 90 ms at 20,000; the limits before, 10,000 contours and
+ * 4,000,000 numbers, allowed 660,000 segments and 2.5 to 3.5 s a frame). A glyph document holds
+ * a few hundred control points, an icon's a few thousand, blend()'s of large inputs about
+ * 11,000.
  */
-export const DEFAULT_DOCUMENT_LIMITS = { contours: 10_000, numbers: 4_000_000 } as const;
+export const DEFAULT_DOCUMENT_LIMITS = { contours: 2_000, numbers: 120_000 } as const;
 
 /**
  * Refuses a document over the limits (only counts: the structure is checked afterwards).
@@ -23,20 +28,14 @@ export const DEFAULT_DOCUMENT_LIMITS = { contours: 10_000, numbers: 4_000_000 } 
 export function checkSize(doc: unknown, limits: DocumentLimits = {}): void {
   const contours = (doc as { contours?: unknown } | null)?.contours;
   if (!Array.isArray(contours)) return;
-  const maxContours = limits.contours ?? DEFAULT_DOCUMENT_LIMITS.contours;
-  const maxNumbers = limits.numbers ?? DEFAULT_DOCUMENT_LIMITS.numbers;
-  if (contours.length > maxContours) {
-    throw new FormatError('too-large', '$.contours', `${contours.length} contours, more than the limit of ${maxContours} (the decoder's limits.contours raises it)`);
-  }
+  const over = (key: keyof DocumentLimits, count: number, what: string) => {
+    const max = limits[key] ?? DEFAULT_DOCUMENT_LIMITS[key];
+    if (count > max) throw new FormatError('too-large', '$.contours', `${count} ${what}, more than the limit of ${max} (the decoder's limits.${key} raises it)`);
+  };
+  over('contours', contours.length, 'contours');
   let numbers = 0;
-  for (const c of contours) {
-    for (const end of ['from', 'to'] as const) {
-      const s = (c as Record<string, { knots?: unknown; points?: unknown } | undefined> | null)?.[end];
-      if (Array.isArray(s?.knots)) numbers += s.knots.length;
-      if (Array.isArray(s?.points)) numbers += s.points.length;
-    }
+  for (const c of contours as any[]) {
+    for (const end of ['from', 'to']) for (const a of [c?.[end]?.knots, c?.[end]?.points]) if (Array.isArray(a)) numbers += a.length;
   }
-  if (numbers > maxNumbers) {
-    throw new FormatError('too-large', '$.contours', `${numbers} knots and coordinates, more than the limit of ${maxNumbers} (the decoder's limits.numbers raises it)`);
-  }
+  over('numbers', numbers, 'knots and coordinates');
 }

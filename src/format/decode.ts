@@ -8,6 +8,12 @@ import { checkSize, type DocumentLimits } from './check-size.js';
 import type { BlendDocumentV1, ContourPairV1, WorkV1 } from './types.js';
 import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
 
+/** Largest magnitude of a number a document holds (checkDrawable's bound: no frame overflows). */
+const MAX_NUMBER = 1e15;
+
+/** Longest free text a document holds (the generator, the quality guard's change descriptions). */
+const MAX_TEXT = 1000;
+
 /**
  * Checks a parsed (or string) blend document and returns it typed.
  *
@@ -18,8 +24,11 @@ import { FORMAT_NAME, FORMAT_VERSION } from './version.js';
  * non-decreasing vectors with non-empty domains, so they are non-decreasing with a non-empty
  * domain too, and every Bézier extraction divides by a positive span width.
  *
- * Size: at most `limits.contours` contours (10,000) and `limits.numbers` knots and coordinates
- * (4,000,000), checked first ('too-large').
+ * Size: at most `limits.contours` contours (2,000) and `limits.numbers` knots and coordinates
+ * (120,000: 20,000 control points, a frame in well under 100 ms), checked first ('too-large').
+ * Every number within ±1e15, stroke widths from 0 to 1e15; the free text (generator, the quality
+ * record's change descriptions) at most 1,000 characters with no control characters or unpaired
+ * surrogates; every named value from its list.
  *
  * @param input a JSON string or the value JSON.parse returned
  * @param limits size limits (DEFAULT_DOCUMENT_LIMITS)
@@ -42,8 +51,11 @@ export function decodeDocument(input: unknown, limits: DocumentLimits = {}): Ble
     throw new FormatError('unsupported-version', '$.version', `this reader knows format version ${FORMAT_VERSION}, got ${show(doc.version)}`);
   }
   checkSize(doc, limits);
-  str(doc.generator, '$.generator');
+  text(doc.generator, '$.generator');
   if (!isObject(doc.options)) throw new FormatError('bad-structure', '$.options', 'expected an object');
+  if (doc.options.path !== undefined && doc.options.path !== 'linear' && doc.options.path !== 'intrinsic') {
+    throw new FormatError('bad-value', '$.options.path', `expected "linear" or "intrinsic", got ${show(doc.options.path)}`);
+  }
   if (doc.options.paint !== undefined && doc.options.paint !== 'fill' && doc.options.paint !== 'stroke') {
     throw new FormatError('bad-value', '$.options.paint', `expected "fill" or "stroke", got ${show(doc.options.paint)}`);
   }
@@ -60,6 +72,7 @@ export function decodeDocument(input: unknown, limits: DocumentLimits = {}): Ble
   }
   work(doc.work, '$.work');
   if (doc.stroke !== undefined) stroke(doc.stroke);
+  if (doc.quality !== undefined) quality(doc.quality);
   if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
   doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
   // The drawing-critical checks (numbers, knot order, lengths) are the player's own.
@@ -112,7 +125,9 @@ function stroke(s: unknown): void {
   const w = s.width;
   if (!Array.isArray(w) || w.length !== 2) throw new FormatError('bad-structure', '$.stroke.width', 'expected [width at t = 0, width at t = 1]');
   w.forEach((x: unknown, i: number) => {
-    if (typeof x !== 'number' || !Number.isFinite(x) || x < 0) throw new FormatError('bad-value', `$.stroke.width[${i}]`, `expected a finite number ≥ 0, got ${show(x)}`);
+    // Bounded like every number of a document (checkDrawable): a width of 1e308 made the
+    // exports write Infinity.
+    if (typeof x !== 'number' || !(x >= 0 && x <= MAX_NUMBER)) throw new FormatError('bad-value', `$.stroke.width[${i}]`, `expected a number from 0 to 1e15, got ${show(x)}`);
   });
   if (s.cap !== 'butt' && s.cap !== 'round' && s.cap !== 'square') throw new FormatError('bad-value', '$.stroke.cap', `expected "butt", "round" or "square", got ${show(s.cap)}`);
   if (s.join !== 'miter' && s.join !== 'round' && s.join !== 'bevel') throw new FormatError('bad-value', '$.stroke.join', `expected "miter", "round" or "bevel", got ${show(s.join)}`);
@@ -125,8 +140,54 @@ function work(w: unknown, path: string): asserts w is WorkV1 {
   }
 }
 
-function str(v: unknown, path: string): void {
+/**
+ * The quality guard's record: only read back for reports (the CLI's inspect prints its strings),
+ * so its types are checked and its strings kept to text that prints as itself.
+ */
+function quality(q: unknown): void {
+  const path = '$.quality';
+  if (!isObject(q)) throw new FormatError('bad-structure', path, 'expected an object');
+  const verdict = (v: Record<string, unknown>, at: string) => {
+    if (typeof v.clean !== 'boolean') throw new FormatError('bad-value', `${at}.clean`, `expected true or false, got ${show(v.clean)}`);
+    const r = v.minAreaRatio;
+    if (r !== null && !(typeof r === 'number' && Number.isFinite(r))) throw new FormatError('bad-value', `${at}.minAreaRatio`, `expected a finite number or null, got ${show(r)}`);
+  };
+  verdict(q, path);
+  if (q.holesKeepWinding !== undefined && typeof q.holesKeepWinding !== 'boolean') throw new FormatError('bad-value', `${path}.holesKeepWinding`, `expected true or false, got ${show(q.holesKeepWinding)}`);
+  if (!Array.isArray(q.tried)) throw new FormatError('bad-structure', `${path}.tried`, 'expected an array');
+  q.tried.forEach((t: unknown, i: number) => {
+    const at = `${path}.tried[${i}]`;
+    if (!isObject(t)) throw new FormatError('bad-structure', at, 'expected { change, clean, minAreaRatio }');
+    text(t.change, `${at}.change`);
+    verdict(t, at);
+  });
+  if (q.skipped !== undefined) {
+    if (!Array.isArray(q.skipped)) throw new FormatError('bad-structure', `${path}.skipped`, 'expected an array');
+    q.skipped.forEach((s: unknown, i: number) => text(s, `${path}.skipped[${i}]`));
+  }
+  if (q.chosen !== null) text(q.chosen, `${path}.chosen`);
+  if (q.fillRule !== undefined && q.fillRule !== 'nonzero' && q.fillRule !== 'evenodd') {
+    throw new FormatError('bad-value', `${path}.fillRule`, `expected "nonzero" or "evenodd", got ${show(q.fillRule)}`);
+  }
+  if (q.ink !== undefined) {
+    if (!isObject(q.ink)) throw new FormatError('bad-structure', `${path}.ink`, 'expected { sharedKept, weightDrift }');
+    for (const k of ['sharedKept', 'weightDrift'] as const) {
+      const v = q.ink[k];
+      if (v !== null && !(typeof v === 'number' && Number.isFinite(v))) throw new FormatError('bad-value', `${path}.ink.${k}`, `expected a finite number or null, got ${show(v)}`);
+    }
+  }
+}
+
+/**
+ * Free text of a document: a string of at most MAX_TEXT characters with no control characters
+ * (C0, DEL, C1) and no unpaired surrogates, so that a report prints it as itself (no terminal
+ * escape sequences) and any XML or HTML writer can hold it once escaped.
+ */
+function text(v: unknown, path: string): void {
   if (typeof v !== 'string') throw new FormatError('bad-value', path, `expected a string, got ${show(v)}`);
+  if (v.length > MAX_TEXT) throw new FormatError('bad-value', path, `a string of ${v.length} characters, more than ${MAX_TEXT}`);
+  const bad = /[\u0000-\u001f\u007f-\u009f]|[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/.exec(v);
+  if (bad) throw new FormatError('bad-value', path, `a control character or unpaired surrogate (U+${bad[0].charCodeAt(0).toString(16).toUpperCase().padStart(4, '0')}) at character ${bad.index}`);
 }
 
 function isObject(v: unknown): v is Record<string, unknown> {

@@ -36,7 +36,7 @@ describe('decodeDocument', () => {
       expect(e).toBeInstanceOf(FormatError);
       expect(e.code).toBe('too-large');
       expect(e.path).toBe('$.contours');
-      expect(e.message).toMatch(/100000 contours, more than the limit of 10000 \(the decoder's limits\.contours raises it\)/);
+      expect(e.message).toMatch(/100000 contours, more than the limit of 2000 \(the decoder's limits\.contours raises it\)/);
     }
     // The limits can be raised, or lowered.
     expect(decodeDocument(clone(), { contours: golden.contours.length }).contours.length).toBe(golden.contours.length);
@@ -82,6 +82,19 @@ describe('decodeDocument', () => {
     ['a vanish span of 0', (d) => { d.options.vanishSpan = 0; return d; }, 'bad-value', '$.options.vanishSpan'],
     ['a knot-removal tolerance above 0.01', (d) => { d.options.lean = 0.5; return d; }, 'bad-value', '$.options.lean'],
     ['a knot-removal tolerance that is not a number', (d) => { (d.options as unknown as Record<string, unknown>).lean = '0.001'; return d; }, 'bad-value', '$.options.lean'],
+    // Issue 25: values the exporters and the CLI's reports wrote as they came.
+    ['a stroke width of 1e308 (was: accepted, and the exports wrote stroke-width="Infinity" and Lottie "s":[null])', (d) => { d.stroke = { width: [1e308, 1], cap: 'round', join: 'round' }; return d; }, 'bad-value', '$.stroke.width[0]'],
+    ['a stroke width past 1e15, the bound of every number', (d) => { d.stroke = { width: [1, 2e15], cap: 'round', join: 'round' }; return d; }, 'bad-value', '$.stroke.width[1]'],
+    ['a stroke cap that is an array holding a cap (decodeDrawable and the exporters let it through a string comparison)', (d) => { d.stroke = { width: [1, 1], cap: ['round'], join: 'round' }; return d; }, 'bad-value', '$.stroke.cap'],
+    ['a stroke join of markup', (d) => { d.stroke = { width: [1, 1], cap: 'round', join: '"/><script>alert(1)</script>' }; return d; }, 'bad-value', '$.stroke.join'],
+    ['a generator holding a terminal escape (was: accepted; inspect printed it to the terminal)', (d) => { d.generator = 'x\u001b]0;pwned\u0007'; return d; }, 'bad-value', '$.generator'],
+    ['a generator holding an unpaired surrogate (no XML or UTF-8 writer can hold it)', (d) => { d.generator = 'shapeblend \ud800'; return d; }, 'bad-value', '$.generator'],
+    ['a generator of 100,000 characters', (d) => { d.generator = 'x'.repeat(100_000); return d; }, 'bad-value', '$.generator'],
+    ['an unknown options.path (was: accepted; inspect printed it)', (d) => { d.options.path = 'spiral\n' as never; return d; }, 'bad-value', '$.options.path'],
+    ['a quality record that is not an object (was: accepted; inspect failed on it untyped)', (d) => { (d as any).quality = 'clean'; return d; }, 'bad-structure', '$.quality'],
+    ['a quality change description with a control character', (d) => { d.quality = { clean: true, minAreaRatio: 1, holesKeepWinding: true, tried: [{ change: 'travel\u001b[2J', clean: true, minAreaRatio: 1 }], chosen: null }; return d; }, 'bad-value', '$.quality.tried[0].change'],
+    ['a quality record whose chosen change is not a string', (d) => { d.quality = { clean: true, minAreaRatio: 1, holesKeepWinding: true, tried: [], chosen: 3 as never }; return d; }, 'bad-value', '$.quality.chosen'],
+    ['a quality record with skipped changes that are not strings', (d) => { d.quality = { clean: true, minAreaRatio: 1, holesKeepWinding: true, tried: [], chosen: null, skipped: [{}] as never }; return d; }, 'bad-value', '$.quality.skipped[0]'],
   ];
   for (const [what, mutate, code, path] of cases) {
     test(`rejects ${what} with code ${code} at ${path}`, () => {
