@@ -6,7 +6,12 @@
  * `svg-no-shapes`, `svg-id-not-found`, `font-parse`, `font-no-glyph`, `svg-path-syntax`, …,
  * `paint-mismatch`, `blend`), the core's option codes (`unknown-option`, `bad-option`) and the
  * plugin's own: `morph-no-target`, `morph-two-targets`, `morph-bad-query` (the import's query),
- * `font-no-glyph` (a font named without a glyph), `outside-include` (a file the plugin may not read).
+ * `font-no-glyph` (a font named without a glyph), `outside-include` (a file outside the folders the
+ * plugin may read, links resolved), `fs-deny` (a file Vite's server.fs.deny matches),
+ * `not-a-file` (a device, FIFO, socket or folder), `input-too-large` (past the input size limit),
+ * `costly-query` (a dev URL that no module imports asks for costlier options than the plugin
+ * allows it), `morph-timeout` (loading and blending took longer than `timeout`), `morph-memory`
+ * (the blend's worker thread passed its heap limit).
  */
 export type ShapeblendImportErrorCode = string;
 

@@ -6,7 +6,12 @@
 // page draws it with shapeblend/player; the core never reaches the browser. Both inputs are read
 // by the command line's loader (SVG files, elements by #id, font glyphs as FONT.woff:G) and
 // blended as `shapeblend blend` blends them; both files are watched, and each document is cached
-// by the hash of the files' bytes, the options and the package version.
+// by the hash of the files' bytes, the options and the package version (a bounded cache: least
+// recently used entries are evicted past its limits).
+// What a morph may read is fenced (src/vite/fence.ts): folders compared after links are resolved,
+// and Vite's server.fs.deny applied, in dev and in builds alike. Each morph's reading and blending
+// runs in a worker thread with a time limit (src/vite/blend-pool.ts), and a dev server's URL that
+// no module imports may not ask for costlier options than DEV_QUERY_BOUNDS (src/vite/morph.ts).
 //
 // This module imports no bundler (the plugin's types are structural, so it fits Vite's and
 // Rollup's plugin types alike) and none of the core: the core is loaded by the first morph import.
@@ -15,6 +20,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import type { BlendOptions } from '../blend/blend-options.js';
+import { denyList, isInside, realPath, type DenyList } from './fence.js';
 import { ShapeblendImportError } from './import-error.js';
 import type { MorphJob } from './morph.js';
 import { canonicalId, isMorphSpecifier, MorphSpecifierError, parseMorphSpecifier } from './specifier.js';
@@ -27,10 +33,12 @@ export interface ShapeblendPluginOptions {
   readonly options?: BlendOptions;
   /**
    * The files a morph may read: folders (absolute, or relative to the root) and regular
-   * expressions tested on absolute paths. Default: Vite's `server.fs.allow` (the workspace
-   * around the root), or the working directory under plain Rollup (Rolldown: its `cwd`). A
-   * file elsewhere is an `outside-include` error, so a dev server's URL cannot make the plugin
-   * read any file.
+   * expressions tested on absolute paths, both compared with the file's real path (symbolic
+   * links resolved). Default: Vite's `server.fs.allow` (the workspace around the root), or the
+   * working directory under plain Rollup (Rolldown: its `cwd`). A file elsewhere is an
+   * `outside-include` error, and under Vite a file that Vite's `server.fs.deny` matches (.env,
+   * keys, .git/, …) is an `fs-deny` error wherever it is, so a dev server's URL cannot make the
+   * plugin read a file that Vite would not serve.
    */
   readonly include?: string | RegExp | ReadonlyArray<string | RegExp>;
   /**
@@ -44,6 +52,13 @@ export interface ShapeblendPluginOptions {
    * the first's (the CLI's --raw-coordinates) [false]. An import's `rawCoordinates` overrides it.
    */
   readonly rawCoordinates?: boolean;
+  /**
+   * Seconds one morph's loading and blending may take before its worker thread is stopped and
+   * the import fails as `morph-timeout`, or false for no limit [30].
+   */
+  readonly timeout?: number | false;
+  /** How much the cache may hold: entries [1000] and bytes of all entries [100 MiB]. */
+  readonly cacheLimit?: { readonly entries?: number; readonly bytes?: number };
 }
 
 /** What the plugin uses of a bundler's plugin context (Vite's, Rollup's and Rolldown's have it). */
@@ -59,7 +74,11 @@ export interface MorphPluginContext {
 export interface MorphViteConfig {
   readonly root: string;
   readonly cacheDir?: string;
-  readonly server?: { readonly fs?: { readonly allow?: readonly string[] } };
+  /** 'serve' for the dev server (its URLs are anyone's who reaches it), 'build' for a build. */
+  readonly command?: string;
+  readonly server?: { readonly fs?: { readonly allow?: readonly string[]; readonly deny?: readonly string[] } };
+  /** Vite's compiled matcher of server.fs.deny (present, untyped, on Vite's resolved configuration). */
+  readonly fsDenyGlob?: unknown;
 }
 
 /** The plugin object (a Vite plugin and a Rollup plugin). */
@@ -86,8 +105,8 @@ function packageVersion(): string {
 }
 
 function checkConfig(config: ShapeblendPluginOptions): void {
-  if (config === null || typeof config !== 'object' || Array.isArray(config)) throw new TypeError('shapeblend(): expected an object { options?, include?, cacheDir?, rawCoordinates? }');
-  const known = ['options', 'include', 'cacheDir', 'rawCoordinates'];
+  if (config === null || typeof config !== 'object' || Array.isArray(config)) throw new TypeError('shapeblend(): expected an object { options?, include?, cacheDir?, rawCoordinates?, timeout?, cacheLimit? }');
+  const known = ['options', 'include', 'cacheDir', 'rawCoordinates', 'timeout', 'cacheLimit'];
   for (const k of Object.keys(config)) if (!known.includes(k)) throw new TypeError(`shapeblend(): unknown setting "${k}" (settings: ${known.join(', ')}; blend options go in "options")`);
   const o = config.options;
   if (o !== undefined && (o === null || typeof o !== 'object' || Array.isArray(o))) throw new TypeError('shapeblend(): "options" must be an object of blend() options');
@@ -97,6 +116,17 @@ function checkConfig(config: ShapeblendPluginOptions): void {
   }
   if (config.cacheDir !== undefined && config.cacheDir !== false && typeof config.cacheDir !== 'string') throw new TypeError('shapeblend(): "cacheDir" must be a folder or false');
   if (config.rawCoordinates !== undefined && typeof config.rawCoordinates !== 'boolean') throw new TypeError('shapeblend(): "rawCoordinates" must be true or false');
+  const t = config.timeout;
+  if (t !== undefined && t !== false && !(typeof t === 'number' && t > 0 && t <= 2_147_483)) throw new TypeError('shapeblend(): "timeout" must be a number of seconds > 0 (at most 2147483), or false for none');
+  const cl = config.cacheLimit;
+  if (cl !== undefined) {
+    if (cl === null || typeof cl !== 'object' || Array.isArray(cl)) throw new TypeError('shapeblend(): "cacheLimit" must be an object { entries?, bytes? }');
+    for (const k of Object.keys(cl)) if (k !== 'entries' && k !== 'bytes') throw new TypeError(`shapeblend(): unknown cacheLimit setting "${k}" (settings: entries, bytes)`);
+    for (const k of ['entries', 'bytes'] as const) {
+      const v = cl[k];
+      if (v !== undefined && !(Number.isSafeInteger(v) && v >= 1)) throw new TypeError(`shapeblend(): "cacheLimit.${k}" must be a whole number ≥ 1`);
+    }
+  }
 }
 
 /** The path part of a module id (no query, no hash). */
@@ -115,9 +145,13 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
   let underVite = false;
   let viteCacheDir: string | undefined;
   let viteAllow: readonly string[] | undefined;
+  let deny: DenyList = denyList(undefined);
+  let serving = false;
   const version = packageVersion();
   /** Who imported each morph id, and how they wrote it (for messages). */
   const importers = new Map<string, { importer: string; source: string }>();
+  /** Morph ids that a module of the project imports (not only a URL asked for). */
+  const imported = new Set<string>();
   let core: Promise<typeof import('./morph.js')> | undefined;
 
   const shown = (file: string) => {
@@ -129,7 +163,8 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
     if (inc !== undefined) return (Array.isArray(inc) ? inc : [inc]).map((x) => (typeof x === 'string' ? resolve(root, x) : x));
     return viteAllow && viteAllow.length > 0 ? viteAllow.map((d) => resolve(d)) : [root];
   };
-  const allowed = (file: string) => fence().some((f) => (typeof f === 'string' ? file === f || file.startsWith(f.endsWith(sep) ? f : f + sep) : f.test(file)));
+  /** Whether the fence lets the file through: its real path (links resolved) inside a real folder of it. */
+  const allowed = (real: string) => fence().some((f) => (typeof f === 'string' ? isInside(realPath(f), real) : f.test(real)));
   const cacheDir = (): string | null => {
     if (config.cacheDir === false) return null;
     if (typeof config.cacheDir === 'string') return resolve(root, config.cacheDir);
@@ -165,6 +200,8 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
       root = c.root;
       viteCacheDir = c.cacheDir;
       viteAllow = c.server?.fs?.allow;
+      deny = denyList(c);
+      serving = c.command === 'serve';
     },
 
     buildStart(options) {
@@ -187,6 +224,9 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
       const toFile = await resolveFile(this, spec.to.file, importer);
       const id = canonicalId(fromFile, spec.from.pick, toFile, spec.to.pick, spec.options);
       if (importer && !importers.has(id)) importers.set(id, { importer: cleanId(importer), source });
+      // Vite resolves a dev server's URL with the root's index.html as its importer: such a
+      // request is anyone's, not an import of the project's code.
+      if (importer && !(serving && importer === join(root, 'index.html'))) imported.add(id);
       return id;
     },
 
@@ -202,18 +242,29 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
         if (!(e instanceof MorphSpecifierError)) throw e;
         return fail(e.code, e.message, null, e.option);
       }
-      const inputs = [spec.from, spec.to].map((p) => ({ file: resolve(p.file), pick: p.pick, shown: shown(resolve(p.file)) }));
-      for (const input of inputs) {
+      const written = [spec.from, spec.to].map((p) => ({ file: resolve(p.file), pick: p.pick, shown: shown(resolve(p.file)) }));
+      for (const input of written) {
         // Watched first: an input that fails now is rebuilt when it is fixed.
         this.addWatchFile(input.file);
       }
-      for (const input of inputs) {
-        if (!INPUT_EXTENSIONS.has(extname(input.file).toLowerCase())) {
-          return fail('morph-bad-input', `${input.shown}: a morph reads SVG files and fonts (${[...INPUT_EXTENSIONS].join(', ')}), not "${extname(input.file) || 'no extension'}"`, input.file, null);
+      // The fence judges the file that would be read: links resolved, so that a link inside the
+      // project pointing out of it is outside, as Vite's own file serving has it.
+      const inputs = written.map((input) => ({ ...input, file: realPath(input.file) }));
+      for (const [i, input] of inputs.entries()) {
+        const named = written[i].file;
+        for (const f of new Set([named, input.file])) {
+          if (!INPUT_EXTENSIONS.has(extname(f).toLowerCase())) {
+            return fail('morph-bad-input', `${f === named ? input.shown : `${input.shown} (a link to ${f})`}: a morph reads SVG files and fonts (${[...INPUT_EXTENSIONS].join(', ')}), not "${extname(f) || 'no extension'}"`, named, null);
+          }
         }
         if (!allowed(input.file)) {
           const fences = fence().map((f) => String(f)).join(', ');
-          return fail('outside-include', `${input.file} is outside the folders the plugin may read (${fences}); add it to shapeblend({ include })`, input.file, null);
+          const what = input.file === named ? named : `${named} (a link to ${input.file})`;
+          return fail('outside-include', `${what} is outside the folders the plugin may read (${fences}); add it to shapeblend({ include })`, named, null);
+        }
+        if (deny.denies(named) || deny.denies(input.file)) {
+          const what = input.file === named ? named : `${named} (a link to ${input.file})`;
+          return fail('fs-deny', `${what} is denied by Vite's server.fs.deny (${deny.patterns.join(', ')}); the plugin reads no file that Vite would refuse to serve`, named, null);
         }
       }
       core ??= import('./morph.js');
@@ -228,6 +279,10 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
         version,
         importer,
         where,
+        // A dev server's URL that no module of the project imports is anyone's to write.
+        bounded: serving && !imported.has(id),
+        timeout: config.timeout === false ? null : (config.timeout ?? undefined),
+        cacheLimit: config.cacheLimit,
       };
       let result;
       try {

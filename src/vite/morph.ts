@@ -2,29 +2,23 @@
 // checked, both inputs read by the command line's loader (SVG files, elements by id, font glyphs),
 // blended as `shapeblend blend` blends them, and the document's text, from the cache when the
 // same bytes and options were blended before.
+// The inputs' bytes are read here with a size bound (for the cache key); loading and blending
+// run in a worker thread with a time limit (src/vite/blend-pool.ts), so the dev server's event
+// loop keeps answering while a morph is blended, and a morph that runs too long is stopped.
 // Loaded by the plugin on the first morph import only: this is where the core comes in.
 // Reference: src/cli/input/load-input.ts, src/cli/blend-inputs.ts, src/cli/blend-flags.ts.
 
-import { readFileSync } from 'node:fs';
+import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import { resolveBlendOptions, type BlendOptions } from '../blend/blend-options.js';
 import { BLEND_FLAGS, parseAnchor } from '../cli/blend-flags.js';
-import { blendInputs } from '../cli/blend-inputs.js';
-import { CliError } from '../cli/cli-error.js';
-import { loadInput, parseInputSpec, readInputFile, type LoadedInput } from '../cli/input/load-input.js';
-import { cacheKey, readCached, writeCached } from './cache.js';
+import { runBlendTask } from './blend-pool.js';
+import { inputError, noticeOf, type BlendTask, type ErrorSite, type MorphInput } from './blend-task.js';
+import { cacheKey, DEFAULT_CACHE_LIMIT, readCached, writeCached, type CacheLimit } from './cache.js';
+import { readBoundedFile } from './read-bounded.js';
 import { ShapeblendImportError } from './import-error.js';
-import { intrinsicNotice } from '../cli/intrinsic-notice.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 
-/** One input of a morph. */
-export interface MorphInput {
-  /** Absolute path of the file. */
-  readonly file: string;
-  /** '#id', ':glyph' or ''. */
-  readonly pick: string;
-  /** The file as messages name it (relative to the project's root). */
-  readonly shown: string;
-}
+export type { MorphInput } from './blend-task.js';
 
 /** What the plugin asks for. */
 export interface MorphJob {
@@ -43,6 +37,15 @@ export interface MorphJob {
   readonly importer: string | null;
   /** "src/main.ts imports \"./a.svg?to=./b.svg&morph\"": how messages begin. */
   readonly where: string;
+  /**
+   * True for a dev server's URL that no module of the project imports (anyone who can reach
+   * the server can write one): its query may not make the blend costlier than DEV_QUERY_BOUNDS.
+   */
+  readonly bounded?: boolean;
+  /** Seconds a blend (loading both inputs and blending) may take, or null for no limit [30]. */
+  readonly timeout?: number | null;
+  /** How much the cache may hold (each bound missing: DEFAULT_CACHE_LIMIT's). */
+  readonly cacheLimit?: Partial<CacheLimit>;
 }
 
 /** What a morph gives the plugin. */
@@ -146,35 +149,52 @@ function mergedOptions(job: MorphJob, q: QueryOptions): BlendOptions {
   return merged;
 }
 
-/** A CLI error while reading `input` as this import's error, naming the file. */
-function inputError(job: MorphJob, e: unknown, input: MorphInput | null): unknown {
-  if (!(e instanceof CliError)) return e;
-  const code = e.code === 'usage' ? 'font-no-glyph' : e.code;
-  // The loaders speak the command line's language; the import's query says it this way.
-  const msg = e.message.replace(/--paint (fill|stroke)/g, 'paint=$1').replace(/--paint/g, 'paint=');
-  return new ShapeblendImportError(code, `${job.where}: ${msg}`, { importer: job.importer, file: input?.file ?? null, option: null }, { cause: e });
-}
+/**
+ * What a query that no module imports may cost in dev: blend() work grows with the number of
+ * soft knots (1 / softKnots per contour) and the longest multi-span move (maxRun), and each
+ * anchor splits the search. At these bounds an icon pair blends in about 0.3 s on one core; at
+ * softKnots 0.002 and maxRun 8 it takes 1–2 s. The plugin's own options raise the bounds to
+ * their values (the configuration is the project's, not the URL's).
+ */
+export const DEV_QUERY_BOUNDS = { minSoftKnots: 0.02, maxRun: 4, anchors: 8 } as const;
 
-function noStdin(): Promise<string> {
-  return Promise.reject(new Error('a morph import has no standard input'));
-}
-
-async function load(job: MorphJob, input: MorphInput): Promise<LoadedInput> {
-  try {
-    const spec = parseInputSpec(input.file + input.pick);
-    return await loadInput(spec, input.shown + input.pick, noStdin);
-  } catch (e) {
-    throw inputError(job, e, input);
+/**
+ * Refuses a dev URL's query that asks for more work than DEV_QUERY_BOUNDS (or the plugin's
+ * options) allow.
+ * @throws ShapeblendImportError `costly-query` naming the query key and the bound
+ */
+function checkQueryCost(job: MorphJob, q: QueryOptions): void {
+  const config = job.config ?? {};
+  const o = q.options as BlendOptions;
+  const fail = (name: string, msg: string) => {
+    const key = q.written.get(name) ?? name;
+    return new ShapeblendImportError('costly-query', `${job.where}: query option "${key}": ${msg}, more work than a dev server's URL that no module imports may ask for; import it from the project's code, or set it in shapeblend({ options })`, { importer: job.importer, file: null, option: key });
+  };
+  if (typeof o.softKnots === 'number' && o.softKnots !== 0) {
+    const configured = typeof config.softKnots === 'number' && config.softKnots > 0 ? config.softKnots : DEFAULT_SOFT_KNOT_FRACTION;
+    const floor = Math.min(DEV_QUERY_BOUNDS.minSoftKnots, configured);
+    if (o.softKnots < floor) throw fail('softKnots', `${o.softKnots} is below ${floor}`);
+  }
+  if (typeof o.maxRun === 'number') {
+    const ceiling = Math.max(DEV_QUERY_BOUNDS.maxRun, typeof config.maxRun === 'number' ? config.maxRun : 0);
+    if (o.maxRun > ceiling) throw fail('maxRun', `${o.maxRun} is above ${ceiling}`);
+  }
+  if (Array.isArray(o.anchors)) {
+    const ceiling = Math.max(DEV_QUERY_BOUNDS.anchors, Array.isArray(config.anchors) ? config.anchors.length : 0);
+    if (o.anchors.length > ceiling) throw fail('anchors', `${o.anchors.length} anchors are more than ${ceiling}`);
   }
 }
 
-function bytesOf(job: MorphJob, input: MorphInput): Buffer {
+function bytesOf(site: ErrorSite, input: MorphInput): Buffer {
   try {
-    return readInputFile(input.file, input.shown);
+    return readBoundedFile(input.file, input.shown);
   } catch (e) {
-    throw inputError(job, e, input);
+    throw inputError(site, e, input);
   }
 }
+
+/** The time limit of a blend when the plugin's configuration gives none, in seconds. */
+export const DEFAULT_TIMEOUT = 30;
 
 /**
  * Runs one morph import.
@@ -183,7 +203,9 @@ function bytesOf(job: MorphJob, input: MorphInput): Buffer {
 export async function morph(job: MorphJob): Promise<MorphResult> {
   const q = queryOptions(job);
   const options = mergedOptions(job, q);
+  if (job.bounded) checkQueryCost(job, q);
   const rawCoordinates = q.rawCoordinates ?? job.rawCoordinates;
+  const limit: CacheLimit = { entries: job.cacheLimit?.entries ?? DEFAULT_CACHE_LIMIT.entries, bytes: job.cacheLimit?.bytes ?? DEFAULT_CACHE_LIMIT.bytes };
   const fromBytes = bytesOf(job, job.from);
   const toBytes = bytesOf(job, job.to);
   const key = cacheKey({
@@ -194,38 +216,24 @@ export async function morph(job: MorphJob): Promise<MorphResult> {
     rawCoordinates,
   });
   if (job.cacheDir !== null) {
-    const hit = readCached(job.cacheDir, key);
+    const hit = readCached(job.cacheDir, key, limit);
     if (hit !== null) return { json: hit, cached: true, warnings: noticeOf(JSON.parse(hit) as BlendDocumentV1) };
   }
-  const from = await load(job, job.from);
-  const to = await load(job, job.to);
-  let json: string;
-  let doc: BlendDocumentV1;
-  try {
-    stats.blends++;
-    doc = blendInputs(from, to, options, rawCoordinates);
-    json = JSON.stringify(doc);
-  } catch (e) {
-    throw inputError(job, e, null);
-  }
-  const warnings = [...from.warnings, ...to.warnings, ...noticeOf(doc)];
+  stats.blends++;
+  const task: BlendTask = { from: job.from, to: job.to, options, rawCoordinates, where: job.where, importer: job.importer };
+  const { json, warnings: found } = await runBlendTask(task, job.timeout === undefined ? DEFAULT_TIMEOUT : job.timeout);
+  const warnings = [...found];
   // Stored only if the files did not change while they were read (else the key would lie).
   const same = (input: MorphInput, bytes: Buffer) => {
     try {
-      return readFileSync(input.file).equals(bytes);
+      return readBoundedFile(input.file, input.shown).equals(bytes);
     } catch {
       return false;
     }
   };
   if (job.cacheDir !== null && same(job.from, fromBytes) && same(job.to, toBytes)) {
-    const failed = writeCached(job.cacheDir, key, json);
+    const failed = writeCached(job.cacheDir, key, json, limit);
     if (failed) warnings.push(`the cache ${job.cacheDir} could not be written (${failed.message}); the next build blends again`);
   }
   return { json, cached: false, warnings };
-}
-
-/** The intrinsic-path warning of a document, if it needs one (also for a document from the cache). */
-function noticeOf(doc: BlendDocumentV1): string[] {
-  const n = intrinsicNotice(doc);
-  return n ? [n] : [];
 }

@@ -35,11 +35,12 @@ describe('the plugin module', () => {
     };
     const entry = join(src, 'vite/index.ts');
     visit(entry);
-    expect([...seen].map((f) => relative(src, f)).sort()).toEqual(['vite/import-error.ts', 'vite/index.ts', 'vite/specifier.ts']);
+    expect([...seen].map((f) => relative(src, f)).sort()).toEqual(['vite/fence.ts', 'vite/import-error.ts', 'vite/index.ts', 'vite/specifier.ts']);
     expect([...packages].filter((p) => !p.startsWith('node:'))).toEqual([]);
     expect(readFileSync(entry, 'utf8')).toMatch(/import\('\.\/morph\.js'\)/);
     // The test of the test: the morph module does pull in the core and the CLI's loaders.
-    expect(staticImports(readFileSync(join(src, 'vite/morph.ts'), 'utf8'))).toEqual(expect.arrayContaining(['../cli/input/load-input.js', '../blend/blend-options.js']));
+    expect(staticImports(readFileSync(join(src, 'vite/morph.ts'), 'utf8'))).toEqual(expect.arrayContaining(['./blend-task.js', '../blend/blend-options.js']));
+    expect(staticImports(readFileSync(join(src, 'vite/blend-task.ts'), 'utf8'))).toEqual(expect.arrayContaining(['../cli/input/load-input.js']));
   });
 });
 
