@@ -29,7 +29,7 @@ export interface BlendOptions extends Partial<WorkParams> {
    * a unit].
    */
   readonly precision?: number;
-  /** Points of the first shape pinned to points of the second [none]. */
+  /** Points of the first shape pinned to points of the second [none; at most `limits.anchors`, 64]. */
   readonly anchors?: readonly Anchor[];
   /** Fill rule of path-data inputs ['nonzero']. */
   readonly fillRule?: FillRule;
@@ -66,14 +66,16 @@ export interface BlendOptions extends Partial<WorkParams> {
   readonly guard?: boolean;
   /**
    * Size limits of the work blend() takes on: `contours` and `segments` (cubics, after arcs and
-   * quadratics are converted) per input [200, 10000], and `lattice`, the nodes (R + 1)(C + 1) of
-   * one pair's correspondence lattice, R and C its contours' spans after soft knots [4,000,000].
+   * quadratics are converted) per input [200, 10000], `lattice`, the nodes (R + 1)(C + 1) of
+   * one pair's correspondence lattice, R and C its contours' spans after soft knots [4,000,000],
+   * and `anchors`, the length of option `anchors` [64]. Every count is checked before the work
+   * it bounds: path data stops being parsed at twice the contour or segment limit.
    * An input over a limit is a BlendInputError ('too-large') that names it. Raise them for
    * larger inputs, knowing the cost: pairing searches every two contours of a kind (300 small
    * contours against 300 take about 8 s), and one pair's search grows with its lattice (2000
    * against 2000 spans, the lattice limit, about 1.5 s).
    */
-  readonly limits?: { readonly contours?: number; readonly segments?: number; readonly lattice?: number };
+  readonly limits?: { readonly contours?: number; readonly segments?: number; readonly lattice?: number; readonly anchors?: number };
 }
 
 /** Resolved size limits (BlendOptions.limits). */
@@ -81,10 +83,24 @@ export interface BlendLimits {
   readonly contours: number;
   readonly segments: number;
   readonly lattice: number;
+  readonly anchors: number;
 }
 
-/** Default size limits (BlendOptions.limits). */
-export const DEFAULT_LIMITS: BlendLimits = { contours: 200, segments: 10_000, lattice: 4_000_000 };
+/**
+ * Default size limits (BlendOptions.limits). Anchors are placed by hand, a few per pair of
+ * contours (the demo and the CLI's --anchor take them one by one): 64 is more than any use, and
+ * each costs a nearest-point search over both shapes and splits a pair's search, so 64 at the
+ * segment limit stay in milliseconds (100,000 took 19 s before this limit).
+ */
+export const DEFAULT_LIMITS: BlendLimits = { contours: 200, segments: 10_000, lattice: 4_000_000, anchors: 64 };
+
+/**
+ * How far past the contour and segment limits path data is still parsed: its subpaths and
+ * drawing commands are counted as written, before empty subpaths and zero-length segments are
+ * dropped, so the exact count (and message) comes from the parsed contours for inputs up to
+ * twice a limit, and parsing stops there for anything larger.
+ */
+export const PARSE_SLACK = 2;
 
 /**
  * Least soft-knot spacing, a fraction of the extent (besides 0, no soft knots): closer knots
@@ -132,14 +148,88 @@ export const DEFAULT_LEAN = 0.001;
  * @throws RangeError naming the option and the bad value
  */
 export function resolveBlendOptions(o: BlendOptions = {}): ResolvedBlendOptions {
-  if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new BlendInputError('bad-option', 'options', `expected an object of options, got ${o === null ? 'null' : Array.isArray(o) ? 'an array' : typeof o}`);
-  for (const key of Object.keys(o)) {
+  if (o === null || typeof o !== 'object' || guarded('options', () => Array.isArray(o))) throw new BlendInputError('bad-option', 'options', `expected an object of options, got ${o === null ? 'null' : typeof o === 'object' ? 'an array' : typeof o}`);
+  for (const key of guarded('options', () => Object.keys(o))) {
     if (!(KNOWN_OPTIONS as readonly string[]).includes(key)) {
       const near = KNOWN_OPTIONS.filter((k) => editDistance(k.toLowerCase(), key.toLowerCase()) <= 2);
       throw new BlendInputError('unknown-option', `options.${key}`, `blend() has no option "${key}"${near.length ? ` (did you mean "${near[0]}"?)` : ''}; its options are ${KNOWN_OPTIONS.join(', ')}`);
     }
   }
-  return resolveKnown(o);
+  return resolveKnown(snapshot(o));
+}
+
+/**
+ * Runs `read` (a read of the caller's object); what it throws (a getter, a Proxy trap) becomes
+ * a BlendInputError naming the field being read, the thrown value its cause.
+ */
+export function guarded<T>(path: string, read: () => T, code: 'bad-option' | 'not-a-shape' = 'bad-option'): T {
+  try {
+    return read();
+  } catch (e) {
+    throw readError(path, e, code);
+  }
+}
+
+/** The error of a read of the caller's `path` that threw `e`. */
+export function readError(path: string, e: unknown, code: 'bad-option' | 'not-a-shape' = 'bad-option'): BlendInputError {
+  return new BlendInputError(code, path, `reading it threw ${thrownText(e)}`, { cause: e });
+}
+
+/** What was thrown, for a message, without running any more of the caller's code than `String` of a primitive. */
+function thrownText(e: unknown): string {
+  if (e instanceof Error) {
+    const own = Object.getOwnPropertyDescriptor(e, 'message');
+    const message = own && 'value' in own && typeof own.value === 'string' ? own.value : '';
+    return `an error${message ? `: ${message.length > 200 ? `${message.slice(0, 200)}…` : message}` : ''}`;
+  }
+  return typeof e === 'object' || typeof e === 'function' ? `a value of type ${typeof e}` : `${typeof e} ${String(e)}`;
+}
+
+/**
+ * Stands in for an object or a function given where blend() expects a number, string or boolean:
+ * it fails the same checks, and its message shows it without calling the caller's toString.
+ */
+class Opaque {
+  constructor(private readonly kind: string) {}
+  toString(): string {
+    return this.kind;
+  }
+}
+
+/** Options with structure: read field by field by their resolvers (the rest are read once, here). */
+const STRUCTURED = new Set<string>(['anchors', 'limits', 'stroke']);
+
+/** Every known option read once from the caller's object (getters and traps run once, guarded). */
+function snapshot(o: BlendOptions): BlendOptions {
+  const out: Record<string, unknown> = {};
+  for (const key of KNOWN_OPTIONS) {
+    const v = guarded(`options.${key}`, () => (o as Record<string, unknown>)[key]);
+    if (v === undefined) continue;
+    out[key] = !STRUCTURED.has(key) && ((typeof v === 'object' && v !== null) || typeof v === 'function') ? new Opaque(typeof v === 'function' ? 'a function' : 'an object') : v;
+  }
+  return out as BlendOptions;
+}
+
+/** A point [x, y] read from the caller's array once: a copy, or (anything else) a value the point check refuses. */
+function readPoint(p: unknown, path: string): unknown {
+  if (!guarded(path, () => Array.isArray(p))) return p;
+  const arr = p as readonly unknown[];
+  const n = guarded(`${path}.length`, () => arr.length);
+  if (n !== 2) return new Array<undefined>(typeof n === 'number' && n >= 0 && n < 3 ? Math.floor(n) : 3);
+  return [guarded(`${path}[0]`, () => arr[0]), guarded(`${path}[1]`, () => arr[1])];
+}
+
+/** A value for a message as String() writes it, but an object or function only by its kind (its toString is the caller's code). */
+function text(v: unknown): string {
+  return (typeof v === 'object' && v !== null && !(v instanceof Opaque)) || typeof v === 'function' ? shown(v) : String(v);
+}
+
+/** A value for a message, without running the caller's code (no toString, no toJSON). */
+function shown(v: unknown): string {
+  if (Array.isArray(v)) return `[${v.map(shown).join(', ')}]`;
+  if (typeof v === 'string') return JSON.stringify(v);
+  if (typeof v === 'object' && v !== null) return v instanceof Opaque ? String(v) : 'an object';
+  return typeof v === 'function' ? 'a function' : String(v);
 }
 
 /** The error of option `name`'s bad value (its message names the option and the value). */
@@ -171,6 +261,15 @@ function editDistance(a: string, b: string): number {
 }
 
 function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
+  // The limits first: the number of anchors is checked before any of them is read.
+  const limits = resolveLimits(o.limits);
+  const rawAnchors = o.anchors ?? [];
+  const anchorList = guarded('options.anchors', () => Array.isArray(rawAnchors));
+  const anchorCount: unknown = anchorList ? guarded('options.anchors.length', () => rawAnchors.length) : 0;
+  if (typeof anchorCount !== 'number' || !Number.isInteger(anchorCount) || anchorCount < 0) throw badOption('anchors', `option \"anchors" has a length of ${text(anchorCount)}`);
+  if (anchorCount > limits.anchors) {
+    throw new BlendInputError('too-large', 'options.anchors', `${anchorCount} anchors, more than the limit of ${limits.anchors} (option limits.anchors raises it)`);
+  }
   const work = resolveWork(o);
   const softKnots = o.softKnots ?? DEFAULT_SOFT_KNOT_FRACTION;
   if (typeof softKnots !== 'number' || !(softKnots === 0 || (softKnots >= MIN_SOFT_KNOTS && softKnots <= 1))) {
@@ -188,16 +287,22 @@ function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
   if (precision !== undefined && (!Number.isInteger(precision) || precision < 0 || precision > 15)) {
     throw badOption('precision', `option \"precision" must be an integer from 0 to 15, got ${String(precision)}`);
   }
-  const anchors = o.anchors ?? [];
-  if (!Array.isArray(anchors)) throw badOption('anchors', 'option \"anchors" must be an array of { from: [x, y], to: [x, y] }');
-  anchors.forEach((an, i) => {
+  if (!anchorList) throw badOption('anchors', 'option \"anchors" must be an array of { from: [x, y], to: [x, y] }');
+  // Each anchor read once, into a copy: the caller's arrays are not read again.
+  const anchors: Anchor[] = [];
+  for (let i = 0; i < anchorCount; i++) {
+    const an = guarded(`options.anchors[${i}]`, () => rawAnchors[i]) as unknown;
+    const copy: Partial<Record<'from' | 'to', [number, number]>> = {};
     for (const end of ['from', 'to'] as const) {
-      const p = an?.[end];
+      const where = `options.anchors[${i}].${end}`;
+      const p = readPoint(an !== null && an !== undefined ? guarded(where, () => (an as Record<string, unknown>)[end]) : undefined, where);
       if (!Array.isArray(p) || p.length !== 2 || !p.every((x) => typeof x === 'number' && Number.isFinite(x))) {
         throw badOption('anchors', `option \"anchors[${i}].${end}" must be a point [x, y] of finite numbers`);
       }
+      copy[end] = p as [number, number];
     }
-  });
+    anchors.push(copy as Anchor);
+  }
   const fillRule = o.fillRule ?? 'nonzero';
   if (fillRule !== 'nonzero' && fillRule !== 'evenodd') throw badOption('fillRule', `option \"fillRule" must be "nonzero" or "evenodd", got ${String(fillRule)}`);
   const paint = o.paint ?? 'fill';
@@ -210,23 +315,22 @@ function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
   if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw badOption('lean', `option \"lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw badOption('guard', `option \"guard" must be true or false, got ${String(guard)}`);
-  const limits = resolveLimits(o.limits);
   return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits };
 }
 
 /** The size limits, each a positive integer (Infinity allowed: no limit). */
 function resolveLimits(l: BlendOptions['limits']): BlendLimits {
   if (l === undefined) return DEFAULT_LIMITS;
-  if (l === null || typeof l !== 'object') throw new BlendInputError('bad-option', 'options.limits', 'expected { contours?, segments?, lattice? }');
-  for (const key of Object.keys(l)) {
-    if (!(key in DEFAULT_LIMITS)) throw new BlendInputError('unknown-option', `options.limits.${key}`, `no limit "${key}"; the limits are contours, segments, lattice`);
+  if (l === null || typeof l !== 'object') throw new BlendInputError('bad-option', 'options.limits', 'expected { contours?, segments?, lattice?, anchors? }');
+  for (const key of guarded('options.limits', () => Object.keys(l))) {
+    if (!(key in DEFAULT_LIMITS)) throw new BlendInputError('unknown-option', `options.limits.${key}`, `no limit "${key}"; the limits are contours, segments, lattice, anchors`);
   }
   const out = { ...DEFAULT_LIMITS };
-  for (const key of ['contours', 'segments', 'lattice'] as const) {
-    const v = l[key];
+  for (const key of ['contours', 'segments', 'lattice', 'anchors'] as const) {
+    const v = guarded(`options.limits.${key}`, () => l[key]) as unknown;
     if (v === undefined) continue;
     if (typeof v !== 'number' || !(v === Infinity || (Number.isInteger(v) && v >= 1))) {
-      throw new BlendInputError('bad-option', `options.limits.${key}`, `expected a positive integer or Infinity, got ${String(v)}`);
+      throw new BlendInputError('bad-option', `options.limits.${key}`, `expected a positive integer or Infinity, got ${shown(v)}`);
     }
     out[key] = v;
   }
@@ -239,15 +343,18 @@ function resolveLimits(l: BlendOptions['limits']): BlendLimits {
  */
 function resolveStroke(s: BlendOptions['stroke']): StrokeV1 {
   if (s !== undefined && (s === null || typeof s !== 'object')) throw badOption('stroke', 'option \"stroke" must be an object { width, cap, join }');
-  const w = s?.width ?? 1;
+  const field = (key: 'width' | 'cap' | 'join'): unknown => (s === undefined ? undefined : guarded(`options.stroke.${key}`, () => s[key]));
+  const rawWidth = field('width') ?? 1;
+  // Two widths are read once, into a copy; a number stands for both.
+  const w = guarded('options.stroke.width', () => Array.isArray(rawWidth)) ? readPoint(rawWidth, 'options.stroke.width') : rawWidth;
   const width: [number, number] = Array.isArray(w) ? [w[0], w[1]] : [w as number, w as number];
   if (!(Array.isArray(w) ? w.length === 2 : true) || !width.every((x) => typeof x === 'number' && Number.isFinite(x) && x >= 0)) {
-    throw badOption('stroke', `option \"stroke.width" must be a finite number ≥ 0 or two of them, got ${JSON.stringify(w)}`);
+    throw badOption('stroke', `option \"stroke.width" must be a finite number ≥ 0 or two of them, got ${shown(w)}`);
   }
-  const cap = s?.cap ?? 'round';
-  if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw badOption('stroke', `option \"stroke.cap" must be "butt", "round" or "square", got ${String(cap)}`);
-  const join = s?.join ?? 'round';
-  if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw badOption('stroke', `option \"stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
+  const cap = field('cap') ?? 'round';
+  if (cap !== 'butt' && cap !== 'round' && cap !== 'square') throw badOption('stroke', `option \"stroke.cap" must be "butt", "round" or "square", got ${text(cap)}`);
+  const join = field('join') ?? 'round';
+  if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw badOption('stroke', `option \"stroke.join" must be "miter", "round" or "bevel", got ${text(join)}`);
   return { width, cap, join };
 }
 

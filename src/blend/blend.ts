@@ -8,7 +8,8 @@ import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import { closeSubpaths } from '../svg/close-subpaths.js';
 import { parsePath } from '../svg/parse-path.js';
 import { BlendInputError } from '../shape/blend-input-error.js';
-import { resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
+import { PARSE_SLACK, readError, resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
+import { SvgPathError } from '../svg/svg-path-error.js';
 import { canonicalFrame, toCanonical, type CanonicalFrame } from './canonical-frame.js';
 import { encodeBlend } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
@@ -102,41 +103,26 @@ function inkSteps(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, fram
  * The contours of an input as a fill paints them (every subpath closed) or as centre lines,
  * checked: path data, or a Shape whose every contour has `closed` and cubic `points`
  * (2 + 6n finite numbers); at most `limits.contours` contours and `limits.segments` cubics.
+ * Counts come before the work they bound: path data stops being parsed at PARSE_SLACK times a
+ * limit, a Shape's contours and numbers are counted before any is read. The caller's objects are
+ * read once, into copies; a getter or Proxy trap that throws is a 'not-a-shape' error naming the
+ * field being read (the thrown value its cause).
  * @throws SvgPathError for malformed path data; BlendInputError for anything else
  */
 function inputContours(x: unknown, opts: ResolvedBlendOptions, which: 'from' | 'to'): { contours: CubicContour[]; fillRule: FillRule } {
   const fill = opts.paint === 'fill';
+  const { contours: maxContours, segments: maxSegments } = opts.limits;
   let contours: CubicContour[];
   let fillRule: FillRule = opts.fillRule;
   if (typeof x === 'string') {
-    contours = parsePath(x, { closeSubpaths: fill });
+    contours = parsePathWithin(x, fill, opts, which);
   } else {
-    if (x === null || typeof x !== 'object' || !Array.isArray((x as Shape).contours)) {
-      throw new BlendInputError('not-a-shape', which, `expected SVG path data (a string) or a Shape ({ contours, fillRule }), got ${describe(x)}`);
-    }
-    const shape = x as Shape;
-    if (shape.fillRule !== undefined) {
-      if (shape.fillRule !== 'nonzero' && shape.fillRule !== 'evenodd') throw new BlendInputError('not-a-shape', `${which}.fillRule`, `expected "nonzero" or "evenodd", got ${describe(shape.fillRule)}`);
-      fillRule = shape.fillRule;
-    }
-    contours = shape.contours.map((c, k) => {
-      const where = `${which}.contours[${k}]`;
-      if (c === null || typeof c !== 'object') throw new BlendInputError('not-a-shape', where, `expected a contour { closed, points }, got ${describe(c)}`);
-      if (typeof c.closed !== 'boolean') throw new BlendInputError('not-a-shape', `${where}.closed`, `expected true or false, got ${describe(c.closed)}`);
-      const p = c.points as unknown;
-      if (!Array.isArray(p) && !ArrayBuffer.isView(p)) throw new BlendInputError('not-a-shape', `${where}.points`, `expected an array of numbers, got ${describe(p)}`);
-      const n = (p as ArrayLike<unknown>).length;
-      if (n < 2 || (n - 2) % 6 !== 0) throw new BlendInputError('not-a-shape', `${where}.points`, `expected 2 + 6n numbers (a start point, then three points per cubic), got ${n}`);
-      for (let i = 0; i < n; i++) {
-        const v = (p as ArrayLike<unknown>)[i];
-        if (typeof v !== 'number' || !Number.isFinite(v)) throw new BlendInputError('not-finite', `${where}.points[${i}]`, `expected a finite number, got ${describe(v)}`);
-      }
-      return { closed: c.closed, points: Array.from(p as ArrayLike<number>) };
-    });
+    const read = shapeContours(x, opts, which);
+    contours = read.contours;
+    fillRule = read.fillRule ?? fillRule;
     if (fill && contours.some((c) => !c.closed)) contours = closeSubpaths(contours);
   }
   if (contours.length === 0) throw new BlendInputError('not-a-shape', which, 'has no contour to blend (empty path data?)');
-  const { contours: maxContours, segments: maxSegments } = opts.limits;
   if (contours.length > maxContours) {
     throw new BlendInputError('too-large', which, `has ${contours.length} contours, more than the limit of ${maxContours} (option limits.contours raises it)`);
   }
@@ -145,6 +131,76 @@ function inputContours(x: unknown, opts: ResolvedBlendOptions, which: 'from' | '
     throw new BlendInputError('too-large', which, `has ${segments} cubic segments, more than the limit of ${maxSegments} (option limits.segments raises it)`);
   }
   return { contours, fillRule };
+}
+
+/**
+ * Path data parsed until it has PARSE_SLACK times the contour or segment limit (counted as
+ * written): past that it cannot fit, and the rest is not read.
+ */
+function parsePathWithin(d: string, fill: boolean, opts: ResolvedBlendOptions, which: 'from' | 'to'): CubicContour[] {
+  const { contours: maxContours, segments: maxSegments } = opts.limits;
+  try {
+    return parsePath(d, { closeSubpaths: fill, limits: { subpaths: PARSE_SLACK * maxContours, segments: PARSE_SLACK * maxSegments } });
+  } catch (e) {
+    if (!(e instanceof SvgPathError) || e.code !== 'too-large') throw e;
+    const [what, limit, option] = e.limit === 'subpaths' ? ['contours', maxContours, 'contours'] : ['cubic segments', maxSegments, 'segments'];
+    throw new BlendInputError('too-large', which, `has more than ${PARSE_SLACK * limit} ${what} (parsing stopped at offset ${e.offset}), more than the limit of ${limit} (option limits.${option} raises it)`, { cause: e });
+  }
+}
+
+/**
+ * A Shape's contours, read once into copies and checked as they are read: the number of
+ * contours before any contour, each contour's number of coordinates before any coordinate.
+ */
+function shapeContours(x: unknown, opts: ResolvedBlendOptions, which: 'from' | 'to'): { contours: CubicContour[]; fillRule: FillRule | undefined } {
+  const { contours: maxContours, segments: maxSegments } = opts.limits;
+  // The field being read, for the error of a getter or trap that throws.
+  let where: string = which;
+  try {
+    const list = x !== null && typeof x === 'object' ? (where = `${which}.contours`, (x as Shape).contours as unknown) : undefined;
+    where = which;
+    if (list === undefined || !Array.isArray(list)) {
+      throw new BlendInputError('not-a-shape', which, `expected SVG path data (a string) or a Shape ({ contours, fillRule }), got ${describe(x)}`);
+    }
+    where = `${which}.fillRule`;
+    const fillRule = (x as Shape).fillRule as unknown;
+    if (fillRule !== undefined && fillRule !== 'nonzero' && fillRule !== 'evenodd') throw new BlendInputError('not-a-shape', where, `expected "nonzero" or "evenodd", got ${describe(fillRule)}`);
+    where = `${which}.contours.length`;
+    const k: unknown = list.length;
+    if (typeof k !== 'number' || !Number.isInteger(k) || k < 0) throw new BlendInputError('not-a-shape', where, `expected an array's length, got ${describe(k)}`);
+    if (k > maxContours) throw new BlendInputError('too-large', which, `has ${k} contours, more than the limit of ${maxContours} (option limits.contours raises it)`);
+    const contours: CubicContour[] = [];
+    let segments = 0;
+    for (let i = 0; i < k; i++) {
+      const at = `${which}.contours[${i}]`;
+      where = at;
+      const c = list[i] as unknown;
+      if (c === null || typeof c !== 'object') throw new BlendInputError('not-a-shape', at, `expected a contour { closed, points }, got ${describe(c)}`);
+      where = `${at}.closed`;
+      const closed = (c as CubicContour).closed as unknown;
+      if (typeof closed !== 'boolean') throw new BlendInputError('not-a-shape', where, `expected true or false, got ${describe(closed)}`);
+      where = `${at}.points`;
+      const p = (c as CubicContour).points as unknown;
+      if (!Array.isArray(p) && !ArrayBuffer.isView(p)) throw new BlendInputError('not-a-shape', where, `expected an array of numbers, got ${describe(p)}`);
+      where = `${at}.points.length`;
+      const n: unknown = (p as ArrayLike<unknown>).length;
+      if (typeof n !== 'number' || n < 2 || (n - 2) % 6 !== 0) throw new BlendInputError('not-a-shape', `${at}.points`, `expected 2 + 6n numbers (a start point, then three points per cubic), got ${typeof n === 'number' ? n : describe(n)}`);
+      segments += (n - 2) / 6;
+      if (segments > maxSegments) throw new BlendInputError('too-large', which, `has more than ${maxSegments} cubic segments (${segments} in its first ${i + 1} contours), more than the limit of ${maxSegments} (option limits.segments raises it)`);
+      const points = new Array<number>(n);
+      for (let j = 0; j < n; j++) {
+        where = `${at}.points[${j}]`;
+        const v = (p as ArrayLike<unknown>)[j];
+        if (typeof v !== 'number' || !Number.isFinite(v)) throw new BlendInputError('not-finite', where, `expected a finite number, got ${describe(v)}`);
+        points[j] = v;
+      }
+      contours.push({ closed, points });
+    }
+    return { contours, fillRule };
+  } catch (e) {
+    if (e instanceof BlendInputError) throw e;
+    throw readError(where, e, 'not-a-shape');
+  }
 }
 
 /**
@@ -157,10 +213,11 @@ function toShape(contours: CubicContour[], fillRule: FillRule, opts: ResolvedBle
   return paintedDepths(shape);
 }
 
-/** A value for an error message: its type, and the value itself when short. */
+/** A value for an error message: its type, and the value itself when short (an array's length is read: a trap that throws is caught by the caller). */
 function describe(v: unknown): string {
   if (v === null) return 'null';
-  if (Array.isArray(v)) return `an array of ${v.length}`;
+  if (Array.isArray(v)) return `an array of ${String(v.length)}`;
+  if (typeof v === 'function') return 'a function';
   if (typeof v === 'object') return 'an object';
   if (typeof v === 'string') return v.length > 40 ? `a string of ${v.length} characters` : JSON.stringify(v);
   return `${typeof v} ${String(v)}`;

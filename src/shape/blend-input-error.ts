@@ -9,7 +9,11 @@
  * - 'not-finite': a coordinate that is not a finite number;
  * - 'out-of-range': a coordinate beyond ±1e14 (or control points beyond what a document holds);
  * - 'too-small': shapes smaller than 1e-9;
- * - 'too-large': more contours, segments or lattice nodes than the limits allow (option `limits`).
+ * - 'too-large': more contours, segments, anchors or lattice nodes than the limits allow (option `limits`).
+ *
+ * A getter or Proxy trap that throws while blend() reads the caller's options or shapes is a
+ * 'bad-option' (options) or 'not-a-shape' (shapes) error whose path names the field being read,
+ * the thrown value its `cause`.
  */
 export type BlendInputErrorCode = 'unknown-option' | 'bad-option' | 'not-a-shape' | 'not-finite' | 'out-of-range' | 'too-small' | 'too-large';
 
@@ -21,8 +25,8 @@ export type BlendInputErrorCode = 'unknown-option' | 'bad-option' | 'not-a-shape
 export class BlendInputError extends RangeError {
   readonly code: BlendInputErrorCode;
   readonly path: string;
-  constructor(code: BlendInputErrorCode, path: string, detail: string) {
-    super(`${path}: ${detail}`);
+  constructor(code: BlendInputErrorCode, path: string, detail: string, options?: ErrorOptions) {
+    super(`${path}: ${detail}`, options);
     this.name = 'BlendInputError';
     this.code = code;
     this.path = path;

@@ -95,3 +95,85 @@ export function locateCommands(d: string): LocatedCommand[] {
   }
   return out;
 }
+
+/** Where path data first passes a count limit (see `findCountOverflow`). */
+export interface CountOverflow {
+  /** The count that passed its limit. */
+  readonly limit: 'subpaths' | 'segments';
+  /** Offset of the command that passed it (as in LocatedCommand). */
+  readonly offset: number;
+}
+
+/**
+ * Counts the subpaths and drawing commands of path data as written, without parsing it, and
+ * stops at the first command past a limit. A subpath is begun by each moveto (explicit `M`/`m`;
+ * the coordinate pairs after it are linetos) and by a drawing command right after `Z`; a
+ * drawing command is any of L H V C S Q T A (each implicit repeat counts), not M or Z. Empty
+ * subpaths and zero-length segments count: nothing is dropped yet.
+ *
+ * The same scanner as `locateCommands`, allocating nothing: on text that is not path data it
+ * stops where that reader stops (the parser then reports the error).
+ *
+ * Cost: O(d.length) at most, O(offset of the overflow) when there is one.
+ *
+ * @returns the first overflow, or null if the text stays within both limits
+ * @internal
+ */
+export function findCountOverflow(d: string, maxSubpaths: number, maxSegments: number): CountOverflow | null {
+  let i = 0;
+  let letter = '';
+  let arity = 0;
+  let letterOffset = 0;
+  let repeat = 0;
+  let argc = 0;
+  let firstArg = 0;
+  let subpaths = 0, segments = 0;
+  let afterClose = false;
+  for (;;) {
+    SEPARATOR.lastIndex = i;
+    SEPARATOR.test(d);
+    i = SEPARATOR.lastIndex;
+    if (i >= d.length) return null;
+    const ch = d[i];
+    const lower = ch.toLowerCase();
+    if (Object.hasOwn(ARITY, lower)) {
+      letter = lower;
+      arity = ARITY[lower];
+      letterOffset = i;
+      repeat = 0;
+      argc = 0;
+      if (arity === 0) afterClose = true;
+      i += 1;
+      continue;
+    }
+    if (arity === 0) return null;
+    let length: number;
+    if (letter === 'a' && (argc === 3 || argc === 4)) {
+      if (ch !== '0' && ch !== '1') return null;
+      length = 1;
+    } else {
+      NUMBER.lastIndex = i;
+      const m = NUMBER.exec(d);
+      if (m === null) return null;
+      length = m[0].length;
+    }
+    if (argc === 0) firstArg = i;
+    argc += 1;
+    i += length;
+    if (argc < arity) continue;
+    // One whole command: a moveto, or a drawing command (a lineto when it repeats a moveto).
+    const offset = repeat === 0 ? letterOffset : firstArg;
+    const moveto = letter === 'm' && repeat === 0;
+    if (moveto || afterClose) {
+      subpaths += 1;
+      if (subpaths > maxSubpaths) return { limit: 'subpaths', offset };
+    }
+    afterClose = false;
+    if (!moveto) {
+      segments += 1;
+      if (segments > maxSegments) return { limit: 'segments', offset };
+    }
+    repeat += 1;
+    argc = 0;
+  }
+}

@@ -6,7 +6,7 @@ import type { CubicContour } from '../shape/types.js';
 import { absolutize } from './absolutize.js';
 import { closedPoints } from './close-subpaths.js';
 import { dropDegenerateSegments } from './drop-degenerate-segments.js';
-import { locateCommands } from './locate-commands.js';
+import { findCountOverflow, locateCommands } from './locate-commands.js';
 import { normalizeToCubics, type RawSubpath } from './normalize-to-cubics.js';
 import { parseCommands } from './parse-commands.js';
 import { SvgPathError } from './svg-path-error.js';
@@ -47,10 +47,18 @@ import { SvgPathError } from './svg-path-error.js';
  * radii and SVG 2 extensions such as numbers after `Z` are syntax errors); SVG's error
  * recovery ("render up to the first error") is not attempted, the whole input is rejected.
  *
+ * Limits: with `limits`, the subpaths and drawing commands are counted first, as written (see
+ * findCountOverflow: each moveto and each drawing command right after `Z` begins a subpath; L H
+ * V C S Q T A are drawing commands, M and Z are not), by a scan that builds nothing, and
+ * parsing does not begin when a count passes its limit. Counted as written, an input may pass
+ * a limit that its contours, after empty subpaths and zero-length segments are dropped, would
+ * not; an arc counts once though it may become up to four cubics.
+ *
  * Cost: O(d.length).
  *
  * @param d - SVG path data, e.g. `"M 10 10 L 90 10 Q 90 90 50 90 Z"`
- * @param options - `closeSubpaths`: close every subpath, as a fill paints it [false]
+ * @param options - `closeSubpaths`: close every subpath, as a fill paints it [false];
+ *   `limits`: the most `subpaths` and `segments` (drawing commands) accepted [no limit]
  * @returns new contours in document order; `points` are interleaved x,y: the start point,
  *   then (c1, c2, end) per segment, in the input's user units
  * @throws TypeError if `d` is not a string
@@ -61,16 +69,41 @@ import { SvgPathError } from './svg-path-error.js';
  *      F.6; T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", in
  *      Mathematical Methods for Curves and Surfaces, 1995 (input as cubic Béziers).
  */
-export function parsePath(d: string, options: { readonly closeSubpaths?: boolean } = {}): CubicContour[] {
+export function parsePath(d: string, options: ParsePathOptions = {}): CubicContour[] {
   if (typeof d !== 'string') {
     throw new TypeError(`parsePath expects SVG path data as a string, got ${describe(d)}`);
   }
+  checkCounts(d, options.limits);
   const commands = parseCommands(d);
   if (commands.length === 0) return [];
   checkNumbers(d, commands);
   const raw = normalizeToCubics(absolutize(commands));
   checkOverflow(d, raw);
   return dropDegenerateSegments(options.closeSubpaths ? raw.map(closeRaw) : raw);
+}
+
+/** Options of {@link parsePath}. */
+export interface ParsePathOptions {
+  /** Close every subpath, as a fill paints it [false]. */
+  readonly closeSubpaths?: boolean;
+  /** The most subpaths and drawing commands the path data may have, counted as written [no limit]. */
+  readonly limits?: PathLimits;
+}
+
+/** Count limits of path data (see parsePath). */
+export interface PathLimits {
+  readonly subpaths?: number;
+  readonly segments?: number;
+}
+
+/** Throws 'too-large' at the first command past a limit, before anything is parsed. */
+function checkCounts(d: string, limits: PathLimits | undefined): void {
+  const maxSubpaths = limits?.subpaths ?? Infinity, maxSegments = limits?.segments ?? Infinity;
+  if (maxSubpaths === Infinity && maxSegments === Infinity) return;
+  const over = findCountOverflow(d, maxSubpaths, maxSegments);
+  if (over === null) return;
+  const [max, what] = over.limit === 'subpaths' ? [maxSubpaths, 'subpaths'] : [maxSegments, 'drawing commands (segments)'];
+  throw new SvgPathError('too-large', over.offset, d, `More than ${max} ${what}, the limit: the first past it starts here.`, { limit: over.limit });
 }
 
 /** An open raw subpath as `Z` would have closed it (its segment commands: the closing line counts as the last command's). */

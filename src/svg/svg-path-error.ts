@@ -11,10 +11,12 @@
  * - `'non-finite'`: the text is valid path data but a number overflows to ±Infinity
  *   (e.g. `1e400`), or an absolute coordinate computed from finite input does (relative
  *   offsets adding up past ±1.8e308). The offset is that of the number or of the command.
+ * - `'too-large'`: more subpaths or drawing commands than the caller's limit (parsePath's
+ *   option `limits`); the offset is that of the first command past it, and `limit` says which.
  *
  * New codes may be added in a minor version; existing codes never change meaning.
  */
-export type SvgPathErrorCode = 'syntax' | 'non-finite';
+export type SvgPathErrorCode = 'syntax' | 'non-finite' | 'too-large';
 
 /** Characters of context shown on each side of the offset in the message. */
 const SNIPPET_RADIUS = 24;
@@ -42,6 +44,8 @@ export class SvgPathError extends Error {
   readonly code: SvgPathErrorCode;
   /** 0-based character offset into the path data where the problem was found. */
   readonly offset: number;
+  /** With code 'too-large': the count that passed its limit. */
+  readonly limit?: 'subpaths' | 'segments';
 
   /**
    * @param code - stable reason
@@ -55,12 +59,13 @@ export class SvgPathError extends Error {
     offset: number,
     input: string,
     detail: string,
-    options?: ErrorOptions,
+    options?: ErrorOptions & { readonly limit?: 'subpaths' | 'segments' },
   ) {
     super(formatMessage(code, offset, input, detail), options);
     this.name = 'SvgPathError';
     this.code = code;
     this.offset = offset;
+    if (options?.limit !== undefined) this.limit = options.limit;
   }
 }
 

@@ -1,8 +1,19 @@
 // WOFF 1.0 to the sfnt (TrueType / OpenType) it wraps, with Node's zlib: opentype.js's own
 // inflater loops without end on some damaged streams, where zlib stops with an error at once.
+// Every table's recorded length is summed and checked against a limit before anything is
+// inflated, and each table inflates into at most its recorded length: a small file whose tables
+// all point at one stream of zeros, each claiming hundreds of MiB, is refused at once (it took
+// 5.4 GB and 10 s before).
 // Reference: W3C, WOFF File Format 1.0 (2012), §4 (header), §5 (table directory), §6 (data).
 
 import { inflateSync } from 'node:zlib';
+
+/**
+ * The most bytes a WOFF's tables may claim together (their origLength, before the sfnt's own
+ * directory and padding): the same 30 MiB as WOFF2's cap (woff2-to-sfnt.ts WOFF2_SFNT_LIMIT),
+ * so both containers accept the same fonts. The largest Fontsource and icon fonts are under 2 MiB.
+ */
+export const WOFF_SFNT_LIMIT = 30 * 1024 * 1024;
 
 /** Whether the bytes start with the WOFF 1.0 signature "wOFF". */
 export function isWoff(b: Uint8Array): boolean {
@@ -12,14 +23,22 @@ export function isWoff(b: Uint8Array): boolean {
 /**
  * The sfnt font inside a WOFF 1.0 file: every table inflated (to exactly its recorded length) or
  * copied, laid out with a fresh table directory.
- * @throws Error naming what is wrong (a table outside the file, a bad stream, a wrong length)
+ * @param limit the most bytes the tables may claim together [WOFF_SFNT_LIMIT]
+ * @throws Error naming what is wrong (a table outside the file, tables claiming more than
+ *   `limit` bytes, a bad stream, a wrong length)
  */
-export function woffToSfnt(b: Uint8Array): Uint8Array {
+export function woffToSfnt(b: Uint8Array, limit = WOFF_SFNT_LIMIT): Uint8Array {
   const v = new DataView(b.buffer, b.byteOffset, b.byteLength);
   if (b.length < 44) throw new Error(`a WOFF header is 44 bytes, the file has ${b.length}`);
   const flavor = v.getUint32(4);
   const numTables = v.getUint16(12);
   if (numTables === 0 || 44 + 20 * numTables > b.length) throw new Error(`the WOFF table directory (${numTables} tables) does not fit in the file`);
+  // The claimed sizes first, all of them, before a byte is inflated.
+  let claimed = 0;
+  for (let i = 0; i < numTables; i++) claimed += v.getUint32(44 + 20 * i + 12);
+  if (claimed > limit) {
+    throw new Error(`the WOFF tables claim ${claimed} bytes decompressed, more than the limit of ${limit} bytes (${(limit / 2 ** 20).toFixed(0)} MiB)`);
+  }
   const tables: Array<{ tag: number; checksum: number; data: Uint8Array }> = [];
   for (let i = 0; i < numTables; i++) {
     const e = 44 + 20 * i;
@@ -32,6 +51,7 @@ export function woffToSfnt(b: Uint8Array): Uint8Array {
     if (compLength === origLength) data = raw;
     else {
       try {
+        // Never more than the table claims: a longer stream stops zlib with an error.
         data = inflateSync(raw, { maxOutputLength: Math.max(1, origLength) });
       } catch (err) {
         throw new Error(`WOFF table "${name}" does not inflate: ${(err as Error).message}`);
