@@ -84,7 +84,7 @@ export interface BlendMetaV1 {
 }
 
 /** The meta sidecar of a blend. */
-export function blendMeta(from: LoadedInput, to: LoadedInput, doc: BlendDocumentV1, document: string | null): BlendMetaV1 {
+export function blendMeta(from: Pick<LoadedInput, 'label' | 'viewBox'>, to: Pick<LoadedInput, 'label' | 'viewBox'>, doc: BlendDocumentV1, document: string | null): BlendMetaV1 {
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (const c of doc.contours) {
     for (const s of [c.from, c.to]) {

@@ -2,28 +2,36 @@
 // Reference: POSIX rename(2) (atomic replacement within one file system); src/cli/output-target.ts
 // (what a path names once its symbolic links are followed).
 
-import { chmodSync, closeSync, mkdirSync, openSync, renameSync, unlinkSync, writeFileSync, writeSync } from 'node:fs';
+import { chmodSync, closeSync, mkdirSync, openSync, renameSync, statSync, unlinkSync, writeFileSync, writeSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 import { fileErrorReason, InputError } from './cli-error.js';
 import { outputTarget, type OutputTarget } from './output-target.js';
+import { MAX_INPUT_BYTES, readStreamText } from './input/read-input-file.js';
 
 let stdinText: Promise<string> | undefined;
 
-/** The whole of standard input as UTF-8 text; read once, the same promise after that. */
+/**
+ * The whole of standard input as UTF-8 text; read once, the same promise after that.
+ * @throws InputError `input-too-large` past MAX_INPUT_BYTES (an endless `< /dev/zero` included)
+ */
 export function readStdin(): Promise<string> {
-  stdinText ??= new Promise<string>((resolve, reject) => {
-    const chunks: Buffer[] = [];
-    process.stdin.on('data', (c: Buffer) => chunks.push(c));
-    process.stdin.on('end', () => resolve(Buffer.concat(chunks).toString('utf8')));
-    process.stdin.on('error', reject);
-  });
+  stdinText ??= readStreamText(process.stdin, '<stdin>', MAX_INPUT_BYTES);
   return stdinText;
 }
 
 /** Prefix of the temporary files of writeOutputFile beside `file` (so a stopped worker's can be found). */
 export function tempPrefix(file: string): string {
   return `.${basename(file)}.${process.pid}.`;
+}
+
+/**
+ * The exact names of writeOutputFile's temporary files beside `file`, from any process:
+ * `.NAME.PID.XXXXXXXX.tmp` (8 hex digits); group 1 is the writer's process id.
+ */
+export function tempNamePattern(file: string): RegExp {
+  const name = `.${basename(file)}.`.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+  return new RegExp(`^${name}([1-9][0-9]{0,9})\\.[0-9a-f]{8}\\.tmp$`);
 }
 
 /**
@@ -62,13 +70,43 @@ function writeAtomic(file: string, data: string | Uint8Array, shown: string, cre
   const dir = dirname(file);
   const tmp = join(dir, `${tempPrefix(file)}${randomBytes(4).toString('hex')}.tmp`);
   try {
-    if (createDirs) mkdirSync(dir, { recursive: true });
+    if (createDirs) makeFolders(dir, shown);
     writeFileSync(tmp, data, { flag: 'wx' });
     if (mode !== undefined) chmodSync(tmp, mode);
     renameSync(tmp, file);
   } catch (e) {
+    if (e instanceof InputError) throw e;
     try { unlinkSync(tmp); } catch { /* never created */ }
     throw new InputError('file-unwritable', `${shown}: cannot write: ${fileErrorReason(e)}`, { cause: e });
+  }
+}
+
+/**
+ * Creates `dir` and its missing parents one at a time. mkdirSync's recursive mode reports a
+ * folder it could not create on a read-only file system as ENOENT ("no such file"): made one by
+ * one, each failure is the system's true reason (EROFS, EACCES), said with the folder's name.
+ */
+function makeFolders(dir: string, shown: string): void {
+  const missing: string[] = [];
+  for (let d = dir; ;) {
+    try {
+      statSync(d);
+      break;
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code !== 'ENOENT') break; // mkdir below says why
+      const parent = dirname(d);
+      if (parent === d) break;
+      missing.push(d);
+      d = parent;
+    }
+  }
+  for (const d of missing.reverse()) {
+    try {
+      mkdirSync(d);
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code === 'EEXIST') continue; // made meanwhile
+      throw new InputError('file-unwritable', `${shown}: cannot write: cannot create the folder ${d}: ${fileErrorReason(e)}`, { cause: e });
+    }
   }
 }
 

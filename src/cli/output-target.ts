@@ -72,15 +72,23 @@ export function realPathOfMissing(p: string): string {
   }
 }
 
+/** Whether a path can only name a folder: it ends with a slash, or its last part is "." or "..". */
+export function namesFolder(file: string): boolean {
+  const last = file.slice(file.lastIndexOf('/') + 1);
+  return last === '' || last === '.' || last === '..';
+}
+
 /**
  * Resolves what writing `file` would do, following symbolic links one at a time as the kernel
  * does (a relative target against the link's real folder).
  *
  * @param shown the name used in messages
- * @throws InputError `file-unwritable` for a folder, a block device, a loop of links, a dangling
+ * @throws InputError `file-unwritable` for a folder (or a name ending in "/"), a block device, a loop of links, a dangling
  *   link whose target's folder does not exist, or a path that cannot be looked at
  */
 export function outputTarget(file: string, shown = file): OutputTarget {
+  // "sub/" (or "sub/.") names a folder, which path.resolve would quietly turn into a file "sub".
+  if (namesFolder(file)) throw unwritable(shown, 'the name ends with "/" (or "." / ".."), so it names a folder; an output is a file: give its name, e.g. "sub/out.json"');
   let p = file;
   let links = 0;
   for (;;) {

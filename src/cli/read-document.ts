@@ -4,7 +4,7 @@
 import { decodeDocument } from '../format/decode.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { locateError } from './cli-error.js';
-import { readInputFile } from './input/load-input.js';
+import { readInputFile } from './input/read-input-file.js';
 import { readStdin } from './io.js';
 
 /**

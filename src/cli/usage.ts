@@ -19,16 +19,21 @@ const INPUTS = `Inputs (FROM, TO, and "from"/"to" in a manifest):
                       point, or FONT.otf:name by glyph name. Frame: y down, 1 em = 1000,
                       baseline at y = 800, pen origin at x = 0
   -                   an SVG document on standard input
-  --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)`;
+  --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)
+  An input is a regular file of at most 16 MiB (a font: 32 MiB), or stdin (16 MiB): a device,
+  a FIFO or a folder is refused [input-not-regular], a larger one too [input-too-large], exit
+  code 2. SVG read through resvg's normaliser (for <style>, <use>, <text>) loads no other file:
+  <image> is skipped and system fonts are not loaded, so <text> draws nothing.`;
 
 const OUTPUT_FILES = `Output files (-o, --meta, a manifest's "out" and "meta"):
   A regular file is written atomically: a temporary file beside it is renamed over it, so a
   reader sees the old file or the new one. A symbolic link is written through to its target
   the same way (the link stays a link); a dangling link creates its target if the target's
   folder exists. A FIFO, a character device (/dev/null) or /dev/stdout is opened and written,
-  never replaced; a full device (/dev/full) is an error [file-unwritable], exit code 2.
-  An output that is the same file as an input (after symbolic links, or the same inode) is
-  refused before any work, naming both [output-is-input]: exit code 1.`;
+  never replaced; a full device (/dev/full) is an error [file-unwritable], exit code 2, and so
+  is a name ending in "/" (a folder). An output that is the same file as an input (after
+  symbolic links, or the same inode) is refused before any work, naming both
+  [output-is-input]: exit code 1.`;
 
 const COMMON = `  --quiet             no warnings on stderr
   --debug             print the stack of any error
@@ -63,8 +68,9 @@ Output:
   --meta FILE         also write a sidecar JSON with each input's viewBox and a box containing
                       every frame (the document format has no place for a viewBox)
   --pretty            indent the JSON
-  --pair-timeout S    stop the blend after S seconds (it then runs in a worker thread):
-                      exit code 2, [pair-timeout] [default: no limit]
+  --pair-timeout S    stop reading and blending after S seconds (both then run in a worker
+                      thread; reading stdin counts too): exit code 2, [pair-timeout]
+                      [default: no limit]
 
 ${OUTPUT_FILES}
 
@@ -93,7 +99,9 @@ Each output is written atomically (a temporary file renamed over it; see "Output
 "shapeblend blend --help"). An output is skipped when it is newer than its inputs and was
 written by this version with the same options, unless --force. A failing entry is reported
 with its file and the reason and does not stop the others. Progress: a bar on a terminal
-(stderr), else one line per entry; a summary at the end.
+(stderr), else one line per entry; a summary at the end. Temporary files that a killed
+earlier run left beside the outputs (.NAME.PID.XXXXXXXX.tmp, of a process no longer running)
+are removed first, with a warning.
 
 Before the first entry runs, every entry's files are checked; an entry that fails a check is
 reported with its JSON path ($[3].out) and not run: an "out" or "meta" that is absolute or
@@ -106,8 +114,8 @@ FIFO, a device) [output-not-regular, input-not-regular].
   -f, --force         rebuild every output
   --progress MODE     auto (a bar when stderr is a terminal, else lines), bar or lines
                       [default: auto]
-  --pair-timeout S    stop an entry still running after S seconds: its worker thread is
-                      terminated, the entry fails [pair-timeout] and the others go on
+  --pair-timeout S    stop an entry still reading or blending after S seconds: its worker
+                      thread is terminated, the entry fails [pair-timeout], the others go on
                       [default: no limit]
   --allow-outside     allow outputs outside the manifest's folder (absolute paths, "../")
 ${COMMON}

@@ -92,7 +92,7 @@ describe('exit codes and error messages', () => {
 
   const input: Array<[string[], string, RegExp]> = [
     [['blend', 'missing.svg', 'ring.svg'], 'file-unreadable', /missing\.svg: cannot read: no such file/],
-    [['blend', 'bad-xml.svg', 'ring.svg'], 'xml', /bad-xml\.svg:4:3: not well-formed XML: Expected closing tag 'path' \(opened in line 3, col 5\)/],
+    [['blend', 'bad-xml.svg', 'ring.svg'], 'xml', /bad-xml\.svg:4:3: not well-formed XML: a closing tag does not match the open tag \(opened at 3:5\)/],
     [['blend', 'bad-path.svg', 'ring.svg'], 'svg-path-syntax', /bad-path\.svg:3:3: <path id="broken"> \(element 3\), attribute d, offset 17: Invalid SVG path data/],
     [['blend', 'bad-transform.svg', 'ring.svg'], 'svg-transform', /bad-transform\.svg:2:3: <g> \(element 2\), attribute transform="translate\(2 2\) scale\(1, 2, 3\)": scale takes 1 or 2 arguments, got 3 at offset 15/],
     [['blend', 'shapes.svg#nope', 'ring.svg'], 'svg-id-not-found', /shapes\.svg: no element with id="nope" \(ids in the file: all, rounded/],

@@ -495,11 +495,11 @@ describe('--pair-timeout', () => {
 
   test('help documents --pair-timeout, --allow-outside and the output rules', () => {
     const blendHelp = cli(['blend', '--help']).stdout;
-    expect(blendHelp).toMatch(/--pair-timeout S {4}stop the blend after S seconds/);
+    expect(blendHelp).toMatch(/--pair-timeout S {4}stop reading and blending after S seconds/);
     expect(blendHelp).toMatch(/Output files \(-o, --meta, a manifest's "out" and "meta"\):/);
     expect(blendHelp).toContain('A symbolic link is written through to its target');
     const batchHelp = cli(['batch', '--help']).stdout;
-    expect(batchHelp).toMatch(/--pair-timeout S {4}stop an entry still running after S seconds/);
+    expect(batchHelp).toMatch(/--pair-timeout S {4}stop an entry still reading or blending after S seconds/);
     expect(batchHelp).toMatch(/--allow-outside {5}allow outputs outside the manifest's folder/);
     const added = batchHelp.slice(batchHelp.indexOf('Before the first entry runs'));
     expect(Math.max(...`${blendHelp}\n${added}`.split('\n').map((l) => l.length))).toBeLessThanOrEqual(100);

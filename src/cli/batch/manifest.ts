@@ -5,6 +5,7 @@ import { resolve, dirname } from 'node:path';
 import type { BlendOptions } from '../../blend/blend-options.js';
 import { blendOptionsFromJson } from '../blend-flags.js';
 import { CliError, InputError } from '../cli-error.js';
+import { namesFolder } from '../output-target.js';
 
 /** One blend to run, with paths resolved against the manifest's folder. */
 export interface BatchJob {
@@ -69,6 +70,10 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     }
     if (e.from === '-' || e.to === '-') return fail(`${at}.${e.from === '-' ? 'from' : 'to'}`, 'stdin ("-") cannot be used in a manifest', out);
     if (e.meta !== undefined && (typeof e.meta !== 'string' || e.meta === '')) return fail(`${at}.meta`, 'expected a file path', out);
+    // A trailing slash means a folder: resolve() would drop it and write a file of that name.
+    for (const k of ['out', 'meta'] as const) {
+      if (typeof e[k] === 'string' && namesFolder(e[k])) return fail(`${at}.${k}`, `"${e[k]}" names a folder (it ends with "/"); "${k}" is the file to write, e.g. "${e[k].replace(/\/*$/, '')}/${k === 'out' ? 'blend' : 'blend.meta'}.json"`, out);
+    }
     if (e.rawCoordinates !== undefined && typeof e.rawCoordinates !== 'boolean') return fail(`${at}.rawCoordinates`, 'expected true or false', out);
     const outPath = resolve(baseDir, e.out as string);
     const metaPath = typeof e.meta === 'string' ? resolve(baseDir, e.meta) : null;

@@ -1,7 +1,7 @@
 // One batch entry: skip it when its output is up to date, else load, blend and write (atomically).
 // Reference: `shapeblend batch --help` (src/cli/usage.ts).
 
-import { readFileSync, statSync } from 'node:fs';
+import { statSync } from 'node:fs';
 import { resolveBlendOptions } from '../../blend/blend-options.js';
 import { optionsAfterChange } from '../../blend/quality-guard.js';
 import { decodeDocument } from '../../format/decode.js';
@@ -13,6 +13,7 @@ import { loadInput, parseInputSpec, type InputSpec } from '../input/load-input.j
 import { writeOutputFile } from '../io.js';
 import type { BatchJob } from './manifest.js';
 import { intrinsicNotice } from '../intrinsic-notice.js';
+import { readInputFile } from '../input/read-input-file.js';
 
 /** What became of one entry (structured-cloneable: it crosses the worker boundary). */
 export type PairResult =
@@ -75,7 +76,7 @@ function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
     if (!Number.isFinite(t) || !(oldest > t)) return false;
   }
   try {
-    const doc = decodeDocument(readFileSync(job.outPath, 'utf8'));
+    const doc = decodeDocument(readInputFile(job.outPath, job.out).toString('utf8'));
     return doc.generator === GENERATOR && sameOptions(doc.options, doc.quality?.chosen ?? null, job);
   } catch {
     return false;

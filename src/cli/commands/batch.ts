@@ -9,7 +9,7 @@ import { dirname, join } from 'node:path';
 import { Worker } from 'node:worker_threads';
 import { UsageError } from '../cli-error.js';
 import { integerFlag, parseCommandArgs, secondsFlag, stringFlag, type Command, onePositional } from '../command.js';
-import { readInputFile } from '../input/load-input.js';
+import { readInputFile } from '../input/read-input-file.js';
 import { tempPrefix } from '../io.js';
 import { outputTarget } from '../output-target.js';
 import { timeoutMessage } from '../timed-blend.js';
@@ -17,6 +17,7 @@ import type { WorkerSettings } from '../batch/batch-worker.js';
 import { checkJobs } from '../batch/check-jobs.js';
 import { parseManifest, type BatchJob } from '../batch/manifest.js';
 import { Progress, type ProgressMode } from '../batch/progress.js';
+import { removeStaleTemporaries } from '../batch/stale-temporaries.js';
 import type { PairResult } from '../batch/run-pair.js';
 import { printUsage } from '../usage.js';
 
@@ -49,6 +50,11 @@ export const runBatch: Command = async (argv, ctx) => {
   const bad = [...parsed.bad, ...refused].sort((a, b) => a.index - b.index);
   const total = jobs.length + bad.length;
   const start = Date.now();
+  // What a killed earlier run left of its atomic writes (see stale-temporaries.ts).
+  const stale = removeStaleTemporaries(jobs, start);
+  if (stale.length > 0) {
+    ctx.warn(`removed ${stale.length} temporary file${stale.length > 1 ? 's' : ''} left by an interrupted earlier run: ${stale.slice(0, 3).join(', ')}${stale.length > 3 ? ', …' : ''}`);
+  }
   const progress = new Progress(total, mode, process.stdout, process.stderr, ctx.warn);
   const failures: Array<{ index: number; text: string; exitCode: 2 | 3 }> = [];
   const entryName = (index: number, out: string | null) => `${out ?? '(no out)'} (entry ${index + 1}, $[${index}])`;

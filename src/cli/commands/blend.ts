@@ -6,7 +6,7 @@ import { blendMeta } from '../blend-inputs.js';
 import { UsageError } from '../cli-error.js';
 import { parseCommandArgs, secondsFlag, stringFlag, type Command } from '../command.js';
 import { parseInputSpec } from '../input/load-input.js';
-import { type InputArg, loadInputArgs } from '../input-args.js';
+import type { InputArg } from '../input-args.js';
 import { writeOutput, writeOutputFile } from '../io.js';
 import { refuseOverwritingInputs, type NamedFile } from '../output-guard.js';
 import { timedBlend } from '../timed-blend.js';
@@ -56,10 +56,8 @@ export const runBlend: Command = async (argv, ctx) => {
   if (metaFile !== undefined) outputs.push({ name: `--meta ${metaFile}`, file: metaFile });
   refuseOverwritingInputs(outputs, inputs);
 
-  const [from, to] = await loadInputArgs(args, options.fillRule ?? 'nonzero');
-  for (const w of [...from.warnings, ...to.warnings]) ctx.warn(w);
-
-  const doc = await timedBlend(from, to, options, values['raw-coordinates'] === true, timeout);
+  // --pair-timeout bounds the reading too: the inputs are loaded where they are blended.
+  const { doc, from, to } = await timedBlend(args, options.fillRule ?? 'nonzero', options, values['raw-coordinates'] === true, timeout, ctx.warn);
   await writeOutput(out, `${JSON.stringify(doc, null, values.pretty ? 2 : undefined)}\n`);
   const notice = intrinsicNotice(doc);
   if (notice) ctx.warn(`${out === undefined || out === '-' ? 'the document' : out}: ${notice}`);

@@ -83,7 +83,7 @@ function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   return {
     file: name, format: doc.format, version: doc.version, generator: doc.generator, fillRule: doc.fillRule,
     options: doc.options, work: doc.work, guard: doc.quality ?? null,
-    counts: { pairs: contours.length, matched: count('matched'), vanishes: count('vanishes'), appears: count('appears') },
+    counts: { pairs: contours.length, matched: count('matched'), vanishes: count('vanishes'), appears: count('appears'), still: count('still') },
     contours,
     quality: {
       frames: q.frames.length, clean: q.clean, endsClean: q.endsClean,
@@ -132,7 +132,8 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   lines.push(`guard: ${guardText(doc)}`);
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   lines.push('');
-  lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear)`);
+  const still = count('still');
+  lines.push(`contours: ${contours.length} pair${contours.length === 1 ? '' : 's'} (${count('matched')} matched, ${count('vanishes')} vanish, ${count('appears')} appear${still > 0 ? `, ${still} still: ink both ends paint` : ''})`);
   const intrinsic = contours.filter((c) => c.path === 'intrinsic').length;
   if (intrinsic > 0) {
     const asked = o.path === 'intrinsic' ? 'as options.path asks' : `options.path is ${o.path}: the quality guard chose it`;

@@ -1,14 +1,18 @@
 // The CLI's shape inputs: an SVG file (or one element of it), a font glyph, or raw path data.
 // Reference: docs/design.md §10.4 (the CLI reads files or stdin and calls the public API).
 
-import { readFileSync, statSync } from 'node:fs';
+import { statSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { buildShape } from '../../shape/build-shape.js';
 import { paintedDepths } from '../../shape/painted-depths.js';
 import { shapeFromPathData } from '../../svg/shape-from-path-data.js';
 import type { FillRule, Shape } from '../../shape/types.js';
-import { fileErrorReason, InputError, locateError, UsageError } from '../cli-error.js';
+import { InputError, locateError, UsageError } from '../cli-error.js';
 import { normalizeSvg } from './normalize-svg.js';
+import { MAX_FONT_BYTES, readInputFile } from './read-input-file.js';
+
+// Kept here too: the Vite plugin (src/vite/morph.ts) imports it from this module.
+export { readInputFile } from './read-input-file.js';
 import { describe, readSvg, type SvgContour, type SvgReadResult, type SvgStroke } from './read-svg.js';
 import { uniteShape, uniteSvgContours } from './unite-input.js';
 
@@ -82,18 +86,6 @@ function exists(p: string): boolean {
 }
 
 /**
- * Reads a file.
- * @throws InputError `file-unreadable`, naming the file and the reason
- */
-export function readInputFile(file: string, shown: string): Buffer {
-  try {
-    return readFileSync(file);
-  } catch (e) {
-    throw new InputError('file-unreadable', `${shown}: cannot read: ${fileErrorReason(e)}`, { cause: e });
-  }
-}
-
-/**
  * Loads an input as a Shape.
  *
  * SVG: all contours of the filled elements form one shape (see `readSvg`), nested by containment
@@ -122,7 +114,7 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
     }
     case 'glyph': {
       const fontFile = shown.slice(0, shown.length - spec.glyph.length - 1);
-      const bytes = readInputFile(spec.file, fontFile);
+      const bytes = readInputFile(spec.file, fontFile, MAX_FONT_BYTES);
       const mtime = statSync(spec.file).mtimeMs;
       // opentype.js is large: loaded only when a glyph is asked for.
       const { parseFont, readGlyph } = await import('./read-glyph.js');
@@ -174,7 +166,8 @@ async function readSvgNormalizedIfNeeded(text: string, name: string, pick: strin
   let failure: unknown;
   try {
     plain = readSvg(text, name, pick);
-    if (plain.unsupported.length === 0) return plain;
+    // The normaliser skips <image> as the plain reader does (it loads no file): nothing to gain.
+    if (plain.unsupported.every((u) => u === 'image')) return plain;
   } catch (e) {
     if (!(e instanceof InputError && e.code === 'svg-no-shapes')) throw e;
     failure = e;
@@ -183,8 +176,10 @@ async function readSvgNormalizedIfNeeded(text: string, name: string, pick: strin
   if (normalized !== null) {
     try {
       const r = readSvg(normalized, name, pick);
-      const applied = plain ? plain.unsupported.map((u) => (u === 'style' ? 'CSS in <style>' : `<${u}>`)).join(', ') : 'what the plain reader skipped';
-      return { ...r, warnings: [`${name}: read through resvg's normaliser, which applied ${applied}`, ...r.warnings] };
+      // <image> is never loaded (normalize-svg.ts): it is not among what was applied.
+      const applied = plain ? plain.unsupported.filter((u) => u !== 'image').map((u) => (u === 'style' ? 'CSS in <style>' : `<${u}>`)).join(', ') : 'what the plain reader skipped';
+      const images = plain?.unsupported.includes('image') ? [`${name}: <image> elements were skipped: the normaliser reads no file but the input`] : [];
+      return { ...r, warnings: [`${name}: read through resvg's normaliser, which applied ${applied}`, ...images, ...r.warnings] };
     } catch {
       // Keep the plain reading.
     }

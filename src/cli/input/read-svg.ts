@@ -5,6 +5,7 @@
 import { XMLParser, XMLValidator } from 'fast-xml-parser';
 import type { CubicContour, FillRule } from '../../shape/types.js';
 import { signedArea } from '../../shape/signed-area.js';
+import { READ_LIMITS } from '../../shape/build-shape.js';
 import { parsePath } from '../../svg/parse-path.js';
 import { InputError, locateError } from '../cli-error.js';
 import { IDENTITY, multiply, parseTransform, TransformSyntaxError, transformContours, type Matrix } from './parse-transform.js';
@@ -190,10 +191,10 @@ interface ElementVisit {
 function parseXml(text: string, file: string): XmlNode[] {
   const valid = XMLValidator.validate(text, { allowBooleanAttributes: false });
   if (valid !== true) {
-    const { line, col, msg } = valid.err;
+    const { line, col } = valid.err;
     // The validator gives no column for some errors (an empty file): name what it gives.
     const place = Number.isInteger(line) ? (Number.isInteger(col) ? `${file}:${line}:${col}` : `${file}:${line}`) : file;
-    throw new InputError('xml', `${place}: not well-formed XML: ${msg}`);
+    throw new InputError('xml', `${place}: not well-formed XML: ${xmlProblem(valid.err.code, valid.err.msg)}`);
   }
   const parser = new XMLParser({
     preserveOrder: true, ignoreAttributes: false, attributeNamePrefix: '', captureMetaData: true,
@@ -203,7 +204,41 @@ function parseXml(text: string, file: string): XmlNode[] {
   try {
     return parser.parse(text) as XmlNode[];
   } catch (e) {
-    throw new InputError('xml', `${file}: cannot parse XML: ${(e as Error).message}`, { cause: e });
+    // The parser's message may quote the file's bytes: it stays in the cause (--debug).
+    throw new InputError('xml', `${file}: cannot parse XML (a structure fast-xml-parser refuses)`, { cause: e });
+  }
+}
+
+/**
+ * What is wrong, in words that quote nothing of the file: the validator's messages echo its
+ * bytes ("char 'r' is not expected"), and any file can be given as an input (a password file),
+ * so the message says what kind of problem it is and the caller says where.
+ */
+function xmlProblem(code: string, msg: string): string {
+  const kinds: Array<[RegExp, string]> = [
+    [/is repeated\.$/, 'an attribute is repeated'],
+    [/is without value\.$|^boolean attribute/, 'an attribute has no value'],
+    [/have open quote\.$/, 'an attribute value is not closed'],
+    [/^Tag .* is an invalid name\.$/, 'a tag has an invalid name'],
+    [/is an invalid name\.$/, 'an attribute has an invalid name'],
+    [/has no space in starting\.$/, 'attributes are not separated by spaces'],
+    [/has not been opened\.$/, 'a closing tag has no opening tag'],
+    [/^Unclosed tag/, 'a tag is never closed'],
+    [/^Expected closing tag/, 'a closing tag does not match the open tag'],
+    [/doesn't have proper closing\.$|can't have attributes or invalid starting\.$/, 'a closing tag is malformed'],
+    [/^Extra text at the end/, 'text after the root element'],
+    [/^Multiple possible root nodes/, 'more than one root element'],
+    [/^Start tag expected/, 'no start tag where the document should begin'],
+    [/^XML declaration allowed only/, 'an XML declaration after the start of the document'],
+  ];
+  // "(opened in line 3, col 5)": a position, which may be said.
+  const opened = /opened in line (\d+), col (\d+)/.exec(msg);
+  for (const [re, words] of kinds) if (re.test(msg)) return opened ? `${words} (opened at ${opened[1]}:${opened[2]})` : words;
+  switch (code) {
+    case 'InvalidChar': return 'a character that is not allowed here';
+    case 'InvalidAttr': return 'a malformed attribute';
+    case 'InvalidTag': return 'a malformed tag';
+    default: return 'the markup is malformed here';
   }
 }
 
@@ -255,6 +290,9 @@ function warnOnce(state: ReadState, key: string, message: string): void {
 function visit(state: ReadState, node: XmlNode, parent: Context, active: boolean, isRoot: boolean): void {
   const el = enterElement(state, node, parent, active, isRoot);
   if (el !== null) visitElement(state, el);
+  // Counted as read, before anything nests or unites them (quadratic in contours: READ_LIMITS).
+  const read = state.out.length + state.stroked.length;
+  if (el !== null && read > READ_LIMITS.contours) throw new InputError('svg-too-large', `${place(state.file, el.ref)}: brings the contours read to ${read}, more than the limit of ${READ_LIMITS.contours} (twice what blend() takes, for parts that unite)`);
 }
 
 /** Counts, locates and contextualizes an element (noting its id and the pick); null if it is none of ours. */
