@@ -66,7 +66,13 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
   const start = frameContours(doc, 0);
   const end = frameContours(doc, 1);
   const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
-  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule, strokes };
+  // The still common ink is a layer under the moving contours (ResolvedFrameOptions.layers).
+  const layers = doc.contours.some((c) => c.ink === 'shared') ? doc.contours.map((c) => (c.ink === 'shared' ? 1 : 0)) : undefined;
+  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule, strokes, ...(layers ? { layers } : {}) };
+  // Between the ends, the still common ink is left out of the crossing search (it is the same
+  // at every frame: the ends show its crossings; with moving contours it overlaps).
+  const still = layers ? doc.contours.map((c) => c.ink === 'shared' && sameSpline(c.from, c.to)) : undefined;
+  const betweenOptions: ResolvedFrameOptions = still && still.some(Boolean) ? { ...frameOptions, still } : frameOptions;
   const startLines = flattenFrame(start, frameOptions.tau), endLines = flattenFrame(end, frameOptions.tau);
   const from = analyzeFlattened(start, startLines, depths, frameOptions);
   const to = analyzeFlattened(end, endLines, depths, frameOptions);
@@ -84,7 +90,7 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
     const contours = frameContours(doc, t);
     const lines = flattenFrame(contours, frameOptions.tau);
     frameLines.push(lines);
-    const a = analyzeFlattened(contours, lines, depths, frameOptions);
+    const a = analyzeFlattened(contours, lines, depths, betweenOptions);
     const areaRatio = reference > 0 ? Math.abs(a.area) / reference : NaN;
     frames.push({ t, areaRatio, ...a });
     if (a.selfCrossings > 0) selfCrossingFrames++;
@@ -164,4 +170,12 @@ function outlineSign(contours: readonly CubicContour[], depths: readonly number[
     if (c.closed && depths[i] % 2 === 0) sum += signedArea(c);
   });
   return sum > 0 ? 1 : sum < 0 ? -1 : 0;
+}
+
+/** Whether two splines are the same (knots and control points equal). */
+function sameSpline(a: { knots: readonly number[]; points: readonly number[] }, b: { knots: readonly number[]; points: readonly number[] }): boolean {
+  if (a.knots.length !== b.knots.length || a.points.length !== b.points.length) return false;
+  for (let i = 0; i < a.knots.length; i++) if (a.knots[i] !== b.knots[i]) return false;
+  for (let i = 0; i < a.points.length; i++) if (a.points[i] !== b.points[i]) return false;
+  return true;
 }

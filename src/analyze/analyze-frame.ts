@@ -67,6 +67,21 @@ export interface ResolvedFrameOptions {
    * a line crossing itself stays a defect.
    */
   readonly strokes?: boolean;
+  /**
+   * Which layer each contour paints in (absent: one layer). Under nonzero, layers that are each
+   * well wound (outlines one way, their holes the other) paint their union, whatever lies over
+   * what: a crossing between contours of different layers, neither wound against its depth nor
+   * collapsed, is an overlap. A blend's still common ink (`ink: 'shared'`, docs/design.md §6.8)
+   * is a layer of its own under the moving contours, so a moving hole that passes over it is no
+   * defect: the winding there is the still outline's plus the moving outline's minus the hole's.
+   */
+  readonly layers?: readonly number[];
+  /**
+   * Contours left out of the crossing search (absent: none): a blend's still common ink, the
+   * same at every frame, whose crossings among themselves the ends show, and whose crossings
+   * with the moving contours are overlaps (`layers`). Their areas and orientations still count.
+   */
+  readonly still?: readonly boolean[];
 }
 
 /**
@@ -117,7 +132,8 @@ export function analyzeFlattened(
   contours: readonly CubicContour[], polylines: readonly Polyline[], depths: readonly number[], o: ResolvedFrameOptions,
 ): FrameAnalysis {
   const tau = o.tau;
-  const found = findCrossings(polylines, 2 * tau);
+  const still = o.still;
+  const found = findCrossings(still ? polylines.map((p, i) => (still[i] ? { closed: p.closed, vertices: [] } : p)) : polylines, 2 * tau);
 
   const areas = contours.map((c) => signedArea(c));
   let outlineArea = 0;
@@ -142,6 +158,8 @@ export function analyzeFlattened(
   // Under nonzero, two closed contours that both wind like the outlines (and are not collapsed)
   // paint their union where they overlap: their crossings are overlaps, not defects.
   const paints = (i: number) => contours[i].closed && Math.abs(areas[i]) > tau * tau && Math.sign(areas[i]) === orientation;
+  const layers = o.fillRule === 'nonzero' ? o.layers : undefined;
+  const wound = (i: number) => contours[i].closed && Math.abs(areas[i]) > tau * tau && Math.sign(areas[i]) === (depths[i] % 2 === 0 ? orientation : -orientation);
   const crossings: Crossing[] = [];
   const overlapCrossings: Crossing[] = [];
   let selfCrossings = 0;
@@ -150,7 +168,7 @@ export function analyzeFlattened(
     if (i === j) {
       selfCrossings++;
       crossings.push(x);
-    } else if (o.strokes || (o.fillRule === 'nonzero' && paints(i) && paints(j))) {
+    } else if (o.strokes || (o.fillRule === 'nonzero' && paints(i) && paints(j)) || (layers && layers[i] !== layers[j] && wound(i) && wound(j))) {
       overlapCrossings.push(x);
     } else {
       crossings.push(x);

@@ -52,6 +52,14 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
 }
 
 /**
+ * More pairs of a plan encoded as encodeBlend encodes its own (for pairs appended to an
+ * encoded plan's: the still common ink, shared-ink.ts).
+ */
+export function encodePairs(plan: BlendPlan, pairs: readonly ContourPairing[]): ContourPairV1[] {
+  return pairs.map((p) => encodePair(p, plan.decimals, plan.options, plan.options.lean * plan.extent, plan.frame));
+}
+
+/**
  * One contour pair of the document: its splines with every knot removed that moves no end and
  * no checked frame by more than `tol` (removeKnotsPair; the search's soft knots are for the
  * search, a frame need not draw them).
@@ -103,7 +111,9 @@ function timeOf(p: ContourPairing, s: number): Pick<ContourPairV1, 'time'> {
 
 /** Both ends' splines with one knot structure: equalised, or one end collapsed to its point. */
 function pairSplines(p: ContourPairing): [BSpline, BSpline] {
+  // A still contour (paired with itself) already has one knot structure.
+  if (p.a && p.a === p.b) return [p.a.spline, p.a.spline];
   if (p.a && p.b && p.corr) return equalizePair(p.a, p.b, p.corr);
-  if (p.a) return [p.a.spline, collapsedSpline(p.a.spline, p.point!)];
-  return [collapsedSpline(p.b!.spline, p.point!), p.b!.spline];
+  if (p.a) return [p.a.spline, collapsedSpline(p.a.spline, p.point!, p.keep)];
+  return [collapsedSpline(p.b!.spline, p.point!, p.keep), p.b!.spline];
 }

@@ -23,12 +23,24 @@ export function equalizePair(a: PreparedContour, b: PreparedContour, c: PairCorr
   return equalizeSplines(sa, sb, blocks);
 }
 
-/** The spline of a contour collapsed to the point p: the same knots, every control point at p. */
-export function collapsedSpline(s: BSpline, p: readonly [number, number]): BSpline {
+/**
+ * The spline of a contour collapsed to the point p: the same knots, every control point at p.
+ * With `keep` (a unit direction), collapsed onto the line through p along it instead: each
+ * control point moved to p + ((P − p)·keep)·keep, so that the blend shortens the contour along
+ * the other direction and keeps its extent along `keep` (a band's width). The collapsed end has
+ * no area either way; the player does not draw it.
+ */
+export function collapsedSpline(s: BSpline, p: readonly [number, number], keep?: readonly [number, number]): BSpline {
   const points = new Array<number>(s.points.length);
   for (let i = 0; i < points.length; i += 2) {
-    points[i] = p[0];
-    points[i + 1] = p[1];
+    if (keep) {
+      const d = (s.points[i] - p[0]) * keep[0] + (s.points[i + 1] - p[1]) * keep[1];
+      points[i] = p[0] + d * keep[0];
+      points[i + 1] = p[1] + d * keep[1];
+    } else {
+      points[i] = p[0];
+      points[i + 1] = p[1];
+    }
   }
   return { knots: [...s.knots], points };
 }

@@ -331,12 +331,15 @@ export function guardBlend(
   // under it; the ends cut into pieces of ink (docs/design.md §6.8).
   const firstInk = inkOf(first);
   if (firstInk && needsInk(firstInk, extras)) {
-    // The first candidate that passes and keeps the line weight (no worse than MAX_WEIGHT_DRIFT,
-    // or than the least-work blend's) is kept; failing that, the first that passes.
+    // The first candidate that keeps the common ink and the line weight (MAX_WEIGHT_DRIFT) is
+    // kept; failing that, of those that keep the ink, the one whose weight drifts least. In turn: the ends cut into pieces of ink (the body still,
+    // what differs drawn in and out in place: the designer's toggle); the common ink laid still
+    // under the least-work blend; the runs of outline both ends draw pinned to each other (a new
+    // plan), alone and with the common ink under it.
     let fallback: Candidate | null = null;
-    const weightKept = (b: Candidate) => {
+    const drift = (b: Candidate) => {
       const ink = inkOf(b.blend);
-      return !ink || !ink.lineLike || ink.maxWeightDrift <= Math.max(MAX_WEIGHT_DRIFT, firstInk.lineLike ? firstInk.maxWeightDrift : 0);
+      return ink && ink.lineLike ? ink.maxWeightDrift : 0;
     };
     const consider = (b: Candidate | null): boolean => {
       if (!b) return false;
@@ -345,11 +348,20 @@ export function guardBlend(
         if (!firstCheck.good && b.check.q.endsClean && moreOrderly(b.check, kept.check)) kept = b;
         return false;
       }
-      if (weightKept(b)) return true;
-      fallback ??= b;
+      if (drift(b) <= MAX_WEIGHT_DRIFT) return true;
+      if (!fallback || drift(b) < drift(fallback)) fallback = b;
       return false;
     };
     const done = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
+    if (extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
+      const p = extras.pieces();
+      if (p) {
+        const c = check(p);
+        tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE, inkStep: true };
+        if (consider(pieces)) return done(pieces);
+      }
+    }
     const under = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
     if (consider(under)) return done(under!);
     if (extras.pinned && affordable(PINNED_CHANGE, replan + encodeAndScreen)) {
@@ -361,16 +373,16 @@ export function guardBlend(
       const u = sharedInkCandidate(p, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
       if (consider(u)) return done(u!);
     }
-    if (extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
-      const p = extras.pieces();
-      if (p) {
-        const c = check(p);
-        tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE, inkStep: true };
-        if (consider(pieces)) return done(pieces);
-      }
-    }
     if (fallback) return done(fallback);
+  } else if (firstInk && firstCheck.good && needsIncidentalInk(firstInk, extras)) {
+    // Ends that only overlap here and there (menu → close, play → pause, two letters): the
+    // least-work blend is the morph, and only the ink both ends paint is laid still under it,
+    // kept if it passes and keeps the line weight (one encoding and check).
+    const under = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
+    const ink = under?.check.good ? inkOf(under.blend) : null;
+    if (under && ink && ink.minSharedKept >= MIN_SHARED_KEPT && !(ink.lineLike && ink.maxWeightDrift > Math.max(MAX_WEIGHT_DRIFT, firstInk.lineLike ? firstInk.maxWeightDrift : 0))) {
+      return withQuality(under, tried, skipped, ink);
+    }
   }
   if (!firstCheck.good) {
     const attempts: Attempt[] = [
@@ -463,7 +475,7 @@ function keepingInk(
 ): PlannedBlend {
   let ink = inkOf(kept.blend);
   // The least-work blend had its turn before the alternatives, and an ink step's candidate is one.
-  if (ink && kept.change !== null && !kept.inkStep && needsInk(ink, extras)) {
+  if (ink && kept.change !== null && !kept.inkStep && (needsInk(ink, extras) || needsIncidentalInk(ink, extras))) {
     const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
     if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
       kept = b;
@@ -482,7 +494,7 @@ function sharedInkCandidate(
   // Nothing shared, nothing to try (or to charge).
   const common = extras.sharedInk?.() ?? null;
   if (!common || !affordable(change, units)) return null;
-  const b = withSharedInk(under.plan, common);
+  const b = withSharedInk(under, common);
   const c = check(b);
   tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
   return { blend: b, check: c, change, inkStep: true };
@@ -493,6 +505,16 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
   if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= MIN_SHARED_KEPT) return false;
   const shares = extras.outlineShares?.();
   return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
+}
+
+/**
+ * Whether the ends share ink (the measure applies: judgeInk's SHARED_INK_MIN_FRACTION of the
+ * smaller end) but are not nearly alike, and a frame keeps too little of it: only the common
+ * ink laid still under the blend is tried for those (needsInk's other steps re-plan, for ends
+ * drawn from one another).
+ */
+function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
+  return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT && !needsInk(ink, extras);
 }
 
 /**
@@ -529,7 +551,7 @@ function judgedInk(b: PlannedBlend): InkJudgement | null {
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
   const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
   const ends = judgeInk(from, to, () => [], { ...options, times: [] });
-  if (!nearlyAlike(ends)) return null;
+  if (!ends.sharedApplies) return null;
   return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
 }
 
@@ -655,7 +677,7 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
 /** The document's record of a judgement: four significant digits, null where a measure does not apply. */
 function inkRecord(ink: InkJudgement): InkV1 {
   return {
-    sharedKept: nearlyAlike(ink) ? Number(ink.minSharedKept.toPrecision(4)) : null,
+    sharedKept: ink.sharedApplies ? Number(ink.minSharedKept.toPrecision(4)) : null,
     weightDrift: ink.lineLike ? Number(ink.maxWeightDrift.toPrecision(4)) : null,
   };
 }

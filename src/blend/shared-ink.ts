@@ -11,7 +11,8 @@
 
 import ClipperLib from 'clipper-lib';
 import polygonClipping from 'polygon-clipping';
-import { correspondPair } from '../correspond/correspond-pair.js';
+import type { PairCorrespondence } from '../correspond/correspond-pair.js';
+import { zeroWork } from '../work/work-breakdown.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { sharedLineRuns } from '../pair/shared-boundary.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
@@ -21,7 +22,8 @@ import { flattenContour } from '../shape/flatten-contour.js';
 import { paintedDepths } from '../shape/painted-depths.js';
 import type { CubicContour, Shape } from '../shape/types.js';
 import { lineToCubic } from '../svg/line-to-cubic.js';
-import { encodeBlend } from './encode-blend.js';
+import { encodePairs } from './encode-blend.js';
+import type { BlendDocumentV1 } from '../format/types.js';
 import { withPairs, type BlendPlan } from './plan-blend.js';
 
 /** A contour of the common ink smaller than this share of the ends' smaller ink is dropped (boolean noise). */
@@ -35,6 +37,63 @@ const SLIVER = 1e-4;
 const FLATNESS = 1e-4;
 
 type Ring = Array<[number, number]>;
+
+/**
+ * The common ink's rings are thinned to this fraction of the extent (Douglas–Peucker) before
+ * they become contours: half the document's default knot-removal tolerance (DEFAULT_LEAN), which
+ * thins them about as much afterwards anyway, at a fraction of the cost (every vertex is a span
+ * to prepare, encode, remove knots from and test for crossings in every judged frame). The
+ * common ink lies under the moving ink and inside both ends; an edge off by half a thousandth
+ * of the extent is a fiftieth of a pixel of a 48-pixel icon.
+ */
+const SIMPLIFY = 5e-4;
+
+/**
+ * A closed ring (first point repeated last) with every vertex dropped that lies within `tol`
+ * of the chord that replaces it and on the side of it away from the ring's region (Douglas–
+ * Peucker, iterative; split at the vertex farthest from the first, so that both halves have two
+ * fixed ends): the ring only ever gives up region, so the common ink it outlines stays inside
+ * both ends and t = 0 and t = 1 paint no more than the inputs. `hole`: the region is outside
+ * the ring. Rings of four points or fewer are kept.
+ */
+export function simplifyRing(ring: Ring, tol: number, hole = false): Ring {
+  const n = ring.length - 1;
+  if (n <= 4 || !(tol > 0)) return ring;
+  // The region lies to the left of each edge when this is 1 (a counter-clockwise outline, a
+  // clockwise hole), to the right when −1.
+  let area2 = 0;
+  for (let i = 0; i < n; i++) area2 += ring[i][0] * ring[i + 1][1] - ring[i + 1][0] * ring[i][1];
+  const left = (area2 > 0) !== hole ? 1 : -1;
+  const keep = new Uint8Array(n + 1);
+  let far = 0, best = -1;
+  for (let i = 1; i < n; i++) {
+    const d = (ring[i][0] - ring[0][0]) ** 2 + (ring[i][1] - ring[0][1]) ** 2;
+    if (d > best) { best = d; far = i; }
+  }
+  keep[0] = keep[far] = keep[n] = 1;
+  const stack: Array<[number, number]> = [[0, far], [far, n]];
+  while (stack.length > 0) {
+    const [i, j] = stack.pop()!;
+    const [ax, ay] = ring[i], [bx, by] = ring[j];
+    const dx = bx - ax, dy = by - ay, len = Math.hypot(dx, dy);
+    let worst = -1, at = -1;
+    for (let k = i + 1; k < j; k++) {
+      const px = ring[k][0] - ax, py = ring[k][1] - ay;
+      // Signed: positive where the vertex lies on the region's side of the chord (dropping it
+      // would add ink outside the region): such a vertex is never dropped.
+      const side = left * (dx * py - dy * px);
+      const d = len > 0 ? (side > 0 ? Infinity : -side / len) : Math.hypot(px, py);
+      if (d > worst) { worst = d; at = k; }
+    }
+    if (at >= 0 && worst > tol) {
+      keep[at] = 1;
+      stack.push([i, at], [at, j]);
+    }
+  }
+  const out: Ring = [];
+  for (let i = 0; i <= n; i++) if (keep[i]) out.push(ring[i]);
+  return out.length >= 4 ? out : ring;
+}
 
 /**
  * The common ink of two filled shapes, A ∩ B, as a shape of its own (its outlines and holes,
@@ -56,7 +115,8 @@ function commonInk(A: Shape, B: Shape): Shape | null {
   if (!r) return null;
   const inkOf = (s: Shape) => Math.abs(s.contours.reduce((sum, c) => sum + c.area, 0));
   // Slivers where the two outlines nearly coincide paint nothing visible.
-  const shape = shapeOfRings(polygonClipping.intersection(r.pa, r.pb).flatMap((polygon) => polygon), SLIVER * Math.min(inkOf(A), inkOf(B)));
+  const rings = polygonClipping.intersection(r.pa, r.pb).flatMap((polygon) => polygon.map((ring, k) => simplifyRing(ring, SIMPLIFY * r.extent, k > 0)));
+  const shape = shapeOfRings(rings, SLIVER * Math.min(inkOf(A), inkOf(B)));
   return shape.contours.length > 0 ? shape : null;
 }
 
@@ -286,18 +346,31 @@ export function sharedLineShape(A: readonly PreparedContour[], B: readonly Prepa
 }
 
 /**
+ * The correspondence of a contour with itself: knot i with knot i from the seam on, unit
+ * diagonal moves, zero work (what the least-work search finds at its first start, without the
+ * search: a still contour's lattice is its span count squared, the costliest part of laying a
+ * common ink of many vertices).
+ */
+function identity(c: PreparedContour, maxRun: number): PairCorrespondence {
+  const R = c.table.spanLength.length;
+  const nodes = Array.from({ length: R + 1 }, (_, i) => [i, i] as const);
+  const moves = Array.from({ length: R }, () => ({ dr: 1, dc: 1 }));
+  return { startA: 0, startB: 0, nodes, moves, work: zeroWork(), stats: { starts: 1, tried: 1, pruned: 0, nodes: R + 1, maxRun } };
+}
+
+/**
  * The plan with the common ink laid under it: every contour of `common` paired with itself
  * (a still contour, `ink: 'shared'` in the document, its `source` its index in `common`), after
- * the plan's own pairs. An encoding and one search per contour of the common ink (a contour against itself:
- * zero work, found at the first start).
+ * the plan's own pairs. An encoding; no search (identity).
  */
-export function withSharedInk(plan: BlendPlan, common: Shape): { plan: BlendPlan; doc: ReturnType<typeof encodeBlend> } {
+export function withSharedInk(under: { plan: BlendPlan; doc: BlendDocumentV1 }, common: Shape): { plan: BlendPlan; doc: BlendDocumentV1 } {
+  const plan = under.plan;
   const still: ContourPairing[] = common.contours.map((c, k) => {
     const a: PreparedContour = prepareContour(c, k, 0);
-    const b: PreparedContour = prepareContour(c, k, 0);
-    const corr = correspondPair(a, b, plan.settings);
-    return { a, b, corr, work: corr.work, ink: 'shared' as const };
+    const corr = identity(a, plan.settings.maxRun);
+    return { a, b: a, corr, work: corr.work, ink: 'shared' as const };
   });
+  // The plan's own pairs are encoded already (a still pair adds no work to the document's).
   const next = withPairs(plan, [...plan.pairs, ...still]);
-  return { plan: next, doc: encodeBlend(next) };
+  return { plan: next, doc: { ...under.doc, contours: [...under.doc.contours, ...encodePairs(plan, still)] } };
 }

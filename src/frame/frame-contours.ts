@@ -43,7 +43,19 @@ export function localTime(pair: ContourPairV1, t: number): number {
   return u > 0 ? (u < 1 ? u : 1) : 0;
 }
 
-/** Every contour of the blend at time t, as cubic contours (degenerate spans skipped). */
+/**
+ * Every contour of the blend at time t, as cubic contours (degenerate spans skipped). A contour
+ * at an end where it is not drawn (it appears or vanishes: `source` null there) is a point, as
+ * the player draws nothing there: its collapsed end may be a line (a band collapsed across its
+ * length, equalize-pair.ts collapsedSpline) that must not count as a crossing or as ink.
+ */
 export function frameContours(doc: BlendDocumentV1, t: number): CubicContour[] {
-  return doc.contours.map((c) => splineToCubics(splineAt(c, t), c.closed));
+  return doc.contours.map((c) => {
+    const s = splineAt(c, t);
+    const u = localTime(c, t);
+    const hidden = (u === 0 && c.source?.from === null) || (u === 1 && c.source?.to === null);
+    if (!hidden) return splineToCubics(s, c.closed);
+    const points = s.points.map((_, i) => s.points[i % 2]);
+    return splineToCubics({ knots: s.knots, points }, c.closed);
+  });
 }

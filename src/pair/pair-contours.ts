@@ -12,6 +12,7 @@ import { collapseWork } from '../work/collapse-work.js';
 import type { WorkBreakdown } from '../work/work-breakdown.js';
 import type { ForcedPair } from './anchored-pairs.js';
 import { nearestPoint } from './grid-search.js';
+import { bandAxis } from './band-axis.js';
 import { inPlacePoint } from './in-place-point.js';
 import { vanishingPoint } from './vanishing-point.js';
 
@@ -22,6 +23,11 @@ export interface ContourPairing {
   readonly corr?: PairCorrespondence;
   /** Where a contour without a partner shrinks to (or grows from). */
   point?: readonly [number, number];
+  /**
+   * For a straight band without a partner (bandAxis), the unit direction across it: it collapses
+   * onto the line through `point` along this direction, keeping its width, instead of to the point.
+   */
+  keep?: readonly [number, number];
   readonly work: WorkBreakdown;
   /** A piece of the guard's ink decomposition (its indices number those pieces, not the inputs' contours). */
   readonly ink?: 'shared' | 'from' | 'to';
@@ -314,6 +320,7 @@ function placeVanishing(vanishing: readonly ContourPairing[], p: Placement): voi
   const unpaired = { a: new Set<number>(), b: new Set<number>() };
   for (const v of vanishing) (v.a ? unpaired.a : unpaired.b).add((v.a ?? v.b)!.index);
   const points = new Map<string, [number, number]>();
+  const axes = new Map<string, [number, number] | null>();
   for (const v of vanishing) {
     const fromA = v.a !== undefined;
     const own = fromA ? p.A : p.B;
@@ -323,6 +330,13 @@ function placeVanishing(vanishing: readonly ContourPairing[], p: Placement): voi
     const key = `${fromA ? 'a' : 'b'}${root.index}`;
     if (!points.has(key)) points.set(key, cachedRootPoint(root, fromA, p));
     v.point = points.get(key)!;
+    // A straight band at the top of a filled shape (with whatever is nested in it, by the same
+    // map) keeps its width: it is drawn in and out along its length.
+    if (p.ctx.paint !== 'stroke' && root.parent < 0) {
+      if (!axes.has(key)) axes.set(key, bandAxis(root));
+      const keep = axes.get(key);
+      if (keep) v.keep = keep;
+    }
   }
 }
 

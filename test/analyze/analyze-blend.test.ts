@@ -281,10 +281,11 @@ describe('analyzeBlend: real glyph and icon blends', () => {
       // Exact ends with every knot kept: the ends' filled areas are the inputs' (up to the
       // document's rounding). A lean document's ends move by at most its tolerance (1/1000 of
       // the size): the area by a little more than that share.
-      // A document the guard cut into pieces of ink (docs/design.md §6.8) has pieces that overlap
-      // where they meet: its ends paint the inputs (by the ink, up to the lattice and the slivers
-      // it drops), while its contours' summed areas count the overlaps twice.
-      const pieces = doc.contours.some((c) => c.ink === 'from' || c.ink === 'to');
+      // A document the guard cut into pieces of ink, or laid the common ink still in (docs/
+      // design.md §6.8), has contours that overlap: its ends paint the inputs (by the ink, up to
+      // the lattice and the slivers it drops), while its contours' summed areas count the
+      // overlaps twice.
+      const pieces = doc.contours.some((c) => c.ink !== undefined);
       const full = analyzeBlend(blend(from, to, { lean: 0 }));
       const ends = (x: typeof a) => (pieces ? [x.ink!.areaFrom, x.ink!.areaTo] : [x.areaFrom, x.areaTo]);
       const [tight, loose] = pieces ? [5e-3, 5e-3] : [1e-4, 1e-3];

@@ -106,16 +106,21 @@ describe('blend() quality guard', () => {
   test('where a candidate only crosses itself, its crossing contours alone go intrinsic: Simple Icons Firefox → mdi fire', () => {
     const si = (name: string) => readFileSync(createRequire(import.meta.url).resolve(`simple-icons/icons/${name}.svg`), 'utf8').match(/ d="([^"]+)"/)![1];
     const [from, to] = [si('firefox'), mdi('fire')];
-    const doc = blend(from, to);
-    const q = doc.quality!;
+    const whole = blend(from, to);
+    const q = whole.quality!;
     const SUFFIX = ', intrinsic path where a contour crosses itself';
-    // The least-work blend itself, or another candidate, with its crossing contours intrinsic.
+    // The least-work blend itself, or another candidate, with its crossing contours intrinsic,
+    // and the ink both ends paint maybe laid still under it (its own contours, after the rest).
     const SELF = SUFFIX.slice(2);
-    expect(q.chosen === SELF || q.chosen?.endsWith(SUFFIX)).toBe(true);
+    const INK = ', shared ink kept still';
+    const chosen = q.chosen?.endsWith(INK) ? q.chosen.slice(0, -INK.length) : q.chosen;
+    expect(chosen === SELF || chosen?.endsWith(SUFFIX)).toBe(true);
+    const doc = { ...whole, contours: whole.contours.filter((c) => c.ink !== 'shared') };
+    expect(whole.contours.slice(0, doc.contours.length)).toEqual(doc.contours);
     expect(q.clean).toBe(true);
     // The candidate it edits: the same blend with the base change's options, every path linear.
     const asked = resolveBlendOptions({});
-    const o = q.chosen === SELF ? asked : optionsAfterChange(asked, q.chosen!.slice(0, -SUFFIX.length))!;
+    const o = chosen === SELF ? asked : optionsAfterChange(asked, chosen!.slice(0, -SUFFIX.length))!;
     const plainDoc = blend(from, to, { ...o.work, softKnots: o.softKnots, vanishSpan: o.vanishSpan, guard: false });
     const plain = analyzeBlend(plainDoc);
     expect(plain.clean).toBe(false);
@@ -124,9 +129,10 @@ describe('blend() quality guard', () => {
     expect(doc.contours.flatMap((c, k) => (c.path === 'intrinsic' ? [k] : []))).toEqual([...crossing].sort((a, b) => a - b));
     expect(doc.contours.map(({ path, ...c }) => c)).toEqual(plainDoc.contours.map(({ path, ...c }) => c));
     expect(analyzeBlend(doc).clean).toBe(true);
+    expect(analyzeBlend(whole).clean).toBe(true);
     // Its frames need the intrinsic module.
-    expect(() => pathAt(doc, 0.5)).toThrow(FormatError);
-    expect(pathAt(doc, 0.5, { intrinsic })).toMatch(/^M/);
+    expect(() => pathAt(whole, 0.5)).toThrow(FormatError);
+    expect(pathAt(whole, 0.5, { intrinsic })).toMatch(/^M/);
   });
 
   test('the guard screens at every other frame, but what it keeps is judged on all 19: its record equals a full analysis', () => {

@@ -68,8 +68,11 @@ describe('withSharedInk', () => {
       const A = shape(from), B = shape(to);
       const plan = planBlend(A, B, opts);
       const common = sharedInkShape(A, B)!;
-      const { doc } = withSharedInk(plan, common);
       const plain = encodeBlend(plan);
+      const { doc } = withSharedInk({ plan, doc: plain }, common);
+      // The moving pairs are the plain blend's, encoded once.
+      expect(doc.contours.slice(0, plain.contours.length)).toEqual(plain.contours);
+      expect(doc.work).toEqual(plain.work);
       expect(doc.contours).toHaveLength(plain.contours.length + common.contours.length);
       expect(doc.contours.slice(0, plain.contours.length).every((c) => c.ink === undefined)).toBe(true);
       for (const c of doc.contours.slice(plain.contours.length)) {
@@ -105,7 +108,8 @@ describe('the guard keeps what both ends share still', () => {
       expect(plainInk.minSharedKept).toBeLessThan(0.9);
       const doc = blend(from, to);
       const q = doc.quality!;
-      expect(q.chosen).toContain('shared ink kept still');
+      // The body still: the ends cut into pieces of ink, or the common ink laid under the blend.
+      expect(q.chosen).toMatch(/parts that differ vanish and appear in place|shared ink kept still/);
       expect(q.fillRule).toBe('nonzero');
       expect(q.ink!.sharedKept!).toBeGreaterThanOrEqual(0.9);
       // The record is the analysis: clean under the nonzero rule, and the ink measured again.
@@ -117,12 +121,33 @@ describe('the guard keeps what both ends share still', () => {
     }
   });
 
-  test('letters of two faces are not nearly alike: their blends are the least-work ones, with no ink record', () => {
+  test('letters of two faces keep their common ink by themselves: their blends are the least-work ones, the ink recorded', () => {
     for (const l of ['a', 'e', 'g']) {
       const doc = blend(glyph(courier, l), glyph(tinos, l));
-      expect(doc.quality!.tried.some((x) => x.change.includes('shared ink') || x.change.includes('shared outline'))).toBe(false);
-      expect(doc.quality!.ink?.sharedKept ?? null).toBeNull();
+      expect(doc.quality!.tried.some((x) => x.change.includes('shared ink') || x.change.includes('shared outline') || x.change.includes('in place'))).toBe(false);
+      expect(doc.contours.some((c) => c.ink !== undefined)).toBe(false);
+      // Judged (the ends share ink), and kept: no ink step was wanted.
+      const ink = analyzeBlend(doc).ink!;
+      expect(ink.sharedApplies).toBe(true);
+      expect(doc.quality!.ink!.sharedKept!).toBeGreaterThanOrEqual(0.9);
+      expect(Math.abs(doc.quality!.ink!.sharedKept! - ink.minSharedKept)).toBeLessThan(0.03);
     }
+  });
+
+  test('ends that only overlap here and there (menu → close): the least-work morph, with the common ink laid still under it', () => {
+    const menu = 'M3 6h18v2H3zM3 11h18v2H3zM3 16h18v2H3z';
+    const close = 'M5.41 4L4 5.41 10.59 12 4 18.59 5.41 20 12 13.41 18.59 20 20 18.59 13.41 12 20 5.41 18.59 4 12 10.59z';
+    const plain = blend(menu, close, { guard: false });
+    const plainInk = analyzeBlend(plain).ink!;
+    expect(plainInk.sharedArea / Math.max(plainInk.areaFrom, plainInk.areaTo)).toBeLessThan(0.6);
+    expect(plainInk.minSharedKept).toBeLessThan(0.9);
+    const doc = blend(menu, close);
+    expect(doc.quality!.chosen).toBe('shared ink kept still');
+    // The moving contours are the least-work blend's; the still ones are the common ink.
+    expect(doc.contours.filter((c) => c.ink !== 'shared')).toEqual(plain.contours);
+    const a = analyzeBlend(doc);
+    expect(a.clean).toBe(true);
+    expect(a.ink!.minSharedKept).toBeGreaterThanOrEqual(0.9);
   });
 });
 

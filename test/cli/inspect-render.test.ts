@@ -29,7 +29,7 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.status).toBe(0);
     const report = JSON.parse(r.stdout);
     const doc = decodeDocument(readFileSync(ringToSquare, 'utf8'));
-    expect(report.counts).toEqual({ pairs: 2, matched: 1, vanishes: 1, appears: 0 });
+    expect(report.counts).toEqual({ pairs: 2, matched: 1, vanishes: 1, appears: 0, still: 0 });
     expect(report.contours.map((c: { kind: string; depth: number; closed: boolean; event: string; source: unknown }) => [c.kind, c.depth, c.closed, c.event, c.source])).toEqual([
       ['outline', 0, true, 'matched', { from: 0, to: 0 }],
       ['hole', 1, true, 'vanishes', { from: 1, to: null }],

@@ -17,7 +17,7 @@ beforeAll(ensureBuilt, 120_000);
 
 const LOCKED = join(CARBON, 'locked.svg');
 const UNLOCKED = join(CARBON, 'unlocked.svg');
-const NOTICE = 'needs the intrinsic vertex path (contour 0 of 3, chosen by the quality guard): pathAt, drawAt and createPlayer need option intrinsic from shapeblend/player/intrinsic (the React and Vue components and <shape-blend> load it themselves)';
+const NOTICE = 'needs the intrinsic vertex path (contour 0 of 5, chosen by the quality guard): pathAt, drawAt and createPlayer need option intrinsic from shapeblend/player/intrinsic (the React and Vue components and <shape-blend> load it themselves)';
 
 let dir = '';
 let doc: BlendDocumentV1;
@@ -31,7 +31,7 @@ beforeAll(() => {
 
 test('blend warns on stderr when the document it writes needs the intrinsic path, and only then', () => {
   expect(doc.options.path).toBe('linear');
-  expect(doc.contours.map((c) => c.path)).toEqual(['intrinsic', 'linear', 'linear']);
+  expect(doc.contours.map((c) => c.path)).toEqual(['intrinsic', 'linear', 'linear', 'linear', 'linear']);
   expect(readFileSync(join(dir, 'stderr.txt'), 'utf8')).toBe(`shapeblend: warning: lock.json: ${NOTICE}\n`);
   const toStdout = cli(['blend', LOCKED, UNLOCKED], { cwd: dir });
   expect(toStdout.stderr).toBe(`shapeblend: warning: the document: ${NOTICE}\n`);
@@ -59,13 +59,13 @@ test('batch warns for each output that needs it, naming the output', async () =>
 test('inspect names each contour\'s vertex path and what its frames were sampled on', () => {
   const r = cli(['inspect', 'lock.json'], { cwd: dir });
   expect(r.status, r.stderr).toBe(0);
-  expect(r.stdout).toContain('vertex paths: 1 of 3 contours intrinsic (options.path is linear: the quality guard chose it); a player needs option intrinsic from shapeblend/player/intrinsic');
+  expect(r.stdout).toContain('vertex paths: 1 of 5 contours intrinsic (options.path is linear: the quality guard chose it); a player needs option intrinsic from shapeblend/player/intrinsic');
   const header = r.stdout.split('\n').find((l) => l.trim().startsWith('#'))!;
   const col = header.indexOf('path');
   expect(col).toBeGreaterThan(0);
   const rows = r.stdout.split('\n').filter((l) => /^ {2}\d /.test(l)).map((l) => l.slice(col).split(/\s+/)[0]);
-  expect(rows).toEqual(['intrinsic', 'linear', 'linear']);
-  expect(r.stdout).toMatch(/^quality: 19 frames, .*, each contour on its own vertex path \(1 intrinsic, 2 linear\)$/m);
+  expect(rows).toEqual(['intrinsic', 'linear', 'linear', 'linear', 'linear']);
+  expect(r.stdout).toMatch(/^quality: 19 frames, .*, each contour on its own vertex path \(1 intrinsic, 4 linear\)$/m);
   expect(r.stdout).not.toContain('linear vertex path');
 });
 
@@ -98,7 +98,7 @@ test('inspect --json samples the frames the player draws: areas of pathAt(doc, t
   const r = cli(['inspect', 'lock.json', '--json'], { cwd: dir });
   expect(r.status, r.stderr).toBe(0);
   const report = JSON.parse(r.stdout) as { contours: Array<{ path: string }>; quality: { perFrame: Array<{ t: number; areaRatio: number }> } };
-  expect(report.contours.map((c) => c.path)).toEqual(['intrinsic', 'linear', 'linear']);
+  expect(report.contours.map((c) => c.path)).toEqual(['intrinsic', 'linear', 'linear', 'linear', 'linear']);
   const reference = Math.min(pathArea(pathAt(doc, 0, { intrinsic })), pathArea(pathAt(doc, 1, { intrinsic })));
   let linearGap = 0;
   for (const f of report.quality.perFrame) {
@@ -106,5 +106,7 @@ test('inspect --json samples the frames the player draws: areas of pathAt(doc, t
     expect(Math.abs(f.areaRatio - drawn), `t = ${f.t}`).toBeLessThan(1e-3);
     linearGap = Math.max(linearGap, Math.abs(pathArea(pathAt(doc, f.t, { path: 'linear' })) / reference - drawn));
   }
-  expect(linearGap).toBeGreaterThan(1e-2);
+  // (Five times the agreement asked above; the still common ink, the same on either path, is
+  // part of the reference area.)
+  expect(linearGap).toBeGreaterThan(5e-3);
 });

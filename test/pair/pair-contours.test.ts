@@ -27,6 +27,21 @@ const collapsedPoint = (s: SplineV1) => {
   expect(new Set(s.points.map((v, i) => `${i % 2}:${v}`)).size).toBe(2); // every control point the same
   return [s.points[0], s.points[1]];
 };
+/**
+ * A straight band's collapsed end (band-axis.ts): every control point on one line, across the
+ * band. Returns that segment's middle and its direction (unit), and its length.
+ */
+const collapsedLine = (s: SplineV1) => {
+  const xs = s.points.filter((_, i) => i % 2 === 0), ys = s.points.filter((_, i) => i % 2 === 1);
+  const mx = xs.reduce((a, b) => a + b, 0) / xs.length, my = ys.reduce((a, b) => a + b, 0) / ys.length;
+  let far = 0, dx = 1, dy = 0;
+  xs.forEach((x, i) => { const d = Math.hypot(x - mx, ys[i] - my); if (d > far) { far = d; dx = (x - mx) / d; dy = (ys[i] - my) / d; } });
+  // Every point within a rounding error of the line through the middle along (dx, dy).
+  xs.forEach((x, i) => expect(Math.abs((x - mx) * dy - (ys[i] - my) * dx)).toBeLessThan(1e-6));
+  const along = xs.map((x, i) => (x - mx) * dx + (ys[i] - my) * dy);
+  const lo = Math.min(...along), hi = Math.max(...along);
+  return { middle: [mx + ((lo + hi) / 2) * dx, my + ((lo + hi) / 2) * dy], direction: [dx, dy], length: hi - lo };
+};
 
 describe('next-best pairings', () => {
   // Small and big squares swap sides: same-size pairs have least shape work but travel through
@@ -75,7 +90,9 @@ describe('next-best pairings', () => {
     // where they overlap nothing is painted) the frames cross, and the next-best pairing (each
     // square grows or shrinks where it is) is clean. Blend documents are drawn with nonzero,
     // where two outlines of one orientation paint their union (docs/design.md §9.1): their
-    // overlap is no crossing, so the guard keeps the least-work blend.
+    // overlap is no crossing, so the guard keeps the least-work pairing. Each small square lies
+    // inside the big one it trades places with, so that ink is painted at both ends: the guard
+    // lays it still under the moving squares (the ink rules, §9.1), and keeps their pairing.
     const unguarded = blend(A, B, { guard: false });
     expect(unguarded.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
     const depths = unguarded.contours.map((c) => c.depth);
@@ -89,9 +106,14 @@ describe('next-best pairings', () => {
     const next = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6).find((x) => x.pairs.some((q) => q.a?.index === 0 && q.b?.index === 0));
     expect(next).toBeDefined();
     const doc = blend(A, B);
-    expect(doc.quality?.chosen).toBeNull();
+    expect(doc.quality?.chosen).toBe('shared ink kept still');
     expect(doc.quality?.fillRule).toBe('nonzero');
-    expect(doc.contours.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
+    const moving = doc.contours.filter((c) => c.ink !== 'shared');
+    expect(moving.map((c) => [c.source.from, c.source.to])).toEqual([[0, 1], [1, 0]]);
+    const still = doc.contours.filter((c) => c.ink === 'shared');
+    expect(still).toHaveLength(2);
+    for (const c of still) expect(c.from).toEqual(c.to);
+    expect(doc.quality?.ink?.sharedKept).toBeGreaterThan(0.99);
   });
 
   test('equal counts do not become vanish + appear where pairing is clean (the guard prefers the pairing)', () => {
@@ -124,22 +146,47 @@ describe('parts that appear and vanish', () => {
     const appearing = doc.contours.filter((c) => c.source.from === null);
     expect(appearing).toHaveLength(1);
     const [c] = appearing;
-    const p = collapsedPoint(c.from);
+    // A straight band (4 × 14) grows along its length at its full width: from a line across it.
+    const line = collapsedLine(c.from);
+    expect(Math.abs(line.direction[1])).toBeLessThan(1e-6);
+    expect(line.length).toBeCloseTo(4, 3);
+    const p = line.middle;
     expect(inside(c.to, p)).toBe(true);
     const triangle = doc.contours.find((x) => x.source.from === 0)!.from;
     expect(inside(triangle, p)).toBe(false);
     expect(analyzeBlend(doc).clean).toBe(true);
   });
 
-  test('a bar with no partner shrinks to its middle (the centre breaks the ties of its centre line), within its time window', () => {
+  test('a bar with no partner shrinks to its middle (the centre breaks the ties of its centre line), along its length, within its time window', () => {
     // A 16 × 2 bar under a 10 × 4 one, with nothing of the other end over it: it vanishes.
     const doc = blend('M0 0H10V4H0ZM0 20H16V22H0Z', 'M0 0H10V4H0Z');
     const bar = doc.contours.find((c) => c.source.to === null)!;
-    const [x, y] = collapsedPoint(bar.to);
+    // Onto the line across the bar (x = const, y from 20 to 22) through its middle.
+    const line = collapsedLine(bar.to);
+    expect(Math.abs(line.direction[0])).toBeLessThan(1e-6);
+    expect(line.length).toBeCloseTo(2, 3);
+    const [x, y] = line.middle;
     // The grid's cell centre nearest (8, 21), though the whole centre line is as far from the edge.
     expect(Math.abs(x - 8)).toBeLessThan(16 / 41);
-    expect(Math.abs(y - 21)).toBeLessThan(2 / 41);
+    expect(Math.abs(y - 21)).toBeLessThan(1e-3);
     expect(bar.time).toEqual([0, 0.3]);
+    // In between it is the bar shortened about x ≈ 8 at its full width: a band's weight stays.
+    for (const t of [0.05, 0.1, 0.2]) {
+      const pts = frameContours(doc, t)[doc.contours.indexOf(bar)].points;
+      const px = pts.filter((_, i) => i % 2 === 0), py = pts.filter((_, i) => i % 2 === 1);
+      expect(Math.max(...py) - Math.min(...py)).toBeCloseTo(2, 6);
+      expect(Math.max(...px) - Math.min(...px)).toBeCloseTo(16 * (1 - t / 0.3), 6);
+    }
+    // Not drawn once it has vanished: the frame is a point there, not the line.
+    const gone = frameContours(doc, 0.5)[doc.contours.indexOf(bar)].points;
+    expect(new Set(gone.map((v, i) => `${i % 2}:${v}`)).size).toBe(2);
+  });
+
+  test('parts that are not straight bands (a square, a ring, an L) still shrink to a point', () => {
+    const doc = blend('M0 0H10V4H0Z' + 'M0 20H6V26H0Z' + 'M30 0H40V2H32V10H30Z', 'M0 0H10V4H0Z');
+    const gone = doc.contours.filter((c) => c.source.to === null);
+    expect(gone).toHaveLength(2);
+    for (const c of gone) collapsedPoint(c.to);
   });
 
   test('strokes: a closed centre line pairs with an open one (cut open where the work is least); the ends are the inputs', () => {

@@ -71,7 +71,7 @@ describeBrowser('a Vite app showing an intrinsic document with <ShapeBlend>, in 
   test('the build warns that the morph needs the intrinsic path', () => {
     const notes = warnings.filter((w) => w.includes('needs the intrinsic vertex path'));
     expect(notes, warnings.join('\n')).toHaveLength(1);
-    expect(notes[0]).toMatch(/main\.tsx imports "@carbon\/icons\/svg\/32\/locked\.svg\?to=.*: needs the intrinsic vertex path \(contour 0 of 3, chosen by the quality guard\): .*option intrinsic from shapeblend\/player\/intrinsic/s);
+    expect(notes[0]).toMatch(/main\.tsx imports "@carbon\/icons\/svg\/32\/locked\.svg\?to=.*: needs the intrinsic vertex path \(contour 0 of 5, chosen by the quality guard\): .*option intrinsic from shapeblend\/player\/intrinsic/s);
   });
 
   for (const p of [0.4, 0, 1, 0.75]) {
