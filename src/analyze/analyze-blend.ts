@@ -179,3 +179,83 @@ function sameSpline(a: { knots: readonly number[]; points: readonly number[] }, 
   for (let i = 0; i < a.points.length; i++) if (a.points[i] !== b.points[i]) return false;
   return true;
 }
+
+/**
+ * `analyzeBlend(doc, { ink: false })` at `base`'s times for a document that is `under`'s
+ * contours (the same objects) followed by still contours (`ink: 'shared'`, `from` = `to`: the
+ * common ink laid under a blend, docs/design.md §6.8), found from `under`'s analysis `base`
+ * instead of analysing every frame again. Between the ends the still contours are left out of
+ * the crossing search, and each moving contour's verdicts do not depend on them, so every
+ * frame's crossings are `base`'s; what changes is known at once: the still contours' areas
+ * (the same at every frame) join each frame's, their orientation and collapse are the ends',
+ * and the ends themselves are analysed afresh. The same result as the full analysis (tested);
+ * null where the document is not of that form or its extent differs (analyse it in full).
+ */
+export function analyzeOverStill(doc: BlendDocumentV1, under: BlendDocumentV1, base: BlendAnalysis, options: Pick<AnalyzeBlendOptions, 'tolerance'> = {}): BlendAnalysis | null {
+  const n = under.contours.length;
+  if (doc.stroke !== undefined || under.stroke !== undefined || doc.fillRule !== under.fillRule || doc.contours.length <= n) return null;
+  for (let i = 0; i < n; i++) if (doc.contours[i] !== under.contours[i]) return null;
+  for (let i = n; i < doc.contours.length; i++) {
+    const c = doc.contours[i];
+    if (c.ink !== 'shared' || !c.closed || !sameSpline(c.from, c.to)) return null;
+  }
+  const tolerance = resolveTolerance(options.tolerance);
+  const extent = documentExtent(doc) || 1;
+  if (extent !== base.extent || tolerance * extent !== base.tolerance) return null;
+  const depths = doc.contours.map((c) => c.depth);
+  const start = frameContours(doc, 0), end = frameContours(doc, 1);
+  const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
+  if (orientation !== base.orientation) return null;
+  const layers = doc.contours.map((c) => (c.ink === 'shared' ? 1 : 0));
+  const frameOptions: ResolvedFrameOptions = { tau: tolerance * extent, orientation, fillRule: doc.fillRule, strokes: false, layers };
+  const startLines = flattenFrame(start, frameOptions.tau);
+  const from = analyzeFlattened(start, startLines, depths, frameOptions);
+  const to = analyzeFlattened(end, flattenFrame(end, frameOptions.tau), depths, frameOptions);
+  const reference = Math.min(Math.abs(from.area), Math.abs(to.area));
+  // The still contours, as at the ends: their areas, flips, collapses and edges.
+  const tau = frameOptions.tau;
+  const stillAreas: number[] = [], stillFlipped: number[] = [], stillCollapsed: number[] = [];
+  let stillSum = 0, stillEdges = 0;
+  for (let i = n; i < doc.contours.length; i++) {
+    const a = from.areas[i];
+    stillAreas.push(a);
+    stillSum += a;
+    stillEdges += Math.max(0, startLines[i].vertices.length / 2 - 1);
+    if (!(Math.abs(a) > tau * tau)) stillCollapsed.push(i);
+    else if (Math.sign(a) !== (depths[i] % 2 === 0 ? orientation : -orientation)) stillFlipped.push(i);
+  }
+  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
+  const holesKeepWinding = base.holesKeepWinding && !stillFlipped.some((i) => depths[i] % 2 === 1);
+  let flips = 0;
+  let firstFlip: { t: number; contour: number } | null = null;
+  const frames: BlendFrameAnalysis[] = base.frames.map((f) => {
+    const area = f.area + orientation * stillSum;
+    const areaRatio = reference > 0 ? Math.abs(area) / reference : NaN;
+    if (areaRatio < minAreaRatio) {
+      minAreaRatio = areaRatio;
+      minAreaRatioAt = f.t;
+    }
+    const flipped = [...f.flipped, ...stillFlipped];
+    flips += flipped.length;
+    for (const i of flipped) if (firstFlip === null || f.t < firstFlip.t) firstFlip = { t: f.t, contour: i };
+    return { ...f, areaRatio, area, areas: [...f.areas, ...stillAreas], flipped, collapsed: [...f.collapsed, ...stillCollapsed], edges: f.edges + stillEdges };
+  });
+  if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
+    minAreaRatio = NaN;
+    minAreaRatioAt = NaN;
+  }
+  return {
+    ...base,
+    endsClean: from.clean && to.clean,
+    ends: { from, to },
+    frames,
+    areaFrom: from.area,
+    areaTo: to.area,
+    minAreaRatio,
+    minAreaRatioAt,
+    holesKeepWinding,
+    flips,
+    firstFlip,
+    ink: null,
+  };
+}

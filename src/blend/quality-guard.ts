@@ -1,10 +1,10 @@
 // The quality guard: the least-work blend is the paper's answer, but when its frames cross or
 // collapse while both ends are clean, a few principled alternatives are tried.
 
-import { analyzeBlend } from '../analyze/analyze-blend.js';
+import { analyzeBlend, analyzeOverStill } from '../analyze/analyze-blend.js';
 import type { BlendAnalysis } from '../analyze/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
-import type { BlendDocumentV1, InkV1, QualityV1, SplineV1 } from '../format/types.js';
+import type { BlendDocumentV1, ContourPairV1, InkV1, QualityV1, SplineV1 } from '../format/types.js';
 import { isIdentity, pointsToCanonical } from './canonical-frame.js';
 import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
@@ -184,8 +184,20 @@ function canonicalDocument(b: PlannedBlend): BlendDocumentV1 {
   const f = b.plan.frame;
   if (isIdentity(f)) return b.doc;
   const map = (s: SplineV1): SplineV1 => ({ knots: s.knots, points: pointsToCanonical(s.points, f) });
-  return { ...b.doc, contours: b.doc.contours.map((c) => ({ ...c, from: map(c.from), to: map(c.to) })) };
+  // Each contour mapped once (candidates that share contours share their mapped ones:
+  // analyzeOverStill recognises the blend under the common ink by them).
+  return {
+    ...b.doc,
+    contours: b.doc.contours.map((c) => {
+      let m = canonicalContours.get(c);
+      if (!m || m.frame !== f) canonicalContours.set(c, (m = { frame: f, contour: { ...c, from: map(c.from), to: map(c.to) } }));
+      return m.contour;
+    }),
+  };
 }
+
+/** canonicalDocument's contours, per document contour and frame. */
+const canonicalContours = new WeakMap<ContourPairV1, { frame: PlannedBlend['plan']['frame']; contour: ContourPairV1 }>();
 
 function verdict(q: BlendAnalysis) {
   const minAreaRatio = Number.isFinite(q.minAreaRatio) ? Number(q.minAreaRatio.toPrecision(4)) : null;
@@ -353,6 +365,8 @@ export function guardBlend(
       return false;
     };
     const done = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
+    const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
+    if (consider(under)) return done(under!);
     if (extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
       const p = extras.pieces();
       if (p) {
@@ -362,15 +376,13 @@ export function guardBlend(
         if (consider(pieces)) return done(pieces);
       }
     }
-    const under = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
-    if (consider(under)) return done(under!);
     if (extras.pinned && affordable(PINNED_CHANGE, replan + encodeAndScreen)) {
       const p = extras.pinned();
       const c = check(p);
       tried.push({ change: PINNED_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
       const pinned: Candidate = { blend: p, check: c, change: PINNED_CHANGE, inkStep: true };
       if (consider(pinned)) return done(pinned);
-      const u = sharedInkCandidate(p, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
+      const u = sharedInkCandidate(p, c, extras, tried, affordable, encodeAndScreen, PINNED_CHANGE);
       if (consider(u)) return done(u!);
     }
     if (fallback) return done(fallback);
@@ -378,7 +390,7 @@ export function guardBlend(
     // Ends that only overlap here and there (menu → close, play → pause, two letters): the
     // least-work blend is the morph, and only the ink both ends paint is laid still under it,
     // kept if it passes and keeps the line weight (one encoding and check).
-    const under = sharedInkCandidate(first, extras, tried, affordable, encodeAndScreen);
+    const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
     const ink = under?.check.good ? inkOf(under.blend) : null;
     if (under && ink && ink.minSharedKept >= MIN_SHARED_KEPT && !(ink.lineLike && ink.maxWeightDrift > Math.max(MAX_WEIGHT_DRIFT, firstInk.lineLike ? firstInk.maxWeightDrift : 0))) {
       return withQuality(under, tried, skipped, ink);
@@ -476,7 +488,7 @@ function keepingInk(
   let ink = inkOf(kept.blend);
   // The least-work blend had its turn before the alternatives, and an ink step's candidate is one.
   if (ink && kept.change !== null && !kept.inkStep && (needsInk(ink, extras) || needsIncidentalInk(ink, extras))) {
-    const b = sharedInkCandidate(kept.blend, extras, tried, affordable, units, kept.change);
+    const b = sharedInkCandidate(kept.blend, kept.check, extras, tried, affordable, units, kept.change);
     if (b && (b.check.good || (!kept.check.good && b.check.q.endsClean && !moreOrderly(kept.check, b.check)))) {
       kept = b;
       ink = inkOf(b.blend);
@@ -485,9 +497,13 @@ function keepingInk(
   return withQuality(kept, tried, skipped, ink);
 }
 
-/** The blend with the common ink laid still under it (one encoding and check), or null when not affordable or nothing is shared. */
+/**
+ * The blend with the common ink laid still under it (one encoding and check), or null when not
+ * affordable or nothing is shared. Its check comes from the check of the blend under it
+ * (analyzeOverStill: the moving contours' frames are the same) where it can.
+ */
 function sharedInkCandidate(
-  under: PlannedBlend, extras: GuardExtras, tried: QualityV1['tried'],
+  under: PlannedBlend, underCheck: Check, extras: GuardExtras, tried: QualityV1['tried'],
   affordable: (change: string, units: number) => boolean, units: number, base: string | null = null,
 ): Candidate | null {
   const change = base === null ? SHARED_INK_FIRST : base + SHARED_INK;
@@ -495,7 +511,8 @@ function sharedInkCandidate(
   const common = extras.sharedInk?.() ?? null;
   if (!common || !affordable(change, units)) return null;
   const b = withSharedInk(under, common);
-  const c = check(b);
+  const over = analyzeOverStill(canonicalDocument(b), canonicalDocument(under), underCheck.q);
+  const c = over ? verdict(over) : check(b);
   tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
   return { blend: b, check: c, change, inkStep: true };
 }

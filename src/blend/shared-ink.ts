@@ -34,7 +34,7 @@ const SLIVER = 1e-4;
  * within this of the ends' curves (a ten-thousandth: 0.0024 units of a 24-unit icon), and the
  * document's knot removal (§5.6) thins out the segments again.
  */
-const FLATNESS = 1e-4;
+const FLATNESS = 2.5e-4;
 
 type Ring = Array<[number, number]>;
 

@@ -160,6 +160,12 @@ export const LEAN_CHECK_TIMES: readonly number[] = [0.25, 0.5, 0.75];
  */
 export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, BSpline] {
   if (!(tol > 0) || a.knots.length !== b.knots.length) return [a, b];
+  // A still contour (one spline at both ends): every frame is that spline, so the pair's
+  // removals are the spline's own, found once (the same result, half the work and no frames).
+  if (a === b) {
+    const S = removeKnots(a, tol);
+    return [S, S];
+  }
   const A = { knots: unitKnots(a.knots), points: [...a.points] };
   const B = { knots: unitKnots(b.knots), points: [...b.points] };
   const err = new Array<number>(A.points.length / 2).fill(0);
@@ -193,6 +199,33 @@ export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, 
     if (!removed && share === 1) break;
   }
   return [A, B];
+}
+
+/** removeKnotsPair's sweeps for one spline at both ends (no frame between them differs). */
+function removeKnots(a: BSpline, tol: number): BSpline {
+  const A = { knots: unitKnots(a.knots), points: [...a.points] };
+  const err = new Array<number>(A.points.length / 2).fill(0);
+  for (const share of [1 / 8, 1 / 4, 1 / 2, 1, 1]) {
+    let removed = false;
+    for (let r = 4; r < A.knots.length - 4; r++) {
+      const ra = removalRows(A.knots, r);
+      if (!ra) continue;
+      let carried = 0;
+      for (let i = Math.max(0, ra.first - 1); i <= Math.min(err.length - 1, ra.last + 1); i++) carried = Math.max(carried, err[i]);
+      const budget = Math.min(tol * share, tol - carried);
+      if (!(budget > 0)) continue;
+      const sa = solveRows(A.points, ra);
+      if (!(sa.residual <= budget)) continue;
+      const e = sa.residual;
+      removeInPlace(A, r, ra, sa.q);
+      const m = ra.last - ra.first;
+      err.splice(ra.first, m + 1, ...new Array<number>(m).fill(carried + e));
+      removed = true;
+      r--; // the next knot now sits at index r
+    }
+    if (!removed && share === 1) break;
+  }
+  return A;
 }
 
 /** Knots mapped affinely so the domain [K[3], K[n]] becomes [0, 1]. */

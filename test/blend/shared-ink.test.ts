@@ -14,7 +14,7 @@ import { frameContours } from '../../src/frame/frame-contours.js';
 import { buildShape } from '../../src/shape/build-shape.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
 import type { FillRule, Shape } from '../../src/shape/types.js';
-import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
+import { analyzeBlend, analyzeOverStill } from '../../src/analyze/analyze-blend.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 
@@ -218,5 +218,68 @@ describe('near-coincident ends (seeded property)', () => {
         for (const t of [0, 0.5, 1]) for (const c of frameContours(doc, t)) expect(c.points.every(Number.isFinite)).toBe(true);
       },
     ), { numRuns: 25 });
+  });
+});
+
+/** Deep equality with numbers equal to 1e-9 (relative), NaN equal to NaN. */
+function expectClose(a: unknown, b: unknown, path = '$'): void {
+  if (typeof a === 'number' && typeof b === 'number') {
+    if (Number.isNaN(a) || Number.isNaN(b)) expect(Number.isNaN(a) && Number.isNaN(b), path).toBe(true);
+    else expect(Math.abs(a - b), path).toBeLessThanOrEqual(1e-9 * Math.max(1, Math.abs(a), Math.abs(b)));
+    return;
+  }
+  if (Array.isArray(a) && Array.isArray(b)) {
+    expect(a.length, path).toBe(b.length);
+    a.forEach((x, i) => expectClose(x, b[i], `${path}[${i}]`));
+    return;
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object') {
+    expect(Object.keys(a).sort(), path).toEqual(Object.keys(b).sort());
+    for (const k of Object.keys(a)) expectClose((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], `${path}.${k}`);
+    return;
+  }
+  expect(a, path).toEqual(b);
+}
+
+describe('analyzeOverStill: the analysis of a blend with the common ink laid under it, from the analysis of the blend alone', () => {
+  const opts = resolveBlendOptions({ guard: false });
+  test('equals the full analysis, frame by frame (mdi and Material Design toggles, a ring over a ring, sun → moon)', () => {
+    const menu = 'M3 6h18v2H3zM3 11h18v2H3zM3 16h18v2H3z';
+    const close = 'M5.41 4L4 5.41 10.59 12 4 18.59 5.41 20 12 13.41 18.59 20 20 18.59 13.41 12 20 5.41 18.59 4 12 10.59z';
+    const cases: Array<[string, string]> = [
+      [mdi('wifi-off'), mdi('wifi')], [mdi('eye'), mdi('eye-off')], [mdi('weather-sunny'), mdi('weather-night')], [menu, close],
+      ['M0 0H10V10H0ZM2 2V8H8V2Z', 'M0 0H20V20H0ZM5 5V15H15V5Z'],
+    ];
+    let compared = 0;
+    for (const [from, to] of cases) {
+      const A = shape(from), B = shape(to);
+      const plan = planBlend(A, B, opts);
+      const common = sharedInkShape(A, B);
+      if (!common) continue;
+      const plain = encodeBlend(plan);
+      const { doc } = withSharedInk({ plan, doc: plain }, common);
+      for (const times of [undefined, [0.1, 0.3, 0.5, 0.7, 0.9]]) {
+        const o = times ? { times, ink: false } : { ink: false };
+        const derived = analyzeOverStill(doc, plain, analyzeBlend(plain, o));
+        expect(derived).not.toBeNull();
+        // Equal up to rounding: a still contour's areas at a frame are (1 − t)·x + t·x of its points.
+        expectClose(derived, analyzeBlend(doc, o));
+        compared++;
+      }
+    }
+    expect(compared).toBe(2 * cases.length);
+  });
+
+  test('declines what is not a blend with still contours after its own (null: analyse it in full)', () => {
+    const A = shape(mdi('wifi-off')), B = shape(mdi('wifi'));
+    const plan = planBlend(A, B, opts);
+    const plain = encodeBlend(plan);
+    const { doc } = withSharedInk({ plan, doc: plain }, sharedInkShape(A, B)!);
+    const base = analyzeBlend(plain, { ink: false });
+    // Nothing appended; other contour objects; an appended contour that moves.
+    expect(analyzeOverStill(plain, plain, base)).toBeNull();
+    expect(analyzeOverStill({ ...doc, contours: doc.contours.map((c) => ({ ...c })) }, plain, base)).toBeNull();
+    const moved = doc.contours.map((c, i) => (i === doc.contours.length - 1 ? { ...c, to: { ...c.to, points: c.to.points.map((v) => v + 1) } } : c));
+    expect(analyzeOverStill({ ...doc, contours: moved }, plain, base)).toBeNull();
   });
 });

@@ -2,7 +2,7 @@
 // biased toward what has broken before (generators.ts). Every case must end in a result or a
 // typed error, with no NaN anywhere (targets.ts). The long run, 100,000 cases with a watchdog
 // for hangs, is scripts/fuzz.mjs (`npm run fuzz`).
-import { readFileSync } from 'node:fs';
+import { readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
@@ -10,6 +10,9 @@ import { blend } from '../../src/blend/blend.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 import { blendOptions, damagedFont, hostileJson, hostileSvg, pathData } from './generators.js';
 import { blendCase, decodeCase, fontCase, svgCase, type Outcome } from './targets.js';
+import { endlessStreamCase, endlessStreams, hostileFileCase, hostileFiles, hostileFileSet } from './hostile-files.js';
+import { fontBombs, hostileCountBlends, hostileCountSvgs } from './hostile-counts.js';
+import { markupCases } from './markup-strings.js';
 
 /** Runs of each target (FUZZ_SCALE multiplies them). */
 const scale = Number(process.env.FUZZ_SCALE ?? 1);
@@ -68,5 +71,32 @@ describe('fuzzing: every case ends in a result or a typed error, never NaN', () 
     const bytes = new Uint8Array(readFileSync(require.resolve(`@fontsource/tinos/files/${file}`)));
     fc.assert(fc.property(damagedFont(bytes), (b) => t.check(fontCase(b))), { numRuns: runs(200) });
     expect(t.counts.typed).toBeGreaterThan(20);
+  }, 300_000);
+
+  // The classes the hostile-input review found missing (issue 25); each has its own tests too.
+  test('files that are not what they claim: devices, FIFOs, oversized files, and files an SVG refers to', async () => {
+    const files = hostileFileSet();
+    try {
+      const t = tally();
+      fc.assert(fc.property(hostileFiles(files), (c) => t.check(hostileFileCase(c))), { numRuns: runs(150) });
+      await fc.assert(fc.asyncProperty(endlessStreams, async (s) => t.check(await endlessStreamCase(s))), { numRuns: runs(10) });
+      expect(t.counts.typed).toBeGreaterThan(20);
+    } finally {
+      rmSync(files.dir, { recursive: true, force: true });
+    }
+  }, 300_000);
+
+  test('compression and size bombs in every font container, and counts far past each limit', () => {
+    const t = tally();
+    fc.assert(fc.property(fontBombs, (b) => t.check(fontCase(b))), { numRuns: runs(20) });
+    fc.assert(fc.property(hostileCountSvgs, (x) => t.check(svgCase(x))), { numRuns: runs(8) });
+    fc.assert(fc.property(hostileCountBlends, ([a, b, o]) => t.check(blendCase(a, b, o))), { numRuns: runs(30) });
+    expect(t.counts.typed).toBeGreaterThan(20);
+  }, 300_000);
+
+  test('markup-significant strings in every string field of a document, through every exporter', () => {
+    const t = tally();
+    fc.assert(fc.property(markupCases, (run) => t.check(run())), { numRuns: runs(150) });
+    expect(t.counts.result + t.counts.typed).toBe(runs(150));
   }, 300_000);
 });

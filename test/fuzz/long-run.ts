@@ -1,12 +1,15 @@
 // The long fuzzing run's worker (scripts/fuzz.mjs bundles and drives it): runs cases start …
 // end − 1 of the seeded sequence, one JSON line per case on stdout, so that the driver sees
 // progress and can tell a hang (no line for too long) from slow work.
-import { readFileSync } from 'node:fs';
+import { readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import fc from 'fast-check';
 import { blend } from '../../src/blend/blend.js';
 import { blendOptions, damagedFont, hostileJson, hostileSvg, pathData } from './generators.js';
 import { blendCase, decodeCase, fontCase, svgCase, type Outcome } from './targets.js';
+import { hostileFileCase, hostileFiles, hostileFileSet } from './hostile-files.js';
+import { fontBombs, hostileCountBlends, hostileCountSvgs } from './hostile-counts.js';
+import { markupCases } from './markup-strings.js';
 
 const [start, end, seed] = process.argv.slice(2).map(Number);
 const require = createRequire(import.meta.url);
@@ -18,6 +21,9 @@ const doc = blend(g(courier, 'o'), g(tinos, 'o')) as unknown as Record<string, u
 const cat = readFileSync(require.resolve('@mdi/svg/svg/cat.svg'), 'utf8');
 const woff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
 const woff2 = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff2')));
+// Devices, FIFOs, endless and oversized files, once per worker (removed with the temporary folder).
+const files = hostileFileSet();
+process.on('exit', () => rmSync(files.dir, { recursive: true, force: true }));
 const notShape = fc.oneof(fc.anything(), fc.record({ contours: fc.array(fc.anything(), { maxLength: 3 }) }));
 
 /** The targets and their share of the cases (out of 100). */
@@ -25,8 +31,15 @@ const TARGETS: Array<[string, number, fc.Arbitrary<() => Outcome>]> = [
   ['blend', 4, fc.tuple(pathData, pathData, blendOptions).map(([a, b, o]) => () => blendCase(a, b, o))],
   ['blend-glyph', 1, blendOptions.map((o) => () => blendCase(g(courier, 'e'), g(tinos, 'e'), o))],
   ['not-a-shape', 5, notShape.map((s) => () => blendCase(s, g(tinos, 'e'), {}))],
-  ['decode', 50, hostileJson(doc).map((t) => () => decodeCase(t))],
-  ['svg', 30, hostileSvg(cat).map((t) => () => svgCase(t))],
+  ['decode', 40, hostileJson(doc).map((t) => () => decodeCase(t))],
+  ['svg', 24, hostileSvg(cat).map((t) => () => svgCase(t))],
+  // Issue 25's classes: files that are not what they claim (and files an SVG refers to), font
+  // compression and size bombs, counts far past each limit, markup in every string field.
+  ['hostile-file', 2, hostileFiles(files).map((c) => () => hostileFileCase(c))],
+  ['font-bomb', 3, fontBombs.map((b) => () => fontCase(b))],
+  ['svg-counts', 1, hostileCountSvgs.map((t) => () => svgCase(t))],
+  ['blend-counts', 3, hostileCountBlends.map(([a, b, o]) => () => blendCase(a, b, o))],
+  ['markup', 7, markupCases],
   ['font', 5, damagedFont(woff).map((b) => () => fontCase(b))],
   ['font-woff2', 5, damagedFont(woff2).map((b) => () => fontCase(b))],
 ];
