@@ -7,6 +7,7 @@ import { paintedDepths } from '../shape/painted-depths.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import { closeSubpaths } from '../svg/close-subpaths.js';
 import { parsePath } from '../svg/parse-path.js';
+import { DEFAULT_DOCUMENT_LIMITS, documentNumbers } from '../format/check-size.js';
 import { BlendInputError } from '../shape/blend-input-error.js';
 import { PARSE_SLACK, readError, resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { SvgPathError } from '../svg/svg-path-error.js';
@@ -48,6 +49,25 @@ export function blend(from: string | Shape, to: string | Shape, options: BlendOp
 }
 
 /**
+ * A document the decoder would refuse (DEFAULT_DOCUMENT_LIMITS: inputs near blend()'s own
+ * limits can make one) is refused when it is made, by the same count, rather than written.
+ * @throws BlendInputError 'too-large'
+ */
+function withinDocumentLimits(b: PlannedBlend): PlannedBlend {
+  refuseOversized(b.doc);
+  return b;
+}
+
+/** @throws BlendInputError 'too-large' for a document over the decoder's default limits */
+export function refuseOversized(doc: BlendDocumentV1): void {
+  const numbers = documentNumbers(doc);
+  if (doc.contours.length > DEFAULT_DOCUMENT_LIMITS.contours || numbers > DEFAULT_DOCUMENT_LIMITS.numbers) {
+    throw new BlendInputError('too-large', 'document', `the blend would hold ${doc.contours.length} contours and ${numbers} knots and coordinates, more than a document may (${DEFAULT_DOCUMENT_LIMITS.contours} and ${DEFAULT_DOCUMENT_LIMITS.numbers}, so that a frame draws in well under 100 ms): simplify the inputs, or raise options.lean`);
+  }
+}
+
+
+/**
  * {@link blend}, returning the plan of the document it kept as well: the prepared contours,
  * the pairing and every pair's correspondence (what the demo's inspector draws).
  * @param guardBudget the quality guard's work budget (tests and tools; see GUARD_BUDGET)
@@ -65,10 +85,10 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     return { plan, doc: encodeBlend(plan) };
   };
   const first = once(opts);
-  if (!opts.guard) return first;
+  if (!opts.guard) return withinDocumentLimits(first);
   // The caller's anchors say what must correspond: the ink steps, which pin and cut by
   // themselves, are not tried then.
-  return guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first));
+  return withinDocumentLimits(guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first)));
 }
 
 /**

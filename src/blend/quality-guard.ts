@@ -2,6 +2,7 @@
 // collapse while both ends are clean, a few principled alternatives are tried.
 
 import { analyzeBlend, analyzeOverStill } from '../analyze/analyze-blend.js';
+import { DEFAULT_DOCUMENT_LIMITS, documentNumbers } from '../format/check-size.js';
 import type { BlendAnalysis } from '../analyze/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
 import type { BlendDocumentV1, ContourPairV1, InkV1, QualityV1, SplineV1 } from '../format/types.js';
@@ -511,6 +512,8 @@ function sharedInkCandidate(
   const common = extras.sharedInk?.() ?? null;
   if (!common || !affordable(change, units)) return null;
   const b = withSharedInk(under, common);
+  // Not at the price of a document the decoder would refuse (blend() refuses to write one).
+  if (documentNumbers(b.doc) > DEFAULT_DOCUMENT_LIMITS.numbers || b.doc.contours.length > DEFAULT_DOCUMENT_LIMITS.contours) return null;
   const over = analyzeOverStill(canonicalDocument(b), canonicalDocument(under), underCheck.q);
   const c = over ? verdict(over) : check(b);
   tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });

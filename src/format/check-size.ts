@@ -39,3 +39,10 @@ export function checkSize(doc: unknown, limits: DocumentLimits = {}): void {
   }
   over('numbers', numbers, 'knots and coordinates');
 }
+
+/** Knots and control-point coordinates of a well-formed document, as checkSize counts them. */
+export function documentNumbers(doc: { readonly contours: ReadonlyArray<{ readonly from: { readonly knots: readonly number[]; readonly points: readonly number[] }; readonly to: { readonly knots: readonly number[]; readonly points: readonly number[] } }> }): number {
+  let n = 0;
+  for (const c of doc.contours) n += c.from.knots.length + c.from.points.length + c.to.knots.length + c.to.points.length;
+  return n;
+}

@@ -15,8 +15,8 @@ export { DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from '../format/check-si
 /**
  * Parses (if given a string) and checks a blend document for drawing: the checks that keep
  * every frame finite (see checkDrawable) and the named values drawing reads (fill rule, vertex
- * paths, time windows, stroke: checkFields), after the size limits (check-size.ts: 10,000 contours,
- * 4,000,000 numbers, unless `limits` says otherwise). The core's `decodeDocument` checks the
+ * paths, time windows, stroke: checkFields), after the size limits (check-size.ts: 2,000 contours,
+ * 120,000 numbers, unless `limits` says otherwise). The core's `decodeDocument` checks the
  * metadata too.
  * @throws FormatError with `code` and JSON `path`
  */

@@ -8,7 +8,7 @@
  * plugin's own: `morph-no-target`, `morph-two-targets`, `morph-bad-query` (the import's query),
  * `font-no-glyph` (a font named without a glyph), `outside-include` (a file outside the folders the
  * plugin may read, links resolved), `fs-deny` (a file Vite's server.fs.deny matches),
- * `not-a-file` (a device, FIFO, socket or folder), `input-too-large` (past the input size limit),
+ * `input-not-regular` (a device, FIFO, socket or folder), `input-too-large` (past the input size limit),
  * `costly-query` (a dev URL that no module imports asks for costlier options than the plugin
  * allows it), `morph-timeout` (loading and blending took longer than `timeout`), `morph-memory`
  * (the blend's worker thread passed its heap limit).

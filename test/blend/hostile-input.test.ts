@@ -138,3 +138,24 @@ describe('counts before the work: shapes and path data', () => {
     expect(typed).toBeGreaterThan(25);
   }, 20_000);
 });
+
+describe('blend() writes no document the decoder refuses', () => {
+  test('a document over the decoder\'s default limits is refused as too-large, naming both limits (a 10,000-segment zigzag against 300 segments makes 163,742 numbers)', async () => {
+    const { refuseOversized } = await import('../../src/blend/blend.js');
+    const { DEFAULT_DOCUMENT_LIMITS } = await import('../../src/format/check-size.js');
+    const { decodeDocument } = await import('../../src/format/decode.js');
+    const base = blend('M0 0H10V10H0Z', 'M0 0H12V9H0Z');
+    expect(() => refuseOversized(base)).not.toThrow();
+    // The same contour repeated until the numbers pass the limit: the decoder refuses it, and so does blend().
+    const per = base.contours[0].from.knots.length * 2 + base.contours[0].from.points.length * 2;
+    const over = { ...base, contours: Array.from({ length: Math.ceil((DEFAULT_DOCUMENT_LIMITS.numbers + 1) / per) }, () => base.contours[0]) };
+    expect(() => decodeDocument(JSON.stringify(over))).toThrow(/too-large|more than the limit/);
+    let e: unknown;
+    try { refuseOversized(over); } catch (x) { e = x; }
+    expect(e).toBeInstanceOf(BlendInputError);
+    expect((e as BlendInputError).code).toBe('too-large');
+    expect((e as BlendInputError).message).toMatch(/more than a document may \(2000 and 120000/);
+    const within = { ...over, contours: over.contours.slice(0, Math.floor(DEFAULT_DOCUMENT_LIMITS.numbers / per)) };
+    expect(() => refuseOversized(within)).not.toThrow();
+  });
+});

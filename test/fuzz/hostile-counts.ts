@@ -330,13 +330,19 @@ export function throwingGetter<T extends object>(base: T, key: string): T {
   }) as T;
 }
 
-/** A Proxy whose `trap` throws (the others forward to `base`). */
+/**
+ * A Proxy whose `trap` throws (the others forward to `base`). Symbol keys pass through: the
+ * code under test reads string keys only, and fast-check itself looks for a symbol (its clone
+ * method) on every value it generates, which must not throw in the harness.
+ */
 export function throwingProxy<T extends object>(base: T, trap: 'get' | 'ownKeys' | 'has' | 'getOwnPropertyDescriptor'): T {
-  return new Proxy(base, {
-    [trap]() {
-      throw new Error(`${trap} trap threw`);
-    },
-  });
+  const fail = (): never => {
+    throw new Error(`${trap} trap threw`);
+  };
+  const handler: ProxyHandler<T> = trap === 'ownKeys'
+    ? { ownKeys: fail }
+    : { [trap]: (t: T, key: string | symbol, ...rest: unknown[]) => (typeof key === 'symbol' ? (Reflect[trap] as (...a: unknown[]) => unknown)(t, key, ...rest) : fail()) };
+  return new Proxy(base, handler);
 }
 
 const square = 'M0 0H10V10H0Z';

@@ -116,6 +116,28 @@ describe('quadratic work before the limits: the SVG reader counts contours as it
     expect(e.message).toMatch(/more than the limit of 400|More than 400 subpaths/);
   });
 
+  test('one <path> of 80,000 subpaths stops parsing at the first subpath past the limit (was: every subpath parsed, 3 s)', () => {
+    const d = manySubpaths('grid', 80_000);
+    const e = thrown(() => readSvg(`<svg xmlns="http://www.w3.org/2000/svg"><path d="${d}"/></svg>`, 'one.svg')) as InputError;
+    expect(e).toBeInstanceOf(InputError);
+    expect(e.code).toBe('svg-path-too-large');
+    // Named at the offset of subpath 401 in the attribute: nothing after it was parsed.
+    const cause = e.cause as SvgPathError;
+    expect(cause).toBeInstanceOf(SvgPathError);
+    expect(cause.code).toBe('too-large');
+    expect(cause.offset).toBeLessThan(d.length / 100);
+  });
+
+  test('an SVG of more than 100,000 tags is refused before its XML is validated or parsed', () => {
+    const text = `<svg xmlns="http://www.w3.org/2000/svg">${'<g/>'.repeat(100_001)}</svg>`;
+    const e = thrown(() => readSvg(text, 'tags.svg')) as InputError;
+    expect(e).toBeInstanceOf(InputError);
+    expect(e.code).toBe('svg-too-large');
+    expect(e.message).toBe('tags.svg: more than 100000 tags (an SVG of at most 400 shapes needs far fewer)');
+    // 99,990 empty groups are still read (they draw nothing).
+    expect(readSvg(`<svg xmlns="http://www.w3.org/2000/svg">${'<g/>'.repeat(99_990)}<rect width="1" height="1"/></svg>`, 'ok.svg').contours).toHaveLength(1);
+  });
+
   test('a file at the limit reads', () => {
     expect(readSvg(manyElements(400, 'rect'), 'ok.svg').contours.length).toBe(400);
   });

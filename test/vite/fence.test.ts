@@ -91,7 +91,7 @@ describe('the fence in the dev server', () => {
   test('an input past the size limit is refused before it is parsed (input-too-large)', async () => {
     const e = await refusal('./big.svg');
     expect(e.code).toBe('input-too-large');
-    expect(e.message).toContain(`big.svg: larger than the limit of ${MAX_INPUT_BYTES} bytes`);
+    expect(e.message).toContain(`big.svg: ${MAX_INPUT_BYTES + 1} bytes, over the input limit of 32 MiB (${MAX_INPUT_BYTES} bytes)`);
   });
 });
 
@@ -141,7 +141,7 @@ describe('Vite\'s deny list as the fence applies it', () => {
 });
 
 describe('the bounded reader of morph inputs', () => {
-  test('a FIFO, a device and a folder are refused without waiting (not-a-file); a file past the limit is input-too-large', () => {
+  test('a FIFO, a device and a folder are refused without waiting (input-not-regular, as in the CLI); a file past the limit is input-too-large', () => {
     const dir = tempDir('read');
     const fifo = join(dir, 'pipe.svg');
     execFileSync('mkfifo', [fifo]);
@@ -153,9 +153,9 @@ describe('the bounded reader of morph inputs', () => {
       }
       return 'read';
     };
-    expect(code(() => readBoundedFile(fifo, 'pipe.svg'))).toBe('not-a-file');
-    expect(code(() => readBoundedFile('/dev/zero', '/dev/zero'))).toBe('not-a-file');
-    expect(code(() => readBoundedFile(dir, 'dir'))).toBe('not-a-file');
+    expect(code(() => readBoundedFile(fifo, 'pipe.svg'))).toBe('input-not-regular');
+    expect(code(() => readBoundedFile('/dev/zero', '/dev/zero'))).toBe('input-not-regular');
+    expect(code(() => readBoundedFile(dir, 'dir'))).toBe('input-not-regular');
     writeFileSync(join(dir, 'a.svg'), 'x'.repeat(100));
     expect(readBoundedFile(join(dir, 'a.svg'), 'a.svg', 100).length).toBe(100);
     expect(code(() => readBoundedFile(join(dir, 'a.svg'), 'a.svg', 99))).toBe('input-too-large');
@@ -166,7 +166,7 @@ describe('the bounded reader of morph inputs', () => {
     const { root } = project();
     writeFileSync(join(root, 'main.js'), "export { default } from './cat.svg?to=./big.svg&morph';\n");
     const e = await rejection(buildEntry(root, shapeblend({ cacheDir: false })));
-    expect(e.message).toContain('big.svg: larger than the limit');
+    expect(e.message).toContain('big.svg: 33554433 bytes, over the input limit of 32 MiB');
     expect(ShapeblendImportError.name).toBe('ShapeblendImportError');
   });
 });

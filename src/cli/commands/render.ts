@@ -7,6 +7,7 @@ import { writeOutput } from '../io.js';
 import { refuseOverwritingInputs } from '../output-guard.js';
 import { readDocument } from '../read-document.js';
 import { contactSheet } from '../render/contact-sheet.js';
+import { CSS_COLOR } from '../../export/options.js';
 import { printUsage } from '../usage.js';
 
 /** The part of @resvg/resvg-js used here (typed locally: it is an optional dependency). */
@@ -41,7 +42,7 @@ export const runRender: Command = async (argv) => {
   const scale = positiveFlag('scale', stringFlag(values, 'scale'), 1);
   const color = (name: string, fallback: string) => {
     const v = stringFlag(values, name) ?? fallback;
-    if (!/^(?:#[0-9a-fA-F]{3,8}|[a-zA-Z]+|(?:rgb|hsl)a?\([\d\s.,%]+\))$/.test(v)) throw new UsageError(`--${name} "${v}": expected a colour like #1f2937, red or rgb(0,0,0)`);
+    if (!CSS_COLOR.test(v)) throw new UsageError(`--${name} "${v}": expected a colour like #1f2937, red or rgb(0,0,0)`);
     return v;
   };
   const fill = color('fill', '#1f2937');

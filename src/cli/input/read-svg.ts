@@ -187,8 +187,22 @@ interface ElementVisit {
   readonly ctx: Context;
 }
 
+/**
+ * Most tags (`<`, closing tags and comments included) an SVG input may have: 100,000, room for
+ * the READ_LIMITS.contours shapes with groups, definitions and styles around them many times
+ * over (600,000 elements took 3.8 s to validate and parse before a shape was counted).
+ */
+const MAX_TAGS = 100_000;
+
 /** Validates and parses the XML text (preserving order and start offsets). */
 function parseXml(text: string, file: string): XmlNode[] {
+  // The XML is validated and parsed whole before any element is walked (and counted against
+  // READ_LIMITS): far more tags than an SVG of READ_LIMITS.contours shapes can need are refused
+  // first, by a count that builds nothing.
+  let tags = 0;
+  for (let i = text.indexOf('<'); i >= 0; i = text.indexOf('<', i + 1)) {
+    if (++tags > MAX_TAGS) throw new InputError('svg-too-large', `${file}: more than ${MAX_TAGS} tags (an SVG of at most ${READ_LIMITS.contours} shapes needs far fewer)`);
+  }
   const valid = XMLValidator.validate(text, { allowBooleanAttributes: false });
   if (valid !== true) {
     const { line, col } = valid.err;
@@ -403,7 +417,8 @@ function shapePathData(state: ReadState, el: ElementVisit): string | null {
 /** Parses the shape's path data; errors name the `d` attribute or the equivalent path. */
 function parseShapePath(file: string, el: ElementVisit, d: string): CubicContour[] {
   try {
-    return parsePath(d);
+    // Counted before it is built (READ_LIMITS): one huge `d` stops at the first command past them.
+    return parsePath(d, { limits: { subpaths: READ_LIMITS.contours, segments: READ_LIMITS.segments } });
   } catch (e) {
     throw locateError(e, el.tag === 'path' ? `${place(file, el.ref)}, attribute d` : `${place(file, el.ref)}, its equivalent path "${d}"`);
   }

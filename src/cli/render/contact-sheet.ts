@@ -9,6 +9,8 @@ import type { BlendDocumentV1, SplineV1 } from '../../format/types.js';
 import { intrinsic } from '../../player/intrinsic.js';
 import { pathAt } from '../../player/path-at.js';
 import { parsePath } from '../../svg/parse-path.js';
+import { escapeXml, escapeXmlText } from '../../export/escape.js';
+import { strokeStyle } from '../../export/paint.js';
 
 /** Options of {@link contactSheet}. */
 export interface ContactSheetOptions {
@@ -75,15 +77,15 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
 
   const out: string[] = [];
   out.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${n(sheetW)}" height="${n(sheetH)}" viewBox="0 0 ${n(sheetW)} ${n(sheetH)}">`);
-  out.push(`<title>${escapeXml(o.title)}</title>`);
-  if (ink) out.push(`<desc>${escapeXml(inkLabel(ink))}</desc>`);
+  out.push(`<title>${escapeXmlText(o.title)}</title>`);
+  if (ink) out.push(`<desc>${escapeXmlText(inkLabel(ink))}</desc>`);
   if (o.background !== 'none') out.push(`<rect width="100%" height="100%" fill="${escapeXml(o.background)}"/>`);
   const panel = (i: number, label: string, body: string) => {
     const px = (i % columns) * o.size, py = Math.floor(i / columns) * (o.size + LABEL);
     out.push(`<g transform="translate(${n(px)} ${n(py)})">`);
     out.push(`<rect x="0.5" y="0.5" width="${n(o.size - 1)}" height="${n(o.size - 1)}" fill="none" stroke="#e5e7eb"/>`);
     out.push(`<g transform="translate(${n(offX)} ${n(offY)}) scale(${n(scale)})">${body}</g>`);
-    out.push(`<text x="${n(o.size / 2)}" y="${n(o.size + LABEL * 0.7)}" text-anchor="middle" font-family="sans-serif" font-size="13" fill="#374151">${escapeXml(label)}</text>`);
+    out.push(`<text x="${n(o.size / 2)}" y="${n(o.size + LABEL * 0.7)}" text-anchor="middle" font-family="sans-serif" font-size="13" fill="#374151">${escapeXmlText(label)}</text>`);
     out.push('</g>');
   };
   let i = 0;
@@ -92,7 +94,7 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
     panel(i++, `t = ${Number(t.toFixed(3))}`, framePath(doc, paths[k], t, o.fill));
   });
   if (ink) {
-    out.push(`<text x="6" y="${n(rows * (o.size + LABEL) + LABEL * 0.7)}" font-family="sans-serif" font-size="13" fill="#374151">${escapeXml(inkLabel(ink))}</text>`);
+    out.push(`<text x="6" y="${n(rows * (o.size + LABEL) + LABEL * 0.7)}" font-family="sans-serif" font-size="13" fill="#374151">${escapeXmlText(inkLabel(ink))}</text>`);
   }
   out.push('</svg>');
   return `${out.join('\n')}\n`;
@@ -110,13 +112,18 @@ export function inkLabel(ink: InkJudgement): string {
   return `${shared} · ${weight}`;
 }
 
+const CAP_NAMES = ['butt', 'round', 'square'] as const;
+const JOIN_NAMES = ['miter', 'round', 'bevel'] as const;
+
 /** One frame's path, painted as the document says: filled, or stroked with the width at t, its caps and joins. */
 function framePath(doc: BlendDocumentV1, d: string, t: number, colour: string): string {
   const c = escapeXml(colour);
-  if (!doc.stroke) return `<path d="${d}" fill="${c}" fill-rule="${doc.fillRule}"/>`;
+  // The fill rule, caps and joins from their enumerations only (the exporters' own checks), never as written.
+  if (!doc.stroke) return `<path d="${d}" fill="${c}" fill-rule="${doc.fillRule === 'evenodd' ? 'evenodd' : 'nonzero'}"/>`;
+  const style = strokeStyle(doc.stroke);
   const [w0, w1] = doc.stroke.width;
   const w = Number(((1 - t) * w0 + t * w1).toPrecision(7));
-  return `<path d="${d}" fill="none" stroke="${c}" stroke-width="${w}" stroke-linecap="${doc.stroke.cap}" stroke-linejoin="${doc.stroke.join}"/>`;
+  return `<path d="${d}" fill="none" stroke="${c}" stroke-width="${w}" stroke-linecap="${CAP_NAMES[style.cap]}" stroke-linejoin="${JOIN_NAMES[style.join]}"/>`;
 }
 
 /** Both ends outlined, and a line from each knot of the first end to its partner on the second. */
@@ -152,8 +159,4 @@ function knotPairs(a: SplineV1, b: SplineV1, closed: boolean): Array<[[number, n
     out.push([evaluateAt(a, a.knots[i]), evaluateAt(b, b.knots[i])]);
   }
   return out;
-}
-
-function escapeXml(s: string): string {
-  return s.replace(/[<>&"']/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;', "'": '&apos;' })[c]!);
 }
