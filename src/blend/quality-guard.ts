@@ -77,6 +77,14 @@ const SHARED_INK = `, ${SHARED_INK_FIRST}`;
 export const MIN_SHARED_KEPT = 0.9;
 
 /**
+ * The ink-keeping steps are tried where the guard's frames keep less than this share: its 9
+ * frames on a 128-line lattice miss the dips between them (the toggle bench's 19 frames on 512
+ * lines found Font Awesome bell → bell-slash at 0.87 where the guard saw above 0.9). A candidate
+ * is still kept only at MIN_SHARED_KEPT.
+ */
+const TRY_BELOW = 0.95;
+
+/**
  * The ink rules decide only where one end is nearly the other plus or minus a part: the ink both
  * paint is at least this share of the larger end's (so that a small shape lying inside a large
  * one, a paw inside a ghost, is not "nearly" it). Elsewhere (two letters of different faces, a
@@ -390,10 +398,11 @@ export function guardBlend(
   } else if (firstInk && firstCheck.good && needsIncidentalInk(firstInk, extras)) {
     // Ends that only overlap here and there (menu → close, play → pause, two letters): the
     // least-work blend is the morph, and only the ink both ends paint is laid still under it,
-    // kept if it passes and keeps the line weight (one encoding and check).
+    // kept if it passes and keeps more of that ink (one encoding and check): the ink first, the
+    // line weight (which fragments of still ink can lower) second.
     const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
     const ink = under?.check.good ? inkOf(under.blend) : null;
-    if (under && ink && ink.minSharedKept >= MIN_SHARED_KEPT && !(ink.lineLike && ink.maxWeightDrift > Math.max(MAX_WEIGHT_DRIFT, firstInk.lineLike ? firstInk.maxWeightDrift : 0))) {
+    if (under && ink && ink.minSharedKept >= MIN_SHARED_KEPT && ink.minSharedKept > firstInk.minSharedKept) {
       return withQuality(under, tried, skipped, ink);
     }
   }
@@ -522,7 +531,7 @@ function sharedInkCandidate(
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
 function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
-  if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= MIN_SHARED_KEPT) return false;
+  if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= TRY_BELOW) return false;
   const shares = extras.outlineShares?.();
   return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
 }
@@ -534,7 +543,7 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
  * drawn from one another).
  */
 function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
-  return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT && !needsInk(ink, extras);
+  return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < TRY_BELOW && !needsInk(ink, extras);
 }
 
 /**

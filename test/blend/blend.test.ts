@@ -306,14 +306,20 @@ describe('blend() oracles', () => {
 
   test('translating, rotating a quarter turn or scaling both inputs gives the same correspondence and work', () => {
     const B = glyph(tinos, 'a');
-    const base = blend(A, B);
+    // The moving contours (the guard may lay the common ink still under them, judged on a
+    // lattice that is not turned with the shapes: those contours are compared apart, below).
+    const moving = (d: ReturnType<typeof blend>) => ({ ...d, contours: d.contours.filter((c) => c.ink !== 'shared') });
+    const base = moving(blend(A, B));
     const transforms: Array<(x: number, y: number) => [number, number]> = [
       (x, y) => [x + 1234.5, y - 77],
       (x, y) => [-y, x],
       (x, y) => [3 * x, 3 * y],
     ];
     for (const f of transforms) {
-      const doc = blend(transformPath(A, f), transformPath(B, f));
+      const whole = blend(transformPath(A, f), transformPath(B, f));
+      const doc = moving(whole);
+      expect(doc.contours).toHaveLength(base.contours.length);
+      expect(whole.contours.slice(0, doc.contours.length)).toEqual(doc.contours);
       expect(doc.work.total).toBeCloseTo(base.work.total, 3);
       doc.contours.forEach((c, k) => {
         const b0 = base.contours[k];

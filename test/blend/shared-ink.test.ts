@@ -121,16 +121,24 @@ describe('the guard keeps what both ends share still', () => {
     }
   });
 
-  test('letters of two faces keep their common ink by themselves: their blends are the least-work ones, the ink recorded', () => {
+  test('letters of two faces keep their outlines\' morph: the least-work blend, at most with the common ink laid still under it', () => {
     for (const l of ['a', 'e', 'g']) {
-      const doc = blend(glyph(courier, l), glyph(tinos, l));
-      expect(doc.quality!.tried.some((x) => x.change.includes('shared ink') || x.change.includes('shared outline') || x.change.includes('in place'))).toBe(false);
-      expect(doc.contours.some((c) => c.ink !== undefined)).toBe(false);
-      // Judged (the ends share ink), and kept: no ink step was wanted.
+      const from = glyph(courier, l), to = glyph(tinos, l);
+      const doc = blend(from, to);
+      const q = doc.quality!;
+      // Never cut into pieces or re-planned around a pinned outline: letters only overlap.
+      expect(q.tried.some((x) => x.change.includes('shared outline') || x.change.includes('in place'))).toBe(false);
+      expect(doc.contours.some((c) => c.ink === 'from' || c.ink === 'to')).toBe(false);
+      // Judged (the ends share ink), and kept in every frame.
       const ink = analyzeBlend(doc).ink!;
       expect(ink.sharedApplies).toBe(true);
-      expect(doc.quality!.ink!.sharedKept!).toBeGreaterThanOrEqual(0.9);
-      expect(Math.abs(doc.quality!.ink!.sharedKept! - ink.minSharedKept)).toBeLessThan(0.03);
+      expect(ink.minSharedKept).toBeGreaterThanOrEqual(0.9);
+      expect(q.ink!.sharedKept!).toBeGreaterThanOrEqual(0.9);
+      // Where the common ink was laid still, those contours do not move, and come after the letters' own.
+      const still = doc.contours.filter((c) => c.ink === 'shared');
+      expect(still.length > 0).toBe(q.chosen?.endsWith('shared ink kept still') ?? false);
+      for (const c of still) expect(c.from).toEqual(c.to);
+      expect(doc.contours.slice(doc.contours.length - still.length).every((c) => c.ink === 'shared')).toBe(true);
     }
   });
 
