@@ -144,7 +144,8 @@ function drawWork(doc: BlendDocumentV1): void {
   doc.contours.forEach((c, k) => {
     const kind = c.depth % 2 ? 'hole' : 'outline';
     const when = c.time ? `, t ${c.time[0]}–${c.time[1]}` : '';
-    const how = c.source.from === null ? ` (grows${when})` : c.source.to === null ? ` (shrinks${when})` : '';
+    // The guard's still common ink (ink both ends paint, laid under the blend) and its pieces.
+    const how = c.ink === 'shared' ? ' (common ink, still)' : c.source.from === null ? ` (grows${when})` : c.source.to === null ? ` (shrinks${when})` : '';
     row(`${kind} ${k + 1}${how}`, c.work, 'pair');
   });
 }
