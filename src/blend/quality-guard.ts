@@ -406,6 +406,21 @@ export function guardBlend(
       return withQuality(under, tried, skipped, ink);
     }
   }
+  // A clean blend of line icons that keeps its ink but lets the line weight drift (a plus
+  // whose bar swells into a diamond on the way to a minus): the ends cut into pieces of ink,
+  // where what differs is drawn in or out at its own width, kept if that holds the weight.
+  if (firstInk && firstCheck.good && firstInk.lineLike && firstInk.maxWeightDrift > MAX_WEIGHT_DRIFT && !(firstInk.sharedApplies && firstInk.minSharedKept < MIN_SHARED_KEPT)
+    && extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
+    const p = extras.pieces();
+    if (p) {
+      const c = check(p);
+      tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+      const ink = c.good ? inkOf(p) : null;
+      if (ink && ink.lineLike && ink.maxWeightDrift <= MAX_WEIGHT_DRIFT && !(ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT)) {
+        return withQuality({ blend: p, check: c, change: PIECES_CHANGE, inkStep: true }, tried, skipped, ink);
+      }
+    }
+  }
   if (!firstCheck.good) {
     const attempts: Attempt[] = [
       // The pair-all pairing was tried above.

@@ -6,15 +6,16 @@ import { flattenContour } from '../shape/flatten-contour.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
 
 /**
- * A band is at least this many widths long (its extent along its major axis over its width
- * w = 2·area/perimeter): shorter parts (a dot, a badge, a square) shrink as they are.
+ * A band is at least this many widths long (its extent along its major axis, √(12·I_major), over
+ * its width w = 2·area/perimeter): shorter parts (a dot, a badge, a square) shrink as they are.
  */
 const MIN_BAND_LENGTH = 3;
 
 /**
- * …and straight: its extent across the major axis at most this many widths (a straight band of
- * width w spans w; an arc, an L or a ring spans more and keeps the uniform scaling, under which
- * it cannot leave its own footprint).
+ * …and straight: its extent across the major axis, √(12·I_minor), at most this many widths (a
+ * straight band of width w spans w, about 1.2 w as 2·area/perimeter counts a 5 : 1 bar; an arc,
+ * an L or a ring spans more and keeps the uniform scaling, under which it cannot leave its own
+ * footprint).
  */
 const MAX_BAND_SPREAD = 1.5;
 
@@ -58,15 +59,11 @@ export function bandAxis(c: PreparedContour): [number, number] | null {
   const angle = 0.5 * Math.atan2(2 * ixy, ixx - iyy);
   const mx = Math.cos(angle), my = Math.sin(angle);
   const width = (2 * Math.abs(a)) / per;
-  let lo = Infinity, hi = -Infinity, lo2 = Infinity, hi2 = -Infinity;
-  for (let i = 0; i < n; i++) {
-    const x = v[2 * i] - ox, y = v[2 * i + 1] - oy;
-    const along = x * mx + y * my, across = -x * my + y * mx;
-    if (along < lo) lo = along;
-    if (along > hi) hi = along;
-    if (across < lo2) lo2 = across;
-    if (across > hi2) hi2 = across;
-  }
-  if (hi - lo < MIN_BAND_LENGTH * width || hi2 - lo2 > MAX_BAND_SPREAD * width) return null;
+  // The extents along and across the axes as a rectangle of the same second moments would have
+  // them (√(12·I): exactly L and w for an L × w rectangle): a piece's foot, such as the seam
+  // overlap of an ink piece (shared-ink.ts), widens it a little, an arc or an L a lot.
+  const mean = (ixx + iyy) / 2, dev = Math.hypot((ixx - iyy) / 2, ixy);
+  const length = Math.sqrt(12 * (mean + dev)), spread = Math.sqrt(12 * Math.max(0, mean - dev));
+  if (length < MIN_BAND_LENGTH * width || spread > MAX_BAND_SPREAD * width) return null;
   return [-my, mx];
 }
