@@ -80,38 +80,12 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
 
   const frames: BlendFrameAnalysis[] = [];
   const frameLines: Polyline[][] = [];
-  let selfCrossingFrames = 0, mutualCrossingFrames = 0, selfCrossings = 0, mutualCrossings = 0;
-  let overlapFrames = 0, overlaps = 0;
-  let firstCrossing: FirstCrossing | null = null;
-  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
-  let holesKeepWinding = true, flips = 0;
-  let firstFlip: { t: number; contour: number } | null = null;
   for (const t of times) {
     const contours = frameContours(doc, t);
     const lines = flattenFrame(contours, frameOptions.tau);
     frameLines.push(lines);
     const a = analyzeFlattened(contours, lines, depths, betweenOptions);
-    const areaRatio = reference > 0 ? Math.abs(a.area) / reference : NaN;
-    frames.push({ t, areaRatio, ...a });
-    if (a.selfCrossings > 0) selfCrossingFrames++;
-    if (a.mutualCrossings > 0) mutualCrossingFrames++;
-    if (a.overlaps > 0) overlapFrames++;
-    selfCrossings += a.selfCrossings;
-    mutualCrossings += a.mutualCrossings;
-    overlaps += a.overlaps;
-    if (a.crossings.length > 0 && (firstCrossing === null || t < firstCrossing.t)) {
-      const c = a.crossings[0];
-      firstCrossing = { t, contours: c.contours, point: c.point, kind: c.contours[0] === c.contours[1] ? 'self' : 'mutual' };
-    }
-    if (areaRatio < minAreaRatio) {
-      minAreaRatio = areaRatio;
-      minAreaRatioAt = t;
-    }
-    flips += a.flipped.length;
-    for (const i of a.flipped) {
-      if (depths[i] % 2 === 1) holesKeepWinding = false;
-      if (firstFlip === null || t < firstFlip.t) firstFlip = { t, contour: i };
-    }
+    frames.push({ t, areaRatio: reference > 0 ? Math.abs(a.area) / reference : NaN, ...a });
   }
   let ink = null;
   if (inkOption !== false) {
@@ -132,30 +106,28 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
       w ? (t) => (1 - t) * w[0] + t * w[1] : null, inkOptions.resolution ?? DEFAULT_INK_RESOLUTION,
     );
   }
-  if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
-    minAreaRatio = NaN;
-    minAreaRatioAt = NaN;
-  }
+  const sum = summarizeFrames(frames, depths);
+  // (The fields in the order analyses have always had: reports print them.)
   return {
-    clean: selfCrossingFrames === 0 && mutualCrossingFrames === 0,
+    clean: sum.clean,
     fillRule,
     endsClean: from.clean && to.clean,
     ends: { from, to },
     frames,
-    selfCrossingFrames,
-    mutualCrossingFrames,
-    selfCrossings,
-    mutualCrossings,
-    overlapFrames,
-    overlaps,
-    firstCrossing,
+    selfCrossingFrames: sum.selfCrossingFrames,
+    mutualCrossingFrames: sum.mutualCrossingFrames,
+    selfCrossings: sum.selfCrossings,
+    mutualCrossings: sum.mutualCrossings,
+    overlapFrames: sum.overlapFrames,
+    overlaps: sum.overlaps,
+    firstCrossing: sum.firstCrossing,
     areaFrom: from.area,
     areaTo: to.area,
-    minAreaRatio,
-    minAreaRatioAt,
-    holesKeepWinding,
-    flips,
-    firstFlip,
+    minAreaRatio: sum.minAreaRatio,
+    minAreaRatioAt: sum.minAreaRatioAt,
+    holesKeepWinding: sum.holesKeepWinding,
+    flips: sum.flips,
+    firstFlip: sum.firstFlip,
     orientation,
     tolerance: tolerance * extent,
     extent,
@@ -224,38 +196,66 @@ export function analyzeOverStill(doc: BlendDocumentV1, under: BlendDocumentV1, b
     if (!(Math.abs(a) > tau * tau)) stillCollapsed.push(i);
     else if (Math.sign(a) !== (depths[i] % 2 === 0 ? orientation : -orientation)) stillFlipped.push(i);
   }
-  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
-  const holesKeepWinding = base.holesKeepWinding && !stillFlipped.some((i) => depths[i] % 2 === 1);
-  let flips = 0;
-  let firstFlip: { t: number; contour: number } | null = null;
   const frames: BlendFrameAnalysis[] = base.frames.map((f) => {
     const area = f.area + orientation * stillSum;
-    const areaRatio = reference > 0 ? Math.abs(area) / reference : NaN;
-    if (areaRatio < minAreaRatio) {
-      minAreaRatio = areaRatio;
-      minAreaRatioAt = f.t;
-    }
-    const flipped = [...f.flipped, ...stillFlipped];
-    flips += flipped.length;
-    for (const i of flipped) if (firstFlip === null || f.t < firstFlip.t) firstFlip = { t: f.t, contour: i };
-    return { ...f, areaRatio, area, areas: [...f.areas, ...stillAreas], flipped, collapsed: [...f.collapsed, ...stillCollapsed], edges: f.edges + stillEdges };
+    return {
+      ...f, area, areaRatio: reference > 0 ? Math.abs(area) / reference : NaN, areas: [...f.areas, ...stillAreas],
+      flipped: [...f.flipped, ...stillFlipped], collapsed: [...f.collapsed, ...stillCollapsed], edges: f.edges + stillEdges,
+    };
   });
-  if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
-    minAreaRatio = NaN;
-    minAreaRatioAt = NaN;
-  }
   return {
     ...base,
+    ...summarizeFrames(frames, depths),
     endsClean: from.clean && to.clean,
     ends: { from, to },
     frames,
     areaFrom: from.area,
     areaTo: to.area,
-    minAreaRatio,
-    minAreaRatioAt,
-    holesKeepWinding,
-    flips,
-    firstFlip,
     ink: null,
+  };
+}
+
+/**
+ * What an analysis says of its frames as a whole: crossings counted (frames and crossings, self
+ * and mutual, overlaps), the first crossing and flip in time order, the least area ratio, flips
+ * and whether every hole kept its winding.
+ */
+function summarizeFrames(frames: readonly BlendFrameAnalysis[], depths: readonly number[]) {
+  let selfCrossingFrames = 0, mutualCrossingFrames = 0, selfCrossings = 0, mutualCrossings = 0;
+  let overlapFrames = 0, overlaps = 0;
+  let firstCrossing: FirstCrossing | null = null;
+  let minAreaRatio = Infinity, minAreaRatioAt = NaN;
+  let holesKeepWinding = true, flips = 0;
+  let firstFlip: { t: number; contour: number } | null = null;
+  for (const a of frames) {
+    const t = a.t;
+    if (a.selfCrossings > 0) selfCrossingFrames++;
+    if (a.mutualCrossings > 0) mutualCrossingFrames++;
+    if (a.overlaps > 0) overlapFrames++;
+    selfCrossings += a.selfCrossings;
+    mutualCrossings += a.mutualCrossings;
+    overlaps += a.overlaps;
+    if (a.crossings.length > 0 && (firstCrossing === null || t < firstCrossing.t)) {
+      const c = a.crossings[0];
+      firstCrossing = { t, contours: c.contours, point: c.point, kind: c.contours[0] === c.contours[1] ? 'self' : 'mutual' };
+    }
+    if (a.areaRatio < minAreaRatio) {
+      minAreaRatio = a.areaRatio;
+      minAreaRatioAt = t;
+    }
+    flips += a.flipped.length;
+    for (const i of a.flipped) {
+      if (depths[i] % 2 === 1) holesKeepWinding = false;
+      if (firstFlip === null || t < firstFlip.t) firstFlip = { t, contour: i };
+    }
+  }
+  if (minAreaRatio === Infinity || Number.isNaN(minAreaRatioAt)) {
+    minAreaRatio = NaN;
+    minAreaRatioAt = NaN;
+  }
+  return {
+    clean: selfCrossingFrames === 0 && mutualCrossingFrames === 0,
+    selfCrossingFrames, mutualCrossingFrames, selfCrossings, mutualCrossings, overlapFrames, overlaps,
+    firstCrossing, minAreaRatio, minAreaRatioAt, holesKeepWinding, flips, firstFlip,
   };
 }

@@ -85,11 +85,12 @@ export const MIN_SHARED_KEPT = 0.9;
 const TRY_BELOW = 0.95;
 
 /**
- * The ink rules decide only where one end is nearly the other plus or minus a part: the ink both
- * paint is at least this share of the larger end's (so that a small shape lying inside a large
- * one, a paw inside a ghost, is not "nearly" it). Elsewhere (two letters of different faces, a
- * cat and a dog, menu → close) the common ink is incidental overlap, and keeping it still would
- * be a cross-fade, not a blend. Chosen on toggles of the tune half of the toggle corpus
+ * Ends are nearly alike (one is the other plus or minus a part) when the ink both paint is at
+ * least this share of the larger end's (so that a small shape lying inside a large one, a paw
+ * inside a ghost, is not "nearly" it): then every ink step is tried (pieces, common ink, pinned
+ * outline). Elsewhere (two letters of different faces, a cat and a dog, menu → close) the common
+ * ink is incidental overlap: the least-work morph stays, and only that ink is laid still under
+ * it (docs/design.md §6.8). Chosen on toggles of the tune half of the toggle corpus
  * (bench/toggles.ts) and mdi's: the "-off" variants share 0.67–0.86 of the larger end's ink,
  * badges and locks 0.9 and more; menu → close 0.27, play → pause 0.36, Courier → Tinos letters
  * about 0.5 of the smaller end's and less of the larger's.
@@ -351,6 +352,9 @@ export function guardBlend(
   // outline both ends draw pinned to each other (a new plan), alone and with the common ink
   // under it; the ends cut into pieces of ink (docs/design.md §6.8).
   const firstInk = inkOf(first);
+  // The pieces are planned and checked at most once (the ink steps and the weight step may both want them).
+  let pieced: Candidate | null | undefined;
+  const pieces = () => (pieced === undefined ? (pieced = piecesCandidate(extras, tried, affordable, replan + encodeAndScreen)) : pieced);
   if (firstInk && needsInk(firstInk, extras)) {
     // The first candidate that keeps the common ink and the line weight (MAX_WEIGHT_DRIFT) is
     // kept; failing that, of those that keep the ink, the one whose weight drifts least. In turn: the ends cut into pieces of ink (the body still,
@@ -376,15 +380,7 @@ export function guardBlend(
     const done = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
     const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
     if (consider(under)) return done(under!);
-    if (extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
-      const p = extras.pieces();
-      if (p) {
-        const c = check(p);
-        tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-        const pieces: Candidate = { blend: p, check: c, change: PIECES_CHANGE, inkStep: true };
-        if (consider(pieces)) return done(pieces);
-      }
-    }
+    if (consider(pieces())) return done(pieces()!);
     if (extras.pinned && affordable(PINNED_CHANGE, replan + encodeAndScreen)) {
       const p = extras.pinned();
       const c = check(p);
@@ -409,16 +405,12 @@ export function guardBlend(
   // A clean blend of line icons that keeps its ink but lets the line weight drift (a plus
   // whose bar swells into a diamond on the way to a minus): the ends cut into pieces of ink,
   // where what differs is drawn in or out at its own width, kept if that holds the weight.
-  if (firstInk && firstCheck.good && firstInk.lineLike && firstInk.maxWeightDrift > MAX_WEIGHT_DRIFT && !(firstInk.sharedApplies && firstInk.minSharedKept < MIN_SHARED_KEPT)
-    && extras.pieces && affordable(PIECES_CHANGE, replan + encodeAndScreen)) {
-    const p = extras.pieces();
-    if (p) {
-      const c = check(p);
-      tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
-      const ink = c.good ? inkOf(p) : null;
-      if (ink && ink.lineLike && ink.maxWeightDrift <= MAX_WEIGHT_DRIFT && !(ink.sharedApplies && ink.minSharedKept < MIN_SHARED_KEPT)) {
-        return withQuality({ blend: p, check: c, change: PIECES_CHANGE, inkStep: true }, tried, skipped, ink);
-      }
+  // (inkOf judges only ends that share ink: the pieces need some.)
+  if (firstInk && firstCheck.good && firstInk.lineLike && firstInk.maxWeightDrift > MAX_WEIGHT_DRIFT && firstInk.minSharedKept >= MIN_SHARED_KEPT) {
+    const p = pieces();
+    const ink = p?.check.good ? inkOf(p.blend) : null;
+    if (ink && ink.lineLike && ink.maxWeightDrift <= MAX_WEIGHT_DRIFT && ink.minSharedKept >= MIN_SHARED_KEPT) {
+      return withQuality(p!, tried, skipped, ink);
     }
   }
   if (!firstCheck.good) {
@@ -522,6 +514,18 @@ function keepingInk(
   return withQuality(kept, tried, skipped, ink);
 }
 
+/** The blend of the ends cut into pieces of ink (a plan of the pieces and a check), or null when not affordable or there are none. */
+function piecesCandidate(
+  extras: GuardExtras, tried: QualityV1['tried'], affordable: (change: string, units: number) => boolean, units: number,
+): Candidate | null {
+  if (!extras.pieces || !affordable(PIECES_CHANGE, units)) return null;
+  const p = extras.pieces();
+  if (!p) return null;
+  const c = check(p);
+  tried.push({ change: PIECES_CHANGE, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
+  return { blend: p, check: c, change: PIECES_CHANGE, inkStep: true };
+}
+
 /**
  * The blend with the common ink laid still under it (one encoding and check), or null when not
  * affordable or nothing is shared. Its check comes from the check of the blend under it
@@ -563,11 +567,11 @@ function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
 
 /**
  * The ink of a blend (judgeInk) at the guard's 9 screening frames t = 0.1 … 0.9, on a lattice of
- * GUARD_INK_RESOLUTION lines, where the shared-ink rule decides: ends nearly alike (NEAR_SHARE).
- * The ends are judged first, alone (two scans), so that other blends (two letters of different
- * faces, a cat and a dog) cost no frame scan. Stroked centre lines are judged as the strokes
- * they paint. Null where the rule does not apply. The line weight measured with it decides
- * between ink-keeping candidates (MAX_WEIGHT_DRIFT) and is recorded.
+ * GUARD_INK_RESOLUTION lines, where the shared-ink rule applies: the ends share ink
+ * (SHARED_INK_MIN_FRACTION of the smaller end's). The ends are judged first, alone (two scans),
+ * so that ends sharing next to nothing cost no frame scan. Stroked centre lines are judged as
+ * the strokes they paint. Null where the rule does not apply. The line weight measured with it
+ * decides between ink-keeping candidates (MAX_WEIGHT_DRIFT) and is recorded.
  */
 function inkOf(b: PlannedBlend): InkJudgement | null {
   const hit = inks.get(b);

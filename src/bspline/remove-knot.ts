@@ -161,19 +161,16 @@ export const LEAN_CHECK_TIMES: readonly number[] = [0.25, 0.5, 0.75];
 export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, BSpline] {
   if (!(tol > 0) || a.knots.length !== b.knots.length) return [a, b];
   // A still contour (one spline at both ends): every frame is that spline, so the pair's
-  // removals are the spline's own, found once (the same result, half the work and no frames).
-  if (a === b) {
-    const S = removeKnots(a, tol);
-    return [S, S];
-  }
+  // removals are the spline's own, each solved once and no frame checked (the same result).
+  const still = a === b;
   const A = { knots: unitKnots(a.knots), points: [...a.points] };
-  const B = { knots: unitKnots(b.knots), points: [...b.points] };
+  const B = still ? A : { knots: unitKnots(b.knots), points: [...b.points] };
   const err = new Array<number>(A.points.length / 2).fill(0);
   for (const share of [1 / 8, 1 / 4, 1 / 2, 1, 1]) {
     let removed = false;
     for (let r = 4; r < A.knots.length - 4; r++) {
       const ra = removalRows(A.knots, r);
-      const rb = removalRows(B.knots, r);
+      const rb = still ? ra : removalRows(B.knots, r);
       if (!ra || !rb || ra.first !== rb.first || ra.last !== rb.last) continue;
       let carried = 0;
       for (let i = Math.max(0, ra.first - 1); i <= Math.min(err.length - 1, ra.last + 1); i++) carried = Math.max(carried, err[i]);
@@ -181,16 +178,16 @@ export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, 
       if (!(budget > 0)) continue;
       const sa = solveRows(A.points, ra);
       if (!(sa.residual <= budget)) continue;
-      const sb = solveRows(B.points, rb);
+      const sb = still ? sa : solveRows(B.points, rb);
       if (!(sb.residual <= budget)) continue;
       let e = Math.max(sa.residual, sb.residual);
-      for (const t of LEAN_CHECK_TIMES) {
+      for (const t of still ? [] : LEAN_CHECK_TIMES) {
         e = Math.max(e, frameResidual(A.knots, B.knots, A.points, B.points, sa.q, sb.q, r, ra, t));
         if (!(e <= budget)) break;
       }
       if (!(e <= budget)) continue;
       removeInPlace(A, r, ra, sa.q);
-      removeInPlace(B, r, rb, sb.q);
+      if (!still) removeInPlace(B, r, rb, sb.q);
       const m = ra.last - ra.first;
       err.splice(ra.first, m + 1, ...new Array<number>(m).fill(carried + e));
       removed = true;
@@ -199,33 +196,6 @@ export function removeKnotsPair(a: BSpline, b: BSpline, tol: number): [BSpline, 
     if (!removed && share === 1) break;
   }
   return [A, B];
-}
-
-/** removeKnotsPair's sweeps for one spline at both ends (no frame between them differs). */
-function removeKnots(a: BSpline, tol: number): BSpline {
-  const A = { knots: unitKnots(a.knots), points: [...a.points] };
-  const err = new Array<number>(A.points.length / 2).fill(0);
-  for (const share of [1 / 8, 1 / 4, 1 / 2, 1, 1]) {
-    let removed = false;
-    for (let r = 4; r < A.knots.length - 4; r++) {
-      const ra = removalRows(A.knots, r);
-      if (!ra) continue;
-      let carried = 0;
-      for (let i = Math.max(0, ra.first - 1); i <= Math.min(err.length - 1, ra.last + 1); i++) carried = Math.max(carried, err[i]);
-      const budget = Math.min(tol * share, tol - carried);
-      if (!(budget > 0)) continue;
-      const sa = solveRows(A.points, ra);
-      if (!(sa.residual <= budget)) continue;
-      const e = sa.residual;
-      removeInPlace(A, r, ra, sa.q);
-      const m = ra.last - ra.first;
-      err.splice(ra.first, m + 1, ...new Array<number>(m).fill(carried + e));
-      removed = true;
-      r--; // the next knot now sits at index r
-    }
-    if (!removed && share === 1) break;
-  }
-  return A;
 }
 
 /** Knots mapped affinely so the domain [K[3], K[n]] becomes [0, 1]. */

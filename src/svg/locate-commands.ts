@@ -50,17 +50,45 @@ const SEPARATOR = /[ \t\n\r,]*/y;
  */
 export function locateCommands(d: string): LocatedCommand[] {
   const out: LocatedCommand[] = [];
+  let args: LocatedArgument[] = [];
+  scanCommands(
+    d,
+    (letter, offset) => {
+      out.push({ offset, args: letter === 'z' ? [] : args });
+      args = [];
+    },
+    // A command's first argument starts its list (the arguments of a command that a new letter
+    // cut short are dropped, as the parser drops them).
+    (offset, text, index) => {
+      if (index === 0) args = [];
+      args.push({ offset, text });
+    },
+  );
+  return out;
+}
+
+/**
+ * The scanner both readers share (the grammar of locateCommands): `command` is called for each
+ * whole command, with its letter (lower case), offset (the letter's for its first occurrence,
+ * else its first argument's) and how many times its letter repeated before it; Z as soon as it
+ * is read. `arg`, when given, is called for each argument first, with its index in its command. Stops at the end, where the text
+ * stops being path data, or when `command` returns true.
+ */
+function scanCommands(
+  d: string, command: (letter: string, offset: number, repeat: number) => boolean | void, arg?: (offset: number, text: string, index: number) => void,
+): void {
   let i = 0;
   let letter = '';
   let arity = 0;
   let letterOffset = 0;
   let repeat = 0;
-  let args: LocatedArgument[] = [];
+  let argc = 0;
+  let firstArg = 0;
   for (;;) {
     SEPARATOR.lastIndex = i;
     SEPARATOR.test(d);
     i = SEPARATOR.lastIndex;
-    if (i >= d.length) break;
+    if (i >= d.length) return;
     const ch = d[i];
     const lower = ch.toLowerCase();
     if (Object.hasOwn(ARITY, lower)) {
@@ -68,32 +96,31 @@ export function locateCommands(d: string): LocatedCommand[] {
       arity = ARITY[lower];
       letterOffset = i;
       repeat = 0;
-      args = [];
-      if (arity === 0) out.push({ offset: i, args: [] });
+      argc = 0;
+      if (arity === 0 && command(letter, i, 0)) return;
       i += 1;
       continue;
     }
-    if (arity === 0) break; // numbers after Z, or before any command: not path data
-    let text: string;
-    const position = args.length;
-    if (letter === 'a' && (position === 3 || position === 4)) {
-      if (ch !== '0' && ch !== '1') break;
-      text = ch;
+    if (arity === 0) return; // numbers after Z, or before any command: not path data
+    let length: number;
+    if (letter === 'a' && (argc === 3 || argc === 4)) {
+      if (ch !== '0' && ch !== '1') return;
+      length = 1;
     } else {
       NUMBER.lastIndex = i;
       const m = NUMBER.exec(d);
-      if (m === null) break;
-      text = m[0];
+      if (m === null) return;
+      length = m[0].length;
     }
-    args.push({ offset: i, text });
-    i += text.length;
-    if (args.length === arity) {
-      out.push({ offset: repeat === 0 ? letterOffset : args[0].offset, args });
-      repeat += 1;
-      args = [];
-    }
+    if (arg) arg(i, d.slice(i, i + length), argc);
+    if (argc === 0) firstArg = i;
+    argc += 1;
+    i += length;
+    if (argc < arity) continue;
+    if (command(letter, repeat === 0 ? letterOffset : firstArg, repeat)) return;
+    repeat += 1;
+    argc = 0;
   }
-  return out;
 }
 
 /** Where path data first passes a count limit (see `findCountOverflow`). */
@@ -111,7 +138,7 @@ export interface CountOverflow {
  * drawing command is any of L H V C S Q T A (each implicit repeat counts), not M or Z. Empty
  * subpaths and zero-length segments count: nothing is dropped yet.
  *
- * The same scanner as `locateCommands`, allocating nothing: on text that is not path data it
+ * The same scanner as `locateCommands` (scanCommands), reading no argument text: on text that is not path data it
  * stops where that reader stops (the parser then reports the error).
  *
  * Cost: O(d.length) at most, O(offset of the overflow) when there is one.
@@ -120,60 +147,26 @@ export interface CountOverflow {
  * @internal
  */
 export function findCountOverflow(d: string, maxSubpaths: number, maxSegments: number): CountOverflow | null {
-  let i = 0;
-  let letter = '';
-  let arity = 0;
-  let letterOffset = 0;
-  let repeat = 0;
-  let argc = 0;
-  let firstArg = 0;
   let subpaths = 0, segments = 0;
   let afterClose = false;
-  for (;;) {
-    SEPARATOR.lastIndex = i;
-    SEPARATOR.test(d);
-    i = SEPARATOR.lastIndex;
-    if (i >= d.length) return null;
-    const ch = d[i];
-    const lower = ch.toLowerCase();
-    if (Object.hasOwn(ARITY, lower)) {
-      letter = lower;
-      arity = ARITY[lower];
-      letterOffset = i;
-      repeat = 0;
-      argc = 0;
-      if (arity === 0) afterClose = true;
-      i += 1;
-      continue;
+  let overflow: CountOverflow | null = null;
+  scanCommands(d, (letter, offset, repeat) => {
+    if (letter === 'z') {
+      afterClose = true;
+      return false;
     }
-    if (arity === 0) return null;
-    let length: number;
-    if (letter === 'a' && (argc === 3 || argc === 4)) {
-      if (ch !== '0' && ch !== '1') return null;
-      length = 1;
-    } else {
-      NUMBER.lastIndex = i;
-      const m = NUMBER.exec(d);
-      if (m === null) return null;
-      length = m[0].length;
-    }
-    if (argc === 0) firstArg = i;
-    argc += 1;
-    i += length;
-    if (argc < arity) continue;
     // One whole command: a moveto, or a drawing command (a lineto when it repeats a moveto).
-    const offset = repeat === 0 ? letterOffset : firstArg;
     const moveto = letter === 'm' && repeat === 0;
     if (moveto || afterClose) {
       subpaths += 1;
-      if (subpaths > maxSubpaths) return { limit: 'subpaths', offset };
+      if (subpaths > maxSubpaths) overflow = { limit: 'subpaths', offset };
     }
     afterClose = false;
-    if (!moveto) {
+    if (!moveto && overflow === null) {
       segments += 1;
-      if (segments > maxSegments) return { limit: 'segments', offset };
+      if (segments > maxSegments) overflow = { limit: 'segments', offset };
     }
-    repeat += 1;
-    argc = 0;
-  }
+    return overflow !== null;
+  });
+  return overflow;
 }

@@ -23,12 +23,9 @@ describe('contact sheets: markup in a title or a document stays text', () => {
 
   test('a stroke cap or join, or a fill rule, that reads as markup is refused or written as its enumeration', () => {
     const stroke = fixture('stroke-x-to-check');
-    let reads = 0;
-    // A getter that passes a first look and then returns markup (the library path: no decoder ran).
-    const sneaky = { ...stroke, stroke: { ...stroke.stroke!, get cap() { return (reads++ === 0 ? 'round' : '"/><script>alert(1)</script>') as 'round'; } } };
-    let svg = '';
-    try { svg = contactSheet(sneaky, { frames: 3, lines: false, size: 60, fill: '#111', background: '#fff', title: 't' }); } catch (e) { expect((e as Error).name).toBe('FormatError'); }
-    if (svg) expect(elements(parse(svg))).not.toContain('script');
+    // Markup where a cap belongs (the library path: no decoder ran): refused, never written.
+    const sneaky = { ...stroke, stroke: { ...stroke.stroke!, cap: '"/><script>alert(1)</script>' as 'round' } };
+    expect(() => contactSheet(sneaky, { frames: 3, lines: false, size: 60, fill: '#111', background: '#fff', title: 't' })).toThrow(/stroke\.cap/);
     const filled = { ...fixture('glyph-o'), fillRule: '"/><script>alert(1)</script>' as 'nonzero' };
     const d = parse(contactSheet(filled, { frames: 3, lines: false, size: 60, fill: '#111', background: '#fff', title: 't' }));
     expect(elements(d)).not.toContain('script');

@@ -12,20 +12,11 @@ import { WOFF2_SFNT_LIMIT } from '../../src/cli/input/woff2-to-sfnt.js';
 import fc from 'fast-check';
 import { cmapBombSfnt, compositeBombSfnt, fontBombs, sfntOf, woffBomb, woffOf, woff2Of } from '../fuzz/hostile-counts.js';
 import { fontCase } from '../fuzz/targets.js';
+import { thrown } from '../helpers/thrown.js';
 
 const require = createRequire(import.meta.url);
 const tinosWoff = new Uint8Array(readFileSync(require.resolve('@fontsource/tinos/files/tinos-latin-400-normal.woff')));
 const tinos = woffToSfnt(tinosWoff);
-
-/** The error `f` throws (or undefined). */
-function thrown(f: () => unknown): unknown {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  return undefined;
-}
 
 /** Reads the font and glyph `g` as the CLI does; what it throws. */
 function loadError(bytes: Uint8Array, file: string, g = 'a'): unknown {

@@ -10,6 +10,7 @@ import { toCssKeyframes, toLottie, toSmil } from '../../src/export/index.js';
 import { SAMPLING_BUDGET } from '../../src/export/sample.js';
 import { FormatError } from '../../src/format/format-error.js';
 import { decodeDrawable } from '../../src/player/decode.js';
+import { thrown } from '../helpers/thrown.js';
 
 const fixture = (name: string) => JSON.parse(readFileSync(resolve(import.meta.dirname, `../fixtures/format/v1/${name}.json`), 'utf8'));
 const exporters = [
@@ -17,15 +18,6 @@ const exporters = [
   ['toCssKeyframes', (d: unknown, o: object) => toCssKeyframes(d as never, o).svg],
   ['toLottie', (d: unknown, o: object) => toLottie(d as never, o).json],
 ] as const;
-
-function thrown(f: () => unknown): Error {
-  try {
-    f();
-  } catch (e) {
-    return e as Error;
-  }
-  throw new Error('no error');
-}
 
 describe('no export writes a number that is not finite', () => {
   test('A stroke width of 1e308 is refused by decodeDrawable and every exporter (was: stroke-width="Infinity", Lottie "s":[null])', () => {

@@ -11,18 +11,10 @@ import { ExportError } from '../../src/export/export-error.js';
 import { toCssKeyframes, toLottie, toSmil } from '../../src/export/index.js';
 import { FormatError } from '../../src/format/format-error.js';
 import { escapeCase, markupCase, markupCases, SLOTS, type Outcome } from '../fuzz/markup-strings.js';
+import { thrown } from '../helpers/thrown.js';
 
 const fixture = (name: string) => JSON.parse(readFileSync(resolve(import.meta.dirname, `../fixtures/format/v1/${name}.json`), 'utf8'));
 const xml = (s: string) => new new JSDOM('').window.DOMParser().parseFromString(s, 'image/svg+xml');
-
-function thrown(f: () => unknown): Error {
-  try {
-    f();
-  } catch (e) {
-    return e as Error;
-  }
-  throw new Error('no error');
-}
 
 describe('markup-significant strings in every string field, checked with real parsers', () => {
   // Starts jsdom (its parsers) before the timed tests.

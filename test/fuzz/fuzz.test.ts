@@ -97,6 +97,8 @@ describe('fuzzing: every case ends in a result or a typed error, never NaN', () 
   test('markup-significant strings in every string field of a document, through every exporter', () => {
     const t = tally();
     fc.assert(fc.property(markupCases, (run) => t.check(run())), { numRuns: runs(150) });
-    expect(t.counts.result + t.counts.typed).toBe(runs(150));
+    // Both kinds of ending were reached: payloads that are escaped, and payloads refused.
+    expect(t.counts.result).toBeGreaterThan(10);
+    expect(t.counts.typed).toBeGreaterThan(10);
   }, 300_000);
 });

@@ -19,8 +19,9 @@ import { decodeDocument } from '../../src/format/decode.js';
 import { FormatError } from '../../src/format/format-error.js';
 import { decodeDrawable } from '../../src/player/decode.js';
 
-/** How a case ended (the shape of test/fuzz/targets.ts's Outcome). */
-export type Outcome = { kind: 'result' } | { kind: 'typed'; code: string } | { kind: 'violation'; what: string };
+import { nonFinite, type Outcome } from './targets.js';
+
+export type { Outcome };
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -196,23 +197,6 @@ function checkCss(css: string, name: string, where: string): string | null {
       const props = Array.from(r.style) as string[];
       if (props.some((p) => !p.startsWith('animation'))) return `${where}: property ${props.join(', ')} in ${r.selectorText}`;
     } else return `${where}: a ${r.constructor.name}`;
-  }
-  return null;
-}
-
-/** The path of the first number that is not finite in a JSON value, or null. */
-function nonFinite(v: unknown, path = '$'): string | null {
-  if (typeof v === 'number') return Number.isFinite(v) ? null : path;
-  if (Array.isArray(v)) {
-    for (let i = 0; i < v.length; i++) {
-      const p = nonFinite(v[i], `${path}[${i}]`);
-      if (p) return p;
-    }
-  } else if (v && typeof v === 'object') {
-    for (const [k, x] of Object.entries(v)) {
-      const p = nonFinite(x, `${path}.${k}`);
-      if (p) return p;
-    }
   }
   return null;
 }

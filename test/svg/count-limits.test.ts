@@ -13,16 +13,7 @@ import { SvgPathError } from '../../src/svg/svg-path-error.js';
 import fc from 'fast-check';
 import { hostileCountSvgs, manyElements, manySegments, manySubpaths } from '../fuzz/hostile-counts.js';
 import { svgCase } from '../fuzz/targets.js';
-
-/** The error `f` throws (or undefined). */
-function thrown(f: () => unknown): unknown {
-  try {
-    f();
-  } catch (e) {
-    return e;
-  }
-  return undefined;
-}
+import { thrown } from '../helpers/thrown.js';
 
 describe('quadratic work before the limits: path data is counted first', () => {
   test('one path of 80,000 tiny subpaths stops at the subpath limit, naming it and the offset of the first subpath past it (was: all parsed, then 30 s nesting)', () => {

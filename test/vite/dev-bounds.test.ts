@@ -4,12 +4,12 @@
 // and bytes however many distinct queries arrive, evicting the least recently used.
 import { existsSync, readdirSync, statSync, utimesSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { createServer, type ViteDevServer } from 'vite';
+import type { ViteDevServer } from 'vite';
 import { afterAll, describe, expect, test } from 'vitest';
 import { pruneCache } from '../../src/vite/cache.js';
 import shapeblend, { type ShapeblendPluginOptions } from '../../src/vite/index.js';
 import { DEV_QUERY_BOUNDS, stats } from '../../src/vite/morph.js';
-import { icons, rejection, removeTemps, tempDir, writeProject } from './helpers.js';
+import { icons, rejection, removeTemps, tempDir, writeProject, middlewareServer } from './helpers.js';
 
 const servers: ViteDevServer[] = [];
 afterAll(async () => {
@@ -21,16 +21,7 @@ afterAll(async () => {
 async function devServer(config: ShapeblendPluginOptions, main = 'export {};\n'): Promise<{ server: ViteDevServer; root: string }> {
   const root = tempDir('bounds');
   writeProject(root, { 'cat.svg': { copy: join(icons, 'heart.svg') }, 'dog.svg': { copy: join(icons, 'star-fill.svg') }, 'main.js': main });
-  const server = await createServer({
-    root,
-    configFile: false,
-    logLevel: 'silent',
-    appType: 'custom',
-    cacheDir: join(root, 'node_modules/.vite'),
-    optimizeDeps: { noDiscovery: true, include: [] },
-    server: { middlewareMode: true, hmr: false, ws: false },
-    plugins: [shapeblend(config)],
-  });
+  const server = await middlewareServer(root, shapeblend(config));
   servers.push(server);
   return { server, root };
 }

@@ -3,12 +3,12 @@
 // target re-runs the morph: the next request gives the document of the edited file.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { createServer, type ViteDevServer } from 'vite';
+import type { ViteDevServer } from 'vite';
 import { afterAll, beforeAll, describe, expect, test, vi } from 'vitest';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import shapeblend from '../../src/vite/index.js';
 import { stats } from '../../src/vite/morph.js';
-import { cliBlend, icons, removeTemps, tempDir, writeProject } from './helpers.js';
+import { cliBlend, icons, removeTemps, tempDir, writeProject, middlewareServer } from './helpers.js';
 
 /** The document a served morph module holds (its code is `export default JSON.parse("…")`). */
 function docOf(code: string): BlendDocumentV1 {
@@ -27,16 +27,7 @@ describe('the dev server', () => {
       'dog.svg': { copy: join(icons, 'star-fill.svg') },
       'main.js': "import doc from './cat.svg?to=./dog.svg&travel=1&morph';\nexport default doc;\n",
     });
-    server = await createServer({
-      root,
-      configFile: false,
-      logLevel: 'silent',
-      appType: 'custom',
-      cacheDir: join(root, 'node_modules/.vite'),
-      optimizeDeps: { noDiscovery: true, include: [] },
-      server: { middlewareMode: true, hmr: false, ws: false },
-      plugins: [shapeblend({ cacheDir: false })],
-    });
+    server = await middlewareServer(root, shapeblend({ cacheDir: false }));
   });
   afterAll(async () => {
     await server?.close();

@@ -5,13 +5,13 @@
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, symlinkSync, truncateSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { createServer, type ViteDevServer } from 'vite';
+import type { ViteDevServer } from 'vite';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { canonicalId } from '../../src/vite/specifier.js';
 import { denyList } from '../../src/vite/fence.js';
 import shapeblend, { ShapeblendImportError } from '../../src/vite/index.js';
 import { MAX_INPUT_BYTES, readBoundedFile } from '../../src/vite/read-bounded.js';
-import { buildEntry, icons, rejection, removeTemps, tempDir, writeProject } from './helpers.js';
+import { buildEntry, icons, rejection, removeTemps, tempDir, writeProject, middlewareServer } from './helpers.js';
 
 afterAll(removeTemps);
 
@@ -40,16 +40,7 @@ describe('the fence in the dev server', () => {
   let outside = '';
   beforeAll(async () => {
     ({ root, outside } = project());
-    server = await createServer({
-      root,
-      configFile: false,
-      logLevel: 'silent',
-      appType: 'custom',
-      cacheDir: join(root, 'node_modules/.vite'),
-      optimizeDeps: { noDiscovery: true, include: [] },
-      server: { middlewareMode: true, hmr: false, ws: false },
-      plugins: [shapeblend({ cacheDir: false })],
-    });
+    server = await middlewareServer(root, shapeblend({ cacheDir: false }));
   });
   afterAll(async () => {
     await server?.close();

@@ -4,7 +4,7 @@ import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
-import { build, type Plugin } from 'vite';
+import { build, createServer, type Plugin, type ViteDevServer } from 'vite';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 
 export const repo = resolve(import.meta.dirname, '../..');
@@ -75,4 +75,18 @@ export async function rejection(p: Promise<unknown>): Promise<Error & Record<str
     return e as Error & Record<string, unknown>;
   }
   throw new Error('expected the build to fail, and it succeeded');
+}
+
+/** A Vite dev server in middleware mode (no port, no HMR socket) over `root`, with `plugin`. */
+export function middlewareServer(root: string, plugin: unknown): Promise<ViteDevServer> {
+  return createServer({
+    root,
+    configFile: false,
+    logLevel: 'silent',
+    appType: 'custom',
+    cacheDir: join(root, 'node_modules/.vite'),
+    optimizeDeps: { noDiscovery: true, include: [] },
+    server: { middlewareMode: true, hmr: false, ws: false },
+    plugins: [plugin as Plugin],
+  });
 }
