@@ -31,15 +31,17 @@ for (const [name, a, b] of PAIRS) {
   for (const resolution of [256, 512, 1024]) {
     const run = () => judgeInk(from, to, (t) => frames.get(t)!, { fillRule: doc.fillRule, resolution });
     const ms = timeMs(run, 9, 3);
+    // The line weight by 2·area/perimeter instead of the thickness: the guard's measure.
+    const perimeterMs = timeMs(() => judgeInk(from, to, (t) => frames.get(t)!, { fillRule: doc.fillRule, resolution, lineWeight: 'perimeter' }), 9, 3);
     const j = run();
     const perFrameUs = (1000 * ms) / (TIMES.length + 2);
-    rows.push([name, resolution, perFrameUs, ms, resolution === 512 ? crossingsMs : '', resolution === 512 ? withInkMs : '',
-      j.sharedApplies ? j.minSharedKept : 'n/a', j.lineLike ? j.maxWeightDrift : 'n/a', `${j.weightFrom.toFixed(2)} → ${j.weightTo.toFixed(2)}`]);
+    rows.push([name, resolution, perFrameUs, ms, perimeterMs, resolution === 512 ? crossingsMs : '', resolution === 512 ? withInkMs : '',
+      j.sharedApplies ? j.minSharedKept : 'n/a', j.lineLike ? j.maxWeightDrift : 'n/a', j.lineLike ? j.maxPerimeterWeightDrift : 'n/a', `${j.weightFrom.toFixed(2)} → ${j.weightTo.toFixed(2)}`]);
     (results[name] ??= {} as Record<string, unknown>) as Record<string, unknown>;
-    (results[name] as Record<string, unknown>)[resolution] = { perFrameUs, judgementMs: ms, minSharedKept: j.minSharedKept, maxWeightDrift: j.maxWeightDrift, weightFrom: j.weightFrom, weightTo: j.weightTo, lineLike: j.lineLike, sharedApplies: j.sharedApplies };
+    (results[name] as Record<string, unknown>)[resolution] = { perFrameUs, judgementMs: ms, judgementByPerimeterMs: perimeterMs, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift, minSharedKept: j.minSharedKept, maxWeightDrift: j.maxWeightDrift, weightFrom: j.weightFrom, weightTo: j.weightTo, lineLike: j.lineLike, sharedApplies: j.sharedApplies };
     if (resolution === 512) Object.assign(results[name] as object, { analyzeBlendMs: crossingsMs, analyzeBlendWithInkMs: withInkMs, chosen: doc.quality?.chosen ?? null });
   }
 }
 console.log('judgeInk on 19 frames and both ends (flattening included), blends from blend() with the guard.\n');
-table(['pair', 'resolution', 'µs per frame', 'ms per judgement', 'analyzeBlend ms (ink: false)', 'analyzeBlend ms (with ink)', 'min shared kept', 'max weight drift', 'weights'], rows);
+table(['pair', 'resolution', 'µs per frame', 'ms per judgement', 'ms, weight by 2·area/perimeter', 'analyzeBlend ms (ink: false)', 'analyzeBlend ms (with ink)', 'min shared kept', 'max weight drift (thickness)', 'max weight drift (2·area/perimeter)', 'weights (thickness)'], rows);
 writeResults('ink', { times: TIMES, results });

@@ -4,8 +4,9 @@
 //  - shared ink kept: the share of the ink both ends paint that a frame still paints, least
 //    over t = 0.05 … 0.95 (a pair passes when it keeps ≥ 90 % in every frame);
 //  - line-weight drift of line icons (pairs whose ends the judge finds line-like): the largest
-//    relative difference over the frames between a frame's line weight and the weight
-//    interpolated between the ends (a pair passes within 15 %);
+//    relative difference over the frames between a frame's line weight (the mean local
+//    thickness, src/analyze/line-weight.ts) and the weight interpolated between the ends (a pair
+//    passes within 15 %); the same by the earlier measure, 2·area/perimeter, on its own line;
 //  - clean: no crossing in any frame under the fill rule (under nonzero, outlines of the same
 //    orientation overlapping are overlaps, not crossings), for pairs whose ends are clean;
 //  - blend() median ms against GSAP's preparation (tween creation and first render).
@@ -103,6 +104,8 @@ interface Outcome {
   lineLike: boolean;
   maxWeightDrift: number;
   maxWeightDriftAt: number;
+  /** The drift by 2·area/perimeter (the measure of earlier runs). */
+  maxPerimeterWeightDrift: number;
   /** No crossing in any frame under the fill rule (null for stroke pairs: not judged). */
   clean: boolean | null;
   /** Frames with a crossing (null for stroke pairs). */
@@ -115,11 +118,11 @@ interface Outcome {
 
 const failedOutcome = (failed: string | null, declined: string | null = null): Outcome => ({
   ok: false, declined, failed, minSharedKept: NaN, minSharedKeptAt: NaN, sharedApplies: false, lineLike: false,
-  maxWeightDrift: NaN, maxWeightDriftAt: NaN, clean: null, crossingFrames: null, overlaps: null, prepMs: NaN,
+  maxWeightDrift: NaN, maxWeightDriftAt: NaN, maxPerimeterWeightDrift: NaN, clean: null, crossingFrames: null, overlaps: null, prepMs: NaN,
 });
 
-function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt'> {
-  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt };
+function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt' | 'maxPerimeterWeightDrift'> {
+  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift };
 }
 
 /** Crossings over frames given as contours (the peers), each frame's depths by containment. */
@@ -294,6 +297,7 @@ function summary(rs: ToggleRecord[], m: Method) {
     medianMinSharedKept: median(ink.filter((r) => r.results[m].ok).map((r) => r.results[m].minSharedKept)),
     weightPairs: weight.length,
     weightKept: weight.filter((r) => weightOk(r.results[m])).length,
+    weightKeptByPerimeter: weight.filter((r) => r.results[m].ok && r.results[m].maxPerimeterWeightDrift <= WEIGHT_DRIFT).length,
     medianMaxWeightDrift: median(weight.filter((r) => r.results[m].ok).map((r) => r.results[m].maxWeightDrift)),
     cleanPairs: clean.length,
     clean: clean.filter((r) => cleanOk(r.results[m])).length,
@@ -334,6 +338,7 @@ for (const h of printed) {
     ['least shared ink kept, median over pairs', ...METHODS.map((m) => s[m].medianMinSharedKept.toFixed(3))],
     [`line weight within ${100 * WEIGHT_DRIFT}% in every frame (line-icon pairs)`, ...METHODS.map((m) => `${frac(s[m].weightKept, s[m].weightPairs)} (${pct(s[m].weightKept, s[m].weightPairs)})`)],
     ['largest weight drift, median over line-icon pairs', ...METHODS.map((m) => s[m].medianMaxWeightDrift.toFixed(3))],
+    [`line weight within ${100 * WEIGHT_DRIFT}% by 2·area/perimeter (the earlier measure: cuts and short pieces read as thin)`, ...METHODS.map((m) => `${frac(s[m].weightKeptByPerimeter, s[m].weightPairs)} (${pct(s[m].weightKeptByPerimeter, s[m].weightPairs)})`)],
     ['clean under the ink rules (filled pairs with clean ends; target ≥ 95%)', ...METHODS.map((m) => `${frac(s[m].clean, s[m].cleanPairs)} (${pct(s[m].clean, s[m].cleanPairs)})`)],
     ['declined / failed', ...METHODS.map((m) => `${s[m].declined} / ${s[m].failed}`)],
     ['preparation, median ms (all / filled pairs)', ...METHODS.map((m) => `${s[m].prepMs.toFixed(1)} / ${s[m].prepMsFilled.toFixed(1)}`)],

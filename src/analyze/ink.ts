@@ -7,6 +7,7 @@ import {
   fillEdges, inkPolylines, intersectSpans, overlapArea, scanEdges, strokeEdges,
   type InkEdges, type InkLattice, type InkSpans, type InkStroke,
 } from './ink-raster.js';
+import { lineWeight } from './line-weight.js';
 import type { Polyline } from '../shape/polyline.js';
 import type { CubicContour } from '../shape/types.js';
 
@@ -37,6 +38,14 @@ export const SHARED_INK_MIN_FRACTION = 0.02;
  */
 export const BAND_MAX_SLENDERNESS = 0.3;
 
+/**
+ * Cells of the thickness measure across the larger side of the ends' box (never finer than
+ * the lattice): a 2-unit line of a 24-unit icon is about 21 cells wide, so half a cell is under
+ * 3 %, at about 2 ms a frame (bench/ink.bench.ts); finer cells cost four times as much each
+ * halving.
+ */
+const THICKNESS_CELLS = 256;
+
 /** Options of {@link judgeInk}. */
 export interface InkJudgeOptions {
   /** The fill rule the contours are painted with. Ignored (non-zero union) when `stroke` is given. */
@@ -45,6 +54,12 @@ export interface InkJudgeOptions {
   readonly times?: readonly number[];
   /** Lines of the lattice across the larger side of the ends' box [DEFAULT_INK_RESOLUTION = 512]; an integer 8 … 4096. */
   readonly resolution?: number;
+  /**
+   * How line weight is measured: 'thickness', the mean local thickness (line-weight.ts, on cells
+   * of two lattice spacings); 'perimeter', 2·area/perimeter, cheaper and biased (a w × L bar
+   * reads w·L/(L + w), so cuts and short pieces read as thin) [thickness].
+   */
+  readonly lineWeight?: 'thickness' | 'perimeter';
   /**
    * The contours are centre lines stroked at width (1 − t)·w₀ + t·w₁ (the ends at w₀ and w₁):
    * the ink is the stroked area (a union of a rectangle per flattened edge and the caps and
@@ -62,7 +77,7 @@ export interface InkFrameJudgement {
   readonly t: number;
   /** |F(t) ∩ A ∩ B| / |A ∩ B|: the share of the ends' common ink still painted (1 when the measure does not apply). */
   readonly sharedKept: number;
-  /** Thickness 2·area/perimeter of the frame's ink, user units; null unless `lineLike` (not measured). */
+  /** Line weight of the frame's ink (mean local thickness, line-weight.ts), user units; null unless `lineLike` (not measured). */
   readonly weight: number | null;
   /** |weight / ((1 − t)·w₀ + t·w₁) − 1|; null unless `lineLike`. */
   readonly weightDrift: number | null;
@@ -91,13 +106,19 @@ export interface InkJudgement {
   readonly minSharedKeptAt: number;
   /** Both ends band-like (see BAND_MAX_SLENDERNESS). */
   readonly lineLike: boolean;
-  /** Thickness 2·area/perimeter of each end's ink, user units (NaN when an end paints nothing). */
+  /** Line weight of each end's ink (mean local thickness), user units (NaN when an end paints nothing). */
   readonly weightFrom: number;
   readonly weightTo: number;
   /** max over the frames of weightDrift (0 when !lineLike or no frame). */
   readonly maxWeightDrift: number;
   /** Time of that frame (NaN when !lineLike or no frame). */
   readonly maxWeightDriftAt: number;
+  /**
+   * The drift of the earlier measure, thickness 2·area/perimeter, in the same frames (0 when
+   * !lineLike): it reads a w × L bar as w·L/(L + w), so short pieces and cuts count as thinning.
+   * Kept so that figures measured with it can be compared.
+   */
+  readonly maxPerimeterWeightDrift: number;
   readonly frames: InkFrameJudgement[];
 }
 
@@ -116,6 +137,7 @@ export interface InkContext {
   readonly tolerance: number;
   readonly eps: number;
   readonly stroke: InkStroke | null;
+  readonly lineWeight: 'thickness' | 'perimeter';
 }
 
 /**
@@ -126,10 +148,11 @@ export interface InkContext {
  *   |F(t) ∩ S| / |S|, and minSharedKept its minimum. A blend that moves what both ends agree on
  *   loses it; a blend of a shape with itself keeps 1 everywhere. Only judged when |S| is at
  *   least SHARED_INK_MIN_FRACTION of the smaller end's ink (`sharedApplies`);
- * - line weight: w = 2·area/perimeter of the painted set (exactly R − r for an annulus, w·L/(L + w)
- *   for a w × L bar, about the width of any long band, junctions and ends aside). Where both ends
- *   are band-like (`lineLike`), weightDrift = |w(t) / ((1 − t)·w₀ + t·w₁) − 1| per frame, and
- *   maxWeightDrift its maximum: a line icon whose lines fatten or thin in between.
+ * - line weight: where both ends are band-like (`lineLike`: 2·area/perimeter small against
+ *   √area), w = the mean local thickness of the painted set (line-weight.ts: w for a band of
+ *   width w, whatever its length, ends and cuts; D over a blob of diameter D), weightDrift =
+ *   |w(t) / ((1 − t)·w₀ + t·w₁) − 1| per frame, and maxWeightDrift its maximum: a line icon
+ *   whose lines fatten or thin in between.
  *
  * The painted sets are scanned on one lattice for the whole judgement: horizontal lines through
  * cell centres, spacing h = (larger side of the ends' control box) / resolution, each line
@@ -193,6 +216,10 @@ export function inkContext(from: readonly CubicContour[], to: readonly CubicCont
     throw new RangeError(`option "fillRule" must be "nonzero" or "evenodd", got ${String(rule)}`);
   }
   const resolution = resolutionOf(options);
+  const lineWeight = options.lineWeight ?? 'thickness';
+  if (lineWeight !== 'thickness' && lineWeight !== 'perimeter') {
+    throw new RangeError(`option "lineWeight" must be "thickness" or "perimeter", got ${String(options.lineWeight)}`);
+  }
   let stroke: InkStroke | null = null;
   if (options.stroke !== undefined) {
     const s = options.stroke;
@@ -222,7 +249,7 @@ export function inkContext(from: readonly CubicContour[], to: readonly CubicCont
   if (!(minX <= maxX) || !Number.isFinite(minX + maxX + minY + maxY)) { minX = 0; minY = 0; maxX = 0; maxY = 0; }
   const size = Math.max(maxX - minX, maxY - minY) || Math.max(1, Math.abs(minX), Math.abs(minY));
   const h = size / resolution;
-  return { lattice: { ox: minX, oy: minY, h }, rule: stroke ? 'nonzero' : rule, tolerance: h / 8, eps: size * 1e-12, stroke };
+  return { lattice: { ox: minX, oy: minY, h }, rule: stroke ? 'nonzero' : rule, tolerance: h / 8, eps: size * 1e-12, stroke, lineWeight };
 }
 
 /**
@@ -248,19 +275,31 @@ export function judgeInkPrepared(
   const shared = intersectSpans(a.spans, b.spans, h);
   const sharedArea = shared.area;
   const sharedApplies = sharedArea > 0 && sharedArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
-  const weightFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
-  const weightTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
-  const lineLike = bandLike(a.area, weightFrom) && bandLike(b.area, weightTo);
+  const slenderFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
+  const slenderTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
+  const lineLike = bandLike(a.area, slenderFrom) && bandLike(b.area, slenderTo);
+  const thickness = ctx.lineWeight === 'thickness';
+  const step = Math.max(1, Math.round(resolution / THICKNESS_CELLS));
+  // (Ink thinner than the thickness measure's cells covers none of their centres: 2·area/perimeter then.)
+  const weightOf = (ink: Ink, slender: number) => {
+    const w = thickness ? lineWeight(ink.spans, ctx.lattice, step) : 0;
+    return w > 0 ? w : slender;
+  };
+  const driftOf = (w: number, expected: number) => (expected > 0 ? Math.abs(w / expected - 1) : w > 0 ? Infinity : 0);
+  const weightFrom = a.area > 0 ? weightOf(a, slenderFrom) : NaN;
+  const weightTo = b.area > 0 ? weightOf(b, slenderTo) : NaN;
 
   const frames: InkFrameJudgement[] = [];
-  let minSharedKept = 1, minSharedKeptAt = NaN, maxWeightDrift = 0, maxWeightDriftAt = NaN;
+  let minSharedKept = 1, minSharedKeptAt = NaN, maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
   for (const t of times) {
     const f = paint(ctx, frameAt(t), width ? width(t) : 0, lineLike);
     const sharedKept = sharedApplies ? Math.min(1, overlapArea(f.spans, shared, h) / sharedArea) : 1;
     let weight: number | null = null, weightDrift: number | null = null;
     if (lineLike) {
-      weight = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
-      weightDrift = Math.abs(weight / ((1 - t) * weightFrom + t * weightTo) - 1);
+      const slender = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
+      weight = f.area > 0 ? weightOf(f, slender) : 0;
+      weightDrift = driftOf(weight, (1 - t) * weightFrom + t * weightTo);
+      maxPerimeterWeightDrift = Math.max(maxPerimeterWeightDrift, driftOf(slender, (1 - t) * slenderFrom + t * slenderTo));
       if (weightDrift > maxWeightDrift || Number.isNaN(maxWeightDriftAt)) {
         maxWeightDrift = Math.max(maxWeightDrift, weightDrift);
         maxWeightDriftAt = t;
@@ -276,7 +315,7 @@ export function judgeInkPrepared(
     fillRule: ctx.rule, resolution, cell: h,
     areaFrom: a.area, areaTo: b.area,
     sharedArea, sharedApplies, minSharedKept, minSharedKeptAt,
-    lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt,
+    lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift,
     frames,
   };
 }

@@ -597,7 +597,9 @@ function judgedInk(b: PlannedBlend): InkJudgement | null {
   const stroke = s ? { width: [s.width[0] * b.plan.frame.scale, s.width[1] * b.plan.frame.scale] as const, cap: s.cap, join: s.join } : undefined;
   if (!stroke && doc.contours.some((c) => !c.closed)) return null;
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
-  const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
+  // Line weight by 2·area/perimeter: a fraction of the cost of the thickness at this lattice,
+  // where a line is only about 10 cells wide (docs/design.md §9.3).
+  const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, lineWeight: 'perimeter' as const, ...(stroke ? { stroke } : {}) };
   const ends = judgeInk(from, to, () => [], { ...options, times: [] });
   if (!ends.sharedApplies) return null;
   return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });

@@ -1,5 +1,6 @@
 // judgeInk: the ink a blend paints. Oracles: closed forms (a square moved by d keeps 1 − d/s of
-// its ink; an annulus is R − r thick by 2A/P; a w × L bar w·L/(L + w)), invariants (a blend of a
+// its ink; an annulus is R − r thick, a w × L bar w however short and cut, a disc its diameter;
+// by 2·area/perimeter R − r and w·L/(L + w)), invariants (a blend of a
 // shape with itself keeps everything; t = 0 and 1 keep everything), the two fill rules on
 // overlapping squares, stroked lines of known area, point sampling by winding number
 // (containsPoint, an independent algorithm) on real icons, and property tests biased toward
@@ -45,35 +46,61 @@ describe('judgeInk: closed forms', () => {
     expect(j.frames).toHaveLength(19);
   });
 
-  test('an annulus is R − r thick (2A/P), within the cubic circles\' error', () => {
+  test('an annulus is R − r thick, within a cell of the thickness measure and the cubic circles\' error', () => {
     for (const [R, r] of [[10, 8], [12, 11], [5, 1]]) {
       const ring = [circleContour(0, 0, R), reverseContour(circleContour(0, 0, r))];
       const j = judgeInk(ring, ring, still(ring), { ...NZ, times: [0.5] });
-      expect(j.weightFrom / (R - r)).toBeGreaterThan(0.99);
-      expect(j.weightFrom / (R - r)).toBeLessThan(1.01);
+      // Cells of two lattice spacings; a band k cells wide reads k or k − 1.
+      expect(Math.abs(j.weightFrom - (R - r))).toBeLessThanOrEqual(2 * 2 * j.cell + 0.01 * (R - r));
       expect(j.areaFrom / (Math.PI * (R * R - r * r))).toBeCloseTo(1, 2);
+      // 2·area/perimeter is exact for an annulus too.
+      const p = judgeInk(ring, ring, still(ring), { ...NZ, times: [0.5], lineWeight: 'perimeter' });
+      expect(p.weightFrom / (R - r)).toBeGreaterThan(0.99);
+      expect(p.weightFrom / (R - r)).toBeLessThan(1.01);
     }
     const thin = [circleContour(0, 0, 10), reverseContour(circleContour(0, 0, 8))];
     expect(judgeInk(thin, thin, still(thin), NZ).lineLike).toBe(true);
   });
 
-  test('a w × L bar is w·L/(L + w) thick, within one lattice row per horizontal edge', () => {
+  test('a w × L bar is w thick however short, and cut into pieces it stays w (2·area/perimeter reads w·L/(L + w))', () => {
     for (const [L, w] of [[40, 2], [30, 1.5], [24, 2]]) {
       const bar = [rectContour(0, 0, L, w)];
       const j = judgeInk(bar, bar, still(bar), { ...NZ, times: [0.5] });
       const h = cell(j);
       expect(Math.abs(j.areaFrom - L * w)).toBeLessThanOrEqual(L * h + 1e-9);
-      expect(Math.abs(j.weightFrom / ((w * L) / (L + w)) - 1)).toBeLessThanOrEqual(h / w + 0.01);
+      expect(Math.abs(j.weightFrom - w)).toBeLessThanOrEqual(2 * 2 * h);
       expect(j.lineLike).toBe(true);
       expect(j.maxWeightDrift).toBeCloseTo(0, 12);
       expect(j.frames[0].weightDrift).toBeCloseTo(0, 12);
+      const p = judgeInk(bar, bar, still(bar), { ...NZ, times: [0.5], lineWeight: 'perimeter' });
+      expect(Math.abs(p.weightFrom / ((w * L) / (L + w)) - 1)).toBeLessThanOrEqual(h / w + 0.01);
     }
-    // A slanted bar (a parallelogram): the perimeter count is exact on average for any slope.
-    const p = polygonContour([0, 0, 30, 9, 27, 18, -3, 9]);
-    const j = judgeInk([p], [p], still([p]), { ...NZ, times: [] });
+    // The bar as it is, and cut into four pieces 1.2 widths long with gaps between (the same
+    // lattice: a third contour fixes the box): the thickness stays, the perimeter measure drops.
+    const w = 2, whole = [rectContour(0, 0, 40, w)];
+    const pieces = [0, 10, 20, 30].map((x) => rectContour(x, 0, x + 2.4, w));
+    const j = judgeInk(whole, whole, () => pieces, { ...NZ, times: [0.5] });
+    expect(j.frames[0].weightDrift!).toBeLessThan(0.06);
+    const p = judgeInk(whole, whole, () => pieces, { ...NZ, times: [0.5], lineWeight: 'perimeter' });
+    expect(p.frames[0].weightDrift!).toBeGreaterThan(0.4);
+    expect(j.maxPerimeterWeightDrift).toBeCloseTo(p.maxWeightDrift, 12);
+    // A slanted bar (a parallelogram 30 long, 9·30/√(30² + 9²) ≈ 8.62 wide across): the perimeter
+    // count is exact on average for any slope.
+    const q = polygonContour([0, 0, 30, 9, 27, 18, -3, 9]);
+    const k = judgeInk([q], [q], still([q]), { ...NZ, times: [], lineWeight: 'perimeter' });
     const P = 2 * (Math.hypot(30, 9) + Math.hypot(3, 9));
-    expect(j.areaFrom).toBeCloseTo(297, 0);
-    expect(j.weightFrom / ((2 * 297) / P)).toBeCloseTo(1, 2);
+    expect(k.areaFrom).toBeCloseTo(297, 0);
+    expect(k.weightFrom / ((2 * 297) / P)).toBeCloseTo(1, 2);
+  });
+
+  test('a disc and a square read their diameter and side: every cell climbs to the centre', () => {
+    for (const d of [4, 10, 25]) {
+      const disc = [circleContour(0, 0, d / 2)], sq = [rectContour(0, 0, d, d)];
+      const jd = judgeInk(disc, disc, still(disc), { ...NZ, times: [] });
+      expect(Math.abs(jd.weightFrom - d)).toBeLessThanOrEqual(2 * 2 * jd.cell + 0.01 * d);
+      const js = judgeInk(sq, sq, still(sq), { ...NZ, times: [] });
+      expect(Math.abs(js.weightFrom - d)).toBeLessThanOrEqual(2 * 2 * js.cell);
+    }
   });
 
   test('line weight drift: a bar that fattens in between, measured against the ends\' weights at t', () => {
@@ -81,18 +108,23 @@ describe('judgeInk: closed forms', () => {
     // Ends 2 and 4 wide; the frame at 0.5 is 6 wide where 3 was expected.
     const j = judgeInk(thin, thick, (t) => [rectContour(0, 0, 40, t === 0.5 ? 6 : 2 + 2 * t)], { ...NZ, times: [0.25, 0.5] });
     expect(j.lineLike).toBe(true);
-    const expected = (t: number, w: number) => (40 * w) / (40 + w);
     const at = (t: number) => (1 - t) * j.weightFrom + t * j.weightTo;
-    expect(j.frames[0].weightDrift).toBeLessThan(0.02);
-    expect(j.frames[1].weight! / expected(0.5, 6)).toBeCloseTo(1, 1);
+    // 2.5 wide where 2.5 is expected: within half a cell of each of the three bands (16 cells wide).
+    expect(j.frames[0].weightDrift).toBeLessThan((3 * 0.5 * 2 * j.cell) / 2.5);
+    expect(Math.abs(j.frames[1].weight! - 6)).toBeLessThanOrEqual(4 * j.cell);
     expect(j.maxWeightDrift).toBeCloseTo(j.frames[1].weight! / at(0.5) - 1, 12);
-    expect(j.maxWeightDrift).toBeGreaterThan(0.8);
+    expect(j.maxWeightDrift).toBeGreaterThan(0.9);
     expect(j.maxWeightDriftAt).toBe(0.5);
+    // A band that swells into a blob: a 2-wide ring whose middle frame is a disc of its size.
+    const ring = [circleContour(0, 0, 10), reverseContour(circleContour(0, 0, 8))];
+    const blob = judgeInk(ring, ring, (t) => (t === 0.5 ? [circleContour(0, 0, 10)] : ring), { ...NZ, times: [0.25, 0.5] });
+    expect(blob.frames[0].weightDrift).toBeCloseTo(0, 12);
+    expect(blob.frames[1].weight! / blob.weightFrom).toBeGreaterThan(8);
   });
 
   test('filled shapes are not band-like: no weight measured, drift 0', () => {
     const disc = [circleContour(0, 0, 10)], sq = [rectContour(0, 0, 10, 10)];
-    const j = judgeInk(disc, sq, (t) => (t < 0.5 ? disc : sq), NZ);
+    const j = judgeInk(disc, sq, (t) => (t < 0.5 ? disc : sq), { ...NZ, lineWeight: 'perimeter' });
     expect(j.lineLike).toBe(false);
     expect(j.weightFrom / 10).toBeCloseTo(1, 2);
     expect(j.weightTo / 5).toBeCloseTo(1, 2);
@@ -121,9 +153,12 @@ describe('judgeInk: fill rules and sharing', () => {
     expect(judgeInk([sq, sq], [sq], still([sq]), { fillRule: 'evenodd' }).areaFrom).toBe(0);
     // Two squares sharing an edge paint one rectangle; the shared edge is no boundary.
     const halves = [rectContour(0, 0, 10, 10), rectContour(10, 0, 20, 10)];
-    const j = judgeInk(halves, halves, still(halves), NZ);
+    const j = judgeInk(halves, halves, still(halves), { ...NZ, lineWeight: 'perimeter' });
     expect(Math.abs(j.areaFrom - 200)).toBeLessThanOrEqual(20 * j.cell);
     expect(j.weightFrom).toBeCloseTo((2 * 200) / 60, 2);
+    // The thickness of the 20 × 10 rectangle they paint: 10 (its inscribed discs), not two 10-squares' seam.
+    const k = judgeInk(halves, halves, still(halves), NZ);
+    expect(Math.abs(k.weightFrom - 10)).toBeLessThanOrEqual(4 * k.cell);
   });
 
   test('ends that share too little ink: the measure does not apply', () => {
@@ -206,7 +241,9 @@ describe('judgeInk: options', () => {
     const fine = judgeInk(ring, ring, moved, { ...NZ, resolution: 1024 });
     expect(coarse.resolution).toBe(128);
     expect(Math.abs(coarse.minSharedKept - fine.minSharedKept)).toBeLessThan(0.02);
-    expect(Math.abs(coarse.weightFrom - fine.weightFrom)).toBeLessThan(0.05);
+    // The thickness measure's cells: one lattice spacing at 128 lines (0.16), 1/256 of the box at 1024 (0.08).
+    expect(Math.abs(coarse.weightFrom - fine.weightFrom)).toBeLessThan(0.35);
+    expect(Math.abs(fine.weightFrom - 2)).toBeLessThan(0.1);
   });
 });
 
@@ -244,14 +281,20 @@ describe('judgeInk: real icons', () => {
     expect(ends.maxWeightDrift).toBeCloseTo(0, 9);
   });
 
-  test('wifi-off → wifi: both ends band-like (2-unit arcs); the least-work blend loses common ink', () => {
+  test('wifi-off → wifi: both ends band-like (3-unit arcs); the least-work blend loses common ink', () => {
     const doc = blend(mdi('wifi-off'), mdi('wifi'), { guard: false });
     const j = judgeInk(frameContours(doc, 0), frameContours(doc, 1), (t) => frameContours(doc, t), { fillRule: 'nonzero' });
     expect(j.lineLike).toBe(true);
-    expect(j.weightFrom).toBeGreaterThan(1.8);
-    expect(j.weightFrom).toBeLessThan(2.6);
-    expect(j.weightTo).toBeGreaterThan(1.8);
-    expect(j.weightTo).toBeLessThan(2.8);
+    // mdi draws the arcs between radii 3, 6 and 9 (M12,3 … 12,6): 3 units wide; the dot is a
+    // sector 6 deep and the slash 1.8 wide, so the thickness reads about 3 and 2·area/perimeter,
+    // which counts every end and corner, less.
+    for (const w of [j.weightFrom, j.weightTo]) {
+      expect(w).toBeGreaterThan(2.7);
+      expect(w).toBeLessThan(3.3);
+    }
+    const p = judgeInk(frameContours(doc, 0), frameContours(doc, 1), () => [], { fillRule: 'nonzero', times: [], lineWeight: 'perimeter' });
+    expect(p.weightFrom).toBeLessThan(j.weightFrom);
+    expect(p.weightTo).toBeLessThan(j.weightTo);
     // The least-work blend (no guard) pairs the arcs across each other: common ink is lost mid-way.
     expect(j.minSharedKept).toBeLessThan(0.9);
   });
