@@ -51,7 +51,10 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
   const c0 = Math.floor((minX - ox) / s) - 1;
   const W = Math.ceil((maxX - ox) / s) - c0 + 2;
   const H = Math.ceil(spans.rows / step) + 2;
-  const painted = new Uint8Array(W * H);
+  const size = W * H;
+  const buf = scratch(size);
+  const painted = buf.painted;
+  painted.fill(0, 0, size);
   /** Cells whose centre lies in [a, b) on lattice column units. */
   const first = (a: number) => Math.max(0, Math.ceil((a - ox) / s - 0.5) - c0);
   const end = (b: number) => Math.min(W, Math.ceil((b - ox) / s - 0.5) - c0);
@@ -59,7 +62,7 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
   for (let i = 0; i < spans.rows; i += step) {
     for (let k = spans.offsets[i]; k < spans.offsets[i + 1]; k++) count += Math.max(0, end(spans.xs[2 * k + 1]) - first(spans.xs[2 * k]));
   }
-  const cells = new Int32Array(count);
+  const cells = count <= buf.cells.length ? buf.cells : (buf.cells = new Int32Array(count));
   let n = 0;
   for (let i = 0, y = 1; i < spans.rows; i += step, y++) {
     // A row's intervals are disjoint, so no cell is listed twice.
@@ -72,13 +75,14 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
     }
   }
   if (n === 0) return 0;
-  const d2 = squaredDistances(painted, W, H);
+  const d2 = squaredDistances(painted, W, H, buf.g);
   // Each cell climbs the distance to the medial axis: it takes the thickness of its deepest
   // neighbour when that one lies deeper (the first such in a fixed order), and a ridge cell
   // (no deeper neighbour) twice its inscribed radius. The climb strictly deepens, so it ends;
   // every cell on a path takes the thickness found at its end.
-  const tau = new Float64Array(W * H);
-  const path = new Int32Array(n);
+  const tau = buf.tau;
+  tau.fill(0, 0, size);
+  const path = n <= buf.path.length ? buf.path : (buf.path = new Int32Array(n));
   let sum = 0;
   for (let i = 0; i < n; i++) {
     let p = cells[i], len = 0;
@@ -96,6 +100,24 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
     sum += t;
   }
   return (sum / n) * s;
+}
+
+/** Buffers reused from call to call (a judgement measures 20 frames of one size). */
+let buffers = { painted: new Uint8Array(0), g: new Int32Array(0), tau: new Float32Array(0), cells: new Int32Array(0), path: new Int32Array(0) };
+let rows = { f: new Float64Array(0), d: new Float64Array(0), z: new Float64Array(0), v: new Int32Array(0) };
+
+/** The cell buffers, at least `size` long (contents undefined). */
+function scratch(size: number): typeof buffers {
+  if (buffers.painted.length < size) {
+    buffers = { painted: new Uint8Array(size), g: new Int32Array(size), tau: new Float32Array(size), cells: buffers.cells, path: buffers.path };
+  }
+  return buffers;
+}
+
+/** The envelope's buffers, for rows of at least n cells. */
+function rowScratch(n: number): typeof rows {
+  if (rows.f.length < n) rows = { f: new Float64Array(n), d: new Float64Array(n), z: new Float64Array(n + 1), v: new Int32Array(n) };
+  return rows;
 }
 
 /** The deepest of p's eight neighbours if it is deeper than p (the first in reading order on a tie), else p. */
@@ -119,8 +141,8 @@ function deeper(d2: Int32Array, p: number, W: number): number {
  * parabolas is taken over each painted run and the unpainted cell at either end of it (any
  * cell farther out is no nearer than those).
  */
-function squaredDistances(painted: Uint8Array, W: number, H: number): Int32Array {
-  const g = new Int32Array(W * H);
+function squaredDistances(painted: Uint8Array, W: number, H: number, g: Int32Array): Int32Array {
+  g.fill(0, 0, W * H);
   // Cells to the nearest unpainted cell above (a sweep down), then below (a sweep up), row by row.
   for (let y = 1; y < H; y++) {
     const row = y * W;
@@ -136,8 +158,7 @@ function squaredDistances(painted: Uint8Array, W: number, H: number): Int32Array
   }
   for (let p = 0; p < W * H; p++) g[p] *= g[p];
   const n = W + 2;
-  const f = new Float64Array(n), d = new Float64Array(n), z = new Float64Array(n + 1);
-  const v = new Int32Array(n);
+  const { f, d, z, v } = rowScratch(n);
   for (let y = 0; y < H; y++) {
     const row = y * W;
     let x = 0;

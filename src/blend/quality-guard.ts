@@ -355,6 +355,19 @@ export function guardBlend(
   // The pieces are planned and checked at most once (the ink steps and the weight step may both want them).
   let pieced: Candidate | null | undefined;
   const pieces = () => (pieced === undefined ? (pieced = piecesCandidate(extras, tried, affordable, replan + encodeAndScreen)) : pieced);
+  // A clean candidate of line icons that keeps the common ink but lets the line weight drift (a
+  // plus whose bar swells into a diamond on the way to a minus, menu bars that melt into an X):
+  // the ends cut into pieces of ink instead, where what differs is drawn in or out at its own
+  // width, if that keeps the ink and holds the weight.
+  const holdingWeight = (b: Candidate): Candidate => {
+    const ink = b.check.good ? inkOf(b.blend) : null;
+    if (!ink || !ink.lineLike || ink.minSharedKept < MIN_SHARED_KEPT || b.change === PIECES_CHANGE || weightDriftOf(b.blend) <= MAX_WEIGHT_DRIFT) return b;
+    const p = pieces();
+    const pink = p?.check.good ? inkOf(p.blend) : null;
+    if (pink && pink.lineLike && pink.minSharedKept >= MIN_SHARED_KEPT && weightDriftOf(p!.blend) <= MAX_WEIGHT_DRIFT) return p!;
+    return b;
+  };
+  const finish = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
   if (firstInk && needsInk(firstInk, extras)) {
     // The first candidate that keeps the common ink and the line weight (MAX_WEIGHT_DRIFT) is
     // kept; failing that, of those that keep the ink, the one whose weight drifts least. In turn: the ends cut into pieces of ink (the body still,
@@ -364,7 +377,7 @@ export function guardBlend(
     let fallback: Candidate | null = null;
     const drift = (b: Candidate) => {
       const ink = inkOf(b.blend);
-      return ink && ink.lineLike ? ink.maxWeightDrift : 0;
+      return ink && ink.lineLike ? weightDriftOf(b.blend) : 0;
     };
     const consider = (b: Candidate | null): boolean => {
       if (!b) return false;
@@ -377,7 +390,7 @@ export function guardBlend(
       if (!fallback || drift(b) < drift(fallback)) fallback = b;
       return false;
     };
-    const done = (b: Candidate) => withQuality(b, tried, skipped, inkOf(b.blend));
+    const done = (b: Candidate) => finish(holdingWeight(b));
     const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
     if (consider(under)) return done(under!);
     if (consider(pieces())) return done(pieces()!);
@@ -399,19 +412,14 @@ export function guardBlend(
     const under = sharedInkCandidate(first, firstCheck, extras, tried, affordable, encodeAndScreen);
     const ink = under?.check.good ? inkOf(under.blend) : null;
     if (under && ink && ink.minSharedKept >= MIN_SHARED_KEPT && ink.minSharedKept > firstInk.minSharedKept) {
-      return withQuality(under, tried, skipped, ink);
+      return finish(under);
     }
   }
-  // A clean blend of line icons that keeps its ink but lets the line weight drift (a plus
-  // whose bar swells into a diamond on the way to a minus): the ends cut into pieces of ink,
-  // where what differs is drawn in or out at its own width, kept if that holds the weight.
-  // (inkOf judges only ends that share ink: the pieces need some.)
-  if (firstInk && firstCheck.good && firstInk.lineLike && firstInk.maxWeightDrift > MAX_WEIGHT_DRIFT && firstInk.minSharedKept >= MIN_SHARED_KEPT) {
-    const p = pieces();
-    const ink = p?.check.good ? inkOf(p.blend) : null;
-    if (ink && ink.lineLike && ink.maxWeightDrift <= MAX_WEIGHT_DRIFT && ink.minSharedKept >= MIN_SHARED_KEPT) {
-      return withQuality(p!, tried, skipped, ink);
-    }
+  // The least-work blend itself, where it keeps the ink (inkOf judges only ends that share ink:
+  // the pieces need some).
+  if (firstInk && firstCheck.good) {
+    const held = holdingWeight({ blend: first, check: firstCheck, change: null });
+    if (held.change === PIECES_CHANGE) return finish(held);
   }
   if (!firstCheck.good) {
     const attempts: Attempt[] = [
@@ -576,7 +584,7 @@ function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
 function inkOf(b: PlannedBlend): InkJudgement | null {
   const hit = inks.get(b);
   if (hit !== undefined) return hit;
-  const ink = judgedInk(b);
+  const ink = inkJudgement(b);
   inks.set(b, ink);
   return ink;
 }
@@ -590,19 +598,29 @@ const inks = new WeakMap<PlannedBlend, InkJudgement | null>();
  */
 const GUARD_INK_RESOLUTION = 128;
 
-function judgedInk(b: PlannedBlend): InkJudgement | null {
+/**
+ * A candidate's ink judged on the guard's lattice and frames, or null where the ends share too
+ * little ink or an open contour of a fill leaves nothing to paint. The line weight is the mean
+ * local thickness (docs/design.md §9.1), measured only where the ends are band-like.
+ */
+function inkJudgement(b: PlannedBlend): InkJudgement | null {
   const doc = canonicalDocument(b);
   // A stroke document's ink is its stroked centre lines, at its width in the canonical frame.
   const s = doc.stroke;
   const stroke = s ? { width: [s.width[0] * b.plan.frame.scale, s.width[1] * b.plan.frame.scale] as const, cap: s.cap, join: s.join } : undefined;
   if (!stroke && doc.contours.some((c) => !c.closed)) return null;
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
-  // Line weight by 2·area/perimeter: a fraction of the cost of the thickness at this lattice,
-  // where a line is only about 10 cells wide (docs/design.md §9.3).
-  const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, lineWeight: 'perimeter' as const, ...(stroke ? { stroke } : {}) };
-  const ends = judgeInk(from, to, () => [], { ...options, times: [] });
+  const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
+  // Whether the measure applies at all (no weight asked: 2·area/perimeter is the cheaper).
+  const ends = judgeInk(from, to, () => [], { ...options, times: [], lineWeight: 'perimeter' });
   if (!ends.sharedApplies) return null;
   return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
+}
+
+/** The largest drift of a candidate's line weight over the guard's frames (0 where the ends are not band-like or share no ink). */
+function weightDriftOf(b: PlannedBlend): number {
+  const ink = inkOf(b);
+  return ink && ink.lineLike ? ink.maxWeightDrift : 0;
 }
 
 /** Whether the ends share at least NEAR_SHARE of the larger end's ink. */
@@ -718,17 +736,17 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
         ...(skipped.length > 0 ? { skipped } : {}),
         chosen: kept.change,
         fillRule: kept.blend.doc.fillRule,
-        ...(ink ? { ink: inkRecord(ink) } : {}),
+        ...(ink ? { ink: inkRecord(ink, kept.blend) } : {}),
       },
     },
   };
 }
 
 /** The document's record of a judgement: four significant digits, null where a measure does not apply. */
-function inkRecord(ink: InkJudgement): InkV1 {
+function inkRecord(ink: InkJudgement, b: PlannedBlend): InkV1 {
   return {
     sharedKept: ink.sharedApplies ? Number(ink.minSharedKept.toPrecision(4)) : null,
-    weightDrift: ink.lineLike ? Number(ink.maxWeightDrift.toPrecision(4)) : null,
+    weightDrift: ink.lineLike ? Number(weightDriftOf(b).toPrecision(4)) : null,
   };
 }
 
