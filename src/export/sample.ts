@@ -134,9 +134,17 @@ function frameAt(tracks: Track[], doc: BlendDocumentV1, s: number, t: number, ro
   const contours: ContourData[] = [];
   const visible: boolean[] = [];
   for (const { c, single, spans } of tracks) {
-    const rec = new Recorder();
+    let rec = new Recorder();
     drawAt(rec, single, t, { intrinsic });
     const out: number[] = [];
+    let shown = rec.moves > 0;
+    if (!shown && !doc.stroke) {
+      // A fill's contour at its collapsed end paints nothing, but that end need not be one point
+      // (a band drawn in along its length collapses onto a line): held as that end's own curve,
+      // it is where the first drawn frame continues from, so nothing jumps when it appears.
+      rec = new Recorder();
+      drawAt(rec, { ...single, contours: [{ ...c, source: { from: 0, to: 0 } }] }, t, { intrinsic });
+    }
     if (rec.moves === 0) {
       // Not drawn (the collapsed end of a part that appears or vanishes): a point there.
       const end = ownTime(c, t) > 0 ? c.to : c.from;
@@ -161,7 +169,7 @@ function frameAt(tracks: Track[], doc: BlendDocumentV1, s: number, t: number, ro
         }
       }
       if (at !== rec.pts.length) throw new Error('export: the player drew spans of zero width or skipped spans of positive width');
-      visible.push(true);
+      visible.push(shown);
     }
     contours.push(out);
   }
