@@ -6,6 +6,7 @@
 // Blending
 export { blend } from './blend/blend.js';
 export type { BlendOptions, Anchor } from './blend/blend-options.js';
+export { blendSequence, type SequenceOptions } from './blend/blend-sequence.js';
 export { BlendInputError, type BlendInputErrorCode } from './shape/blend-input-error.js';
 
 // Quality analysis of a blend's frames
@@ -18,7 +19,9 @@ export type {
 } from './format/types.js';
 /** A document as a JSON import types it (strings, number[]): what the drawing entries accept. */
 export type { BlendDocumentJson } from './format/json-types.js';
-export { FORMAT_NAME, FORMAT_VERSION } from './format/version.js';
+export { FORMAT_NAME, FORMAT_VERSION, SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from './format/version.js';
+export type { BlendSequenceV1 } from './format/types.js';
+export { decodeSequence, MAX_SEQUENCE_STEPS } from './format/decode-sequence.js';
 export { decodeDocument, FormatError, DEFAULT_DOCUMENT_LIMITS, type DocumentLimits } from './format/index.js';
 export type { FormatErrorCode } from './format/index.js';
 

@@ -5,10 +5,12 @@
 // the commands match, which every keyframe's do).
 
 import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
-import { resolveOptions, type ExportOptions } from './options.js';
+import type { BlendSequenceV1 } from '../format/types.js';
+import { type ExportOptions } from './options.js';
+import { sampleInput } from './sample-sequence.js';
 import { escapeXml, escapeXmlText } from './escape.js';
 import { paintAttributes, partsOf, svgOpen } from './paint.js';
-import { pathData, sampleBlend, type Sampling } from './sample.js';
+import { pathData, type Sampling } from './sample.js';
 import { fixed, hiddenOnCycle, interpolatedVisibility } from './timeline.js';
 
 /** What toCssKeyframes makes. */
@@ -34,11 +36,10 @@ const pct = (s: number) => `${fixed(s * 100, 6, 'options.easing')}%`;
  * Browsers that animate `d` in CSS: Chromium and Firefox; Safari does not (use SMIL there).
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options or an empty document
  */
-export function toCssKeyframes(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): CssExport {
-  const o = resolveOptions(options);
-  const sampling = sampleBlend(input, o);
-  // Checked by sampleBlend: from here on the strict type.
-  const doc = input as BlendDocumentV1;
+export function toCssKeyframes(input: BlendDocumentV1 | BlendDocumentJson | BlendSequenceV1, options?: ExportOptions): CssExport {
+  const { sampling, o } = sampleInput(input, options);
+  // Checked by the sampling: from here on the strict type (a sequence's layout of slots).
+  const doc = sampling.doc;
   const { keyframes, closed } = sampling;
   const timing = `${fixed(o.duration, 3, 'options.duration')}ms linear 0s ${o.iterations === Infinity ? 'infinite' : fixed(o.iterations, 6, 'options.iterations')} ${o.alternate ? 'alternate' : 'normal'} both`;
   const rules: string[] = [];

@@ -6,10 +6,12 @@
 // stroke `st` (lc, lj: 1 butt/miter, 2 round, 3 square/bevel), group transform `tr`.
 
 import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
+import type { BlendSequenceV1 } from '../format/types.js';
 import { ExportError } from './export-error.js';
-import { resolveOptions, type ExportOptions } from './options.js';
+import { type ExportOptions } from './options.js';
+import { sampleInput } from './sample-sequence.js';
 import { strokeStyle } from './paint.js';
-import { sampleBlend, type Sampling } from './sample.js';
+import { type Sampling } from './sample.js';
 import { cycleKeys, fixed, heldVisibility, hiddenOnCycle, type CycleKey } from './timeline.js';
 
 /** A Lottie shape value: closed flag, vertices, in and out tangents (relative to the vertex). */
@@ -54,12 +56,11 @@ const still = (k: number | number[]) => ({ a: 0, k });
  * op) runs there and back.
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options (a colour that is not hex) or an empty document
  */
-export function toLottie(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): LottieExport {
-  const o = resolveOptions(options);
+export function toLottie(input: BlendDocumentV1 | BlendDocumentJson | BlendSequenceV1, options?: ExportOptions): LottieExport {
+  const { sampling, o } = sampleInput(input, options);
   const color = lottieColor(o.color);
-  const sampling = sampleBlend(input, o);
-  // Checked by sampleBlend: from here on the strict type.
-  const doc = input as BlendDocumentV1;
+  // Checked by the sampling: from here on the strict type (a sequence's layout of slots).
+  const doc = sampling.doc;
   const { keyframes, closed, viewBox, scale, digits } = sampling;
   const f = 10 ** digits;
   const r = (x: number) => Math.round(x * f) / f;

@@ -41,6 +41,11 @@ export interface ExportOptions {
   frameRate?: number;
   /** Most keyframes the default sampling places [2000]. */
   maxFrames?: number;
+  /**
+   * A sequence's steps (blendSequence): each one's duration in milliseconds and easing, one
+   * entry per step [every step `duration` long, eased by `easing`]. A run is the whole sequence.
+   */
+  steps?: readonly { readonly duration?: number; readonly easing?: EasingName | Easing }[];
 }
 
 /** The options after their checks, defaults filled in. */
@@ -57,6 +62,8 @@ export interface ResolvedOptions {
   readonly width: number | undefined;
   readonly frameRate: number;
   readonly maxFrames: number;
+  /** Per-step timing of a sequence, or undefined (every step as duration and easing). */
+  readonly steps: readonly { readonly duration: number; readonly easing: Easing }[] | undefined;
 }
 
 function bad(name: string, expected: string, value: unknown): never {
@@ -114,8 +121,24 @@ export function resolveOptions(o: ExportOptions = {}): ResolvedOptions {
   if (o.width !== undefined && !positive(o.width)) bad('width', 'a positive number of pixels', o.width);
   const frameRate = o.frameRate ?? 60;
   if (!positive(frameRate) || frameRate > 1000) bad('frameRate', 'a positive number of frames per second, at most 1000', o.frameRate);
+  let steps: ResolvedOptions['steps'];
+  if (o.steps !== undefined) {
+    if (!Array.isArray(o.steps) || o.steps.length === 0 || o.steps.length > 64) bad('steps', 'an array of 1 to 64 { duration, easing } entries, one per step of the sequence', o.steps);
+    steps = o.steps.map((st, i) => {
+      if (typeof st !== 'object' || st === null) bad(`steps[${i}]`, 'an object { duration?, easing? }', st);
+      const d = st.duration ?? duration;
+      if (!positive(d)) bad(`steps[${i}].duration`, 'a positive number of milliseconds', st.duration);
+      let e = easing;
+      if (st.easing !== undefined) {
+        if (typeof st.easing === 'function') e = st.easing;
+        else if (typeof st.easing === 'string' && Object.hasOwn(easings, st.easing)) e = easings[st.easing as EasingName];
+        else bad(`steps[${i}].easing`, `one of ${Object.keys(easings).join(', ')} or a function`, st.easing);
+      }
+      return { duration: d, easing: e };
+    });
+  }
   return {
     duration, frames, tolerance, easing, iterations, alternate: o.alternate ?? true, color: o.color, name,
-    viewBox: vb ? [vb[0], vb[1], vb[2], vb[3]] : undefined, width: o.width, frameRate, maxFrames,
+    viewBox: vb ? [vb[0], vb[1], vb[2], vb[3]] : undefined, width: o.width, frameRate, maxFrames, steps,
   };
 }

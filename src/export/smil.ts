@@ -3,9 +3,11 @@
 // (linear between values; discrete holds each value until the next key), dur, repeatCount, fill.
 
 import type { BlendDocumentJson, BlendDocumentV1 } from '../player/index.js';
-import { resolveOptions, type ExportOptions } from './options.js';
+import type { BlendSequenceV1 } from '../format/types.js';
+import { type ExportOptions } from './options.js';
+import { sampleInput } from './sample-sequence.js';
 import { paintAttributes, partsOf, svgOpen } from './paint.js';
-import { pathData, sampleBlend, type Sampling } from './sample.js';
+import { pathData, type Sampling } from './sample.js';
 import { cycleKeys, fixed, heldVisibility, hiddenOnCycle } from './timeline.js';
 
 /** What toSmil makes. */
@@ -28,11 +30,10 @@ const AFTER = 1e-7;
  * iterations / 2).
  * @throws FormatError for a document that cannot be drawn; ExportError for bad options or an empty document
  */
-export function toSmil(input: BlendDocumentV1 | BlendDocumentJson, options?: ExportOptions): SmilExport {
-  const o = resolveOptions(options);
-  const sampling = sampleBlend(input, o);
-  // Checked by sampleBlend: from here on the strict type.
-  const doc = input as BlendDocumentV1;
+export function toSmil(input: BlendDocumentV1 | BlendDocumentJson | BlendSequenceV1, options?: ExportOptions): SmilExport {
+  const { sampling, o } = sampleInput(input, options);
+  // Checked by the sampling: from here on the strict type (a sequence's layout of slots).
+  const doc = sampling.doc;
   const { keyframes, closed } = sampling;
   const keys = cycleKeys(sampling, o.alternate);
   const cycles = o.alternate ? 2 : 1;

@@ -166,3 +166,19 @@ export interface BlendDocumentV1 {
 
 /** The current document type. */
 export type BlendDocument = BlendDocumentV1;
+
+/**
+ * A sequence of blends, keyframe shapes K₀ → K₁ → … → Kₙ (→ K₀ when `loop`): what
+ * `blendSequence` produces. Step i is an ordinary blend document from Kᵢ to Kᵢ₊₁ (the last step
+ * of a loop from Kₙ to K₀), so step i ends where step i + 1 starts: the same shape, painted the
+ * same, though its contours may be listed and parametrised differently. The player of
+ * sequences (shapeblend/player/sequence) and the exporters play the steps one after the other.
+ */
+export interface BlendSequenceV1 {
+  format: 'shapeblend-sequence';
+  version: 1;
+  /** Whether the last step returns to the first keyframe (the sequence is a cycle). */
+  loop: boolean;
+  /** At least one step; every step painted alike (fill or stroke). */
+  steps: BlendDocumentV1[];
+}

@@ -39,14 +39,14 @@ function runNode(code: string): string {
 }
 
 describe('packed package under plain Node ESM', () => {
-  test('the root entry is the product: blend, analysis, the document and its errors, nothing more', () => {
+  test('the root entry is the product: blend and sequences, analysis, the documents and their errors, nothing more', () => {
     const out = runNode(`
       import * as sb from 'shapeblend';
       const doc = sb.blend('M0 0H10V10H0Z', 'M0 0H20V5H0Z');
       console.log(JSON.stringify({ names: Object.keys(sb).sort(), clean: sb.analyzeBlend(doc).clean, again: sb.decodeDocument(JSON.stringify(doc)).contours.length }));
     `);
     const r = JSON.parse(out);
-    expect(r.names).toEqual(['BlendInputError', 'DEFAULT_DOCUMENT_LIMITS', 'FORMAT_NAME', 'FORMAT_VERSION', 'FormatError', 'SvgPathError', 'analyzeBlend', 'analyzeFrame', 'blend', 'decodeDocument']);
+    expect(r.names).toEqual(['BlendInputError', 'DEFAULT_DOCUMENT_LIMITS', 'FORMAT_NAME', 'FORMAT_VERSION', 'FormatError', 'MAX_SEQUENCE_STEPS', 'SEQUENCE_FORMAT_NAME', 'SEQUENCE_FORMAT_VERSION', 'SvgPathError', 'analyzeBlend', 'analyzeFrame', 'blend', 'blendSequence', 'decodeDocument', 'decodeSequence']);
     expect(r.clean).toBe(true);
     expect(r.again).toBe(1);
   });

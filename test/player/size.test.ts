@@ -39,10 +39,23 @@ test('shapeblend/player/fast (the byte writer with its own copy of the drawing c
   expect(bytes).toBeLessThanOrEqual(2048);
 });
 
+test('shapeblend/player/sequence stays within 2048 bytes gzipped alone, and adds at most 400 beside the player', async () => {
+  const alone = await gzipped('src/player/sequence.ts');
+  expect(alone.imports).toEqual([]);
+  expect(alone.bytes).toBeLessThanOrEqual(2048);
+  // An app that plays both single documents and sequences: the shared drawing code counts once.
+  const r = await build({ stdin: { contents: "export * from './src/player/index.ts'; export * from './src/player/sequence.ts';", resolveDir: root, loader: 'ts' }, bundle: true, minify: true, format: 'esm', target: 'es2022', write: false, logLevel: 'error' });
+  const both = gzipSync(Buffer.from(r.outputFiles[0].contents), { level: 9 }).length;
+  const player = (await gzipped('src/player/index.ts')).bytes;
+  console.log(`player/sequence: ${alone.bytes} bytes alone, ${both - player} beside the player`);
+  expect(both - player).toBeLessThanOrEqual(400);
+});
+
 test('the package exports the player, its decoder, its intrinsic path and its fast writer', () => {
   const pkg = JSON.parse(readFileSync(resolve(root, 'package.json'), 'utf8'));
   expect(pkg.exports['./player/decode'].import).toBe('./dist/player/decode.js');
   expect(pkg.exports['./player'].import).toBe('./dist/player/index.js');
   expect(pkg.exports['./player/intrinsic'].import).toBe('./dist/player/intrinsic.js');
   expect(pkg.exports['./player/fast'].import).toBe('./dist/player/fast.js');
+  expect(pkg.exports['./player/sequence'].import).toBe('./dist/player/sequence.js');
 });
