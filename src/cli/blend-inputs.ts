@@ -4,7 +4,8 @@
 
 import { blend } from '../blend/blend.js';
 import type { BlendOptions } from '../blend/blend-options.js';
-import type { BlendDocumentV1 } from '../format/types.js';
+import type { BlendDocumentV1, BlendSequenceV1 } from '../format/types.js';
+import { SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from '../format/version.js';
 import { InputError } from './cli-error.js';
 import type { LoadedInput } from './input/load-input.js';
 import { transformContours, type Matrix } from './input/parse-transform.js';
@@ -65,6 +66,27 @@ export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOp
     if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
     throw e;
   }
+}
+
+/**
+ * A sequence of blends through loaded inputs (blendSequence's document): every input first
+ * drawn in the first one's frame (its viewBox mapped onto the first's, its stroke width scaled
+ * with it, unless `rawCoordinates`), then step i blended from input i to input i + 1 (and the
+ * last back to the first with `loop`), so that every step is in one frame and each ends where
+ * the next begins.
+ * @throws InputError as blendInputs does, naming the step's two inputs
+ */
+export function blendInputSequence(inputs: readonly LoadedInput[], options: BlendOptions, loop: boolean, rawCoordinates = false): BlendSequenceV1 {
+  const first = inputs[0];
+  const framed = inputs.map((x, i) => {
+    const map = i === 0 || rawCoordinates ? null : viewBoxMap(first, x);
+    if (!map) return x;
+    const moved = mapped(x, map);
+    return { ...moved, viewBox: first.viewBox, stroke: x.stroke ? { ...x.stroke, width: x.stroke.width * map[0] } : null };
+  });
+  const n = framed.length;
+  const steps = Array.from({ length: loop ? n : n - 1 }, (_, i) => blendInputs(framed[i], framed[(i + 1) % n], options, true));
+  return { format: SEQUENCE_FORMAT_NAME, version: SEQUENCE_FORMAT_VERSION, loop, steps };
 }
 
 /** The sidecar written by `--meta` (and a manifest entry's `meta`). */

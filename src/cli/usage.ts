@@ -44,11 +44,13 @@ const TEXTS: Record<string, string> = {
 
 Usage:
   shapeblend blend FROM TO [-o OUT.json] [options]   blend two shapes into a document
+  shapeblend blend A B C … [--loop] [-o SEQ.json]    a sequence A → B → C (→ A) of blends
   shapeblend batch MANIFEST.json [--jobs N] [--force]  many blends, in parallel
   shapeblend inspect DOC.json [--json]               contours, pairing, work, quality
   shapeblend render DOC.json -o SHEET.svg|.png       contact sheet of frames
   shapeblend outline INPUT [--digits N]              the path data shapeblend reads from an input
-  shapeblend export DOC.json --to css|smil|lottie    the blend as CSS keyframes, SMIL or Lottie
+  shapeblend export DOC.json --to ENGINE             the blend (or a sequence) as CSS, SMIL, Lottie,
+                                                     an Android (animated) vector drawable or Skia
   shapeblend help COMMAND | COMMAND --help           help on one command
   shapeblend --version
 
@@ -57,9 +59,17 @@ code), 3 internal error. Stack traces only with --debug.`,
 
   blend: `Usage: shapeblend blend FROM TO [-o OUT.json] [options]
        shapeblend blend --from-d "M0 0H10V10H0Z" TO …
+       shapeblend blend A B C … [--loop] [-o SEQ.json] [options]
 
 Finds the least-work correspondence between two outlines and writes the blend document
 (format "shapeblend" version 1, schema/blend-v1.schema.json) as JSON.
+
+With more than two inputs, or --loop, writes a sequence (format "shapeblend-sequence"
+version 1): one blend document per step A → B, B → C, … and with --loop the last input back to
+the first, every input drawn in A's frame, each step with the same options. The player entry
+shapeblend/player/sequence plays it; "shapeblend export" exports it (filled shapes). At most 64
+steps; --meta and --pair-timeout are for one pair.
+  --loop              add a last step from the last input back to the first
 
 ${INPUTS}
 
@@ -167,29 +177,40 @@ what an SVG file or a glyph gives before blending it.
   --fill-rule R       fill rule of --d: nonzero or evenodd [default: nonzero]
 ${COMMON}`,
 
-  export: `Usage: shapeblend export DOC.json --to css|smil|lottie [--frames N] [--duration MS] [--out FILE]
+  export: `Usage: shapeblend export DOC.json --to css|smil|lottie|vectordrawable|avd|skia [--out FILE]
+       [--frames N] [--duration MS] …
 
-Writes a blend document ("-" reads it from stdin) as an animation that other engines play:
+Writes a blend document or a sequence of them ("-" reads it from stdin) as an animation that
+other engines play:
   css      a standalone SVG whose <style> holds @keyframes animating the d property (path())
            and a class rule playing them (Chromium, Firefox); with --out FILE.css, the
            stylesheet alone (its first comment names the elements it animates)
   smil     a standalone SVG with <animate attributeName="d"> (every browser, no script)
   lottie   Lottie JSON: a shape layer with path keyframes (lottie-web and other players)
+  vectordrawable  an Android VectorDrawable of the first frame (API 21; 24 for evenodd fills)
+  avd      an Android AnimatedVectorDrawable in one file (inline aapt:attr): pathData morphed by
+           one linear objectAnimator per keyframe interval; an endless morph of more than two
+           keyframes holds one cycle (a <set> cannot repeat): restart it when it ends
+  skia     an ES module (TypeScript or JavaScript) of keyframe times and paths, one command
+           structure, for React Native Skia's usePathInterpolation; timing is the app's
 The easing is sampled into the keyframes and the engine interpolates linearly between them.
 By default keyframes go where they are needed, until linear interpolation stays within
 --tolerance of the true frames; every keyframe is the player's frame at its time. A stroke
 document's width is animated, and a part the player does not draw (a vanished part) is hidden.
 
-  --to ENGINE         css, smil or lottie (required)
+  --to ENGINE         css, smil, lottie, vectordrawable, avd or skia (required)
   -o, --out FILE      where to write; "-" or omitted: stdout. See "Output files" in
                       "shapeblend blend --help"; an output never overwrites DOC.json
   --frames N          N keyframes, evenly spaced (2–100000) [default: as many as needed]
   --tolerance PX      deviation the default keyframes allow, in output pixels [default: 0.25]
-  --duration MS       one run from the first shape to the second [default: 1000]
+  --duration MS       one run from the first shape to the second [default: 1000]; for a
+                      sequence, every step's (a run is the whole sequence)
+  --step-durations L  a sequence's step durations, comma-separated milliseconds, one per step
   --easing E          linear, easeIn, easeOut or easeInOut [default: linear]
   --iterations N      runs in all (a run is one way), or infinite [default: infinite]
   --direction D       alternate (every other run backwards) or normal [default: alternate]
-  --color C           paint [default: currentColor; Lottie: #000000, which needs #rgb/#rrggbb]
+  --color C           paint [default: currentColor; Lottie: #000000, which needs #rgb/#rrggbb;
+                      Android: #FF000000, as #RGB, #ARGB, #RRGGBB or #AARRGGBB; Skia: #000000]
   --name NAME         CSS class and @keyframes name, Lottie nm [default: shapeblend]
   --width PX          output width (the height keeps the aspect) [default: the view box's
                       width, one unit a pixel; the view box encloses every keyframe]

@@ -71,7 +71,9 @@ describe('exit codes and error messages', () => {
   const usage: Array<[string[], RegExp]> = [
     [['frob'], /no command "frob"/],
     [['blend', 'square.svg'], /missing TO/],
-    [['blend', 'a.svg', 'b.svg', 'c.svg'], /unexpected argument "c\.svg"/],
+    // Three inputs are a sequence; what a sequence cannot take is still a usage error.
+    [['blend', 'a.svg', 'b.svg', 'c.svg', '--meta', 'm.json'], /--meta records one pair/],
+    [['blend', ...Array.from({ length: 66 }, (_, i) => `s${i}.svg`)], /66 inputs make 65 steps, more than a sequence may hold \(64\)/],
     [['blend', 'square.svg', 'ring.svg', '--bogus'], /Unknown option '--bogus'/],
     [['blend', 'square.svg', 'ring.svg', '--stretch', 'lots'], /--stretch "lots": not a number/],
     [['blend', 'square.svg', 'ring.svg', '--stretch=-1'], /--stretch must be a number from 0 to 1000000, got -1/],
@@ -92,6 +94,7 @@ describe('exit codes and error messages', () => {
 
   const input: Array<[string[], string, RegExp]> = [
     [['blend', 'missing.svg', 'ring.svg'], 'file-unreadable', /missing\.svg: cannot read: no such file/],
+    [['blend', 'square.svg', 'ring.svg', 'missing.svg', '--loop'], 'file-unreadable', /missing\.svg: cannot read: no such file/],
     [['blend', 'bad-xml.svg', 'ring.svg'], 'xml', /bad-xml\.svg:4:3: not well-formed XML: a closing tag does not match the open tag \(opened at 3:5\)/],
     [['blend', 'bad-path.svg', 'ring.svg'], 'svg-path-syntax', /bad-path\.svg:3:3: <path id="broken"> \(element 3\), attribute d, offset 17: Invalid SVG path data/],
     [['blend', 'bad-transform.svg', 'ring.svg'], 'svg-transform', /bad-transform\.svg:2:3: <g> \(element 2\), attribute transform="translate\(2 2\) scale\(1, 2, 3\)": scale takes 1 or 2 arguments, got 3 at offset 15/],

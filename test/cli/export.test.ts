@@ -6,7 +6,8 @@ import { chmodSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, st
 import { spawnSync } from 'node:child_process';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { toCssKeyframes, toLottie, toSmil } from '../../src/export/index.js';
+import { toAnimatedVectorDrawable, toCssKeyframes, toLottie, toSkia, toSmil, toVectorDrawable } from '../../src/export/index.js';
+import { decodeSequence } from '../../src/format/decode-sequence.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { cli, cliMain, ensureBuilt, root, tempDir } from './run-cli.js';
 
@@ -153,12 +154,12 @@ describe('shapeblend export: help', () => {
   test('export --help documents every flag with its default; help export is the same; the main help lists export', () => {
     const r = cli(['export', '--help']);
     expect(r.status).toBe(0);
-    expect(r.stdout).toMatch(/^Usage: shapeblend export DOC\.json --to css\|smil\|lottie/);
-    for (const flag of ['--to', '--out', '--frames', '--tolerance', '--duration', '--easing', '--iterations', '--direction', '--color', '--name', '--width', '--fps']) expect(r.stdout, flag).toContain(`  ${flag} `.replace('  --out ', '  -o, --out '));
+    expect(r.stdout).toMatch(/^Usage: shapeblend export DOC\.json --to css\|smil\|lottie\|vectordrawable\|avd\|skia/);
+    for (const flag of ['--to', '--out', '--frames', '--tolerance', '--duration', '--step-durations', '--easing', '--iterations', '--direction', '--color', '--name', '--width', '--fps']) expect(r.stdout, flag).toContain(`  ${flag} `.replace('  --out ', '  -o, --out '));
     for (const d of ['[default: 0.25]', '[default: 1000]', '[default: linear]', '[default: infinite]', '[default: alternate]', '[default: 60]']) expect(r.stdout).toContain(d);
     expect(Math.max(...r.stdout.split('\n').map((l) => l.length))).toBeLessThanOrEqual(100);
     expect(cli(['help', 'export']).stdout).toBe(r.stdout);
-    expect(cli(['--help']).stdout).toMatch(/\n {2}shapeblend export DOC\.json --to css\|smil\|lottie {2,}\S/);
+    expect(cli(['--help']).stdout).toMatch(/\n {2}shapeblend export DOC\.json --to ENGINE {2,}\S/);
   });
 });
 
@@ -179,5 +180,44 @@ describe('the README snippet examples/snippets/export.sh', () => {
     expect(readFileSync(join(dir, 'morph-smil.svg'), 'utf8')).toBe(toSmil(square).svg);
     expect(readFileSync(join(dir, 'morph.json'), 'utf8')).toBe(toLottie(square, { easing: 'easeInOut' }).json);
     expect(statSync(join(dir, 'morph.json')).size).toBeGreaterThan(1000);
+    expect(readFileSync(join(dir, 'morph_avd.xml'), 'utf8')).toBe(toAnimatedVectorDrawable(square).xml);
+    expect(readFileSync(join(dir, 'morph_still.xml'), 'utf8')).toBe(toVectorDrawable(square).xml);
+    expect(readFileSync(join(dir, 'morph.ts'), 'utf8')).toBe(toSkia(square).module);
+  });
+});
+
+describe('the README snippet examples/snippets/sequence.sh', () => {
+  test('runs as written: three icons blended as a loop, then exported; the exports are the library\'s of that sequence', () => {
+    const dir = temp();
+    const bin = join(dir, 'bin');
+    mkdirSync(bin);
+    writeFileSync(join(bin, 'shapeblend'), `#!/bin/sh\nexec "${process.execPath}" "${cliMain}" "$@"\n`);
+    chmodSync(join(bin, 'shapeblend'), 0o755);
+    for (const n of ['weather-sunny', 'weather-night', 'weather-cloudy']) copyFileSync(join(root, 'node_modules/@mdi/svg/svg', `${n}.svg`), join(dir, `${n}.svg`));
+    const r = spawnSync('sh', ['-e', join(root, 'examples/snippets/sequence.sh')], { cwd: dir, encoding: 'utf8', env: { ...process.env, PATH: `${bin}:${process.env.PATH}` } });
+    expect(r.status, r.stderr).toBe(0);
+    const seq = decodeSequence(readFileSync(join(dir, 'weather.json'), 'utf8'));
+    expect(seq.loop).toBe(true);
+    expect(seq.steps).toHaveLength(3);
+    // Each step is the blend of its two files, as `shapeblend blend A B` writes it.
+    const pair = cli(['blend', join(dir, 'weather-night.svg'), join(dir, 'weather-cloudy.svg')]);
+    expect(pair.status, pair.stderr).toBe(0);
+    expect(JSON.stringify(seq.steps[1])).toBe(JSON.stringify(JSON.parse(pair.stdout)));
+    const steps = [{ duration: 600 }, { duration: 600 }, { duration: 900 }];
+    expect(readFileSync(join(dir, 'weather.svg'), 'utf8')).toBe(toCssKeyframes(seq, { steps }).svg);
+    expect(readFileSync(join(dir, 'weather.svg'), 'utf8')).toMatch(/animation: shapeblend 2100ms/);
+    expect(readFileSync(join(dir, 'weather_avd.xml'), 'utf8')).toBe(toAnimatedVectorDrawable(seq).xml);
+  });
+
+  test('a sequence refuses --meta and --pair-timeout, and the step durations must match its steps', () => {
+    const dir = temp();
+    const f = (n: string) => join(root, 'node_modules/@mdi/svg/svg', `${n}.svg`);
+    expect(cli(['blend', f('wifi'), f('bell'), f('wifi-off'), '--meta', join(dir, 'm.json')]).stderr).toMatch(/--meta records one pair/);
+    expect(cli(['blend', f('wifi'), f('bell'), '--loop', '--pair-timeout', '5']).stderr).toMatch(/--pair-timeout bounds one pair/);
+    const out = join(dir, 's.json');
+    expect(cli(['blend', f('wifi'), f('bell'), '--loop', '-o', out]).status).toBe(0);
+    const bad = cli(['export', out, '--to', 'css', '--step-durations', '100']);
+    expect(bad.status).toBe(1);
+    expect(bad.stderr).toMatch(/--step-durations: expected 2 entries, one per step/);
   });
 });

@@ -1,8 +1,11 @@
-// `shapeblend blend FROM TO [-o OUT.json]`: one blend document from two inputs.
+// `shapeblend blend FROM TO [-o OUT.json]`: one blend document from two inputs; with more inputs
+// or --loop, a sequence FROM → TO → … (→ FROM) of blend documents (blendSequence's format).
 // Reference: docs/design.md §10.4; src/blend/blend.ts.
 
 import { blendFlagOptions, blendOptionsFromFlags } from '../blend-flags.js';
-import { blendMeta } from '../blend-inputs.js';
+import { blendInputSequence, blendMeta } from '../blend-inputs.js';
+import { loadInputArgs } from '../input-args.js';
+import { MAX_SEQUENCE_STEPS } from '../../format/decode-sequence.js';
 import { UsageError } from '../cli-error.js';
 import { parseCommandArgs, secondsFlag, stringFlag, type Command } from '../command.js';
 import { parseInputSpec } from '../input/load-input.js';
@@ -23,6 +26,7 @@ export const runBlend: Command = async (argv, ctx) => {
     pretty: { type: 'boolean' },
     'raw-coordinates': { type: 'boolean' },
     'pair-timeout': { type: 'string' },
+    loop: { type: 'boolean' },
     ...blendFlagOptions(),
   });
   if (values.help) {
@@ -40,9 +44,33 @@ export const runBlend: Command = async (argv, ctx) => {
     return { arg };
   };
   const args = [take('from-d', 'FROM'), take('to-d', 'TO')];
-  if (rest.length > 0) throw new UsageError(`unexpected argument "${rest[0]}" (blend takes FROM and TO; see "shapeblend blend --help")`);
   const out = stringFlag(values, 'output');
   const metaFile = stringFlag(values, 'meta');
+  // More inputs, or --loop: a sequence, FROM → TO → … (→ FROM).
+  const loop = values.loop === true;
+  if (rest.length > 0 || loop) {
+    if (metaFile !== undefined) throw new UsageError('--meta records one pair; a sequence (more than two inputs, or --loop) has no sidecar yet');
+    if (timeout !== undefined) throw new UsageError('--pair-timeout bounds one pair; it is not available for a sequence (more than two inputs, or --loop) yet');
+    const all: InputArg[] = [...args, ...rest.map((arg) => ({ arg }))];
+    const steps = loop ? all.length : all.length - 1;
+    if (steps > MAX_SEQUENCE_STEPS) throw new UsageError(`${all.length} inputs make ${steps} steps, more than a sequence may hold (${MAX_SEQUENCE_STEPS})`);
+    const named: NamedFile[] = [];
+    all.forEach((a, i) => {
+      if (!('arg' in a) || a.arg === '-') return;
+      const spec = parseInputSpec(a.arg);
+      if (spec.kind === 'svg' || spec.kind === 'glyph') named.push({ name: `${a.arg} (input ${i + 1})`, file: spec.file });
+    });
+    if (out !== undefined && out !== '-') refuseOverwritingInputs([{ name: `-o ${out}`, file: out }], named);
+    const inputs = await loadInputArgs(all, options.fillRule ?? 'nonzero');
+    for (const x of inputs) for (const w of x.warnings) ctx.warn(w);
+    const seq = blendInputSequence(inputs, options, loop, values['raw-coordinates'] === true);
+    await writeOutput(out, `${JSON.stringify(seq, null, values.pretty ? 2 : undefined)}\n`);
+    seq.steps.forEach((d, i) => {
+      const notice = intrinsicNotice(d);
+      if (notice) ctx.warn(`${out === undefined || out === '-' ? 'the sequence' : out}, step ${i}: ${notice}`);
+    });
+    return 0;
+  }
 
   // Before any work: no output may be an input, or the other output.
   const inputs: NamedFile[] = [];

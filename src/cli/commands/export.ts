@@ -1,27 +1,29 @@
-// `shapeblend export DOC.json --to css|smil|lottie`: a blend document as an animation other
-// engines play (CSS keyframes of `d`, SMIL in a standalone SVG, Lottie JSON).
+// `shapeblend export DOC.json --to css|smil|lottie|vectordrawable|avd|skia`: a blend document
+// (or a sequence) as an animation other engines play (CSS keyframes of `d`, SMIL in a standalone
+// SVG, Lottie JSON, an Android VectorDrawable or AnimatedVectorDrawable, a React Native Skia
+// module of keyframe paths).
 // Reference: src/export (toCssKeyframes, toSmil, toLottie).
 
 import { ExportError } from '../../export/export-error.js';
-import { toCssKeyframes, toLottie, toSmil, type ExportOptions } from '../../export/index.js';
+import { toAnimatedVectorDrawable, toCssKeyframes, toLottie, toSkia, toSmil, toVectorDrawable, type ExportOptions } from '../../export/index.js';
 import { CSS_COLOR, type EasingName } from '../../export/options.js';
 import { easings } from '../../player/easing.js';
 import { InputError, locateError, UsageError } from '../cli-error.js';
 import { integerFlag, onePositional, parseCommandArgs, positiveFlag, stringFlag, type Command } from '../command.js';
 import { writeOutput } from '../io.js';
 import { refuseOverwritingInputs } from '../output-guard.js';
-import { readDocument } from '../read-document.js';
+import { readDocumentOrSequence } from '../read-document.js';
 import { printUsage } from '../usage.js';
 
 /** The engines, as --to names them. */
-const TARGETS = ['css', 'smil', 'lottie'] as const;
+const TARGETS = ['css', 'smil', 'lottie', 'vectordrawable', 'avd', 'skia'] as const;
 /** The player's easing names (what --easing takes). */
 const EASINGS = Object.keys(easings) as EasingName[];
 
 /** The flag each export option comes from (for the messages of options the library refuses). */
 const FLAG_OF: Record<string, string> = {
   'options.duration': '--duration', 'options.frames': '--frames', 'options.tolerance': '--tolerance', 'options.easing': '--easing',
-  'options.iterations': '--iterations', 'options.color': '--color', 'options.name': '--name', 'options.width': '--width', 'options.frameRate': '--fps',
+  'options.iterations': '--iterations', 'options.steps': '--step-durations', 'options.color': '--color', 'options.name': '--name', 'options.width': '--width', 'options.frameRate': '--fps',
 };
 
 /** Runs `export`; see `shapeblend export --help`. */
@@ -40,6 +42,7 @@ export const runExport: Command = async (argv, ctx) => {
     name: { type: 'string' },
     width: { type: 'string' },
     fps: { type: 'string' },
+    'step-durations': { type: 'string' },
   });
   if (values.help) {
     printUsage('export');
@@ -64,7 +67,7 @@ export const runExport: Command = async (argv, ctx) => {
   if (width !== undefined) o.width = positiveFlag('width', width, 1);
   const fps = stringFlag(values, 'fps');
   if (fps !== undefined) {
-    if (to !== 'lottie') throw new UsageError('--fps is for --to lottie (CSS and SMIL have no frame rate)');
+    if (to !== 'lottie') throw new UsageError(`--fps is for --to lottie (${to === 'skia' ? 'Reanimated draws at the display\'s rate' : to === 'css' || to === 'smil' ? 'CSS and SMIL have no frame rate' : 'Android animators have no frame rate'})`);
     o.frameRate = positiveFlag('fps', fps, 60);
   }
   const easing = stringFlag(values, 'easing');
@@ -81,15 +84,20 @@ export const runExport: Command = async (argv, ctx) => {
   }
   const color = stringFlag(values, 'color');
   if (color !== undefined) {
-    const hex = /^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/.test(color);
-    if (to === 'lottie' ? !hex : !CSS_COLOR.test(color)) throw new UsageError(`--color "${color}": expected ${to === 'lottie' ? 'a colour as #rgb or #rrggbb (Lottie)' : 'a colour like #1f2937, red or rgb(31,41,55)'}`);
+    const android = to === 'vectordrawable' || to === 'avd';
+    const ok = to === 'lottie' ? /^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/.test(color)
+      : android ? /^#(?:[0-9a-fA-F]{3,4}|[0-9a-fA-F]{6}|[0-9a-fA-F]{8})$/.test(color) : CSS_COLOR.test(color);
+    const expected = to === 'lottie' ? 'a colour as #rgb or #rrggbb (Lottie)' : android ? 'an Android colour: #RGB, #ARGB, #RRGGBB or #AARRGGBB' : 'a colour like #1f2937, red or rgb(31,41,55)';
+    if (!ok) throw new UsageError(`--color "${color}": expected ${expected}`);
     o.color = color;
   }
+  const stepDurations = stringFlag(values, 'step-durations');
+  if (stepDurations !== undefined) o.steps = stepDurations.split(',').map((x, i) => ({ duration: positiveFlag(`step-durations (entry ${i + 1})`, x.trim(), 1000) }));
   const name = stringFlag(values, 'name');
   if (name !== undefined) o.name = name;
   if (out !== undefined && out !== '-') refuseOverwritingInputs([{ name: `--out ${out}`, file: out }], file === '-' ? [] : [{ name: `${file} (DOC.json)`, file }]);
 
-  const { doc, name: shown } = await readDocument(file);
+  const { doc, name: shown } = await readDocumentOrSequence(file);
   let text: string;
   let deviation: number;
   try {
@@ -100,6 +108,19 @@ export const runExport: Command = async (argv, ctx) => {
     } else if (to === 'smil') {
       const r = toSmil(doc, o);
       text = r.svg;
+      deviation = r.sampling.maxDeviationPx;
+    } else if (to === 'vectordrawable') {
+      const r = toVectorDrawable(doc, o);
+      text = r.xml;
+      deviation = r.sampling.maxDeviationPx;
+    } else if (to === 'avd') {
+      const r = toAnimatedVectorDrawable(doc, o);
+      text = r.xml;
+      deviation = r.sampling.maxDeviationPx;
+      if (r.restartOnEnd) ctx.warn(`${out ?? 'the drawable'}: an endless morph of ${r.sampling.keyframes.length} keyframes cannot repeat itself in a vector drawable (a <set> has no repeat count): the file holds one cycle of ${r.totalMs} ms; restart it when it ends (Animatable2.registerAnimationCallback)`);
+    } else if (to === 'skia') {
+      const r = toSkia(doc, o);
+      text = r.module;
       deviation = r.sampling.maxDeviationPx;
     } else {
       const r = toCssKeyframes(doc, o);
