@@ -16,6 +16,8 @@
 //   contact-sheet.svg/.png   ten Courier Prime → Tinos glyph pairs at t = 0, ¼, ½, ¾, 1
 //   correspondence.svg/.png  both ends of "R" overlaid, coloured lines between corresponding knots
 //   lattice.svg/.png         the lattice of the "R" outline pair with the least-work path
+//   sequence.svg/.png        a three-step sequence of @mdi/svg weather icons, sunny → night →
+//                            cloudy → sunny, as blendSequence makes it and the sequence player draws it
 //   toggles.svg/.png         four @mdi/svg toggles, the least-work blend over the guard's (which
 //                            keeps the ink both ends share still), with the shared ink kept
 //
@@ -42,6 +44,8 @@ const entry = [
   "export { heatColour, heatScale, linkColour } from './demo/colours.ts';",
   "export { pathAt } from './src/player/index.ts';",
   "export { blend } from './src/blend/blend.ts';",
+  "export { blendSequence } from './src/blend/blend-sequence.ts';",
+  "export { sequencePathAt, sequencePlace } from './src/player/sequence.ts';",
   "export { judgeInk } from './src/analyze/ink.ts';",
   "export { frameContours } from './src/frame/frame-contours.ts';",
 ].join('\n');
@@ -282,7 +286,34 @@ function toggles() {
   return svgDoc(width, Math.ceil(y + pad - 18), body);
 }
 
+// ---- (f) a sequence: three steps, one animation -----------------------------------------------------
+
+function sequence() {
+  const mdi = (name) => [...readFileSync(join(root, 'node_modules/@mdi/svg/svg', `${name}.svg`), 'utf8').matchAll(/ d="([^"]+)"/g)].map((m) => m[1]).join(' ');
+  const names = ['weather-sunny', 'weather-night', 'weather-cloudy'];
+  const seq = sb.blendSequence(names.map(mdi), { loop: true });
+  const steps = seq.steps.length, per = 4, n = steps * per + 1;
+  const size = 64, gap = 6, pad = 18;
+  const [vx, vy, vw] = [-1.5, -1.5, 27];
+  const k = size / vw;
+  const body = [text(pad, pad + 10, `blendSequence of @mdi/svg weather-sunny, -night, -cloudy with loop: ${n} frames of one animation`, { size: 14, weight: 'bold' })];
+  const top = pad + 26;
+  for (let i = 0; i < n; i++) {
+    const s = i / (n - 1);
+    const x = pad + i * (size + gap);
+    const key = i % per === 0;
+    const { step } = sb.sequencePlace(seq, s);
+    body.push(`<rect x="${n3(x)}" y="${n3(top)}" width="${size}" height="${size}" rx="6" fill="${key ? '#eef2ff' : '#f7f8fb'}"/>`);
+    const tr = `translate(${n3(x - vx * k)} ${n3(top - vy * k)}) scale(${n3(k * 1e4) / 1e4})`;
+    body.push(`<path transform="${tr}" fill="${key ? FROM : MID}" fill-rule="${seq.steps[step].fillRule}" d="${d1(sb.sequencePathAt(seq, s))}"/>`);
+    body.push(text(x + size / 2, top + size + 15, key ? (i === n - 1 ? names[0].slice(8) : names[i / per].slice(8)) : `s = ${n3(s)}`, { size: key ? 11 : 9.5, fill: key ? INK : MUTED, anchor: 'middle' }));
+  }
+  const width = pad * 2 + n * size + (n - 1) * gap;
+  return svgDoc(width, top + size + 30, body);
+}
+
 write(outDir, 'blend-strip', blendStrip());
+write(outDir, 'sequence', sequence(), 1.5);
 write(outDir, 'toggles', toggles(), 1.5);
 write(outDir, 'contact-sheet', contactSheet(SHEET_GLYPHS.map((c) => [sb.glyphPair(c), `“${c}”`])), 1.5);
 const R = sb.glyphPair('R');

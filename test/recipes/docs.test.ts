@@ -25,6 +25,13 @@ describe('docs/recipes.md', () => {
     expect(recipes).toEqual(['recipe-anime.ts', 'recipe-gsap.ts', 'recipe-motion.tsx', 'recipe-react-spring.tsx', 'recipe-svelte.svelte', 'recipe-svelte.ts']);
   });
 
+  test('quotes the React Native Skia recipe (examples/snippets/skia-morph.tsx) verbatim', () => {
+    const text = readFileSync(resolve(repo, 'examples/snippets/skia-morph.tsx'), 'utf8');
+    const quotes = blocks.filter((b) => b.body === text.slice(0, -1));
+    expect(quotes).toHaveLength(1);
+    expect(quotes[0].lang).toBe('tsx');
+  });
+
   test.each(recipes)('quotes %s verbatim in one fenced block of its language', (file) => {
     const text = readFileSync(resolve(repo, 'examples/snippets', file), 'utf8');
     expect(text.endsWith('\n'), `${file} ends with a newline`).toBe(true);
