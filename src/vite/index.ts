@@ -89,6 +89,41 @@ export interface ShapeblendPlugin {
   buildStart(options: { readonly cwd?: string }): void;
   resolveId(this: MorphPluginContext, source: string, importer: string | undefined): Promise<string | null>;
   load(this: MorphPluginContext, id: string): Promise<{ code: string; map: { mappings: '' }; moduleType: 'js' } | null>;
+  outputOptions(options: MorphOutputOptions): MorphOutputOptions;
+}
+
+/** What the plugin reads and sets of a bundler's output options (Vite's, Rollup's, Rolldown's). */
+export interface MorphOutputOptions {
+  readonly chunkFileNames?: string | ((chunk: MorphChunkInfo) => string);
+  readonly [key: string]: unknown;
+}
+
+/** What the plugin reads of a chunk when it names it. */
+export interface MorphChunkInfo {
+  readonly facadeModuleId?: string | null;
+  readonly moduleIds?: readonly string[];
+  readonly [key: string]: unknown;
+}
+
+/**
+ * The [name] of a chunk that is one morph (a dynamic import of it): the two inputs' file names
+ * and picks, as `cat-to-dog` or `Courier-a-to-Tinos-a`, letters, digits, - and _ only. A
+ * bundler names a chunk after its module id, which holds both inputs' absolute paths: that name
+ * leaked the build machine's folders and changed from one checkout to another.
+ */
+export function morphChunkName(id: string): string | null {
+  if (!isMorphSpecifier(id)) return null;
+  let spec;
+  try {
+    spec = parseMorphSpecifier(id);
+  } catch {
+    return null;
+  }
+  const part = (p: { file: string; pick: string }) => {
+    const base = p.file.slice(Math.max(p.file.lastIndexOf('/'), p.file.lastIndexOf('\\')) + 1).replace(/\.[^.]*$/, '');
+    return (base + (p.pick ? `-${p.pick.slice(1)}` : '')).replace(/[^A-Za-z0-9_-]+/g, '_').slice(0, 40);
+  };
+  return `${part(spec.from)}-to-${part(spec.to)}`;
 }
 
 /** Extensions a morph input may have: SVG files and the fonts the CLI reads. */
@@ -207,6 +242,20 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
     buildStart(options) {
       // Plain Rolldown has a working directory option (Rollup has none: there it is the process's).
       if (!underVite && typeof options?.cwd === 'string') root = resolve(options.cwd);
+    },
+
+    outputOptions(options) {
+      // A morph's chunk is named after its inputs' file names, not its module id (see morphChunkName).
+      const given = options.chunkFileNames;
+      return {
+        ...options,
+        chunkFileNames: (chunk) => {
+          const pattern = typeof given === 'function' ? given(chunk) : given ?? '[name]-[hash].js';
+          const id = chunk.facadeModuleId ?? (chunk.moduleIds?.length === 1 ? chunk.moduleIds[0] : null);
+          const name = id ? morphChunkName(id) : null;
+          return name === null ? pattern : pattern.replace(/\[name\]/g, name);
+        },
+      };
     },
 
     async resolveId(source, importer) {
