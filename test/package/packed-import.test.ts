@@ -280,3 +280,41 @@ describe('every entry of package.json exports, installed from the tarball', () =
     expect(kept.sort()).toEqual([...listed].sort());
   });
 });
+
+describe('a TypeScript CommonJS consumer (issue 26 item 7)', () => {
+  /** tsc (this repository's TypeScript) on a CommonJS project with `module` set as given. */
+  function tsc(module: 'nodenext' | 'node16'): { status: number | null; out: string; dir: string } {
+    const dir = join(project, `ts-cjs-${module}`);
+    mkdirSync(dir, { recursive: true });
+    writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: `ts-cjs-${module}`, private: true, type: 'commonjs' }));
+    writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ compilerOptions: { module, moduleResolution: module, target: 'es2022', strict: true, outDir: 'out', skipLibCheck: true } }));
+    writeFileSync(join(dir, 'index.ts'), [
+      "import { blend } from 'shapeblend';",
+      "import { pathAt } from 'shapeblend/player';",
+      "const d: string = pathAt(blend('M0 0H10V10H0Z', 'M0 0H20V5H0Z'), 0.5);",
+      'console.log(d.slice(0, 1));',
+      '',
+    ].join('\n'));
+    const r = spawnSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', dir], { encoding: 'utf8' });
+    return { status: r.status, out: r.stdout + r.stderr, dir };
+  }
+
+  test('under "module": "nodenext" it type-checks, compiles to require() and runs (require(esm), Node 20.19+)', () => {
+    const r = tsc('nodenext');
+    expect(r.out).toBe('');
+    expect(r.status).toBe(0);
+    const compiled = readFileSync(join(r.dir, 'out/index.js'), 'utf8');
+    expect(compiled).toMatch(/require\("shapeblend"\)/);
+    expect(execFileSync(process.execPath, [join(r.dir, 'out/index.js')], { encoding: 'utf8' }).trim()).toBe('M');
+  });
+
+  test('under "module": "node16" TypeScript refuses it (TS1479), as the README says', () => {
+    const r = tsc('node16');
+    expect(r.status).not.toBe(0);
+    expect(r.out).toMatch(/TS1479/);
+  });
+
+  test('engines names the Node versions whose require() loads ES modules', () => {
+    expect(packageJson().engines).toEqual({ node: '^20.19.0 || >=22.12.0' });
+  });
+});
