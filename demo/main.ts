@@ -19,6 +19,8 @@ import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, STROKE_PROV
 import { createStage, type StageSettings, type VertexPath, type Renderer } from './stage.js';
 import { shapeFromSvgText } from './svg-file.js';
 import { createBlendClient, type BlendJob } from './worker-client.js';
+import { animationName } from './export-formats.js';
+import { createExportLinks } from './export-links.js';
 
 // ---- state -------------------------------------------------------------------------------
 
@@ -117,6 +119,7 @@ const stage = createStage(settings, (playing) => {
   playButton.dataset.playing = String(playing);
 });
 const inspector = createInspector();
+const exportLinks = createExportLinks(byId('exports'));
 
 function showResult(p: BlendPair, r: BlendInsight): void {
   byId('pair-title').textContent = p.group === 'glyphs' ? `Courier Prime → Tinos ${p.title}` : p.title;
@@ -187,8 +190,11 @@ function updateExport(p: BlendPair, doc: BlendDocumentV1): void {
   exportUrl = URL.createObjectURL(new Blob([json], { type: 'application/json' }));
   link.href = exportUrl;
   const slug = (s: string) => s.replace(/[“”]/g, '').replace(/[^A-Za-z0-9]+/g, '-').replace(/^-|-$/g, '').toLowerCase();
-  link.download = `${slug(p.from.label)}--${slug(p.to.label)}${settings.path === 'intrinsic' ? '--intrinsic' : ''}.json`;
+  const base = `${slug(p.from.label)}--${slug(p.to.label)}${settings.path === 'intrinsic' ? '--intrinsic' : ''}`;
+  link.download = `${base}.json`;
   link.textContent = `Download the blend document (JSON, ${(json.length / 1024).toFixed(1)} kB)`;
+  // The animation files are made from this very text, at the stage's timing (in a worker).
+  exportLinks.update({ json, base, name: animationName(base), timing: { duration: settings.duration, easing: settings.easing } });
 }
 
 // ---- controls ------------------------------------------------------------------------------
