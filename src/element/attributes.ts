@@ -10,6 +10,8 @@ import { ShapeBlendElementError } from './element-error.js';
 export interface ElementSettings {
   src?: string;
   duration?: number;
+  /** A sequence's step durations in ms, one per step (`step-durations="400,800,400"`). */
+  stepDurations?: readonly number[];
   easing?: keyof typeof easings;
   loop: boolean | number;
   alternate: boolean;
@@ -48,6 +50,14 @@ type Reader = (value: string | null) => Partial<ElementSettings>;
 export const READERS: Readonly<Record<string, Reader>> = {
   src: (v) => ({ src: v ?? undefined }),
   duration: (v) => ({ duration: v === null ? undefined : positive('duration', 'a positive number of milliseconds')(v) }),
+  'step-durations': (v) => {
+    if (v === null) return { stepDurations: undefined };
+    const what = 'comma-separated positive numbers of milliseconds, one per step of the sequence';
+    const list = v.split(',');
+    // As many as a sequence may have steps (decodeSequence's MAX_SEQUENCE_STEPS).
+    if (list.length > 64) throw bad('step-durations', v, what);
+    return { stepDurations: list.map((x) => positive('step-durations', what)(x)) };
+  },
   easing: (v) => ({ easing: v === null ? undefined : oneOf('easing', Object.keys(easings) as Array<keyof typeof easings>)(v) }),
   loop: (v) => {
     if (v === null || v === 'false') return { loop: false };

@@ -3,9 +3,11 @@
 // (attach-blend.ts) only, never the precomputation core. Importing this module touches no DOM:
 // on a server (no HTMLElement) the class extends a stand-in and is never constructed.
 
-import { a11yAttrs, attachBlend, canvasSize, clampProgress, paintPad, parseViewBox, pathPaint, viewBoxOf, type BlendData, type CanvasLook, type PlayProps, type ReducedMotion, type ViewBox } from '../player/attach-blend.js';
+import { a11yAttrs, attachBlend, canvasSize, clampProgress, paintPad, parseViewBox, pathPaint, viewBoxOf, type BlendData, type CanvasLook, type ReducedMotion, type ViewBox } from '../player/attach-blend.js';
 import { decodeDrawable } from '../player/decode.js';
 import { loadIntrinsic, needsIntrinsic } from '../player/load-intrinsic.js';
+import { docsOf, isSequence, loadedSequence, loadSequence, type ShapeBlendData, type SequencePlayProps, type StepTiming } from '../player/load-sequence.js';
+import type { BlendSequenceV1 } from '../format/types.js';
 import { FormatError, type Easing, type Player, type Scheduler, type VertexPathFn } from '../player/index.js';
 import { A11Y_ATTRIBUTES, DEFAULT_SETTINGS, READERS, type ElementSettings } from './attributes.js';
 import { ShapeBlendElementError } from './element-error.js';
@@ -18,9 +20,9 @@ const STYLE = ':host{display:inline-block;line-height:0;vertical-align:middle}:h
 /** HTMLElement where there is one; elsewhere a stand-in, so that the module can be imported on a server. */
 const Base: typeof HTMLElement = typeof HTMLElement === 'undefined' ? (class {} as unknown as typeof HTMLElement) : HTMLElement;
 
-/** The detail of `shapeblend-load`: the document (or documents) now shown. */
+/** The detail of `shapeblend-load`: the document (or documents, or the sequence) now shown. */
 export interface ShapeBlendLoadDetail {
-  data: BlendData;
+  data: ShapeBlendData;
 }
 
 /**
@@ -35,7 +37,15 @@ export interface ShapeBlendLoadDetail {
  * shapeblend/player/intrinsic itself unless the `intrinsic` property gives one),
  * `reduced-motion` ([user], always, never), `width`/`height` (CSS px; a missing side follows the
  * view box's aspect; neither: the view box's own size), `view-box` (default: the documents' box
- * like the React component's), `fill`, `stroke`, `stroke-width` (the components' paint).
+ * like the React component's), `fill`, `stroke`, `stroke-width` (the components' paint),
+ * `step-durations` (a sequence's step durations, comma-separated ms, one per step; the `steps`
+ * property takes [{ duration, easing }] like the React and Vue components and wins over it).
+ *
+ * Sequences (blendSequence's documents, format "shapeblend-sequence", by `src` or `data`) play as
+ * one animation: progress runs over the whole sequence (`progress`, seek(), `player.progress`),
+ * each step lasts its duration (else `duration`) eased by its easing (else `easing`), a run lasts
+ * the steps' sum, reverse() plays it back. The code that decodes (decodeSequence) and plays them
+ * is loaded on demand (a dynamic import) the first time a sequence is shown.
  *
  * Methods play(), pause(), seek(p), reverse() (before a document is shown, seek and pause are
  * kept for it); `player` is the live Player, `playing` whether it runs.
@@ -64,7 +74,10 @@ export class ShapeBlendElement extends Base {
   #settings: ElementSettings = { ...DEFAULT_SETTINGS };
   /** Attribute values reported as unusable (by name), so that each is reported once. */
   #rejected = new Map<string, string | null>();
-  #data: BlendData | null = null;
+  #data: ShapeBlendData | null = null;
+  /** Counts `data`/`src` changes, so that a sequence decoded after its chunk loaded is not shown over a later one. */
+  #generation = 0;
+  #steps: readonly StepTiming[] | undefined;
   /** The src the shown data answers (set by a load, or the src current when `data` was set). */
   #dataSrc: string | undefined;
   #fresh = false;
@@ -80,12 +93,13 @@ export class ShapeBlendElement extends Base {
   #root: ShadowRoot | null = null;
 
   /** What attachBlend reads, live: duration, easing and alternate on every frame. */
-  readonly #live: PlayProps = (() => {
+  readonly #live: SequencePlayProps = (() => {
     const el = this;
     return {
       get progress() { return el.#settings.progress; },
       get playing() { return !el.#settings.paused && el.#pending.paused !== true; },
       get duration() { return el.#settings.duration; },
+      get steps() { return el.#stepTiming(); },
       get easing() { return el.#easing ?? el.#settings.easing; },
       get loop() { return el.#settings.loop; },
       get alternate() { return el.#settings.alternate; },
@@ -100,7 +114,7 @@ export class ShapeBlendElement extends Base {
   connectedCallback(): void {
     // Properties set before the element was upgraded (a framework may do that) are own
     // properties that hide the accessors: take them over.
-    for (const k of ['data', 'easing', 'intrinsic', 'scheduler'] as const) {
+    for (const k of ['data', 'steps', 'easing', 'intrinsic', 'scheduler'] as const) {
       if (Object.prototype.hasOwnProperty.call(this, k)) {
         const v = (this as Record<string, unknown>)[k];
         delete (this as Record<string, unknown>)[k];
@@ -137,7 +151,13 @@ export class ShapeBlendElement extends Base {
       case 'duration':
       case 'easing':
       case 'alternate':
-        return; // read on every frame
+      case 'step-durations':
+        // Read on every frame; a shown frame moves with a sequence's step boundaries.
+        if (name !== 'alternate' && isSequence(this.#data)) {
+          this.#checkSteps(this.#data);
+          if (now.progress !== undefined) this.#player?.seek(clampProgress(now.progress));
+        }
+        return;
       case 'paused':
         if (now.progress === undefined) now.paused ? this.#player?.pause() : this.#player?.play();
         return;
@@ -149,25 +169,48 @@ export class ShapeBlendElement extends Base {
 
   // ——— properties ———
 
-  /** The document(s) shown: set one (or a JSON string, or several as one timeline); null clears. */
-  get data(): BlendData | null {
+  /**
+   * The document(s) shown: set one (or a JSON string, or several as one timeline, or a blend
+   * sequence, shown once its code has loaded); null clears.
+   */
+  get data(): ShapeBlendData | null {
     return this.#data;
   }
-  set data(v: BlendData | string | null) {
+  set data(v: ShapeBlendData | string | null) {
     this.#loading?.abort();
     this.#loading = null;
     this.#dataSrc = this.#settings.src;
+    const generation = ++this.#generation;
     if (v === null || v === undefined) {
       this.#data = null;
       this.#build();
       return;
     }
     try {
+      const value = typeof v === 'string' ? parseOrKeep(v) : v;
+      if (isSequence(value)) {
+        void this.#showSequence(value, generation);
+        return;
+      }
       // decodeDrawable checks sizes and drawability up front (a FormatError with its JSON path).
       const docs = typeof v === 'string' ? decodeDrawable(v) : Array.isArray(v) ? v.map((d) => decodeDrawable(d)) : decodeDrawable(v);
       this.#show(docs);
     } catch (e) {
       this.#fail(e);
+    }
+  }
+
+  /**
+   * A sequence's per-step timing, [{ duration, easing }] one per step (property only; wins over
+   * the `step-durations` attribute).
+   */
+  get steps(): readonly StepTiming[] | undefined { return this.#steps; }
+  set steps(v: readonly StepTiming[] | undefined) {
+    this.#steps = v ?? undefined;
+    if (isSequence(this.#data)) {
+      this.#checkSteps(this.#data);
+      const p = this.#settings.progress;
+      if (p !== undefined) this.#player?.seek(clampProgress(p));
     }
   }
 
@@ -286,9 +329,10 @@ export class ShapeBlendElement extends Base {
     else this.setAttribute(name, String(v));
   }
 
-  #viewBox(data: BlendData): ViewBox {
+  #viewBox(data: ShapeBlendData): ViewBox {
     const s = this.#settings;
-    return parseViewBox(s.viewBox, () => viewBoxOf(data, paintPad(data, s)));
+    const docs = docsOf(data);
+    return parseViewBox(s.viewBox, () => viewBoxOf(docs, paintPad(docs, s)));
   }
 
   /** Fetches `url` (relative to the document), checks it and shows it; a later load or `data` wins. */
@@ -306,9 +350,14 @@ export class ShapeBlendElement extends Base {
       if (!res.ok) throw new ShapeBlendElementError('fetch-failed', url, `HTTP ${res.status}${res.statusText ? ` ${res.statusText}` : ''}`, res.status);
       const text = await res.text();
       if (ac.signal.aborted) return;
+      const value = parseOrKeep(text);
+      // A sequence: its chunk first (decodeSequence, the sequence player), then as a document.
+      const chunk = isSequence(value) ? await loadSequence() : undefined;
+      if (ac.signal.aborted) return;
       this.#loading = null;
       this.#dataSrc = url;
-      this.#show(decodeDrawable(text));
+      ++this.#generation;
+      this.#show(chunk ? chunk.decodeOnce(value as BlendSequenceV1) : decodeDrawable(text));
     } catch (e) {
       if (ac.signal.aborted) return;
       this.#loading = null;
@@ -316,7 +365,41 @@ export class ShapeBlendElement extends Base {
     }
   }
 
-  #show(data: BlendData): void {
+  /** Loads the sequence chunk, decodes `seq` with decodeSequence and shows it, unless `data` or `src` changed meanwhile. */
+  async #showSequence(seq: unknown, generation: number): Promise<void> {
+    try {
+      const chunk = await loadSequence();
+      if (generation !== this.#generation) return;
+      this.#show(chunk.decodeOnce(seq as BlendSequenceV1));
+    } catch (e) {
+      if (generation === this.#generation) this.#fail(e);
+    }
+  }
+
+  /**
+   * The per-step timing in use: the `steps` property, else durations from `step-durations`;
+   * undefined when neither is given or (reported by #checkSteps) their count is not the sequence's.
+   */
+  #stepTiming(): readonly StepTiming[] | undefined {
+    const n = isSequence(this.#data) ? this.#data.steps.length : -1;
+    const given = this.#steps ?? this.#settings.stepDurations?.map((duration) => ({ duration }));
+    return given && given.length === n ? given : undefined;
+  }
+
+  /** Reports per-step timing whose count is not the sequence's step count (once per value). */
+  #checkSteps(seq: { steps: readonly unknown[] }): void {
+    const n = seq.steps.length;
+    const prop = this.#steps !== undefined;
+    const count = prop ? this.#steps!.length : this.#settings.stepDurations?.length;
+    if (count === undefined || count === n) return;
+    const name = prop ? 'steps' : 'step-durations';
+    const value = prop ? `${count} entries` : this.getAttribute('step-durations');
+    if (this.#rejected.get(name) === value) return;
+    this.#rejected.set(name, value);
+    this.#fail(new ShapeBlendElementError('bad-attribute', name, `${count} ${prop ? 'entries' : 'durations'} for a sequence of ${n} steps (one per step); every step lasts \`duration\` instead`));
+  }
+
+  #show(data: ShapeBlendData): void {
     this.#data = data;
     this.#fresh = true;
     this.#build();
@@ -368,7 +451,8 @@ export class ShapeBlendElement extends Base {
       return;
     }
     const s = this.#settings;
-    if (!this.#intrinsic && !this.#loadedIntrinsic && needsIntrinsic(data, s.path)) {
+    const docs: BlendData = docsOf(data);
+    if (!this.#intrinsic && !this.#loadedIntrinsic && needsIntrinsic(docs, s.path)) {
       // Only documents that chose the intrinsic path pay for it (0.9 KB), once.
       loadIntrinsic().then(
         (fn) => {
@@ -400,7 +484,7 @@ export class ShapeBlendElement extends Base {
       svg.setAttribute('focusable', 'false');
       const path = document.createElementNS(SVG_NS, 'path');
       path.setAttribute('part', 'path');
-      for (const [k, v] of Object.entries(pathPaint(data, s, undefined))) if (v !== undefined) path.setAttribute(k, String(v));
+      for (const [k, v] of Object.entries(pathPaint(docs, s, undefined))) if (v !== undefined) path.setAttribute(k, String(v));
       svg.append(path);
       picture = svg;
       target = path;
@@ -409,7 +493,10 @@ export class ShapeBlendElement extends Base {
     picture.setAttribute('aria-hidden', 'true');
     root.replaceChildren(style, picture);
     try {
-      this.#player = attachBlend(target, data, () => this.#live, look);
+      const chunk = isSequence(data) ? loadedSequence() : undefined;
+      if (chunk) this.#checkSteps(data as BlendSequenceV1);
+      // A sequence is shown only once decoded, so its chunk is there.
+      this.#player = chunk ? chunk.attachSequence(target, data as BlendSequenceV1, () => this.#live, look) : attachBlend(target, docs, () => this.#live, look);
     } catch (e) {
       root.replaceChildren(style);
       this.#fail(e, s.src);
@@ -422,5 +509,14 @@ export class ShapeBlendElement extends Base {
       this.#fresh = false;
       this.dispatchEvent(new CustomEvent<ShapeBlendLoadDetail>('shapeblend-load', { detail: { data } }));
     }
+  }
+}
+
+/** JSON text parsed, or the text itself where it is not JSON (decodeDrawable then names the error). */
+function parseOrKeep(text: string): unknown {
+  try {
+    return JSON.parse(text);
+  } catch {
+    return text;
   }
 }

@@ -7,4 +7,6 @@
 export { ShapeBlend, type ShapeBlendProps } from './shape-blend.js';
 export { useShapeBlend, type UseShapeBlendOptions, type UseShapeBlendResult } from './use-shape-blend.js';
 export type { BlendData, PlayProps, ReducedMotion, ViewBox } from '../player/attach-blend.js';
+export type { BlendSequenceJson, SequencePlayProps, ShapeBlendData, StepTiming } from '../player/load-sequence.js';
+export type { BlendSequenceV1 } from '../format/types.js';
 export type { BlendDocument, BlendDocumentJson, Player } from '../player/index.js';

@@ -1,12 +1,17 @@
 // <ShapeBlend>: a blend document drawn as an <svg><path> (default) or on a <canvas>.
 
 import type { AriaAttributes, AriaRole, CSSProperties } from 'react';
-import { a11yAttrs, canvasSize, type BlendData } from '../player/attach-blend.js';
+import { a11yAttrs, canvasSize } from '../player/attach-blend.js';
+import type { ShapeBlendData } from '../player/load-sequence.js';
 import { useShapeBlend, type UseShapeBlendOptions } from './use-shape-blend.js';
 
 export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
-  /** The blend document (from `blend()` or a decoded JSON file), or several as one timeline. */
-  data: BlendData;
+  /**
+   * The blend document (from `blend()` or a decoded JSON file), or several as one timeline, or a
+   * blend sequence (from `blendSequence()`, format "shapeblend-sequence") played as one animation
+   * with per-step timing `steps`.
+   */
+  data: ShapeBlendData;
   /** 'svg' (default): an <svg> with one <path>; 'canvas': a <canvas> sized by width/height. */
   renderer?: 'svg' | 'canvas';
   className?: string;
@@ -33,15 +38,18 @@ export interface ShapeBlendProps extends UseShapeBlendOptions, AriaAttributes {
  * decorative (aria-hidden, see a11yAttrs). A server render emits the static frame (progress ?? 0).
  * Reduced motion (`reducedMotion`, 'user' by default): a run cross-fades from its start frame to
  * its end frame instead of morphing; a morph looping forever stands still (attachBlend).
+ * A blend sequence plays A → B → C as one animation (see useShapeBlend): `steps` gives each step's
+ * duration and easing, `progress` is progress over the whole sequence, and reverse() plays it
+ * back C → B → A.
  */
 export function ShapeBlend(props: ShapeBlendProps) {
   const {
     data, renderer = 'svg',
-    progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler,
+    progress, playing, duration, easing, steps, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler,
     viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio,
     title, style, ...rest
   } = props;
-  const opts = { progress, playing, duration, easing, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler, viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio };
+  const opts = { progress, playing, duration, easing, steps, loop, alternate, path, intrinsic, reducedMotion, onEnd, onFrame, scheduler, viewBox: viewBoxProp, width, height, fill, stroke, strokeWidth, pixelRatio };
   const { ref, d, viewBox, paint } = useShapeBlend(data, opts);
   const a11y = a11yAttrs(rest as Record<string, unknown>, title, renderer !== 'canvas');
   if (renderer === 'canvas') {

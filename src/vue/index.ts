@@ -3,4 +3,6 @@
 
 export { ShapeBlend } from './shape-blend.js';
 export type { BlendData, PlayProps, ReducedMotion, ViewBox } from '../player/attach-blend.js';
+export type { BlendSequenceJson, SequencePlayProps, ShapeBlendData, StepTiming } from '../player/load-sequence.js';
+export type { BlendSequenceV1 } from '../format/types.js';
 export type { BlendDocument, BlendDocumentJson, Player } from '../player/index.js';

@@ -89,8 +89,14 @@ describeBrowser('a Vite app showing an intrinsic document with <ShapeBlend>, in 
       }
       // A chunk the HTML does not load but the page fetched: the intrinsic path, split off.
       const lazy = chunks.filter((c) => !html.includes(c));
-      expect(lazy.length, `chunks ${chunks}`).toBe(1);
-      expect(requested).toContain(lazy[0]);
+      const own = lazy.filter((c) => c.startsWith('intrinsic-'));
+      expect(own.length, `chunks ${chunks}`).toBe(1);
+      expect(requested).toContain(own[0]);
+      // The sequence code is split off too and, on a page of documents, never fetched.
+      const seqChunks = lazy.filter((c) => c.startsWith('attach-sequence-'));
+      expect(seqChunks.length, `chunks ${chunks}`).toBe(1);
+      expect(lazy.length, `chunks ${chunks}`).toBe(2);
+      expect(requested).not.toContain(seqChunks[0]);
       expect(errors).toEqual([]);
     });
   }
