@@ -67,7 +67,7 @@ Finds the least-work correspondence between two outlines and writes the blend do
 With more than two inputs, or --loop, writes a sequence (format "shapeblend-sequence"
 version 1): one blend document per step A → B, B → C, … and with --loop the last input back to
 the first, every input drawn in A's frame, each step with the same options. The player entry
-shapeblend/player/sequence plays it; "shapeblend export" exports it (filled shapes). At most 64
+shapeblend/player/sequence plays it; "shapeblend export" exports it. At most 64
 steps; --meta and --pair-timeout are for one pair.
   --loop              add a last step from the last input back to the first
 

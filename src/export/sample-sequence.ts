@@ -7,7 +7,8 @@
 // contours fill the closed slots in order, open contours the open slots; a slot has as many
 // segments as its longest contour, a shorter one is padded with segments of zero length at its
 // end point (the same curve), and a slot a step does not use is a point (a fill paints nothing
-// there). At the junction of two steps, shape Kᵢ is drawn twice: as step i − 1 ends, in its
+// there; a stroke sequence hides it, see Hidden.intervals, as it hides a step's own parts where
+// the player leaves them out). At the junction of two steps, shape Kᵢ is drawn twice: as step i − 1 ends, in its
 // contours, and JUNCTION later in the run as step i starts, in step i's. The two paint the same
 // shape, so what an engine interpolates in that instant (a few microseconds of the run) is never
 // seen; every other interval is a step's own.
@@ -18,7 +19,7 @@ import { SEQUENCE_FORMAT_NAME } from '../format/version.js';
 import type { BlendDocumentJson } from '../player/index.js';
 import { ExportError } from './export-error.js';
 import { resolveOptions, type ExportOptions, type ResolvedOptions } from './options.js';
-import { sampleBlend, type ContourData, type Keyframe, type Sampling } from './sample.js';
+import { sampleBlend, type ContourData, type Hidden, type Keyframe, type Sampling } from './sample.js';
 
 /**
  * The share of a sequence's run between the last keyframe of a step and the first of the next
@@ -65,12 +66,13 @@ function stepTiming(seq: BlendSequenceV1, o: ResolvedOptions): ResolvedOptions['
 /**
  * Samples a sequence into keyframes of one command structure (see the file's header). The
  * tolerance holds within every step; the view box holds every step's frames.
- * @throws ExportError for a stroke sequence (not yet: its hidden parts need a visibility per
- *   step), steps of different fill rules, or bad options
+ * A stroke sequence's slots are hidden wherever the player draws nothing of them: for the whole
+ * of a step that does not use the slot, and where a step's own part is hidden (appearing or
+ * vanishing), each step's stretches mapped onto the run (Hidden.intervals).
+ * @throws ExportError for steps of different fill rules, or bad options
  */
 export function sampleSequence(seq: BlendSequenceV1, o: ResolvedOptions): Sampling {
   const steps = seq.steps;
-  if (steps.some((d) => d.stroke)) throw new ExportError('bad-option', '$.steps', 'exporting a sequence of stroke documents is not supported yet (only filled shapes): export its steps one by one');
   const rule = steps[0].fillRule;
   steps.forEach((d, i) => {
     if (d.fillRule !== rule) throw new ExportError('bad-option', `$.steps[${i}].fillRule`, `steps of one export share a fill rule; step 0 is ${rule}, step ${i} ${d.fillRule}`);
@@ -107,9 +109,27 @@ export function sampleSequence(seq: BlendSequenceV1, o: ResolvedOptions): Sampli
 
   const total = timing.reduce((a, s) => a + s.duration, 0);
   const keyframes: Keyframe[] = [];
+  // A stroked slot's hidden stretches over the run, step by step (closed intervals of s).
+  const hiddenRuns: Array<Array<[number, number]>> = closed.map(() => []);
   let start = 0;
   each.forEach((s, i) => {
     const span = timing[i].duration / total;
+    // The step's share of the run, as the player of sequences divides it: its own progress x
+    // at start + x·span, its end the next step's start (the same sum) or 1.
+    const end = i === each.length - 1 ? 1 : start + span;
+    const lead = i > 0 ? JUNCTION : 0;
+    const runAt = (x: number) => (x <= 0 ? start : x >= 1 ? end : start + x * span);
+    const used = closed.map(() => false);
+    s.hidden.forEach((h, j) => {
+      const at = slot(per[i][j]);
+      used[at] = true;
+      // Hidden from the step's start (the junction itself: the player draws this step there).
+      if (h.until !== null) hiddenRuns[at].push([start, runAt(h.until)]);
+      if (h.from !== null) hiddenRuns[at].push([runAt(h.from), end]);
+    });
+    used.forEach((u, at) => {
+      if (!u) hiddenRuns[at].push([start, end]);
+    });
     // A slot the step does not use: a point where the step's view begins (it paints nothing).
     const px = viewBox![0], py = viewBox![1];
     s.keyframes.forEach((k, m) => {
@@ -131,25 +151,55 @@ export function sampleSequence(seq: BlendSequenceV1, o: ResolvedOptions): Sampli
       });
       // The run's progress: the step's start, then its own keyframes; a later step's first
       // keyframe JUNCTION after the previous step's last.
-      let sRun = start + k.s * span;
-      if (m === 0 && i > 0) sRun = start + JUNCTION;
-      if (i === each.length - 1 && m === s.keyframes.length - 1) sRun = 1;
-      // Strictly increasing, whatever the rounding of the steps' own times.
+      let sRun = runAt(k.s);
+      if (m === 0) sRun = start + lead;
+      if (m === s.keyframes.length - 1) sRun = end;
+      // Strictly increasing. Keyframes of one step can fall on one instant of the run, or
+      // before the step's first (JUNCTION in): a contour that starts moving 1e-16 into the
+      // step has its break as a keyframe of its own, and an eased step is refined down to 1e-6
+      // of itself. The later replaces the earlier at its time, as the frame the player draws
+      // from that instant on (within a few microseconds of the run).
       const prev = keyframes.length ? keyframes[keyframes.length - 1].s : -1;
-      if (!(sRun > prev)) throw new ExportError('too-large', '$.steps', `step ${i} is too short a share of the run for its keyframes (${timing[i].duration} ms of ${total}): lengthen it in options.steps`);
-      keyframes.push({ s: sRun, t: k.t, contours, visible, strokeWidth: undefined });
+      if (!(sRun > prev)) {
+        if (m === 0) throw new ExportError('too-large', '$.steps', `step ${i} is too short a share of the run for its keyframes (${timing[i].duration} ms of ${total}): lengthen it in options.steps`);
+        keyframes.pop();
+        sRun = m === s.keyframes.length - 1 ? end : prev;
+      }
+      keyframes.push({ s: sRun, t: k.t, contours, visible, strokeWidth: k.strokeWidth });
     });
     start += span;
   });
   // The layout the exporters read: the slots as contours (their paint is the steps').
   const representative = (closedSlot: boolean) => steps.flatMap((d) => d.contours).find((c) => c.closed === closedSlot) ?? steps[0].contours[0];
   const doc: BlendDocumentV1 = { ...steps[0], contours: closed.map((c) => representative(c)) };
+  const stroked = steps[0].stroke !== undefined;
   const maxDeviation = Math.max(...each.map((s) => s.maxDeviation));
   const scale = each[0].scale;
   return {
     doc, digits: Math.max(...each.map((s) => s.digits)), keyframes, closed,
-    hidden: closed.map(() => ({ until: null, from: null })),
+    hidden: stroked ? hiddenRuns.map(hiddenOfRun) : closed.map(() => ({ until: null, from: null })),
     maxDeviation, maxDeviationPx: maxDeviation * scale,
     viewBox: [viewBox[0], viewBox[1], viewBox[2], viewBox[3]], scale, width: viewBox[2] * scale, height: viewBox[3] * scale,
+  };
+}
+
+/**
+ * A slot's hidden stretches (closed intervals of the run's progress, step by step) sorted and
+ * merged, where they touch too: a stretch that ends at a junction and one that starts there are
+ * one. The ends of the run as a document's until/from say them.
+ */
+function hiddenOfRun(run: Array<[number, number]>): Hidden {
+  const sorted = run.slice().sort((x, y) => x[0] - y[0]);
+  const merged: Array<[number, number]> = [];
+  for (const [a, b] of sorted) {
+    const last = merged[merged.length - 1];
+    if (last && a <= last[1]) last[1] = Math.max(last[1], b);
+    else merged.push([a, b]);
+  }
+  const first = merged[0], final = merged[merged.length - 1];
+  return {
+    until: first && first[0] <= 0 ? first[1] : null,
+    from: final && final[1] >= 1 ? final[0] : null,
+    intervals: merged,
   };
 }

@@ -55,10 +55,16 @@ export interface Keyframe {
  * Where a contour is hidden, in progress s: for s ≤ `until` (a part that appears; null: never)
  * and for s ≥ `from` (a part that vanishes; null: never). Closed at the switch: at `until`
  * and at `from` the player draws nothing.
+ *
+ * A sequence's slot can be hidden in the middle of the run too (a step that does not use it, a
+ * step's own part appearing or vanishing): `intervals` then lists every hidden stretch, closed,
+ * sorted and disjoint, and is what counts (see hiddenIntervals in timeline.ts); `until` and
+ * `from` still say how the run starts and ends. A document's sampling has no `intervals`.
  */
 export interface Hidden {
   readonly until: number | null;
   readonly from: number | null;
+  readonly intervals?: ReadonlyArray<readonly [number, number]>;
 }
 
 /** Keyframes of a document and what they were measured to achieve. */

@@ -34,7 +34,10 @@ export interface SkiaExport {
    * the same commands (M, C…, Z), so Skia can interpolate any two of them.
    */
   readonly paths: string[][];
-  /** Per part [a, b]: drawn for a < s < b (see toSkia). */
+  /**
+   * Per part [a, b]: drawn for a < s < b (see toSkia). A stroke sequence's part may be drawn in
+   * several stretches: pairs one after another, [a₀, b₀, a₁, b₁, …], drawn for aₖ < s < bₖ.
+   */
   readonly visible: number[][];
   /** Stroke width per keyframe in document units (zeros for a fill document). */
   readonly strokeWidths: number[];
@@ -64,6 +67,9 @@ const NOT_SKIA = /^(?:currentcolor|inherit|initial|unset|revert|none)$/i;
  *   out is a point in the keyframes (so the structure stays the same), which Skia would stroke as
  *   a dot with round or square caps: draw it with opacity 0 outside (a, b). −1 and 2 stand for
  *   "never hidden". A fill document's point draws nothing; its one part is always [−1, 2].
+ *   A stroke sequence's part can be hidden in the middle of the run (a step that does not use
+ *   it): its entry lists the stretches one after another, [a₀, b₀, a₁, b₁, …], drawn for
+ *   aₖ < progress < bₖ.
  * - `viewBox` {x, y, width, height} in document units (the paths' coordinates) and `size`
  *   {width, height} in pixels (options.width): FitBox src=viewBox dst=size.
  * - `duration` (options.duration), `iterations` (−1 for "infinite") and `alternate`, written as
@@ -101,7 +107,16 @@ export function toSkia(input: BlendDocumentV1 | BlendDocumentJson | BlendSequenc
   const visible = parts.map((part) => {
     if (!s) return [-1, 2];
     const h = sampling.hidden[part.contours[0]];
-    return [h.until ?? -1, h.from ?? 2];
+    if (!h.intervals) return [h.until ?? -1, h.from ?? 2];
+    // A sequence's slot: the stretches between its hidden intervals, as pairs one after another.
+    const out: number[] = [];
+    let prev = -1;
+    for (const [a, b] of h.intervals) {
+      if (a > 0 && a > prev) out.push(prev, a);
+      prev = b;
+    }
+    if (prev < 1) out.push(prev, 2);
+    return out;
   });
 
   // Every number checked finite (an ExportError 'not-finite' rather than NaN or Infinity in the
@@ -123,7 +138,7 @@ export function toSkia(input: BlendDocumentV1 | BlendDocumentJson | BlendSequenc
     `export const times = ${list(times, 'options.easing')};`,
     '/** Per part, SVG path data per keyframe (one command structure per part): Skia.Path.MakeFromSVGString. */',
     `export const paths = [\n${paths.map((p) => `  [\n${p.map((d) => `    ${str(d)},`).join('\n')}\n  ],`).join('\n')}\n];`,
-    '/** Per part [a, b]: drawn for a < progress < b (−1, 2: always). */',
+    '/** Per part [a, b]: drawn for a < progress < b (−1, 2: always); a sequence\'s part may list more pairs [a0, b0, a1, b1, …]. */',
     `export const visible = [${visible.map((v) => list(v, 'options.easing')).join(', ')}];`,
     `export const style = ${str(s ? 'stroke' : 'fill')};`,
     `export const color = ${str(color)};`,

@@ -23,11 +23,21 @@ export function cycleKeys(sampling: Sampling, thereAndBack: boolean): CycleKey[]
   return out;
 }
 
-/** Closed intervals [a, b] of a cycle where a contour is hidden, sorted and merged. */
-export function hiddenOnCycle(h: Hidden, thereAndBack: boolean): Array<[number, number]> {
+/**
+ * Closed intervals [a, b] of one run (progress s) where a contour is hidden, in order: a
+ * sequence's list, or a document's two ends.
+ */
+export function hiddenIntervals(h: Hidden): Array<[number, number]> {
+  if (h.intervals) return h.intervals.map(([a, b]) => [a, b]);
   const run: Array<[number, number]> = [];
   if (h.until !== null) run.push([0, h.until]);
   if (h.from !== null) run.push([h.from, 1]);
+  return run;
+}
+
+/** Closed intervals [a, b] of a cycle where a contour is hidden, sorted and merged. */
+export function hiddenOnCycle(h: Hidden, thereAndBack: boolean): Array<[number, number]> {
+  const run = hiddenIntervals(h);
   const all = thereAndBack ? [...run.map(([a, b]) => [a / 2, b / 2] as [number, number]), ...run.map(([a, b]) => [1 - b / 2, 1 - a / 2] as [number, number])] : run;
   all.sort((x, y) => x[0] - y[0]);
   const merged: Array<[number, number]> = [];

@@ -45,7 +45,7 @@ import { partsOf, strokeStyle } from './paint.js';
 import { type Keyframe, type Sampling } from './sample.js';
 import { sampleResolved } from './sample-sequence.js';
 import type { BlendSequenceV1 } from '../format/types.js';
-import { finite } from './timeline.js';
+import { finite, hiddenIntervals } from './timeline.js';
 
 /** What toVectorDrawable makes. */
 export interface VectorDrawableExport {
@@ -273,7 +273,7 @@ export function toAnimatedVectorDrawable(input: BlendDocumentV1 | BlendDocumentJ
   const stroked = doc.stroke !== undefined;
 
   // Whether every sequence is one animator, which then repeats itself exactly.
-  const hides = parts.map((p) => stroked && (sampling.hidden[p.contours[0]].until !== null || sampling.hidden[p.contours[0]].from !== null));
+  const hides = parts.map((p) => stroked && hiddenIntervals(sampling.hidden[p.contours[0]]).length > 0);
   const selfRepeating = keyframes.length === 2 && !hides.some(Boolean);
   // Runs written out: all of them, or one (selfRepeating), or one cycle of an infinite animation.
   const runs = selfRepeating ? 1 : o.iterations !== Infinity ? o.iterations : o.alternate ? 2 : 1;
@@ -297,13 +297,11 @@ export function toAnimatedVectorDrawable(input: BlendDocumentV1 | BlendDocumentJ
 
   /** strokeAlpha held over the timeline: 0 where contour c is hidden (closed intervals of s, mirrored on backward runs). */
   const visibility = (c: number): Array<Step<number>> => {
-    const h = sampling.hidden[c];
+    const run = hiddenIntervals(sampling.hidden[c]);
     const hidden: Array<[number, number]> = [];
     for (let r = 0; r < runs; r++) {
       const map = (s: number) => at(r * D + (backwards(r) ? 1 - s : s) * D);
-      const add = (a: number, b: number) => hidden.push(backwards(r) ? [map(b), map(a)] : [map(a), map(b)]);
-      if (h.until !== null) add(0, h.until);
-      if (h.from !== null) add(h.from, 1);
+      for (const [a, b] of run) hidden.push(backwards(r) ? [map(b), map(a)] : [map(a), map(b)]);
     }
     hidden.sort((p, q) => p[0] - q[0]);
     const steps: Array<Step<number>> = [];

@@ -7,21 +7,20 @@
 // the export's tolerance (0.25 px). Those bounds are far below what a wrong keyframe time, a
 // wrong tangent or a flipped axis would give (checked too, so the comparison can fail).
 import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join, resolve } from 'node:path';
-import { chromium, type Browser, type Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { readCss, readLottie, readSmil, sharedPage, shownPaths } from './engine-reads.js';
+import { expect, test } from 'vitest';
 import { toCssKeyframes, toLottie, toSmil, type Sampling } from '../../src/export/index.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { easings, pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, requireChromium } from '../helpers/browser.js';
+import { describeBrowser } from '../helpers/browser.js';
 import { frameDistance, mapPoints, subpaths, type Subpath } from './path-compare.js';
 
 const dir = resolve(import.meta.dirname, '../fixtures/format/v1');
 const NAMES = ['glyph-B-to-D', 'glyph-o', 'icon-lock', 'open-wave', 'square-to-circle', 'stroke-x-to-check'];
 const docs = Object.fromEntries(NAMES.map((n) => [n, JSON.parse(readFileSync(join(dir, `${n}.json`), 'utf8')) as BlendDocumentV1]));
-const LOTTIE = createRequire(import.meta.url).resolve('lottie-web/build/player/lottie_svg.min.js');
 
 /** At a keyframe: pathAt's numbers, up to the browser's single-precision storage of path data. */
 const AT_KEY = 2e-3;
@@ -43,67 +42,9 @@ function truth(doc: BlendDocumentV1, t: number): { paths: Subpath[]; width: numb
   return { paths: subpaths(pathAt(doc, t, { intrinsic })), width: w };
 }
 
-/** The shown drawing of a read-back (hidden paths dropped), as subpaths. */
-const shownPaths = (r: Read[]) => r.filter((x) => x.shown).flatMap((x) => subpaths(x.d));
-
 describeBrowser('exports played in Chromium match pathAt', () => {
-  let browser: Browser;
   let page: Page;
-
-  beforeAll(async () => {
-    requireChromium('the export browser tests');
-    browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
-    page = await browser.newPage();
-  }, 60_000);
-
-  afterAll(async () => {
-    await browser?.close();
-  });
-
-  /** Loads the CSS export and reads every path at each progress s (paused at −s·duration). */
-  async function readCss(svg: string, duration: number, at: number[]): Promise<Read[][]> {
-    // Paused from the start, so that an animation's own time stays 0 and the delay alone sets its progress.
-    await page.setContent(`<!doctype html><html><head><style>path { animation-play-state: paused !important; }</style></head><body style="margin:0">${svg}</body></html>`);
-    return page.evaluate(({ at, duration }) => at.map((s) => [...document.querySelectorAll('path')].map((p) => {
-      p.style.animationDelay = `${-s * duration}ms`;
-      const cs = getComputedStyle(p);
-      return { d: cs.d, shown: cs.visibility !== 'hidden', width: parseFloat(cs.strokeWidth) };
-    })), { at, duration });
-  }
-
-  /** Loads the SMIL export and reads every path at each time in seconds (animations paused). */
-  async function readSmil(svg: string, seconds: number[]): Promise<Read[][]> {
-    await page.setContent(`<!doctype html><html><body style="margin:0">${svg}</body></html>`);
-    return page.evaluate((seconds) => {
-      const root = document.querySelector('svg')!;
-      root.pauseAnimations();
-      return seconds.map((t) => {
-        root.setCurrentTime(t);
-        return [...document.querySelectorAll('path')].map((p) => {
-          const cs = getComputedStyle(p);
-          return { d: cs.d, shown: cs.visibility !== 'hidden', width: parseFloat(cs.strokeWidth) };
-        });
-      });
-    }, seconds);
-  }
-
-  /** Plays the Lottie export with lottie-web (svg renderer) and reads every rendered path at each frame. */
-  async function readLottie(animation: unknown, w: number, h: number, frames: number[]): Promise<Read[][]> {
-    await page.setContent(`<!doctype html><html><body style="margin:0"><div id="stage" style="width:${w}px;height:${h}px"></div></body></html>`);
-    await page.addScriptTag({ path: LOTTIE });
-    return page.evaluate(({ animation, frames }) => {
-      const stage = document.getElementById('stage')!;
-      const anim = (window as any).lottie.loadAnimation({ container: stage, renderer: 'svg', loop: false, autoplay: false, animationData: animation });
-      return frames.map((f) => {
-        anim.goToAndStop(f, true);
-        return [...stage.querySelectorAll('path')].map((p) => {
-          let shown = true;
-          for (let e: Element | null = p; e && e !== stage; e = e.parentElement) if (e.getAttribute('opacity') === '0' || (e as SVGElement).style?.display === 'none') shown = false;
-          return { d: p.getAttribute('d') ?? '', shown, width: Number(p.getAttribute('stroke-width') ?? NaN) };
-        });
-      });
-    }, { animation, frames });
-  }
+  sharedPage('the export browser tests', (p) => { page = p; });
 
   /** Checks one read-back against the player at document time t (mapped: document → output). */
   function check(doc: BlendDocumentV1, t: number, read: Read[], tol: number, label: string, map = (x: number, y: number): [number, number] => [x, y], unit = 1) {
@@ -120,7 +61,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
       const doc = docs[n];
       const r = toCssKeyframes(doc, { duration: 1000 });
       const ts = times(r.sampling);
-      const reads = await readCss(r.svg, 1000, ts.map((x) => x.s));
+      const reads = await readCss(page, r.svg, 1000, ts.map((x) => x.s));
       ts.forEach(({ s, key }, i) => check(doc, s, reads[i], key ? AT_KEY : BETWEEN, `${n} at s = ${s}`));
     });
   }
@@ -130,7 +71,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
     const r = toCssKeyframes(doc, { duration: 800, easing: 'easeInOut' });
     const ts = times(r.sampling);
     // The second run (alternate) at 800 + (1 − s)·800 ms shows progress s again.
-    const reads = await readCss(r.svg, 800, [...ts.map((x) => x.s), ...ts.map((x) => 2 - x.s)]);
+    const reads = await readCss(page, r.svg, 800, [...ts.map((x) => x.s), ...ts.map((x) => 2 - x.s)]);
     ts.forEach(({ s, key }, i) => {
       check(doc, easings.easeInOut(s), reads[i], key ? AT_KEY : BETWEEN, `eased at s = ${s}`);
       check(doc, easings.easeInOut(s), reads[ts.length + i], key ? AT_KEY : BETWEEN, `eased, backwards, at s = ${s}`);
@@ -142,7 +83,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
     const r = toCssKeyframes(doc, { easing: 'easeInOut' });
     const keys = r.sampling.keyframes.filter((k) => k.s > 0.1 && k.s < 0.9);
     expect(keys.length).toBeGreaterThan(2);
-    const reads = await readCss(r.svg, 1000, keys.map((k) => k.s));
+    const reads = await readCss(page, r.svg, 1000, keys.map((k) => k.s));
     const d = (t: number, read: Read[]) => frameDistance(truth(doc, t).paths, shownPaths(read));
     keys.forEach((k, i) => {
       expect(d(k.t, reads[i])).toBeLessThanOrEqual(AT_KEY);
@@ -158,7 +99,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
       const r = toSmil(doc, { duration: 1000 });
       const ts = times(r.sampling);
       // One cycle is there (0 … 1 s) and back (1 … 2 s); progress s is at s and at 2 − s seconds.
-      const reads = await readSmil(r.svg, [...ts.map((x) => x.s), ...ts.map((x) => 2 - x.s)]);
+      const reads = (await readSmil(page, r.svg, [...ts.map((x) => x.s), ...ts.map((x) => 2 - x.s)])).map((x) => x.paths);
       ts.forEach(({ s, key }, i) => {
         check(doc, s, reads[i], key ? AT_KEY : BETWEEN, `${n} at ${s} s`);
         // At the exact switch of a held visibility on the way back the engine may show either side: skip that instant.
@@ -174,7 +115,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
       const r = toLottie(doc, { duration: 1000, frameRate: 60 });
       const a = r.animation as { w: number; h: number; op: number };
       const ts = times(r.sampling);
-      const reads = await readLottie(r.animation, a.w, a.h, [...ts.map((x) => x.s * 60), ...ts.map((x) => (2 - x.s) * 60)]);
+      const reads = await readLottie(page, r.animation, a.w, a.h, [...ts.map((x) => x.s * 60), ...ts.map((x) => (2 - x.s) * 60)]);
       const { x0, y0, scale } = r.mapping;
       const map = (x: number, y: number): [number, number] => [(x - x0) * scale, (y - y0) * scale];
       ts.forEach(({ s, key }, i) => {
@@ -189,7 +130,7 @@ describeBrowser('exports played in Chromium match pathAt', () => {
     const doc = docs['glyph-o'];
     const r = toLottie(doc, { width: 996, frames: 3, alternate: false });
     const a = r.animation as { w: number; h: number };
-    const [read] = await readLottie(r.animation, a.w, a.h, [30]);
+    const [read] = await readLottie(page, r.animation, a.w, a.h, [30]);
     const { x0, y0, scale } = r.mapping;
     expect(scale).toBeCloseTo(2, 12);
     const want = truth(doc, 0.5).paths;

@@ -215,11 +215,11 @@ describe('exporting a sequence', () => {
     expect(() => toCssKeyframes(seq, { steps: [{ duration: -1 }, {}, {}, {}] })).toThrow(/steps\[0\]\.duration/);
   });
 
-  test('a stroke sequence is refused by the exporters for now, saying so', () => {
-    const a = 'M0 0L10 10', b = 'M0 10L10 0', c = 'M0 5L10 5';
-    const strokes = blendSequence([a, b, c], { paint: 'stroke', stroke: { width: [1, 1] } });
-    expect(() => toSmil(strokes)).toThrow(/stroke documents is not supported yet/);
-    // The player of sequences draws them all the same.
+  test('a stroke sequence exports, its strokes animated and its slots hidden where the player draws nothing of them', () => {
+    const strokes = blendSequence(['M0 0L10 10', 'M0 10L10 0', 'M0 5L10 5'], { paint: 'stroke', stroke: { width: [1, 1] } });
+    expect(toSmil(strokes).svg).toContain('attributeName="stroke-width"');
+    // The player of sequences draws them all the same (the hidden stretches are checked at 3,001
+    // times against it in test/export/sequence-engines.test.ts).
     expect(sequencePathAt(strokes, 0.5)).toBe(playerPathAt(strokes.steps[1], 0));
   });
 
