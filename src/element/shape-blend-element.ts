@@ -7,7 +7,7 @@ import { a11yAttrs, attachBlend, canvasSize, clampProgress, paintPad, parseViewB
 import { decodeDrawable } from '../player/decode.js';
 import { loadIntrinsic, needsIntrinsic } from '../player/load-intrinsic.js';
 import { docsOf, isSequence, loadedSequence, loadSequence, type ShapeBlendData, type SequencePlayProps, type StepTiming } from '../player/load-sequence.js';
-import type { BlendSequenceV1 } from '../format/types.js';
+import type { BlendSequenceV1 } from '../player/load-sequence.js';
 import { FormatError, type Easing, type Player, type Scheduler, type VertexPathFn } from '../player/index.js';
 import { A11Y_ATTRIBUTES, DEFAULT_SETTINGS, READERS, type ElementSettings } from './attributes.js';
 import { ShapeBlendElementError } from './element-error.js';

@@ -9,6 +9,9 @@
 import { FormatError } from '../format/format-error.js';
 import type { BlendDocumentJson } from '../format/json-types.js';
 import type { BlendSequenceV1 } from '../format/types.js';
+
+/** The sequence type, for the layers above the player (the element imports only the player's modules). */
+export type { BlendSequenceV1 };
 import { checkData, staticFrame, type BlendData, type PlayProps } from './attach-blend.js';
 import type { Easing, easings } from './easing.js';
 

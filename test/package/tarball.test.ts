@@ -101,7 +101,8 @@ describe('source maps and declaration maps', () => {
       const last = read(file).trimEnd().split('\n').at(-1);
       expect(last, file).toBe(`//# sourceMappingURL=${posix.basename(file)}.map`);
     }
-    expect(maps().length).toBe(2 * built.filter((f) => f.endsWith('.js')).length);
+    // One map per built file: a module and its declaration each (the browser build, dist/browser, has no declarations).
+    expect(maps().length).toBe(built.length);
   });
 
   test('every map points at source files in the tarball, at lines and columns they have', () => {
