@@ -76,6 +76,13 @@ export interface BlendOptions extends Partial<WorkParams> {
    * against 2000 spans, the lattice limit, about 1.5 s).
    */
   readonly limits?: { readonly contours?: number; readonly segments?: number; readonly lattice?: number; readonly anchors?: number };
+  /**
+   * The box the inputs are drawn in, [x, y, width, height] in their coordinates (an SVG's
+   * viewBox): recorded as the document's `viewBox`, which the components, the element and the
+   * exports show by default [none: they fit the control points]. The CLI and the Vite plugin
+   * pass the inputs' own.
+   */
+  readonly viewBox?: readonly [number, number, number, number];
 }
 
 /** Resolved size limits (BlendOptions.limits). */
@@ -112,7 +119,7 @@ export const MIN_SOFT_KNOTS = 0.002;
 /** The options blend() knows (any other key is an 'unknown-option' error). */
 const KNOWN_OPTIONS = [
   'stretch', 'bend', 'kink', 'kinkExponent', 'travel', 'softKnots', 'maxRun', 'band', 'path', 'precision', 'anchors',
-  'fillRule', 'paint', 'stroke', 'vanishSpan', 'lean', 'guard', 'limits',
+  'fillRule', 'paint', 'stroke', 'vanishSpan', 'lean', 'guard', 'limits', 'viewBox',
 ] as const;
 
 /** Options with every default filled in (precision still possibly undefined = automatic). */
@@ -132,6 +139,8 @@ export interface ResolvedBlendOptions {
   readonly lean: number;
   readonly guard: boolean;
   readonly limits: BlendLimits;
+  /** The box the inputs are drawn in, recorded as the document's viewBox, or null. */
+  readonly viewBox: readonly [number, number, number, number] | null;
 }
 
 /**
@@ -197,7 +206,7 @@ class Opaque {
 }
 
 /** Options with structure: read field by field by their resolvers (the rest are read once, here). */
-const STRUCTURED = new Set<string>(['anchors', 'limits', 'stroke']);
+const STRUCTURED = new Set<string>(['anchors', 'limits', 'stroke', 'viewBox']);
 
 /** Every known option read once from the caller's object (getters and traps run once, guarded). */
 function snapshot(o: BlendOptions): BlendOptions {
@@ -315,7 +324,20 @@ function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
   if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw badOption('lean', `option \"lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw badOption('guard', `option \"guard" must be true or false, got ${String(guard)}`);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits };
+  const viewBox = resolveViewBox(o.viewBox);
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits, viewBox };
+}
+
+/** Option viewBox read once, into a copy: four finite numbers, a positive width and height. */
+function resolveViewBox(v: unknown): ResolvedBlendOptions['viewBox'] {
+  if (v === undefined || v === null) return null;
+  const arr = guarded('options.viewBox', () => Array.isArray(v)) ? (v as readonly unknown[]) : null;
+  const n = arr ? guarded('options.viewBox.length', () => arr.length) : -1;
+  const copy = arr && n === 4 ? [0, 1, 2, 3].map((i) => guarded(`options.viewBox[${i}]`, () => arr[i])) : null;
+  if (!copy || !copy.every((x) => typeof x === 'number' && Number.isFinite(x)) || !((copy[2] as number) > 0 && (copy[3] as number) > 0)) {
+    throw badOption('viewBox', `option "viewBox" must be [x, y, width, height]: finite numbers, width and height positive, got ${text(copy ?? v)}`);
+  }
+  return copy as unknown as readonly [number, number, number, number];
 }
 
 /** The size limits, each a positive integer (Infinity allowed: no limit). */

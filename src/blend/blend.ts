@@ -85,10 +85,12 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     return { plan, doc: encodeBlend(plan) };
   };
   const first = once(opts);
-  if (!opts.guard) return withinDocumentLimits(first);
   // The caller's anchors say what must correspond: the ink steps, which pin and cut by
   // themselves, are not tried then.
-  return withinDocumentLimits(guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first)));
+  const kept = opts.guard ? guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first)) : first;
+  // The box the inputs are drawn in, for players and exports (it changes no frame).
+  const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;
+  return withinDocumentLimits(framed);
 }
 
 /**

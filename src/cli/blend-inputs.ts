@@ -33,6 +33,19 @@ function mapped(input: LoadedInput, m: Matrix): LoadedInput {
   return { ...input, shape: { ...input.shape, contours } };
 }
 
+/** A box under the map [s, 0, 0, s, tx, ty] (a uniform scale and a move), or null. */
+function mappedBox(b: LoadedInput['viewBox'], m: Matrix): [number, number, number, number] | null {
+  return b ? [m[0] * b[0] + m[4], m[3] * b[1] + m[5], m[0] * b[2], m[3] * b[3]] : null;
+}
+
+/** The box holding both (either alone when the other is null), or null when neither has one. */
+function unionBox(a: LoadedInput['viewBox'], b: LoadedInput['viewBox']): [number, number, number, number] | null {
+  if (!a || !b) return a ? [a[0], a[1], a[2], a[3]] : b ? [b[0], b[1], b[2], b[3]] : null;
+  const x0 = Math.min(a[0], b[0]), y0 = Math.min(a[1], b[1]);
+  const x1 = Math.max(a[0] + a[2], b[0] + b[2]), y1 = Math.max(a[1] + a[3], b[1] + b[3]);
+  return [x0, y0, x1 - x0, y1 - y0];
+}
+
 /**
  * The paint both inputs share: 'stroke' for two stroke icons (Lucide, Tabler outline, …), else
  * 'fill'.
@@ -61,7 +74,9 @@ export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOp
     const stroke = paint === 'stroke' && options.stroke === undefined && from.stroke && to.stroke
       ? { width: [from.stroke.width, to.stroke.width * (map ? map[0] : 1)] as const, cap: from.stroke.cap, join: from.stroke.join }
       : options.stroke;
-    return blend(from.shape, target.shape, { ...options, paint, ...(stroke ? { stroke } : {}) });
+    // The box both inputs are drawn in (TO's mapped into FROM's frame with it), for players and exports.
+    const box = options.viewBox ?? unionBox(from.viewBox, map ? mappedBox(to.viewBox, map) : to.viewBox);
+    return blend(from.shape, target.shape, { ...options, paint, ...(stroke ? { stroke } : {}), ...(box ? { viewBox: box } : {}) });
   } catch (e) {
     if (e instanceof RangeError) throw new InputError('blend', `${from.label} → ${to.label}: ${e.message}`, { cause: e });
     throw e;

@@ -33,7 +33,7 @@ export interface ExportOptions {
   color?: string;
   /** Name of the animation: the CSS class and @keyframes name, Lottie's nm ["shapeblend"]. */
   name?: string;
-  /** The document's area shown, [x, y, width, height] in its units. Default: a box around every keyframe, widened to whole units. */
+  /** The document's area shown, [x, y, width, height] in its units. Default: the box the document records (its inputs' viewBox), else a box around every keyframe, widened to whole units. */
   viewBox?: readonly [number, number, number, number];
   /** Width of the output in pixels (the height follows the view box's aspect) [the view box's width: 1 unit = 1 px]. */
   width?: number;

@@ -288,7 +288,10 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
 
   // Preliminary box (every frame's control points hold its curves), for the pixel scale.
   const pre = box(Array.from({ length: 65 }, (_, k) => frame(k / 64)), doc);
-  const vb = o.viewBox ? ([...o.viewBox] as [number, number, number, number]) : pre;
+  // The box asked for, else the one the document records (the inputs' own), else one around the frames.
+  const recorded = doc.viewBox && doc.viewBox.length === 4 && doc.viewBox[2] > 0 && doc.viewBox[3] > 0 ? doc.viewBox : undefined;
+  const given = o.viewBox ?? recorded;
+  const vb = given ? ([...given] as [number, number, number, number]) : pre;
   const scale = (o.width ?? vb[2]) / vb[2];
   const tol = o.tolerance / scale;
 
@@ -323,7 +326,7 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
     }
   }
   const keyframes = times.map(frame);
-  const viewBox = o.viewBox ? vb : box(keyframes, doc, pre);
+  const viewBox = given ? vb : box(keyframes, doc, pre);
   const s2 = (o.width ?? viewBox[2]) / viewBox[2];
   const maxDeviation = Math.max(0, ...devs);
   // Every number the exporters write comes from these: none may be Infinity or NaN (the
@@ -332,7 +335,7 @@ export function sampleBlend(input: BlendDocumentV1 | BlendDocumentJson, o: Resol
     k.contours.forEach((c, j) => c.forEach((x) => finite(x, `$.contours[${j}]`)));
     if (k.strokeWidth !== undefined) finite(k.strokeWidth, '$.stroke.width');
   });
-  viewBox.forEach((x) => finite(x, o.viewBox ? 'options.viewBox' : '$.contours'));
+  viewBox.forEach((x) => finite(x, o.viewBox ? 'options.viewBox' : recorded ? '$.viewBox' : '$.contours'));
   for (const x of [s2, viewBox[2] * s2, viewBox[3] * s2]) finite(x, 'options.width');
   return {
     doc, digits, keyframes, closed: doc.contours.map((c) => c.closed), hidden, maxDeviation, maxDeviationPx: maxDeviation * s2,

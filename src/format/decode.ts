@@ -72,6 +72,7 @@ export function decodeDocument(input: unknown, limits: DocumentLimits = {}): Ble
   }
   work(doc.work, '$.work');
   if (doc.stroke !== undefined) stroke(doc.stroke);
+  if (doc.viewBox !== undefined) viewBox(doc.viewBox);
   if (doc.quality !== undefined) quality(doc.quality);
   if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
   doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
@@ -118,6 +119,14 @@ function contour(c: unknown, path: string): asserts c is ContourPairV1 {
     }
     if ((q.tried as number) > (q.starts as number)) throw new FormatError('bad-value', `${path}.search.tried`, `expected at most starts (${show(q.starts)}), got ${show(q.tried)}`);
   }
+}
+
+function viewBox(v: unknown): void {
+  if (!Array.isArray(v) || v.length !== 4) throw new FormatError('bad-structure', '$.viewBox', 'expected [x, y, width, height]');
+  v.forEach((x: unknown, i: number) => {
+    if (typeof x !== 'number' || !(Math.abs(x) <= MAX_NUMBER)) throw new FormatError('bad-value', `$.viewBox[${i}]`, `expected a number within ±1e15, got ${show(x)}`);
+  });
+  if (!(v[2] > 0 && v[3] > 0)) throw new FormatError('bad-value', '$.viewBox', `expected a positive width and height, got ${show(v[2])} and ${show(v[3])}`);
 }
 
 function stroke(s: unknown): void {

@@ -39,4 +39,6 @@ export interface BlendDocumentJson {
   contours: readonly ContourPairJson[];
   /** width [w₀, w₁], cap butt | round | square, join miter | round | bevel (checkFields). */
   stroke?: { width: readonly number[]; cap: string; join: string };
+  /** [x, y, width, height], width and height positive: the box players show by default (a malformed one is ignored). */
+  viewBox?: readonly number[];
 }

@@ -160,6 +160,13 @@ export interface BlendDocumentV1 {
   contours: ContourPairV1[];
   /** Present when the contours are centre lines to stroke (options.paint "stroke"); else they are filled. */
   stroke?: StrokeV1;
+  /**
+   * The box the inputs are drawn in, [x, y, width, height] in the document's units: an SVG's
+   * viewBox, a glyph's em box and advance (both ends', as one box). The components, the element
+   * and the exports show this box by default, so a morph sits where the icons it replaces sit.
+   * Absent: they fit the control points.
+   */
+  viewBox?: [number, number, number, number];
   /** The quality guard's check (absent when the guard was off, or the ends cross already). */
   quality?: QualityV1;
 }

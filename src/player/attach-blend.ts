@@ -138,12 +138,22 @@ export function paintPad(data: BlendData, props: PaintProps): number {
 export const clampProgress = (p: unknown): number => (typeof p === 'number' && p > 0 ? (p < 1 ? p : 1) : 0);
 
 /**
- * The box of every control point at both ends of every contour (a B-spline lies in its control
- * polygon's hull, and the linear vertex path keeps each frame's points in the hull of both ends'),
- * grown by `pad` on every side. A degenerate extent becomes 1 unit wide.
+ * The box the documents record (`viewBox`: all of them, as one box), or else the box of every
+ * control point at both ends of every contour (a B-spline lies in its control polygon's hull, and
+ * the linear vertex path keeps each frame's points in the hull of both ends'), grown by `pad` on
+ * every side. A degenerate extent becomes 1 unit wide.
  */
 export function viewBoxOf(data: BlendData, pad = 0): ViewBox {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  // The box the inputs were drawn in, where every document records one (an SVG's viewBox, a
+  // glyph's em box): the morph then sits where the icons it replaces sit.
+  const recorded = docsOf(data).map((d) => (d as { viewBox?: readonly number[] }).viewBox);
+  if (recorded.length > 0 && recorded.every((v) => Array.isArray(v) && v.length === 4 && v.every(Number.isFinite) && v[2] > 0 && v[3] > 0)) {
+    for (const v of recorded as (readonly number[])[]) {
+      x0 = Math.min(x0, v[0]); y0 = Math.min(y0, v[1]); x1 = Math.max(x1, v[0] + v[2]); y1 = Math.max(y1, v[1] + v[3]);
+    }
+    return [x0, y0, x1 - x0, y1 - y0];
+  }
   for (const doc of docsOf(data)) {
     for (const c of doc.contours) {
       for (const pts of [c.from.points, c.to.points]) {

@@ -49,7 +49,11 @@ describe('shapeblend blend FROM TO', () => {
     expect(fromSvg.status).toBe(0);
     const fromD = cli(['blend', '--from-d', 'M20 30H40V70H20Z', '--to-d', TRIANGLE]);
     expect(fromD.status).toBe(0);
-    expectSameDocument(doc(fromSvg.stdout), doc(fromD.stdout), 1e-12);
+    // The SVG's document also records the file's view box (path data has none).
+    const svgDoc = doc(fromSvg.stdout) as { viewBox?: number[] };
+    expect(svgDoc.viewBox).toHaveLength(4);
+    const { viewBox: _vb, ...rest } = svgDoc;
+    expectSameDocument(rest, doc(fromD.stdout), 1e-12);
   });
 
   test('nested group transforms compose parent·child: translate(100 0)·rotate(90)·rotate(180 10 20) on a rect', () => {
@@ -57,7 +61,10 @@ describe('shapeblend blend FROM TO', () => {
     const a = cli(['blend', 'nested-groups.svg', '--to-d', TRIANGLE]);
     expect(a.status).toBe(0);
     const b = cli(['blend', '--from-d', 'M80 10L80 -50L110 -50L110 10Z', '--to-d', TRIANGLE]);
-    expect(a.stdout).toBe(b.stdout); // exact: quarter turns map integers to integers
+    // Exact: quarter turns map integers to integers. (The SVG's document also records its view box.)
+    const { viewBox, ...rest } = JSON.parse(a.stdout) as { viewBox?: number[] };
+    expect(viewBox).toHaveLength(4);
+    expect(`${JSON.stringify(rest)}\n`).toBe(b.stdout);
     const out = cli(['outline', 'nested-groups.svg']);
     expect(out.stdout.trim()).toBe(contoursToPathData(parsePath('M80 10L80 -50L110 -50L110 10Z')));
   });
@@ -170,8 +177,8 @@ describe('shapeblend blend FROM TO', () => {
   });
 
   test('a font glyph is the fixture\'s glyph: font.woff:G, U+0047, Tinos and Courier Prime', () => {
-    const tinos = JSON.parse(readFileSync(join(fixtures, '../glyphs/tinos.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
-    const courier = JSON.parse(readFileSync(join(fixtures, '../glyphs/courier-prime.json'), 'utf8')) as { glyphs: { char: string; d: string }[] };
+    const tinos = JSON.parse(readFileSync(join(fixtures, '../glyphs/tinos.json'), 'utf8')) as { glyphs: { char: string; d: string; advance: number }[] };
+    const courier = JSON.parse(readFileSync(join(fixtures, '../glyphs/courier-prime.json'), 'utf8')) as { glyphs: { char: string; d: string; advance: number }[] };
     for (const [font, data, spec, ch] of [[tinosWoff, tinos, 'G', 'G'], [tinosWoff, tinos, 'U+0067', 'g'], [courierWoff, courier, 'u+41', 'A'], [courierWoff, courier, '8', '8']] as const) {
       const out = cli(['outline', `${font}:${spec}`]);
       expect(out.stderr).toBe('');
@@ -181,8 +188,10 @@ describe('shapeblend blend FROM TO', () => {
     }
     const b = cli(['blend', `${tinosWoff}:O`, `${courierWoff}:O`]);
     expect(b.status).toBe(0);
-    const o = (font: { glyphs: { char: string; d: string }[] }) => font.glyphs.find((g) => g.char === 'O')!.d;
-    expect(b.stdout).toBe(`${JSON.stringify(blend(o(tinos), o(courier)))}\n`);
+    const glyph = (font: { glyphs: { char: string; d: string; advance: number }[] }) => font.glyphs.find((g) => g.char === 'O')!;
+    // The em box, as wide as the wider advance, recorded as the document's view box.
+    const viewBox = [0, 0, Math.max(glyph(tinos).advance, glyph(courier).advance), 1000] as const;
+    expect(b.stdout).toBe(`${JSON.stringify(blend(glyph(tinos).d, glyph(courier).d, { viewBox }))}\n`);
   });
 
   test('raw path data from stdin (--from-d -) and the document on stdout, or -o FILE', () => {
