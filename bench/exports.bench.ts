@@ -54,6 +54,25 @@ const skiaShape = (d: string) => {
   return `${cmds.length}`;
 };
 
+/** Each Lottie path shape's keyframes, one structure string per keyframe (vertex count, closed). */
+function lottieShapes(animation: unknown): string[][] {
+  const out: string[][] = [];
+  const visit = (x: unknown): void => {
+    if (Array.isArray(x)) return x.forEach(visit);
+    if (typeof x !== 'object' || x === null) return;
+    const o = x as Record<string, unknown>;
+    if (o.ty === 'sh') {
+      const ks = o.ks as { a: number; k: unknown };
+      const keys = ks.a === 1 ? (ks.k as Array<{ s: Array<{ v: unknown[]; c: boolean }> }>).map((k) => k.s[0]) : [ks.k as { v: unknown[]; c: boolean }];
+      out.push(keys.map((k) => `${k.v.length}${k.c ? 'c' : ''}`));
+      return;
+    }
+    Object.values(o).forEach(visit);
+  };
+  visit(animation);
+  return out;
+}
+
 interface Row { kind: string; engine: string; exports: number; failed: number; oneStructure: number; withinTolerance: number; worstPx: number; ms: number[] }
 const rows = new Map<string, Row>();
 const row = (kind: string, engine: string): Row => {
@@ -75,10 +94,12 @@ for (const input of inputs) {
   }
   blendMs.push(performance.now() - t0);
   const engines: Array<[string, () => { paths: string[][]; px: number; skia?: boolean; android?: boolean }]> = [
-    // One @keyframes block per path (a stroke document has one path per contour).
-    ['css', () => { const r = toCssKeyframes(doc); return { paths: r.css.split('@keyframes ').slice(1).map((b) => [...b.matchAll(/d: path\("([^"]*)"\)/g)].map((m) => m[1])), px: r.sampling.maxDeviationPx }; }],
+    // One @keyframes block per path (a stroke document has one path per contour, and a
+    // visibility block per hidden one, which holds no path data).
+    ['css', () => { const r = toCssKeyframes(doc); return { paths: r.css.split('@keyframes ').slice(1).map((b) => [...b.matchAll(/d: path\("([^"]*)"\)/g)].map((m) => m[1])).filter((p) => p.length > 0), px: r.sampling.maxDeviationPx }; }],
     ['smil', () => { const r = toSmil(doc); return { paths: [...r.svg.matchAll(/attributeName="d"[^>]*values="([^"]*)"/g)].map((m) => m[1].split(';')), px: r.sampling.maxDeviationPx }; }],
-    ['lottie', () => { const r = toLottie(doc); JSON.parse(r.json); return { paths: [], px: r.sampling.maxDeviationPx }; }],
+    // Every shape's keyframes (ks.k[].s[0]: vertices v, closed c) as path-like structures.
+    ['lottie', () => { const r = toLottie(doc); return { paths: lottieShapes(JSON.parse(r.json)), px: r.sampling.maxDeviationPx }; }],
     // One <target> per path: its animators' values morph into each other.
     ['avd', () => { const r = toAnimatedVectorDrawable(doc); return { paths: r.xml.split('<target ').slice(1).map((b) => [...b.matchAll(/android:(?:valueFrom|valueTo)="([^"]*)"/g)].map((m) => m[1]).filter((d) => /^M/.test(d))), px: r.sampling.maxDeviationPx, android: true }; }],
     ['skia', () => { const r = toSkia(doc); return { paths: r.paths, px: r.sampling.maxDeviationPx, skia: true }; }],
@@ -98,9 +119,9 @@ for (const input of inputs) {
     r.ms.push(performance.now() - t1);
     r.worstPx = Math.max(r.worstPx, out.px);
     if (out.px <= 0.25 * 1.0001) r.withinTolerance++;
-    let one = true;
+    // Nothing read back is no evidence of one structure.
+    let one = out.paths.length > 0 && out.paths.every((p) => p.length > 0);
     for (const part of out.paths) {
-      if (part.length === 0) continue;
       if (out.android) {
         // Android's own rule, between the drawable's path and every animator value.
         if (!part.every((d) => canMorph(part[0], d))) one = false;
@@ -113,6 +134,8 @@ for (const input of inputs) {
           if (!m) one = false;
           m?.delete(); a.delete(); b.delete();
         }
+      } else if (engine === 'lottie') {
+        if (new Set(part).size !== 1) one = false;
       } else if (new Set(part.map(structure)).size !== 1) one = false;
     }
     if (one) r.oneStructure++;

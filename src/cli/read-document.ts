@@ -1,7 +1,7 @@
 // Reading a blend document argument (a file or "-") with the validating decoder.
 // Reference: src/format/decode.ts (decodeDocument and its FormatError with a JSON path).
 
-import { decodeDocument } from '../format/decode.js';
+import { decodeDocument, parsedJson } from '../format/decode.js';
 import type { BlendDocumentV1, BlendSequenceV1 } from '../format/types.js';
 import { decodeSequence } from '../format/decode-sequence.js';
 import { SEQUENCE_FORMAT_NAME } from '../format/version.js';
@@ -33,12 +33,7 @@ export async function readDocumentOrSequence(arg: string): Promise<{ doc: BlendD
   const name = arg === '-' ? '<stdin>' : arg;
   const text = arg === '-' ? await readStdin() : readInputFile(arg, arg).toString('utf8');
   try {
-    let parsed: unknown;
-    try {
-      parsed = JSON.parse(text);
-    } catch {
-      return { doc: decodeDocument(text), name }; // its not-json error, with the position
-    }
+    const parsed = parsedJson(text);
     const isSeq = typeof parsed === 'object' && parsed !== null && (parsed as { format?: unknown }).format === SEQUENCE_FORMAT_NAME;
     return { doc: isSeq ? decodeSequence(parsed) : decodeDocument(parsed), name };
   } catch (e) {

@@ -3,7 +3,7 @@
 // ($.steps[2].contours[0].to.knots[7]).
 
 import { FormatError } from './format-error.js';
-import { decodeDocument } from './decode.js';
+import { decodeDocument, parsedJson } from './decode.js';
 import type { DocumentLimits } from './check-size.js';
 import type { BlendSequenceV1 } from './types.js';
 import { SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from './version.js';
@@ -24,14 +24,7 @@ export const MAX_SEQUENCE_STEPS = 64;
  * @throws FormatError with `code` and a JSON `path`
  */
 export function decodeSequence(input: unknown, limits: DocumentLimits = {}): BlendSequenceV1 {
-  let seq = input;
-  if (typeof input === 'string') {
-    try {
-      seq = JSON.parse(input);
-    } catch (e) {
-      throw new FormatError('not-json', '$', `not valid JSON (${(e as Error).message})`);
-    }
-  }
+  const seq = parsedJson(input);
   if (typeof seq !== 'object' || seq === null || Array.isArray(seq)) throw new FormatError('not-a-document', '$', 'a blend sequence is a JSON object');
   const s = seq as Record<string, unknown>;
   if (s.format !== SEQUENCE_FORMAT_NAME) throw new FormatError('not-a-document', '$.format', `expected "${SEQUENCE_FORMAT_NAME}", got ${show(s.format)}`);

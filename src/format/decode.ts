@@ -35,14 +35,7 @@ const MAX_TEXT = 1000;
  * @throws FormatError with `code` and a JSON `path`
  */
 export function decodeDocument(input: unknown, limits: DocumentLimits = {}): BlendDocumentV1 {
-  let doc = input;
-  if (typeof input === 'string') {
-    try {
-      doc = JSON.parse(input);
-    } catch (e) {
-      throw new FormatError('not-json', '$', `not valid JSON (${(e as Error).message})`);
-    }
-  }
+  const doc = parsedJson(input);
   if (!isObject(doc)) throw new FormatError('not-a-document', '$', 'a blend document is a JSON object');
   if (doc.format !== FORMAT_NAME) {
     throw new FormatError('not-a-document', '$.format', `expected "${FORMAT_NAME}", got ${show(doc.format)}`);
@@ -197,6 +190,19 @@ function text(v: unknown, path: string): void {
   if (v.length > MAX_TEXT) throw new FormatError('bad-value', path, `a string of ${v.length} characters, more than ${MAX_TEXT}`);
   const bad = /[\u0000-\u001f\u007f-\u009f]|[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/.exec(v);
   if (bad) throw new FormatError('bad-value', path, `a control character or unpaired surrogate (U+${bad[0].charCodeAt(0).toString(16).toUpperCase().padStart(4, '0')}) at character ${bad.index}`);
+}
+
+/**
+ * A decoder's input as a value: a string parsed as JSON, anything else as it is.
+ * @throws FormatError 'not-json' at $
+ */
+export function parsedJson(input: unknown): unknown {
+  if (typeof input !== 'string') return input;
+  try {
+    return JSON.parse(input);
+  } catch (e) {
+    throw new FormatError('not-json', '$', `not valid JSON (${(e as Error).message})`);
+  }
 }
 
 function isObject(v: unknown): v is Record<string, unknown> {

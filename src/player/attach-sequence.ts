@@ -98,13 +98,20 @@ export function attachSequence(el: Element, seq: BlendSequenceV1, live: () => Se
   // easing, draws, then reports the frame: nothing else runs in between).
   let s = 0;
   let at = { step: 0, t: 0 };
+  // Whether the player's own arithmetic misses the place (its step and time from the timeline
+  // value, as createPlayer computes them): only then is the frame redrawn.
+  let missed = false;
   const map: Easing = (x) => {
     s = x;
     at = sequencePlace(seq, x, stepTiming(n, live(), controlled).timing);
-    return timelineValue(at.step, at.t, n);
+    const e = timelineValue(at.step, at.t, n);
+    const v = (e > 0 ? (e < 1 ? e : 1) : 0) * n, drawn = Math.min(n - 1, Math.floor(v));
+    missed = drawn !== at.step || v - drawn !== (at.t > 0 ? (at.t < 1 ? at.t : 1) : 0);
+    return e;
   };
-  // On an SVG path the frame the player drew is redrawn at the step's exact time, so that `d` is
-  // sequencePathAt's to the last digit (a canvas cannot show the difference).
+  // On an SVG path a frame the player drew off the step's exact time (by an ulp) is redrawn at
+  // it, so that `d` is sequencePathAt's to the last digit (a canvas cannot show the difference);
+  // most frames are drawn exactly and are not drawn twice.
   const path = isCanvas(el) ? undefined : el;
   const o = { path: init.path, intrinsic: init.intrinsic ?? loadedIntrinsic() };
   const exact = () => {
@@ -131,7 +138,7 @@ export function attachSequence(el: Element, seq: BlendSequenceV1, live: () => Se
     scheduler: init.scheduler,
     onEnd: () => live().onEnd?.(),
     onFrame: () => {
-      if (path) exact();
+      if (path && missed) exact();
       live().onFrame?.(s);
     },
   };

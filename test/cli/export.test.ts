@@ -163,16 +163,20 @@ describe('shapeblend export: help', () => {
   });
 });
 
+/** Runs examples/snippets/NAME with `sh -e` in `dir`, the built CLI on PATH as `shapeblend`. */
+function runSnippet(name: string, dir: string): { status: number | null; stderr: string } {
+  const bin = join(dir, 'bin');
+  mkdirSync(bin);
+  writeFileSync(join(bin, 'shapeblend'), `#!/bin/sh\nexec "${process.execPath}" "${cliMain}" "$@"\n`);
+  chmodSync(join(bin, 'shapeblend'), 0o755);
+  return spawnSync('sh', ['-e', join(root, 'examples/snippets', name)], { cwd: dir, encoding: 'utf8', env: { ...process.env, PATH: `${bin}:${process.env.PATH}` } });
+}
+
 describe('the README snippet examples/snippets/export.sh', () => {
   test('runs as written (shapeblend on PATH) and writes what the library makes', () => {
     const dir = temp();
-    const bin = join(dir, 'bin');
-    mkdirSync(bin);
-    writeFileSync(join(bin, 'shapeblend'), `#!/bin/sh\nexec "${process.execPath}" "${cliMain}" "$@"\n`);
-    chmodSync(join(bin, 'shapeblend'), 0o755);
     copyFileSync(join(golden, 'square-to-circle.json'), join(dir, 'square-to-circle.json'));
-    const snippet = join(root, 'examples/snippets/export.sh');
-    const r = spawnSync('sh', ['-e', snippet], { cwd: dir, encoding: 'utf8', env: { ...process.env, PATH: `${bin}:${process.env.PATH}` } });
+    const r = runSnippet('export.sh', dir);
     expect(r.status, r.stderr).toBe(0);
     const square = JSON.parse(readFileSync(join(dir, 'square-to-circle.json'), 'utf8')) as BlendDocumentV1;
     expect(readFileSync(join(dir, 'morph.svg'), 'utf8')).toBe(toCssKeyframes(square).svg);
@@ -189,12 +193,8 @@ describe('the README snippet examples/snippets/export.sh', () => {
 describe('the README snippet examples/snippets/sequence.sh', () => {
   test('runs as written: three icons blended as a loop, then exported; the exports are the library\'s of that sequence', () => {
     const dir = temp();
-    const bin = join(dir, 'bin');
-    mkdirSync(bin);
-    writeFileSync(join(bin, 'shapeblend'), `#!/bin/sh\nexec "${process.execPath}" "${cliMain}" "$@"\n`);
-    chmodSync(join(bin, 'shapeblend'), 0o755);
     for (const n of ['weather-sunny', 'weather-night', 'weather-cloudy']) copyFileSync(join(root, 'node_modules/@mdi/svg/svg', `${n}.svg`), join(dir, `${n}.svg`));
-    const r = spawnSync('sh', ['-e', join(root, 'examples/snippets/sequence.sh')], { cwd: dir, encoding: 'utf8', env: { ...process.env, PATH: `${bin}:${process.env.PATH}` } });
+    const r = runSnippet('sequence.sh', dir);
     expect(r.status, r.stderr).toBe(0);
     const seq = decodeSequence(readFileSync(join(dir, 'weather.json'), 'utf8'));
     expect(seq.loop).toBe(true);

@@ -5,7 +5,7 @@
 // Reference: src/export (toCssKeyframes, toSmil, toLottie).
 
 import { ExportError } from '../../export/export-error.js';
-import { toAnimatedVectorDrawable, toCssKeyframes, toLottie, toSkia, toSmil, toVectorDrawable, type ExportOptions } from '../../export/index.js';
+import { toAnimatedVectorDrawable, toCssKeyframes, toLottie, toSkia, toSmil, toVectorDrawable, type ExportOptions, type Sampling } from '../../export/index.js';
 import { CSS_COLOR, type EasingName } from '../../export/options.js';
 import { easings } from '../../player/easing.js';
 import { InputError, locateError, UsageError } from '../cli-error.js';
@@ -15,8 +15,21 @@ import { refuseOverwritingInputs } from '../output-guard.js';
 import { readDocumentOrSequence } from '../read-document.js';
 import { printUsage } from '../usage.js';
 
+/** Each engine as --to names it: the text it writes and the sampling behind it. */
+const EXPORTS = {
+  // An output named *.css gets the stylesheet alone; anything else the standalone SVG.
+  css: (doc: ExportInput, o: ExportOptions, out: string | undefined) => { const r = toCssKeyframes(doc, o); return { ...r, text: out !== undefined && /\.css$/i.test(out) ? r.css : r.svg }; },
+  smil: (doc: ExportInput, o: ExportOptions) => { const r = toSmil(doc, o); return { ...r, text: r.svg }; },
+  lottie: (doc: ExportInput, o: ExportOptions) => { const r = toLottie(doc, o); return { ...r, text: r.json }; },
+  vectordrawable: (doc: ExportInput, o: ExportOptions) => { const r = toVectorDrawable(doc, o); return { ...r, text: r.xml }; },
+  avd: (doc: ExportInput, o: ExportOptions) => { const r = toAnimatedVectorDrawable(doc, o); return { ...r, text: r.xml }; },
+  skia: (doc: ExportInput, o: ExportOptions) => { const r = toSkia(doc, o); return { ...r, text: r.module }; },
+};
+type Target = keyof typeof EXPORTS;
+type ExportInput = Parameters<typeof toSmil>[0];
+
 /** The engines, as --to names them. */
-const TARGETS = ['css', 'smil', 'lottie', 'vectordrawable', 'avd', 'skia'] as const;
+const TARGETS = Object.keys(EXPORTS) as Target[];
 /** The player's easing names (what --easing takes). */
 const EASINGS = Object.keys(easings) as EasingName[];
 
@@ -98,41 +111,20 @@ export const runExport: Command = async (argv, ctx) => {
   if (out !== undefined && out !== '-') refuseOverwritingInputs([{ name: `--out ${out}`, file: out }], file === '-' ? [] : [{ name: `${file} (DOC.json)`, file }]);
 
   const { doc, name: shown } = await readDocumentOrSequence(file);
-  let text: string;
-  let deviation: number;
+  let made: { text: string; sampling: Sampling };
   try {
-    if (to === 'lottie') {
-      const r = toLottie(doc, o);
-      text = r.json;
-      deviation = r.sampling.maxDeviationPx;
-    } else if (to === 'smil') {
-      const r = toSmil(doc, o);
-      text = r.svg;
-      deviation = r.sampling.maxDeviationPx;
-    } else if (to === 'vectordrawable') {
-      const r = toVectorDrawable(doc, o);
-      text = r.xml;
-      deviation = r.sampling.maxDeviationPx;
-    } else if (to === 'avd') {
-      const r = toAnimatedVectorDrawable(doc, o);
-      text = r.xml;
-      deviation = r.sampling.maxDeviationPx;
+    made = EXPORTS[to as Target](doc, o, out);
+    if (to === 'avd') {
+      const r = made as ReturnType<typeof EXPORTS.avd>;
       if (r.restartOnEnd) ctx.warn(`${out ?? 'the drawable'}: an endless morph of ${r.sampling.keyframes.length} keyframes cannot repeat itself in a vector drawable (a <set> has no repeat count): the file holds one cycle of ${r.totalMs} ms; restart it when it ends (Animatable2.registerAnimationCallback)`);
-    } else if (to === 'skia') {
-      const r = toSkia(doc, o);
-      text = r.module;
-      deviation = r.sampling.maxDeviationPx;
-    } else {
-      const r = toCssKeyframes(doc, o);
-      // An output named *.css gets the stylesheet alone; anything else the standalone SVG.
-      text = out !== undefined && /\.css$/i.test(out) ? r.css : r.svg;
-      deviation = r.sampling.maxDeviationPx;
     }
   } catch (e) {
     if (e instanceof ExportError && e.code === 'bad-option') throw new UsageError(`${FLAG_OF[e.path] ?? e.path}: ${e.message.slice(e.path.length + 2)}`, { cause: e });
     if (e instanceof ExportError) throw new InputError(`export-${e.code}`, `${shown}: ${e.message}`, { cause: e });
     throw locateError(e, shown);
   }
+  const { text } = made;
+  const deviation = made.sampling.maxDeviationPx;
   const tol = o.tolerance ?? 0.25;
   if (o.frames !== undefined && deviation > tol) {
     ctx.warn(`--frames ${o.frames}: between keyframes the ${to} animation strays up to ${Number(deviation.toPrecision(3))} px from the true frames (more than --tolerance ${tol}); leave out --frames to place as many as needed`);
