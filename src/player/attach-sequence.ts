@@ -110,8 +110,9 @@ export function attachSequence(el: Element, seq: BlendSequenceV1, live: () => Se
     return e;
   };
   // On an SVG path a frame the player drew off the step's exact time (by an ulp) is redrawn at
-  // it, so that `d` is sequencePathAt's to the last digit (a canvas cannot show the difference);
-  // most frames are drawn exactly and are not drawn twice.
+  // it, so that `d` is sequencePathAt's to the last digit (a canvas cannot show the difference).
+  // With equal steps no frame misses (0 of 100,001 progress values on 3 steps); with unequal
+  // durations about two thirds still do (61 % for 400/800/400 ms): those are drawn twice.
   const path = isCanvas(el) ? undefined : el;
   const o = { path: init.path, intrinsic: init.intrinsic ?? loadedIntrinsic() };
   const exact = () => {
