@@ -7,6 +7,7 @@
 export { blend } from './blend/blend.js';
 export type { BlendOptions, Anchor } from './blend/blend-options.js';
 export { blendSequence, type SequenceOptions } from './blend/blend-sequence.js';
+export { warmUp } from './blend/warm-up.js';
 export { BlendInputError, type BlendInputErrorCode } from './shape/blend-input-error.js';
 
 // Quality analysis of a blend's frames

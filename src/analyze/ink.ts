@@ -177,6 +177,25 @@ export function judgeInk(
   from: readonly CubicContour[], to: readonly CubicContour[],
   frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
 ): InkJudgement {
+  return judgeInkWhere(from, to, frameAt, options, false)!;
+}
+
+/**
+ * {@link judgeInk}, or null as soon as the ends are found to share too little ink for the
+ * shared-ink measure to apply (no line weight measured, no frame painted): the quality guard
+ * judges only blends whose ends share ink, and this spares it painting the ends twice.
+ */
+export function judgeSharedInk(
+  from: readonly CubicContour[], to: readonly CubicContour[],
+  frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
+): InkJudgement | null {
+  return judgeInkWhere(from, to, frameAt, options, true);
+}
+
+function judgeInkWhere(
+  from: readonly CubicContour[], to: readonly CubicContour[],
+  frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions, sharedOnly: boolean,
+): InkJudgement | null {
   const ctx = inkContext(from, to, options);
   const times = options.times === undefined ? resolveTimes({}) : resolveTimes({ times: options.times });
   if (typeof frameAt !== 'function') throw new TypeError('judgeInk: frameAt must be a function');
@@ -193,6 +212,7 @@ export function judgeInk(
     times,
     widths ? (t) => (1 - t) * widths[0] + t * widths[1] : null,
     resolutionOf(options),
+    sharedOnly,
   );
 }
 
@@ -268,13 +288,24 @@ export function judgeInkPrepared(
   ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
   frameAt: (t: number) => readonly Polyline[], times: readonly number[],
   width: ((t: number) => number) | null, resolution: number,
-): InkJudgement {
+): InkJudgement;
+export function judgeInkPrepared(
+  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
+  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
+  width: ((t: number) => number) | null, resolution: number, sharedOnly: boolean,
+): InkJudgement | null;
+export function judgeInkPrepared(
+  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
+  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
+  width: ((t: number) => number) | null, resolution: number, sharedOnly = false,
+): InkJudgement | null {
   const { h } = ctx.lattice;
   const a = paint(ctx, from, width ? width(0) : 0, true);
   const b = paint(ctx, to, width ? width(1) : 0, true);
   const shared = intersectSpans(a.spans, b.spans, h);
   const sharedArea = shared.area;
   const sharedApplies = sharedArea > 0 && sharedArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
+  if (sharedOnly && !sharedApplies) return null;
   const slenderFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
   const slenderTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
   const lineLike = bandLike(a.area, slenderFrom) && bandLike(b.area, slenderTo);

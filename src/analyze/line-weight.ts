@@ -53,29 +53,34 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
   const H = Math.ceil(spans.rows / step) + 2;
   const size = W * H;
   const buf = scratch(size);
-  const painted = buf.painted;
-  painted.fill(0, 0, size);
   /** Cells whose centre lies in [a, b) on lattice column units. */
   const first = (a: number) => Math.max(0, Math.ceil((a - ox) / s - 0.5) - c0);
   const end = (b: number) => Math.min(W, Math.ceil((b - ox) / s - 0.5) - c0);
+  // The painted cells as runs per row (a row's intervals are disjoint, so no cell is listed
+  // twice; intervals whose cells touch make one run), rows 1 … H − 2 (the margins stay unpainted).
   let count = 0;
-  for (let i = 0; i < spans.rows; i += step) {
-    for (let k = spans.offsets[i]; k < spans.offsets[i + 1]; k++) count += Math.max(0, end(spans.xs[2 * k + 1]) - first(spans.xs[2 * k]));
-  }
-  const cells = count <= buf.cells.length ? buf.cells : (buf.cells = new Int32Array(count));
-  let n = 0;
+  for (let i = 0; i < spans.rows; i += step) count += spans.offsets[i + 1] - spans.offsets[i];
+  if (buf.runs.length < 2 * count) buf.runs = new Int32Array(2 * count);
+  if (buf.rowRuns.length < H + 1) buf.rowRuns = new Int32Array(H + 1);
+  const runs = buf.runs, rowRuns = buf.rowRuns;
+  let r = 0, n = 0;
+  rowRuns[0] = rowRuns[1] = 0;
   for (let i = 0, y = 1; i < spans.rows; i += step, y++) {
-    // A row's intervals are disjoint, so no cell is listed twice.
     for (let k = spans.offsets[i]; k < spans.offsets[i + 1]; k++) {
-      const cb = end(spans.xs[2 * k + 1]);
-      for (let c = first(spans.xs[2 * k]); c < cb; c++) {
-        painted[y * W + c] = 1;
-        cells[n++] = y * W + c;
+      const a = first(spans.xs[2 * k]), b = end(spans.xs[2 * k + 1]);
+      if (b <= a) continue;
+      n += b - a;
+      if (r > 2 * rowRuns[y] && runs[r - 1] === a) runs[r - 1] = b;
+      else {
+        runs[r++] = a;
+        runs[r++] = b;
       }
     }
+    rowRuns[y + 1] = r / 2;
   }
+  for (let y = Math.ceil(spans.rows / step) + 2; y <= H; y++) rowRuns[y] = r / 2;
   if (n === 0) return 0;
-  const d2 = squaredDistances(painted, W, H, buf.g);
+  const d2 = squaredDistances(runs, rowRuns, W, H, buf.g);
   // Each cell climbs the distance to the medial axis: it takes the thickness of its deepest
   // neighbour when that one lies deeper (the first such in a fixed order), and a ridge cell
   // (no deeper neighbour) twice its inscribed radius. The climb strictly deepens, so it ends;
@@ -84,33 +89,35 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
   tau.fill(0, 0, size);
   const path = n <= buf.path.length ? buf.path : (buf.path = new Int32Array(n));
   let sum = 0;
-  for (let i = 0; i < n; i++) {
-    let p = cells[i], len = 0;
-    while (tau[p] === 0) {
-      path[len++] = p;
-      const q = deeper(d2, p, W);
-      if (q === p) {
-        tau[p] = 2 * Math.sqrt(d2[p]) - 0.5;
-        break;
+  for (let y = 1; y < H - 1; y++) {
+    for (let j = rowRuns[y]; j < rowRuns[y + 1]; j++) {
+      for (let cell = y * W + runs[2 * j], last = y * W + runs[2 * j + 1]; cell < last; cell++) {
+        let p = cell, len = 0;
+        while (tau[p] === 0) {
+          path[len++] = p;
+          const q = deeper(d2, p, W);
+          if (q === p) {
+            tau[p] = 2 * Math.sqrt(d2[p]) - 0.5;
+            break;
+          }
+          p = q;
+        }
+        const t = tau[p];
+        for (let k = 0; k < len; k++) tau[path[k]] = t;
+        sum += t;
       }
-      p = q;
     }
-    const t = tau[p];
-    for (let k = 0; k < len; k++) tau[path[k]] = t;
-    sum += t;
   }
   return (sum / n) * s;
 }
 
 /** Buffers reused from call to call (a judgement measures 20 frames of one size). */
-let buffers = { painted: new Uint8Array(0), g: new Int32Array(0), tau: new Float32Array(0), cells: new Int32Array(0), path: new Int32Array(0) };
+let buffers = { g: new Int32Array(0), tau: new Float32Array(0), runs: new Int32Array(0), rowRuns: new Int32Array(0), path: new Int32Array(0) };
 let rows = { f: new Float64Array(0), d: new Float64Array(0), z: new Float64Array(0), v: new Int32Array(0) };
 
 /** The cell buffers, at least `size` long (contents undefined). */
 function scratch(size: number): typeof buffers {
-  if (buffers.painted.length < size) {
-    buffers = { painted: new Uint8Array(size), g: new Int32Array(size), tau: new Float32Array(size), cells: buffers.cells, path: buffers.path };
-  }
+  if (buffers.g.length < size) buffers = { ...buffers, g: new Int32Array(size), tau: new Float32Array(size) };
   return buffers;
 }
 
@@ -136,43 +143,40 @@ function deeper(d2: Int32Array, p: number, W: number): number {
 
 /**
  * Squared Euclidean distance (in cells) from every cell to the nearest unpainted cell (0 for
- * unpainted cells): the separable exact transform, columns then rows. Along a column the
- * distance is the nearer of the unpainted cells above and below (two sweeps); along a row, the lower envelope of
- * parabolas is taken over each painted run and the unpainted cell at either end of it (any
- * cell farther out is no nearer than those).
+ * unpainted cells): the separable exact transform, columns then rows, visiting only the painted
+ * runs (row y's runs are pairs rowRuns[y] … rowRuns[y + 1] − 1 of `runs`, each [first, end)
+ * columns, no two touching). Along a column the distance is the nearer of the unpainted cells
+ * above and below (two sweeps); along a row, the lower envelope of parabolas is taken over each
+ * painted run and the unpainted cell at either end of it (any cell farther out is no nearer
+ * than those).
  */
-function squaredDistances(painted: Uint8Array, W: number, H: number, g: Int32Array): Int32Array {
+function squaredDistances(runs: Int32Array, rowRuns: Int32Array, W: number, H: number, g: Int32Array): Int32Array {
   g.fill(0, 0, W * H);
-  // Cells to the nearest unpainted cell above (a sweep down), then below (a sweep up), row by row.
-  for (let y = 1; y < H; y++) {
-    const row = y * W;
-    for (let x = 0; x < W; x++) if (painted[row + x]) g[row + x] = g[row - W + x] + 1;
-  }
-  for (let y = H - 2; y >= 0; y--) {
-    const row = y * W;
-    for (let x = 0; x < W; x++) {
-      if (!painted[row + x]) continue;
-      const below = g[row + W + x] + 1;
-      if (below < g[row + x]) g[row + x] = below;
+  // Cells to the nearest unpainted cell above (a sweep down; unpainted cells stay 0), then below (a sweep up).
+  for (let y = 1; y < H - 1; y++) {
+    for (let j = rowRuns[y]; j < rowRuns[y + 1]; j++) {
+      for (let p = y * W + runs[2 * j], last = y * W + runs[2 * j + 1]; p < last; p++) g[p] = g[p - W] + 1;
     }
   }
-  for (let p = 0; p < W * H; p++) g[p] *= g[p];
-  const n = W + 2;
-  const { f, d, z, v } = rowScratch(n);
-  for (let y = 0; y < H; y++) {
-    const row = y * W;
-    let x = 0;
-    while (x < W) {
-      if (!painted[row + x]) { x++; continue; }
-      const xs = x;
-      while (x < W && painted[row + x]) x++;
+  for (let y = H - 2; y >= 1; y--) {
+    for (let j = rowRuns[y]; j < rowRuns[y + 1]; j++) {
+      for (let p = y * W + runs[2 * j], last = y * W + runs[2 * j + 1]; p < last; p++) {
+        const below = g[p + W] + 1;
+        if (below < g[p]) g[p] = below;
+      }
+    }
+  }
+  const { f, d, z, v } = rowScratch(W + 2);
+  for (let y = 1; y < H - 1; y++) {
+    for (let j = rowRuns[y]; j < rowRuns[y + 1]; j++) {
+      const xs = y * W + runs[2 * j], x = y * W + runs[2 * j + 1];
       // f over xs − 1 … x: zero at both unpainted ends.
       const m = x - xs + 2;
       f[0] = 0;
-      for (let k = xs; k < x; k++) f[k - xs + 1] = g[row + k];
+      for (let k = xs; k < x; k++) f[k - xs + 1] = g[k] * g[k];
       f[m - 1] = 0;
       envelope(f, m, d, v, z);
-      for (let k = xs; k < x; k++) g[row + k] = d[k - xs + 1];
+      for (let k = xs; k < x; k++) g[k] = d[k - xs + 1];
     }
   }
   return g;
@@ -180,18 +184,23 @@ function squaredDistances(painted: Uint8Array, W: number, H: number, g: Int32Arr
 
 /** d[q] = min over p of (q − p)² + f[p], for q < n (Felzenszwalb & Huttenlocher's algorithm). */
 function envelope(f: Float64Array, n: number, d: Float64Array, v: Int32Array, z: Float64Array): void {
+  // The parabola rooted at q is (x − q)² + f[q]; two of them meet at ((f[q] + q²) − (f[p] + p²)) / 2(q − p).
+  // d holds f[p] + p² of each parabola kept (at the same index as v) until the second loop.
   let k = 0;
   v[0] = 0;
+  d[0] = f[0];
   z[0] = -Infinity;
   z[1] = Infinity;
   for (let q = 1; q < n; q++) {
-    let sx = ((f[q] + q * q) - (f[v[k]] + v[k] * v[k])) / (2 * q - 2 * v[k]);
+    const fq = f[q] + q * q;
+    let sx = (fq - d[k]) / (2 * (q - v[k]));
     while (sx <= z[k]) {
       k--;
-      sx = ((f[q] + q * q) - (f[v[k]] + v[k] * v[k])) / (2 * q - 2 * v[k]);
+      sx = (fq - d[k]) / (2 * (q - v[k]));
     }
     k++;
     v[k] = q;
+    d[k] = fq;
     z[k] = sx;
     z[k + 1] = Infinity;
   }

@@ -3,7 +3,8 @@
 
 import type { BSpline } from '../bspline/bspline.js';
 import { GENERATOR } from '../format/generator.js';
-import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
+import type { BlendDocumentV1, ContourPairV1, SplineV1 } from '../format/types.js';
+import type { PreparedContour } from '../prepare/prepare-contour.js';
 import { roundNumber } from '../format/round-number.js';
 import { FORMAT_NAME, FORMAT_VERSION } from '../format/version.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
@@ -59,12 +60,72 @@ export function encodePairs(plan: BlendPlan, pairs: readonly ContourPairing[]): 
   return pairs.map((p) => encodePair(p, plan.decimals, plan.options, plan.options.lean * plan.extent, plan.frame));
 }
 
-/**
- * One contour pair of the document: its splines with every knot removed that moves no end and
- * no checked frame by more than `tol` (removeKnotsPair; the search's soft knots are for the
- * search, a frame need not draw them).
- */
+/** One contour pair of the document: its splines (encodedSplines) and what the player needs besides. */
 function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOptions, tol: number, frame: CanonicalFrame): ContourPairV1 {
+  const [from, to] = encodedSplines(p, decimals, tol, frame);
+  const c = (p.a ?? p.b)!;
+  return {
+    closed: c.closed,
+    depth: c.depth,
+    path: opts.path,
+    from,
+    to,
+    source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
+    ...(p.ink ? { ink: p.ink } : {}),
+    work: roundWork(p.work),
+    ...timeOf(p, opts.vanishSpan),
+    ...searchOf(p, opts.maxRun),
+  };
+}
+
+/** One encoding of a pair's splines, and what it was made from (see encodedSplines). */
+interface EncodedSplines {
+  readonly a: PreparedContour | undefined;
+  readonly b: PreparedContour | undefined;
+  readonly point: readonly [number, number] | undefined;
+  readonly keep: readonly [number, number] | undefined;
+  readonly decimals: number;
+  readonly tol: number;
+  readonly frame: CanonicalFrame;
+  readonly splines: readonly [SplineV1, SplineV1];
+}
+
+/**
+ * The encodings made so far, per correspondence (matched pairs) or per contour (still and
+ * vanishing ones). The quality guard's candidates re-pair, re-time and re-path the same
+ * contours: a pair a candidate keeps is encoded once, not once per candidate (the splines are
+ * the same numbers; documents are never mutated, so they may share them).
+ */
+const encodings = new WeakMap<object, EncodedSplines[]>();
+
+/** At most this many encodings are kept per key (a key sees a few tolerances and collapse points at most). */
+const ENCODINGS_PER_KEY = 8;
+
+/**
+ * Both splines of a pair as the document holds them: one knot structure, every knot removed
+ * that moves no end and no checked frame by more than `tol` (removeKnotsPair; the search's soft
+ * knots are for the search, a frame need not draw them), in the caller's frame, rounded.
+ * @throws BlendInputError 'out-of-range' for control points beyond MAX_DOCUMENT_COORDINATE
+ */
+function encodedSplines(p: ContourPairing, decimals: number, tol: number, frame: CanonicalFrame): readonly [SplineV1, SplineV1] {
+  const key: object = p.corr ?? (p.a ?? p.b)!;
+  const same = (e: EncodedSplines) => e.a === p.a && e.b === p.b && e.decimals === decimals && e.tol === tol && e.frame === frame
+    && samePoint(e.point, p.point) && samePoint(e.keep, p.keep);
+  const list = encodings.get(key);
+  const hit = list?.find(same);
+  if (hit) return hit.splines;
+  const splines = encodeSplines(p, decimals, tol, frame);
+  const entry: EncodedSplines = { a: p.a, b: p.b, point: p.point, keep: p.keep, decimals, tol, frame, splines };
+  if (!list) encodings.set(key, [entry]);
+  else if (list.length < ENCODINGS_PER_KEY) list.push(entry);
+  return splines;
+}
+
+function samePoint(x: readonly [number, number] | undefined, y: readonly [number, number] | undefined): boolean {
+  return x === y || (x !== undefined && y !== undefined && x[0] === y[0] && x[1] === y[1]);
+}
+
+function encodeSplines(p: ContourPairing, decimals: number, tol: number, frame: CanonicalFrame): readonly [SplineV1, SplineV1] {
   const [sa, sb] = removeKnotsPair(...pairSplines(p), tol);
   const live = [p.a, p.b].filter((x) => x !== undefined);
   // Written in the caller's frame: points mapped back, knots on the mean length in its units
@@ -81,19 +142,7 @@ function encodePair(p: ContourPairing, decimals: number, opts: ResolvedBlendOpti
       throw new BlendInputError('out-of-range', `${which}.contours[${k ?? '?'}]`, `its B-spline control points reach ${s.points[i]}, beyond ±${MAX_DOCUMENT_COORDINATE.toExponential()}, the largest a blend document holds: scale the input down`);
     }
   }
-  const c = (p.a ?? p.b)!;
-  return {
-    closed: c.closed,
-    depth: c.depth,
-    path: opts.path,
-    from,
-    to,
-    source: { from: p.a ? p.a.index : null, to: p.b ? p.b.index : null },
-    ...(p.ink ? { ink: p.ink } : {}),
-    work: roundWork(p.work),
-    ...timeOf(p, opts.vanishSpan),
-    ...searchOf(p, opts.maxRun),
-  };
+  return [from, to];
 }
 
 /** The record of a search its work bounds cut short (fewer starts tried, or shorter runs), or nothing. */

@@ -8,7 +8,7 @@ import { sharedBoundaryPairs } from '../pair/shared-boundary.js';
 import { alternativePairings, pairAllAlternative, pairContours, type ContourPairing, type PairingContext } from '../pair/pair-contours.js';
 import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
 import { boundsExtent, controlBounds, type Bounds } from '../shape/control-bounds.js';
-import type { Shape } from '../shape/types.js';
+import type { Contour, Shape } from '../shape/types.js';
 import type { ResolvedBlendOptions } from './blend-options.js';
 import { IDENTITY_FRAME, pointToCanonical, type CanonicalFrame } from './canonical-frame.js';
 
@@ -105,19 +105,39 @@ export function nextBestPairings(plan: BlendPlan, limit: number) {
  * correspondence passes through, so anchored contours are prepared again with those knots.
  */
 function prepareShapes(shapeA: Shape, shapeB: Shape, softLength: number, anchors: ResolvedBlendOptions['anchors'], sharedRunsExtent: number) {
-  let from = shapeA.contours.map((c, i) => prepareContour(c, i, softLength));
-  let to = shapeB.contours.map((c, i) => prepareContour(c, i, softLength));
+  let from = shapeA.contours.map((c, i) => prepared(c, i, softLength));
+  let to = shapeB.contours.map((c, i) => prepared(c, i, softLength));
   // The caller's anchors, else (for the ink-keeping alternative) the runs of outline both shapes share.
   const forced: ReadonlyMap<number, ForcedPair> = anchors.length === 0 && sharedRunsExtent > 0
     ? sharedBoundaryPairs(from, to, sharedRunsExtent)
     : locateAnchors(from, to, anchors);
   if (forced.size > 0) {
     const knots = anchorKnots(forced);
-    from = shapeA.contours.map((c, i) => (knots.a.has(i) ? prepareContour(c, i, softLength, knots.a.get(i)) : from[i]));
-    to = shapeB.contours.map((c, i) => (knots.b.has(i) ? prepareContour(c, i, softLength, knots.b.get(i)) : to[i]));
+    from = shapeA.contours.map((c, i) => (knots.a.has(i) ? prepared(c, i, softLength, knots.a.get(i)) : from[i]));
+    to = shapeB.contours.map((c, i) => (knots.b.has(i) ? prepared(c, i, softLength, knots.b.get(i)) : to[i]));
   }
   return { from, to, forced };
 }
+
+/**
+ * prepareContour, made once per contour, index, soft-knot length and extra knots: the quality
+ * guard plans the same shapes again (other work coefficients, the shared outline pinned), and a
+ * contour prepared alike is the same (shapes and prepared contours are never mutated).
+ */
+function prepared(c: Contour, index: number, softLength: number, extraKnots: readonly number[] = []): PreparedContour {
+  let list = preparations.get(c);
+  const hit = list?.find((e) => e.index === index && e.softLength === softLength && e.extraKnots.length === extraKnots.length && e.extraKnots.every((u, k) => u === extraKnots[k]));
+  if (hit) return hit.contour;
+  const contour = prepareContour(c, index, softLength, extraKnots);
+  if (!list) preparations.set(c, (list = []));
+  if (list.length < PREPARATIONS_PER_CONTOUR) list.push({ index, softLength, extraKnots: [...extraKnots], contour });
+  return contour;
+}
+
+const preparations = new WeakMap<Contour, Array<{ index: number; softLength: number; extraKnots: readonly number[]; contour: PreparedContour }>>();
+
+/** At most this many preparations are kept per contour (the guard asks for two or three). */
+const PREPARATIONS_PER_CONTOUR = 4;
 
 function meanDiagonal(a: Bounds, b: Bounds): number {
   const diag = (x: Bounds) => Math.hypot(x.maxX - x.minX, x.maxY - x.minY);

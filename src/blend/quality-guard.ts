@@ -11,7 +11,7 @@ import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
-import { judgeInk, type InkJudgement } from '../analyze/ink.js';
+import { judgeSharedInk, type InkJudgement } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
 import { flattenContour } from '../shape/flatten-contour.js';
 import type { Shape } from '../shape/types.js';
@@ -611,10 +611,8 @@ function inkJudgement(b: PlannedBlend): InkJudgement | null {
   if (!stroke && doc.contours.some((c) => !c.closed)) return null;
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
   const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
-  // Whether the measure applies at all (no weight asked: 2·area/perimeter is the cheaper).
-  const ends = judgeInk(from, to, () => [], { ...options, times: [], lineWeight: 'perimeter' });
-  if (!ends.sharedApplies) return null;
-  return judgeInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
+  // Null as soon as the ends are found to share too little (before any weight or frame).
+  return judgeSharedInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
 }
 
 /** The largest drift of a candidate's line weight over the guard's frames (0 where the ends are not band-like or share no ink). */

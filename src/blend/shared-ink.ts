@@ -365,12 +365,27 @@ function identity(c: PreparedContour, maxRun: number): PairCorrespondence {
  */
 export function withSharedInk(under: { plan: BlendPlan; doc: BlendDocumentV1 }, common: Shape): { plan: BlendPlan; doc: BlendDocumentV1 } {
   const plan = under.plan;
-  const still: ContourPairing[] = common.contours.map((c, k) => {
-    const a: PreparedContour = prepareContour(c, k, 0);
-    const corr = identity(a, plan.settings.maxRun);
-    return { a, b: a, corr, work: corr.work, ink: 'shared' as const };
-  });
+  const still = stillPairs(common, plan.settings.maxRun);
   // The plan's own pairs are encoded already (a still pair adds no work to the document's).
   const next = withPairs(plan, [...plan.pairs, ...still]);
   return { plan: next, doc: { ...under.doc, contours: [...under.doc.contours, ...encodePairs(plan, still)] } };
 }
+
+/**
+ * The common ink's contours as still pairs (each paired with itself), made once per common ink
+ * and run bound: the guard lays the same ink under several candidates, and the same pairs let
+ * the encoding of one serve them all (encode-blend.ts).
+ */
+function stillPairs(common: Shape, maxRun: number): ContourPairing[] {
+  const hit = stills.get(common);
+  if (hit && hit.maxRun === maxRun) return hit.pairs;
+  const pairs: ContourPairing[] = common.contours.map((c, k) => {
+    const a: PreparedContour = prepareContour(c, k, 0);
+    const corr = identity(a, maxRun);
+    return { a, b: a, corr, work: corr.work, ink: 'shared' as const };
+  });
+  stills.set(common, { maxRun, pairs });
+  return pairs;
+}
+
+const stills = new WeakMap<Shape, { maxRun: number; pairs: ContourPairing[] }>();

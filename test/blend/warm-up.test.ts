@@ -1,0 +1,55 @@
+// warmUp(): one blend of a tiny built-in pair before an app's first real blend(). What it must
+// run (the guard's ink path, not only the search) and what it must not do (change any result).
+import { describe, expect, test, vi } from 'vitest';
+import { blend } from '../../src/blend/blend.js';
+import { WARM_UP_PAIR } from '../../src/blend/warm-up.js';
+import { courier, glyph, iconPathData, ICON_PAIRS, tinos } from '../helpers/fixtures.js';
+
+/** A fresh instance of the package root: its modules evaluated anew, no state of earlier blends. */
+async function freshRoot(): Promise<typeof import('../../src/index.js')> {
+  vi.resetModules();
+  return import('../../src/index.js');
+}
+
+/** The inputs compared: a glyph pair of the cold-start benchmark's kind and an icon pair. */
+const [iconFrom, iconTo] = ICON_PAIRS[0];
+const PAIRS: Array<[string, string]> = [
+  [glyph(courier, 'e'), glyph(tinos, 'e')],
+  [iconPathData(iconFrom), iconPathData(iconTo)],
+];
+
+describe('warmUp', () => {
+  test('its built-in pair runs the whole guard: the analysis, the ink judgement with its line weight, and the common ink laid still', () => {
+    const doc = blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options);
+    const q = doc.quality!;
+    // Clean from the start (both screening passes of the analysis ran), then the ink step.
+    expect(q.clean).toBe(true);
+    expect(q.tried.map((t) => t.change)).toEqual(['shared ink kept still']);
+    expect(q.chosen).toBe('shared ink kept still');
+    // The ink was judged on band-like ends: the line weight was measured.
+    expect(q.ink?.sharedKept).toBeGreaterThan(0.9);
+    expect(typeof q.ink?.weightDrift).toBe('number');
+    // Two moving pairs (outline, hole) and the common ink's still contours.
+    expect(doc.contours.filter((c) => c.ink === 'shared').length).toBeGreaterThan(0);
+    expect(doc.contours.length).toBeGreaterThan(2);
+  });
+
+  test('warm-up changes no result: blends after warmUp() are the JSON of blends in a fresh instance without it', async () => {
+    const cold = await freshRoot();
+    const without = PAIRS.map(([a, b]) => JSON.stringify(cold.blend(a, b)));
+    const warm = await freshRoot();
+    expect(warm.warmUp()).toBeUndefined();
+    const after = PAIRS.map(([a, b]) => JSON.stringify(warm.blend(a, b)));
+    expect(after).toEqual(without);
+    // And a warm-up between blends of the same instance changes nothing either.
+    warm.warmUp();
+    expect(PAIRS.map(([a, b]) => JSON.stringify(warm.blend(a, b)))).toEqual(without);
+  });
+
+  test('it is deterministic: its own document is the same on every run', async () => {
+    const root = await freshRoot();
+    const once = JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options));
+    root.warmUp();
+    expect(JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options))).toBe(once);
+  });
+});
