@@ -168,11 +168,47 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
 /** The correspondence of a pair, searched once per pairing context. */
 function searchedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined): PairCorrespondence {
   const key = `${a.index}:${b.index}`;
-  const hit = cache?.get(key);
-  if (hit) return hit;
+  const hit = cache?.get(key) ?? searchedBefore(a, b, s);
+  if (hit) {
+    cache?.set(key, hit);
+    return hit;
+  }
   const c = correspondPair(a, b, s);
   cache?.set(key, c);
+  remember(a, b, s, c);
   return c;
+}
+
+/**
+ * Correspondences searched by earlier plans, per prepared contour: a plan of the same shapes
+ * (the quality guard's, with the shared outline pinned) meets the same prepared contours again
+ * where nothing was pinned on them (plan-blend.ts prepares a contour once per soft-knot length
+ * and extra knots), and the search is a function of the two contours and the settings.
+ */
+const searches = new WeakMap<PreparedContour, Array<{ b: PreparedContour; s: PairSearchSettings; corr: PairCorrespondence }>>();
+
+/** At most this many searches are kept per contour (a guard meets a few settings per pair). */
+const SEARCHES_PER_CONTOUR = 16;
+
+function searchedBefore(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): PairCorrespondence | undefined {
+  return searches.get(a)?.find((e) => e.b === b && sameSettings(e.s, s))?.corr;
+}
+
+function remember(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, corr: PairCorrespondence): void {
+  const list = searches.get(a);
+  if (!list) searches.set(a, [{ b, s, corr }]);
+  else if (list.length < SEARCHES_PER_CONTOUR) list.push({ b, s, corr });
+}
+
+/** Whether two searches are asked alike (work coefficients, scale, runs, band, lattice bound, anchors). */
+function sameSettings(x: PairSearchSettings, y: PairSearchSettings): boolean {
+  if (x === y) return true;
+  if (x.scale !== y.scale || x.maxRun !== y.maxRun || x.band !== y.band || x.maxLattice !== y.maxLattice) return false;
+  const wx = x.work as unknown as Record<string, unknown>, wy = y.work as unknown as Record<string, unknown>;
+  const keys = Object.keys(wx);
+  if (keys.length !== Object.keys(wy).length || keys.some((k) => wx[k] !== wy[k])) return false;
+  const ax = x.anchors ?? [], ay = y.anchors ?? [];
+  return ax.length === ay.length && ax.every((p, k) => p.a === ay[k].a && p.b === ay[k].b);
 }
 
 /** Most cuts tried when a closed centre line pairs with an open one. */
