@@ -123,7 +123,7 @@ export interface InkJudgement {
 }
 
 /** One painted set and its measures, on the judgement's lattice. */
-interface Ink {
+export interface Ink {
   readonly spans: InkSpans;
   readonly area: number;
   /** Boundary length, or NaN when not measured. */
@@ -177,25 +177,26 @@ export function judgeInk(
   from: readonly CubicContour[], to: readonly CubicContour[],
   frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
 ): InkJudgement {
-  return judgeInkWhere(from, to, frameAt, options, false)!;
+  return weighJudgement(paintWhere(from, to, frameAt, options, false)!);
 }
 
 /**
- * {@link judgeInk}, or null as soon as the ends are found to share too little ink for the
- * shared-ink measure to apply (no line weight measured, no frame painted): the quality guard
- * judges only blends whose ends share ink, and this spares it painting the ends twice.
+ * {@link judgeInk} painted but not weighed (see {@link PaintedInk}; {@link weighJudgement}
+ * completes it with judgeInk's very numbers), or null as soon as the ends are found to share
+ * too little ink for the shared-ink measure to apply (no frame painted then): the quality guard
+ * judges only blends whose ends share ink, and reads the line weight of few of them.
  */
-export function judgeSharedInk(
+export function paintSharedInk(
   from: readonly CubicContour[], to: readonly CubicContour[],
   frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
-): InkJudgement | null {
-  return judgeInkWhere(from, to, frameAt, options, true);
+): PaintedInk | null {
+  return paintWhere(from, to, frameAt, options, true);
 }
 
-function judgeInkWhere(
+function paintWhere(
   from: readonly CubicContour[], to: readonly CubicContour[],
   frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions, sharedOnly: boolean,
-): InkJudgement | null {
+): PaintedInk | null {
   const ctx = inkContext(from, to, options);
   const times = options.times === undefined ? resolveTimes({}) : resolveTimes({ times: options.times });
   if (typeof frameAt !== 'function') throw new TypeError('judgeInk: frameAt must be a function');
@@ -205,7 +206,7 @@ function judgeInkWhere(
     if (!Array.isArray(f)) throw new TypeError(`judgeInk: frameAt(${t}) must return an array of contours`);
     return f;
   };
-  return judgeInkPrepared(
+  return paintJudgement(
     ctx,
     inkPolylines(from, ctx.tolerance), inkPolylines(to, ctx.tolerance),
     (t) => inkPolylines(polylinesAt(t), ctx.tolerance),
@@ -299,6 +300,38 @@ export function judgeInkPrepared(
   frameAt: (t: number) => readonly Polyline[], times: readonly number[],
   width: ((t: number) => number) | null, resolution: number, sharedOnly = false,
 ): InkJudgement | null {
+  const painted = paintJudgement(ctx, from, to, frameAt, times, width, resolution, sharedOnly);
+  return painted && weighJudgement(painted);
+}
+
+/**
+ * A judgement painted but not yet weighed: the ends, their common ink and every frame painted,
+ * the shares of common ink kept known; the line weights (the costly part: a distance transform
+ * per painted set) not measured yet. {@link weighJudgement} completes it, with the very numbers
+ * judgeInkPrepared gives; the quality guard weighs only the judgements whose weight it reads.
+ */
+export interface PaintedInk {
+  readonly ctx: InkContext;
+  readonly resolution: number;
+  readonly from: Ink;
+  readonly to: Ink;
+  readonly sharedArea: number;
+  readonly sharedApplies: boolean;
+  readonly lineLike: boolean;
+  readonly minSharedKept: number;
+  readonly minSharedKeptAt: number;
+  readonly frames: ReadonlyArray<{ readonly t: number; readonly ink: Ink; readonly sharedKept: number }>;
+}
+
+/**
+ * The painting half of judgeInkPrepared, or null where `sharedOnly` and the ends share too
+ * little ink for the measure to apply (no frame painted then).
+ */
+export function paintJudgement(
+  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
+  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
+  width: ((t: number) => number) | null, resolution: number, sharedOnly = false,
+): PaintedInk | null {
   const { h } = ctx.lattice;
   const a = paint(ctx, from, width ? width(0) : 0, true);
   const b = paint(ctx, to, width ? width(1) : 0, true);
@@ -309,6 +342,25 @@ export function judgeInkPrepared(
   const slenderFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
   const slenderTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
   const lineLike = bandLike(a.area, slenderFrom) && bandLike(b.area, slenderTo);
+  const frames: Array<{ t: number; ink: Ink; sharedKept: number }> = [];
+  let minSharedKept = 1, minSharedKeptAt = NaN;
+  for (const t of times) {
+    const f = paint(ctx, frameAt(t), width ? width(t) : 0, lineLike);
+    const sharedKept = sharedApplies ? Math.min(1, overlapArea(f.spans, shared, h) / sharedArea) : 1;
+    if (sharedApplies && (sharedKept < minSharedKept || Number.isNaN(minSharedKeptAt))) {
+      minSharedKept = Math.min(minSharedKept, sharedKept);
+      minSharedKeptAt = t;
+    }
+    frames.push({ t, ink: f, sharedKept });
+  }
+  return { ctx, resolution, from: a, to: b, sharedArea, sharedApplies, lineLike, minSharedKept, minSharedKeptAt, frames };
+}
+
+/** The weighing half of judgeInkPrepared: the line weights of a painted judgement, and the whole judgement. */
+export function weighJudgement(p: PaintedInk): InkJudgement {
+  const { ctx, resolution, from: a, to: b, lineLike } = p;
+  const slenderFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
+  const slenderTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
   const thickness = ctx.lineWeight === 'thickness';
   const step = Math.max(1, Math.round(resolution / THICKNESS_CELLS));
   // (Ink thinner than the thickness measure's cells covers none of their centres: 2·area/perimeter then.)
@@ -321,10 +373,8 @@ export function judgeInkPrepared(
   const weightTo = b.area > 0 ? weightOf(b, slenderTo) : NaN;
 
   const frames: InkFrameJudgement[] = [];
-  let minSharedKept = 1, minSharedKeptAt = NaN, maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
-  for (const t of times) {
-    const f = paint(ctx, frameAt(t), width ? width(t) : 0, lineLike);
-    const sharedKept = sharedApplies ? Math.min(1, overlapArea(f.spans, shared, h) / sharedArea) : 1;
+  let maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
+  for (const { t, ink: f, sharedKept } of p.frames) {
     let weight: number | null = null, weightDrift: number | null = null;
     if (lineLike) {
       const slender = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
@@ -336,16 +386,12 @@ export function judgeInkPrepared(
         maxWeightDriftAt = t;
       }
     }
-    if (sharedApplies && (sharedKept < minSharedKept || Number.isNaN(minSharedKeptAt))) {
-      minSharedKept = Math.min(minSharedKept, sharedKept);
-      minSharedKeptAt = t;
-    }
     frames.push({ t, sharedKept, weight, weightDrift, area: f.area });
   }
   return {
-    fillRule: ctx.rule, resolution, cell: h,
+    fillRule: ctx.rule, resolution, cell: ctx.lattice.h,
     areaFrom: a.area, areaTo: b.area,
-    sharedArea, sharedApplies, minSharedKept, minSharedKeptAt,
+    sharedArea: p.sharedArea, sharedApplies: p.sharedApplies, minSharedKept: p.minSharedKept, minSharedKeptAt: p.minSharedKeptAt,
     lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift,
     frames,
   };

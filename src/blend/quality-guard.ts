@@ -11,7 +11,7 @@ import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import type { ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
-import { judgeSharedInk, type InkJudgement } from '../analyze/ink.js';
+import { paintSharedInk, weighJudgement, type InkJudgement } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
 import { flattenContour } from '../shape/flatten-contour.js';
 import type { Shape } from '../shape/types.js';
@@ -557,7 +557,7 @@ function sharedInkCandidate(
 }
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
-function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
+function needsInk(ink: GuardInk, extras: GuardExtras): boolean {
   if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= TRY_BELOW) return false;
   const shares = extras.outlineShares?.();
   return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
@@ -569,7 +569,7 @@ function needsInk(ink: InkJudgement, extras: GuardExtras): boolean {
  * ink laid still under the blend is tried for those (needsInk's other steps re-plan, for ends
  * drawn from one another).
  */
-function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
+function needsIncidentalInk(ink: GuardInk, extras: GuardExtras): boolean {
   return extras.sharedInk !== undefined && ink.sharedApplies && ink.minSharedKept < TRY_BELOW && !needsInk(ink, extras);
 }
 
@@ -581,7 +581,7 @@ function needsIncidentalInk(ink: InkJudgement, extras: GuardExtras): boolean {
  * the strokes they paint. Null where the rule does not apply. The line weight measured with it
  * decides between ink-keeping candidates (MAX_WEIGHT_DRIFT) and is recorded.
  */
-function inkOf(b: PlannedBlend): InkJudgement | null {
+function inkOf(b: PlannedBlend): GuardInk | null {
   const hit = inks.get(b);
   if (hit !== undefined) return hit;
   const ink = inkJudgement(b);
@@ -589,8 +589,23 @@ function inkOf(b: PlannedBlend): InkJudgement | null {
   return ink;
 }
 
+/**
+ * A candidate's ink as the guard reads it (judgeInk's fields of the same names): painted when
+ * first asked for, weighed (the line weight of every frame, a distance transform each) only when
+ * its weight drift is first read: most candidates are decided by their shared ink alone.
+ */
+interface GuardInk {
+  readonly sharedApplies: boolean;
+  readonly sharedArea: number;
+  readonly areaFrom: number;
+  readonly areaTo: number;
+  readonly minSharedKept: number;
+  readonly lineLike: boolean;
+  readonly maxWeightDrift: number;
+}
+
 /** The guard's ink judgements, per candidate (a candidate is judged once, whichever step asks). */
-const inks = new WeakMap<PlannedBlend, InkJudgement | null>();
+const inks = new WeakMap<PlannedBlend, GuardInk | null>();
 
 /**
  * Lattice lines of the guard's ink judgements: half the default, so a 2-unit line of a 24-unit
@@ -603,7 +618,7 @@ const GUARD_INK_RESOLUTION = 128;
  * little ink or an open contour of a fill leaves nothing to paint. The line weight is the mean
  * local thickness (docs/design.md §9.1), measured only where the ends are band-like.
  */
-function inkJudgement(b: PlannedBlend): InkJudgement | null {
+function inkJudgement(b: PlannedBlend): GuardInk | null {
   const doc = canonicalDocument(b);
   // A stroke document's ink is its stroked centre lines, at its width in the canonical frame.
   const s = doc.stroke;
@@ -612,7 +627,16 @@ function inkJudgement(b: PlannedBlend): InkJudgement | null {
   const from = frameContours(doc, 0), to = frameContours(doc, 1);
   const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
   // Null as soon as the ends are found to share too little (before any weight or frame).
-  return judgeSharedInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
+  const p = paintSharedInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
+  if (!p) return null;
+  let weighed: InkJudgement | undefined;
+  return {
+    sharedApplies: p.sharedApplies, sharedArea: p.sharedArea, areaFrom: p.from.area, areaTo: p.to.area,
+    minSharedKept: p.minSharedKept, lineLike: p.lineLike,
+    get maxWeightDrift() {
+      return (weighed ??= weighJudgement(p)).maxWeightDrift;
+    },
+  };
 }
 
 /** The largest drift of a candidate's line weight over the guard's frames (0 where the ends are not band-like or share no ink). */
@@ -622,7 +646,7 @@ function weightDriftOf(b: PlannedBlend): number {
 }
 
 /** Whether the ends share at least NEAR_SHARE of the larger end's ink. */
-function nearlyAlike(ink: InkJudgement): boolean {
+function nearlyAlike(ink: GuardInk): boolean {
   return ink.sharedApplies && ink.sharedArea >= NEAR_SHARE * Math.max(ink.areaFrom, ink.areaTo);
 }
 
@@ -716,7 +740,7 @@ function repaired(first: PlannedBlend, pairs: ContourPairing[]): PlannedBlend {
 }
 
 /** The kept candidate's document with the guard's record. */
-function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[], ink: InkJudgement | null): PlannedBlend {
+function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string[], ink: GuardInk | null): PlannedBlend {
   // A candidate that failed the screening was judged on 9 frames: the record is of all 19.
   if (kept.check.q.frames.length < ALL_TIMES.length) {
     const doc = canonicalDocument(kept.blend);
@@ -741,7 +765,7 @@ function withQuality(kept: Candidate, tried: QualityV1['tried'], skipped: string
 }
 
 /** The document's record of a judgement: four significant digits, null where a measure does not apply. */
-function inkRecord(ink: InkJudgement, b: PlannedBlend): InkV1 {
+function inkRecord(ink: GuardInk, b: PlannedBlend): InkV1 {
   return {
     sharedKept: ink.sharedApplies ? Number(ink.minSharedKept.toPrecision(4)) : null,
     weightDrift: ink.lineLike ? Number(weightDriftOf(b).toPrecision(4)) : null,
