@@ -58,58 +58,77 @@ function solveRows(P: ArrayLike<number>, { first, last, alpha }: Rows): { q: num
   const res = new Array<number>(2 * (m + 1)).fill(0);
   for (let d = 0; d < 2; d++) {
     // Row k (i = first + k): α_k·x_k + (1 − α_k)·x_{k−1} = P_i, with x_{−1} = P_{first−1} and
-    // x_m = P_{last+1} known. Normal equations AᵀA x = Aᵀb (m ≤ 3 unknowns).
+    // x_m = P_{last+1} known. Normal equations AᵀA x = Aᵀb (m ≤ 3 unknowns), in the scratch
+    // arrays below: A[k][k] = α_k (k < m), A[k][k−1] = 1 − α_k (k ≥ 1), so AᵀA is tridiagonal;
+    // its entries are summed row k by row k, as a dense product would (the same numbers).
     const lo = P[2 * (first - 1) + d], hi = P[2 * (last + 1) + d];
-    const b: number[] = [];
     for (let k = 0; k <= m; k++) {
       let v = P[2 * (first + k) + d];
       if (k === 0) v -= (1 - alpha[0]) * lo;
       if (k === m) v -= alpha[m] * hi;
-      b.push(v);
+      B[k] = v;
     }
-    // A[k][k] = α_k (k < m), A[k][k−1] = 1 − α_k (k ≥ 1).
-    const N = Array.from({ length: m }, () => new Array<number>(m).fill(0));
-    const rhs = new Array<number>(m).fill(0);
+    const w = m + 1;
+    N.fill(0, 0, m * w);
     for (let k = 0; k <= m; k++) {
-      const cols: Array<[number, number]> = [];
-      if (k < m) cols.push([k, alpha[k]]);
-      if (k >= 1) cols.push([k - 1, 1 - alpha[k]]);
-      for (const [c1, a1] of cols) {
-        rhs[c1] += a1 * b[k];
-        for (const [c2, a2] of cols) N[c1][c2] += a1 * a2;
+      const bk = B[k];
+      if (k < m) {
+        const a1 = alpha[k];
+        N[k * w + m] += a1 * bk;
+        N[k * w + k] += a1 * a1;
+        if (k >= 1) N[k * w + k - 1] += a1 * (1 - alpha[k]);
+      }
+      if (k >= 1) {
+        const a1 = 1 - alpha[k];
+        N[(k - 1) * w + m] += a1 * bk;
+        if (k < m) N[(k - 1) * w + k] += a1 * alpha[k];
+        N[(k - 1) * w + k - 1] += a1 * a1;
       }
     }
-    const x = solveSmall(N, rhs);
-    for (let k = 0; k < m; k++) q[2 * k + d] = x[k];
-    for (let k = 0; k <= m; k++) res[2 * k + d] = (k < m ? alpha[k] * x[k] : 0) + (k >= 1 ? (1 - alpha[k]) * x[k - 1] : 0) - b[k];
+    solveSmall(N, m, X);
+    for (let k = 0; k < m; k++) q[2 * k + d] = X[k];
+    for (let k = 0; k <= m; k++) res[2 * k + d] = (k < m ? alpha[k] * X[k] : 0) + (k >= 1 ? (1 - alpha[k]) * X[k - 1] : 0) - B[k];
   }
   let residual = 0;
   for (let k = 0; k <= m; k++) residual = Math.max(residual, Math.hypot(res[2 * k], res[2 * k + 1]));
   return { q, residual };
 }
 
-/** Gaussian elimination with partial pivoting on a small dense system (m ≤ 3). */
-function solveSmall(N: number[][], rhs: number[]): number[] {
-  const m = rhs.length;
-  const a = N.map((row, i) => [...row, rhs[i]]);
+/** Scratch of solveRows: the right-hand sides, the augmented normal equations (m rows of m + 1), the solution. */
+const B = new Float64Array(4), N = new Float64Array(12), X = new Float64Array(3);
+
+/**
+ * Gaussian elimination with partial pivoting on a small dense system (m ≤ 3), augmented: row r
+ * is a[r·(m + 1) …], its last entry the right-hand side; x receives the solution (NaN where a
+ * pivot is 0). The augmented rows are overwritten.
+ */
+function solveSmall(a: Float64Array, m: number, x: Float64Array): void {
+  const w = m + 1;
   for (let c = 0; c < m; c++) {
     let p = c;
-    for (let r = c + 1; r < m; r++) if (Math.abs(a[r][c]) > Math.abs(a[p][c])) p = r;
-    [a[c], a[p]] = [a[p], a[c]];
-    const piv = a[c][c];
-    if (!(Math.abs(piv) > 0)) return new Array<number>(m).fill(NaN);
+    for (let r = c + 1; r < m; r++) if (Math.abs(a[r * w + c]) > Math.abs(a[p * w + c])) p = r;
+    if (p !== c) {
+      for (let k = 0; k < w; k++) {
+        const v = a[c * w + k];
+        a[c * w + k] = a[p * w + k];
+        a[p * w + k] = v;
+      }
+    }
+    const piv = a[c * w + c];
+    if (!(Math.abs(piv) > 0)) {
+      x.fill(NaN, 0, m);
+      return;
+    }
     for (let r = c + 1; r < m; r++) {
-      const f = a[r][c] / piv;
-      for (let k = c; k <= m; k++) a[r][k] -= f * a[c][k];
+      const f = a[r * w + c] / piv;
+      for (let k = c; k <= m; k++) a[r * w + k] -= f * a[c * w + k];
     }
   }
-  const x = new Array<number>(m).fill(0);
   for (let c = m - 1; c >= 0; c--) {
-    let v = a[c][m];
-    for (let k = c + 1; k < m; k++) v -= a[c][k] * x[k];
-    x[c] = v / a[c][c];
+    let v = a[c * w + m];
+    for (let k = c + 1; k < m; k++) v -= a[c * w + k] * x[k];
+    x[c] = v / a[c * w + c];
   }
-  return x;
 }
 
 /** Removes knot index r from `s` in place, rows first … last of its points becoming q. */
