@@ -49,7 +49,25 @@ import type { BlendAnalysis, BlendFrameAnalysis, FirstCrossing } from './types.j
  * @throws RangeError for bad options
  */
 export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions = {}): BlendAnalysis {
+  return analyzeBlendReusing(doc, options, {});
+}
+
+/** What {@link analyzeBlendReusing} may take instead of computing it again. */
+export interface AnalysisReuse {
+  /** The document's contours at t (frameContours(doc, t), from a cache: not to be modified). */
+  readonly frameAt?: (t: number) => CubicContour[];
+  /** The analysis of the document's ends, from an analysis of the same document at the same tolerance (`ends` of it). */
+  readonly ends?: BlendAnalysis['ends'];
+}
+
+/**
+ * {@link analyzeBlend}, with frames and the ends' analysis given where a caller has them (the
+ * quality guard analyses a document's frames in two batches and paints the same frames for its
+ * ink judgement): the same result.
+ */
+export function analyzeBlendReusing(doc: BlendDocumentV1, options: AnalyzeBlendOptions, reuse: AnalysisReuse): BlendAnalysis {
   checkDrawable(doc);
+  const frameAt = reuse.frameAt ?? ((t: number) => frameContours(doc, t));
   if (options === null || typeof options !== 'object') throw new TypeError('analyzeBlend options must be an object');
   const times = resolveTimes(options);
   const tolerance = resolveTolerance(options.tolerance);
@@ -63,8 +81,8 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
   const fillRule = doc.fillRule;
   const strokes = doc.stroke !== undefined;
 
-  const start = frameContours(doc, 0);
-  const end = frameContours(doc, 1);
+  const start = frameAt(0);
+  const end = frameAt(1);
   const orientation = outlineSign(start, depths) || outlineSign(end, depths) || 1;
   // The still common ink is a layer under the moving contours (ResolvedFrameOptions.layers).
   const layers = doc.contours.some((c) => c.ink === 'shared') ? doc.contours.map((c) => (c.ink === 'shared' ? 1 : 0)) : undefined;
@@ -73,15 +91,17 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
   // at every frame: the ends show its crossings; with moving contours it overlaps).
   const still = layers ? doc.contours.map((c) => c.ink === 'shared' && sameSpline(c.from, c.to)) : undefined;
   const betweenOptions: ResolvedFrameOptions = still && still.some(Boolean) ? { ...frameOptions, still } : frameOptions;
-  const startLines = flattenFrame(start, frameOptions.tau), endLines = flattenFrame(end, frameOptions.tau);
-  const from = analyzeFlattened(start, startLines, depths, frameOptions);
-  const to = analyzeFlattened(end, endLines, depths, frameOptions);
+  // Ends analysed before are taken as they are, unless the ink judgement needs their polylines.
+  const reuseEnds = inkOption === false ? reuse.ends : undefined;
+  const endLines = reuseEnds ? null : { start: flattenFrame(start, frameOptions.tau), end: flattenFrame(end, frameOptions.tau) };
+  const from = reuseEnds ? reuseEnds.from : analyzeFlattened(start, endLines!.start, depths, frameOptions);
+  const to = reuseEnds ? reuseEnds.to : analyzeFlattened(end, endLines!.end, depths, frameOptions);
   const reference = Math.min(Math.abs(from.area), Math.abs(to.area));
 
   const frames: BlendFrameAnalysis[] = [];
   const frameLines: Polyline[][] = [];
   for (const t of times) {
-    const contours = frameContours(doc, t);
+    const contours = frameAt(t);
     const lines = flattenFrame(contours, frameOptions.tau);
     frameLines.push(lines);
     const a = analyzeFlattened(contours, lines, depths, betweenOptions);
@@ -97,12 +117,12 @@ export function analyzeBlend(doc: BlendDocumentV1, options: AnalyzeBlendOptions 
     const ctx = inkContext(start, end, inkOptions);
     // The crossing tests' polylines serve when they are at least as fine as the lattice needs.
     const share = frameOptions.tau <= ctx.tolerance;
-    const lines = (cs: readonly Polyline[], t: number) => (share ? cs : inkPolylines(frameContours(doc, t), ctx.tolerance));
+    const lines = (cs: readonly Polyline[], t: number) => (share ? cs : inkPolylines(frameAt(t), ctx.tolerance));
     const byTime = new Map<number, Polyline[]>();
     times.forEach((t, k) => byTime.set(t, frameLines[k]));
     const w = doc.stroke?.width;
     ink = judgeInkPrepared(
-      ctx, lines(startLines, 0), lines(endLines, 1), (t) => lines(byTime.get(t)!, t), times,
+      ctx, lines(endLines!.start, 0), lines(endLines!.end, 1), (t) => lines(byTime.get(t)!, t), times,
       w ? (t) => (1 - t) * w[0] + t * w[1] : null, inkOptions.resolution ?? DEFAULT_INK_RESOLUTION,
     );
   }

@@ -1,7 +1,7 @@
 // The quality guard: the least-work blend is the paper's answer, but when its frames cross or
 // collapse while both ends are clean, a few principled alternatives are tried.
 
-import { analyzeBlend, analyzeOverStill } from '../analyze/analyze-blend.js';
+import { analyzeBlend, analyzeBlendReusing, analyzeOverStill } from '../analyze/analyze-blend.js';
 import { DEFAULT_DOCUMENT_LIMITS, documentNumbers } from '../format/check-size.js';
 import type { BlendAnalysis } from '../analyze/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
@@ -14,7 +14,7 @@ import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type Blend
 import { paintSharedInk, weighJudgement, type InkJudgement } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
 import { flattenContour } from '../shape/flatten-contour.js';
-import type { Shape } from '../shape/types.js';
+import type { CubicContour, Shape } from '../shape/types.js';
 import { withSharedInk } from './shared-ink.js';
 
 /** A document together with the plan it was encoded from. */
@@ -145,10 +145,30 @@ const REST_TIMES = ALL_TIMES.filter((_, i) => i % 2 === 0);
  */
 function check(b: PlannedBlend) {
   const doc = canonicalDocument(b);
-  const first = withStrokeArea(doc, analyzeBlend(doc, { times: SCREEN_TIMES, ink: false }));
-  const q = verdict(first).good ? mergeAnalyses(first, withStrokeArea(doc, analyzeBlend(doc, { times: REST_TIMES, ink: false }))) : first;
+  const frameAt = framesOf(doc);
+  const first = withStrokeArea(doc, analyzeBlendReusing(doc, { times: SCREEN_TIMES, ink: false }, { frameAt }), frameAt);
+  const q = verdict(first).good
+    ? mergeAnalyses(first, withStrokeArea(doc, analyzeBlendReusing(doc, { times: REST_TIMES, ink: false }, { frameAt, ends: first.ends }), frameAt))
+    : first;
   return verdict(q);
 }
+
+/**
+ * The contours of a document at t (frameContours), each time made once: the check, the ink
+ * judgement and the stroke area of one candidate read the same frames. Not to be modified.
+ */
+function framesOf(doc: BlendDocumentV1): (t: number) => CubicContour[] {
+  let byTime = frameCache.get(doc);
+  if (!byTime) frameCache.set(doc, (byTime = new Map()));
+  const cache = byTime;
+  return (t) => {
+    let f = cache.get(t);
+    if (!f) cache.set(t, (f = frameContours(doc, t)));
+    return f;
+  };
+}
+
+const frameCache = new WeakMap<BlendDocumentV1, Map<number, CubicContour[]>>();
 
 /**
  * A stroke document's analysis with its area ratio taken from its strokes: centre lines enclose
@@ -160,13 +180,13 @@ function check(b: PlannedBlend) {
  * below MIN_AREA_RATIO and gets the alternatives. (The stroked ink itself, judgeInk, agrees but
  * costs a raster per frame: a third more on the toggle corpus's median blend().)
  */
-function withStrokeArea(doc: BlendDocumentV1, q: BlendAnalysis): BlendAnalysis {
+function withStrokeArea(doc: BlendDocumentV1, q: BlendAnalysis, frameAt: (t: number) => CubicContour[] = (t) => frameContours(doc, t)): BlendAnalysis {
   const s = doc.stroke;
   if (!s || q.frames.length === 0) return q;
   const tau = q.tolerance;
   const painted = (t: number) => {
     let length = 0;
-    for (const c of frameContours(doc, t)) {
+    for (const c of frameAt(t)) {
       const v = flattenContour(c, tau).vertices;
       for (let i = 2; i + 1 < v.length; i += 2) length += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]);
     }
@@ -193,6 +213,17 @@ function withStrokeArea(doc: BlendDocumentV1, q: BlendAnalysis): BlendAnalysis {
 function canonicalDocument(b: PlannedBlend): BlendDocumentV1 {
   const f = b.plan.frame;
   if (isIdentity(f)) return b.doc;
+  const hit = canonicalDocs.get(b);
+  if (hit) return hit;
+  const doc = canonicalOf(b, f);
+  canonicalDocs.set(b, doc);
+  return doc;
+}
+
+/** canonicalDocument's documents, per candidate (its check, ink and record read the same one). */
+const canonicalDocs = new WeakMap<PlannedBlend, BlendDocumentV1>();
+
+function canonicalOf(b: PlannedBlend, f: PlannedBlend['plan']['frame']): BlendDocumentV1 {
   const map = (s: SplineV1): SplineV1 => ({ knots: s.knots, points: pointsToCanonical(s.points, f) });
   // Each contour mapped once (candidates that share contours share their mapped ones:
   // analyzeOverStill recognises the blend under the common ink by them).
@@ -624,10 +655,11 @@ function inkJudgement(b: PlannedBlend): GuardInk | null {
   const s = doc.stroke;
   const stroke = s ? { width: [s.width[0] * b.plan.frame.scale, s.width[1] * b.plan.frame.scale] as const, cap: s.cap, join: s.join } : undefined;
   if (!stroke && doc.contours.some((c) => !c.closed)) return null;
-  const from = frameContours(doc, 0), to = frameContours(doc, 1);
+  const frameAt = framesOf(doc);
+  const from = frameAt(0), to = frameAt(1);
   const options = { fillRule: doc.fillRule, resolution: GUARD_INK_RESOLUTION, ...(stroke ? { stroke } : {}) };
   // Null as soon as the ends are found to share too little (before any weight or frame).
-  const p = paintSharedInk(from, to, (t) => frameContours(doc, t), { ...options, times: SCREEN_TIMES });
+  const p = paintSharedInk(from, to, frameAt, { ...options, times: SCREEN_TIMES });
   if (!p) return null;
   let weighed: InkJudgement | undefined;
   return {
