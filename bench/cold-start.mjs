@@ -7,6 +7,8 @@
 // it: the script's evaluation, the first blend() of a glyph pair (Courier Prime → Tinos "a",
 // with the guard, as shipped), a second blend() of the same pair (warm), and the first blend()
 // of each of five other glyph pairs after it (warm code, new input). Median over the workers.
+// As many other fresh workers, taken in turn with those (so both see the same load), call
+// warmUp() first: its own time, then the first blend() of the same pair after it.
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -38,6 +40,15 @@ self.onmessage = (e) => {
   const othersMs = others.map(([a, b]) => time(() => SB.blend(a, b, options)));
   self.postMessage({ evalMs: self.__evalMs, firstMs, secondMs, othersMs });
 };`;
+// The same, in a worker that calls warmUp() before its first blend().
+const warmProbe = `
+self.onmessage = (e) => {
+  const { first, options } = e.data;
+  const time = (f) => { const s = performance.now(); f(); return performance.now() - s; };
+  const warmUpMs = time(() => SB.warmUp());
+  const firstMs = time(() => SB.blend(first[0], first[1], options));
+  self.postMessage({ evalMs: self.__evalMs, warmUpMs, firstMs });
+};`;
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const profile = mkdtempSync(join(tmpdir(), 'shapeblend-cold-'));
@@ -49,11 +60,12 @@ const context = await chromium.launchPersistentContext(profile, {
 try {
   const page = context.pages()[0] ?? (await context.newPage());
   await page.setContent('<!doctype html><html><head><link rel="icon" href="data:,"></head><body></body></html>');
-  const runs = [];
-  for (let w = 0; w < WORKERS; w++) {
+  const runs = [], warmUpRuns = [];
+  for (let w = 0; w < 2 * WORKERS; w++) {
+    const warm = w % 2 === 1;
     // A distinct script per worker (a comment with its number), so no compiled code is reused.
-    const script = `self.__t0 = performance.now();\n${coreJs}\nself.__evalMs = performance.now() - self.__t0;\n${probe}\n// worker ${w} ${Date.now()}`;
-    runs.push(await page.evaluate(({ script, input }) => new Promise((done, fail) => {
+    const script = `self.__t0 = performance.now();\n${coreJs}\nself.__evalMs = performance.now() - self.__t0;\n${warm ? warmProbe : probe}\n// worker ${w} ${Date.now()}`;
+    (warm ? warmUpRuns : runs).push(await page.evaluate(({ script, input }) => new Promise((done, fail) => {
       const url = URL.createObjectURL(new Blob([script], { type: 'text/javascript' }));
       const worker = new Worker(url);
       worker.onmessage = (e) => { worker.terminate(); URL.revokeObjectURL(url); done(e.data); };
@@ -69,18 +81,25 @@ try {
     firstBlendMax: Math.max(...runs.map((x) => x.firstMs)),
     secondBlendMs: median(runs.map((x) => x.secondMs)),
     nextPairsMs: OTHERS.map((c, i) => [c, median(runs.map((x) => x.othersMs[i]))]),
+    warmUpWorkers: warmUpRuns.length,
+    warmUpMs: median(warmUpRuns.map((x) => x.warmUpMs)),
+    warmUpMax: Math.max(...warmUpRuns.map((x) => x.warmUpMs)),
+    firstBlendAfterWarmUpMs: median(warmUpRuns.map((x) => x.firstMs)),
+    firstBlendAfterWarmUpMax: Math.max(...warmUpRuns.map((x) => x.firstMs)),
     load: loadavg()[0],
   };
-  console.log(`First blend() in a fresh worker of headless Chromium (${WORKERS} workers, median; the core bundled for the browser, ${(r.coreBytes / 1024).toFixed(0)} KB minified)\n`);
+  console.log(`First blend() in a fresh worker of headless Chromium (${WORKERS} workers and ${WORKERS} more with warmUp(), median; the core bundled for the browser, ${(r.coreBytes / 1024).toFixed(0)} KB minified)\n`);
   console.log('| step | ms |\n|---|--:|');
   console.log(`| evaluate the core's script | ${r.evalMs.toFixed(1)} |`);
   console.log(`| first blend(), Courier Prime → Tinos "${FIRST}" (max ${r.firstBlendMax.toFixed(0)}) | ${r.firstBlendMs.toFixed(1)} |`);
   console.log(`| the same pair again | ${r.secondBlendMs.toFixed(1)} |`);
   for (const [c, ms] of r.nextPairsMs) console.log(`| then the first blend() of "${c}" | ${ms.toFixed(1)} |`);
+  console.log(`| other workers: warmUp() first (max ${r.warmUpMax.toFixed(0)}) | ${r.warmUpMs.toFixed(1)} |`);
+  console.log(`| then the first blend() of "${FIRST}" (max ${r.firstBlendAfterWarmUpMax.toFixed(0)}) | ${r.firstBlendAfterWarmUpMs.toFixed(1)} |`);
   console.log(`\ntarget: first blend() ≤ 100 ms → ${r.firstBlendMs <= 100 ? 'met' : 'not met'} (load average ${r.load.toFixed(2)})\n`);
   if (Object.keys(OPTIONS).length === 0) {
     mkdirSync(join(root, 'bench/results'), { recursive: true });
-    writeFileSync(join(root, 'bench/results/cold-start.json'), `${JSON.stringify({ ...r, runs }, null, 2)}\n`);
+    writeFileSync(join(root, 'bench/results/cold-start.json'), `${JSON.stringify({ ...r, runs, warmUpRuns }, null, 2)}\n`);
   } else console.log(`(options ${JSON.stringify(OPTIONS)}: not recorded)`);
 } finally {
   await context.close();

@@ -7,7 +7,7 @@ import { blend } from './blend.js';
 /**
  * The pair warmUp() blends: two square rings, one with a rounded corner, overlapping where one
  * is shifted onto the other. Chosen so that one blend runs what a glyph pair's blend runs (V8
- * coverage against Courier Prime → Tinos "a": 97 % of its functions, 98 % of their source):
+ * precise coverage: about 97 % of the functions a blend of Courier Prime → Tinos "a" runs):
  * the parser's L, H, V, Q and Z and decimal numbers, a hole on each side (nesting, pairing of
  * outlines and of holes), soft knots and the lean knot removal, the least-work search over
  * every start, the encoding, and the whole guard: both screening passes of the analysis, the
@@ -31,10 +31,12 @@ export const WARM_UP_PAIR = {
  * once, so the app's first real blend() starts from there.
  *
  * Call it where a pause does not show: at the start of a worker that will blend, or on idle
- * (requestIdleCallback) before the first blend is asked for. It costs roughly a third to a
- * half of a cold glyph blend, and a few tens of milliseconds once warm (each call runs the
- * pair again). Only apps that call blend() at run time gain from it; drawing stored documents
- * never runs this code.
+ * (requestIdleCallback) before the first blend is asked for. In a fresh Chromium worker it
+ * costs about a third of a cold glyph blend and takes about a third off the first blend after
+ * it (bench/cold-start.mjs); most of its own time is the quality guard's ink judgement, whose
+ * lattice has the same size for any pair. Each call runs the pair again (a few tens of
+ * milliseconds once warm). Only apps that call blend() at run time gain from it: drawing
+ * stored documents never runs this code.
  *
  * Deterministic and without effect on results: blend() keeps no state from call to call that
  * a document depends on (its caches are per call, its scratch buffers are overwritten before

@@ -117,10 +117,7 @@ function closeRaw(sub: RawSubpath): RawSubpath {
 
 /** Throws 'non-finite' at the first number token that overflows (e.g. `1e400`). */
 function checkNumbers(d: string, commands: readonly Command[]): void {
-  const allFinite = commands.every((c) =>
-    Object.values(c).every((v) => typeof v !== 'number' || Number.isFinite(v)),
-  );
-  if (allFinite) return;
+  if (allFinite(commands)) return;
   for (const located of locateCommands(d)) {
     for (const arg of located.args) {
       if (!Number.isFinite(Number(arg.text))) {
@@ -131,6 +128,18 @@ function checkNumbers(d: string, commands: readonly Command[]): void {
   }
   // Unreachable if the scanner agrees with the parser; keep a sound error anyway.
   throw new SvgPathError('non-finite', 0, d, 'A number is too large for a 64-bit float.');
+}
+
+/** Whether every number of every command is finite (a loop over the fields: no array per command). */
+function allFinite(commands: readonly Command[]): boolean {
+  for (const c of commands) {
+    const fields = c as unknown as Record<string, unknown>;
+    for (const key in fields) {
+      const v = fields[key];
+      if (typeof v === 'number' && !Number.isFinite(v)) return false;
+    }
+  }
+  return true;
 }
 
 /** Throws 'non-finite' at the first command whose absolute coordinates overflow. */

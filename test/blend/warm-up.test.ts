@@ -11,10 +11,10 @@ async function freshRoot(): Promise<typeof import('../../src/index.js')> {
   return import('../../src/index.js');
 }
 
-/** The inputs compared: a glyph pair of the cold-start benchmark's kind and an icon pair. */
-const [iconFrom, iconTo] = ICON_PAIRS[0];
+/** The inputs compared: a glyph pair of the cold-start benchmark's kind and an icon pair (mdi/lock → bi/lock-fill). */
+const [iconFrom, iconTo] = ICON_PAIRS[2];
 const PAIRS: Array<[string, string]> = [
-  [glyph(courier, 'e'), glyph(tinos, 'e')],
+  [glyph(courier, 'o'), glyph(tinos, 'o')],
   [iconPathData(iconFrom), iconPathData(iconTo)],
 ];
 
@@ -41,15 +41,15 @@ describe('warmUp', () => {
     expect(warm.warmUp()).toBeUndefined();
     const after = PAIRS.map(([a, b]) => JSON.stringify(warm.blend(a, b)));
     expect(after).toEqual(without);
-    // And a warm-up between blends of the same instance changes nothing either.
-    warm.warmUp();
-    expect(PAIRS.map(([a, b]) => JSON.stringify(warm.blend(a, b)))).toEqual(without);
   });
 
-  test('it is deterministic: its own document is the same on every run', async () => {
+  test('a warm-up between blends of one instance changes neither, and its own document is the same on every run', async () => {
     const root = await freshRoot();
-    const once = JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options));
+    const [a, b] = PAIRS[0];
+    const before = JSON.stringify(root.blend(a, b));
+    const own = JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options));
     root.warmUp();
-    expect(JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options))).toBe(once);
+    expect(JSON.stringify(root.blend(a, b))).toBe(before);
+    expect(JSON.stringify(root.blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options))).toBe(own);
   });
 });

@@ -46,7 +46,7 @@ describe('packed package under plain Node ESM', () => {
       console.log(JSON.stringify({ names: Object.keys(sb).sort(), clean: sb.analyzeBlend(doc).clean, again: sb.decodeDocument(JSON.stringify(doc)).contours.length }));
     `);
     const r = JSON.parse(out);
-    expect(r.names).toEqual(['BlendInputError', 'DEFAULT_DOCUMENT_LIMITS', 'FORMAT_NAME', 'FORMAT_VERSION', 'FormatError', 'MAX_SEQUENCE_STEPS', 'SEQUENCE_FORMAT_NAME', 'SEQUENCE_FORMAT_VERSION', 'SvgPathError', 'analyzeBlend', 'analyzeFrame', 'blend', 'blendSequence', 'decodeDocument', 'decodeSequence']);
+    expect(r.names).toEqual(['BlendInputError', 'DEFAULT_DOCUMENT_LIMITS', 'FORMAT_NAME', 'FORMAT_VERSION', 'FormatError', 'MAX_SEQUENCE_STEPS', 'SEQUENCE_FORMAT_NAME', 'SEQUENCE_FORMAT_VERSION', 'SvgPathError', 'analyzeBlend', 'analyzeFrame', 'blend', 'blendSequence', 'decodeDocument', 'decodeSequence', 'warmUp']);
     expect(r.clean).toBe(true);
     expect(r.again).toBe(1);
   });
