@@ -26,20 +26,34 @@ import type { BSpline } from './bspline.js';
  * @see C. de Boor, "On calculating with B-splines", J. Approximation Theory 6:50–62, 1972.
  */
 export function blossomAt(spline: BSpline, j: number, t1: number, t2: number, t3: number): [number, number] {
+  const out: [number, number] = [0, 0];
+  blossomInto(spline, j, t1, t2, t3, out, 0);
+  return out;
+}
+
+/**
+ * {@link blossomAt} written into out[o], out[o + 1] instead of a new pair (the same numbers: the
+ * triangle's levels in the same order, its entries in locals rather than arrays).
+ */
+export function blossomInto(spline: BSpline, j: number, t1: number, t2: number, t3: number, out: number[] | Float64Array, o: number): void {
   const K = spline.knots;
   const P = spline.points;
-  const x = [P[2 * (j - 3)], P[2 * (j - 2)], P[2 * (j - 1)], P[2 * j]];
-  const y = [P[2 * (j - 3) + 1], P[2 * (j - 2) + 1], P[2 * (j - 1) + 1], P[2 * j + 1]];
-  const args = [t1, t2, t3];
-  for (let r = 1; r <= 3; r++) {
-    const t = args[r - 1];
-    for (let l = 3; l >= r; l--) {
-      const i = j - 3 + l;
-      const alpha = (t - K[i]) / (K[i + 4 - r] - K[i]);
-      const beta = 1 - alpha;
-      x[l] = beta * x[l - 1] + alpha * x[l];
-      y[l] = beta * y[l - 1] + alpha * y[l];
-    }
-  }
-  return [x[3], y[3]];
+  let x0 = P[2 * (j - 3)], x1 = P[2 * (j - 2)], x2 = P[2 * (j - 1)], x3 = P[2 * j];
+  let y0 = P[2 * (j - 3) + 1], y1 = P[2 * (j - 2) + 1], y2 = P[2 * (j - 1) + 1], y3 = P[2 * j + 1];
+  // Level 1 (t1): i = j, j − 1, j − 2, each from the entry below it before that one changes.
+  let a = (t1 - K[j]) / (K[j + 3] - K[j]), b = 1 - a;
+  x3 = b * x2 + a * x3; y3 = b * y2 + a * y3;
+  a = (t1 - K[j - 1]) / (K[j + 2] - K[j - 1]); b = 1 - a;
+  x2 = b * x1 + a * x2; y2 = b * y1 + a * y2;
+  a = (t1 - K[j - 2]) / (K[j + 1] - K[j - 2]); b = 1 - a;
+  x1 = b * x0 + a * x1; y1 = b * y0 + a * y1;
+  // Level 2 (t2): i = j, j − 1.
+  a = (t2 - K[j]) / (K[j + 2] - K[j]); b = 1 - a;
+  x3 = b * x2 + a * x3; y3 = b * y2 + a * y3;
+  a = (t2 - K[j - 1]) / (K[j + 1] - K[j - 1]); b = 1 - a;
+  x2 = b * x1 + a * x2; y2 = b * y1 + a * y2;
+  // Level 3 (t3): i = j.
+  a = (t3 - K[j]) / (K[j + 1] - K[j]); b = 1 - a;
+  out[o] = b * x2 + a * x3;
+  out[o + 1] = b * y2 + a * y3;
 }

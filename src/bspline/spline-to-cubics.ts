@@ -2,7 +2,7 @@
 // Reference: T. W. Sederberg & E. Greenwood, "Shape blending of 2-D piecewise curves", 1995, §3.2.
 
 import type { CubicContour } from '../shape/types.js';
-import { blossomAt } from './blossom.js';
+import { blossomInto } from './blossom.js';
 import { controlPointCount, type BSpline } from './bspline.js';
 
 /**
@@ -29,11 +29,12 @@ export function spanToCubic(spline: BSpline, j: number): number[] {
   if (!(j >= 3 && j <= n - 1 && K[j] < K[j + 1])) throw new RangeError(`spanToCubic: span ${j} is degenerate or outside 3…${n - 1}`);
   const a = K[j];
   const b = K[j + 1];
-  const q0 = blossomAt(spline, j, a, a, a);
-  const q1 = blossomAt(spline, j, a, a, b);
-  const q2 = blossomAt(spline, j, a, b, b);
-  const q3 = blossomAt(spline, j, b, b, b);
-  return [q0[0], q0[1], q1[0], q1[1], q2[0], q2[1], q3[0], q3[1]];
+  const q = [0, 0, 0, 0, 0, 0, 0, 0];
+  blossomInto(spline, j, a, a, a, q, 0);
+  blossomInto(spline, j, a, a, b, q, 2);
+  blossomInto(spline, j, a, b, b, q, 4);
+  blossomInto(spline, j, b, b, b, q, 6);
+  return q;
 }
 
 /**
