@@ -9,6 +9,19 @@
 // bisection) for the largest count whose frame rate (median of 3 runs) is still ≥ 60 fps. Glyphs
 // are drawn `size` CSS px tall, tiled over a 1280×720 canvas at device pixel ratio 1 (CPU raster:
 // --disable-gpu, as in the tests).
+//
+// Then, apart from that search, what the player itself costs (--part batch; --part fps runs only
+// the search): for N = 500 and 1,000 morphs, every frame builds ONE Path2D holding all N and
+// times with performance.now() the script part (building the path) apart from the raster part
+// (clearRect, fill, and a 1 × 1 getImageData, which waits for the raster to finish): medians
+// over --frames frames after a warm-up, median of 3 runs. Two ways of placing each morph in its
+// cell: 'addPath', the plain player as a real app would use it (drawAt into a Path2D of its own,
+// then addPath with the cell's DOMMatrix: the canvas API's way of placing a path, the morph's
+// coordinates stay the document's); and 'placed', shapeblend/player/batch (drawPlacedAt moves
+// each point in JS straight into the frame's path, with close: false since the path is only
+// filled). Not timed: drawAt into the frame's path through a sink that places the points but
+// keeps closePath, which in Chromium 156 costs time in proportion to the path's length
+// (measured: 180 ms per frame at 500 morphs, 660 ms at 1,000).
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -17,7 +30,10 @@ import { build } from 'esbuild';
 import { chromium } from 'playwright-core';
 
 const root = resolve(import.meta.dirname, '..');
-const { values } = parseArgs({ options: { seconds: { type: 'string', default: '2' }, size: { type: 'string', default: '64' } } });
+const { values } = parseArgs({ options: { seconds: { type: 'string', default: '2' }, size: { type: 'string', default: '64' }, part: { type: 'string', default: 'all' }, frames: { type: 'string', default: '90' } } });
+if (!['all', 'fps', 'batch'].includes(values.part)) throw new Error(`--part: expected all, fps or batch, got ${values.part}`);
+const PART = values.part;
+const FRAMES = Number(values.frames);
 const SECONDS = Number(values.seconds);
 const SIZE = Number(values.size);
 
@@ -37,7 +53,7 @@ const spans = docs.map((d) => d.contours.reduce((s, c) => s + (c.from.points.len
 // The player and its intrinsic path: the quality guard gives a contour that would cross itself
 // the intrinsic path, and such a document cannot be drawn without it.
 const player = await build({
-  stdin: { contents: "export * from './src/player/index.ts'; export { intrinsic } from './src/player/intrinsic.ts';", resolveDir: root, loader: 'ts' },
+  stdin: { contents: "export * from './src/player/index.ts'; export { intrinsic } from './src/player/intrinsic.ts'; export { drawPlacedAt } from './src/player/batch.ts';", resolveDir: root, loader: 'ts' },
   bundle: true, format: 'iife', globalName: 'SB', write: false, minify: true, logLevel: 'error',
 });
 const playerJs = player.outputFiles[0].text;
@@ -93,6 +109,53 @@ try {
       };
       requestAnimationFrame(frame);
     });
+    // The script-time measurement: cell i's placement as a DOMMatrix, made once (a real app
+    // keeps its layout between frames).
+    const place = (i) => {
+      const c = cells[i % docs.length], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
+      const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
+      return { s: c.s, e: ox - c.x0 * c.s, f: oy - c.y0 * c.s };
+    };
+    const rule = docs[0].fillRule;
+    if (docs.some((d) => d.fillRule !== rule)) throw new Error('one Path2D per frame needs one fill rule');
+    const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
+    window.batch = (n, frames, mode) => new Promise((done) => {
+      const mats = Array.from({ length: n }, (_, i) => place(i)).map((p) => new DOMMatrix([p.s, 0, 0, p.s, p.e, p.f]));
+      const o = { intrinsic: SB.intrinsic }, placed = { intrinsic: SB.intrinsic, close: false };
+      const warm = 15, script = [], raster = [];
+      let f = 0;
+      const frame = () => {
+        try {
+          // Frame f of a 60 Hz clock, so that every run draws the same frames.
+          const sec = f / 60;
+          const s0 = performance.now();
+          const path = new Path2D();
+          if (mode === 'addPath') {
+            for (let i = 0; i < n; i++) {
+              const one = new Path2D();
+              SB.drawAt(one, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), o);
+              path.addPath(one, mats[i]);
+            }
+          } else {
+            for (let i = 0; i < n; i++) SB.drawPlacedAt(path, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
+          }
+          const s1 = performance.now();
+          ctx.setTransform(1, 0, 0, 1, 0, 0);
+          ctx.clearRect(0, 0, 1280, 720);
+          ctx.fillStyle = '#000';
+          ctx.fill(path, rule);
+          // Reading a pixel back makes the canvas finish its raster first.
+          ctx.getImageData(0, 0, 1, 1);
+          const s2 = performance.now();
+          if (f >= warm) script.push(s1 - s0), raster.push(s2 - s1);
+          if (++f < warm + frames) requestAnimationFrame(frame);
+          else done({ scriptMs: median(script), rasterMs: median(raster) });
+        } catch (e) {
+          done({ error: String(e) });
+        }
+      };
+      requestAnimationFrame(frame);
+    });
   }, { docs, size: SIZE });
 
   const measure = async (n) => {
@@ -111,22 +174,57 @@ try {
     console.log(`N = ${String(n).padStart(5)}: ${r.fps.toFixed(1)} fps (script ${r.scriptMsPerFrame.toFixed(2)} ms/frame)`);
     return r.fps;
   };
-  await measure(16); // warm-up: JIT, prepared documents
-  const empty = await probe(0);
-  let lo = 0, hi = 16;
-  while ((await probe(hi)) >= 60) {
-    lo = hi;
-    hi *= 2;
+  // Earlier fields of the results file are kept when only one part runs.
+  const file = join(root, 'bench/results/player-fps.json');
+  let result = {};
+  try {
+    result = JSON.parse(readFileSync(file, 'utf8'));
+  } catch {}
+  result = { ...result, pairs: docs.length, spans: [Math.min(...spans), Math.max(...spans)], size: SIZE };
+  if (PART !== 'batch') {
+    await measure(16); // warm-up: JIT, prepared documents
+    const empty = await probe(0);
+    let lo = 0, hi = 16;
+    while ((await probe(hi)) >= 60) {
+      lo = hi;
+      hi *= 2;
+    }
+    while (hi - lo > Math.max(4, lo * 0.05)) {
+      const mid = Math.round((lo + hi) / 2);
+      if ((await probe(mid)) >= 60) lo = mid;
+      else hi = mid;
+    }
+    console.log(`\n${docs.length} Tinos glyph morphs (${Math.min(...spans)}–${Math.max(...spans)} cubic spans each; blended in ${Math.round(blendMs)} ms), drawn ${SIZE} px tall:`);
+    console.log(`empty loop ${empty.toFixed(0)} fps; largest N holding ≥ 60 fps: ${lo} (first failing: ${hi}); load average ${loadavg()[0].toFixed(1)}`);
+    result = { ...result, emptyFps: Math.round(empty), largestAt60: lo, firstFailing: hi, load: loadavg()[0], probes: log };
   }
-  while (hi - lo > Math.max(4, lo * 0.05)) {
-    const mid = Math.round((lo + hi) / 2);
-    if ((await probe(mid)) >= 60) lo = mid;
-    else hi = mid;
+  if (PART !== 'fps') {
+    // Script and raster ms per frame (median over FRAMES frames), median of 3 runs each, the
+    // runs of both ways and both counts interleaved so that a busy spell of the machine does not
+    // fall on one of them only.
+    const batch = async (n, mode) => {
+      const r = await page.evaluate(({ n, frames, mode }) => window.batch(n, frames, mode), { n, frames: FRAMES, mode });
+      if (r.error) throw new Error(`a frame threw in the page: ${r.error}`);
+      return r;
+    };
+    await batch(100, 'addPath');
+    await batch(100, 'placed');
+    const counts = [500, 1000], modes = ['addPath', 'placed'];
+    const runs = {};
+    for (let k = 0; k < 3; k++) for (const n of counts) for (const mode of modes) (runs[`${n} ${mode}`] ??= []).push(await batch(n, mode));
+    const mid = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
+    const rows = counts.flatMap((n) => modes.map((mode) => {
+      const r = runs[`${n} ${mode}`];
+      return { n, placement: mode, scriptMs: +mid(r.map((x) => x.scriptMs)).toFixed(2), rasterMs: +mid(r.map((x) => x.rasterMs)).toFixed(2), scriptRuns: r.map((x) => +x.scriptMs.toFixed(2)) };
+    }));
+    console.log(`\nOne Path2D per frame holding N morphs (placed by drawAt + addPath with a DOMMatrix, or by drawPlacedAt), ${SIZE} px tall; median ms/frame over ${FRAMES} frames, median of 3 runs:`);
+    console.log('    N  placement  script ms  raster ms   (script, each run)');
+    for (const r of rows) console.log(`${String(r.n).padStart(5)}  ${r.placement.padEnd(9)}  ${r.scriptMs.toFixed(2).padStart(9)}  ${r.rasterMs.toFixed(2).padStart(9)}   (${r.scriptRuns.join(', ')})`);
+    console.log(`load average ${loadavg()[0].toFixed(1)}`);
+    result = { ...result, batch: { frames: FRAMES, load: loadavg()[0], rows } };
   }
-  console.log(`\n${docs.length} Tinos glyph morphs (${Math.min(...spans)}–${Math.max(...spans)} cubic spans each; blended in ${Math.round(blendMs)} ms), drawn ${SIZE} px tall:`);
-  console.log(`empty loop ${empty.toFixed(0)} fps; largest N holding ≥ 60 fps: ${lo} (first failing: ${hi}); load average ${loadavg()[0].toFixed(1)}`);
   mkdirSync(join(root, 'bench/results'), { recursive: true });
-  writeFileSync(join(root, 'bench/results/player-fps.json'), `${JSON.stringify({ pairs: docs.length, spans: [Math.min(...spans), Math.max(...spans)], size: SIZE, emptyFps: Math.round(empty), largestAt60: lo, firstFailing: hi, load: loadavg()[0], probes: log }, null, 2)}\n`);
+  writeFileSync(file, `${JSON.stringify(result, null, 2)}\n`);
 } finally {
   await context.close();
   rmSync(profile, { recursive: true, force: true });

@@ -23,14 +23,16 @@ function fail(i: number): never {
 export function drawAt(sink: PathSink, doc: BlendDocumentV1 | BlendDocumentJson, t: number, o: VertexPathOptions = {}): void {
   prepare(doc).pairs.map(({ c, k, p }, i) => {
     const fn = (o.path ?? c.path) == 'intrinsic' && (o.intrinsic ?? fail(i));
-    // The contour's own time over its `time` [t₀, t₁] (absent: [0, 1]), clamped; NaN counts as
-    // 0. Indexed, not destructured, so that no malformed value can throw in a frame.
-    const w = c.time || [0, 1];
-    let u = (t - w[0]) / (w[1] - w[0]);
+    // The contour's own time over its `time` [t₀, t₁] (absent: [0, 1], where u is t itself,
+    // (t − 0) / (1 − 0), with no array made per frame), clamped; NaN counts as 0. Indexed, not
+    // destructured, so that no malformed value can throw in a frame.
+    const w = c.time;
+    let u = w ? (t - w[0]) / (w[1] - w[0]) : t;
     u = u > 0 ? (u < 1 ? u : 1) : 0;
     // At an end where the contour is collapsed (it appears or vanishes) nothing is drawn: the
-    // input has nothing there, and a stroked point would paint a dot. (In between u names no end.)
-    if (c.source?.[(['from', 'to'] as const)[u]] !== null) {
+    // input has nothing there, and a stroked point would paint a dot. In between u names no end,
+    // and is not looked up: a fractional index would be turned into a string, every frame.
+    if (u % 1 || c.source?.[u ? 'to' : 'from'] !== null) {
       // Knots always linearly; control points linearly (the paper's path) or along the vertex
       // path between the ends. At t = 0 and t = 1 this is the stored end exactly (1·x + 0·y = x).
       lerp(k, c.from.knots, c.to.knots, u);

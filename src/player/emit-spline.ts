@@ -17,31 +17,20 @@ import type { PathSink } from './path-sink.js';
  * points.
  */
 export function emitSpline(sink: PathSink, k: Float64Array, p: Float64Array, closed: boolean): void {
-  const n = p.length / 2;
-  let first = true;
-  for (let j = 3; j < n; j++) {
-    if (!(k[j + 1] > k[j])) continue;
-    const o = 2 * (j - 3);
-    if (first) sink.moveTo(p[o], p[o + 1]);
-    bezier(k, p, j, o, 0);
-    bezier(k, p, j, o + 1, 1);
-    sink.bezierCurveTo(q[0], q[1], q[2], q[3], q[4], q[5]);
-    first = false;
+  // o = 2(j − 3): the span's d₀. Each knot difference is taken once per span, for x and y
+  // alike, straight into bezierCurveTo's arguments: the formula above term for term (the same
+  // doubles), and cheaper than working it out per coordinate through a scratch array.
+  for (let j = 3, o = 0, first = 1; j < p.length / 2; j++, o += 2) {
+    const u1 = k[j - 1], u2 = k[j], u3 = k[j + 1], u4 = k[j + 2], u5 = k[j + 3];
+    if (u3 > u2) {
+      if (first) sink.moveTo(p[o], p[o + 1]);
+      first = 0;
+      const w = u4 - u1, a = u4 - u3, b = u3 - u1, c = u4 - u2, d = u2 - u1, e = u3 - u2, f = u5 - u3, g = u5 - u2;
+      const x1 = p[o + 2], y1 = p[o + 3], x2 = p[o + 4], y2 = p[o + 5];
+      const qx = (a * x1 + b * x2) / w, qy = (a * y1 + b * y2) / w;
+      sink.bezierCurveTo((c * x1 + d * x2) / w, (c * y1 + d * y2) / w, qx, qy, (a * qx + (e * (f * x2 + e * p[o + 6])) / g) / c, (a * qy + (e * (f * y2 + e * p[o + 7])) / g) / c);
+    }
   }
   // The domain is never empty (checkDrawable), so at least one segment was drawn.
   if (closed) sink.closePath();
-}
-
-/** Scratch for one segment: Q₁, Q₂, Q₃ as x, y pairs, bezierCurveTo's argument order (no allocation per frame). */
-const q = new Float64Array(6);
-
-/** One coordinate of the span's Q₁…Q₃ (see emitSpline), from p[o], p[o+2], p[o+4], p[o+6]. */
-function bezier(k: Float64Array, p: Float64Array, j: number, o: number, at: number): void {
-  const u1 = k[j - 1], u2 = k[j], u3 = k[j + 1], u4 = k[j + 2], u5 = k[j + 3];
-  const d1 = p[o + 2], d2 = p[o + 4], d3 = p[o + 6];
-  const w = u4 - u1;
-  const q2 = ((u4 - u3) * d1 + (u3 - u1) * d2) / w;
-  q[at] = ((u4 - u2) * d1 + (u2 - u1) * d2) / w;
-  q[at + 2] = q2;
-  q[at + 4] = ((u4 - u3) * q2 + ((u3 - u2) * ((u5 - u3) * d2 + (u3 - u2) * d3)) / (u5 - u2)) / (u4 - u2);
 }

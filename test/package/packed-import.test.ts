@@ -203,7 +203,7 @@ describe('every entry of package.json exports, installed from the tarball', () =
 
   test('the manifest lists the entries this package promises, each with types first and a default last', () => {
     const subpaths = all.map((e) => e.subpath);
-    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './react', './vue', './element', './element/define', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
+    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './player/batch', './react', './vue', './element', './element/define', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
       expect(subpaths, s).toContain(s);
     }
     for (const e of entries.filter((x) => x.kind === 'code')) {
