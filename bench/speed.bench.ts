@@ -65,20 +65,23 @@ console.log('The slowest pairs (with the guard; what it kept, and how many alter
 table(['pair', 'ms', 'no guard', 'kept', 'tried'], slowest.slice(0, 8).map((r) => [`${r.corpus}: ${r.name}`, r.guardMs, r.bareMs, r.chosen ?? 'the least-work blend', r.tried]));
 
 // Which alternative the documents keep (the guard's record), by corpus: what to try first.
+// The icon-set pairs by half: only the glyphs and the tune half may decide what the guard tries first.
+const columns = ['glyph', 'icon', 'tune', 'held-out', 'fresh'] as const;
+const columnOf = (r: Row) => (r.corpus === 'icon-set' ? r.name.slice(0, r.name.indexOf(':')) : r.corpus) as (typeof columns)[number];
 const kept = new Map<string, Record<string, number>>();
 for (const r of rows) {
   const k = r.chosen === null ? 'the least-work blend' : r.chosen.replace(/^pairing: .*?(?=,|$)/, 'another pairing').replace(/^vanish span [\d.]+/, 'another vanish span');
-  const e = kept.get(k) ?? { glyph: 0, icon: 0, 'icon-set': 0 };
-  e[r.corpus]++;
+  const e = kept.get(k) ?? Object.fromEntries(columns.map((c) => [c, 0]));
+  e[columnOf(r)]++;
   kept.set(k, e);
 }
-console.log('What the guard kept, pairs per corpus:\n');
-table(['kept', ...corpora], [...kept].sort((a, b) => Object.values(b[1]).reduce((s, x) => s + x, 0) - Object.values(a[1]).reduce((s, x) => s + x, 0)).map(([k, e]) => [k, ...corpora.map((c) => e[c])]));
+console.log('What the guard kept, pairs per corpus (icon-set pairs by half):\n');
+table(['kept', ...columns], [...kept].sort((a, b) => Object.values(b[1]).reduce((s, x) => s + x, 0) - Object.values(a[1]).reduce((s, x) => s + x, 0)).map(([k, e]) => [k, ...columns.map((c) => e[c])]));
 
 const slowestMs = slowest[0].guardMs;
 const checks = [
-  ...(['glyph', 'icon'] as const).map((c) => [`blend() median ≤ ${TARGET.ratio} × GSAP's on ${c}s`, summary[c].ratio <= TARGET.ratio, `${summary[c].ratio.toFixed(1)}×`] as const),
-  ...(['glyph', 'icon'] as const).map((c) => [`the guard's share ≤ ${100 * TARGET.guardShare} % on ${c}s`, summary[c].guardShare <= TARGET.guardShare, `${(100 * summary[c].guardShare).toFixed(0)} %`] as const),
+  ...(['glyph', 'icon', 'icon-set'] as const).map((c) => [`blend() median ≤ ${TARGET.ratio} × GSAP's on ${c}s`, summary[c].ratio <= TARGET.ratio, `${summary[c].ratio.toFixed(1)}×`] as const),
+  ...(['glyph', 'icon', 'icon-set'] as const).map((c) => [`the guard's share ≤ ${100 * TARGET.guardShare} % on ${c}s`, summary[c].guardShare <= TARGET.guardShare, `${(100 * summary[c].guardShare).toFixed(0)} %`] as const),
   [`slowest pair ≤ ${TARGET.slowestMs} ms`, slowestMs <= TARGET.slowestMs, `${slowestMs.toFixed(0)} ms`] as const,
   [`icon-set p99 ≤ ${TARGET.iconSetP99Ms} ms`, summary['icon-set'].p99Ms <= TARGET.iconSetP99Ms, `${summary['icon-set'].p99Ms.toFixed(0)} ms`] as const,
 ];
