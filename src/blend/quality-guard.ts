@@ -27,21 +27,33 @@ export interface PlannedBlend {
 const MIN_AREA_RATIO = 0.25;
 
 /**
- * The alternatives, in the order tried: from the least change to the paper's model to the most.
- * 1. Soft knots at half the spacing: same model, a finer search (paper §5).
- * 2. Stronger travel (c_t = 2): correspondences that move points less.
- * 3. Gentler kinks (c_k = 1): corners may move more freely (the paper's c_k range, end of §4).
- * 4. Stiffer stretching (c_s = 4): closer to proportional arc length (within 0.01 ≤ c_s ≤ 16, end of §4).
+ * The option presets, in the order tried: the work coefficients first, then the finer search,
+ * which costs about four plans (twice the spans, four times the lattice):
+ * 1. Stronger travel (c_t = 2): correspondences that move points less.
+ * 2. Gentler kinks (c_k = 1): corners may move more freely (the paper's c_k range, end of §4).
+ * 3. Stiffer stretching (c_s = 4): closer to proportional arc length (within 0.01 ≤ c_s ≤ 16, end of §4).
+ * 4. Soft knots at half the spacing: same model, a finer search (paper §5).
+ * (Soft knots came first until 2026-12-24. On the glyphs and the tune halves of the icon sets
+ * and the toggle corpus, 194 pairs, putting them last made the guard's CPU time 0.71× and
+ * changed five blends, each for one that keeps as much common ink or more and is no less
+ * orderly: fa/check → xmark's weight drift 0.93 → 0.48, ms volume_off → volume_up's common ink
+ * 0.81 → 1.00; docs/design.md §9.3.)
  * The intrinsic vertex path (SG93: the same correspondence, other in-betweens, the paper's
  * remedy for linear paths that fold, §1, §6) comes after all of them, because a document that
  * uses it needs `shapeblend/player/intrinsic` in the player (see guardBlend).
  */
-const ALTERNATIVES: Array<{ change: string; apply: (o: ResolvedBlendOptions) => ResolvedBlendOptions }> = [
-  { change: 'soft knots at half the spacing', apply: (o) => ({ ...o, softKnots: o.softKnots / 2 }) },
+const SOFT_KNOTS: Preset = { change: 'soft knots at half the spacing', apply: (o) => ({ ...o, softKnots: o.softKnots / 2 }) };
+const ALTERNATIVES: Preset[] = [
   { change: 'travel c_t = 2', apply: (o) => ({ ...o, work: { ...o.work, travel: 2 } }) },
   { change: 'kink c_k = 1', apply: (o) => ({ ...o, work: { ...o.work, kink: 1 } }) },
   { change: 'stretch c_s = 4', apply: (o) => ({ ...o, work: { ...o.work, stretch: 4 } }) },
+  SOFT_KNOTS,
 ];
+
+interface Preset {
+  readonly change: string;
+  readonly apply: (o: ResolvedBlendOptions) => ResolvedBlendOptions;
+}
 
 /** The change of the intrinsic vertex path for every contour (an encoding of the least-work plan). */
 const INTRINSIC_CHANGE = 'intrinsic vertex path';
@@ -473,10 +485,10 @@ export function guardBlend(
       ...ALTERNATIVES.filter((alt) => {
         // Soft knots no closer than MIN_SOFT_KNOTS (and none stays none: nothing would change).
         const k = alt.apply(first.plan.options).softKnots;
-        return k === first.plan.options.softKnots ? alt !== ALTERNATIVES[0] : k >= MIN_SOFT_KNOTS;
+        return k === first.plan.options.softKnots ? alt !== SOFT_KNOTS : k >= MIN_SOFT_KNOTS;
       }).map((alt) => ({
         change: alt.change,
-        units: alt === ALTERNATIVES[0] ? 4 * replan + 2 * encodeAndScreen : replan + encodeAndScreen,
+        units: alt === SOFT_KNOTS ? 4 * replan + 2 * encodeAndScreen : replan + encodeAndScreen,
         make: () => reblend(alt.apply(first.plan.options)),
       })),
     ];

@@ -25,7 +25,8 @@ describe('blend() quality guard', () => {
   });
 
   test('an unclean blend gets alternatives tried in order; a chosen one is clean, or the most orderly found', () => {
-    const PRESETS = ['soft knots at half the spacing', 'travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4'];
+    // The work coefficients first, then the finer search (about four plans' work).
+    const PRESETS = ['travel c_t = 2', 'kink c_k = 1', 'stretch c_s = 4', 'soft knots at half the spacing'];
     const SELF = 'intrinsic path where a contour crosses itself';
     const crossingFrames = (a: ReturnType<typeof analyzeBlend>) => a.frames.filter((f) => !f.clean).length;
     // Pairs the least-work blend does not make clean: a glyph, and one of the icon corpus's tune
