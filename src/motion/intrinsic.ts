@@ -6,8 +6,17 @@ import type { VertexPathFn } from './vertex-path-fn.js';
 
 const { atan2, hypot, cos, sin, max, abs, PI, round } = Math;
 
-/** Scratch, grown on demand: never allocated per frame once warm. */
+/** Scratch of a frame, grown on demand: never allocated per frame once warm. */
 let buf = new Float64Array(0);
+
+/**
+ * What does not depend on t, per pair of keys (keyed by the first key's array, checked against
+ * the second's): per edge its length and direction in key A, its length in B and its rotation
+ * A → B with the whole turns given back; the largest length change; the whole-shape turns. A
+ * document's frames reuse it (keys must not change after their first frame, as the player's
+ * documents must not).
+ */
+const keys = new WeakMap<object, { pb: object; closed: boolean; b: Float64Array; dmax: number; turns: number }>();
 
 /**
  * The intrinsic vertex path: control points at t ∈ (0, 1) into `out`. Import it from
@@ -27,13 +36,61 @@ let buf = new Float64Array(0);
 export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
   const N = pa.length / 2 - +closed;
   const E = closed ? N : N - 1;
-  if (buf.length < 5 * N) buf = new Float64Array(5 * N);
-  const b = buf;
+  let m = keys.get(pa);
+  if (!m || m.pb !== pb || m.closed !== closed) keys.set(pa, (m = { pb, closed, ...edges(pa, pb, N, E, closed) }));
+  const { b, dmax, turns } = m;
+  if (buf.length < 3 * N) buf = new Float64Array(3 * N);
+  // q[3i…3i+2] = the edge's direction at t, its cosine and sine.
+  const q = buf;
   const s = 1 - t;
-  let e = 0, f = 0, g = 0, u = 0, v = 0, dmax = 0, prevA = 0, prevB = 0, rot = 0;
-  // b[5i…5i+4] = length A, length B, direction A, rotation A → B, blended direction
+  let e = 0, f = 0, g = 0, u = 0, v = 0;
   for (let i = 0; i < E; i++) {
-    const o = 5 * i;
+    const d = (q[3 * i] = b[4 * i + 2] + t * (b[4 * i + 3] - turns));
+    q[3 * i + 1] = cos(d);
+    q[3 * i + 2] = sin(d);
+  }
+  const w = (o: number) => (dmax ? max(abs(b[o] - b[o + 1]), 1e-4 * dmax) : 1) ** 2;
+  const len = (o: number) => s * b[o] + t * b[o + 1];
+  if (closed) {
+    for (let i = 0; i < E; i++) {
+      const c = q[3 * i + 1], n = q[3 * i + 2], wi = w(4 * i), l = len(4 * i);
+      e += wi * c * c;
+      f += wi * c * n;
+      g += wi * n * n;
+      u += 2 * l * c;
+      v += 2 * l * n;
+    }
+  }
+  const det = e * g - f * f;
+  const ok = det > 1e-12 * (e + g) ** 2;
+  const l1 = ok ? (u * g - f * v) / det : 0;
+  const l2 = ok ? (e * v - f * u) / det : 0;
+  let x = s * pa[0] + t * pb[0], y = s * pa[1] + t * pb[1], dx = 0, dy = 0;
+  for (let i = 0; i < N; i++) {
+    out[2 * i] = x;
+    out[2 * i + 1] = y;
+    dx += s * pa[2 * i] + t * pb[2 * i] - x;
+    dy += s * pa[2 * i + 1] + t * pb[2 * i + 1] - y;
+    if (i < E) {
+      const c = q[3 * i + 1], n = q[3 * i + 2];
+      const l = max(0, len(4 * i) - 0.5 * w(4 * i) * (l1 * c + l2 * n));
+      x += l * c;
+      y += l * n;
+    }
+  }
+  for (let i = 0; i < 2 * N; i++) out[i] += (i & 1 ? dy : dx) / N;
+  if (closed) {
+    out[2 * N] = out[0];
+    out[2 * N + 1] = out[1];
+  }
+};
+
+/** The keys' edges (b[4i…4i+3] = length A, length B, direction A, rotation A → B), their largest length change and the whole turns. */
+function edges(pa: ArrayLike<number>, pb: ArrayLike<number>, N: number, E: number, closed: boolean) {
+  const b = new Float64Array(4 * E);
+  let dmax = 0, prevA = 0, prevB = 0, rot = 0;
+  for (let i = 0; i < E; i++) {
+    const o = 4 * i;
     const j = 2 * ((i + 1) % N);
     const ax = pa[j] - pa[2 * i], ay = pa[j + 1] - pa[2 * i + 1];
     const bx = pb[j] - pb[2 * i], by = pb[j + 1] - pb[2 * i + 1];
@@ -59,57 +116,22 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
     while (k) {
       const sg = k > 0 ? 1 : -1;
       // Vertex i's turn goes from φᴬ to φᴬ + its rotation step: scored by how far that end lies beyond ±π.
-      const end = (i: number, step: number) => (wrap(b[5 * i + 2] - b[5 * ((i + E - 1) % E) + 2]) + step) * sg;
+      const end = (i: number, step: number) => (wrap(b[4 * i + 2] - b[4 * ((i + E - 1) % E) + 2]) + step) * sg;
       let best = 0, bestEnd = end(0, close);
       for (let i = 1; i < E; i++) {
-        const x = end(i, b[5 * i + 3] - b[5 * i - 2]);
+        const x = end(i, b[4 * i + 3] - b[4 * i - 1]);
         if (x > bestEnd) (bestEnd = x), (best = i);
       }
       if (!best) close -= 2 * PI * sg;
-      else for (let i = best; i < E; i++) b[5 * i + 3] -= 2 * PI * sg;
+      else for (let i = best; i < E; i++) b[4 * i + 3] -= 2 * PI * sg;
       k -= sg;
     }
   }
   // The whole-shape rotation: whole turns taken off so the length-weighted mean lies in [−π, π].
   let sw = 0, sr = 0;
-  for (let o = 0; o < 5 * E; o += 5) (sw += b[o] + b[o + 1]), (sr += (b[o] + b[o + 1]) * b[o + 3]);
-  const turns = 2 * PI * round(sw ? sr / sw / (2 * PI) : 0);
-  for (let o = 0; o < 5 * E; o += 5) b[o + 4] = b[o + 2] + t * (b[o + 3] - turns);
-  const w = (o: number) => (dmax ? max(abs(b[o] - b[o + 1]), 1e-4 * dmax) : 1) ** 2;
-  const len = (o: number) => s * b[o] + t * b[o + 1];
-  if (closed) {
-    for (let o = 0; o < 5 * E; o += 5) {
-      const c = cos(b[o + 4]), n = sin(b[o + 4]), wi = w(o), l = len(o);
-      e += wi * c * c;
-      f += wi * c * n;
-      g += wi * n * n;
-      u += 2 * l * c;
-      v += 2 * l * n;
-    }
-  }
-  const det = e * g - f * f;
-  const ok = det > 1e-12 * (e + g) ** 2;
-  const l1 = ok ? (u * g - f * v) / det : 0;
-  const l2 = ok ? (e * v - f * u) / det : 0;
-  let x = s * pa[0] + t * pb[0], y = s * pa[1] + t * pb[1], dx = 0, dy = 0;
-  for (let i = 0; i < N; i++) {
-    out[2 * i] = x;
-    out[2 * i + 1] = y;
-    dx += s * pa[2 * i] + t * pb[2 * i] - x;
-    dy += s * pa[2 * i + 1] + t * pb[2 * i + 1] - y;
-    if (i < E) {
-      const o = 5 * i, c = cos(b[o + 4]), n = sin(b[o + 4]);
-      const l = max(0, len(o) - 0.5 * w(o) * (l1 * c + l2 * n));
-      x += l * c;
-      y += l * n;
-    }
-  }
-  for (let i = 0; i < 2 * N; i++) out[i] += (i & 1 ? dy : dx) / N;
-  if (closed) {
-    out[2 * N] = out[0];
-    out[2 * N + 1] = out[1];
-  }
-};
+  for (let o = 0; o < 4 * E; o += 4) (sw += b[o] + b[o + 1]), (sr += (b[o] + b[o + 1]) * b[o + 3]);
+  return { b, dmax, turns: 2 * PI * round(sw ? sr / sw / (2 * PI) : 0) };
+}
 
 /** Angle wrapped to [−π, π]. */
 function wrap(a: number): number {

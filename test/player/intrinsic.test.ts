@@ -138,4 +138,35 @@ describe('intrinsic vertex path', () => {
       for (const c of [0, 1, 2, 6]) expect(Math.hypot(out[2 * c] - spike[c][0], out[2 * c + 1] - spike[c][1])).toBeLessThan(15);
     }
   });
+
+  test('the keys\' edges, kept between frames, give what a first call on fresh copies gives: every frame of real documents, and the same first key with another second key or closedness (seeded)', () => {
+    const fresh = (pa: readonly number[], pb: readonly number[], t: number, closed: boolean) => {
+      const out = new Float64Array(pa.length);
+      intrinsic(out, [...pa], [...pb], t, closed);
+      return out;
+    };
+    const kept = (pa: readonly number[], pb: readonly number[], t: number, closed: boolean) => {
+      const out = new Float64Array(pa.length);
+      intrinsic(out, pa, pb, t, closed);
+      return out;
+    };
+    const same = (x: Float64Array, y: Float64Array) => x.length === y.length && x.every((v, i) => Object.is(v, y[i]));
+    for (const c of ['a', 'g', 'S', '8']) {
+      for (const k of blend(glyph(courier, c), glyph(tinos, c), { guard: false }).contours) {
+        for (let i = 0; i <= 20; i++) expect(same(kept(k.from.points, k.to.points, i / 20, k.closed), fresh(k.from.points, k.to.points, i / 20, k.closed)), `${c} t=${i / 20}`).toBe(true);
+      }
+    }
+    let seed = 20261224;
+    const rnd = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
+    for (let r = 0; r < 300; r++) {
+      const n = 3 + Math.floor(rnd() * 8);
+      const ring = () => { const p: number[] = []; for (let i = 0; i < n; i++) p.push(rnd() * 10, rnd() * 10); p.push(p[0], p[1]); return p; };
+      const pa = ring(), pb = ring(), pc = ring();
+      const t = rnd();
+      expect(same(kept(pa, pb, t, true), fresh(pa, pb, t, true))).toBe(true);
+      // The same first key with another second key, then drawn open: each computed anew.
+      expect(same(kept(pa, pc, t, true), fresh(pa, pc, t, true))).toBe(true);
+      expect(same(kept(pa, pc, t, false), fresh(pa, pc, t, false))).toBe(true);
+    }
+  });
 });
