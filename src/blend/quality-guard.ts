@@ -9,7 +9,7 @@ import type { BlendDocumentV1, ContourPairV1, InkV1, QualityV1, SplineV1 } from 
 import { isIdentity, pointsToCanonical } from './canonical-frame.js';
 import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
-import type { ContourPairing } from '../pair/pair-contours.js';
+import { candidatePairs, type ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
 import { paintSharedInk, weighJudgement, type InkJudgement } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
@@ -304,15 +304,11 @@ function segmentsOf(doc: BlendDocumentV1): number {
   return doc.contours.reduce((n, c) => n + Math.max(1, (c.from.points.length / 2 - 1) / 3), 0);
 }
 
-/** Estimated work units of planning again like `plan`: preparing its contours and the searches its pairing made. */
+/** Estimated work units of planning again like `plan`: preparing its contours and searching every pair its pairing may match. */
 function planUnits(plan: BlendPlan): number {
   const spans = (cs: BlendPlan['from']) => cs.reduce((n, c) => n + c.table.spanLength.length, 0);
   let lattice = 0;
-  for (const key of plan.pairing.searched?.keys() ?? []) {
-    const [i, j] = key.split(':').map(Number);
-    const a = plan.from[i], b = plan.to[j];
-    if (a && b) lattice += (a.table.spanLength.length + 1) * (b.table.spanLength.length + 1);
-  }
+  for (const [a, b] of candidatePairs(plan.from, plan.to, plan.pairing)) lattice += (a.table.spanLength.length + 1) * (b.table.spanLength.length + 1);
   return PLAN_UNITS_PER_SPAN * (spans(plan.from) + spans(plan.to)) + PLAN_UNITS_PER_NODE * lattice;
 }
 

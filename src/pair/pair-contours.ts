@@ -119,6 +119,9 @@ function groupsByKind(A: readonly PreparedContour[], B: readonly PreparedContour
  */
 function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContour[], ctx: PairingContext, constraint: PairingConstraint) {
   const { settings: s, forced } = ctx;
+  // Pairs are searched on demand, except where every collapse is penalised by the sum of all
+  // entries (pairAll: a bound there would lower the penalty).
+  const lazy = !constraint.pairAll;
   const forcedB = new Set([...forced.values()].map((f) => f.b));
   const forbidden = new Set((constraint.forbid ?? []).map(([a, b]) => `${a}:${b}`));
   const na = ga.length;
@@ -141,7 +144,15 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;
-      } else corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
+      } else {
+        const known = ctx.searched?.get(`${ga[i].index}:${gb[j].index}`) ?? searchedBefore(ga[i], gb[j], settings);
+        // Searched only if the assignment wants the pair (below): until then, a bound of its work.
+        if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
+        else {
+          cost[i][j] = stretchBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
+          continue;
+        }
+      }
       const c = corr[i][j]!;
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
     }
@@ -152,7 +163,22 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     for (let i = 0; i < na; i++) cost[na + j][nb + i] = 0;
   }
   if (constraint.pairAll) penaliseCollapse(cost, na, nb);
-  const p = solveAssignment(cost);
+  // The least-cost assignment with bounds where pairs were not searched; the pairs it matches
+  // on a bound are searched and it is solved again, until it matches searched pairs only. Then
+  // no assignment can cost less (every bound is at most its pair's cost): the least-cost one
+  // whenever it is the only one, without searching the pairs it could never have wanted.
+  let p = solveAssignment(cost);
+  for (let more = true; more;) {
+    more = false;
+    for (let i = 0; i < na; i++) {
+      const j = p[i];
+      if (j >= nb || corr[i][j]) continue;
+      const c = (corr[i][j] = searchedPair(ga[i], gb[j], s, ctx.searched));
+      cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
+      more = true;
+    }
+    if (more) p = solveAssignment(cost);
+  }
   const matched: ContourPairing[] = [];
   const unmatched: ContourPairing[] = [];
   for (let i = 0; i < na; i++) {
@@ -163,6 +189,41 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     if (p[na + j] < nb) unmatched.push({ b: gb[j], work: collapseWork(gb[j].table, s.work, s.scale) });
   }
   return { matched, unmatched };
+}
+
+/**
+ * The contour pairs a pairing of A and B may match (same group, anchors respected), whether or
+ * not it searched them: the guard estimates a plan's work from these (quality-guard.ts), the
+ * same however many of them an assignment needed.
+ */
+export function candidatePairs(A: readonly PreparedContour[], B: readonly PreparedContour[], ctx: PairingContext): Array<[PreparedContour, PreparedContour]> {
+  const forcedB = new Set([...ctx.forced.values()].map((f) => f.b));
+  const out: Array<[PreparedContour, PreparedContour]> = [];
+  for (const g of groupsByKind(A, B, ctx.paint === 'stroke')) {
+    for (const a of g.a) {
+      const f = ctx.forced.get(a.index);
+      for (const b of g.b) if (!(f ? f.b !== b.index : forcedB.has(b.index))) out.push([a, b]);
+    }
+  }
+  return out;
+}
+
+/** Lattice nodes of a pair's search. */
+function latticeOf(a: PreparedContour, b: PreparedContour): number {
+  return (a.table.spanLength.length + 1) * (b.table.spanLength.length + 1);
+}
+
+/**
+ * A lower bound of a pair's least work: the stretching work of the whole contours as one edge,
+ * c_s·(L_b − L_a)²/(L_a + L_b) in the search's units. Every correspondence maps all of each
+ * contour once, and the stretching work is jointly convex and of degree one in the two lengths,
+ * so its sum over the edges is at least this; the other terms are never negative. Taken a
+ * millionth lower, for rounding.
+ */
+function stretchBound(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
+  const la = a.length / s.scale, lb = b.length / s.scale;
+  const sum = la + lb;
+  return sum > 0 ? (1 - 1e-6) * ((s.work.stretch * (lb - la) * (lb - la)) / sum) : 0;
 }
 
 /** The correspondence of a pair, searched once per pairing context. */

@@ -9,6 +9,7 @@ import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
 import { alternativePairings, pairContours } from '../../src/pair/pair-contours.js';
+import { correspondPair } from '../../src/correspond/correspond-pair.js';
 import { flattenContour } from '../../src/shape/flatten-contour.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
 import { windingNumber } from '../../src/shape/winding-number.js';
@@ -63,12 +64,37 @@ describe('next-best pairings', () => {
     }
   });
 
-  test('reuse the correspondences already searched', () => {
+  test('reuse the correspondences already searched, and search a pair only when an assignment wants it', () => {
     const p = plan(A, B);
+    // The least-cost pairing searched what it matched (and any pair whose bound undercut it), at most all four.
     const searched = p.pairing.searched!.size;
-    expect(searched).toBe(4);
+    expect(searched).toBeGreaterThanOrEqual(p.pairs.filter((x) => x.a && x.b).length);
+    expect(searched).toBeLessThanOrEqual(4);
+    const alts = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6);
+    const after = p.pairing.searched!.size;
+    expect(after).toBeLessThanOrEqual(4);
+    for (const alt of alts) for (const x of alt.pairs) if (x.a && x.b) expect(p.pairing.searched!.get(`${x.a.index}:${x.b.index}`)).toBe(x.corr);
+    // Asked again, nothing is searched again.
     alternativePairings(p.from, p.to, p.pairing, p.pairs, 6);
-    expect(p.pairing.searched!.size).toBe(searched);
+    expect(p.pairing.searched!.size).toBe(after);
+  });
+
+  test('pairs searched on demand give the pairing that searching every pair first gives (seeded property: squares and rings, several per shape)', () => {
+    const part = fc.record({ x: fc.integer({ min: 0, max: 200 }), y: fc.integer({ min: 0, max: 200 }), s: fc.integer({ min: 4, max: 60 }), ring: fc.boolean() });
+    const shape = fc.array(part, { minLength: 1, maxLength: 4 }).map((ps) => ps.map((q) => (q.ring ? circle(q.x + q.s, q.y + q.s, q.s) : sq(q.x, q.y, q.s))).join(''));
+    fc.assert(fc.property(shape, shape, (a, b) => {
+      const p = plan(a, b);
+      // Every pair the pairing may match searched up front: nothing is left to a bound.
+      const eager = { ...p.pairing, searched: new Map(p.pairing.searched) };
+      for (const x of p.from) for (const y of p.to) {
+        if (x.depth !== y.depth || x.closed !== y.closed || eager.searched.has(`${x.index}:${y.index}`)) continue;
+        eager.searched.set(`${x.index}:${y.index}`, correspondPair(x, y, p.settings));
+      }
+      const sig = (pairs: typeof p.pairs) => pairs.map((x) => `${x.a?.index}:${x.b?.index}:${x.work.total}`).join(',');
+      expect(sig(p.pairs)).toBe(sig(pairContours(p.from, p.to, eager)));
+      const lazyAlts = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6), eagerAlts = alternativePairings(p.from, p.to, eager, p.pairs, 6);
+      expect(lazyAlts.map((x) => sig(x.pairs))).toEqual(eagerAlts.map((x) => sig(x.pairs)));
+    }), { seed: 20261224, numRuns: 40 });
   });
 
   test('collapse points kept in the context are the points a fresh context finds, for every next-best pairing', () => {
