@@ -149,7 +149,7 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         // Searched only if the assignment wants the pair (below): until then, a bound of its work.
         if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
         else {
-          cost[i][j] = stretchBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
+          cost[i][j] = pairWorkBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
           continue;
         }
       }
@@ -214,16 +214,32 @@ function latticeOf(a: PreparedContour, b: PreparedContour): number {
 }
 
 /**
- * A lower bound of a pair's least work: the stretching work of the whole contours as one edge,
- * c_s·(L_b − L_a)²/(L_a + L_b) in the search's units. Every correspondence maps all of each
- * contour once, and the stretching work is jointly convex and of degree one in the two lengths,
- * so its sum over the edges is at least this; the other terms are never negative. Taken a
- * millionth lower, for rounding.
+ * A lower bound of a pair's least work: the whole contours taken as one edge and one kink.
+ * Every correspondence maps all of each contour once, each span's length and smooth turning to
+ * one or more edges and each knot's kink to one node. Stretching and bending,
+ * c·Δ²/(L₁ + L₂) per edge, are jointly convex and of degree one in (Δ, L₁ + L₂), so their sums
+ * over the edges are at least c_s·(L_b − L_a)²/(L_a + L_b) and c_b·(Φ_b − Φ_a)²/(L_a + L_b)
+ * (Φ the whole smooth turning); with e_k = 1 the kinks' sum is at least c_k·|K_b − K_a| (K the
+ * knots' kinks summed, the seam once); travel is never negative. Taken a millionth lower, for
+ * rounding. Exported for its test.
+ * @internal
  */
-function stretchBound(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
+export function pairWorkBound(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
   const la = a.length / s.scale, lb = b.length / s.scale;
   const sum = la + lb;
-  return sum > 0 ? (1 - 1e-6) * ((s.work.stretch * (lb - la) * (lb - la)) / sum) : 0;
+  if (!(sum > 0)) return 0;
+  const w = s.work;
+  const dPhi = a.table.cumTurning[a.table.cumTurning.length - 1] - b.table.cumTurning[b.table.cumTurning.length - 1];
+  const kinks = w.kinkExponent === 1 ? w.kink * Math.abs(kinkSum(a) - kinkSum(b)) : 0;
+  return (1 - 1e-6) * ((w.stretch * (lb - la) * (lb - la) + w.bend * dPhi * dPhi) / sum + kinks);
+}
+
+/** The kinks of a contour's knots, summed (a closed contour's seam once). */
+function kinkSum(c: PreparedContour): number {
+  const k = c.table.kink;
+  let sum = 0;
+  for (let r = 0; r < k.length - (c.closed ? 1 : 0); r++) sum += k[r];
+  return sum;
 }
 
 /** The correspondence of a pair, searched once per pairing context. */

@@ -8,8 +8,9 @@ import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
-import { alternativePairings, pairContours } from '../../src/pair/pair-contours.js';
+import { alternativePairings, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
 import { correspondPair } from '../../src/correspond/correspond-pair.js';
+import { courier, glyph, tinos } from '../helpers/fixtures.js';
 import { flattenContour } from '../../src/shape/flatten-contour.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
 import { windingNumber } from '../../src/shape/winding-number.js';
@@ -77,6 +78,27 @@ describe('next-best pairings', () => {
     // Asked again, nothing is searched again.
     alternativePairings(p.from, p.to, p.pairing, p.pairs, 6);
     expect(p.pairing.searched!.size).toBe(after);
+  });
+
+  test('the bound of a pair\'s work is at most its least work, on every pair of contours of real glyphs and icons, under the guard\'s presets too', () => {
+    const shapes = [
+      [glyph(courier, 'B'), glyph(tinos, 'B')], [glyph(courier, 'g'), glyph(tinos, '8')], [glyph(courier, 'a'), glyph(tinos, 'e')],
+      [sq(0, 0, 40) + circle(100, 20, 20) + sq(150, 0, 10), circle(20, 20, 20) + sq(80, 0, 40) + circle(160, 10, 6)],
+    ];
+    let pairs = 0;
+    for (const [x, y] of shapes) {
+      for (const work of [{}, { travel: 2 }, { kink: 1 }, { stretch: 4 }, { kinkExponent: 2 }]) {
+        const p = planBlend(paintedDepths(shapeFromPathData(x, 'nonzero', { closeSubpaths: true })), paintedDepths(shapeFromPathData(y, 'nonzero', { closeSubpaths: true })), resolveBlendOptions(work));
+        for (const a of p.from) for (const b of p.to) {
+          if (a.closed !== b.closed) continue;
+          const bound = pairWorkBound(a, b, p.settings), least = correspondPair(a, b, p.settings).work.total;
+          expect(bound).toBeGreaterThanOrEqual(0);
+          expect(bound, `${a.index}:${b.index}`).toBeLessThanOrEqual(least);
+          pairs++;
+        }
+      }
+    }
+    expect(pairs).toBeGreaterThan(40);
   });
 
   test('pairs searched on demand give the pairing that searching every pair first gives (seeded property: squares and rings, several per shape)', () => {
