@@ -369,8 +369,8 @@ export function guardBlend(
   const replan = planUnits(first.plan);
   let spent = 0;
   /** Whether an alternative of estimated cost `units` fits in the budget (then it is charged), else it is skipped. */
-  const affordable = (change: string, units: number): boolean => {
-    if (spent + units > budget) {
+  const affordable = (change: string, units: number, keep = 0): boolean => {
+    if (spent + units + keep > budget) {
       skipped.push(change);
       return false;
     }
@@ -461,9 +461,14 @@ export function guardBlend(
     if (held.change === PIECES_CHANGE) return finish(held);
   }
   if (!firstCheck.good) {
+    // The contour pairs at fault. An alternative that keeps every one of them as it is (the
+    // same contours, correspondence and collapse point: the same splines, so the same frames of
+    // them) keeps their faults and cannot pass, nor be more orderly than the least-work blend:
+    // such pairings, and other vanish spans where no part at fault vanishes, are not tried.
+    const faulty = faultyPairs(first, firstCheck);
     const attempts: Attempt[] = [
       // The pair-all pairing was tried above.
-      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll).map((alt) => ({
+      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll && !(faulty && keepsAll(alt.pairs, faulty))).map((alt) => ({
         change: alt.change,
         units: encodeAndScreen,
         make: () => repaired(first, alt.pairs),
@@ -472,7 +477,7 @@ export function guardBlend(
       // two rounds of them on average).
       ...(mutualCrossings(firstCheck) ? [{ change: FADE_CHANGE, units: 2 * encodeAndScreen, make: () => fadeCrossing(first, firstCheck) }] : []),
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
-      ...spanAlternatives(first.plan).map((s) => ({
+      ...(faulty && faulty.every((p) => p.a && p.b) ? [] : spanAlternatives(first.plan)).map((s) => ({
         change: spanChange(s),
         units: encodeAndScreen,
         make: () => encodedWith(first, { vanishSpan: s }),
@@ -492,9 +497,13 @@ export function guardBlend(
     // gives those contours the intrinsic path.
     const selfOnly: Candidate[] = selfCrossingOnly(firstCheck) ? [{ blend: first, check: firstCheck, change: null }] : [];
     /** Tries the attempts in order; keeps the first that passes (true) or the most orderly so far. */
+    // The units of the ink step after the alternatives (keepingInk) are kept back from them
+    // where the ends share ink: however much the alternatives would take, the one kept can still
+    // get the common ink laid under it.
+    const reserve = firstInk ? encodeAndScreen : 0;
     const tryInTurn = (list: Attempt[]): boolean => {
       for (const attempt of list) {
-        if (!affordable(attempt.change, attempt.units)) continue;
+        if (!affordable(attempt.change, attempt.units, reserve)) continue;
         const b = attempt.make();
         const c = check(b);
         tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
@@ -705,6 +714,28 @@ function spanAlternatives(plan: BlendPlan): number[] {
   if (plan.pairs.every((p) => p.a && p.b)) return [];
   const s = plan.options.vanishSpan;
   return [...new Set([Math.round((s / 2) * 1000) / 1000, 1])].filter((x) => x !== s);
+}
+
+/**
+ * The contour pairs of a blend's faults in a check (every contour of a crossing or a flip, in
+ * the frames analysed), or null where the area collapses (then any part may be the cause).
+ */
+function faultyPairs(b: PlannedBlend, c: Check): ContourPairing[] | null {
+  if (!keepsArea(c)) return null;
+  const ks = new Set<number>();
+  for (const f of c.q.frames) {
+    for (const x of f.crossings) for (const k of x.contours) ks.add(k);
+    for (const k of f.flipped) ks.add(k);
+  }
+  if (ks.size === 0) return null;
+  return [...ks].map((k) => b.plan.pairs[k]);
+}
+
+/** Whether a pairing keeps every one of these pairs as it is: the same contours, correspondence and collapse point. */
+function keepsAll(pairs: readonly ContourPairing[], kept: readonly ContourPairing[]): boolean {
+  const same = (x: ContourPairing, y: ContourPairing) => x.a === y.a && x.b === y.b && x.corr === y.corr && x.keep?.[0] === y.keep?.[0] && x.keep?.[1] === y.keep?.[1]
+    && x.point?.[0] === y.point?.[0] && x.point?.[1] === y.point?.[1];
+  return kept.every((k) => pairs.some((p) => same(p, k)));
 }
 
 /** Whether a check's only faults are contours crossing themselves (ends clean, holes kept, area kept). */

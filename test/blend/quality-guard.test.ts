@@ -49,9 +49,17 @@ describe('blend() quality guard', () => {
       const pairings = seq.filter((x) => x.change.startsWith('pairing: '));
       expect(pairings.length).toBeLessThanOrEqual(6);
       expect(seq.slice(0, pairings.length)).toEqual(pairings);
-      const unpaired = blend(from, to, { guard: false }).contours.some((c) => c.source.from === null || c.source.to === null);
+      const plainDoc = blend(from, to, { guard: false });
+      const unpaired = (k: number) => plainDoc.contours[k].source.from === null || plainDoc.contours[k].source.to === null;
       const mutual = plain.frames.some((f) => f.crossings.some((x) => x.contours[0] !== x.contours[1]));
-      const linear = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(unpaired ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
+      // Other vanish spans only where a part at fault vanishes or appears, or the area falls (the
+      // guard's check: t = 0.1 … 0.9, then all 19 frames if those pass): re-timing the others
+      // cannot change the faulty contours' frames.
+      const screened = analyzeBlend(plainDoc, { times: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], ink: false });
+      const judged = screened.clean && screened.holesKeepWinding && !(screened.minAreaRatio < 0.25) ? plain : screened;
+      const retime = plainDoc.contours.some((_, k) => unpaired(k)) && (judged.minAreaRatio < 0.25
+        || judged.frames.some((f) => [...f.crossings.flatMap((x) => x.contours), ...f.flipped].some(unpaired)));
+      const linear = [...(mutual ? ['crossing parts vanish and appear'] : []), ...(retime ? ['vanish span 0.15', 'vanish span 1'] : []), ...PRESETS];
       const rest = seq.slice(pairings.length).map((x) => x.change);
       expect(rest.slice(0, linear.length)).toEqual(linear.slice(0, rest.length));
       // Then the intrinsic pass: candidates tried before (the least-work blend first), in their
