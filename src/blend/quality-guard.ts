@@ -369,8 +369,8 @@ export function guardBlend(
   const replan = planUnits(first.plan);
   let spent = 0;
   /** Whether an alternative of estimated cost `units` fits in the budget (then it is charged), else it is skipped. */
-  const affordable = (change: string, units: number, keep = 0): boolean => {
-    if (spent + units + keep > budget) {
+  const affordable = (change: string, units: number): boolean => {
+    if (spent + units > budget) {
       skipped.push(change);
       return false;
     }
@@ -464,23 +464,27 @@ export function guardBlend(
     // The contour pairs at fault. An alternative that keeps every one of them as it is (the
     // same contours, correspondence and collapse point: the same splines, so the same frames of
     // them) keeps their faults and cannot pass, nor be more orderly than the least-work blend:
-    // such pairings, and other vanish spans where no part at fault vanishes, are not tried.
+    // such pairings, and other vanish spans where no part at fault vanishes, are not made
+    // (`futile`). Their units are still charged, so that the budget leaves to what follows what
+    // it left before: the guard keeps the same blends, sooner.
     const faulty = faultyPairs(first, firstCheck);
     const attempts: Attempt[] = [
       // The pair-all pairing was tried above.
-      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll && !(faulty && keepsAll(alt.pairs, faulty))).map((alt) => ({
+      ...nextBestPairings(first.plan, PAIRING_ALTERNATIVES).filter((alt) => !alt.constraint.pairAll).map((alt) => ({
         change: alt.change,
         units: encodeAndScreen,
         make: () => repaired(first, alt.pairs),
+        ...(faulty && keepsAll(alt.pairs, faulty) ? { futile: true as const } : {}),
       })),
       // Parts that pass through each other fade out and in instead (assignments and encodings,
       // two rounds of them on average).
       ...(mutualCrossings(firstCheck) ? [{ change: FADE_CHANGE, units: 2 * encodeAndScreen, make: () => fadeCrossing(first, firstCheck) }] : []),
       // Other timings of the parts that vanish and appear (if any): only an encoding each.
-      ...(faulty && faulty.every((p) => p.a && p.b) ? [] : spanAlternatives(first.plan)).map((s) => ({
+      ...spanAlternatives(first.plan).map((s) => ({
         change: spanChange(s),
         units: encodeAndScreen,
         make: () => encodedWith(first, { vanishSpan: s }),
+        ...(faulty && faulty.every((p) => p.a && p.b) ? { futile: true as const } : {}),
       })),
       // A whole new blend each; soft knots at half the spacing double the spans (four times the lattice).
       ...ALTERNATIVES.filter((alt) => {
@@ -497,13 +501,9 @@ export function guardBlend(
     // gives those contours the intrinsic path.
     const selfOnly: Candidate[] = selfCrossingOnly(firstCheck) ? [{ blend: first, check: firstCheck, change: null }] : [];
     /** Tries the attempts in order; keeps the first that passes (true) or the most orderly so far. */
-    // The units of the ink step after the alternatives (keepingInk) are kept back from them
-    // where the ends share ink: however much the alternatives would take, the one kept can still
-    // get the common ink laid under it.
-    const reserve = firstInk ? encodeAndScreen : 0;
     const tryInTurn = (list: Attempt[]): boolean => {
       for (const attempt of list) {
-        if (!affordable(attempt.change, attempt.units, reserve)) continue;
+        if (!affordable(attempt.change, attempt.units) || attempt.futile) continue;
         const b = attempt.make();
         const c = check(b);
         tried.push({ change: attempt.change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
@@ -704,6 +704,8 @@ interface Attempt {
   readonly change: string;
   readonly units: number;
   readonly make: () => PlannedBlend;
+  /** It keeps every pair at fault as it is, so it would fail: charged, not made (see guardBlend). */
+  readonly futile?: true;
 }
 
 /**
