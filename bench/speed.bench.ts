@@ -15,7 +15,7 @@ import { gsapMorph, GSAP_VERSION } from './gsap-peer.js';
 import { median, quantile, table, timeMs, writeResults } from './harness.js';
 import { FILLED_PAIRS, isLoaded, loadIcon } from './icon-sets.js';
 
-const RUNS = 3;
+const RUNS = 5;
 const TARGET = { ratio: 4, guardShare: 0.3, slowestMs: 100, iconSetP99Ms: 60 };
 
 interface Row { corpus: 'glyph' | 'icon' | 'icon-set'; name: string; guardMs: number; bareMs: number; gsapMs: number; chosen: string | null; tried: number }
