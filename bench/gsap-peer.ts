@@ -3,6 +3,7 @@
 // morph is a tween of an SVG <path>'s `d` with `shapeIndex: 'auto'` (GSAP's own start-point
 // matching); a frame is read back as the attribute GSAP writes at that progress.
 import { JSDOM } from 'jsdom';
+import { timeMs } from './harness.js';
 
 const dom = new JSDOM('<!doctype html><html><body><svg xmlns="http://www.w3.org/2000/svg"></svg></body></html>');
 const g = globalThis as Record<string, unknown>;
@@ -44,4 +45,20 @@ export function gsapMorph(from: string, to: string): { at(t: number): string; ki
       el.remove();
     },
   };
+}
+
+/**
+ * GSAP's preparation of a morph, timed as every bench reports it: the tween's creation and first
+ * render (median of `runs` after `warmup`), and the last morph made, for its frames (the caller
+ * kills it).
+ */
+export function timedGsapMorph(from: string, to: string, runs: number, warmup: number): { prepMs: number; morph: ReturnType<typeof gsapMorph> } {
+  let m = gsapMorph(from, to);
+  m.at(0.5);
+  const prepMs = timeMs(() => {
+    m.kill();
+    m = gsapMorph(from, to);
+    m.at(0.01);
+  }, runs, warmup);
+  return { prepMs, morph: m };
 }

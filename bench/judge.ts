@@ -16,7 +16,7 @@ import type { CubicContour, Shape } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
 import { contoursToPathData } from '../src/svg/serialize.js';
 import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
-import { gsapMorph } from './gsap-peer.js';
+import { timedGsapMorph } from './gsap-peer.js';
 import { timeMs } from './harness.js';
 import { buildShape } from '../src/shape/build-shape.js';
 
@@ -107,13 +107,7 @@ export function flubberBlend(p: Ends, timing: Timing = TIMING): Verdict {
 export function gsapBlend(p: Ends, timing: Timing = TIMING): Verdict {
   const A = shapeFromPathData(p.from);
   const B = shapeFromPathData(p.to);
-  let m = gsapMorph(p.from, p.to);
-  m.at(0.5);
-  const prepMs = timeMs(() => {
-    m.kill();
-    m = gsapMorph(p.from, p.to);
-    m.at(0.01);
-  }, timing.runs, timing.warmup);
+  const { prepMs, morph: m } = timedGsapMorph(p.from, p.to, timing.runs, timing.warmup);
   const frames = new Map<number, CubicContour[]>();
   for (const t of TIMES) frames.set(t, parsePath(m.at(t)));
   const frameUs = timeMs(() => { for (let i = 0; i < 20; i++) m.at(i / 19); }, timing.runs, timing.warmup) * 50;

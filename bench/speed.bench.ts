@@ -11,7 +11,7 @@
 // the machine's load weighs on all of them alike.
 import { blend } from '../src/blend/blend.js';
 import { GLYPH_PAIRS, ICON_PAIRS } from './corpus.js';
-import { gsapMorph, GSAP_VERSION } from './gsap-peer.js';
+import { GSAP_VERSION, timedGsapMorph } from './gsap-peer.js';
 import { median, quantile, table, timeMs, writeResults } from './harness.js';
 import { FILLED_PAIRS, isLoaded, loadIcon } from './icon-sets.js';
 
@@ -35,14 +35,8 @@ for (const [i, p] of pairs.entries()) {
   let doc = blend(p.from, p.to);
   const guardMs = timeMs(() => (doc = blend(p.from, p.to)), RUNS, 1);
   const bareMs = timeMs(() => blend(p.from, p.to, { guard: false }), RUNS, 1);
-  let m = gsapMorph(p.from, p.to);
-  m.at(0.5);
-  const gsapMs = timeMs(() => {
-    m.kill();
-    m = gsapMorph(p.from, p.to);
-    m.at(0.01);
-  }, RUNS, 1);
-  m.kill();
+  const { prepMs: gsapMs, morph } = timedGsapMorph(p.from, p.to, RUNS, 1);
+  morph.kill();
   rows.push({ corpus: p.corpus, name: p.name, guardMs, bareMs, gsapMs, chosen: doc.quality?.chosen ?? null, tried: doc.quality?.tried.length ?? 0 });
   if ((i + 1) % 50 === 0) console.error(`  speed ${i + 1}/${pairs.length} (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
 }

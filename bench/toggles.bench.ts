@@ -35,7 +35,7 @@ import type { CubicContour } from '../src/shape/types.js';
 import { parsePath } from '../src/svg/parse-path.js';
 import { contoursToPathData } from '../src/svg/serialize.js';
 import { shapeFromPathData } from '../src/svg/shape-from-path-data.js';
-import { GSAP_VERSION, gsapMorph } from './gsap-peer.js';
+import { GSAP_VERSION, timedGsapMorph } from './gsap-peer.js';
 import { median, table, timeMs, writeResults } from './harness.js';
 import { BOX, isLoaded, loadIcon, type IconLoad } from './icon-sets.js';
 import { flubberInterpolators, TIMES } from './judge.js';
@@ -181,13 +181,7 @@ function judgePeer(e: Ends, frameAt: (t: number) => string, prepMs: number): Out
 
 /** GSAP MorphSVG, as bench/judge.ts runs it: one tween of the whole path, `shapeIndex: 'auto'`. */
 function gsapRun(e: Ends): Outcome {
-  let m = gsapMorph(e.from, e.to);
-  m.at(0.5);
-  const prepMs = timeMs(() => {
-    m.kill();
-    m = gsapMorph(e.from, e.to);
-    m.at(0.01);
-  }, RUNS, WARMUP);
+  const { prepMs, morph: m } = timedGsapMorph(e.from, e.to, RUNS, WARMUP);
   const frames = new Map(TIMES.map((t) => [t, m.at(t)]));
   m.kill();
   return judgePeer(e, (t) => frames.get(t)!, prepMs);

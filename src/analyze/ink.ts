@@ -289,19 +289,8 @@ export function judgeInkPrepared(
   ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
   frameAt: (t: number) => readonly Polyline[], times: readonly number[],
   width: ((t: number) => number) | null, resolution: number,
-): InkJudgement;
-export function judgeInkPrepared(
-  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
-  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
-  width: ((t: number) => number) | null, resolution: number, sharedOnly: boolean,
-): InkJudgement | null;
-export function judgeInkPrepared(
-  ctx: InkContext, from: readonly Polyline[], to: readonly Polyline[],
-  frameAt: (t: number) => readonly Polyline[], times: readonly number[],
-  width: ((t: number) => number) | null, resolution: number, sharedOnly = false,
-): InkJudgement | null {
-  const painted = paintJudgement(ctx, from, to, frameAt, times, width, resolution, sharedOnly);
-  return painted && weighJudgement(painted);
+): InkJudgement {
+  return weighJudgement(paintJudgement(ctx, from, to, frameAt, times, width, resolution)!);
 }
 
 /**
@@ -317,6 +306,9 @@ export interface PaintedInk {
   readonly to: Ink;
   readonly sharedArea: number;
   readonly sharedApplies: boolean;
+  /** Each end's 2·area/perimeter (NaN where it has no perimeter). */
+  readonly slenderFrom: number;
+  readonly slenderTo: number;
   readonly lineLike: boolean;
   readonly minSharedKept: number;
   readonly minSharedKeptAt: number;
@@ -353,14 +345,12 @@ export function paintJudgement(
     }
     frames.push({ t, ink: f, sharedKept });
   }
-  return { ctx, resolution, from: a, to: b, sharedArea, sharedApplies, lineLike, minSharedKept, minSharedKeptAt, frames };
+  return { ctx, resolution, from: a, to: b, sharedArea, sharedApplies, slenderFrom, slenderTo, lineLike, minSharedKept, minSharedKeptAt, frames };
 }
 
 /** The weighing half of judgeInkPrepared: the line weights of a painted judgement, and the whole judgement. */
 export function weighJudgement(p: PaintedInk): InkJudgement {
-  const { ctx, resolution, from: a, to: b, lineLike } = p;
-  const slenderFrom = a.perimeter > 0 ? (2 * a.area) / a.perimeter : NaN;
-  const slenderTo = b.perimeter > 0 ? (2 * b.area) / b.perimeter : NaN;
+  const { ctx, resolution, from: a, to: b, lineLike, slenderFrom, slenderTo } = p;
   const thickness = ctx.lineWeight === 'thickness';
   const step = Math.max(1, Math.round(resolution / THICKNESS_CELLS));
   // (Ink thinner than the thickness measure's cells covers none of their centres: 2·area/perimeter then.)

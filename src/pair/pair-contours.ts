@@ -145,9 +145,9 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;
       } else {
-        const known = ctx.searched?.get(`${ga[i].index}:${gb[j].index}`) ?? searchedBefore(ga[i], gb[j], settings);
         // Searched only if the assignment wants the pair (below): until then, a bound of its work.
-        if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = searchedPair(ga[i], gb[j], settings, ctx.searched);
+        const known = knownPair(ga[i], gb[j], settings, ctx.searched);
+        if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = known ?? searchedPair(ga[i], gb[j], settings, ctx.searched);
         else {
           cost[i][j] = pairWorkBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
           continue;
@@ -244,16 +244,20 @@ function kinkSum(c: PreparedContour): number {
 
 /** The correspondence of a pair, searched once per pairing context. */
 function searchedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined): PairCorrespondence {
-  const key = `${a.index}:${b.index}`;
-  const hit = cache?.get(key) ?? searchedBefore(a, b, s);
-  if (hit) {
-    cache?.set(key, hit);
-    return hit;
-  }
+  const hit = knownPair(a, b, s, cache);
+  if (hit) return hit;
   const c = correspondPair(a, b, s);
-  cache?.set(key, c);
+  cache?.set(`${a.index}:${b.index}`, c);
   remember(a, b, s, c);
   return c;
+}
+
+/** A pair's correspondence if this context or an earlier plan searched it (then recorded in the context), else undefined. */
+function knownPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined): PairCorrespondence | undefined {
+  const key = `${a.index}:${b.index}`;
+  const hit = cache?.get(key) ?? searchedBefore(a, b, s);
+  if (hit) cache?.set(key, hit);
+  return hit;
 }
 
 /**

@@ -10,11 +10,11 @@ const courier = glyphs('courier-prime.json'), tinos = glyphs('tinos.json');
 const d = (set: typeof courier, c: string) => set.find((g) => g.char === c)!.d;
 
 test('a document returned by blend() is its own: mutating its splines changes no later blend of the same inputs', () => {
-  // "g" has the guard try alternatives (pairings, crossing parts fading, the common ink laid under).
+  // Each has the guard try alternatives: "g" pairings, crossing parts fading and the common ink laid under; "J" and "a" the common ink.
   for (const c of ['g', 'J', 'a']) {
     const first = blend(d(courier, c), d(tinos, c));
     const text = JSON.stringify(first);
-    expect(first.quality?.tried.length ?? 0, c).toBeGreaterThanOrEqual(c === 'a' ? 0 : 1);
+    expect(first.quality?.tried.length ?? 0, c).toBeGreaterThanOrEqual(1);
     for (const k of first.contours) {
       k.from.points.fill(0);
       k.to.knots.fill(1);

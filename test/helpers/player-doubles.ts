@@ -1,8 +1,8 @@
-// Shared by the player and component tests: golden documents, a manual clock, a recording 2-D context.
+// Shared by the player and component tests: golden documents, a manual clock, a recording 2-D context, a recording path sink.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
-import type { Scheduler } from '../../src/player/index.js';
+import type { PathSink, Scheduler } from '../../src/player/index.js';
 
 export const load = (f: string): BlendDocumentV1 => JSON.parse(readFileSync(resolve(import.meta.dirname, '../fixtures/format/v1', f), 'utf8'));
 
@@ -55,4 +55,15 @@ export function mockCanvas(proto: { getContext: unknown }) {
     return r.ctx;
   };
   return { made, restore: () => void (proto.getContext = original) };
+}
+
+/** A path sink that records every call as [letter, ...numbers] (M, C, Z). */
+export function recorder(): PathSink & { calls: Array<[string, ...number[]]> } {
+  const calls: Array<[string, ...number[]]> = [];
+  return {
+    calls,
+    moveTo: (x, y) => calls.push(['M', x, y]),
+    bezierCurveTo: (a, b, c, d, x, y) => calls.push(['C', a, b, c, d, x, y]),
+    closePath: () => calls.push(['Z']),
+  };
 }

@@ -12,18 +12,9 @@ import { drawPlacedAt, type Placement } from '../../src/player/batch.js';
 import { drawAt, FormatError, type PathSink } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { glyph, tinos } from '../helpers/fixtures.js';
+import { recorder } from '../helpers/player-doubles.js';
 
 const root = resolve(import.meta.dirname, '../..');
-
-function recorder(): PathSink & { calls: Array<[string, ...number[]]> } {
-  const calls: Array<[string, ...number[]]> = [];
-  return {
-    calls,
-    moveTo: (x, y) => calls.push(['M', x, y]),
-    bezierCurveTo: (a, b, c, d, x, y) => calls.push(['C', a, b, c, d, x, y]),
-    closePath: () => calls.push(['Z']),
-  };
-}
 
 /** drawAt's calls with each point mapped by m (in doubles, the formula drawPlacedAt documents). */
 function placedOracle(doc: BlendDocumentV1, t: number, m: Placement, close: boolean): Array<[string, ...number[]]> {

@@ -11,6 +11,7 @@ import { drawAt, type PathSink } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import type { VertexPathOptions } from '../../src/player/vertex-path.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
+import { recorder } from '../helpers/player-doubles.js';
 
 // ---- The oracle: src/player/draw-at.ts and emit-spline.ts at 04d2ebd, unchanged in arithmetic.
 
@@ -64,17 +65,6 @@ function oracleEmit(sink: PathSink, k: Float64Array, p: Float64Array, closed: bo
 }
 
 // ---- Comparing.
-
-/** A sink that records every call as [letter, ...numbers]. */
-function recorder(): PathSink & { calls: Array<[string, ...number[]]> } {
-  const calls: Array<[string, ...number[]]> = [];
-  return {
-    calls,
-    moveTo: (x, y) => calls.push(['M', x, y]),
-    bezierCurveTo: (a, b, c, d, x, y) => calls.push(['C', a, b, c, d, x, y]),
-    closePath: () => calls.push(['Z']),
-  };
-}
 
 /** Asserts drawAt and the oracle make the same calls with the same doubles at t. */
 function same(doc: BlendDocumentV1, t: number, o: VertexPathOptions | undefined, label: string): void {
