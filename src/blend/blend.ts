@@ -1,7 +1,7 @@
 // blend(from, to): the whole pipeline from two outlines to a blend document:
 // plan (plan-blend.ts) → encode (encode-blend.ts) → the quality guard (quality-guard.ts).
 
-import type { BlendDocumentV1 } from '../format/types.js';
+import type { BlendDocumentV1, ContourPairV1 } from '../format/types.js';
 import { buildShape } from '../shape/build-shape.js';
 import { paintedDepths } from '../shape/painted-depths.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
@@ -12,7 +12,7 @@ import { BlendInputError } from '../shape/blend-input-error.js';
 import { PARSE_SLACK, readError, resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { SvgPathError } from '../svg/svg-path-error.js';
 import { canonicalFrame, toCanonical, type CanonicalFrame } from './canonical-frame.js';
-import { encodeBlend } from './encode-blend.js';
+import { encodeBlend, encodePairs } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
 import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
@@ -91,6 +91,26 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   // The box the inputs are drawn in, for players and exports (it changes no frame).
   const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;
   return withinDocumentLimits(framed);
+}
+
+/**
+ * A whole shape that vanishes (side 'from') or appears (side 'to') in place, as the contour
+ * pairs of a document: every contour collapsed to one point, `centre` (in the shape's
+ * coordinates), over the same part of the timeline (options.vanishSpan). With the linear vertex
+ * path every frame is then the shape scaled about that point, so it stays as clean as the shape
+ * is. A surplus letter of a text blend (src/text/blend-text.ts) is one.
+ * @returns the pairs, encoded as blend() encodes its own, and the decimals they keep
+ * @throws BlendInputError or RangeError as blend() does for the shape and the options
+ */
+export function vanishInPlace(shape: Shape, side: 'from' | 'to', centre: readonly [number, number], options: BlendOptions = {}): { contours: ContourPairV1[]; decimals: number } {
+  const opts = resolveBlendOptions({ ...options, guard: false, anchors: [], path: 'linear' });
+  const input = inputContours(shape, opts, side);
+  const frame = canonicalFrame(input.contours, input.contours);
+  const s = toShape(toCanonical(input.contours, frame), input.fillRule, opts);
+  const plan = planBlend(s, s, opts, frame, { only: [] });
+  const point: [number, number] = [(centre[0] - frame.offset[0]) * frame.scale, (centre[1] - frame.offset[1]) * frame.scale];
+  const pairs = plan.pairs.filter((p) => (side === 'from' ? p.a && !p.b : p.b && !p.a)).map((p) => ({ ...p, point, keep: undefined }));
+  return { contours: encodePairs(plan, pairs), decimals: plan.decimals };
 }
 
 /**

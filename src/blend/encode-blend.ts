@@ -3,7 +3,7 @@
 
 import type { BSpline } from '../bspline/bspline.js';
 import { GENERATOR } from '../format/generator.js';
-import type { BlendDocumentV1, ContourPairV1, SplineV1 } from '../format/types.js';
+import type { BlendDocumentV1, BlendOptionsV1, ContourPairV1, SplineV1 } from '../format/types.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
 import { roundNumber } from '../format/round-number.js';
 import { FORMAT_NAME, FORMAT_VERSION } from '../format/version.js';
@@ -32,23 +32,28 @@ export function encodeBlend(plan: BlendPlan): BlendDocumentV1 {
     format: FORMAT_NAME,
     version: FORMAT_VERSION,
     generator: GENERATOR,
-    options: {
-      ...opts.work,
-      softKnots: opts.softKnots,
-      maxRun: opts.maxRun,
-      band: opts.band,
-      path: opts.path,
-      precision: plan.decimals,
-      anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
-      guard: opts.guard,
-      ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
-      ...(opts.vanishSpan < 1 ? { vanishSpan: opts.vanishSpan } : {}),
-      ...(opts.lean > 0 ? { lean: opts.lean } : {}),
-    },
+    options: encodeOptions(opts, plan.decimals),
     fillRule: 'nonzero',
     work: roundWork(total),
     contours,
     ...(opts.stroke ? { stroke: { width: [roundNumber(opts.stroke.width[0], plan.decimals), roundNumber(opts.stroke.width[1], plan.decimals)], cap: opts.stroke.cap, join: opts.stroke.join } } : {}),
+  };
+}
+
+/** The options as a document records them, with `decimals` the precision its numbers keep. */
+export function encodeOptions(opts: ResolvedBlendOptions, decimals: number): BlendOptionsV1 {
+  return {
+    ...opts.work,
+    softKnots: opts.softKnots,
+    maxRun: opts.maxRun,
+    band: opts.band,
+    path: opts.path,
+    precision: decimals,
+    anchors: opts.anchors.map((a) => ({ from: [a.from[0], a.from[1]], to: [a.to[0], a.to[1]] })),
+    guard: opts.guard,
+    ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
+    ...(opts.vanishSpan < 1 ? { vanishSpan: opts.vanishSpan } : {}),
+    ...(opts.lean > 0 ? { lean: opts.lean } : {}),
   };
 }
 

@@ -68,6 +68,7 @@ export function decodeDocument(input: unknown, limits: DocumentLimits = {}): Ble
   if (doc.viewBox !== undefined) viewBox(doc.viewBox);
   if (doc.quality !== undefined) quality(doc.quality);
   if (!Array.isArray(doc.contours)) throw new FormatError('bad-structure', '$.contours', 'expected an array');
+  if (doc.text !== undefined) textRecord(doc.text, doc.contours.length);
   doc.contours.forEach((c: unknown, i: number) => contour(c, `$.contours[${i}]`));
   // The drawing-critical checks (numbers, knot order, lengths) are the player's own.
   checkDrawable(doc);
@@ -178,6 +179,31 @@ function quality(q: unknown): void {
       if (v !== null && !(typeof v === 'number' && Number.isFinite(v))) throw new FormatError('bad-value', `${path}.ink.${k}`, `expected a finite number or null, got ${show(v)}`);
     }
   }
+}
+
+/**
+ * A text blend's record (TextV1): both texts, the pairing, and letter pairs whose contour
+ * counts add up to the document's contours; each letter index a whole number or null, never
+ * both null.
+ */
+function textRecord(t: unknown, contours: number): void {
+  const path = '$.text';
+  if (!isObject(t)) throw new FormatError('bad-structure', path, 'expected { from, to, pairing, letters }');
+  text(t.from, `${path}.from`);
+  text(t.to, `${path}.to`);
+  if (t.pairing !== 'position' && t.pairing !== 'lcs') throw new FormatError('bad-value', `${path}.pairing`, `expected "position" or "lcs", got ${show(t.pairing)}`);
+  if (!Array.isArray(t.letters)) throw new FormatError('bad-structure', `${path}.letters`, 'expected an array');
+  let sum = 0;
+  const index = (v: unknown) => v === null || (typeof v === 'number' && Number.isInteger(v) && v >= 0);
+  t.letters.forEach((l: unknown, i: number) => {
+    const at = `${path}.letters[${i}]`;
+    if (!isObject(l)) throw new FormatError('bad-structure', at, 'expected { from, to, contours }');
+    for (const k of ['from', 'to'] as const) if (!index(l[k])) throw new FormatError('bad-value', `${at}.${k}`, `expected a letter index or null, got ${show(l[k])}`);
+    if (l.from === null && l.to === null) throw new FormatError('bad-value', at, 'a letter pair names a letter of at least one text');
+    if (!(typeof l.contours === 'number' && Number.isInteger(l.contours) && l.contours >= 0)) throw new FormatError('bad-value', `${at}.contours`, `expected a count of contours, got ${show(l.contours)}`);
+    sum += l.contours;
+  });
+  if (sum !== contours) throw new FormatError('bad-value', `${path}.letters`, `its letter pairs hold ${sum} contours, the document ${contours}`);
 }
 
 /**

@@ -169,6 +169,33 @@ export interface BlendDocumentV1 {
   viewBox?: [number, number, number, number];
   /** The quality guard's check (absent when the guard was off, or the ends cross already). */
   quality?: QualityV1;
+  /**
+   * Present in a blend of two texts (blendText, `shapeblend blend 'FONT:"TEXT"' …`): the texts
+   * and which letter blended with which. The contours are listed letter pair by letter pair,
+   * in the order of `letters`.
+   */
+  text?: TextV1;
+}
+
+/** The texts of a text blend and its letter pairs. */
+export interface TextV1 {
+  /** The text at t = 0 and at t = 1 (NFC-normalised). */
+  from: string;
+  to: string;
+  /** How letters were paired: by position, or along a longest common subsequence of equal letters. */
+  pairing: 'position' | 'lcs';
+  /** Every letter of both texts exactly once, in reading order. */
+  letters: TextLetterV1[];
+}
+
+/** One letter pair of a text blend. */
+export interface TextLetterV1 {
+  /** The letter's index in the first text (grapheme clusters, from 0), or null for a letter that appears. */
+  from: number | null;
+  /** Its partner's index in the second text, or null for a letter that vanishes. */
+  to: number | null;
+  /** How many of the document's contours, following those of the letter pairs before it, belong to this pair (0 for two spaces). */
+  contours: number;
 }
 
 /** The current document type. */

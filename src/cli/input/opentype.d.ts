@@ -26,6 +26,8 @@ declare module 'opentype.js' {
     charToGlyph(char: string): Glyph | null;
     nameToGlyph(name: string): Glyph | null | undefined;
     hasChar(char: string): boolean;
+    /** Kerning between two glyphs in font units: GPOS pair adjustments where the font has GPOS (extension lookups skipped), else the `kern` table. */
+    getKerningValue(left: Glyph, right: Glyph): number;
     names: Record<string, unknown>;
   }
   const opentype: { parse(buffer: ArrayBuffer): Font };

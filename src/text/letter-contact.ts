@@ -1,0 +1,86 @@
+// Whether two letters of a text blend can touch at some time (docs/design.md §11.3), bounded
+// without drawing a frame. With the linear vertex path a control point at time t ∈ [t₀, t₁]
+// lies on the segment between its places at t₀ and t₁ (a contour with its own `time` window
+// moves monotonically in it), and each span of a cubic B-spline lies in the convex hull of its
+// four control points: so the box of a span's control points at t₀ and t₁ holds that span at
+// every time between. Letters whose span boxes never meet cannot touch; where they do, the time
+// interval is halved, down to 1/32 of the blend. The intrinsic path has no such bound.
+
+import type { ContourPairV1 } from '../format/types.js';
+import { localTime } from '../frame/frame-contours.js';
+
+/** Halvings of the timeline before two letters are taken to possibly touch. */
+const DEPTH = 5;
+
+type Box = [number, number, number, number];
+
+/**
+ * False when the letters' contours (`a`, `b`) provably never meet over t ∈ [0, 1]; true when
+ * they may (boxes still meet after DEPTH halvings, or a contour takes the intrinsic path).
+ * @param margin how close counts as touching (the analysis' resolution)
+ */
+export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
+  if (a.length === 0 || b.length === 0) return false;
+  if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) return true;
+  const meet = (t0: number, t1: number, depth: number): boolean => {
+    const ba = spanBoxes(a, t0, t1, margin);
+    const bb = spanBoxes(b, t0, t1, 0);
+    if (!boxesMeet(ba, bb)) return false;
+    if (depth === DEPTH) return true;
+    const m = (t0 + t1) / 2;
+    return meet(t0, m, depth + 1) || meet(m, t1, depth + 1);
+  };
+  return meet(0, 1, 0);
+}
+
+/** Every span's box over [t0, t1] (grown by `margin`), with the box of them all first. */
+function spanBoxes(group: readonly ContourPairV1[], t0: number, t1: number, margin: number): Box[] {
+  const all: Box = [Infinity, Infinity, -Infinity, -Infinity];
+  const out: Box[] = [all];
+  for (const c of group) {
+    const u0 = localTime(c, t0), u1 = localTime(c, t1);
+    const p = c.from.points, q = c.to.points;
+    const n = p.length / 2;
+    // Control point i at u: (1 − u)·p_i + u·q_i.
+    const xs = new Float64Array(2 * n), ys = new Float64Array(2 * n);
+    for (let i = 0; i < n; i++) {
+      xs[2 * i] = (1 - u0) * p[2 * i] + u0 * q[2 * i];
+      ys[2 * i] = (1 - u0) * p[2 * i + 1] + u0 * q[2 * i + 1];
+      xs[2 * i + 1] = (1 - u1) * p[2 * i] + u1 * q[2 * i];
+      ys[2 * i + 1] = (1 - u1) * p[2 * i + 1] + u1 * q[2 * i + 1];
+    }
+    for (let s = 0; s + 3 < n || (s === 0 && n > 0); s++) {
+      const box: Box = [Infinity, Infinity, -Infinity, -Infinity];
+      for (let i = s; i < Math.min(n, s + 4); i++) {
+        for (const k of [2 * i, 2 * i + 1]) {
+          if (xs[k] < box[0]) box[0] = xs[k];
+          if (ys[k] < box[1]) box[1] = ys[k];
+          if (xs[k] > box[2]) box[2] = xs[k];
+          if (ys[k] > box[3]) box[3] = ys[k];
+        }
+      }
+      box[0] -= margin; box[1] -= margin; box[2] += margin; box[3] += margin;
+      out.push(box);
+      if (box[0] < all[0]) all[0] = box[0];
+      if (box[1] < all[1]) all[1] = box[1];
+      if (box[2] > all[2]) all[2] = box[2];
+      if (box[3] > all[3]) all[3] = box[3];
+      if (n < 4) break;
+    }
+  }
+  return out;
+}
+
+function overlap(a: Box, b: Box): boolean {
+  return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
+
+/** Whether any span box of one meets any of the other (the boxes of all first). */
+function boxesMeet(a: readonly Box[], b: readonly Box[]): boolean {
+  if (!overlap(a[0], b[0])) return false;
+  for (let i = 1; i < a.length; i++) {
+    if (!overlap(a[i], b[0])) continue;
+    for (let j = 1; j < b.length; j++) if (overlap(a[i], b[j])) return true;
+  }
+  return false;
+}
