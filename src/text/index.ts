@@ -2,7 +2,7 @@
 // (docs/design.md §11). Node and browsers; it brings opentype.js and fontkit, which the core
 // entry does not.
 
-export { shapeFromText, MAX_TEXT_LETTERS, type TextShape, type TextLetter, type TextLayoutOptions, type FontInput } from './shape-from-text.js';
+export { shapeFromText, MAX_TEXT_LETTERS, type TextShape, type TextLetter, type TextLayoutOptions, type FontInput, type OpentypeFont } from './shape-from-text.js';
 export { blendText, blendTextSequence, blendTextSolved, letterJobs, solveLetter, type TextBlendOptions, type LetterJob, type SolvedLetter } from './blend-text.js';
 export { pairLetters, type LetterPairing, type LetterPair } from './pair-letters.js';
 export { graphemes } from './graphemes.js';

@@ -78,8 +78,17 @@ const byBytes = new WeakMap<object, TextFont>();
 const byFont = new WeakMap<Font, TextFont>();
 let fontIds = 0;
 
-/** What the font option may be. */
-export type FontInput = Font | Uint8Array | ArrayBuffer;
+/**
+ * A font parsed by opentype.js (`opentype.parse`), typed by what tells it apart here: the
+ * package's declarations do not depend on opentype.js's.
+ */
+export interface OpentypeFont {
+  readonly unitsPerEm: number;
+  charToGlyph(char: string): unknown;
+}
+
+/** What the font argument may be: a font file's bytes, or a font opentype.js parsed. */
+export type FontInput = OpentypeFont | Uint8Array | ArrayBuffer;
 
 /**
  * Lays out `text` in `font`: each letter (grapheme cluster) drawn by the glyphs of its code
@@ -247,13 +256,14 @@ function textFont(font: FontInput, name: string | undefined): TextFont {
     byBytes.set(font, f);
     return f;
   }
-  if (font === null || typeof font !== 'object' || typeof (font as Font).charToGlyph !== 'function') {
+  if (font === null || typeof font !== 'object' || typeof (font as Font).charToGlyph !== 'function' || typeof (font as Font).unitsPerEm !== 'number') {
     throw new TextError('bad-option', `font: expected a font's bytes (Uint8Array or ArrayBuffer) or an opentype.js Font, got ${font === null ? 'null' : typeof font}`);
   }
-  const known = byFont.get(font);
+  const ot = font as unknown as Font;
+  const known = byFont.get(ot);
   if (known) return known;
-  const f = { ot: font, fk: null, id: ++fontIds };
-  byFont.set(font, f);
+  const f = { ot, fk: null, id: ++fontIds };
+  byFont.set(ot, f);
   return f;
 }
 

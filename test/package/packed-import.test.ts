@@ -203,7 +203,7 @@ describe('every entry of package.json exports, installed from the tarball', () =
 
   test('the manifest lists the entries this package promises, each with types first and a default last', () => {
     const subpaths = all.map((e) => e.subpath);
-    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './player/batch', './react', './vue', './element', './element/define', './export', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
+    for (const s of ['.', './kernel', './player', './player/decode', './player/intrinsic', './player/fast', './player/batch', './react', './vue', './element', './element/define', './export', './text', './vite', './vite/client', './schema/blend-v1.schema.json', './package.json']) {
       expect(subpaths, s).toContain(s);
     }
     for (const e of entries.filter((x) => x.kind === 'code')) {
@@ -228,6 +228,12 @@ describe('every entry of package.json exports, installed from the tarball', () =
       // A Node without require(esm) (before 20.19, or 22.0–22.11 without the flag): JSON still loads, ESM refuses clearly.
       if (entry.kind === 'json') expect(r).toMatchObject({ ok: true });
       else expect(r.code, specifier).toBe('ERR_REQUIRE_ESM');
+      return;
+    }
+    if (specifier.endsWith('/text')) {
+      // The text entry waits at import for its WOFF2 decoder (WebAssembly) to compile: a top-level
+      // await, which require(esm) refuses by name. README: CommonJS code imports it with import().
+      expect(r.code, specifier).toBe('ERR_REQUIRE_ASYNC_MODULE');
       return;
     }
     expect(r, `${specifier}: ${r?.error}`).toMatchObject({ ok: true });
@@ -275,9 +281,11 @@ describe('every entry of package.json exports, installed from the tarball', () =
     for (const e of entries.filter((x) => x.kind === 'code')) {
       // esbuild reads "sideEffects" as webpack and Rollup do: a module it does not name is dropped when nothing of it is used.
       const r = await build({ stdin: { contents: `import '${e.specifier}';`, resolveDir: project }, absWorkingDir: project, bundle: true, write: false, minify: true, format: 'esm', platform: 'node', external, logLevel: 'silent' });
-      if (r.outputFiles[0].text.trim() !== '') kept.push(e.runtime.replace(/^\.\//, ''));
+      // What Node's resolution picks here ("node" before "default": shapeblend/text's Node entry).
+      if (r.outputFiles[0].text.trim() !== '') kept.push((e.targets.node ?? e.runtime).replace(/^\.\//, ''));
     }
-    expect(kept.sort()).toEqual([...listed].sort());
+    // The sources are listed too, for bundles of src/ (the repository's own scripts).
+    expect(kept.sort()).toEqual([...listed].filter((f) => !f.startsWith('src/')).sort());
   });
 });
 
