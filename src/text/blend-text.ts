@@ -1,4 +1,4 @@
-// Two texts blended letter by letter into one document (docs/design.md §11): each pair of
+// Two texts blended letter by letter into one document (docs/design.md §11.7): each pair of
 // letters solved by blend() exactly as two single glyphs are (the letter's own least-work search
 // and quality guard), at the pen origin, then moved to where each text sets it. A letter without
 // a partner shrinks to (or grows from) its own centre. The document records the pairing.

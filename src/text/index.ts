@@ -1,5 +1,5 @@
 // shapeblend/text: text from fonts in, laid out and blended letter by letter
-// (docs/design.md §11). Node and browsers; it brings opentype.js and fontkit, which the core
+// (docs/design.md §11.7). Node and browsers; it brings opentype.js and fontkit, which the core
 // entry does not.
 
 export { shapeFromText, MAX_TEXT_LETTERS, type TextShape, type TextLetter, type TextLayoutOptions, type FontInput, type OpentypeFont } from './shape-from-text.js';

@@ -1,4 +1,4 @@
-// Whether two letters of a text blend can touch at some time (docs/design.md §11.3), bounded
+// Whether two letters of a text blend can touch at some time (docs/design.md §11.7), bounded
 // without drawing a frame. With the linear vertex path a control point at time t ∈ [t₀, t₁]
 // lies on the segment between its places at t₀ and t₁ (a contour with its own `time` window
 // moves monotonically in it), and each span of a cubic B-spline lies in the convex hull of its

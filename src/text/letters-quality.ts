@@ -1,4 +1,4 @@
-// The quality record of a text blend (docs/design.md §11.3), put together from its letters'
+// The quality record of a text blend (docs/design.md §11.7), put together from its letters'
 // own checks instead of judging the whole text again: each letter pair was checked by its own
 // blend's guard (19 frames, ink rules), and a letter moved along the baseline is the same
 // letter, moved; what the letters' checks cannot see is two letters meeting. That is bounded

@@ -1,4 +1,4 @@
-// Which letter of one text blends with which of the other (docs/design.md §11.2): by position
+// Which letter of one text blends with which of the other (docs/design.md §11.7): by position
 // (the i-th with the i-th), or along a longest common subsequence of equal letters, with the
 // letters between two kept ones paired by position inside their gap. A letter without a partner
 // appears or vanishes in place.

@@ -1,4 +1,4 @@
-// Text as input (docs/design.md §11.1): a string laid out in a font as a reader would see it,
+// Text as input (docs/design.md §11.7): a string laid out in a font as a reader would see it,
 // letter by letter, each letter's outline read exactly as a single glyph is read
 // (src/cli/input/read-glyph.ts, overlaps united by src/overlap), placed by the font's advance
 // widths and kerning.

@@ -20,7 +20,7 @@ describe('import layering of src/', () => {
   test('there are source files to check, and every area of src/ is in a layer or the runtime', () => {
     expect(all.length).toBeGreaterThan(5);
     const areas = new Set(all.map((f) => relative(src, f).split('/')[0].replace(/\.tsx?$/, '')));
-    const known = new Set([...CORE_LAYERS.flat(), 'player', 'react', 'vue', 'cli', 'element', 'export', 'vite']);
+    const known = new Set([...CORE_LAYERS.flat(), 'player', 'react', 'vue', 'cli', 'element', 'export', 'vite', 'text']);
     expect([...areas].filter((a) => !known.has(a))).toEqual([]);
   });
   for (const file of all) {

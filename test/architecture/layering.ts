@@ -82,6 +82,11 @@ function violation(from: string, target: string): string | null {
   if (from === 'vite') {
     return ['player', 'react', 'vue', 'element', 'export'].includes(target) || /^pkg:(vite|rollup|rolldown|react|vue)(\/|$)/.test(target) ? `vite may not import ${target}` : null;
   }
+  // Text from fonts sits on the core and on the CLI's font readers (src/cli/input: the sfnt reader,
+  // the WOFF decoders, overlap removal); it draws nothing, so it imports no runtime wrapper.
+  if (from === 'text') {
+    return ['player', 'react', 'vue', 'element', 'export', 'vite'].includes(target) || /^pkg:(react|vue)(\/|$)/.test(target) ? `text may not import ${target}` : null;
+  }
   const rank = RANK.get(from);
   if (rank === undefined) return `${from} is not a known area of src/ (add it to CORE_LAYERS)`;
   if (target.startsWith('pkg:')) return CORE_FORBIDDEN_PACKAGES.test(target) ? `the core may not import ${target.slice(4)}` : null;
