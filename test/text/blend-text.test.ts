@@ -23,6 +23,8 @@ import {
   blendText, blendTextSequence, blendTextSolved, letterJobs, MAX_TEXT_LETTERS, shapeFromText, solveLetter, TextError, type TextShape,
 } from '../../src/text/node.js';
 import { rasterDifference } from '../helpers/raster.js';
+import { pathAt } from '../../src/player/index.js';
+import { decodeDrawable } from '../../src/player/decode.js';
 
 const fontFile = (family: string, ext = 'woff2') => resolve(process.cwd(), `node_modules/@fontsource/${family}/files/${family}-latin-400-normal.${ext}`);
 const bytes = (family: string, ext = 'woff2') => new Uint8Array(readFileSync(fontFile(family, ext)));
@@ -227,6 +229,17 @@ describe('blendText', () => {
     const solved = new Map(jobs.map((j) => [j.key, structuredClone(solveLetter(j))]));
     expect(JSON.stringify(blendTextSolved(a, b, {}, solved))).toBe(JSON.stringify(doc));
     expect(JSON.stringify(blendText(a, b))).toBe(JSON.stringify(doc));
+  });
+
+  test('the 2 KB player decodes and draws it: every frame finite, the ends its own ends', () => {
+    const json = JSON.stringify(hello);
+    const doc = decodeDrawable(json);
+    for (const t of [0, 0.25, 0.5, 1]) {
+      const d = pathAt(doc, t);
+      expect(d, `t=${t}`).toMatch(/^M/);
+      expect(d).not.toMatch(/NaN|Infinity/);
+    }
+    expect(pathAt(doc, 0).split('M').length - 1).toBe(hello.contours.filter((c) => c.source.from !== null || c.ink !== undefined).length);
   });
 
   test('the document decodes, records the pairing, and its contour counts add up', () => {
