@@ -2,7 +2,7 @@
 // snippet that is a real file under examples/snippets, run by its own test: the element's in
 // test/element/shape-blend.e2e.test.ts, the Vite ones in test/vite/app.e2e.test.ts, the GSAP
 // recipe in test/recipes/recipes.e2e.test.ts, the export and sequence commands in test/cli/export.test.ts, the no-bundler page in
-// test/element/browser-build.e2e.test.ts.
+// test/element/browser-build.e2e.test.ts, the text snippet in test/text/readme-text.test.ts.
 // Here: every block marked `<!-- snippet: FILE -->` is that file verbatim, and every snippet that
 // the README must show is shown. Edited on one side only, or dropped from the README, it fails.
 import { existsSync, readFileSync } from 'node:fs';
@@ -28,6 +28,7 @@ const REQUIRED: Record<string, string> = {
   'examples/snippets/export.sh': 'sh',
   'examples/snippets/sequence.sh': 'sh',
   'examples/snippets/no-bundler.html': 'html',
+  'examples/snippets/text.ts': 'ts',
 };
 
 describe('README snippets', () => {
