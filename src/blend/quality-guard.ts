@@ -344,7 +344,8 @@ interface Candidate {
  * winding first, then an area above 1/4 of the ends'; the least-work blend on a tie), so the
  * result is as orderly as found. The returned document carries `quality`: the final check and
  * the alternatives tried. Documents whose ends already cross are returned unchanged, without
- * `quality` (nothing can be promised about their frames).
+ * `quality` (nothing can be promised about their frames). Ends that cross only because knot
+ * removal (options.lean) moved them are first made again with every knot kept.
  *
  * Cost: one analysis (about 7 ms for a glyph) per blend; the alternatives only when needed.
  *
@@ -357,7 +358,15 @@ interface Candidate {
 export function guardBlend(
   first: PlannedBlend, reblend: (o: ResolvedBlendOptions) => PlannedBlend, budget = GUARD_BUDGET, extras: GuardExtras = {},
 ): PlannedBlend {
-  const firstCheck = check(first);
+  let firstCheck = check(first);
+  if (!firstCheck.q.endsClean && first.plan.options.lean > 0) {
+    // Knot removal may pinch a sharp corner of an end past itself (Work Sans "W": a 1-unit
+    // segment at its inner apex crosses the next one once the curve moves by 0.7 units). Ends
+    // that are clean with every knot kept are the inputs' own: that document is the one judged.
+    const full = reblend({ ...first.plan.options, lean: 0 });
+    const fullCheck = check(full);
+    if (fullCheck.q.endsClean) [first, firstCheck] = [full, fullCheck];
+  }
   if (!firstCheck.q.endsClean) return first;
   const tried: QualityV1['tried'] = [];
   const skipped: string[] = [];
