@@ -113,8 +113,10 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
   const total: WorkV1 = { stretch: 0, bend: 0, kink: 0, travel: 0, total: 0 };
   pairs.forEach((p, k) => {
     const s = solved[k];
-    const dxA = roundNumber(shiftA + (p.from === null ? 0 : from.letters[p.from].x), decimals);
-    const dxB = roundNumber(shiftB + (p.to === null ? 0 : to.letters[p.to].x), decimals);
+    // A letter without a partner stays where its own text sets it: both ends move by its place.
+    const xA = p.from === null ? null : roundNumber(shiftA + from.letters[p.from].x, decimals);
+    const xB = p.to === null ? null : roundNumber(shiftB + to.letters[p.to].x, decimals);
+    const dxA = xA ?? xB!, dxB = xB ?? xA!;
     const moved = s ? s.contours.map((c) => movedPair(c, dxA, dxB, decimals, offsets(from, to, p))) : [];
     letters.push({ from: p.from, to: p.to, contours: moved.length });
     groups.push(moved);

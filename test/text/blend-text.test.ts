@@ -208,6 +208,11 @@ describe('blendText', () => {
     expect(doc.text!.letters[1]).toEqual({ from: 1, to: null, contours: g.length });
     expect(g.length).toBe(a.letters[1].shape!.contours.length);
     const c0 = [g[0].to.points[0], g[0].to.points[1]];
+    // The point is the letter's own centre where its text sets it (the centre of its control box), not at the pen origin.
+    const pts = a.letters[1].shape!.contours.flatMap((c) => c.points);
+    const xs = pts.filter((_, i) => i % 2 === 0), ys = pts.filter((_, i) => i % 2 === 1);
+    expect(c0[0]).toBeCloseTo(a.letters[1].x + (Math.min(...xs) + Math.max(...xs)) / 2, 2);
+    expect(c0[1]).toBeCloseTo((Math.min(...ys) + Math.max(...ys)) / 2, 2);
     for (const c of g) {
       for (let j = 0; j < c.to.points.length; j += 2) expect([c.to.points[j], c.to.points[j + 1]]).toEqual(c0);
       expect(c.time).toEqual(g[0].time);
@@ -216,9 +221,15 @@ describe('blendText', () => {
     const an = analyzeBlend({ ...doc, contours: g }, { ink: false });
     expect(an.clean).toBe(true);
     expect(an.holesKeepWinding).toBe(true);
-    // Appearing: the mirror image.
+    // Appearing: the mirror image, in the same place.
     const back = groups(blendText(b, a))[1];
     expect(back.every((c) => c.from.points.every((v, j) => v === c0[j % 2]))).toBe(true);
+    // And the frames do not travel: at every time the letter's box stays around that point.
+    for (const t of [0.3, 0.7]) {
+      const f = frameContours({ ...doc, contours: g }, t).flatMap((c) => c.points).filter((_, i) => i % 2 === 0);
+      expect(Math.min(...f)).toBeLessThanOrEqual(c0[0]);
+      expect(Math.max(...f)).toBeGreaterThanOrEqual(c0[0]);
+    }
   });
 
   test('the same glyph pair is solved once per call; letters solved elsewhere (workers) give the same document, byte for byte', () => {
