@@ -89,10 +89,8 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
   checkText(from, 'from');
   checkText(to, 'to');
   const pairing = checkedPairing(options);
+  checkOptions(options);
   const { pairing: _, align = 'start', ...blendOptions } = options;
-  if (align !== 'start' && align !== 'center' && align !== 'end') throw new TextError('bad-option', `option "align": expected "start", "center" or "end", got ${String(align)}`);
-  if (blendOptions.paint === 'stroke') throw new TextError('bad-option', 'option "paint": text is filled; "stroke" blends centre lines');
-  if (blendOptions.anchors !== undefined && blendOptions.anchors.length > 0) throw new TextError('bad-option', 'option "anchors": anchors pin points of one shape pair; blend two letters with blend() to anchor them');
   const opts = resolveBlendOptions(blendOptions);
 
   const pairs = pairLetters(from.letters.map((l) => l.text), to.letters.map((l) => l.text), pairing);
@@ -180,6 +178,7 @@ function jobOf(a: { shape: Shape | null; key: string } | null, b: { shape: Shape
 export function letterJobs(from: TextShape, to: TextShape, options: TextBlendOptions = {}): LetterJob[] {
   checkText(from, 'from');
   checkText(to, 'to');
+  checkOptions(options);
   const pairs = pairLetters(from.letters.map((l) => l.text), to.letters.map((l) => l.text), checkedPairing(options));
   const seen = new Map<string, LetterJob>();
   for (const p of pairs) {
@@ -231,10 +230,19 @@ function centreOf(shape: Shape): [number, number] {
   return [(minX + maxX) / 2, (minY + maxY) / 2];
 }
 
-/** A letter pair's contour with its `from` end moved by dxA and its `to` end by dxB along the baseline; sources counted in the whole texts. */
+/**
+ * A letter pair's contour moved along the baseline so that at every document time t the whole
+ * letter sits at (1 − t)·dxA + t·dxB: a contour that moves in [0, 1] gets dxA at its `from` end
+ * and dxB at its `to` end; one with its own time window [t₀, t₁] (a part that vanishes or
+ * appears) gets the letter's place at t₀ and at t₁, so that inside the window it keeps up with
+ * the rest of its letter (its own time u = (t − t₀)/(t₁ − t₀) is linear in t). Sources are
+ * counted in the whole texts.
+ */
 function movedPair(c: ContourPairV1, dxA: number, dxB: number, decimals: number, [offA, offB]: [number, number]): ContourPairV1 {
   const source = c.ink ? c.source : { from: c.source.from === null ? null : c.source.from + offA, to: c.source.to === null ? null : c.source.to + offB };
-  return { ...c, from: movedSpline(c.from, dxA, decimals), to: movedSpline(c.to, dxB, decimals), source };
+  const [t0, t1] = c.time ?? [0, 1];
+  const at = (t: number) => (t <= 0 ? dxA : t >= 1 ? dxB : roundNumber((1 - t) * dxA + t * dxB, decimals));
+  return { ...c, from: movedSpline(c.from, at(t0), decimals), to: movedSpline(c.to, at(t1), decimals), source };
 }
 
 function movedSpline(s: SplineV1, dx: number, decimals: number): SplineV1 {
@@ -247,6 +255,14 @@ function movedSpline(s: SplineV1, dx: number, decimals: number): SplineV1 {
 function roundedWork(w: WorkV1): WorkV1 {
   const r = (x: number) => Number(x.toPrecision(6));
   return { stretch: r(w.stretch), bend: r(w.bend), kink: r(w.kink), travel: r(w.travel), total: r(w.total) };
+}
+
+/** The options a text blend refuses (what blend() refuses it says itself). */
+function checkOptions(options: TextBlendOptions): void {
+  const align = options.align ?? 'start';
+  if (align !== 'start' && align !== 'center' && align !== 'end') throw new TextError('bad-option', `option "align": expected "start", "center" or "end", got ${String(align)}`);
+  if (options.paint === 'stroke') throw new TextError('bad-option', 'option "paint": text is filled; "stroke" blends centre lines');
+  if (options.anchors !== undefined && options.anchors.length > 0) throw new TextError('bad-option', 'option "anchors": anchors pin points of one shape pair; blend two letters with blend() to anchor them');
 }
 
 function checkedPairing(options: TextBlendOptions): LetterPairing {

@@ -7,7 +7,7 @@
 // interval is halved, down to 1/32 of the blend. The intrinsic path has no such bound.
 
 import type { ContourPairV1 } from '../format/types.js';
-import { localTime } from '../frame/frame-contours.js';
+import { localTime, splineAt } from '../frame/frame-contours.js';
 
 /** Halvings of the timeline before two letters are taken to possibly touch. */
 const DEPTH = 5;
@@ -21,7 +21,7 @@ type Box = [number, number, number, number];
  */
 export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
   if (a.length === 0 || b.length === 0) return false;
-  if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) return true;
+  if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) return framesMayMeet(a, b, margin);
   const meet = (t0: number, t1: number, depth: number): boolean => {
     const ba = spanBoxes(a, t0, t1, margin);
     const bb = spanBoxes(b, t0, t1, 0);
@@ -31,6 +31,45 @@ export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourP
     return meet(t0, m, depth + 1) || meet(m, t1, depth + 1);
   };
   return meet(0, 1, 0);
+}
+
+/**
+ * For letters with a contour on the intrinsic path, whose frames have no bound between times:
+ * whether the span boxes of the two letters meet in any of the frames the analysis judges (the
+ * ends and t = 0.05 … 0.95, analyzeBlend's default), each frame's control points as drawn. The
+ * verdict is about those frames, as the letters' own checks are.
+ */
+function framesMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
+  const boxesAt = (group: readonly ContourPairV1[], t: number, m: number) => spanBoxesOf(group.map((c) => splineAt(c, t).points), m);
+  return FRAME_TIMES.some((t) => boxesMeet(boxesAt(a, t, margin), boxesAt(b, t, 0)));
+}
+
+/** The ends and the analysis' 19 frames. */
+const FRAME_TIMES: readonly number[] = [0, 1, ...Array.from({ length: 19 }, (_, i) => (i + 1) / 20)];
+
+/** The span boxes of control polygons (grown by `margin`), with the box of them all first. */
+function spanBoxesOf(polygons: readonly (readonly number[])[], margin: number): Box[] {
+  const all: Box = [Infinity, Infinity, -Infinity, -Infinity];
+  const out: Box[] = [all];
+  for (const p of polygons) {
+    const n = p.length / 2;
+    for (let s = 0; s === 0 || s + 3 < n; s++) {
+      const box: Box = [Infinity, Infinity, -Infinity, -Infinity];
+      for (let i = s; i < Math.min(n, s + 4); i++) {
+        if (p[2 * i] < box[0]) box[0] = p[2 * i];
+        if (p[2 * i + 1] < box[1]) box[1] = p[2 * i + 1];
+        if (p[2 * i] > box[2]) box[2] = p[2 * i];
+        if (p[2 * i + 1] > box[3]) box[3] = p[2 * i + 1];
+      }
+      box[0] -= margin; box[1] -= margin; box[2] += margin; box[3] += margin;
+      out.push(box);
+      if (box[0] < all[0]) all[0] = box[0];
+      if (box[1] < all[1]) all[1] = box[1];
+      if (box[2] > all[2]) all[2] = box[2];
+      if (box[3] > all[3]) all[3] = box[3];
+    }
+  }
+  return out;
 }
 
 /** Every span's box over [t0, t1] (grown by `margin`), with the box of them all first. */

@@ -88,7 +88,7 @@ export function lettersQuality(doc: BlendDocumentV1, groups: readonly (readonly 
       if (q.ink.weightDrift !== null) weightDrift = Math.max(weightDrift ?? -Infinity, q.ink.weightDrift);
     }
   }
-  if (chosen.length > 0) quality.chosen = chosen.join('; ');
+  if (chosen.length > 0) quality.chosen = listed(chosen);
   if (skipped.length > 0) quality.skipped = skipped;
   quality.fillRule = doc.fillRule;
   if (ink) quality.ink = { sharedKept, weightDrift };
@@ -114,6 +114,24 @@ function lettersMeet(doc: BlendDocumentV1, a: readonly ContourPairV1[], b: reado
   if (across(analysis.ends.from) || across(analysis.ends.to)) return 'ends';
   return analysis.frames.some(across) ? 'frames' : null;
 }
+
+/**
+ * Entries joined with "; ", cut to at most MAX_CHOSEN characters (a document's strings are at
+ * most 1,000: decode.ts) with the number left out said at the end.
+ */
+function listed(entries: readonly string[]): string {
+  let out = '';
+  for (let i = 0; i < entries.length; i++) {
+    const next = out === '' ? entries[i] : `${out}; ${entries[i]}`;
+    const rest = entries.length - i - 1;
+    if (next.length + (rest > 0 ? 40 : 0) > MAX_CHOSEN) return `${out}; and ${entries.length - i} more letters`;
+    out = next;
+  }
+  return out;
+}
+
+/** The longest `quality.chosen` of a text document. */
+const MAX_CHOSEN = 900;
 
 /** [area at t = 0, at t = 1, at each of the 19 frames] of a letter's contours. */
 function letterAreas(contours: readonly ContourPairV1[]): number[] {

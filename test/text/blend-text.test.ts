@@ -172,26 +172,35 @@ describe('blendText', () => {
         const s = single.contours[i];
         expect(c.from.knots).toEqual(s.from.knots);
         expect(c.to.knots).toEqual(s.to.knots);
-        expect(c.from.points).toEqual(s.from.points.map((v, j) => (j % 2 === 0 ? roundNumber(v + roundNumber(a.x, P), P) : v)));
-        expect(c.to.points).toEqual(s.to.points.map((v, j) => (j % 2 === 0 ? roundNumber(v + roundNumber(b.x, P), P) : v)));
+        // Each end moved by the letter's place at the time it is reached (a part's own window, else 0 and 1).
+        const [t0, t1] = s.time ?? [0, 1];
+        const xa = roundNumber(a.x, P), xb = roundNumber(b.x, P);
+        const at = (t: number) => (t <= 0 ? xa : t >= 1 ? xb : roundNumber((1 - t) * xa + t * xb, P));
+        expect(c.from.points).toEqual(s.from.points.map((v, j) => (j % 2 === 0 ? roundNumber(v + at(t0), P) : v)));
+        expect(c.to.points).toEqual(s.to.points.map((v, j) => (j % 2 === 0 ? roundNumber(v + at(t1), P) : v)));
         expect(c.time).toEqual(s.time);
         expect(c.path).toBe(s.path);
       });
     });
   });
 
-  test('every frame of a letter is its single-glyph frame moved by (1 − u)·xA + u·xB, with the linear and the intrinsic vertex path', () => {
+  test('every frame of a letter is its single-glyph frame moved by (1 − t)·xA + t·xB, parts with their own time window too, with the linear and the intrinsic vertex path', () => {
     for (const path of ['linear', 'intrinsic'] as const) {
-      const a = shapeFromText(tinos, 'ob'), b = shapeFromText(inter, 'do');
+      // Courier Prime's one-storey g into Tinos' two-storey g: parts that vanish and appear in their own windows; "a" and "i" set the g at different places.
+      const a = shapeFromText(courier, 'ag'), b = shapeFromText(tinos, 'ig');
       const doc = blendText(a, b, { path });
+      if (path === 'linear') expect(groups(doc)[1].some((c) => c.time !== undefined)).toBe(true);
+      expect(a.letters[1].x).not.toBeCloseTo(b.letters[1].x, 0);
       groups(doc).forEach((g, k) => {
         const l = doc.text!.letters[k];
         const la = a.letters[l.from!], lb = b.letters[l.to!];
         const single = blend(la.shape!, lb.shape!, { path });
         for (const t of [0.13, 0.5, 0.91]) {
+          const dx = (1 - t) * la.x + t * lb.x;
           g.forEach((c, i) => {
+            // A part outside its window is collapsed and not drawn: only where it is drawn must it keep up.
             const u = localTime(c, t);
-            const dx = (1 - u) * la.x + u * lb.x;
+            if ((u === 0 && c.source.from === null) || (u === 1 && c.source.to === null)) return;
             const got = splineAt(c, t).points;
             const want = splineAt(single.contours[i], t).points;
             for (let j = 0; j < got.length; j++) expect(Math.abs(got[j] - (want[j] + (j % 2 === 0 ? dx : 0))), `${path} ${k}/${i} t=${t}`).toBeLessThan(2e-3);
@@ -315,6 +324,22 @@ describe('blendText', () => {
       }
     }
     expect(apart).toBeGreaterThan(20);
+    // On the intrinsic path the bound holds at the frames the analysis judges (the ends and its 19).
+    const intrinsicDoc = blendText(shapeFromText(tinos, 'AVAToy'), shapeFromText(workSans, 'WAVE'), { path: 'intrinsic' });
+    const ig = groups(intrinsicDoc);
+    let intrinsicApart = 0;
+    for (let i = 0; i < ig.length; i++) {
+      for (let j = i + 1; j < ig.length; j++) {
+        if (ig[i].length === 0 || ig[j].length === 0 || lettersMayMeet(ig[i], ig[j], 0.1)) continue;
+        intrinsicApart++;
+        const sub = { ...intrinsicDoc, contours: [...ig[i], ...ig[j]] };
+        for (const t of [0, 1, ...Array.from({ length: 19 }, (_, k) => (k + 1) / 20)]) {
+          const f = analyzeFrame(frameContours(sub, t), sub.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
+          expect([...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < ig[i].length && c.contours[1] >= ig[i].length), `intrinsic ${i}/${j} t=${t}`).toEqual([]);
+        }
+      }
+    }
+    expect(intrinsicApart).toBeGreaterThan(3);
     // Two copies of one letter at one place meet.
     expect(lettersMayMeet(gs[0], gs[0], 0)).toBe(true);
   });
