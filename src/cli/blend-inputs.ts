@@ -6,9 +6,93 @@ import { blend } from '../blend/blend.js';
 import type { BlendOptions } from '../blend/blend-options.js';
 import type { BlendDocumentV1, BlendSequenceV1 } from '../format/types.js';
 import { SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from '../format/version.js';
-import { InputError } from './cli-error.js';
+import { blendText, blendTextSequence, blendTextSolved, letterJobs, type LetterJob, type SolvedLetter } from '../text/blend-text.js';
+import { TextError } from '../text/text-error.js';
+import { InputError, UsageError } from './cli-error.js';
 import type { LoadedInput } from './input/load-input.js';
 import { transformContours, type Matrix } from './input/parse-transform.js';
+
+/** How the letters of two texts pair and line up (`--pairing`, `--align`): blendText's options. */
+export interface TextChoices {
+  readonly pairing?: 'position' | 'lcs';
+  readonly align?: 'start' | 'center' | 'end';
+}
+
+/** Both inputs are texts (FONT:"TEXT"): they blend letter by letter. */
+export function bothTexts(from: LoadedInput, to: LoadedInput): boolean {
+  return from.text !== undefined && to.text !== undefined;
+}
+
+/**
+ * A text blend's error as the command line says it: an option blendText refuses for text
+ * (`--paint stroke`, `--anchor`) is a usage error naming the flag; what the core refuses about
+ * the letters is an InputError `blend`, naming both inputs (also for a letter pair that failed in
+ * a worker thread: letter-pool.ts rebuilds its error).
+ */
+export function textBlendError(e: unknown, from: string, to: string): unknown {
+  if (e instanceof TextError && e.code === 'bad-option') {
+    const msg = e.message.replace('option "paint"', '--paint stroke').replace('option "anchors"', '--anchor').replace('option "pairing"', '--pairing').replace('option "align"', '--align');
+    return new UsageError(`${from} → ${to}: ${msg}`, { cause: e });
+  }
+  if (e instanceof TextError) return new InputError(e.code, `${from} → ${to}: ${e.message}`, { cause: e });
+  if (e instanceof RangeError) return new InputError('blend', `${from} → ${to}: ${e.message}`, { cause: e });
+  return e;
+}
+
+/**
+ * Two texts blended letter by letter (blendText), with letter pairs already solved elsewhere
+ * (`solved`, e.g. by worker threads: blendTextSolved) or here.
+ * @throws UsageError, InputError as textBlendError says
+ */
+export function blendTextInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions, text: TextChoices = {}, solved?: ReadonlyMap<string, SolvedLetter>): BlendDocumentV1 {
+  try {
+    const o = { ...options, ...text };
+    return solved ? blendTextSolved(from.text!, to.text!, o, solved) : blendText(from.text!, to.text!, o);
+  } catch (e) {
+    throw textBlendError(e, from.label, to.label);
+  }
+}
+
+/** How messages name a sequence through the inputs: its first and its last. */
+export function sequenceNames(inputs: readonly LoadedInput[]): [string, string] {
+  return [`the sequence ${inputs[0].label}`, inputs.length > 2 ? `… → ${inputs[inputs.length - 1].label}` : inputs[1].label];
+}
+
+/** The steps of a blend (one pair) or of a sequence through the inputs (`loop`: back to the first). */
+function stepsOf(inputs: readonly LoadedInput[], loop: boolean): Array<readonly [LoadedInput, LoadedInput]> {
+  const n = inputs.length;
+  return Array.from({ length: loop ? n : n - 1 }, (_, i) => [inputs[i], inputs[(i + 1) % n]] as const);
+}
+
+/**
+ * The distinct letter pairs that blending the texts (two, or a sequence through them) solves,
+ * each once, in the order the blend meets them: what worker threads can solve first.
+ * @param inputs texts only
+ * @throws UsageError, InputError as textBlendError says
+ */
+export function textLetterJobs(inputs: readonly LoadedInput[], options: BlendOptions, loop: boolean, text: TextChoices = {}): LetterJob[] {
+  const seen = new Map<string, LetterJob>();
+  for (const [a, b] of stepsOf(inputs, loop)) {
+    let jobs: LetterJob[];
+    try {
+      jobs = letterJobs(a.text!, b.text!, { ...options, ...text });
+    } catch (e) {
+      throw textBlendError(e, a.label, b.label);
+    }
+    for (const j of jobs) if (!seen.has(j.key)) seen.set(j.key, j);
+  }
+  return [...seen.values()];
+}
+
+/**
+ * A sequence through texts (every input a text) with its letter pairs solved elsewhere
+ * (`solved`, from textLetterJobs): the document blendTextSequence writes.
+ * @throws UsageError, InputError as textBlendError says, naming the step's two inputs
+ */
+export function blendTextInputSequence(inputs: readonly LoadedInput[], options: BlendOptions, loop: boolean, text: TextChoices, solved: ReadonlyMap<string, SolvedLetter>): BlendSequenceV1 {
+  const steps = stepsOf(inputs, loop).map(([a, b]) => blendTextInputs(a, b, options, text, solved));
+  return { format: SEQUENCE_FORMAT_NAME, version: SEQUENCE_FORMAT_VERSION, loop, steps };
+}
 
 /**
  * The map that draws `to`'s viewBox onto `from`'s the way SVG fits a viewBox into a viewport by
@@ -61,11 +145,14 @@ function inputPaint(from: LoadedInput, to: LoadedInput): 'fill' | 'stroke' {
 /**
  * Blends two inputs. Unless `rawCoordinates`, the second is first drawn in the first's frame:
  * its viewBox mapped onto the first's (see viewBoxMap), so icons from sets of different sizes
- * (Font Awesome's 512 units, Heroicons' 24) blend at the size they are shown.
+ * (Font Awesome's 512 units, Heroicons' 24) blend at the size they are shown. Two texts blend
+ * letter by letter (blendText, with `text`'s pairing and alignment); a text with any other
+ * input blends as one whole shape.
  * @throws InputError `blend` for what the core refuses about the shapes (anchors joining contours
  *   that cannot correspond, …); a bad option is the caller's to check first
  */
-export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions, rawCoordinates = false): BlendDocumentV1 {
+export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOptions, rawCoordinates = false, text: TextChoices = {}): BlendDocumentV1 {
+  if (bothTexts(from, to)) return blendTextInputs(from, to, options, text);
   const map = rawCoordinates ? null : viewBoxMap(from, to);
   const target = map ? mapped(to, map) : to;
   try {
@@ -88,10 +175,19 @@ export function blendInputs(from: LoadedInput, to: LoadedInput, options: BlendOp
  * drawn in the first one's frame (its viewBox mapped onto the first's, its stroke width scaled
  * with it, unless `rawCoordinates`), then step i blended from input i to input i + 1 (and the
  * last back to the first with `loop`), so that every step is in one frame and each ends where
- * the next begins.
+ * the next begins. When every input is a text, the sequence is blendTextSequence's (each distinct
+ * letter pair solved once for the whole sequence); a step between two texts is blended letter by
+ * letter in any case.
  * @throws InputError as blendInputs does, naming the step's two inputs
  */
-export function blendInputSequence(inputs: readonly LoadedInput[], options: BlendOptions, loop: boolean, rawCoordinates = false): BlendSequenceV1 {
+export function blendInputSequence(inputs: readonly LoadedInput[], options: BlendOptions, loop: boolean, rawCoordinates = false, text: TextChoices = {}): BlendSequenceV1 {
+  if (inputs.every((x) => x.text !== undefined)) {
+    try {
+      return blendTextSequence(inputs.map((x) => x.text!), { ...options, ...text, loop });
+    } catch (e) {
+      throw textBlendError(e, ...sequenceNames(inputs));
+    }
+  }
   const first = inputs[0];
   const framed = inputs.map((x, i) => {
     const map = i === 0 || rawCoordinates ? null : viewBoxMap(first, x);
@@ -100,7 +196,7 @@ export function blendInputSequence(inputs: readonly LoadedInput[], options: Blen
     return { ...moved, viewBox: first.viewBox, stroke: x.stroke ? { ...x.stroke, width: x.stroke.width * map[0] } : null };
   });
   const n = framed.length;
-  const steps = Array.from({ length: loop ? n : n - 1 }, (_, i) => blendInputs(framed[i], framed[(i + 1) % n], options, true));
+  const steps = Array.from({ length: loop ? n : n - 1 }, (_, i) => blendInputs(framed[i], framed[(i + 1) % n], options, true, text));
   return { format: SEQUENCE_FORMAT_NAME, version: SEQUENCE_FORMAT_VERSION, loop, steps };
 }
 

@@ -13,7 +13,7 @@ port.once('message', (task: BlendTask) => {
   // The main thread has read stdin (charged to the limit): the worker gets its text.
   const stdin = () => (task.stdin === null ? Promise.reject(new Error('no stdin in the worker')) : Promise.resolve(task.stdin));
   const warn = (warnings: readonly string[]) => port.postMessage({ warnings } satisfies BlendReply);
-  void loadAndBlend(task.args, task.fillRule, task.options, task.rawCoordinates, warn, stdin).then(
+  void loadAndBlend(task.args, task.fillRule, task.options, task.rawCoordinates, warn, stdin, task.text).then(
     (result): BlendReply => ({ ok: true, result }),
     (e: unknown): BlendReply => {
       const err = e instanceof Error ? e : new Error(String(e));

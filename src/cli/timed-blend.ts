@@ -9,7 +9,7 @@ import { Worker } from 'node:worker_threads';
 import type { BlendOptions } from '../blend/blend-options.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import type { FillRule } from '../shape/types.js';
-import { blendInputs } from './blend-inputs.js';
+import { blendInputs, type TextChoices } from './blend-inputs.js';
 import { CliError } from './cli-error.js';
 import type { LoadedInput } from './input/load-input.js';
 import { type InputArg, loadInputArgs, usesStdin } from './input-args.js';
@@ -23,6 +23,8 @@ export interface BlendTask {
   readonly fillRule: FillRule;
   readonly options: BlendOptions;
   readonly rawCoordinates: boolean;
+  /** How two texts' letters pair and line up (--pairing, --align). */
+  readonly text: TextChoices;
 }
 
 /** What a loaded input is to the caller once blended: its name and frame (the shape stays in the worker). */
@@ -57,11 +59,11 @@ function argName(a: InputArg): string {
  */
 export async function loadAndBlend(
   args: readonly InputArg[], fillRule: FillRule, options: BlendOptions, rawCoordinates: boolean,
-  warn: (warnings: readonly string[]) => void, stdin: () => Promise<string> = readStdin,
+  warn: (warnings: readonly string[]) => void, stdin: () => Promise<string> = readStdin, text: TextChoices = {},
 ): Promise<TimedBlendResult> {
   const [from, to] = await loadInputArgs(args, fillRule, stdin);
   warn([...from.warnings, ...to.warnings]);
-  return { doc: blendInputs(from, to, options, rawCoordinates), from: summary(from), to: summary(to) };
+  return { doc: blendInputs(from, to, options, rawCoordinates, text), from: summary(from), to: summary(to) };
 }
 
 function summary(input: LoadedInput): InputSummary {
@@ -78,10 +80,10 @@ function summary(input: LoadedInput): InputSummary {
  */
 export async function timedBlend(
   args: readonly InputArg[], fillRule: FillRule, options: BlendOptions, rawCoordinates: boolean, seconds: number | undefined,
-  warn: (message: string) => void,
+  warn: (message: string) => void, text: TextChoices = {},
 ): Promise<TimedBlendResult> {
   const warnAll = (ws: readonly string[]) => { for (const w of ws) warn(w); };
-  if (seconds === undefined) return loadAndBlend(args, fillRule, options, rawCoordinates, warnAll);
+  if (seconds === undefined) return loadAndBlend(args, fillRule, options, rawCoordinates, warnAll, readStdin, text);
   const [fromName, toName] = args.map(argName);
   const timeout = () => new CliError(2, 'pair-timeout', timeoutMessage(fromName, toName, seconds));
   const started = Date.now();
@@ -116,7 +118,7 @@ export async function timedBlend(
     worker.on('message', (m: 'ready' | BlendReply) => {
       if (m === 'ready') {
         timer = setTimeout(() => settle(() => reject(timeout())), left);
-        worker.postMessage({ args, stdin, fillRule, options, rawCoordinates } satisfies BlendTask);
+        worker.postMessage({ args, stdin, fillRule, options, rawCoordinates, text } satisfies BlendTask);
       } else if ('warnings' in m) {
         warnAll(m.warnings);
       } else if (m.ok) {

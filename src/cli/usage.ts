@@ -18,6 +18,15 @@ const INPUTS = `Inputs (FROM, TO, and "from"/"to" in a manifest):
   FONT.ttf:U+0047     a .woff2 is decompressed by Google's woff2 decoder first); also by code
                       point, or FONT.otf:name by glyph name. Frame: y down, 1 em = 1000,
                       baseline at y = 800, pen origin at x = 0
+  FONT.ttf:"TEXT"     a line of text laid out in the font (its advances and kerning, at most
+                      64 letters), in the glyphs' frame: the quotes are part of the argument,
+                      so in a shell write 'Tinos.ttf:"Hello"'. Inside the quotes \\" is a quote,
+                      \\\\ a backslash and \\U+ with 4 to 6 hex digits a code point (read up to 6
+                      digits: before a hex digit write all 6, \\U+0000E9F is "éF"); a backslash
+                      before anything else is a usage error naming its character. Two texts
+                      blend letter by letter (see "Texts"); a text and another input blend as
+                      two whole shapes. An empty text [text-empty], a longer one
+                      [text-too-long], a character the font lacks [text-no-glyph]: exit code 2
   -                   an SVG document on standard input
   --from-d D, --to-d D  raw SVG path data instead of FROM / TO ("-" reads it from stdin)
   An input is a regular file of at most 16 MiB (a font: 32 MiB), or stdin (16 MiB): a device,
@@ -84,6 +93,17 @@ Output:
 
 ${OUTPUT_FILES}
 
+Texts (every input FONT:"TEXT"): each letter pair is blended as two glyphs are, then moved to
+where its text sets it; a letter without a partner shrinks to its centre (or grows from it).
+  --pairing P         which letters blend: "position" (the i-th with the i-th) or "lcs" (a
+                      longest common subsequence of equal letters stays paired, the letters
+                      between by position) [default: position]
+  --align A           where the texts line up: "start", "center" or "end" [default: start]
+  -j, --jobs N        solve the distinct letter pairs in N worker threads (1–256), then put the
+                      document together: the same document, byte for byte [default: in this
+                      thread]; not with --pair-timeout
+  e.g. shapeblend blend 'Courier.woff2:"Hello"' 'Tinos.ttf:"World"' --pairing lcs -o hw.json
+
 Frame:
   TO is drawn in FROM's frame: its viewBox is mapped onto FROM's as SVG fits a viewBox
   (uniform scale, centred), so icons of sets with different sizes blend at the size they show.
@@ -99,10 +119,13 @@ ${COMMON}`,
 Runs many blends in parallel worker threads. MANIFEST.json is a JSON array of
   { "from": INPUT, "to": INPUT, "out": "out/a-b.json", "options": { … }, "meta": "out/a-b.meta.json" }
 with paths relative to the manifest's folder; INPUT as for "shapeblend blend" (FILE.svg,
-FILE.svg#ID, FONT.woff:G). "options" uses blend()'s names: stretch, bend, kink, kinkExponent,
-travel, softKnots, maxRun, band (number or null), path, precision, anchors
+FILE.svg#ID, FONT.woff:G, FONT.woff:"TEXT" with its quotes escaped in the JSON string:
+"from": "Tinos.ttf:\\"Hello\\""). "options" uses blend()'s names: stretch, bend, kink,
+kinkExponent, travel, softKnots, maxRun, band (number or null), path, precision, anchors
 ([{"from": [x, y], "to": [x, y]}] or ["x1,y1:x2,y2"]), fillRule, guard (false turns the quality
-guard off), paint ("fill" or "stroke"). "meta" is optional; "rawCoordinates": true blends the
+guard off), paint ("fill" or "stroke"), and for two texts blendText's pairing ("position" or
+"lcs") and align ("start", "center" or "end"; an entry with an align other than "start" is
+rebuilt every run). "meta" is optional; "rawCoordinates": true blends the
 files' coordinates as they are (by default TO's viewBox is mapped onto FROM's, as for blend).
 
 Each output is written atomically (a temporary file renamed over it; see "Output files" in

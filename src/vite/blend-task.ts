@@ -4,7 +4,7 @@
 // Reference: src/cli/input/load-input.ts, src/cli/blend-inputs.ts.
 
 import type { BlendOptions } from '../blend/blend-options.js';
-import { blendInputs } from '../cli/blend-inputs.js';
+import { blendInputs, type TextChoices } from '../cli/blend-inputs.js';
 import { CliError } from '../cli/cli-error.js';
 import { loadInput, parseInputSpec, type LoadedInput } from '../cli/input/load-input.js';
 import { intrinsicNotice } from '../cli/intrinsic-notice.js';
@@ -15,7 +15,7 @@ import { ShapeblendImportError } from './import-error.js';
 export interface MorphInput {
   /** Absolute path of the file (links resolved: the file the fence let through). */
   readonly file: string;
-  /** '#id', ':glyph' or ''. */
+  /** '#id', ':glyph', ':"text"' or ''. */
   readonly pick: string;
   /** The file as messages name it (relative to the project's root). */
   readonly shown: string;
@@ -30,9 +30,11 @@ export interface ErrorSite {
 /** A CLI error while reading `input` as this import's error, naming the file. */
 export function inputError(site: ErrorSite, e: unknown, input: MorphInput | null): unknown {
   if (!(e instanceof CliError)) return e;
-  const code = e.code === 'usage' ? 'font-no-glyph' : e.code;
+  // A usage error of the loaders is a font named without a glyph (a text's own errors are checked
+  // before, see index.ts), or an option two texts cannot take (--paint stroke).
+  const code = e.code === 'usage' ? (/--(paint|anchor|pairing|align)\b/.test(e.message) ? 'bad-option' : 'font-no-glyph') : e.code;
   // The loaders speak the command line's language; the import's query says it this way.
-  const msg = e.message.replace(/--paint (fill|stroke)/g, 'paint=$1').replace(/--paint/g, 'paint=');
+  const msg = e.message.replace(/--paint (fill|stroke)/g, 'paint=$1').replace(/--paint/g, 'paint=').replace(/--anchor\b/g, 'anchor=');
   return new ShapeblendImportError(code, `${site.where}: ${msg}`, { importer: site.importer, file: input?.file ?? null, option: null }, { cause: e });
 }
 
@@ -55,6 +57,8 @@ export interface BlendTask {
   readonly to: MorphInput;
   readonly options: BlendOptions;
   readonly rawCoordinates: boolean;
+  /** Two texts' pairing and alignment. */
+  readonly text: TextChoices;
   readonly where: string;
   readonly importer: string | null;
 }
@@ -76,7 +80,7 @@ export async function blendTask(task: BlendTask): Promise<BlendTaskResult> {
   let json: string;
   let doc: BlendDocumentV1;
   try {
-    doc = blendInputs(from, to, task.options, task.rawCoordinates);
+    doc = blendInputs(from, to, task.options, task.rawCoordinates, task.text);
     json = JSON.stringify(doc);
   } catch (e) {
     throw inputError(task, e, null);

@@ -4,9 +4,10 @@
 /**
  * Stable codes of ShapeblendImportError: the CLI's input codes (`file-unreadable`, `xml`,
  * `svg-no-shapes`, `svg-id-not-found`, `font-parse`, `font-no-glyph`, `svg-path-syntax`, …,
- * `paint-mismatch`, `blend`), the core's option codes (`unknown-option`, `bad-option`) and the
+ * `paint-mismatch`, `blend`, and for texts `text-empty`, `text-too-long`, `text-no-glyph`), the core's option codes (`unknown-option`, `bad-option`) and the
  * plugin's own: `morph-no-target`, `morph-two-targets`, `morph-bad-query` (the import's query),
- * `font-no-glyph` (a font named without a glyph), `outside-include` (a file outside the folders the
+ * `font-no-glyph` (a font named without a glyph), `text-spec` (a quoted text that does not read:
+ * an unknown escape, no closing quote), `outside-include` (a file outside the folders the
  * plugin may read, links resolved), `fs-deny` (a file Vite's server.fs.deny matches),
  * `input-not-regular` (a device, FIFO, socket or folder), `input-too-large` (past the input size limit),
  * `costly-query` (a dev URL that no module imports asks for costlier options than the plugin

@@ -4,10 +4,11 @@
 //
 // becomes a module `export default <the blend document>`: the bundle gets the document, and the
 // page draws it with shapeblend/player; the core never reaches the browser. Both inputs are read
-// by the command line's loader (SVG files, elements by #id, font glyphs as FONT.woff:G) and
-// blended as `shapeblend blend` blends them; both files are watched, and each document is cached
-// by the hash of the files' bytes, the options and the package version (a bounded cache: least
-// recently used entries are evicted past its limits).
+// by the command line's loader (SVG files, elements by #id, font glyphs as FONT.woff:G, texts as
+// FONT.woff:"TEXT", two of which blend letter by letter) and blended as `shapeblend blend` blends
+// them; both files are watched, and each document is cached by the hash of the files' bytes, the
+// options and the package version (a bounded cache: least recently used entries are evicted past
+// its limits).
 // What a morph may read is fenced (src/vite/fence.ts): folders compared after links are resolved,
 // and Vite's server.fs.deny applied, in dev and in builds alike. Each morph's reading and blending
 // runs in a worker thread with a time limit (src/vite/blend-pool.ts), and a dev server's URL that
@@ -23,14 +24,18 @@ import type { BlendOptions } from '../blend/blend-options.js';
 import { denyList, isInside, realPath, type DenyList } from './fence.js';
 import { ShapeblendImportError } from './import-error.js';
 import type { MorphJob } from './morph.js';
-import { canonicalId, isMorphSpecifier, MorphSpecifierError, parseMorphSpecifier } from './specifier.js';
+import { canonicalId, isMorphSpecifier, isTextPick, MorphSpecifierError, parseMorphSpecifier } from './specifier.js';
+import { parseQuotedText, TextSpecError } from '../cli/input/text-spec.js';
 
 export { ShapeblendImportError, type ShapeblendImportErrorCode } from './import-error.js';
 
 /** The plugin's configuration. */
 export interface ShapeblendPluginOptions {
-  /** blend() options for every morph import; an import's query overrides them one by one. */
-  readonly options?: BlendOptions;
+  /**
+   * blend() options for every morph import, and for two texts blendText's `pairing` and
+   * `align`; an import's query overrides them one by one.
+   */
+  readonly options?: BlendOptions & { readonly pairing?: 'position' | 'lcs'; readonly align?: 'start' | 'center' | 'end' };
   /**
    * The files a morph may read: folders (absolute, or relative to the root) and regular
    * expressions tested on absolute paths, both compared with the file's real path (symbolic
@@ -121,7 +126,9 @@ export function morphChunkName(id: string): string | null {
   }
   const part = (p: { file: string; pick: string }) => {
     const base = p.file.slice(Math.max(p.file.lastIndexOf('/'), p.file.lastIndexOf('\\')) + 1).replace(/\.[^.]*$/, '');
-    return (base + (p.pick ? `-${p.pick.slice(1)}` : '')).replace(/[^A-Za-z0-9_-]+/g, '_').slice(0, 40);
+    // A text's quotes are not part of its name: Courier-Hello.
+    const pick = isTextPick(p.pick) ? p.pick.slice(2, p.pick.endsWith('"') ? -1 : undefined) : p.pick.slice(1);
+    return (base + (p.pick ? `-${pick}` : '')).replace(/[^A-Za-z0-9_-]+/g, '_').slice(0, 40);
   };
   return `${part(spec.from)}-to-${part(spec.to)}`;
 }
@@ -292,6 +299,16 @@ export default function shapeblend(config: ShapeblendPluginOptions = {}): Shapeb
         return fail(e.code, e.message, null, e.option);
       }
       const written = [spec.from, spec.to].map((p) => ({ file: resolve(p.file), pick: p.pick, shown: shown(resolve(p.file)) }));
+      // A text that does not read is the import's to fix, named before any file is read.
+      for (const input of written) {
+        if (!isTextPick(input.pick)) continue;
+        try {
+          parseQuotedText(input.pick.slice(1));
+        } catch (e) {
+          if (!(e instanceof TextSpecError)) throw e;
+          return fail('text-spec', `${input.shown}${input.pick}: ${e.message}, counting the opening quote as character 1 (in an import, a text writes "?", "&", "#" and "%" as %3F, %26, %23 and %25)`, input.file, null);
+        }
+      }
       for (const input of written) {
         // Watched first: an input that fails now is rebuilt when it is fixed.
         this.addWatchFile(input.file);

@@ -11,6 +11,11 @@
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../geom/tolerance.js';
 import { resolveBlendOptions, type BlendOptions } from '../blend/blend-options.js';
 import { BLEND_FLAGS, parseAnchor } from '../cli/blend-flags.js';
+import type { TextChoices } from '../cli/blend-inputs.js';
+import { isTextChoice, textChoice } from '../cli/text-flags.js';
+import { isTextPick } from './specifier.js';
+import { parseQuotedText } from '../cli/input/text-spec.js';
+import { graphemes } from '../text/graphemes.js';
 import { runBlendTask } from './blend-pool.js';
 import { inputError, noticeOf, type BlendTask, type ErrorSite, type MorphInput } from './blend-task.js';
 import { cacheKey, DEFAULT_CACHE_LIMIT, readCached, writeCached, type CacheLimit } from './cache.js';
@@ -26,8 +31,8 @@ export interface MorphJob {
   readonly to: MorphInput;
   /** The import's query options, as written. */
   readonly query: ReadonlyArray<readonly [string, string]>;
-  /** The plugin configuration's `options`. */
-  readonly config: BlendOptions | undefined;
+  /** The plugin configuration's `options` (blend()'s, and blendText's pairing and align). */
+  readonly config: (BlendOptions & TextChoices) | undefined;
   /** The plugin configuration's `rawCoordinates`. */
   readonly rawCoordinates: boolean;
   /** Where documents are cached, or null for no cache. */
@@ -69,6 +74,8 @@ const RAW_KEYS = new Set(['rawCoordinates', 'raw-coordinates']);
 interface QueryOptions {
   readonly options: Record<string, unknown>;
   readonly rawCoordinates: boolean | undefined;
+  /** Two texts' pairing and alignment (pairing=lcs, align=center). */
+  readonly text: TextChoices;
   /** Option name (`stretch`, `anchors`) → key as written in the query (`stretch`, `anchor`). */
   readonly written: ReadonlyMap<string, string>;
 }
@@ -82,6 +89,7 @@ function queryOptions(job: MorphJob): QueryOptions {
   const options: Record<string, unknown> = {};
   const written = new Map<string, string>();
   let raw: boolean | undefined;
+  const text: Record<string, string> = {};
   const fail = (key: string, code: string, msg: string) => new ShapeblendImportError(code, `${job.where}: query option "${key}": ${msg}`, { importer: job.importer, file: null, option: key });
   const bool = (key: string, v: string) => {
     if (v === '' || v === 'true') return true;
@@ -93,9 +101,15 @@ function queryOptions(job: MorphJob): QueryOptions {
       raw = bool(key, v);
       continue;
     }
+    if (isTextChoice(key)) {
+      if (written.has(key)) throw fail(key, 'bad-option', 'given twice');
+      written.set(key, key);
+      text[key] = textChoice(key, v, (msg) => fail(key, 'bad-option', `"${v}": ${msg}`));
+      continue;
+    }
     const f = FLAGS.get(key);
     if (!f) {
-      const known = [...BLEND_FLAGS.map((x) => x.key), 'rawCoordinates'].filter((k, i, a) => a.indexOf(k) === i);
+      const known = [...BLEND_FLAGS.map((x) => x.key), 'rawCoordinates', 'pairing', 'align'].filter((k, i, a) => a.indexOf(k) === i);
       throw fail(key, 'unknown-option', `not a blend option (options: ${known.join(', ')}; the CLI's flag names work too)`);
     }
     if (f.kind === 'anchor') {
@@ -123,7 +137,7 @@ function queryOptions(job: MorphJob): QueryOptions {
         options[f.key] = v; // path, paint, fill rule: the core checks the value and names the choices
     }
   }
-  return { options, rawCoordinates: raw, written };
+  return { options, rawCoordinates: raw, text, written };
 }
 
 /**
@@ -131,7 +145,7 @@ function queryOptions(job: MorphJob): QueryOptions {
  * @throws ShapeblendImportError naming the query key or `options.<name>` of the configuration
  */
 function mergedOptions(job: MorphJob, q: QueryOptions): BlendOptions {
-  const config = job.config ?? {};
+  const { pairing: _p, align: _a, ...config } = job.config ?? {};
   const merged = { ...config, ...q.options } as BlendOptions;
   try {
     resolveBlendOptions(merged);
@@ -150,13 +164,36 @@ function mergedOptions(job: MorphJob, q: QueryOptions): BlendOptions {
 }
 
 /**
+ * The texts' pairing and alignment: the query's, else the configuration's; given only when both
+ * inputs are texts.
+ * @throws ShapeblendImportError `bad-option` naming the query key or `options.<name>`
+ */
+function textChoices(job: MorphJob, q: QueryOptions): TextChoices {
+  const out: Record<string, string> = {};
+  const texts = isTextPick(job.from.pick) && isTextPick(job.to.pick);
+  for (const key of ['pairing', 'align'] as const) {
+    const inQuery = q.text[key];
+    const value = inQuery ?? job.config?.[key];
+    if (value === undefined) continue;
+    const option = inQuery !== undefined ? key : `options.${key}`;
+    const where = inQuery !== undefined ? `query option "${key}"` : `the plugin's options.${key} (shapeblend({ options }) in the config)`;
+    const fail = (msg: string) => new ShapeblendImportError('bad-option', `${job.where}: ${where}: ${msg}`, { importer: job.importer, file: null, option });
+    out[key] = textChoice(key, value, (msg) => fail(`${JSON.stringify(value)}: ${msg}`));
+    // The configuration's choice applies to the imports of two texts; a query's must be one.
+    if (!texts && inQuery !== undefined) throw fail('is for two texts blended letter by letter (FONT:"TEXT" before and after the "?")');
+  }
+  return texts ? out : {};
+}
+
+/**
  * What a query that no module imports may cost in dev: blend() work grows with the number of
  * soft knots (1 / softKnots per contour) and the longest multi-span move (maxRun), and each
  * anchor splits the search. At these bounds an icon pair blends in about 0.3 s on one core; at
  * softKnots 0.002 and maxRun 8 it takes 1–2 s. The plugin's own options raise the bounds to
- * their values (the configuration is the project's, not the URL's).
+ * their values (the configuration is the project's, not the URL's). A text's letter pairs are
+ * blended one by one, each as a glyph pair (about 0.1 to 0.5 s): a text may have 16 letters.
  */
-export const DEV_QUERY_BOUNDS = { minSoftKnots: 0.02, maxRun: 4, anchors: 8 } as const;
+export const DEV_QUERY_BOUNDS = { minSoftKnots: 0.02, maxRun: 4, anchors: 8, letters: 16 } as const;
 
 /**
  * Refuses a dev URL's query that asks for more work than DEV_QUERY_BOUNDS (or the plugin's
@@ -183,6 +220,13 @@ function checkQueryCost(job: MorphJob, q: QueryOptions): void {
     const ceiling = Math.max(DEV_QUERY_BOUNDS.anchors, Array.isArray(config.anchors) ? config.anchors.length : 0);
     if (o.anchors.length > ceiling) throw fail('anchors', `${o.anchors.length} anchors are more than ${ceiling}`);
   }
+  for (const [key, input] of [['from', job.from], ['to', job.to]] as const) {
+    if (!isTextPick(input.pick)) continue;
+    const n = graphemes(parseQuotedText(input.pick.slice(1))).length;
+    if (n > DEV_QUERY_BOUNDS.letters) {
+      throw new ShapeblendImportError('costly-query', `${job.where}: ${input.shown}${input.pick}: ${n} letters are more than ${DEV_QUERY_BOUNDS.letters}, more work than a dev server's URL that no module imports may ask for; import it from the project's code`, { importer: job.importer, file: input.file, option: key });
+    }
+  }
 }
 
 function bytesOf(site: ErrorSite, input: MorphInput): Buffer {
@@ -203,6 +247,7 @@ export const DEFAULT_TIMEOUT = 30;
 export async function morph(job: MorphJob): Promise<MorphResult> {
   const q = queryOptions(job);
   const options = mergedOptions(job, q);
+  const text = textChoices(job, q);
   if (job.bounded) checkQueryCost(job, q);
   const rawCoordinates = q.rawCoordinates ?? job.rawCoordinates;
   const limit: CacheLimit = { entries: job.cacheLimit?.entries ?? DEFAULT_CACHE_LIMIT.entries, bytes: job.cacheLimit?.bytes ?? DEFAULT_CACHE_LIMIT.bytes };
@@ -212,7 +257,7 @@ export async function morph(job: MorphJob): Promise<MorphResult> {
     version: job.version,
     from: { bytes: fromBytes, pick: job.from.pick },
     to: { bytes: toBytes, pick: job.to.pick },
-    options,
+    options: { ...options, ...text },
     rawCoordinates,
   });
   if (job.cacheDir !== null) {
@@ -220,7 +265,7 @@ export async function morph(job: MorphJob): Promise<MorphResult> {
     if (hit !== null) return { json: hit, cached: true, warnings: noticeOf(JSON.parse(hit) as BlendDocumentV1) };
   }
   stats.blends++;
-  const task: BlendTask = { from: job.from, to: job.to, options, rawCoordinates, where: job.where, importer: job.importer };
+  const task: BlendTask = { from: job.from, to: job.to, options, rawCoordinates, text, where: job.where, importer: job.importer };
   const { json, warnings: found } = await runBlendTask(task, job.timeout === undefined ? DEFAULT_TIMEOUT : job.timeout);
   const warnings = [...found];
   // Stored only if the files did not change while they were read (else the key would lie).

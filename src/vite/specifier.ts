@@ -4,15 +4,21 @@
 //   import doc from './cat.svg?morph=./dog.svg&stretch=2';           (the same, untyped)
 //   import a from './Courier.woff:a?to=./Tinos.ttf:U+0061&morph';   (glyphs, as the CLI names them)
 //   import s from './sprite.svg#cat?to=./sprite.svg%23dog&morph';    (one element by id)
+//   import w from './Courier.woff:"Hello"?to=./Tinos.ttf:"World"&pairing=lcs&morph';  (texts)
 //
-// Both inputs are written as the command line writes them (FILE.svg, FILE.svg#id, FONT.woff:G),
-// each resolved against the importing module (or through the bundler's resolver: aliases,
+// Both inputs are written as the command line writes them (FILE.svg, FILE.svg#id, FONT.woff:G,
+// FONT.woff:"TEXT" with the escapes of src/cli/input/text-spec.ts), each resolved against the importing module (or through the bundler's resolver: aliases,
 // packages). The resolved id is the first file's absolute path followed by a canonical query
 // that holds both inputs as absolute paths, so it names the module on its own: the dev server
 // can load it from a URL without knowing who imported it.
+// A text is percent-decoded once, before the "?" as after it, so `%3F`, `%26`, `%23` and `%25`
+// write "?", "&", "#" and "%" in either input (as do the escapes \U+003F, \U+0026, \U+0023 and
+// \U+0025); in the canonical id everything in the query is percent-encoded, so a text's quotes,
+// spaces and those characters survive a dev server's URL.
 // Node only, no bundler imports and nothing of the core (this file runs before the core is loaded).
 
 import { isAbsolute } from 'node:path';
+import { isQuotedText } from '../cli/input/text-spec.js';
 
 /** The query keys that make an import a morph. */
 export const MORPH_KEY = 'morph';
@@ -24,7 +30,7 @@ const BUNDLER_KEYS = new Set(['import', 't', 'v']);
 export interface InputPart {
   /** The file as written (relative, absolute, an alias or a package path). */
   readonly file: string;
-  /** '#id' or ':glyph' as written, or '' for the whole file. */
+  /** '#id', ':glyph' or ':"text"' as written (a text percent-decoded), or '' for the whole file. */
   readonly pick: string;
 }
 
@@ -52,17 +58,26 @@ export class MorphSpecifierError extends Error {
 }
 
 const FONT = /^(.*\.(?:otf|ttf|woff2?|ttc|otc))(:.*)?$/is;
+/** A font and a quoted text: the first `.ttf:"` (or another font extension) splits them, as in the CLI. */
+const FONT_TEXT = /^(.*?\.(?:otf|ttf|woff2?|ttc|otc))(:".+)$/is;
 
 /**
- * Splits an input as the CLI writes it into its file and its pick: `font.woff:G` (a glyph),
- * `file.svg#id` (an element; `%23` is read as `#`), else the whole file.
+ * Splits an input as the CLI writes it into its file and its pick: `font.woff:"text"` (a text),
+ * `font.woff:G` (a glyph), `file.svg#id` (an element; `%23` is read as `#`), else the whole file.
  */
 export function splitInput(arg: string): InputPart {
+  const text = FONT_TEXT.exec(arg);
+  if (text && isQuotedText(text[2].slice(1))) return { file: text[1], pick: text[2] };
   const font = FONT.exec(arg);
   if (font) return { file: font[1], pick: font[2] ?? '' };
   const hash = arg.lastIndexOf('#');
   if (hash > 0) return { file: arg.slice(0, hash), pick: arg.slice(hash) };
   return { file: arg, pick: '' };
+}
+
+/** Whether a pick is a quoted text (`:"…"`), not a glyph or an element. */
+export function isTextPick(pick: string): boolean {
+  return pick.startsWith(':') && isQuotedText(pick.slice(1));
 }
 
 /** `%xx` decoded; a malformed escape is kept as written. */
@@ -129,7 +144,11 @@ export function parseMorphSpecifier(source: string): MorphSpecifier {
     options.push([k, v]);
   }
   const canonical = fromParams.length === 1;
-  const from = canonical ? splitInput(fromParams[0]) : splitInput(head);
+  // Before the "?", a text is decoded here (after it, parseQuery has decoded every value); its
+  // quotes may be %22 too, as a browser sends them in a URL's path.
+  const written = splitInput(head);
+  const pick = decode(written.pick);
+  const from = canonical ? splitInput(fromParams[0]) : isTextPick(pick) ? { file: written.file, pick } : written;
   return { from, to: splitInput(targets[0]), options, canonical: canonical && isAbsolute(splitInput(targets[0]).file) };
 }
 

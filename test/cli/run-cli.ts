@@ -8,7 +8,8 @@ import { afterAll } from 'vitest';
 
 export const root = resolve(import.meta.dirname, '../..');
 export const fixtures = resolve(root, 'test/fixtures/cli');
-export const cliMain = join(root, 'dist/cli/main.js');
+// SHAPEBLEND_TEST_DIST runs another build (one made with tsc --outDir while dist/ is in use).
+export const cliMain = join(process.env.SHAPEBLEND_TEST_DIST ? resolve(process.env.SHAPEBLEND_TEST_DIST) : join(root, 'dist'), 'cli/main.js');
 export const tinosWoff = join(root, 'node_modules/@fontsource/tinos/files/tinos-latin-400-normal.woff');
 export const courierWoff = join(root, 'node_modules/@fontsource/courier-prime/files/courier-prime-latin-400-normal.woff');
 

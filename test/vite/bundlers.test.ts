@@ -35,7 +35,9 @@ describe('the plugin module', () => {
     };
     const entry = join(src, 'vite/index.ts');
     visit(entry);
-    expect([...seen].map((f) => relative(src, f)).sort()).toEqual(['vite/fence.ts', 'vite/import-error.ts', 'vite/index.ts', 'vite/specifier.ts']);
+    // The text syntax (FONT:"TEXT") is the CLI's own parser, a module that imports nothing.
+    expect([...seen].map((f) => relative(src, f)).sort()).toEqual(['cli/input/text-spec.ts', 'vite/fence.ts', 'vite/import-error.ts', 'vite/index.ts', 'vite/specifier.ts']);
+    expect(staticImports(readFileSync(join(src, 'cli/input/text-spec.ts'), 'utf8'))).toEqual([]);
     expect([...packages].filter((p) => !p.startsWith('node:'))).toEqual([]);
     expect(readFileSync(entry, 'utf8')).toMatch(/import\('\.\/morph\.js'\)/);
     // The test of the test: the morph module does pull in the core and the CLI's loaders.

@@ -53,7 +53,7 @@ export function checkJobs(jobs: readonly BatchJob[], manifest: string, shown: st
       let file: string;
       try {
         const spec = parseInputSpec(job[field], job.baseDir);
-        if (spec.kind !== 'svg' && spec.kind !== 'glyph') continue;
+        if (spec.kind !== 'svg' && spec.kind !== 'glyph' && spec.kind !== 'text') continue;
         file = spec.file;
       } catch (e) {
         if (e instanceof CliError) continue; // reported when the entry runs

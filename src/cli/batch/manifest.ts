@@ -4,6 +4,8 @@
 import { resolve, dirname } from 'node:path';
 import type { BlendOptions } from '../../blend/blend-options.js';
 import { blendOptionsFromJson } from '../blend-flags.js';
+import type { TextChoices } from '../blend-inputs.js';
+import { isTextChoice, textChoice } from '../text-flags.js';
 import { CliError, InputError } from '../cli-error.js';
 import { namesFolder } from '../output-target.js';
 
@@ -21,6 +23,8 @@ export interface BatchJob {
   readonly meta: string | null;
   readonly metaPath: string | null;
   readonly options: BlendOptions;
+  /** Two texts' pairing and alignment ("pairing", "align" in `options`). */
+  readonly text: TextChoices;
   /** Blend the files' coordinates as they are, without mapping the second viewBox onto the first's. */
   readonly rawCoordinates: boolean;
 }
@@ -78,8 +82,19 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     const outPath = resolve(baseDir, e.out as string);
     const metaPath = typeof e.meta === 'string' ? resolve(baseDir, e.meta) : null;
     let options: BlendOptions;
+    const text: Record<string, string> = {};
     try {
-      options = blendOptionsFromJson(e.options, `${at}.options`, shown);
+      // blendText's own two options are taken out first: the rest are blend()'s.
+      let blendPart = e.options;
+      if (blendPart !== null && typeof blendPart === 'object' && !Array.isArray(blendPart)) {
+        const rest: Record<string, unknown> = {};
+        for (const [k, v] of Object.entries(blendPart)) {
+          if (isTextChoice(k)) text[k] = textChoice(k, v, (msg) => new InputError('manifest-option', `${shown}: ${at}.options.${k}: ${msg}`));
+          else rest[k] = v;
+        }
+        blendPart = rest;
+      }
+      options = blendOptionsFromJson(blendPart, `${at}.options`, shown);
     } catch (err) {
       if (err instanceof CliError) {
         bad.push({ index, out, error: err });
@@ -89,7 +104,7 @@ export function parseManifest(text: string, file: string, shown: string): { jobs
     }
     jobs.push({
       index, from: e.from as string, to: e.to as string, baseDir, out: e.out as string, outPath,
-      meta: typeof e.meta === 'string' ? e.meta : null, metaPath, options, rawCoordinates: e.rawCoordinates === true,
+      meta: typeof e.meta === 'string' ? e.meta : null, metaPath, options, text, rawCoordinates: e.rawCoordinates === true,
     });
   });
   return { jobs, bad };

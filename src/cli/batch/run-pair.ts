@@ -6,9 +6,9 @@ import { resolveBlendOptions } from '../../blend/blend-options.js';
 import { optionsAfterChange } from '../../blend/quality-guard.js';
 import { decodeDocument } from '../../format/decode.js';
 import { GENERATOR } from '../../format/generator.js';
-import type { BlendOptionsV1 } from '../../format/types.js';
+import type { BlendDocumentV1, BlendOptionsV1 } from '../../format/types.js';
 import { blendInputs, blendMeta } from '../blend-inputs.js';
-import { CliError } from '../cli-error.js';
+import { CliError, InputError } from '../cli-error.js';
 import { loadInput, parseInputSpec, type InputSpec } from '../input/load-input.js';
 import { writeOutputFile } from '../io.js';
 import type { BatchJob } from './manifest.js';
@@ -33,12 +33,16 @@ export async function runPair(job: BatchJob, force: boolean, debug: boolean): Pr
   const warnings: string[] = [];
   try {
     const specs = [parseInputSpec(job.from, job.baseDir), parseInputSpec(job.to, job.baseDir)];
+    const textKey = Object.keys(job.text)[0];
+    if (textKey !== undefined && !specs.every((s) => s.kind === 'text')) {
+      throw new InputError('manifest-option', `$[${job.index}].options.${textKey}: is for two texts blended letter by letter ("FONT.ttf:\"TEXT\"" as both "from" and "to")`);
+    }
     if (!force && isUpToDate(job, specs)) return { index: job.index, status: 'skipped', ms: Date.now() - start, warnings };
     const noStdin = () => Promise.reject(new Error('no stdin in batch'));
     const from = await loadInput(specs[0], job.from, noStdin);
     const to = await loadInput(specs[1], job.to, noStdin);
     warnings.push(...from.warnings, ...to.warnings);
-    const doc = blendInputs(from, to, job.options, job.rawCoordinates);
+    const doc = blendInputs(from, to, job.options, job.rawCoordinates, job.text);
     await writeOutputFile(job.outPath, `${JSON.stringify(doc)}\n`, job.out);
     const notice = intrinsicNotice(doc);
     if (notice) warnings.push(notice);
@@ -71,16 +75,28 @@ function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
   const oldest = Math.min(...outputs);
   if (!Number.isFinite(oldest)) return false;
   for (const s of specs) {
-    if (s.kind !== 'svg' && s.kind !== 'glyph') return false;
+    if (s.kind !== 'svg' && s.kind !== 'glyph' && s.kind !== 'text') return false;
     const t = mtime(s.file);
     if (!Number.isFinite(t) || !(oldest > t)) return false;
   }
   try {
     const doc = decodeDocument(readInputFile(job.outPath, job.out).toString('utf8'));
-    return doc.generator === GENERATOR && sameOptions(doc.options, doc.quality?.chosen ?? null, job);
+    return doc.generator === GENERATOR && sameOptions(doc.options, doc.quality?.chosen ?? null, job) && sameTexts(doc.text, specs, job);
   } catch {
     return false;
   }
+}
+
+/**
+ * Whether a document's texts answer the entry's: the same two texts paired the same way, or no
+ * texts for an entry of other inputs. The document does not record the alignment: an entry that
+ * asks for one other than "start" is always rebuilt.
+ */
+function sameTexts(have: BlendDocumentV1['text'], specs: readonly InputSpec[], job: BatchJob): boolean {
+  const [a, b] = specs;
+  if (a.kind !== 'text' || b.kind !== 'text') return have === undefined;
+  if ((job.text.align ?? 'start') !== 'start' || have === undefined) return false;
+  return have.from === a.text.normalize('NFC') && have.to === b.text.normalize('NFC') && have.pairing === (job.text.pairing ?? 'position');
 }
 
 /**

@@ -4,6 +4,7 @@
 import { analyzeBlend } from '../../analyze/index.js';
 import type { BlendAnalysis } from '../../analyze/index.js';
 import type { BlendDocumentV1, ContourPairV1, SplineV1, WorkV1 } from '../../format/types.js';
+import { graphemes } from '../../text/graphemes.js';
 import { integerFlag, parseCommandArgs, stringFlag, type Command, onePositional } from '../command.js';
 import { writeStdout } from '../io.js';
 import { readDocument } from '../read-document.js';
@@ -82,7 +83,7 @@ function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   return {
     file: name, format: doc.format, version: doc.version, generator: doc.generator, fillRule: doc.fillRule,
-    options: doc.options, work: doc.work, guard: doc.quality ?? null,
+    options: doc.options, work: doc.work, guard: doc.quality ?? null, text: doc.text ?? null,
     counts: { pairs: contours.length, matched: count('matched'), vanishes: count('vanishes'), appears: count('appears'), still: count('still') },
     contours,
     quality: {
@@ -123,6 +124,15 @@ function guardText(doc: BlendDocumentV1): string {
   return q.chosen === null ? `no alternative passed, kept the least-work blend; tried ${tried}` : `kept "${q.chosen}"; tried ${tried}`;
 }
 
+/** A text blend's texts and letter pairs in one line: `"Hello" → "World", by position: H→W e→o …`. */
+function textLine(t: NonNullable<BlendDocumentV1['text']>): string {
+  const [a, b] = [graphemes(t.from), graphemes(t.to)];
+  // A space is shown as ␣ so that the pairs stay apart; a letter without a partner as ∅.
+  const shown = (letters: string[], i: number | null) => (i === null ? '∅' : letters[i] === undefined ? '?' : /^\s+$/u.test(letters[i]) ? '␣' : letters[i]);
+  const pairs = t.letters.map((p) => `${shown(a, p.from)}→${shown(b, p.to)}`).join(' ');
+  return `${JSON.stringify(t.from)} → ${JSON.stringify(t.to)}, ${t.pairing === 'lcs' ? 'by longest common subsequence' : 'by position'}: ${pairs}`;
+}
+
 function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[], q: BlendAnalysis): string {
   const o = doc.options;
   const lines: string[] = [];
@@ -130,6 +140,7 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
   lines.push(`options: stretch ${o.stretch}, bend ${o.bend}, kink ${o.kink}, kinkExponent ${o.kinkExponent}, travel ${o.travel}, softKnots ${o.softKnots}, maxRun ${o.maxRun}, band ${o.band ?? 'none'}, path ${o.path}, precision ${o.precision}, vanishSpan ${o.vanishSpan ?? 1}, lean ${o.lean ?? 0}, anchors ${o.anchors.length ? o.anchors.map((a) => `(${a.from.join(',')})→(${a.to.join(',')})`).join(' ') : 'none'}`);
   lines.push(`work: ${workText(doc.work)}`);
   lines.push(`guard: ${guardText(doc)}`);
+  if (doc.text) lines.push(`text: ${textLine(doc.text)}`);
   const count = (e: PairEvent) => contours.filter((c) => c.event === e).length;
   lines.push('');
   const still = count('still');

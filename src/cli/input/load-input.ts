@@ -1,4 +1,5 @@
-// The CLI's shape inputs: an SVG file (or one element of it), a font glyph, or raw path data.
+// The CLI's shape inputs: an SVG file (or one element of it), a font glyph, a text laid out in a
+// font (FONT:"TEXT", see text-spec.ts), or raw path data.
 // Reference: docs/design.md §10.4 (the CLI reads files or stdin and calls the public API).
 
 import { statSync } from 'node:fs';
@@ -10,6 +11,8 @@ import type { FillRule, Shape } from '../../shape/types.js';
 import { InputError, locateError, UsageError } from '../cli-error.js';
 import { normalizeSvg } from './normalize-svg.js';
 import { MAX_FONT_BYTES, readInputFile } from './read-input-file.js';
+import { isQuotedText, parseQuotedText, TextSpecError } from './text-spec.js';
+import type { TextShape } from '../../text/shape-from-text.js';
 
 // Kept here too: the Vite plugin (src/vite/morph.ts) imports it from this module.
 export { readInputFile } from './read-input-file.js';
@@ -21,6 +24,8 @@ export type InputSpec =
   | { readonly kind: 'svg'; readonly file: string; readonly id?: string }
   | { readonly kind: 'svg-stdin' }
   | { readonly kind: 'glyph'; readonly file: string; readonly glyph: string }
+  /** `quoted`: the pick as written, quotes and escapes included; `text`: what it reads as. */
+  | { readonly kind: 'text'; readonly file: string; readonly quoted: string; readonly text: string }
   | { readonly kind: 'path-data'; readonly d: string; readonly label: string; readonly fillRule: FillRule };
 
 /** A loaded input, ready for `blend()`. */
@@ -28,6 +33,8 @@ export interface LoadedInput {
   /** How messages and the meta sidecar name it, e.g. `a.svg#star`, `font.woff:G`, `--from-d`. */
   readonly label: string;
   readonly shape: Shape;
+  /** A text input's letters as laid out (what blendText takes); `shape` is all of them as one. */
+  readonly text?: TextShape;
   /** viewBox of an SVG file's root (or [0, 0, w, h] from width/height), else null. */
   readonly viewBox: readonly [number, number, number, number] | null;
   /** What the coordinates are: an SVG document's user units (mapped between files by their
@@ -44,11 +51,14 @@ export interface LoadedInput {
 }
 
 const FONT = /^(.*\.(?:otf|ttf|woff2?|ttc|otc))(?::(.*))?$/is;
+/** A font and a quoted text: the first `.ttf:"` (or another font extension) splits them. */
+const FONT_TEXT = /^(.*?\.(?:otf|ttf|woff2?|ttc|otc)):(".+)$/is;
 
 /**
  * Classifies an input argument:
  *
  *   FONT.(otf|ttf|woff|woff2):G | :U+0047 | :glyphname   a glyph
+ *   FONT.(otf|ttf|woff|woff2):"TEXT"                     a text (escapes: text-spec.ts)
  *   FILE.svg#id                                          one element (and its children)
  *   FILE.svg, any other file                             the whole SVG file
  *   -                                                    an SVG document on stdin
@@ -56,14 +66,24 @@ const FONT = /^(.*\.(?:otf|ttf|woff2?|ttc|otc))(?::(.*))?$/is;
  * A `#` is taken literally when a file with the whole name exists. Relative names resolve
  * against `baseDir` (the manifest's folder in `batch`).
  *
- * @throws UsageError for a font without a glyph
+ * @throws UsageError for a font without a glyph, or a quoted text that does not read (naming the
+ *   character at fault)
  */
 export function parseInputSpec(arg: string, baseDir = '.'): InputSpec {
   if (arg === '-') return { kind: 'svg-stdin' };
+  const text = FONT_TEXT.exec(arg);
+  if (text && isQuotedText(text[2])) {
+    try {
+      return { kind: 'text', file: resolve(baseDir, text[1]), quoted: text[2], text: parseQuotedText(text[2], Array.from(text[1]).length + 1) };
+    } catch (e) {
+      if (e instanceof TextSpecError) throw new UsageError(`${arg}: ${e.message}`, { cause: e });
+      throw e;
+    }
+  }
   const font = FONT.exec(arg);
   if (font) {
     if (font[2] === undefined || font[2] === '') {
-      throw new UsageError(`${arg}: a font input names a glyph after a colon: ${font[1]}:G or ${font[1]}:U+0047`);
+      throw new UsageError(`${arg}: a font input names a glyph after a colon: ${font[1]}:G or ${font[1]}:U+0047, or a text in double quotes: ${font[1]}:"TEXT"`);
     }
     return { kind: 'glyph', file: resolve(baseDir, font[1]), glyph: font[2] };
   }
@@ -74,6 +94,32 @@ export function parseInputSpec(arg: string, baseDir = '.'): InputSpec {
     return { kind: 'svg', file: resolve(baseDir, arg.slice(0, hash)), id };
   }
   return { kind: 'svg', file: resolve(baseDir, arg) };
+}
+
+/** Font files read for texts, by path, modification time and size (the last few). */
+const textFonts = new Map<string, Buffer>();
+const TEXT_FONTS_KEPT = 8;
+
+/**
+ * A text's font file, read once per command for every text in it: the same bytes make the same
+ * font to shapeFromText, so equal letters of two texts in one font are one letter pair to solve.
+ */
+function textFontBytes(file: string, shown: string): Buffer {
+  let key: string | null = null;
+  try {
+    const st = statSync(file);
+    key = `${file}@${st.mtimeMs}@${st.size}`;
+  } catch {
+    // readInputFile says why
+  }
+  const known = key === null ? undefined : textFonts.get(key);
+  if (known) return known;
+  const bytes = readInputFile(file, shown, MAX_FONT_BYTES);
+  if (key !== null) {
+    if (textFonts.size >= TEXT_FONTS_KEPT) textFonts.delete(textFonts.keys().next().value!);
+    textFonts.set(key, bytes);
+  }
+  return bytes;
 }
 
 function exists(p: string): boolean {
@@ -129,6 +175,22 @@ export async function loadInput(spec: InputSpec, shown: string, stdin: () => Pro
       // Fonts cut from variable masters draw overlapping contours (most Fontsource .woff2 files).
       const united = uniteShape(shape, shown, 'units of a 1000-unit em, y down');
       return { label: shown, shape: united.shape, viewBox: [0, 0, g.advance, 1000], frame: 'em', paint: 'fill', stroke: null, files: [spec.file], warnings: united.warnings };
+    }
+    case 'text': {
+      const fontFile = shown.slice(0, shown.length - spec.quoted.length - 1);
+      const bytes = textFontBytes(spec.file, fontFile);
+      // fontkit and opentype.js are large: loaded only when a text is asked for.
+      const { shapeFromText, TextError } = await import('../../text/node.js');
+      let t: TextShape;
+      try {
+        t = shapeFromText(bytes, spec.text, { name: fontFile });
+      } catch (e) {
+        if (e instanceof TextError && e.code !== 'bad-option') throw new InputError(e.code, e.message, { cause: e });
+        throw e;
+      }
+      // Laid out in the 1000-unit em of glyphs: the box is the pen's travel by one em.
+      const shape: Shape = { contours: t.contours, fillRule: t.fillRule };
+      return { label: shown, shape, text: t, viewBox: [0, 0, t.width, t.size], frame: 'em', paint: 'fill', stroke: null, files: [spec.file], warnings: t.warnings };
     }
     case 'svg':
     case 'svg-stdin': {
