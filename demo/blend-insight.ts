@@ -117,6 +117,13 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
   const { doc, plan } = blendWithPlan(shapeA, shapeB, { ...options, ...paintOptions(from, to) });
   const blendMs = now() - t0;
 
+  const { analysis, analysisError, analysisMs } = analyseDocument(doc, now);
+  const lattice = largestLattice(plan);
+  return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice };
+}
+
+/** The analysis the page shows (analyzeBlend's summary), its time, or why it is missing. */
+export function analyseDocument(doc: BlendDocumentV1, now: () => number = () => performance.now()): Pick<BlendInsight, 'analysis' | 'analysisError' | 'analysisMs'> {
   let analysis: AnalysisSummary | null = null;
   let analysisError: string | undefined;
   const t1 = now();
@@ -137,8 +144,7 @@ export function blendInsight(from: InsightShape, to: InsightShape, options: Insi
     analysisError = (e as Error).message;
   }
   const analysisMs = now() - t1;
-  const lattice = largestLattice(plan);
-  return { doc, blendMs, analysis, analysisMs, analysisError, links: doc.contours.map((c) => knotLinks(c.from, c.to, c.closed)), lattice };
+  return { analysis, analysisError, analysisMs };
 }
 
 /** The points at the distinct knots of both ends (a closed contour's seam once). */

@@ -7,6 +7,7 @@ import { heatColour, heatScale, linkColour } from './colours.js';
 import { byId, fmt, fmtWork, svgEl } from './dom.js';
 import type { BlendPair } from './pairs.js';
 import { pathAt } from '../src/player/index.js';
+import { intrinsic } from '../src/player/intrinsic.js';
 
 interface Hover {
   readonly i: number;
@@ -47,8 +48,8 @@ export function createInspector(): Inspector {
     const unit = vw / 560; // user units per CSS pixel, about
     if (pair.baseline !== undefined) svg.append(svgEl('line', { class: 'baseline', x1: vx, x2: vx + vw, y1: pair.baseline, y2: pair.baseline }));
     svg.append(
-      svgEl('path', { class: 'end-fill from', d: pathAt(doc, 0), 'fill-rule': doc.fillRule }),
-      svgEl('path', { class: 'end-fill to', d: pathAt(doc, 1), 'fill-rule': doc.fillRule }),
+      svgEl('path', { class: 'end-fill from', d: pathAt(doc, 0, { intrinsic }), 'fill-rule': doc.fillRule }),
+      svgEl('path', { class: 'end-fill to', d: pathAt(doc, 1, { intrinsic }), 'fill-rule': doc.fillRule }),
     );
     const polygons = svgEl('g', { class: 'polygon' });
     const links = svgEl('g', { class: 'links' });
@@ -123,7 +124,10 @@ export function createInspector(): Inspector {
     if (!L) {
       ctx.fillStyle = '#667085';
       ctx.font = '13px system-ui, sans-serif';
-      ctx.fillText('No contour pair with both ends (every contour grows from or shrinks to a point).', 10, 24);
+      // Words are blended by one search per letter pair (text-insight.ts keeps no lattice).
+      ctx.fillText(current?.insight.doc.text
+        ? 'A text blend is one least-work search per letter pair: its lattices are not kept.'
+        : 'No contour pair with both ends (every contour grows from or shrinks to a point).', 10, 24);
       latCaption.textContent = '';
       return;
     }

@@ -4,7 +4,8 @@
 //
 // URL: `#blend` (default), `#inspector`, `#outlines` choose the view; `?pair=<id>` the pair
 // (e.g. `?pair=glyph-g`, `?pair=icon-mdi/cog>bi/gear-fill`); `?only=…` / `?all` open the outlines
-// gallery as before (see outlines-view.ts).
+// gallery as before (see outlines-view.ts). Text mode: `?pair=text&from=Shape&to=Blend&fonts=
+// courier-prime,inter` (fonts by text-fonts.ts id; `pairing=lcs`, `align=center|end` optional).
 
 import { DEFAULT_SOFT_KNOT_FRACTION } from '../src/geom/tolerance.js';
 import { DEFAULT_WORK_PARAMS } from '../src/work/work-params.js';
@@ -15,7 +16,11 @@ import type { BlendInsight, InsightOptions } from './blend-insight.js';
 import { byId, fmtWork, htmlEl, svgEl } from './dom.js';
 import { createInspector } from './inspector-view.js';
 import { outlinesRequested, showOutlines } from './outlines-view.js';
-import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, STROKE_PROVENANCE, strokePair, type BlendPair, type ShapeSource } from './pairs.js';
+import { customPair, galleryPairs, GLYPH_CHARS, glyphPair, iconPair, STROKE_PROVENANCE, strokePair, textPair, type BlendPair, type ShapeSource } from './pairs.js';
+import { pathAt } from '../src/player/index.js';
+import { intrinsic } from '../src/player/intrinsic.js';
+import type { TextEnd, TextInsight, TextRequest } from './text-insight.js';
+import { fontPath, TEXT_FONTS, type TextFont } from './text-fonts.js';
 import { createStage, type StageSettings, type VertexPath, type Renderer } from './stage.js';
 import { shapeFromSvgText } from './svg-file.js';
 import { createBlendClient, type BlendJob } from './worker-client.js';
@@ -24,8 +29,18 @@ import { createExportLinks } from './export-links.js';
 
 // ---- state -------------------------------------------------------------------------------
 
-interface PageJob extends BlendJob {
-  readonly pair: BlendPair;
+/** A job and how the page names it; `pair` is null for words (their frame comes with the result). */
+type PageJob = BlendJob & {
+  readonly title: string;
+  readonly pair: BlendPair | null;
+};
+
+/** The two words of text mode, as the form has them. */
+interface Words {
+  readonly from: { readonly text: string; readonly font: TextFont };
+  readonly to: { readonly text: string; readonly font: TextFont };
+  readonly pairing: TextRequest['pairing'];
+  readonly align: TextRequest['align'];
 }
 
 interface Slider {
@@ -54,6 +69,8 @@ let pair: BlendPair = findPair(params.get('pair')) ?? pairs[0];
 const options: Record<keyof InsightOptions, number> = Object.fromEntries(SLIDERS.map((s) => [s.key, s.value])) as Record<keyof InsightOptions, number>;
 let insight: BlendInsight | null = null;
 let shownPair: BlendPair | null = null;
+/** The words being blended, when text mode is what the stage shows or is about to (null: `pair`). */
+let words: Words | null = null;
 let view: 'blend' | 'inspector' | 'outlines' = 'blend';
 let exportUrl: string | null = null;
 let settings: StageSettings = { path: 'linear', renderer: 'svg', easing: 'easeInOut', duration: 1600, ghosts: true };
@@ -84,30 +101,119 @@ const status = byId('status');
 const client = createBlendClient<PageJob>({
   onBusy(job) {
     status.dataset.state = 'computing';
-    status.textContent = `computing ${job.pair.title}…`;
+    status.textContent = `computing ${job.title}…`;
     document.body.classList.add('computing');
   },
   onResult(result, job, wallMs) {
     document.body.classList.remove('computing');
+    const p = job.pair ?? wordsPair(job, result.doc);
     insight = result;
-    shownPair = job.pair;
+    shownPair = p;
     status.dataset.state = 'ready';
     const L = result.lattice;
+    const layout = job.kind === 'text' ? `text layout ${(result as TextInsight).layoutMs.toFixed(0)} ms · ` : '';
+    const search = job.kind === 'text' ? `least-work searches of ${result.doc.text?.letters.length ?? 0} letter pairs` : 'least-work search';
     status.textContent =
-      `least-work search ${result.blendMs.toFixed(0)} ms · analysis ${result.analysisMs.toFixed(0)} ms · ` +
+      `${layout}${search} ${result.blendMs.toFixed(0)} ms · analysis ${result.analysisMs.toFixed(0)} ms · ` +
       `${wallMs.toFixed(0)} ms round trip, in a Web Worker` + (L ? ` · ${L.stats.nodes.toLocaleString('en')} lattice nodes relaxed` : '');
-    showResult(job.pair, result);
+    if (job.kind === 'text') {
+      const note = byId('text-error');
+      const warnings = (result as TextInsight).warnings;
+      note.textContent = warnings.join(' ');
+      note.className = warnings.length ? 'note warn' : 'note';
+    }
+    showResult(p, result);
   },
   onError(message, job) {
     document.body.classList.remove('computing');
     status.dataset.state = 'error';
-    status.textContent = `cannot blend ${job.pair.title}: ${message}`;
-    if (job.pair.group === 'custom') byId('custom-error').textContent = message;
+    status.textContent = `cannot blend ${job.title}: ${message}`;
+    if (job.pair?.group === 'custom') byId('custom-error').textContent = message;
+    if (job.kind === 'text') {
+      const note = byId('text-error');
+      note.textContent = message;
+      note.className = 'note error';
+    }
   },
 });
 
 function recompute(): void {
-  client.request({ pair, from: pair.from, to: pair.to, options: { ...options } });
+  if (words) {
+    const end = (w: Words['from']): TextEnd => ({ text: w.text, family: w.font.family, url: new URL(fontPath(w.font.id), document.baseURI).href });
+    client.request({
+      kind: 'text', title: wordsTitle(words), pair: null,
+      from: end(words.from), to: end(words.to), options: { ...options }, pairing: words.pairing, align: words.align,
+    });
+  } else client.request({ title: pair.title, pair, from: pair.from, to: pair.to, options: { ...options } });
+}
+
+// ---- text mode ---------------------------------------------------------------------------------
+
+const wordsTitle = (w: Words) => `“${w.from.text}” → “${w.to.text}”`;
+
+/** The stage's pair for a text blend: its ends as the document draws them, labelled by font and word. */
+function wordsPair(job: PageJob, doc: BlendDocumentV1): BlendPair {
+  const [from, to] = job.kind === 'text' ? [job.from, job.to] : [null, null];
+  const end = (e: TextEnd | null, t: 0 | 1): ShapeSource => ({ label: e ? `${e.family} “${e.text}”` : '', d: pathAt(doc, t, { intrinsic }), fillRule: doc.fillRule });
+  // The baseline of shapeFromText's frame: 0.8 em down, the em being the document's height.
+  const size = doc.viewBox ? doc.viewBox[3] : 1000;
+  return textPair(from && to ? `${from.family} → ${to.family}` : job.title, end(from, 0), end(to, 1), 0.8 * size);
+}
+
+const fontById = (id: string | null): TextFont | undefined => TEXT_FONTS.find((f) => f.id === id);
+
+/** The words the form has now. */
+function formWords(): Words {
+  const value = (id: string) => byId<HTMLInputElement | HTMLSelectElement>(id).value;
+  return {
+    from: { text: value('text-from'), font: fontById(value('font-from')) ?? TEXT_FONTS[0] },
+    to: { text: value('text-to'), font: fontById(value('font-to')) ?? TEXT_FONTS[0] },
+    pairing: value('text-pairing') === 'lcs' ? 'lcs' : 'position',
+    align: (['start', 'center', 'end'] as const).find((a) => a === value('text-align')) ?? 'start',
+  };
+}
+
+/** Blends the form's words (text mode), remembering them in the URL. */
+function pickWords(): void {
+  words = formWords();
+  document.querySelectorAll('.pair-card').forEach((c) => c.setAttribute('aria-pressed', 'false'));
+  byId<HTMLSelectElement>('glyph-select').value = '';
+  byId('text-error').textContent = '';
+  const u = new URL(location.href);
+  u.search = '';
+  const q = u.searchParams;
+  q.set('pair', 'text');
+  q.set('from', words.from.text);
+  q.set('to', words.to.text);
+  q.set('fonts', `${words.from.font.id},${words.to.font.id}`);
+  if (words.pairing !== 'position') q.set('pairing', words.pairing);
+  if (words.align !== 'start') q.set('align', words.align);
+  history.replaceState(null, '', u);
+  recompute();
+}
+
+function bindText(): void {
+  const [fontFrom, fontTo] = [byId<HTMLSelectElement>('font-from'), byId<HTMLSelectElement>('font-to')];
+  for (const select of [fontFrom, fontTo]) for (const f of TEXT_FONTS) select.append(new Option(f.family, f.id));
+  // Defaults: the glyph row's monospace into a sans serif; or what the URL asks for.
+  const [a, b] = (params.get('pair') === 'text' ? params.get('fonts') ?? '' : '').split(',');
+  fontFrom.value = fontById(a)?.id ?? 'courier-prime';
+  fontTo.value = fontById(b)?.id ?? 'inter';
+  if (params.get('pair') === 'text') {
+    byId<HTMLInputElement>('text-from').value = params.get('from') ?? '';
+    byId<HTMLInputElement>('text-to').value = params.get('to') ?? '';
+    if (params.get('pairing') === 'lcs') byId<HTMLSelectElement>('text-pairing').value = 'lcs';
+    const align = params.get('align');
+    if (align === 'center' || align === 'end') byId<HTMLSelectElement>('text-align').value = align;
+  }
+  byId<HTMLFormElement>('text-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    pickWords();
+  });
+  // Once words are shown, a font, pairing or alignment applies at once.
+  for (const id of ['font-from', 'font-to', 'text-pairing', 'text-align']) {
+    byId(id).addEventListener('change', () => words && pickWords());
+  }
 }
 
 // ---- the stage, work, analysis, export ----------------------------------------------------
@@ -122,6 +228,8 @@ const inspector = createInspector();
 const exportLinks = createExportLinks(byId('exports'));
 
 function showResult(p: BlendPair, r: BlendInsight): void {
+  // Text mode turns the stage wide (style.css); before the stage measures itself.
+  document.body.dataset.mode = p.group === 'text' ? 'text' : 'pairs';
   byId('pair-title').textContent = p.group === 'glyphs' ? `Courier Prime → Tinos ${p.title}` : p.title;
   byId('from-label').textContent = p.from.label;
   byId('to-label').textContent = p.to.label;
@@ -256,6 +364,7 @@ function bindSliders(): void {
 
 function pick(p: BlendPair): void {
   pair = p;
+  words = null;
   document.querySelectorAll<HTMLButtonElement>('.pair-card').forEach((b) => b.setAttribute('aria-pressed', String(b.dataset.pair === p.id)));
   const select = byId<HTMLSelectElement>('glyph-select');
   select.value = p.group === 'glyphs' && !pairs.some((q) => q.id === p.id) ? p.id.slice('glyph-'.length) : '';
@@ -355,6 +464,7 @@ function bindCustom(): void {
     }
     document.querySelectorAll('.pair-card').forEach((c) => c.setAttribute('aria-pressed', 'false'));
     pair = p;
+    words = null;
     recompute();
     window.scrollTo({ top: 0, behavior: 'smooth' });
   });
@@ -388,7 +498,9 @@ drawPairCards();
 bindTransport();
 bindSliders();
 bindCustom();
+bindText();
 bindTabs();
 const h = location.hash.slice(1);
 setView(h === 'inspector' || h === 'outlines' || h === 'blend' ? h : outlinesRequested ? 'outlines' : 'blend');
-pick(pair);
+if (params.get('pair') === 'text') pickWords();
+else pick(pair);

@@ -30,10 +30,10 @@ export interface ShapeSource {
 export interface BlendPair {
   readonly id: string;
   readonly title: string;
-  readonly group: 'glyphs' | 'icons' | 'strokes' | 'custom';
+  readonly group: 'glyphs' | 'icons' | 'strokes' | 'custom' | 'text';
   readonly from: ShapeSource;
   readonly to: ShapeSource;
-  /** [minX, minY, width, height], square, covering both ends with a margin. */
+  /** [minX, minY, width, height], covering both ends with a margin: square, but TEXT_ASPECT wide for text. */
   readonly viewBox: readonly [number, number, number, number];
   /** y of the baseline for glyph pairs. */
   readonly baseline?: number;
@@ -132,6 +132,25 @@ export function strokePair(from: string, to: string): BlendPair {
     to: strokeSource(to),
     viewBox: [-m, -m, ICON_UNITS + 2 * m, ICON_UNITS + 2 * m],
   };
+}
+
+/** The width / height of a text pair's frame (the stage is this shape in text mode: style.css). */
+export const TEXT_ASPECT = 12 / 5;
+
+/**
+ * A text blend's pair, made from its document's ends (`from.d`, `to.d`: the words as laid out):
+ * the frame covers both with a margin and is widened (or heightened) to TEXT_ASPECT about them.
+ */
+export function textPair(title: string, from: ShapeSource, to: ShapeSource, baseline: number): BlendPair {
+  const pts = [...parsePath(from.d), ...parsePath(to.d)].flatMap((c) => c.points);
+  const box = pts.length ? controlBounds(pts) : { minX: 0, minY: 0, maxX: 1, maxY: 1 };
+  const pad = 0.06 * Math.max(box.maxX - box.minX, box.maxY - box.minY);
+  let w = box.maxX - box.minX + 2 * pad;
+  let h = box.maxY - box.minY + 2 * pad;
+  if (w / h > TEXT_ASPECT) h = w / TEXT_ASPECT;
+  else w = h * TEXT_ASPECT;
+  const viewBox: [number, number, number, number] = [(box.minX + box.maxX) / 2 - w / 2, (box.minY + box.maxY) / 2 - h / 2, w, h];
+  return { id: 'text', title, group: 'text', from, to, viewBox, baseline };
 }
 
 /** A pair from the user's own path data. */

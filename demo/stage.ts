@@ -34,9 +34,14 @@ export interface Stage {
   readonly playing: boolean;
 }
 
-/** The player's vertex-path options for a setting (the intrinsic module is passed in). */
+/**
+ * The player's vertex-path options for a setting (the intrinsic module is passed in). 'linear'
+ * draws the document as it is recorded, as its JSON download plays: straight-line paths, except
+ * a contour the quality guard put on the intrinsic path (its linear in-betweens cross). Forcing
+ * such a contour linear would show the very frames the guard avoided.
+ */
 export function vertexPathOptions(path: VertexPath): VertexPathOptions {
-  return path === 'intrinsic' ? { path: 'intrinsic', intrinsic } : { path: 'linear' };
+  return path === 'intrinsic' ? { path: 'intrinsic', intrinsic } : { intrinsic };
 }
 
 /** A stroke document's width at t: (1 − t)·w₀ + t·w₁. */
@@ -79,29 +84,36 @@ export function createStage(initial: StageSettings, onState: (playing: boolean) 
 
   const ctx = canvas.getContext('2d');
 
-  /** Canvas backing store at the device's pixel ratio, and the viewBox → pixel transform. */
-  const sizeCanvas = (): number => {
+  /**
+   * Canvas backing store at the device's pixel ratio, as large as the box holds at the viewBox's
+   * shape (a square for outlines, wider for words); returns its width and height in pixels.
+   */
+  const sizeCanvas = (): [number, number] => {
     const r = box.getBoundingClientRect();
-    const side = Math.max(1, Math.round(Math.min(r.width, r.height)));
+    const [, , vw, vh] = pair?.viewBox ?? [0, 0, 1, 1];
+    const fit = Math.min(r.width / vw, r.height / vh);
+    const w = Math.max(1, Math.round(vw * fit));
+    const h = Math.max(1, Math.round(vh * fit));
     const dpr = window.devicePixelRatio || 1;
-    const px = Math.round(side * dpr);
-    if (canvas.width !== px) {
-      canvas.width = px;
-      canvas.height = px;
+    const pw = Math.round(w * dpr);
+    const ph = Math.round(h * dpr);
+    if (canvas.width !== pw || canvas.height !== ph) {
+      canvas.width = pw;
+      canvas.height = ph;
     }
-    canvas.style.width = `${side}px`;
-    canvas.style.height = `${side}px`;
-    return px;
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
+    return [pw, ph];
   };
 
   const drawCanvas = (t: number) => {
     if (!ctx || !doc || !pair) return;
-    const px = sizeCanvas();
+    const [px, py] = sizeCanvas();
     const [vx, vy, vw] = pair.viewBox;
     const k = px / vw;
     const unit = (vw / px) * (window.devicePixelRatio || 1); // user units per CSS pixel
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, px, px);
+    ctx.clearRect(0, 0, px, py);
     ctx.setTransform(k, 0, 0, k, -vx * k, -vy * k);
     if (pair.baseline !== undefined) {
       ctx.strokeStyle = '#d5dae5';
@@ -206,8 +218,9 @@ export function createStage(initial: StageSettings, onState: (playing: boolean) 
         for (const [k, v] of Object.entries({ x1: vx, x2: vx + vw, y1: p.baseline, y2: p.baseline })) baseline.setAttribute(k, fmt(v));
         baseline.removeAttribute('hidden');
       } else baseline.setAttribute('hidden', '');
-      const a = pathAt(d, 0);
-      const b = pathAt(d, 1);
+      // The ends as recorded: a contour the quality guard put on the intrinsic path needs it even here.
+      const a = pathAt(d, 0, { intrinsic });
+      const b = pathAt(d, 1, { intrinsic });
       ghostFrom.setAttribute('d', a);
       ghostTo.setAttribute('d', b);
       for (const a of ['fill-rule', 'stroke-width', 'stroke-linecap', 'stroke-linejoin']) morph.removeAttribute(a);

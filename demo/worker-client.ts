@@ -3,12 +3,17 @@
 
 import type { BlendInsight, InsightOptions, InsightShape } from './blend-insight.js';
 import type { WorkerRequest, WorkerResponse } from './blend-worker.js';
+import type { TextRequest } from './text-insight.js';
 
-/** What to blend. */
-export interface BlendJob {
-  readonly from: InsightShape;
-  readonly to: InsightShape;
-  readonly options: InsightOptions;
+/** What to blend: two outlines (no kind, as before text mode), or two words in fonts. */
+export type BlendJob =
+  | { readonly kind?: 'shapes'; readonly from: InsightShape; readonly to: InsightShape; readonly options: InsightOptions }
+  | ({ readonly kind: 'text' } & TextRequest);
+
+/** The message for a job: only what the worker reads, not what else the page's job carries. */
+function requestOf(id: number, job: BlendJob): WorkerRequest {
+  if (job.kind === 'text') return { id, kind: 'text', from: job.from, to: job.to, options: job.options, pairing: job.pairing, align: job.align };
+  return { id, kind: 'shapes', from: job.from, to: job.to, options: job.options };
 }
 
 /**
@@ -37,8 +42,7 @@ export function createBlendClient<J extends BlendJob>(events: BlendClientEvents<
   const send = (job: J) => {
     const id = nextId++;
     inFlight = { id, job, started: performance.now() };
-    const msg: WorkerRequest = { id, from: job.from, to: job.to, options: job.options };
-    worker.postMessage(msg);
+    worker.postMessage(requestOf(id, job));
     events.onBusy(job);
   };
 

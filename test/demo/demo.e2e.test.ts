@@ -291,6 +291,8 @@ describeBrowser('demo page (headless Chromium)', () => {
     expect(await page.locator('#view-inspector').isVisible()).toBe(true);
     expect(await page.locator('#corr-svg .links line').count()).toBeGreaterThan(20);
     expect(await page.locator('#lattice-caption').textContent()).toMatch(/= the pair’s work in the document/);
+    // Hovering needs the lattice on screen (the page above it may be taller than the viewport).
+    await page.locator('#lattice').scrollIntoViewIfNeeded();
     const box = await page.locator('#lattice').boundingBox();
     expect(box!.width).toBeGreaterThan(300);
     await page.mouse.move(box!.x + box!.width / 2, box!.y + box!.height / 2);
