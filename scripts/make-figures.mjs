@@ -20,9 +20,13 @@
 //                            cloudy → sunny, as blendSequence makes it and the sequence player draws it
 //   toggles.svg/.png         four @mdi/svg toggles, the least-work blend over the guard's (which
 //                            keeps the ink both ends share still), with the shared ink kept
+//   text-morph.svg/.png      words blended letter by letter across two typefaces (shapeblend/text:
+//                            shapeFromText, blendText), Courier Prime → Tinos and Inter → Tinos, from
+//                            the @fontsource WOFF2 files, 7 frames each
 //
 // `node scripts/make-figures.mjs --review DIR` also writes contact sheets of every glyph pair and
-// every icon pair into DIR (for looking at the blends; not committed).
+// every icon pair into DIR (for looking at the blends; not committed). `--only NAME` writes only
+// the figure NAME (e.g. text-morph), leaving the others as they are.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -34,6 +38,8 @@ const outDir = join(root, 'docs/figures');
 const bundle = join(root, 'bench/.out/figures.mjs');
 const reviewAt = process.argv.indexOf('--review');
 const reviewDir = reviewAt > 0 ? resolve(process.argv[reviewAt + 1] ?? 'figures-review') : null;
+const onlyAt = process.argv.indexOf('--only');
+const only = onlyAt > 0 ? process.argv[onlyAt + 1] : null;
 
 // ---- the package, bundled from source ---------------------------------------------------------
 
@@ -48,6 +54,9 @@ const entry = [
   "export { sequencePathAt, sequencePlace } from './src/player/sequence.ts';",
   "export { judgeInk } from './src/analyze/ink.ts';",
   "export { frameContours } from './src/frame/frame-contours.ts';",
+  "export { intrinsic } from './src/player/intrinsic.ts';",
+  // The Node entry of shapeblend/text: it reads WOFF2 (the @fontsource files).
+  "export { shapeFromText, blendText } from './src/text/node.ts';",
 ].join('\n');
 execFileSync(join(root, 'node_modules/.bin/esbuild'), ['--bundle', '--platform=node', '--format=esm', '--loader=ts', `--sourcefile=figures-entry.ts`, `--outfile=${bundle}`, '--log-level=error', '--packages=external'], {
   input: entry,
@@ -245,6 +254,7 @@ try {
 }
 
 function write(dir, name, svg, zoom = 2) {
+  if (only && name !== only) return;
   mkdirSync(dir, { recursive: true });
   writeFileSync(join(dir, `${name}.svg`), svg);
   let note = '';
@@ -312,6 +322,51 @@ function sequence() {
   return svgDoc(width, top + size + 30, body);
 }
 
+// ---- (g) text: words blended letter by letter across two typefaces ---------------------------------
+
+/** A frame of a text blend drawn into the cell (x, y, w, h): the document's viewBox (the wider text, one em tall) fitted to its width. */
+function textFrame(doc, t, x, y, w, h, fill) {
+  const [vx, vy, vw, vh] = doc.viewBox;
+  const inset = 8;
+  const k = Math.min((w - 2 * inset) / vw, (h - 2 * inset) / vh);
+  const ox = x + (w - vw * k) / 2, oy = y + (h - vh * k) / 2;
+  // The baseline: single glyphs and texts alike stand at 0.8 em, y down.
+  const base = oy + (0.8 * vh - vy) * k;
+  return [
+    `<rect x="${n3(x)}" y="${n3(y)}" width="${n3(w)}" height="${n3(h)}" rx="6" fill="#f7f8fb"/>`,
+    `<line x1="${n3(x)}" x2="${n3(x + w)}" y1="${n3(base)}" y2="${n3(base)}" stroke="#dde1ea" stroke-width="1"/>`,
+    `<path transform="translate(${n3(ox - vx * k)} ${n3(oy - vy * k)}) scale(${n3(k * 1e4) / 1e4})" fill="${fill}" fill-rule="${doc.fillRule}" d="${d1(sb.pathAt(doc, t, { intrinsic: sb.intrinsic }))}"/>`,
+  ].join('\n');
+}
+
+function textMorph() {
+  const font = (pkg) => new Uint8Array(readFileSync(join(root, 'node_modules/@fontsource', pkg, 'files', `${pkg}-latin-400-normal.woff2`)));
+  const rows = [
+    ['courier-prime', 'Courier Prime', 'tinos', 'Tinos', 'Shape'],
+    ['inter', 'Inter', 'tinos', 'Tinos', 'Type'],
+  ];
+  const n = 7, w = 116, h = 62, gap = 10, pad = 18;
+  const width = pad * 2 + n * w + (n - 1) * gap;
+  const body = [];
+  let y = pad - 4;
+  for (const [pa, na, pb, nb, word] of rows) {
+    const a = sb.shapeFromText(font(pa), word), b = sb.shapeFromText(font(pb), word);
+    const doc = sb.blendText(a, b, { align: 'center' });
+    body.push(text(pad, y + 14, `${na} “${word}” → ${nb} “${word}”`, { size: 14, weight: 'bold' }));
+    const q = doc.quality;
+    const note = `${doc.text.letters.length} letter pairs, each blended as two glyphs${q ? ` · ${q.clean ? 'clean' : 'letters cross'}` : ''}`;
+    body.push(text(width - pad, y + 14, note, { size: 10.5, fill: q && !q.clean ? '#b42318' : MUTED, anchor: 'end' }));
+    const top = y + 24;
+    for (let k = 0; k < n; k++) {
+      const x = pad + k * (w + gap);
+      body.push(textFrame(doc, k / (n - 1), x, top, w, h, fillAt(k, n)));
+      body.push(text(x + w / 2, top + h + 15, tLabel(k, n), { size: 11, fill: MUTED, anchor: 'middle' }));
+    }
+    y += 24 + h + 22 + 8;
+  }
+  return svgDoc(width, Math.ceil(y + pad - 10), body);
+}
+
 write(outDir, 'blend-strip', blendStrip());
 write(outDir, 'sequence', sequence(), 1.5);
 write(outDir, 'toggles', toggles(), 1.5);
@@ -320,6 +375,7 @@ const R = sb.glyphPair('R');
 const insR = insightOf(R);
 write(outDir, 'correspondence', correspondence(R, insR), 1.5);
 write(outDir, 'lattice', lattice(R, insR), 1.5);
+write(outDir, 'text-morph', textMorph());
 
 if (reviewDir) {
   const glyphs = sb.GLYPH_CHARS.map((c) => [sb.glyphPair(c), `“${c}”`]);
