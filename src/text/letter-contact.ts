@@ -7,6 +7,7 @@
 // interval is halved, down to 1/32 of the blend. The intrinsic path has no such bound.
 
 import type { ContourPairV1 } from '../format/types.js';
+import { resolveTimes } from '../analyze/analyze-options.js';
 import { localTime, splineAt } from '../frame/frame-contours.js';
 
 /** Halvings of the timeline before two letters are taken to possibly touch. */
@@ -14,38 +15,51 @@ const DEPTH = 5;
 
 type Box = [number, number, number, number];
 
+/** Where two letters may meet: at an end, and at which of the analysis' 19 frames. */
+export interface ContactTimes {
+  /** Their span boxes meet at t = 0 or t = 1. */
+  readonly ends: boolean;
+  /** The frames among t = 0.05 … 0.95 (analyzeBlend's default) at which they may meet. */
+  readonly times: readonly number[];
+}
+
 /**
- * False when the letters' contours (`a`, `b`) provably never meet over t ∈ [0, 1]; true when
- * they may (boxes still meet after DEPTH halvings, or a contour takes the intrinsic path).
+ * Where the letters' contours (`a`, `b`) may meet. With the linear path: the time intervals
+ * whose span boxes still meet after DEPTH halvings, and the frames inside them (a frame outside
+ * every such interval provably has no contact). With a contour on the intrinsic path, whose
+ * frames have no bound between times: the frames at which the span boxes of the frames' own
+ * control points meet (the verdict is about those frames, as the letters' own checks are).
  * @param margin how close counts as touching (the analysis' resolution)
  */
-export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
-  if (a.length === 0 || b.length === 0) return false;
-  if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) return framesMayMeet(a, b, margin);
-  const meet = (t0: number, t1: number, depth: number): boolean => {
-    const ba = spanBoxes(a, t0, t1, margin);
-    const bb = spanBoxes(b, t0, t1, 0);
-    if (!boxesMeet(ba, bb)) return false;
-    if (depth === DEPTH) return true;
+export function contactTimes(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): ContactTimes {
+  if (a.length === 0 || b.length === 0) return { ends: false, times: [] };
+  if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) {
+    const boxesAt = (group: readonly ContourPairV1[], t: number, m: number) => spanBoxesOf(group.map((c) => splineAt(c, t).points), m);
+    const at = (t: number) => boxesMeet(boxesAt(a, t, margin), boxesAt(b, t, 0));
+    return { ends: at(0) || at(1), times: FRAME_TIMES.filter(at) };
+  }
+  const meet = (t0: number, t1: number) => boxesMeet(spanBoxes(a, t0, t1, margin), spanBoxes(b, t0, t1, 0));
+  const flagged: Array<[number, number]> = [];
+  const visit = (t0: number, t1: number, depth: number): void => {
+    if (!meet(t0, t1)) return;
+    if (depth === DEPTH) return void flagged.push([t0, t1]);
     const m = (t0 + t1) / 2;
-    return meet(t0, m, depth + 1) || meet(m, t1, depth + 1);
+    visit(t0, m, depth + 1);
+    visit(m, t1, depth + 1);
   };
-  return meet(0, 1, 0);
+  visit(0, 1, 0);
+  if (flagged.length === 0) return { ends: false, times: [] };
+  return { ends: meet(0, 0) || meet(1, 1), times: FRAME_TIMES.filter((t) => flagged.some(([t0, t1]) => t0 <= t && t <= t1)) };
 }
 
-/**
- * For letters with a contour on the intrinsic path, whose frames have no bound between times:
- * whether the span boxes of the two letters meet in any of the frames the analysis judges (the
- * ends and t = 0.05 … 0.95, analyzeBlend's default), each frame's control points as drawn. The
- * verdict is about those frames, as the letters' own checks are.
- */
-function framesMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
-  const boxesAt = (group: readonly ContourPairV1[], t: number, m: number) => spanBoxesOf(group.map((c) => splineAt(c, t).points), m);
-  return FRAME_TIMES.some((t) => boxesMeet(boxesAt(a, t, margin), boxesAt(b, t, 0)));
+/** False when the letters provably never meet (neither at an end nor in a frame: see contactTimes), else true. */
+export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): boolean {
+  const c = contactTimes(a, b, margin);
+  return c.ends || c.times.length > 0;
 }
 
-/** The ends and the analysis' 19 frames. */
-const FRAME_TIMES: readonly number[] = [0, 1, ...Array.from({ length: 19 }, (_, i) => (i + 1) / 20)];
+/** The analysis' 19 frames, t = 0.05 … 0.95 (analyzeBlend's default times). */
+const FRAME_TIMES: readonly number[] = resolveTimes({});
 
 /** The span boxes of control polygons (grown by `margin`), with the box of them all first. */
 function spanBoxesOf(polygons: readonly (readonly number[])[], margin: number): Box[] {

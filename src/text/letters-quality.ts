@@ -11,7 +11,7 @@ import type { FrameAnalysis } from '../analyze/types.js';
 import type { BlendDocumentV1, ContourPairV1, QualityV1 } from '../format/types.js';
 import { frameContours } from '../frame/frame-contours.js';
 import { signedArea } from '../shape/signed-area.js';
-import { lettersMayMeet } from './letter-contact.js';
+import { contactTimes } from './letter-contact.js';
 import type { LetterPair } from './pair-letters.js';
 
 /** The guard's 19 frames, t = 0.05 … 0.95. */
@@ -47,8 +47,9 @@ export function lettersQuality(doc: BlendDocumentV1, groups: readonly (readonly 
   let clean = checks.every((c) => !c.solved?.quality || c.solved.quality.clean);
   for (let i = 0; i < groups.length; i++) {
     for (let j = i + 1; j < groups.length; j++) {
-      if (!lettersMayMeet(groups[i], groups[j], margin)) continue;
-      const meet = lettersMeet(doc, groups[i], groups[j]);
+      const contact = contactTimes(groups[i], groups[j], margin);
+      if (!contact.ends && contact.times.length === 0) continue;
+      const meet = lettersMeet(doc, groups[i], groups[j], contact.times);
       if (meet === 'ends') return undefined;
       if (meet === 'frames') clean = false;
     }
@@ -96,19 +97,20 @@ export function lettersQuality(doc: BlendDocumentV1, groups: readonly (readonly 
 }
 
 /**
- * Whether two letters cross each other, by analysing them together (analyzeBlend, 19 frames and
- * the ends, under the document's fill rule): 'ends' when they cross at t = 0 or 1, 'frames'
+ * Whether two letters cross each other, by analysing them together (analyzeBlend, at the ends
+ * and the given frames, under the document's fill rule): 'ends' when they cross at t = 0 or 1, 'frames'
  * when only between, else null. Only crossings of a contour of one letter with one of the other
  * count: each letter's own were judged by its blend. Ink pieces are judged as plain contours here
  * (a letter that moves carries its still common ink along, so it is still only relative to it).
  */
-function lettersMeet(doc: BlendDocumentV1, a: readonly ContourPairV1[], b: readonly ContourPairV1[]): 'ends' | 'frames' | null {
+function lettersMeet(doc: BlendDocumentV1, a: readonly ContourPairV1[], b: readonly ContourPairV1[], times: readonly number[]): 'ends' | 'frames' | null {
   const plain = (c: ContourPairV1): ContourPairV1 => {
     if (!c.ink) return c;
     const { ink: _, ...rest } = c;
     return rest;
   };
-  const analysis = analyzeBlend({ ...doc, contours: [...a, ...b].map(plain), quality: undefined, text: undefined }, { ink: false });
+  // Only the frames at which they may meet (contactTimes): at the others they provably do not.
+  const analysis = analyzeBlend({ ...doc, contours: [...a, ...b].map(plain), quality: undefined, text: undefined }, { ink: false, times: [...times] });
   const n = a.length;
   const across = (f: FrameAnalysis) => f.crossings.some((c) => c.contours[0] < n && c.contours[1] >= n);
   if (across(analysis.ends.from) || across(analysis.ends.to)) return 'ends';

@@ -18,7 +18,7 @@ import type { BlendDocumentV1, ContourPairV1 } from '../../src/format/types.js';
 import { frameContours, localTime, splineAt } from '../../src/frame/frame-contours.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
-import { lettersMayMeet } from '../../src/text/letter-contact.js';
+import { contactTimes, lettersMayMeet } from '../../src/text/letter-contact.js';
 import {
   blendText, blendTextSequence, blendTextSolved, letterJobs, MAX_TEXT_LETTERS, shapeFromText, solveLetter, TextError, type TextShape,
 } from '../../src/text/node.js';
@@ -340,6 +340,22 @@ describe('blendText', () => {
       }
     }
     expect(intrinsicApart).toBeGreaterThan(3);
+    // Letters that may meet: at the analysis' frames outside the contact times, they do not.
+    let pruned = 0;
+    for (let i = 0; i < gs.length; i++) {
+      for (let j = i + 1; j < gs.length; j++) {
+        const ct = contactTimes(gs[i], gs[j], 0.1);
+        if (gs[i].length === 0 || gs[j].length === 0 || (!ct.ends && ct.times.length === 0)) continue;
+        const sub = { ...doc, contours: [...gs[i], ...gs[j]] };
+        for (let k = 1; k <= 19; k++) {
+          if (ct.times.includes(k / 20)) continue;
+          pruned++;
+          const f = analyzeFrame(frameContours(sub, k / 20), sub.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
+          expect([...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < gs[i].length && c.contours[1] >= gs[i].length), `${i}/${j} t=${k / 20}`).toEqual([]);
+        }
+      }
+    }
+    expect(pruned).toBeGreaterThan(0);
     // Two copies of one letter at one place meet.
     expect(lettersMayMeet(gs[0], gs[0], 0)).toBe(true);
   });
