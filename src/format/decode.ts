@@ -192,6 +192,7 @@ function textRecord(t: unknown, contours: number): void {
   text(t.from, `${path}.from`);
   text(t.to, `${path}.to`);
   if (t.pairing !== 'position' && t.pairing !== 'lcs') throw new FormatError('bad-value', `${path}.pairing`, `expected "position" or "lcs", got ${show(t.pairing)}`);
+  if (t.align !== undefined && t.align !== 'center' && t.align !== 'end') throw new FormatError('bad-value', `${path}.align`, `expected "center" or "end" (absent: start), got ${show(t.align)}`);
   if (!Array.isArray(t.letters)) throw new FormatError('bad-structure', `${path}.letters`, 'expected an array');
   let sum = 0;
   const index = (v: unknown) => v === null || (typeof v === 'number' && Number.isInteger(v) && v >= 0);

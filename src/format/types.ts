@@ -184,6 +184,8 @@ export interface TextV1 {
   to: string;
   /** How letters were paired: by position, or along a longest common subsequence of equal letters. */
   pairing: 'position' | 'lcs';
+  /** How the two texts line up on their baseline: both start, centre or end at one x (absent: start). */
+  align?: 'center' | 'end';
   /** Every letter of both texts exactly once, in reading order. */
   letters: TextLetterV1[];
 }

@@ -132,7 +132,7 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
     work: roundedWork(total),
     contours,
     viewBox: opts.viewBox ? [...opts.viewBox] : [0, 0, roundNumber(width, decimals), roundNumber(Math.max(from.size, to.size), decimals)],
-    text: { from: from.text, to: to.text, pairing, letters },
+    text: { from: from.text, to: to.text, pairing, ...(align !== 'start' ? { align } : {}), letters },
   };
   refuseOversized(doc);
   if (opts.guard) {

@@ -167,13 +167,20 @@ describe('batch entries of texts', () => {
     writeFileSync(join(b, 'manifest.json'), JSON.stringify([
       { from: 'Courier.woff:"Sign"', to: 'Courier.woff:"Sing"', out: 'out/sign.json', options: { pairing: 'lcs', guard: false } },
       { from: 'Courier.woff:o', to: 'Courier.woff:c', out: 'out/oc.json', options: { pairing: 'lcs' } },
+      { from: 'Courier.woff:"ab"', to: 'Courier.woff:"abc"', out: 'out/abc.json', options: { align: 'center', guard: false } },
     ]));
     const first = await cliAsync(['batch', 'manifest.json', '-j', '1'], { cwd: b });
     expect(first.status).toBe(2);
     expect(first.stderr).toMatch(/out\/oc\.json \(entry 2, \$\[1\]\): \[manifest-option\] \$\[1\]\.options\.pairing: is for two texts/);
     const want = blendText(laid('Courier', 'Sign'), laid('Courier', 'Sing'), { pairing: 'lcs', guard: false });
     expect(readFileSync(join(b, 'out/sign.json'), 'utf8')).toBe(`${JSON.stringify(want)}\n`);
+    // The document records the alignment, so a centred entry is up to date too; asked for another, it is made again.
+    expect(JSON.parse(readFileSync(join(b, 'out/abc.json'), 'utf8')).text.align).toBe('center');
     const again = await cliAsync(['batch', 'manifest.json', '-j', '1'], { cwd: b });
-    expect(again.stdout).toMatch(/1 up to date/);
+    expect(again.stdout).toMatch(/2 up to date/);
+    writeFileSync(join(b, 'manifest.json'), JSON.stringify([{ from: 'Courier.woff:"ab"', to: 'Courier.woff:"abc"', out: 'out/abc.json', options: { align: 'end', guard: false } }]));
+    const moved = await cliAsync(['batch', 'manifest.json', '-j', '1'], { cwd: b });
+    expect(moved.stdout).toMatch(/written  out\/abc\.json/);
+    expect(JSON.parse(readFileSync(join(b, 'out/abc.json'), 'utf8')).text.align).toBe('end');
   });
 });

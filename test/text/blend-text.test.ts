@@ -158,6 +158,8 @@ describe('blendText', () => {
         expect(d.total / d.inked, `${align} t=${t}`).toBeLessThan(3e-3);
       }
       expect(doc.viewBox).toEqual([0, 0, roundNumber(W, doc.options.precision), 1000]);
+      expect(doc.text!.align).toBe(align === 'start' ? undefined : align);
+      expect(decodeDocument(JSON.stringify(doc)).text!.align).toBe(doc.text!.align);
     }
   });
 

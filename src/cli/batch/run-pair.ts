@@ -88,14 +88,13 @@ function isUpToDate(job: BatchJob, specs: readonly InputSpec[]): boolean {
 }
 
 /**
- * Whether a document's texts answer the entry's: the same two texts paired the same way, or no
- * texts for an entry of other inputs. The document does not record the alignment: an entry that
- * asks for one other than "start" is always rebuilt.
+ * Whether a document's texts answer the entry's: the same two texts paired and aligned the same
+ * way, or no texts for an entry of other inputs.
  */
 function sameTexts(have: BlendDocumentV1['text'], specs: readonly InputSpec[], job: BatchJob): boolean {
   const [a, b] = specs;
   if (a.kind !== 'text' || b.kind !== 'text') return have === undefined;
-  if ((job.text.align ?? 'start') !== 'start' || have === undefined) return false;
+  if (have === undefined || (have.align ?? 'start') !== (job.text.align ?? 'start')) return false;
   return have.from === a.text.normalize('NFC') && have.to === b.text.normalize('NFC') && have.pairing === (job.text.pairing ?? 'position');
 }
 
