@@ -29,7 +29,7 @@ for (const [name, entry] of ENTRIES) {
   const r = await build({
     entryPoints: [join(root, entry)], bundle: true, minify: true, format: 'esm', target: 'es2020', splitting: false,
     outfile: join(out, `${name}.js`), write: true, metafile: true, logLevel: 'error', legalComments: 'none', sourcemap: true,
-    banner: { js: `/* shapeblend ${version} ${name}.js (MIT): a self-contained ES module, see README "Without a bundler" */` },
+    banner: { js: `/* shapeblend ${version} ${name}.js (MIT): a self-contained ES module, see docs/guide/element.md "Without a bundler" */` },
   });
   const imports = Object.values(r.metafile.outputs).flatMap((o) => o.imports.map((i) => i.path));
   if (imports.length > 0) throw new Error(`${name}.js imports ${imports.join(', ')}: the browser build must be self-contained`);

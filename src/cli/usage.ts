@@ -109,7 +109,7 @@ Frame:
   (uniform scale, centred), so icons of sets with different sizes blend at the size they show.
   --raw-coordinates   blend the coordinates as they are in the files
 
-Blend options (see the README and docs/design.md §3 for the model):
+Blend options (see docs/guide/getting-started.md and docs/design.md §3 for the model):
 ${blendFlagHelp()}
 
 ${COMMON}`,

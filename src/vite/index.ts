@@ -178,7 +178,7 @@ function cleanId(id: string): string {
 
 /**
  * The Vite (or Rollup) plugin: `import doc from './a.svg?to=./b.svg&morph'` becomes the blend
- * document of the two (see the README's "Vite and Rollup" section).
+ * document of the two (see docs/guide/vite.md).
  * @throws TypeError for a configuration that is not one (its blend options are checked by the first morph)
  */
 export default function shapeblend(config: ShapeblendPluginOptions = {}): ShapeblendPlugin {
