@@ -9,17 +9,10 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, test } from 'vitest';
+import { markedSnippets } from '../helpers/snippets.js';
 
 const repo = resolve(import.meta.dirname, '../..');
 const readme = readFileSync(resolve(repo, 'README.md'), 'utf8');
-
-/** The README's marked blocks: the file named by the marker, the block's language and body. */
-export function markedSnippets(md: string): Array<{ file: string; lang: string; body: string }> {
-  const out: Array<{ file: string; lang: string; body: string }> = [];
-  const re = /^<!-- snippet: (\S+) -->\n```([^\n`]*)\n([\s\S]*?)^```$/gm;
-  for (let m = re.exec(md); m; m = re.exec(md)) out.push({ file: m[1], lang: m[2].trim(), body: m[3] });
-  return out;
-}
 
 const REQUIRED: Record<string, string> = {
   'examples/snippets/element.html': 'html',
