@@ -9,6 +9,8 @@ import { encodeOptions } from '../blend/encode-blend.js';
 import { resolveBlendOptions } from '../blend/blend-options.js';
 import { refuseOversized } from '../blend/blend.js';
 import { GENERATOR } from '../format/generator.js';
+import { controlBounds } from '../shape/control-bounds.js';
+import { addWork, roundWork, zeroWork } from '../work/work-breakdown.js';
 import { roundNumber } from '../format/round-number.js';
 import type { BlendDocumentV1, BlendSequenceV1, ContourPairV1, QualityV1, SplineV1, TextLetterV1, WorkV1 } from '../format/types.js';
 import { FORMAT_NAME, FORMAT_VERSION, SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from '../format/version.js';
@@ -108,7 +110,7 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
   const contours: ContourPairV1[] = [];
   const letters: TextLetterV1[] = [];
   const groups: ContourPairV1[][] = [];
-  const total: WorkV1 = { stretch: 0, bend: 0, kink: 0, travel: 0, total: 0 };
+  const total = zeroWork();
   pairs.forEach((p, k) => {
     const s = solved[k];
     // A letter without a partner stays where its own text sets it: both ends move by its place.
@@ -119,7 +121,7 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
     letters.push({ from: p.from, to: p.to, contours: moved.length });
     groups.push(moved);
     contours.push(...moved);
-    if (s) for (const key of ['stretch', 'bend', 'kink', 'travel', 'total'] as const) total[key] += s.work[key];
+    if (s) addWork(total, s.work);
   });
   const fillRules = new Set(solved.filter((s) => s && s.contours.length > 0).map((s) => s!.fillRule));
   const fillRule = fillRules.size === 1 ? [...fillRules][0] : 'nonzero';
@@ -129,7 +131,7 @@ function blendTextWith(from: TextShape, to: TextShape, options: TextBlendOptions
     generator: GENERATOR,
     options: encodeOptions(opts, decimals),
     fillRule,
-    work: roundedWork(total),
+    work: roundWork(total),
     contours,
     viewBox: opts.viewBox ? [...opts.viewBox] : [0, 0, roundNumber(width, decimals), roundNumber(Math.max(from.size, to.size), decimals)],
     text: { from: from.text, to: to.text, pairing, ...(align !== 'start' ? { align } : {}), letters },
@@ -202,8 +204,8 @@ export function solveLetter(job: LetterJob, options: TextBlendOptions = {}): Sol
   }
   const one = (job.from ?? job.to)!;
   const v = vanishInPlace(one, job.from ? 'from' : 'to', centreOf(one), blendOptions);
-  const work: WorkV1 = { stretch: 0, bend: 0, kink: 0, travel: 0, total: 0 };
-  for (const c of v.contours) for (const k of ['stretch', 'bend', 'kink', 'travel', 'total'] as const) work[k] += c.work[k];
+  const work = zeroWork();
+  for (const c of v.contours) addWork(work, c.work);
   return { contours: v.contours, decimals: v.decimals, quality: undefined, work, fillRule: 'nonzero', judged: true };
 }
 
@@ -220,14 +222,8 @@ function solve(a: { shape: Shape | null; key: string } | null, b: { shape: Shape
 
 /** The centre of a shape's control-point box. */
 function centreOf(shape: Shape): [number, number] {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (const c of shape.contours) {
-    for (let i = 0; i < c.points.length; i += 2) {
-      minX = Math.min(minX, c.points[i]); maxX = Math.max(maxX, c.points[i]);
-      minY = Math.min(minY, c.points[i + 1]); maxY = Math.max(maxY, c.points[i + 1]);
-    }
-  }
-  return [(minX + maxX) / 2, (minY + maxY) / 2];
+  const b = controlBounds(shape.contours.flatMap((c) => c.points));
+  return [(b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2];
 }
 
 /**
@@ -250,11 +246,6 @@ function movedSpline(s: SplineV1, dx: number, decimals: number): SplineV1 {
   const points = s.points.slice();
   for (let i = 0; i < points.length; i += 2) points[i] = roundNumber(points[i] + dx, decimals);
   return { knots: s.knots, points };
-}
-
-function roundedWork(w: WorkV1): WorkV1 {
-  const r = (x: number) => Number(x.toPrecision(6));
-  return { stretch: r(w.stretch), bend: r(w.bend), kink: r(w.kink), travel: r(w.travel), total: r(w.total) };
 }
 
 /** The options a text blend refuses (what blend() refuses it says itself). */

@@ -8,7 +8,7 @@
 
 import type { ContourPairV1 } from '../format/types.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
-import { localTime, splineAt } from '../frame/frame-contours.js';
+import { splineAt } from '../frame/frame-contours.js';
 
 /** Halvings of the timeline before two letters are taken to possibly touch. */
 const DEPTH = 5;
@@ -34,7 +34,7 @@ export interface ContactTimes {
 export function contactTimes(a: readonly ContourPairV1[], b: readonly ContourPairV1[], margin: number): ContactTimes {
   if (a.length === 0 || b.length === 0) return { ends: false, times: [] };
   if (a.some((c) => c.path === 'intrinsic') || b.some((c) => c.path === 'intrinsic')) {
-    const boxesAt = (group: readonly ContourPairV1[], t: number, m: number) => spanBoxesOf(group.map((c) => splineAt(c, t).points), m);
+    const boxesAt = (group: readonly ContourPairV1[], t: number, m: number) => spanBoxesOf(group.map((c) => [splineAt(c, t).points]), m);
     const at = (t: number) => boxesMeet(boxesAt(a, t, margin), boxesAt(b, t, 0));
     return { ends: at(0) || at(1), times: FRAME_TIMES.filter(at) };
   }
@@ -61,19 +61,26 @@ export function lettersMayMeet(a: readonly ContourPairV1[], b: readonly ContourP
 /** The analysis' 19 frames, t = 0.05 … 0.95 (analyzeBlend's default times). */
 const FRAME_TIMES: readonly number[] = resolveTimes({});
 
-/** The span boxes of control polygons (grown by `margin`), with the box of them all first. */
-function spanBoxesOf(polygons: readonly (readonly number[])[], margin: number): Box[] {
+/**
+ * The span boxes of contours (grown by `margin`), with the box of them all first. Each contour
+ * is given as its control polygons at one or more times (one polygon: a frame; two: the ends of
+ * a time interval, between which a linear-path control point moves on a segment); span s takes
+ * control points s … s + 3 of every polygon.
+ */
+function spanBoxesOf(contours: readonly (readonly (readonly number[])[])[], margin: number): Box[] {
   const all: Box = [Infinity, Infinity, -Infinity, -Infinity];
   const out: Box[] = [all];
-  for (const p of polygons) {
-    const n = p.length / 2;
+  for (const polygons of contours) {
+    const n = polygons[0].length / 2;
     for (let s = 0; s === 0 || s + 3 < n; s++) {
       const box: Box = [Infinity, Infinity, -Infinity, -Infinity];
-      for (let i = s; i < Math.min(n, s + 4); i++) {
-        if (p[2 * i] < box[0]) box[0] = p[2 * i];
-        if (p[2 * i + 1] < box[1]) box[1] = p[2 * i + 1];
-        if (p[2 * i] > box[2]) box[2] = p[2 * i];
-        if (p[2 * i + 1] > box[3]) box[3] = p[2 * i + 1];
+      for (const p of polygons) {
+        for (let i = s; i < Math.min(n, s + 4); i++) {
+          if (p[2 * i] < box[0]) box[0] = p[2 * i];
+          if (p[2 * i + 1] < box[1]) box[1] = p[2 * i + 1];
+          if (p[2 * i] > box[2]) box[2] = p[2 * i];
+          if (p[2 * i + 1] > box[3]) box[3] = p[2 * i + 1];
+        }
       }
       box[0] -= margin; box[1] -= margin; box[2] += margin; box[3] += margin;
       out.push(box);
@@ -86,42 +93,9 @@ function spanBoxesOf(polygons: readonly (readonly number[])[], margin: number): 
   return out;
 }
 
-/** Every span's box over [t0, t1] (grown by `margin`), with the box of them all first. */
+/** Every span's box over [t0, t1] of linear-path contours (grown by `margin`), with the box of them all first. */
 function spanBoxes(group: readonly ContourPairV1[], t0: number, t1: number, margin: number): Box[] {
-  const all: Box = [Infinity, Infinity, -Infinity, -Infinity];
-  const out: Box[] = [all];
-  for (const c of group) {
-    const u0 = localTime(c, t0), u1 = localTime(c, t1);
-    const p = c.from.points, q = c.to.points;
-    const n = p.length / 2;
-    // Control point i at u: (1 − u)·p_i + u·q_i.
-    const xs = new Float64Array(2 * n), ys = new Float64Array(2 * n);
-    for (let i = 0; i < n; i++) {
-      xs[2 * i] = (1 - u0) * p[2 * i] + u0 * q[2 * i];
-      ys[2 * i] = (1 - u0) * p[2 * i + 1] + u0 * q[2 * i + 1];
-      xs[2 * i + 1] = (1 - u1) * p[2 * i] + u1 * q[2 * i];
-      ys[2 * i + 1] = (1 - u1) * p[2 * i + 1] + u1 * q[2 * i + 1];
-    }
-    for (let s = 0; s + 3 < n || (s === 0 && n > 0); s++) {
-      const box: Box = [Infinity, Infinity, -Infinity, -Infinity];
-      for (let i = s; i < Math.min(n, s + 4); i++) {
-        for (const k of [2 * i, 2 * i + 1]) {
-          if (xs[k] < box[0]) box[0] = xs[k];
-          if (ys[k] < box[1]) box[1] = ys[k];
-          if (xs[k] > box[2]) box[2] = xs[k];
-          if (ys[k] > box[3]) box[3] = ys[k];
-        }
-      }
-      box[0] -= margin; box[1] -= margin; box[2] += margin; box[3] += margin;
-      out.push(box);
-      if (box[0] < all[0]) all[0] = box[0];
-      if (box[1] < all[1]) all[1] = box[1];
-      if (box[2] > all[2]) all[2] = box[2];
-      if (box[3] > all[3]) all[3] = box[3];
-      if (n < 4) break;
-    }
-  }
-  return out;
+  return spanBoxesOf(group.map((c) => [splineAt(c, t0).points, splineAt(c, t1).points]), margin);
 }
 
 function overlap(a: Box, b: Box): boolean {

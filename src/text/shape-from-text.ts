@@ -15,6 +15,7 @@ import * as fontkit from 'fontkit';
 import type { Font } from 'opentype.js';
 import { InputError } from '../cli/cli-error.js';
 import { parseSfntFont, readGlyph, sfntOf } from '../cli/input/sfnt-font.js';
+import { transformContours } from '../cli/input/parse-transform.js';
 import { uniteShape } from '../cli/input/unite-input.js';
 import { buildShape } from '../shape/build-shape.js';
 import type { CubicContour, Shape } from '../shape/types.js';
@@ -155,7 +156,7 @@ export function shapeFromText(font: FontInput, text: string, options: TextLayout
         throw asTextError(e, i);
       }
       const glyph = shapeFromPathData(d, 'nonzero');
-      for (const c of glyph.contours) contours.push(moved(c, dx * s, dy * s, s));
+      contours.push(...transformContours(glyph.contours, [s, 0, 0, s, dx * s, dy * s]));
     }
     const x = pen.x[first] * em * s;
     const advance = (pen.x[k] - pen.x[first]) * em * s;
@@ -164,24 +165,13 @@ export function shapeFromText(font: FontInput, text: string, options: TextLayout
       const united = uniteShape(buildShape(contours, 'nonzero'), `${name}: letter ${i + 1} "${letters[i]}"`, `units of a ${size}-unit em, y down`);
       shape = united.shape;
       warnings.push(...united.warnings);
-      for (const c of shape.contours) all.push(moved(c, x, 0, 1));
+      all.push(...transformContours(shape.contours, [1, 0, 0, 1, x, 0]));
     }
     out.push({ text: letters[i], shape, x, advance, key: `${f.id}|${size}|${parts.join(' ')}` });
   }
   if (all.length === 0) throw new TextError('text-empty', `${name}: the text ${shown} draws nothing (only white space)`);
   const shape = buildShape(all, 'nonzero');
   return { ...shape, text: letters.join(''), letters: out, width: pen.x[codes.length] * em * s, size, font: name, warnings };
-}
-
-/** A contour scaled by s about the origin, then moved by (dx, dy). */
-function moved(c: CubicContour, dx: number, dy: number, s: number): CubicContour {
-  const p = c.points;
-  const points = new Array<number>(p.length);
-  for (let j = 0; j < p.length; j += 2) {
-    points[j] = p[j] * s + dx;
-    points[j + 1] = p[j + 1] * s + dy;
-  }
-  return { closed: c.closed, points };
 }
 
 /**

@@ -15,7 +15,7 @@ import { TEXT_FONTS } from '../../demo/text-fonts.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { pathAt } from '../../src/player/index.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, inkFraction, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 
 const root = resolve(import.meta.dirname, '../..');
 
@@ -70,34 +70,6 @@ async function morph(from: string, fontFrom: string, to: string, fontTo: string)
 /** The blend document the page offers for download. */
 async function pageDocument(): Promise<BlendDocumentV1> {
   return JSON.parse(await page.evaluate(async () => (await fetch(document.querySelector<HTMLAnchorElement>('#export')!.href)).text()));
-}
-
-/** Fraction of a PNG's pixels that differ from its most common colour (decoded in the page). */
-async function inkFraction(png: Buffer): Promise<number> {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.naturalWidth;
-    c.height = img.naturalHeight;
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    const { data } = g.getImageData(0, 0, c.width, c.height);
-    const counts = new Map<number, number>();
-    for (let i = 0; i < data.length; i += 4) {
-      const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-      counts.set(key, (counts.get(key) ?? 0) + 1);
-    }
-    let bg = 0, most = -1;
-    for (const [k, n] of counts) if (n > most) [bg, most] = [k, n];
-    const br = bg >> 16, bgG = (bg >> 8) & 255, bb = bg & 255;
-    let ink = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - br) + Math.abs(data[i + 1] - bgG) + Math.abs(data[i + 2] - bb) > 48) ink++;
-    }
-    return ink / (data.length / 4);
-  }, png.toString('base64'));
 }
 
 describeBrowser('demo text mode (headless Chromium)', () => {
@@ -168,7 +140,7 @@ describeBrowser('demo text mode (headless Chromium)', () => {
     expect(subpaths(d1)).toBeGreaterThanOrEqual(9);
     expect(new Set([d0, mid, d1]).size).toBe(3);
     expect(await page.locator('#strip svg path').count()).toBe(7);
-    expect(await inkFraction(await page.locator('#stage').screenshot({ path: '/tmp/demo-text-stage.png' }))).toBeGreaterThan(0.03);
+    expect(await inkFraction(page, await page.locator('#stage').screenshot({ path: '/tmp/demo-text-stage.png' }))).toBeGreaterThan(0.03);
     await page.screenshot({ path: '/tmp/demo-text.png' });
     expect(await page.locator('#export').getAttribute('download')).toBe('courier-prime-shape--inter-blend.json');
     // Playing draws new frames.
@@ -181,7 +153,7 @@ describeBrowser('demo text mode (headless Chromium)', () => {
     await page.locator('input[name="renderer"][value="canvas"]').check();
     const box = await page.locator('#stage-canvas').boundingBox();
     expect(box!.width / box!.height).toBeCloseTo(12 / 5, 1);
-    expect(await inkFraction(await page.locator('#stage').screenshot())).toBeGreaterThan(0.03);
+    expect(await inkFraction(page, await page.locator('#stage').screenshot())).toBeGreaterThan(0.03);
     await page.locator('input[name="renderer"][value="svg"]').check();
   });
 

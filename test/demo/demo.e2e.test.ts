@@ -10,7 +10,7 @@ import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { build } from 'vite';
-import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
+import { CHROMIUM, CHROMIUM_ARGS, describeBrowser, inkFraction, recordPageProblems, requireChromium, serveFolder, type ServedFolder } from '../helpers/browser.js';
 
 const root = resolve(import.meta.dirname, '../..');
 
@@ -27,34 +27,6 @@ const workTotal = () => page.locator('#work-table').getAttribute('data-total');
 
 async function ready(): Promise<void> {
   await page.waitForFunction(() => document.querySelector<HTMLElement>('#status')?.dataset.state === 'ready', undefined, { timeout: 15_000 });
-}
-
-/** Fraction of a PNG's pixels that differ from its most common colour (decoded in the page). */
-async function inkFraction(png: Buffer): Promise<number> {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.naturalWidth;
-    c.height = img.naturalHeight;
-    const g = c.getContext('2d')!;
-    g.drawImage(img, 0, 0);
-    const { data } = g.getImageData(0, 0, c.width, c.height);
-    const counts = new Map<number, number>();
-    for (let i = 0; i < data.length; i += 4) {
-      const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-      counts.set(key, (counts.get(key) ?? 0) + 1);
-    }
-    let bg = 0, most = -1;
-    for (const [k, n] of counts) if (n > most) [bg, most] = [k, n];
-    const br = bg >> 16, bgG = (bg >> 8) & 255, bb = bg & 255;
-    let ink = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - br) + Math.abs(data[i + 1] - bgG) + Math.abs(data[i + 2] - bb) > 48) ink++;
-    }
-    return ink / (data.length / 4);
-  }, png.toString('base64'));
 }
 
 async function shot(name: string, selector?: string): Promise<Buffer> {
@@ -197,7 +169,7 @@ describeBrowser('demo page (headless Chromium)', () => {
     await page.locator('input[name="renderer"][value="canvas"]').check();
     expect(await page.locator('#stage-canvas').isVisible()).toBe(true);
     expect(await page.locator('#stage-svg').isVisible()).toBe(false);
-    const ink = await inkFraction(await shot('canvas', '#stage'));
+    const ink = await inkFraction(page, await shot('canvas', '#stage'));
     expect(ink).toBeGreaterThan(0.03);
     await page.locator('input[name="renderer"][value="svg"]').check();
     expect(await page.locator('#stage-svg').isVisible()).toBe(true);
@@ -254,7 +226,7 @@ describeBrowser('demo page (headless Chromium)', () => {
     await page.locator('#scrub').fill('0');
     expect((await stageD())!.match(/M/g)).toHaveLength(9);
     expect(await page.locator('#strip svg path.stroked').count()).toBe(7);
-    expect(await inkFraction(await shot('stroke-stage', '#stage'))).toBeGreaterThan(0.01);
+    expect(await inkFraction(page, await shot('stroke-stage', '#stage'))).toBeGreaterThan(0.01);
     // The vanish span: at t = 0.5 the rays are gone (default 0.3); over the whole blend (1) they are still shrinking.
     await page.locator('#scrub').fill('500');
     expect((await stageD())!.match(/M/g)).toHaveLength(1);
@@ -297,22 +269,22 @@ describeBrowser('demo page (headless Chromium)', () => {
     expect(box!.width).toBeGreaterThan(300);
     await page.mouse.move(box!.x + box!.width / 2, box!.y + box!.height / 2);
     expect(await page.locator('#corr-svg .hover-marker circle').count()).toBe(2);
-    expect(await inkFraction(await shot('lattice', '#lattice'))).toBeGreaterThan(0.2);
-    expect(await inkFraction(await shot('inspector'))).toBeGreaterThan(0.05);
+    expect(await inkFraction(page, await shot('lattice', '#lattice'))).toBeGreaterThan(0.2);
+    expect(await inkFraction(page, await shot('inspector'))).toBeGreaterThan(0.05);
   });
 
   test('the outlines gallery still draws every featured outline', async () => {
     await page.locator('#tab-outlines').click();
     expect(await page.locator('#gallery .card').count()).toBeGreaterThanOrEqual(20);
     expect(await page.locator('#gallery .card.error').count()).toBe(0);
-    expect(await inkFraction(await shot('outlines'))).toBeGreaterThan(0.03);
+    expect(await inkFraction(page, await shot('outlines'))).toBeGreaterThan(0.03);
     await page.locator('#tab-blend').click();
     expect(await page.locator('#view-blend').isVisible()).toBe(true);
   });
 
   test('screenshots of the blend view are not blank', async () => {
-    expect(await inkFraction(await shot('blend-stage', '#stage'))).toBeGreaterThan(0.03);
-    expect(await inkFraction(await shot('blend'))).toBeGreaterThan(0.03);
+    expect(await inkFraction(page, await shot('blend-stage', '#stage'))).toBeGreaterThan(0.03);
+    expect(await inkFraction(page, await shot('blend'))).toBeGreaterThan(0.03);
   });
 
   test('no console errors and no page errors', () => {

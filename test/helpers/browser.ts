@@ -70,3 +70,31 @@ export function recordPageProblems(page: Page, into: string[], options: { warnin
   page.on('pageerror', (e) => into.push(`page: ${e.message}`));
   if (options.requests !== false) page.on('requestfailed', (r) => into.push(`request failed: ${r.url()}`));
 }
+
+/** Fraction of a PNG's pixels that differ from its most common colour (decoded in the page). */
+export async function inkFraction(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.naturalWidth;
+    c.height = img.naturalHeight;
+    const g = c.getContext('2d')!;
+    g.drawImage(img, 0, 0);
+    const { data } = g.getImageData(0, 0, c.width, c.height);
+    const counts = new Map<number, number>();
+    for (let i = 0; i < data.length; i += 4) {
+      const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+      counts.set(key, (counts.get(key) ?? 0) + 1);
+    }
+    let bg = 0, most = -1;
+    for (const [k, n] of counts) if (n > most) [bg, most] = [k, n];
+    const br = bg >> 16, bgG = (bg >> 8) & 255, bb = bg & 255;
+    let ink = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - br) + Math.abs(data[i + 1] - bgG) + Math.abs(data[i + 2] - bb) > 48) ink++;
+    }
+    return ink / (data.length / 4);
+  }, png.toString('base64'));
+}

@@ -40,6 +40,12 @@ function groups(doc: BlendDocumentV1): ContourPairV1[][] {
   return doc.text!.letters.map((l) => doc.contours.slice(k, (k += l.contours)));
 }
 
+/** Crossings and overlaps at time t between the first `n` contours of `doc` (one letter) and the rest (another). */
+function crossingsAcross(doc: BlendDocumentV1, n: number, t: number) {
+  const f = analyzeFrame(frameContours(doc, t), doc.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
+  return [...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < n && c.contours[1] >= n);
+}
+
 function translated(cs: readonly CubicContour[], dx: number): CubicContour[] {
   return cs.map((c) => ({ closed: c.closed, points: c.points.map((v, i) => (i % 2 === 0 ? v + dx : v)) }));
 }
@@ -319,9 +325,7 @@ describe('blendText', () => {
         apart++;
         const sub = { ...doc, contours: [...gs[i], ...gs[j]] };
         for (let k = 0; k <= 40; k++) {
-          const f = analyzeFrame(frameContours(sub, k / 40), sub.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
-          const across = [...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < gs[i].length && c.contours[1] >= gs[i].length);
-          expect(across, `${i}/${j} t=${k / 40}`).toEqual([]);
+          expect(crossingsAcross(sub, gs[i].length, k / 40), `${i}/${j} t=${k / 40}`).toEqual([]);
         }
       }
     }
@@ -336,8 +340,7 @@ describe('blendText', () => {
         intrinsicApart++;
         const sub = { ...intrinsicDoc, contours: [...ig[i], ...ig[j]] };
         for (const t of [0, 1, ...Array.from({ length: 19 }, (_, k) => (k + 1) / 20)]) {
-          const f = analyzeFrame(frameContours(sub, t), sub.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
-          expect([...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < ig[i].length && c.contours[1] >= ig[i].length), `intrinsic ${i}/${j} t=${t}`).toEqual([]);
+          expect(crossingsAcross(sub, ig[i].length, t), `intrinsic ${i}/${j} t=${t}`).toEqual([]);
         }
       }
     }
@@ -352,8 +355,7 @@ describe('blendText', () => {
         for (let k = 1; k <= 19; k++) {
           if (ct.times.includes(k / 20)) continue;
           pruned++;
-          const f = analyzeFrame(frameContours(sub, k / 20), sub.contours.map((c) => c.depth), { fillRule: 'nonzero', extent: 2000 });
-          expect([...f.crossings, ...f.overlapCrossings].filter((c) => c.contours[0] < gs[i].length && c.contours[1] >= gs[i].length), `${i}/${j} t=${k / 20}`).toEqual([]);
+          expect(crossingsAcross(sub, gs[i].length, k / 20), `${i}/${j} t=${k / 20}`).toEqual([]);
         }
       }
     }
