@@ -114,6 +114,8 @@ interface Outcome {
   overlaps: number | null;
   /** Preparation time, ms: blend() for shapeblend, the tween's creation and first render for GSAP, interpolate*() for flubber. */
   prepMs: number;
+  /** shapeblend on filled pairs: the guard blended the bands by their centre lines (a stroke document); absent elsewhere. */
+  centreLines?: boolean;
 }
 
 const failedOutcome = (failed: string | null, declined: string | null = null): Outcome => ({
@@ -156,7 +158,12 @@ function shapeblendRun(e: Ends, keep: (doc: BlendDocumentV1, analysisInk: InkJud
     : {};
   let doc = blend(e.from, e.to, options);
   const prepMs = timeMs(() => (doc = blend(e.from, e.to, options)), RUNS, WARMUP);
-  const j = inkOf(e, (t) => pathAt(doc, t, { intrinsic }));
+  // A filled pair blended by its centre lines (docs/design.md §6.9) draws strokes: its frames
+  // are judged as the strokes they paint, against the ink the filled inputs paint.
+  const s = !e.stroke ? doc.stroke : undefined;
+  const j = s
+    ? judgeInk(parsePath(e.from), parsePath(e.to), (t) => parsePath(pathAt(doc, t, { intrinsic })), { fillRule: FILL_RULE, times: TIMES, stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true })
+    : inkOf(e, (t) => pathAt(doc, t, { intrinsic }));
   if (e.stroke) {
     keep(doc, null);
     return { ok: true, declined: null, failed: null, ...fromInk(j), clean: null, crossingFrames: null, overlaps: null, prepMs };
@@ -169,6 +176,7 @@ function shapeblendRun(e: Ends, keep: (doc: BlendDocumentV1, analysisInk: InkJud
     clean: q.clean, crossingFrames: q.frames.filter((f) => !f.clean).length,
     overlaps: q.frames.reduce<number | null>((n, f) => { const o = overlapsOf(f); return typeof o === 'number' ? (n ?? 0) + o : n; }, null),
     prepMs,
+    ...(s ? { centreLines: true } : {}),
   };
 }
 

@@ -116,9 +116,10 @@ export interface InkStroke {
  * @param polylines - the centre lines; not modified
  * @param r - half the stroke width, ≥ 0 (0 paints nothing)
  * @param stroke - caps and joins
+ * @param miters - paint miter joins with their spikes (within SVG's miter limit 4) instead of as bevels
  * @returns a new edge set
  */
-export function strokeEdges(polylines: readonly Polyline[], r: number, stroke: InkStroke): InkEdges {
+export function strokeEdges(polylines: readonly Polyline[], r: number, stroke: InkStroke, miters = false): InkEdges {
   const b = edgeBuilder();
   if (!(r > 0)) return b.done();
   const polygon = (pts: readonly number[]) => {
@@ -191,8 +192,18 @@ export function strokeEdges(polylines: readonly Polyline[], r: number, stroke: I
       const l0 = Math.hypot(x - v[2 * k], y - v[2 * k + 1]), l1 = Math.hypot(v[2 * j] - x, v[2 * j + 1] - y);
       const n0x = -(y - v[2 * k + 1]) / l0 * r, n0y = (x - v[2 * k]) / l0 * r;
       const n1x = -(v[2 * j + 1] - y) / l1 * r, n1y = (v[2 * j] - x) / l1 * r;
-      polygon([x, y, x + n0x, y + n0y, x + n1x, y + n1y]);
-      polygon([x, y, x - n0x, y - n0y, x - n1x, y - n1y]);
+      // With `miters`, a miter join within SVG's default limit (4) paints its spike: the kite
+      // from the vertex through both outer corners to where the offset edges meet.
+      const cos = (n0x * n1x + n0y * n1y) / (r * r);
+      const limit = miters && stroke.join === 'miter' && 2 / (1 + cos) <= 16;
+      for (const side of [1, -1]) {
+        const ax = x + side * n0x, ay = y + side * n0y, bx = x + side * n1x, by = y + side * n1y;
+        if (limit && cos < 1 - 1e-12) {
+          const mx = (n0x + n1x) / 2, my = (n0y + n1y) / 2;
+          const f = (r * r) / (mx * mx + my * my);
+          polygon([x, y, ax, ay, x + side * mx * f, y + side * my * f, bx, by]);
+        } else polygon([x, y, ax, ay, bx, by]);
+      }
     }
   }
   return b.done();

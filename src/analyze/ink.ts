@@ -70,6 +70,12 @@ export interface InkJudgeOptions {
     readonly cap?: 'butt' | 'round' | 'square';
     readonly join?: 'miter' | 'round' | 'bevel';
   };
+  /**
+   * With `stroke`: the ends given are filled outlines under `fillRule` (the inputs of a blend of
+   * their centre lines, docs/design.md §6.9), and only the frames are stroked: the ink judged
+   * against what the inputs paint [false].
+   */
+  readonly filledEnds?: boolean;
 }
 
 /** The ink of one frame. */
@@ -138,6 +144,8 @@ export interface InkContext {
   readonly eps: number;
   readonly stroke: InkStroke | null;
   readonly lineWeight: 'thickness' | 'perimeter';
+  /** The rule the ends are filled with when they are filled while the frames are stroked (options.filledEnds), else null. */
+  readonly endsFilled?: 'nonzero' | 'evenodd' | null;
 }
 
 /**
@@ -270,7 +278,8 @@ export function inkContext(from: readonly CubicContour[], to: readonly CubicCont
   if (!(minX <= maxX) || !Number.isFinite(minX + maxX + minY + maxY)) { minX = 0; minY = 0; maxX = 0; maxY = 0; }
   const size = Math.max(maxX - minX, maxY - minY) || Math.max(1, Math.abs(minX), Math.abs(minY));
   const h = size / resolution;
-  return { lattice: { ox: minX, oy: minY, h }, rule: stroke ? 'nonzero' : rule, tolerance: h / 8, eps: size * 1e-12, stroke, lineWeight };
+  const endsFilled = stroke && options.filledEnds === true ? rule : null;
+  return { lattice: { ox: minX, oy: minY, h }, rule: stroke ? 'nonzero' : rule, tolerance: h / 8, eps: size * 1e-12, stroke, lineWeight, endsFilled };
 }
 
 /**
@@ -325,8 +334,9 @@ export function paintJudgement(
   width: ((t: number) => number) | null, resolution: number, sharedOnly = false,
 ): PaintedInk | null {
   const { h } = ctx.lattice;
-  const a = paint(ctx, from, width ? width(0) : 0, true);
-  const b = paint(ctx, to, width ? width(1) : 0, true);
+  const ends = ctx.endsFilled ? { ...ctx, stroke: null, rule: ctx.endsFilled } : ctx;
+  const a = paint(ends, from, width ? width(0) : 0, true);
+  const b = paint(ends, to, width ? width(1) : 0, true);
   const shared = intersectSpans(a.spans, b.spans, h);
   const sharedArea = shared.area;
   const sharedApplies = sharedArea > 0 && sharedArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);

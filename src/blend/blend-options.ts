@@ -65,6 +65,14 @@ export interface BlendOptions extends Partial<WorkParams> {
    */
   readonly guard?: boolean;
   /**
+   * With the guard, filled line icons (outlines drawn in bands of one width, as icon sets outline
+   * their strokes) whose filled blend lets the line weight drift or crosses may be blended by
+   * their centre lines instead: a stroke document at the bands' width, whose ends repaint the
+   * inputs' ink to within 5 % (docs/design.md §6.9) [true]. false keeps every document a fill,
+   * for documents that must be painted alike (a sequence's steps, a text's letters).
+   */
+  readonly centreLines?: boolean;
+  /**
    * Size limits of the work blend() takes on: `contours` and `segments` (cubics, after arcs and
    * quadratics are converted) per input [200, 10000], `lattice`, the nodes (R + 1)(C + 1) of
    * one pair's correspondence lattice, R and C its contours' spans after soft knots [4,000,000],
@@ -119,7 +127,7 @@ export const MIN_SOFT_KNOTS = 0.002;
 /** The options blend() knows (any other key is an 'unknown-option' error). */
 const KNOWN_OPTIONS = [
   'stretch', 'bend', 'kink', 'kinkExponent', 'travel', 'softKnots', 'maxRun', 'band', 'path', 'precision', 'anchors',
-  'fillRule', 'paint', 'stroke', 'vanishSpan', 'lean', 'guard', 'limits', 'viewBox',
+  'fillRule', 'paint', 'stroke', 'vanishSpan', 'lean', 'guard', 'centreLines', 'limits', 'viewBox',
 ] as const;
 
 /** Options with every default filled in (precision still possibly undefined = automatic). */
@@ -138,6 +146,8 @@ export interface ResolvedBlendOptions {
   readonly vanishSpan: number;
   readonly lean: number;
   readonly guard: boolean;
+  /** Whether the guard may blend filled bands by their centre lines (BlendOptions.centreLines). */
+  readonly centreLines: boolean;
   readonly limits: BlendLimits;
   /** The box the inputs are drawn in, recorded as the document's viewBox, or null. */
   readonly viewBox: readonly [number, number, number, number] | null;
@@ -324,8 +334,10 @@ function resolveKnown(o: BlendOptions): ResolvedBlendOptions {
   if (typeof lean !== 'number' || !(lean >= 0 && lean <= 0.01)) throw badOption('lean', `option \"lean" must be a number in [0, 0.01], got ${String(lean)}`);
   const guard = o.guard ?? true;
   if (typeof guard !== 'boolean') throw badOption('guard', `option \"guard" must be true or false, got ${String(guard)}`);
+  const centreLines = o.centreLines ?? true;
+  if (typeof centreLines !== 'boolean') throw badOption('centreLines', `option \"centreLines" must be true or false, got ${String(centreLines)}`);
   const viewBox = resolveViewBox(o.viewBox);
-  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, limits, viewBox };
+  return { work, softKnots, maxRun, band, path, precision, anchors, fillRule, paint, stroke, vanishSpan, lean, guard, centreLines, limits, viewBox };
 }
 
 /** Option viewBox read once, into a copy: four finite numbers, a positive width and height. */

@@ -1,7 +1,7 @@
 // blendSequence([K₀, K₁, …, Kₙ]): one animation through several shapes, as a blend per step
 // (Kᵢ → Kᵢ₊₁, and Kₙ → K₀ for a loop), each solved by blend() with the same options.
 
-import type { BlendSequenceV1 } from '../format/types.js';
+import type { BlendDocumentV1, BlendSequenceV1 } from '../format/types.js';
 import { MAX_SEQUENCE_STEPS } from '../format/decode-sequence.js';
 import { SEQUENCE_FORMAT_NAME, SEQUENCE_FORMAT_VERSION } from '../format/version.js';
 import { BlendInputError } from '../shape/blend-input-error.js';
@@ -56,8 +56,28 @@ export function blendSequence(shapes: readonly (string | Shape)[], options: Sequ
     } catch (e) {
       throw reRooted(e, shapes, a, b);
     }
-    if (key !== null) solved.set(key, doc);
+      if (key !== null) solved.set(key, doc);
     out.push(doc);
+  }
+  // Every step is painted alike (the sequence format's rule): where the guard blended some steps
+  // of filled line icons by their centre lines (stroke documents) but not all, those steps are
+  // blended again as fills.
+  if (out.some((d) => d.stroke) && out.some((d) => !d.stroke) && (blendOptions.paint ?? 'fill') === 'fill') {
+    const again = new Map<BlendDocumentV1, BlendDocumentV1>();
+    for (let i = 0; i < out.length; i++) {
+      if (!out[i].stroke) continue;
+      const a = i, b = (i + 1) % n;
+      let doc = again.get(out[i]);
+      if (!doc) {
+        try {
+          doc = blend(shapes[a], shapes[b], { ...blendOptions, centreLines: false });
+        } catch (e) {
+          throw reRooted(e, shapes, a, b);
+        }
+        again.set(out[i], doc);
+      }
+      out[i] = doc;
+    }
   }
   return { format: SEQUENCE_FORMAT_NAME, version: SEQUENCE_FORMAT_VERSION, loop, steps: out };
 }

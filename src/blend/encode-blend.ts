@@ -54,6 +54,7 @@ export function encodeOptions(opts: ResolvedBlendOptions, decimals: number): Ble
     ...(opts.paint === 'stroke' ? { paint: opts.paint } : {}),
     ...(opts.vanishSpan < 1 ? { vanishSpan: opts.vanishSpan } : {}),
     ...(opts.lean > 0 ? { lean: opts.lean } : {}),
+    ...(!opts.centreLines && opts.paint === 'fill' ? { centreLines: false } : {}),
   };
 }
 

@@ -119,6 +119,12 @@ export const NEAR_SHARE = 0.6;
  */
 export const OUTLINE_SHARE = 0.5;
 
+/**
+ * The change of a blend of filled bands by their centre lines (band-blend.ts); the stroke
+ * blend's own guard's change, if any, follows it after a comma.
+ */
+export const BAND_CHANGE = 'bands blended by their centre lines';
+
 /** The `quality.tried[].change` of another vanish span s. */
 const spanChange = (s: number) => `vanish span ${s}`;
 
@@ -133,6 +139,10 @@ export function optionsAfterChange(o: ResolvedBlendOptions, change: string): Res
   // A candidate whose crossing contours were given the intrinsic path records the same options
   // (the path is per contour in the document).
   if (change === SELF_INTRINSIC_FIRST || change === SHARED_INK_FIRST || change === PINNED_CHANGE || change === PIECES_CHANGE) return o;
+  // Centre lines: the options the request asked for (the stroke is the bands', not an option),
+  // with the stroke blend's own change applied.
+  if (change === BAND_CHANGE) return o;
+  if (change.startsWith(`${BAND_CHANGE}, `)) return optionsAfterChange(o, change.slice(BAND_CHANGE.length + 2));
   if (change.endsWith(SHARED_INK)) return optionsAfterChange(o, change.slice(0, -SHARED_INK.length));
   if (change.endsWith(SELF_INTRINSIC)) return optionsAfterChange(o, change.slice(0, -SELF_INTRINSIC.length));
   if (change === INTRINSIC_CHANGE) return { ...o, path: 'intrinsic' };

@@ -104,6 +104,8 @@ export interface BlendOptionsV1 {
   vanishSpan?: number;
   /** Knot-removal tolerance the document was made with, a fraction of the shapes' extent (absent: 0, every knot kept). */
   lean?: number;
+  /** false: the guard was not to blend filled bands by their centre lines (absent: it may, docs/design.md §6.9). */
+  centreLines?: false;
 }
 
 /** What the quality guard checked (19 frames, t = 0.05 … 0.95) and what it tried. */
@@ -133,6 +135,12 @@ export interface QualityV1 {
   fillRule?: 'nonzero' | 'evenodd';
   /** The ink of the kept blend (docs/design.md §9.1), where the ink rules apply (ends nearly alike, or band-like); absent elsewhere. */
   ink?: InkV1;
+  /**
+   * Present when the guard blended filled bands by their centre lines (chosen starts with
+   * "bands blended by their centre lines", docs/design.md §6.9): how well the stroked ends
+   * repaint each input's ink, |S ∩ F| / |S ∪ F|.
+   */
+  centreLines?: { fidelity: [number, number] };
 }
 
 /** Which ink a contour of the guard's ink pieces is a piece of (ContourPairV1.ink). */

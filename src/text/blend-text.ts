@@ -197,7 +197,8 @@ export function letterJobs(from: TextShape, to: TextShape, options: TextBlendOpt
  */
 export function solveLetter(job: LetterJob, options: TextBlendOptions = {}): SolvedLetter {
   const { pairing: _p, align: _a, ...rest } = options;
-  const blendOptions: BlendOptions = { ...rest, viewBox: undefined };
+  // Every letter is a fill: one document paints all its letters alike (no centre lines).
+  const blendOptions: BlendOptions = { ...rest, viewBox: undefined, centreLines: false };
   if (job.from && job.to) {
     const doc = blend(job.from, job.to, blendOptions);
     return { contours: doc.contours, decimals: doc.options.precision, quality: doc.quality, work: doc.work, fillRule: doc.fillRule, judged: doc.quality !== undefined || !doc.options.guard };

@@ -1,6 +1,7 @@
 // Local type declaration for the part of clipper-lib 6.4.2 (Angus Johnson's Clipper, ported to
 // JavaScript) that src/blend/shared-ink.ts uses: offsetting closed polygons and intersecting them
-// under the nonzero rule, on integer coordinates. The package ships no declarations.
+// under the nonzero rule, on integer coordinates (and that test/analyze/centre-lines.test.ts uses to
+// outline stroked lines). The package ships no declarations.
 // Reference: clipper-lib 6.4.2, clipper.js (ClipperOffset, Clipper.Execute).
 
 declare module 'clipper-lib' {
@@ -9,7 +10,7 @@ declare module 'clipper-lib' {
     type Path = IntPoint[];
     type Paths = Path[];
     const JoinType: { jtSquare: number; jtRound: number; jtMiter: number };
-    const EndType: { etClosedPolygon: number };
+    const EndType: { etClosedPolygon: number; etClosedLine: number; etOpenButt: number; etOpenSquare: number; etOpenRound: number };
     const ClipType: { ctIntersection: number; ctUnion: number; ctDifference: number };
     const PolyType: { ptSubject: number; ptClip: number };
     const PolyFillType: { pftEvenOdd: number; pftNonZero: number };

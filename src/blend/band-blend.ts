@@ -1,0 +1,100 @@
+// Line icons blended by their centre lines (docs/design.md §6.9): where two filled shapes are
+// drawn in bands of one width (outlined strokes) and the filled blend lets the line weight
+// drift or crosses, the bands are read back as centre lines and blended as one stroke document
+// at the bands' width, which the player strokes: the weight then stays the ends' by
+// construction, however the lines bend, turn over or part.
+
+import { centreLineStyles, type CentreLines } from '../analyze/centre-lines.js';
+import type { BlendDocumentV1 } from '../format/types.js';
+import type { CubicContour, FillRule, Shape } from '../shape/types.js';
+import type { BlendOptions } from './blend-options.js';
+import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
+
+/**
+ * Least share of an input's ink the stroked centre lines must repaint, |S ∩ F| / |S ∪ F| on a
+ * 256-line lattice: the ends of the stroke document are the inputs to within this. Outlined
+ * strokes of Carbon, Fluent regular, Material Symbols outlined, CoreUI and Bootstrap repaint at
+ * 0.95–1.00 (median 0.98 on the tune half of the toggle corpus); a filled dot, a filled
+ * speaker cone or bands of two widths bring an icon below it.
+ */
+export const MIN_FIDELITY = 0.95;
+
+/** Largest loss of the common ink's kept share a band blend may bring against the filled blend it replaces. */
+const SHARED_SLACK = 0.02;
+
+/**
+ * Whether the guard's filled blend is one that centre lines may do better: its ends are band-like
+ * (the guard measured their weight), and it lets the weight drift past MAX_WEIGHT_DRIFT or
+ * is not clean.
+ */
+export function wantsBands(doc: BlendDocumentV1): boolean {
+  const q = doc.quality;
+  const drift = q?.ink?.weightDrift;
+  if (!q || drift === null || drift === undefined || doc.stroke) return false;
+  return drift > MAX_WEIGHT_DRIFT || !q.clean;
+}
+
+/**
+ * The inputs' centre lines in the one stroke style both repaint best (the larger of the two
+ * fidelities' minimum), or null where either end is not bands of one width (MIN_FIDELITY).
+ */
+export function bandInputs(
+  a: readonly CubicContour[], ruleA: FillRule, b: readonly CubicContour[], ruleB: FillRule,
+): { a: CentreLines; b: CentreLines } | null {
+  const sa = centreLineStyles(a, ruleA);
+  if (!sa || sa[0].fidelity < MIN_FIDELITY) return null;
+  const sb = centreLineStyles(b, ruleB);
+  if (!sb || sb[0].fidelity < MIN_FIDELITY) return null;
+  let best: { a: CentreLines; b: CentreLines } | null = null;
+  for (const x of sa) {
+    const y = sb.find((s) => s.cap === x.cap && s.join === x.join);
+    if (!y || Math.min(x.fidelity, y.fidelity) < MIN_FIDELITY) continue;
+    if (!best || Math.min(x.fidelity, y.fidelity) > Math.min(best.a.fidelity, best.b.fidelity)) best = { a: x, b: y };
+  }
+  return best;
+}
+
+/**
+ * The blend of two filled band shapes by their centre lines: `reblend` makes the stroke
+ * document (the whole pipeline and its guard, paint 'stroke' at the bands' widths), kept when
+ * it is clean, holds the weight (MAX_WEIGHT_DRIFT, or less drift than the filled blend where
+ * that one is not clean) and keeps the common ink as well as the filled blend (within
+ * SHARED_SLACK, or MIN_SHARED_KEPT). Its record lists what the filled blend tried, then this
+ * change, and how well its ends repaint the inputs.
+ *
+ * @param filled - the guard's filled blend
+ * @param lines - the inputs' centre lines (bandInputs)
+ * @param reblend - blends two stroke shapes with extra options
+ * @returns the band blend, or null where the filled blend stays
+ */
+export function bandBlend(
+  filled: PlannedBlend, lines: { a: CentreLines; b: CentreLines }, reblend: (a: Shape, b: Shape, o: BlendOptions) => PlannedBlend,
+): PlannedBlend | null {
+  const shape = (c: CentreLines): Shape => ({ fillRule: 'nonzero', contours: c.lines.map((l) => ({ ...l, area: 0, depth: 0, parent: -1 })) });
+  const banded = reblend(shape(lines.a), shape(lines.b), {
+    paint: 'stroke', stroke: { width: [lines.a.width, lines.b.width], cap: lines.a.cap, join: lines.a.join },
+  });
+  const q = banded.doc.quality, fq = filled.doc.quality!;
+  const tried = [
+    ...fq.tried,
+    { change: BAND_CHANGE, clean: banded.doc.quality?.clean ?? false, minAreaRatio: banded.doc.quality?.minAreaRatio ?? null },
+    ...(q?.tried ?? []).map((t) => ({ ...t, change: `${BAND_CHANGE}, ${t.change}` })),
+  ];
+  const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
+  const drift = q?.ink?.weightDrift ?? null;
+  const filledDrift = fq.ink?.weightDrift ?? Infinity;
+  const shared = q?.ink?.sharedKept ?? null, filledShared = fq.ink?.sharedKept ?? null;
+  const keepsInk = filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
+  const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || (!fq.clean && drift < filledDrift));
+  if (!q || !q.clean || !keepsInk || !holds) {
+    return { ...filled, doc: record(filled.doc, fq.chosen) };
+  }
+  const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;
+  const doc = record(banded.doc, chosen);
+  return {
+    ...banded,
+    doc: { ...doc, quality: { ...doc.quality!, centreLines: { fidelity: [round4(lines.a.fidelity), round4(lines.b.fidelity)] } } },
+  };
+}
+
+const round4 = (x: number) => Number(x.toPrecision(4));
