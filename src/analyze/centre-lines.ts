@@ -2,7 +2,7 @@
 // as the strokes it was outlined from, so that it can be blended as centre lines at one width
 // and keep its line weight (docs/design.md §6.9).
 //
-// The ink is thinned to its skeleton on a lattice of cells about a twentieth of the line wide
+// The ink is thinned to its skeleton on a lattice of cells about a fourteenth of the line wide
 // (Zhang & Suen 1984, "A fast parallel algorithm for thinning digital patterns", CACM 27(3)),
 // the skeleton is read as a graph, spurs (the medial axis's branches into convex corners) are
 // pruned, the graph's edges are joined into strokes through junctions along their straightest
@@ -36,8 +36,8 @@ export interface CentreLines {
   readonly fidelity: number;
 }
 
-/** Cells across a band's width for the skeleton (a twentieth of the line: a cell is 5 % of it). */
-const CELLS_PER_WIDTH = 20;
+/** Cells across a band's width for the skeleton (a cell is 7 % of the line; 20 cells cost 1.5 times as much and repaint no better on the tune half of the toggle corpus). */
+const CELLS_PER_WIDTH = 14;
 /** Most cells across the shape's box (bounds the work for hairlines in a large box). */
 const MAX_CELLS = 1200;
 /** Lines of the lattice on which the repainted ink is compared with the input's. */
@@ -146,8 +146,11 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
     return c >= 0 && c < W && r >= 0 && r < H && painted[r * W + c] === 1 && clearance(segs, x, y) >= CORNER_DEPTH * width;
   };
   // Stable order on ties: the commonest style first.
+  // The lines depend on the cap only (where the ends stop), so each cap's are fitted once.
+  const byCap = new Map<InkStroke['cap'], CubicContour[]>();
   return STYLES.map((style) => {
-    const lines = centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep));
+    let lines = byCap.get(style.cap);
+    if (!lines) byCap.set(style.cap, (lines = centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep))));
     return { lines, width, cap: style.cap, join: style.join, fidelity: judge(lines, style) };
   }).sort((a, b) => b.fidelity - a.fidelity);
 }
@@ -425,12 +428,16 @@ function joinStrokes(graph: Graph, toUser: (p: number) => [number, number], widt
     const pts: [number, number][] = [];
     let key = startKey;
     let closed = false;
+    // The nodes passed: a stroke that would pass one again (through an X it drew itself) stops
+    // there, and what comes next is a stroke of its own, so that no line crosses itself.
+    const passed = new Set<number>();
     for (;;) {
       const e = key >> 1, end = (key & 1) as 0 | 1;
       done.add(e);
       const f = graph.edges[e];
       const from = end === 0 ? f.a : f.b, to = end === 0 ? f.b : f.a;
       if (pts.length === 0 && from >= 0) pts.push(centreOf(from));
+      if (from >= 0) passed.add(from);
       pts.push(...pointsFrom(e, end));
       if (to < 0) break;
       const farKey = 2 * e + (end === 0 ? 1 : 0);
@@ -438,6 +445,12 @@ function joinStrokes(graph: Graph, toUser: (p: number) => [number, number], widt
       if (next === undefined || done.has(next >> 1)) {
         pts.push(centreOf(to));
         if (next !== undefined && next === startKey) closed = true;
+        break;
+      }
+      if (passed.has(to)) {
+        partner.delete(farKey);
+        partner.delete(next);
+        pts.push(centreOf(to));
         break;
       }
       key = next;
@@ -455,18 +468,23 @@ function joinStrokes(graph: Graph, toUser: (p: number) => [number, number], widt
       continue;
     }
   }
-  // Strokes start at unpaired ends; what remains is rings through paired junctions.
-  for (const e of live) {
-    for (const end of [0, 1] as const) {
-      if (done.has(e)) continue;
-      const key = 2 * e + end;
-      if (!partner.has(key)) strokes.push(run(key));
+  // Strokes start at unpaired ends (a stroke cut where it would cross itself leaves new ones,
+  // so again until none is left); what remains is rings through paired junctions.
+  for (let more = true; more;) {
+    more = false;
+    for (const e of live) {
+      for (const end of [0, 1] as const) {
+        if (done.has(e) || partner.has(2 * e + end)) continue;
+        strokes.push(run(2 * e + end));
+        more = true;
+      }
     }
   }
   for (const e of live) {
     if (done.has(e)) continue;
     const s = run(2 * e);
-    strokes.push({ points: s.points.slice(0, -1), closed: true });
+    // A ring ends where it began: its last point (the junction it started at) is its first.
+    strokes.push(s.closed ? { points: s.points.slice(0, -1), closed: true } : s);
   }
   return strokes.filter((st) => st.points.length >= 2);
 }

@@ -8,7 +8,7 @@ import { centreLineStyles, type CentreLines } from '../analyze/centre-lines.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import type { BlendOptions } from './blend-options.js';
-import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
+import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
 
 /**
  * Least share of an input's ink the stroked centre lines must repaint, |S ∩ F| / |S ∪ F| on a
@@ -57,19 +57,25 @@ export function bandInputs(
 /**
  * The blend of two filled band shapes by their centre lines: `reblend` makes the stroke
  * document (the whole pipeline and its guard, paint 'stroke' at the bands' widths), kept when
- * it is clean, holds the weight (MAX_WEIGHT_DRIFT, or less drift than the filled blend where
- * that one is not clean) and keeps the common ink as well as the filled blend (within
- * SHARED_SLACK, or MIN_SHARED_KEPT). Its record lists what the filled blend tried, then this
- * change, and how well its ends repaint the inputs.
+ * it is orderly (no line crosses itself, the painted area stays above a quarter of the ends')
+ * and holds the weight (MAX_WEIGHT_DRIFT, or less drift than the filled blend where that one
+ * is not clean). Where the ends are drawn one from the other (`nearlyAlike`: a toggle's body),
+ * it must also keep their common ink as the filled blend does (MIN_SHARED_KEPT, or within
+ * SHARED_SLACK of it). Elsewhere the common ink is incidental overlap (two chevrons crossing,
+ * the bars of a menu where the X crosses them), which the filled blend kept only as still
+ * fragments under a band that swells: the morph a designer draws wins there. Its record lists
+ * what the filled blend tried, then this change, and how well its ends repaint the inputs.
  *
  * @param filled - the guard's filled blend
  * @param lines - the inputs' centre lines (bandInputs)
  * @param reblend - blends two stroke shapes with extra options
- * @returns the band blend, or null where the filled blend stays
+ * @param nearlyAlike - the ends are drawn one from the other (quality-guard.ts endsNearlyAlike)
+ * @returns the band blend, or the filled one with the attempt recorded
  */
 export function bandBlend(
   filled: PlannedBlend, lines: { a: CentreLines; b: CentreLines }, reblend: (a: Shape, b: Shape, o: BlendOptions) => PlannedBlend,
-): PlannedBlend | null {
+  nearlyAlike: boolean,
+): PlannedBlend {
   const shape = (c: CentreLines): Shape => ({ fillRule: 'nonzero', contours: c.lines.map((l) => ({ ...l, area: 0, depth: 0, parent: -1 })) });
   const banded = reblend(shape(lines.a), shape(lines.b), {
     paint: 'stroke', stroke: { width: [lines.a.width, lines.b.width], cap: lines.a.cap, join: lines.a.join },
@@ -84,9 +90,10 @@ export function bandBlend(
   const drift = q?.ink?.weightDrift ?? null;
   const filledDrift = fq.ink?.weightDrift ?? Infinity;
   const shared = q?.ink?.sharedKept ?? null, filledShared = fq.ink?.sharedKept ?? null;
-  const keepsInk = filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
+  const keepsInk = !nearlyAlike || filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
   const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || (!fq.clean && drift < filledDrift));
-  if (!q || !q.clean || !keepsInk || !holds) {
+  const orderly = q !== undefined && q.clean && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
+  if (!q || !orderly || !keepsInk || !holds) {
     return { ...filled, doc: record(filled.doc, fq.chosen) };
   }
   const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;

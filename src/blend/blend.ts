@@ -14,7 +14,7 @@ import { SvgPathError } from '../svg/svg-path-error.js';
 import { canonicalFrame, toCanonical, type CanonicalFrame } from './canonical-frame.js';
 import { encodeBlend, encodePairs } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
-import { GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
+import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
 import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
 import { sharedOutlineShares } from '../pair/shared-boundary.js';
 import { bandBlend, bandInputs, wantsBands } from './band-blend.js';
@@ -88,12 +88,13 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   const first = once(opts);
   // The caller's anchors say what must correspond: the ink steps, which pin and cut by
   // themselves, are not tried then.
-  let kept = opts.guard ? guardBlend(first, once, guardBudget, opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first)) : first;
+  const extras = opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first);
+  let kept = opts.guard ? guardBlend(first, once, guardBudget, extras) : first;
   // Line icons whose filled blend lets the weight drift or crosses: their centre lines, as one
   // stroke document at the bands' width (band-blend.ts), where both ends are such bands.
   if (opts.guard && opts.centreLines && opts.paint === 'fill' && opts.anchors.length === 0 && wantsBands(kept.doc)) {
     const lines = bandInputs(inA.contours, inA.fillRule, inB.contours, inB.fillRule);
-    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget)) ?? kept;
+    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget), endsNearlyAlike(first, extras));
   }
   // The box the inputs are drawn in, for players and exports (it changes no frame).
   const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;

@@ -24,7 +24,7 @@ export interface PlannedBlend {
 }
 
 /** Least area ratio a frame may fall to before the blend counts as collapsing. */
-const MIN_AREA_RATIO = 0.25;
+export const MIN_AREA_RATIO = 0.25;
 
 /**
  * The option presets, in the order tried: the work coefficients first, then the finer search,
@@ -621,6 +621,18 @@ function sharedInkCandidate(
   const c = over ? verdict(over) : check(b);
   tried.push({ change, clean: c.q.clean, minAreaRatio: c.minAreaRatio });
   return { blend: b, check: c, change, inkStep: true };
+}
+
+/**
+ * Whether a blend's ends are drawn one from the other (the ink both paint is at least NEAR_SHARE
+ * of the larger end's, and one end draws at least OUTLINE_SHARE of its outline on the other's):
+ * then their common ink is the body a toggle keeps still. Elsewhere it is incidental overlap.
+ */
+export function endsNearlyAlike(b: PlannedBlend, extras: GuardExtras): boolean {
+  const ink = inkOf(b);
+  if (!ink || !nearlyAlike(ink)) return false;
+  const shares = extras.outlineShares?.();
+  return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
 }
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */

@@ -1,0 +1,146 @@
+// Line icons blended by their centre lines (src/blend/band-blend.ts, docs/design.md §6.9): the
+// guard's stroke document for filled bands keeps the line weight, its ends repaint the inputs,
+// it is tried only where the filled blend drifts or crosses, and it can be turned off.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { describe, expect, test } from 'vitest';
+import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges } from '../../src/analyze/ink-raster.js';
+import { judgeInk } from '../../src/analyze/ink.js';
+import { resolveBlendOptions } from '../../src/blend/blend-options.js';
+import { blendSequence } from '../../src/blend/blend-sequence.js';
+import { blend } from '../../src/blend/blend.js';
+import { BAND_CHANGE, MAX_WEIGHT_DRIFT, optionsAfterChange } from '../../src/blend/quality-guard.js';
+import { readSvg } from '../../src/cli/input/read-svg.js';
+import { decodeDocument } from '../../src/format/decode.js';
+import type { BlendDocumentV1 } from '../../src/format/types.js';
+import { frameContours } from '../../src/frame/frame-contours.js';
+import { pathAt } from '../../src/player/index.js';
+import type { CubicContour, Shape } from '../../src/shape/types.js';
+
+const nodeRequire = createRequire(import.meta.url);
+/** An icon file as a Shape (its filled contours, read as the command line reads them). */
+function icon(file: string): Shape {
+  const read = readSvg(readFileSync(nodeRequire.resolve(file), 'utf8'), file).contours;
+  return {
+    fillRule: read.some((c) => c.fillRule === 'evenodd') ? 'evenodd' : 'nonzero',
+    contours: read.map((c) => ({ ...c.contour, area: 0, depth: 0, parent: -1 })),
+  };
+}
+
+const TIMES = Array.from({ length: 19 }, (_, i) => (i + 1) / 20);
+
+/** The ink a viewer sees: the inputs filled, every frame stroked as the document says. */
+function viewedInk(doc: BlendDocumentV1, a: Shape, b: Shape) {
+  const s = doc.stroke!;
+  return judgeInk(a.contours, b.contours, (t) => frameContours(doc, t), { fillRule: a.fillRule, times: TIMES, stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true });
+}
+
+/** |S ∩ F| / |S ∪ F| of a stroke document's frame at t and a filled shape, on 1,024 lines. */
+function repaints(doc: BlendDocumentV1, t: number, shape: Shape): number {
+  const s = doc.stroke!;
+  const width = (1 - t) * s.width[0] + t * s.width[1];
+  const pts = shape.contours.flatMap((c) => c.points.filter((_, i) => i % 2 === 0));
+  const ys = shape.contours.flatMap((c) => c.points.filter((_, i) => i % 2 === 1));
+  const size = Math.max(Math.max(...pts) - Math.min(...pts), Math.max(...ys) - Math.min(...ys)) + 2 * width;
+  const h = size / 1024;
+  const lattice = { ox: Math.min(...pts) - width, oy: Math.min(...ys) - width, h };
+  const f = scanEdges(fillEdges(inkPolylines(shape.contours as CubicContour[], h / 8)), lattice, 0, 1026, shape.fillRule, false, 1e-12);
+  const lines = frameContours(doc, t);
+  const k = scanEdges(strokeEdges(inkPolylines(lines, h / 8), width / 2, s, true), lattice, 0, 1026, 'nonzero', false, 1e-12);
+  const both = overlapArea(f, k, h);
+  return both / (f.area + k.area - both);
+}
+
+const locked = icon('@carbon/icons/svg/32/locked.svg'), unlocked = icon('@carbon/icons/svg/32/unlocked.svg');
+
+describe('a lock that opens (Carbon, outlined strokes): its shackle as a line', () => {
+  const doc = blend(locked, unlocked);
+
+  test('the guard kept the centre lines: a stroke document at the bands\' width that holds the weight and keeps the body', () => {
+    expect(doc.stroke).toBeDefined();
+    expect(doc.quality!.chosen!.startsWith(BAND_CHANGE)).toBe(true);
+    expect(doc.quality!.tried.some((t) => t.change === BAND_CHANGE)).toBe(true);
+    // Carbon's 32-unit icons draw 2-unit lines.
+    expect(doc.stroke!.width[0]).toBeCloseTo(2, 1);
+    expect(doc.stroke!.width[1]).toBeCloseTo(2, 1);
+    const ink = viewedInk(doc, locked, unlocked);
+    expect(ink.lineLike).toBe(true);
+    expect(ink.maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+    expect(ink.minSharedKept).toBeGreaterThanOrEqual(0.9);
+    // The filled blend of the same pair swells the shackle (the reason it was replaced).
+    const filled = blend(locked, unlocked, { centreLines: false });
+    expect(filled.stroke).toBeUndefined();
+    expect(filled.quality!.ink!.weightDrift!).toBeGreaterThan(MAX_WEIGHT_DRIFT);
+  });
+
+  test('its ends repaint the inputs, as its record says', () => {
+    const [fa, fb] = doc.quality!.centreLines!.fidelity;
+    expect(Math.min(fa, fb)).toBeGreaterThanOrEqual(0.95);
+    expect(repaints(doc, 0, locked)).toBeGreaterThanOrEqual(0.95);
+    expect(repaints(doc, 1, unlocked)).toBeGreaterThanOrEqual(0.95);
+    expect(Math.abs(repaints(doc, 0, locked) - fa)).toBeLessThan(0.02);
+  });
+
+  test('a valid document, the same every time, drawn without a NaN', () => {
+    const json = JSON.stringify(doc);
+    expect(() => decodeDocument(json)).not.toThrow();
+    expect(JSON.stringify(blend(locked, unlocked))).toBe(json);
+    for (const t of [0, ...TIMES, 1]) expect(pathAt(doc, t)).not.toMatch(/NaN|Infinity/);
+  });
+});
+
+describe('when the centre lines are tried, and when not', () => {
+  test('chevrons turned over (Fluent): the line turns at its own width, though the incidental overlap is not kept still', () => {
+    const a = icon('@fluentui/svg-icons/icons/chevron_down_24_regular.svg'), b = icon('@fluentui/svg-icons/icons/chevron_up_24_regular.svg');
+    const doc = blend(a, b);
+    expect(doc.stroke).toBeDefined();
+    expect(viewedInk(doc, a, b).maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+  });
+
+  test('a filled blend that holds its weight is not touched: the same document with the option on or off', () => {
+    const a = icon('@material-symbols/svg-400/outlined/add.svg'), b = icon('@material-symbols/svg-400/outlined/remove.svg');
+    const on = blend(a, b), off = blend(a, b, { centreLines: false });
+    expect(on.stroke).toBeUndefined();
+    expect(on.quality!.tried.some((t) => t.change.startsWith(BAND_CHANGE))).toBe(false);
+    expect(off.options.centreLines).toBe(false);
+    const { centreLines: _, ...offOptions } = off.options;
+    expect(JSON.stringify({ ...off, options: offOptions })).toBe(JSON.stringify(on));
+  });
+
+  test('solid icons and glyph-like fills are no bands: never tried', () => {
+    const a = icon('@mdi/svg/svg/bell.svg'), b = icon('@mdi/svg/svg/bell-off.svg');
+    const doc = blend(a, b);
+    expect(doc.stroke).toBeUndefined();
+    expect(doc.quality?.centreLines).toBeUndefined();
+  });
+
+  test('off, the option is recorded; anything but a boolean is refused', () => {
+    const doc = blend(locked, unlocked, { centreLines: false });
+    expect(doc.stroke).toBeUndefined();
+    expect(doc.options.centreLines).toBe(false);
+    expect(() => blend(locked, unlocked, { centreLines: 'yes' as unknown as boolean })).toThrow(/option "centreLines" must be true or false/);
+  });
+});
+
+describe('documents that must be painted alike', () => {
+  test('a sequence whose steps would mix strokes and fills is all fills', () => {
+    const bell = icon('@mdi/svg/svg/bell.svg');
+    const seq = blendSequence([locked, unlocked, bell]);
+    expect(seq.steps.every((s) => s.stroke === undefined)).toBe(true);
+    expect(seq.steps[0].options.centreLines).toBe(false);
+  });
+
+  test('a sequence of line icons only keeps its centre lines', () => {
+    const seq = blendSequence([locked, unlocked]);
+    expect(seq.steps[0].stroke).toBeDefined();
+  });
+});
+
+describe('the command line\'s batch reads the change', () => {
+  test('optionsAfterChange: the request itself, with the stroke blend\'s own change applied', () => {
+    const o = resolveBlendOptions({});
+    expect(optionsAfterChange(o, BAND_CHANGE)).toEqual(o);
+    expect(optionsAfterChange(o, `${BAND_CHANGE}, travel c_t = 2`)!.work.travel).toBe(2);
+    expect(optionsAfterChange(o, `${BAND_CHANGE}, no such change`)).toBeUndefined();
+  });
+});
