@@ -62,7 +62,11 @@ export function shapeblendJudged(p: Ends, timing: Timing = TIMING): { verdict: V
   // The intrinsic module is passed because the quality guard may switch a contour to the
   // intrinsic vertex path, which the player then cannot draw without it.
   const frameUs = timeMs(() => { for (let i = 0; i < 100; i++) pathAt(doc, i / 99, { intrinsic }); }, timing.runs, timing.warmup) * 10;
-  return { verdict: { ok: true, clean: q.clean, minArea: q.minAreaRatio, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q, doc };
+  // A filled pair the guard blended by its centre lines (docs/design.md §6.9) paints strokes:
+  // only a line crossing itself is a crossing, and the area is what the strokes paint (the
+  // guard's record: length × width), centre lines enclosing none.
+  const minArea = doc.stroke ? (doc.quality?.minAreaRatio ?? NaN) : q.minAreaRatio;
+  return { verdict: { ok: true, clean: q.clean, minArea, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q, doc };
 }
 
 export function shapeblend(p: Ends, timing: Timing = TIMING): Verdict {

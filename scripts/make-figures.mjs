@@ -20,6 +20,9 @@
 //                            cloudy → sunny, as blendSequence makes it and the sequence player draws it
 //   toggles.svg/.png         four @mdi/svg toggles, the least-work blend over the guard's (which
 //                            keeps the ink both ends share still), with the shared ink kept
+//   line-icons.svg/.png      four line icons drawn as filled outlines (Carbon, Fluent, Material
+//                            Symbols): the filled blend, and the guard's blend of their centre lines
+//                            (docs/design.md §6.9), with each one's largest line-weight drift
 //   text-morph.svg/.png      words blended letter by letter across two typefaces (shapeblend/text:
 //                            shapeFromText, blendText), Courier Prime → Tinos and Inter → Tinos, from
 //                            the @fontsource WOFF2 files, 7 frames each
@@ -55,6 +58,7 @@ const entry = [
   "export { judgeInk } from './src/analyze/ink.ts';",
   "export { frameContours } from './src/frame/frame-contours.ts';",
   "export { intrinsic } from './src/player/intrinsic.ts';",
+  "export { readSvg } from './src/cli/input/read-svg.ts';",
   // The Node entry of shapeblend/text: it reads WOFF2 (the @fontsource files).
   "export { shapeFromText, blendText } from './src/text/node.ts';",
 ].join('\n');
@@ -97,7 +101,12 @@ function frame(pair, doc, t, x, y, size, fill) {
   if (pair.baseline !== undefined) {
     parts.push(`<line x1="${n3(x)}" x2="${n3(x + size)}" y1="${n3(y + (pair.baseline - vy) * k)}" y2="${n3(y + (pair.baseline - vy) * k)}" stroke="#dde1ea" stroke-width="1"/>`);
   }
-  parts.push(`<path transform="${tr}" fill="${fill}" fill-rule="${doc.fillRule}" d="${d1(sb.pathAt(doc, t))}"/>`);
+  const s = doc.stroke;
+  // A stroke document is stroked at the frame's width (the centre lines of line icons, §6.9).
+  const paint = s
+    ? `fill="none" stroke="${fill}" stroke-width="${n3((1 - t) * s.width[0] + t * s.width[1])}" stroke-linecap="${s.cap}" stroke-linejoin="${s.join}"`
+    : `fill="${fill}" fill-rule="${doc.fillRule}"`;
+  parts.push(`<path transform="${tr}" ${paint} d="${d1(sb.pathAt(doc, t, { intrinsic: sb.intrinsic }))}"/>`);
   return parts.join('\n');
 }
 
@@ -296,6 +305,48 @@ function toggles() {
   return svgDoc(width, Math.ceil(y + pad - 18), body);
 }
 
+// ---- (e2) line icons: the filled blend, and the guard's blend of their centre lines -------------------
+
+function lineIcons() {
+  const icon = (file) => {
+    const read = sb.readSvg(readFileSync(join(root, 'node_modules', file), 'utf8'), file);
+    return { shape: { fillRule: 'nonzero', contours: read.contours.map((c) => ({ ...c.contour, area: 0, depth: 0, parent: -1 })) }, viewBox: read.viewBox };
+  };
+  const pairs = [
+    ['@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/unlocked.svg', 'Carbon locked → unlocked'],
+    ['@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/chevron_up_24_regular.svg', 'Fluent chevron_down → chevron_up'],
+    ['@material-symbols/svg-400/outlined/menu.svg', '@material-symbols/svg-400/outlined/close.svg', 'Material Symbols menu → close'],
+    ['@fluentui/svg-icons/icons/animal_cat_24_regular.svg', '@fluentui/svg-icons/icons/animal_dog_24_regular.svg', 'Fluent animal_cat → animal_dog'],
+  ];
+  const size = 76, gap = 6, pad = 18, n = 5, colGap = 34;
+  const colW = n * size + (n - 1) * gap;
+  const width = pad * 2 + 2 * colW + colGap;
+  const body = [];
+  let y = pad - 4;
+  const times = Array.from({ length: 19 }, (_, i) => (i + 1) / 20);
+  for (const [fa, fb, name] of pairs) {
+    const a = icon(fa), b = icon(fb);
+    const [, , vw, vh] = a.viewBox;
+    const m = Math.max(vw, vh) * 0.06;
+    const pair = { viewBox: [a.viewBox[0] - m, a.viewBox[1] - m, Math.max(vw, vh) + 2 * m] };
+    const filled = sb.blend(a.shape, b.shape, { centreLines: false, viewBox: a.viewBox }), guarded = sb.blend(a.shape, b.shape, { viewBox: a.viewBox });
+    const docs = [[filled, `${name}: filled outlines`], [guarded, guarded.stroke ? 'their centre lines (the guard)' : 'with the guard']];
+    docs.forEach(([doc, how], c) => {
+      const x = pad + c * (colW + colGap);
+      const [parts] = strip(pair, doc, n, x, y, size, gap, how);
+      body.push(...parts);
+      const s = doc.stroke;
+      const ink = sb.judgeInk(a.shape.contours, b.shape.contours, (t) => sb.frameContours(doc, t), s
+        ? { fillRule: 'nonzero', times, stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true }
+        : { fillRule: 'nonzero', times });
+      const drift = Math.round(ink.maxWeightDrift * 100);
+      body.push(text(x + colW, y + 14, `weight drift ${drift} %`, { size: 10.5, fill: drift > 15 ? '#b42318' : MUTED, anchor: 'end' }));
+    });
+    y += 24 + size + 22 + 10;
+  }
+  return svgDoc(width, Math.ceil(y + pad - 18), body);
+}
+
 // ---- (f) a sequence: three steps, one animation -----------------------------------------------------
 
 function sequence() {
@@ -370,6 +421,7 @@ function textMorph() {
 write(outDir, 'blend-strip', blendStrip());
 write(outDir, 'sequence', sequence(), 1.5);
 write(outDir, 'toggles', toggles(), 1.5);
+write(outDir, 'line-icons', lineIcons(), 1.5);
 write(outDir, 'contact-sheet', contactSheet(SHEET_GLYPHS.map((c) => [sb.glyphPair(c), `“${c}”`])), 1.5);
 const R = sb.glyphPair('R');
 const insR = insightOf(R);

@@ -69,7 +69,8 @@ export interface CanvasLook {
   /**
    * Fill colour; 'currentColor' (default) is the canvas's CSS colour; 'none' draws no fill. A
    * stroke document is never filled: its centre lines are stroked in `stroke` (default
-   * currentColor) with the document's width, caps and joins.
+   * currentColor, or `fill` for one made from filled shapes: fromFills) with the document's
+   * width, caps and joins.
    */
   fill?: string;
   stroke?: string;
@@ -102,6 +103,13 @@ export function checkData(data: BlendData): BlendDocument[] {
 /** The stroke of a timeline: the first document's (its paint decides, as its fill rule does). */
 export const strokeOf = (data: BlendData): StrokeV1 | undefined => docsOf(data)[0]?.stroke;
 
+/**
+ * Whether a stroke timeline was made from filled shapes: the quality guard blended filled line
+ * icons by their centre lines (`quality.centreLines`, docs/design.md §6.9). Its lines are then
+ * painted in the `fill` colour when no `stroke` colour is given, as the filled icons were.
+ */
+export const fromFills = (data: BlendData): boolean => docsOf(data)[0]?.quality?.centreLines !== undefined;
+
 /** The paint props of the components. */
 export interface PaintProps {
   fill?: string;
@@ -112,12 +120,13 @@ export interface PaintProps {
 /**
  * The paint attributes of the <path> a timeline is drawn into. A fill document: `fill` (default
  * currentColor) with the fill rule, and an outline if `stroke` is given. A stroke document:
- * no fill, `stroke` (default currentColor) with its caps and joins; its width is the frame's
- * (`width`, which the player then sets on every frame).
+ * no fill, `stroke` (default: `fill` for one made from filled shapes, see fromFills, else
+ * currentColor) with its caps and joins; its width is the frame's (`width`, which the player
+ * then sets on every frame).
  */
 export function pathPaint(data: BlendData, props: PaintProps, width: number | undefined): Record<string, string | number | undefined> {
   const s = strokeOf(data);
-  if (s) return { fill: 'none', stroke: props.stroke ?? 'currentColor', 'stroke-width': width, 'stroke-linecap': s.cap, 'stroke-linejoin': s.join };
+  if (s) return { fill: 'none', stroke: props.stroke ?? (fromFills(data) ? props.fill : undefined) ?? 'currentColor', 'stroke-width': width, 'stroke-linecap': s.cap, 'stroke-linejoin': s.join };
   const rule = docsOf(data)[0]?.fillRule === 'evenodd' ? 'evenodd' : 'nonzero';
   return { fill: props.fill ?? 'currentColor', 'fill-rule': rule, stroke: props.stroke, 'stroke-width': props.stroke ? props.strokeWidth : undefined };
 }
@@ -354,7 +363,10 @@ export function attachBlend(el: Element, data: BlendData, live: () => PlayProps,
   const intrinsic = init.intrinsic ?? loadedIntrinsic();
   const canvas = isCanvas(el);
   const layer: CanvasLayer = { keep: false, alpha: 1 };
-  const target = canvas ? canvasTarget(el, look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 }, layer) : (el as SVGPathElement);
+  const base = look ?? { viewBox: viewBoxOf(data), width: el.clientWidth || 300, height: el.clientHeight || 150 };
+  // Lines made from filled icons take the fill colour when no stroke colour is given (fromFills).
+  const painted = strokeOf(data) && fromFills(data) && base.stroke === undefined && base.fill !== undefined && base.fill !== 'none' ? { ...base, stroke: base.fill } : base;
+  const target = canvas ? canvasTarget(el, painted, layer) : (el as SVGPathElement);
   const sch = init.scheduler ?? frameClock();
   const ease: Easing = controlled ? easings.linear : (x) => resolveEasing(live().easing)(x);
   const o: PlayerOptions = {

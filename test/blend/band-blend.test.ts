@@ -15,7 +15,8 @@ import { decodeDocument } from '../../src/format/decode.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import { pathAt } from '../../src/player/index.js';
-import type { CubicContour, Shape } from '../../src/shape/types.js';
+import type { Shape } from '../../src/shape/types.js';
+import { pathPaint } from '../../src/player/attach-blend.js';
 
 const nodeRequire = createRequire(import.meta.url);
 /** An icon file as a Shape (its filled contours, read as the command line reads them). */
@@ -44,7 +45,7 @@ function repaints(doc: BlendDocumentV1, t: number, shape: Shape): number {
   const size = Math.max(Math.max(...pts) - Math.min(...pts), Math.max(...ys) - Math.min(...ys)) + 2 * width;
   const h = size / 1024;
   const lattice = { ox: Math.min(...pts) - width, oy: Math.min(...ys) - width, h };
-  const f = scanEdges(fillEdges(inkPolylines(shape.contours as CubicContour[], h / 8)), lattice, 0, 1026, shape.fillRule, false, 1e-12);
+  const f = scanEdges(fillEdges(inkPolylines(shape.contours, h / 8)), lattice, 0, 1026, shape.fillRule, false, 1e-12);
   const lines = frameContours(doc, t);
   const k = scanEdges(strokeEdges(inkPolylines(lines, h / 8), width / 2, s, true), lattice, 0, 1026, 'nonzero', false, 1e-12);
   const both = overlapArea(f, k, h);
@@ -79,6 +80,14 @@ describe('a lock that opens (Carbon, outlined strokes): its shackle as a line', 
     expect(repaints(doc, 0, locked)).toBeGreaterThanOrEqual(0.95);
     expect(repaints(doc, 1, unlocked)).toBeGreaterThanOrEqual(0.95);
     expect(Math.abs(repaints(doc, 0, locked) - fa)).toBeLessThan(0.02);
+  });
+
+  test('the components paint its lines in the fill colour asked for the icons; other stroke documents keep currentColor', () => {
+    expect(pathPaint(doc, { fill: 'red' }, 2)).toMatchObject({ fill: 'none', stroke: 'red', 'stroke-width': 2, 'stroke-linecap': doc.stroke!.cap });
+    expect(pathPaint(doc, { fill: 'red', stroke: 'blue' }, 2).stroke).toBe('blue');
+    expect(pathPaint(doc, {}, 2).stroke).toBe('currentColor');
+    const { quality: _q, ...plain } = doc;
+    expect(pathPaint(plain, { fill: 'red' }, 2).stroke).toBe('currentColor');
   });
 
   test('a valid document, the same every time, drawn without a NaN', () => {
