@@ -14,6 +14,7 @@
 import fitCurveModule from 'fit-curve';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkLattice, type InkSpans, type InkStroke } from './ink-raster.js';
 import { lineWeight } from './line-weight.js';
+import { buildShape } from '../shape/build-shape.js';
 import type { CubicContour, FillRule } from '../shape/types.js';
 
 type FitCubic = (points: number[][], left: number[], right: number[], error: number) => number[][][];
@@ -103,12 +104,18 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   if (!(size > 0) || !Number.isFinite(size)) return null;
   const outline = inkPolylines(contours, size / 8000);
   const edges = fillEdges(outline);
-  // The width: the hint, or the mean local thickness on a 512-line lattice.
+  // Filled dots (a wifi icon's, a keyhole, a badge) are no bands: they are set aside, measured
+  // and drawn as rings (dotRings); the bands are the rest.
+  const round = roundDots(contours, outline, fillRule);
+  const bands = round.length === 0 ? outline : outline.filter((_, i) => !round.some((d) => d.index === i));
+  if (bands.length === 0) return null;
+  const bandEdges = round.length === 0 ? edges : fillEdges(bands);
+  // The width: the hint, or the mean local thickness of the bands on a 512-line lattice.
   let w0 = widthHint ?? 0;
   if (!(w0 > 0)) {
     const h = size / 512;
     const lattice: InkLattice = { ox: minX - 2 * h, oy: minY - 2 * h, h };
-    const spans = scanEdges(edges, lattice, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12);
+    const spans = scanEdges(bandEdges, lattice, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12);
     w0 = lineWeight(spans, lattice, 2);
   }
   if (!(w0 > 0)) return null;
@@ -117,7 +124,7 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   // The grid: cell (c, r) has centre (ox + (c + ½)s, oy + (r + ½)s); two empty cells of margin.
   const ox = minX - 2 * s, oy = minY - 2 * s;
   const W = Math.ceil((maxX - minX) / s) + 4, H = Math.ceil((maxY - minY) / s) + 4;
-  const spans = scanEdges(edges, { ox, oy, h: s }, 0, H, fillRule, false, size * 1e-12);
+  const spans = scanEdges(bandEdges, { ox, oy, h: s }, 0, H, fillRule, false, size * 1e-12);
   const grid = new Uint8Array(W * H);
   for (let r = 0; r < H; r++) {
     for (let k = spans.offsets[r]; k < spans.offsets[r + 1]; k++) {
@@ -146,11 +153,12 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
     return c >= 0 && c < W && r >= 0 && r < H && painted[r * W + c] === 1 && clearance(segs, x, y) >= CORNER_DEPTH * width;
   };
   // Stable order on ties: the commonest style first.
+  const rings = round.flatMap((d) => dotRings(d, width));
   // The lines depend on the cap only (where the ends stop), so each cap's are fitted once.
   const byCap = new Map<InkStroke['cap'], CubicContour[]>();
   return STYLES.map((style) => {
     let lines = byCap.get(style.cap);
-    if (!lines) byCap.set(style.cap, (lines = centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep))));
+    if (!lines) byCap.set(style.cap, (lines = [...centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep)), ...rings]));
     return { lines, width, cap: style.cap, join: style.join, fidelity: judge(lines, style) };
   }).sort((a, b) => b.fidelity - a.fidelity);
 }
@@ -487,6 +495,71 @@ function joinStrokes(graph: Graph, toUser: (p: number) => [number, number], widt
     strokes.push(s.closed ? { points: s.points.slice(0, -1), closed: true } : s);
   }
   return strokes.filter((st) => st.points.length >= 2);
+}
+
+/** A filled dot: an outline round enough to be a disc, with no hole in it (alone, or an island in another's hole). */
+interface Dot {
+  /** Its contour's index. */
+  readonly index: number;
+  readonly centre: readonly [number, number];
+  /** The disc's diameter, 2·√(area/π). */
+  readonly diameter: number;
+}
+
+/** Least isoperimetric quotient 4π·area/perimeter² of a dot (a disc 1, a square 0.79, a band of 1 × 4 0.5). */
+const DOT_ROUNDNESS = 0.85;
+
+/**
+ * The filled dots among the contours: closed, filled (an outline or an island), with no contour
+ * inside, and round (DOT_ROUNDNESS); each with its centroid and the diameter of the disc of its
+ * area.
+ */
+function roundDots(contours: readonly CubicContour[], outline: readonly { closed: boolean; vertices: readonly number[] }[], fillRule: FillRule): Dot[] {
+  if (contours.length < 2) return [];
+  const shape = buildShape(contours, fillRule);
+  const hasChild = new Set(shape.contours.map((c) => c.parent));
+  const dots: Dot[] = [];
+  shape.contours.forEach((c, i) => {
+    if (!c.closed || c.depth % 2 !== 0 || hasChild.has(i)) return;
+    const v = outline[i].vertices, n = v.length >> 1;
+    let P = 0, A = 0, cx = 0, cy = 0;
+    for (let k = 0; k < n; k++) {
+      const j = (k + 1) % n;
+      const x0 = v[2 * k], y0 = v[2 * k + 1], x1 = v[2 * j], y1 = v[2 * j + 1];
+      P += Math.hypot(x1 - x0, y1 - y0);
+      const cross = x0 * y1 - x1 * y0;
+      A += cross;
+      cx += (x0 + x1) * cross;
+      cy += (y0 + y1) * cross;
+    }
+    if (!(Math.abs(A) > 0) || !(P > 0)) return;
+    const area = Math.abs(A) / 2;
+    if ((4 * Math.PI * area) / (P * P) < DOT_ROUNDNESS) return;
+    dots.push({ index: i, centre: [cx / (3 * A), cy / (3 * A)], diameter: 2 * Math.sqrt(area / Math.PI) });
+  });
+  return dots;
+}
+
+/**
+ * A dot drawn by strokes of width w: circles about its centre whose strokes together paint the
+ * disc. The outermost, of radius R − w/2 for a disc of radius R, paints out to R; each next one
+ * a width further in, until the middle is painted (a circle of radius at least w/100 paints a
+ * disc of radius w/2 + its own). A dot thinner than the stroke paints a disc of diameter w
+ * (no stroke paints less), which repaints it poorly, as it should.
+ */
+function dotRings(d: Dot, w: number): CubicContour[] {
+  const rings: CubicContour[] = [];
+  const [x, y] = d.centre;
+  const k = 0.5522847498307936;
+  for (let r = d.diameter / 2 - w / 2; ; r -= w) {
+    const q = Math.max(r, w / 100), c = k * q;
+    rings.push({
+      closed: true,
+      points: [x + q, y, x + q, y + c, x + c, y + q, x, y + q, x - c, y + q, x - q, y + c, x - q, y, x - q, y - c, x - c, y - q, x, y - q, x + c, y - q, x + q, y - c, x + q, y],
+    });
+    if (r - w / 2 <= 0) break;
+  }
+  return rings;
 }
 
 /** The outline's edges as flat segments x0, y0, x1, y1. */

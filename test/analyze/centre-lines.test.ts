@@ -93,6 +93,23 @@ describe('closed forms', () => {
     expect(c.fidelity).toBeGreaterThan(0.99);
   });
 
+  test('a bar and a dot 2½ widths across: the dot is drawn as rings about its centre that paint the disc', () => {
+    const shape = fill(`${rect(100, 200, 600, 60)} ${circle(850, 230, 75)}`);
+    const c = centreLines(shape, 'nonzero')!;
+    expect(c.width).toBeCloseTo(60, 0);
+    // The bar's line, and two rings: radius 75 − 30 = 45 (paints 15 … 75) and one at the middle.
+    expect(c.lines).toHaveLength(3);
+    const rings = c.lines.filter((l) => l.closed);
+    expect(rings).toHaveLength(2);
+    for (const r of rings) {
+      const p = r.points;
+      // On-curve points (every third point) on circles of radius at most 45.
+      for (let i = 0; i < p.length; i += 6) expect(Math.hypot(p[i] - 850, p[i + 1] - 230)).toBeLessThan(45.5);
+    }
+    expect(c.fidelity).toBeGreaterThan(0.98);
+    expect(repaint(shape, c.lines, c.width, c)).toBeGreaterThan(0.98);
+  });
+
   test('a chevron with a mitred corner: one line that turns at the corner, mitred', () => {
     // Arms 60 wide at ±45° from (100, 300) down to (500, 700) and up to (900, 300), butt ends.
     const v = outlineOfStroke([[[100, 300], [500, 700], [900, 300]]], 60, { cap: 'butt', join: 'miter' });
@@ -150,9 +167,11 @@ function iconOf(file: string): { contours: CubicContour[]; rule: 'nonzero' | 'ev
 
 describe('real line icons drawn as filled outlines', () => {
   const outlined = [
-    '@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/notification.svg', '@carbon/icons/svg/32/bicycle.svg',
+    '@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/notification.svg', '@carbon/icons/svg/32/bicycle.svg', '@carbon/icons/svg/32/wifi.svg',
     '@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/animal_cat_24_regular.svg', '@fluentui/svg-icons/icons/mic_24_regular.svg',
     '@material-symbols/svg-400/outlined/folder.svg', '@material-symbols/svg-400/outlined/menu.svg', '@material-symbols/svg-400/outlined/cloud.svg',
+    // A keyhole dot, an island in the lock's body.
+    '@material-symbols/svg-400/outlined/lock.svg',
     '@coreui/icons/svg/free/cil-envelope-open.svg', '@coreui/icons/svg/free/cil-check.svg',
     'bootstrap-icons/icons/sun.svg', 'bootstrap-icons/icons/unlock.svg',
   ];
@@ -164,15 +183,15 @@ describe('real line icons drawn as filled outlines', () => {
     expect(repaint(contours, c.lines, c.width, c, rule)).toBeGreaterThanOrEqual(0.94);
   });
 
-  test('what is not bands of one width repaints poorly: a filled disc, a solid icon, a filled dot beside the lines', () => {
+  test('what is not bands of one width repaints poorly: a filled disc, a solid icon, a filled shape beside the lines', () => {
     const disc = centreLines(fill(circle(500, 500, 300)), 'nonzero');
     expect(disc === null || disc.fidelity < 0.9).toBe(true);
     const bell = iconOf('@mdi/svg/svg/bell.svg');
     const solid = centreLines(bell.contours, bell.rule);
     expect(solid === null || solid.fidelity < 0.95).toBe(true);
-    // Material Symbols' lock has a filled keyhole, far wider than its lines.
-    const lock = iconOf('@material-symbols/svg-400/outlined/lock.svg');
-    expect(centreLines(lock.contours, lock.rule)!.fidelity).toBeLessThan(0.95);
+    // Material Symbols' videocam has a filled lens, a triangle no stroke of the lines' width draws.
+    const cam = iconOf('@material-symbols/svg-400/outlined/videocam.svg');
+    expect(centreLines(cam.contours, cam.rule)!.fidelity).toBeLessThan(0.95);
   });
 });
 
