@@ -312,7 +312,19 @@ function summary(rs: ToggleRecord[], m: Method) {
 }
 type Summary = ReturnType<typeof summary>;
 
+/**
+ * The kinds by how the ends relate: drawn one from the other (a toggle's body both share), or
+ * overlapping here and there (two drawings whose lines cross: the guard keeps the common ink
+ * only of the first, docs/design.md §6.8–6.9).
+ */
+const GROUPS: Record<'drawn one from the other' | 'overlapping here and there', readonly ToggleKind[]> = {
+  'drawn one from the other': ['off', 'badge', 'lock', 'fill'],
+  'overlapping here and there': ['menu-close', 'media', 'symbols', 'chevron', 'theme'],
+};
 const halves = ONLY_HALF ? [ONLY_HALF] : HALVES;
+const groupSummaries = Object.fromEntries(halves.map((h) => [h, Object.fromEntries(Object.entries(GROUPS).map(([g, kinds]) => [g,
+  Object.fromEntries(METHODS.map((m) => [m, summary(records.filter((r) => r.half === h && kinds.includes(r.kind)), m)]))]))]));
+const centreLineDocs = Object.fromEntries(halves.map((h) => [h, records.filter((r) => r.half === h && r.results.shapeblend.centreLines).length]));
 const summaries = Object.fromEntries(halves.map((h) => [h, Object.fromEntries(METHODS.map((m) => [m, summary(records.filter((r) => r.half === h), m)]))])) as Record<ToggleHalf, Record<Method, Summary>>;
 
 console.log(`Toggle corpus (bench/toggles.ts): ${TOGGLE_PAIRS.length} pairs, by kind and half.\n`);
@@ -347,6 +359,11 @@ for (const h of printed) {
     ['blend() median ÷ GSAP preparation median', `${(s.shapeblend.prepMs / s.gsap.prepMs).toFixed(1)}×`, '1×', `${(s.flubber.prepMs / s.gsap.prepMs).toFixed(1)}×`],
     ['slowest preparation, ms', ...METHODS.map((m) => s[m].prepMsSlowest.toFixed(0))],
   ]);
+  console.log(`${h} half, by how the ends relate (shared ink ≥ ${100 * INK_KEPT}% / weight within ${100 * WEIGHT_DRIFT}%); shapeblend blended ${centreLineDocs[h]} filled pairs by their centre lines:\n`);
+  table(['ends', 'pairs', 'shapeblend ink', 'weight', `${gsapName} ink`, 'weight', 'flubber ink', 'weight'], Object.keys(GROUPS).map((g) => {
+    const gs = groupSummaries[h][g];
+    return [g, gs.shapeblend.pairs, ...METHODS.flatMap((m) => [frac(gs[m].inkKept, gs[m].inkPairs), frac(gs[m].weightKept, gs[m].weightPairs)])];
+  }));
   console.log(`${h} half, shapeblend by kind (shared ink ≥ ${100 * INK_KEPT}% / weight within ${100 * WEIGHT_DRIFT}% / clean):\n`);
   table(['kind', 'pairs', 'ink', 'weight', 'clean', 'GSAP ink', 'flubber ink'], KINDS.map((k) => {
     const rs = records.filter((r) => r.half === h && r.kind === k);
@@ -439,6 +456,8 @@ if (!ONLY_HALF) writeResults('toggles', {
   gsap: GSAP_VERSION,
   provenance,
   summary: summaries,
+  groups: groupSummaries,
+  centreLineDocs,
   worst: Object.fromEntries(halves.map((h) => [h, worst[h]!.map((r) => r.name)])),
   pairs: records.map((r) => ({ ...r, analysisMinSharedKept: analysisInk.get(r.name) ?? null })),
 });

@@ -314,9 +314,9 @@ function lineIcons() {
   };
   const pairs = [
     ['@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/unlocked.svg', 'Carbon locked → unlocked'],
-    ['@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/chevron_up_24_regular.svg', 'Fluent chevron_down → chevron_up'],
+    ['@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/chevron_up_24_regular.svg', 'Fluent chevron down → up'],
     ['@material-symbols/svg-400/outlined/menu.svg', '@material-symbols/svg-400/outlined/close.svg', 'Material Symbols menu → close'],
-    ['@fluentui/svg-icons/icons/animal_cat_24_regular.svg', '@fluentui/svg-icons/icons/animal_dog_24_regular.svg', 'Fluent animal_cat → animal_dog'],
+    ['@fluentui/svg-icons/icons/next_24_regular.svg', '@fluentui/svg-icons/icons/previous_24_regular.svg', 'Fluent next → previous'],
   ];
   const size = 76, gap = 6, pad = 18, n = 5, colGap = 34;
   const colW = n * size + (n - 1) * gap;
@@ -330,8 +330,8 @@ function lineIcons() {
     const m = Math.max(vw, vh) * 0.06;
     const pair = { viewBox: [a.viewBox[0] - m, a.viewBox[1] - m, Math.max(vw, vh) + 2 * m] };
     const filled = sb.blend(a.shape, b.shape, { centreLines: false, viewBox: a.viewBox }), guarded = sb.blend(a.shape, b.shape, { viewBox: a.viewBox });
-    const docs = [[filled, `${name}: filled outlines`], [guarded, guarded.stroke ? 'their centre lines (the guard)' : 'with the guard']];
-    docs.forEach(([doc, how], c) => {
+    const docs = [[filled, name, 'filled'], [guarded, 'the guard', guarded.stroke ? 'centre lines' : 'filled']];
+    docs.forEach(([doc, how, paint], c) => {
       const x = pad + c * (colW + colGap);
       const [parts] = strip(pair, doc, n, x, y, size, gap, how);
       body.push(...parts);
@@ -340,7 +340,7 @@ function lineIcons() {
         ? { fillRule: 'nonzero', times, stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true }
         : { fillRule: 'nonzero', times });
       const drift = Math.round(ink.maxWeightDrift * 100);
-      body.push(text(x + colW, y + 14, `weight drift ${drift} %`, { size: 10.5, fill: drift > 15 ? '#b42318' : MUTED, anchor: 'end' }));
+      body.push(text(x + colW, y + 14, `${paint}: weight ±${drift} %`, { size: 10.5, fill: drift > 15 ? '#b42318' : MUTED, anchor: 'end' }));
     });
     y += 24 + size + 22 + 10;
   }

@@ -268,7 +268,8 @@ const mdi = (name: string) => /\sd="([^"]+)"/.exec(readFileSync(`node_modules/@m
 
 describe('judgeInk: real icons', () => {
   test.each([['wifi-off', 'wifi'], ['bell-off', 'bell'], ['menu', 'close']])('%s → %s: agrees with point sampling', (a, b) => {
-    const doc = blend(mdi(a), mdi(b));
+    // Filled frames (the oracle samples fills; menu → close is otherwise blended by its centre lines).
+    const doc = blend(mdi(a), mdi(b), { centreLines: false });
     const from = frameContours(doc, 0), to = frameContours(doc, 1);
     const j = judgeInk(from, to, (t) => frameContours(doc, t), { fillRule: doc.fillRule });
     expect(j.sharedApplies).toBe(true);

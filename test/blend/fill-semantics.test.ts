@@ -50,7 +50,8 @@ describe('filled outlines are closed as they are painted', () => {
   });
 
   test('nested open subpaths nest as the closed ones do (outline and hole)', () => {
-    const doc = blend('M0 0H10V10H0M2 2V8H8V2', 'M0 0H20V20H0ZM5 5V15H15V5Z');
+    // (As fills: two square rings are bands, which the guard may blend by their centre lines.)
+    const doc = blend('M0 0H10V10H0M2 2V8H8V2', 'M0 0H20V20H0ZM5 5V15H15V5Z', { centreLines: false });
     // (The guard may lay the ink both rings paint still under them: those contours are its own.)
     const own = doc.contours.filter((c) => c.ink !== 'shared');
     expect(own.map((c) => [c.closed, c.depth])).toEqual([[true, 0], [true, 1]]);

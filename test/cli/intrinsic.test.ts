@@ -1,5 +1,6 @@
 // Issue 26, item 1, at the command line: a document that needs the intrinsic vertex path (Carbon's
-// locked → unlocked with default options: the quality guard sends the shackle to it) is written
+// locked → unlocked blended as fills, --no-centre-lines: the quality guard sends the shackle to
+// it; with centre lines, the default, the pair is a stroke document, docs/design.md §6.9) is written
 // with a warning on stderr by `blend` and `batch`, naming the file, the contours, the option and
 // the entry; `inspect` reports each contour's vertex path, and its frame analysis samples the
 // frames the player draws with that path (the oracle: areas of pathAt(doc, t, { intrinsic })
@@ -23,7 +24,7 @@ let dir = '';
 let doc: BlendDocumentV1;
 beforeAll(() => {
   dir = tempDir();
-  const r = cli(['blend', LOCKED, UNLOCKED, '-o', 'lock.json'], { cwd: dir });
+  const r = cli(['blend', LOCKED, UNLOCKED, '--no-centre-lines', '-o', 'lock.json'], { cwd: dir });
   expect(r.status, r.stderr).toBe(0);
   doc = JSON.parse(readFileSync(join(dir, 'lock.json'), 'utf8')) as BlendDocumentV1;
   writeFileSync(join(dir, 'stderr.txt'), r.stderr);
@@ -33,7 +34,7 @@ test('blend warns on stderr when the document it writes needs the intrinsic path
   expect(doc.options.path).toBe('linear');
   expect(doc.contours.map((c) => c.path)).toEqual(['intrinsic', 'linear', 'linear', 'linear', 'linear']);
   expect(readFileSync(join(dir, 'stderr.txt'), 'utf8')).toBe(`shapeblend: warning: lock.json: ${NOTICE}\n`);
-  const toStdout = cli(['blend', LOCKED, UNLOCKED], { cwd: dir });
+  const toStdout = cli(['blend', LOCKED, UNLOCKED, '--no-centre-lines'], { cwd: dir });
   expect(toStdout.stderr).toBe(`shapeblend: warning: the document: ${NOTICE}\n`);
   expect(JSON.parse(toStdout.stdout)).toEqual(doc);
   const asked = cli(['blend', 'square.svg', 'circle.svg', '--path', 'intrinsic'], { cwd: join(import.meta.dirname, '../fixtures/cli') });
@@ -46,7 +47,7 @@ test('blend warns on stderr when the document it writes needs the intrinsic path
 test('batch warns for each output that needs it, naming the output', async () => {
   const b = tempDir();
   writeFileSync(join(b, 'manifest.json'), JSON.stringify([
-    { from: LOCKED, to: UNLOCKED, out: 'lock.json' },
+    { from: LOCKED, to: UNLOCKED, out: 'lock.json', options: { centreLines: false } },
     { from: join(import.meta.dirname, '../fixtures/cli/square.svg'), to: join(import.meta.dirname, '../fixtures/cli/circle.svg'), out: 'plain.json' },
   ]));
   const r = await cliAsync(['batch', 'manifest.json', '--jobs', '1'], { cwd: b });

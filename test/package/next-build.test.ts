@@ -1,6 +1,7 @@
 // Issue 26 in a real Next.js App Router build (next 16, Turbopack), with the packed package:
 // a server-rendered page (a Server Component) renders <ShapeBlend> from shapeblend/react with
-// documents the CLI wrote (Carbon's locked → unlocked, which needs the intrinsic vertex path)
+// documents the CLI wrote (Carbon's locked → unlocked as fills, --no-centre-lines, which needs the
+// intrinsic vertex path)
 // imported as .json and passed straight in. Before, `next build` failed twice over: its type
 // check (`Type 'string' is not assignable to type '"shapeblend"'`, item 3) and prerendering
 // (`FormatError: $.contours[0].path: needs option intrinsic`, item 1; a Server Component cannot
@@ -65,7 +66,7 @@ beforeAll(() => {
   cpSync(pkg, join(app, 'node_modules/shapeblend'), { recursive: true });
   mkdirSync(join(app, 'app'));
   const cli = join(root, 'dist/cli/main.js');
-  execFileSync(process.execPath, [cli, 'blend', join(CARBON, 'locked.svg'), join(CARBON, 'unlocked.svg'), '-o', join(app, 'app/lock.json'), '--quiet'], { stdio: 'pipe' });
+  execFileSync(process.execPath, [cli, 'blend', join(CARBON, 'locked.svg'), join(CARBON, 'unlocked.svg'), '--no-centre-lines', '-o', join(app, 'app/lock.json'), '--quiet'], { stdio: 'pipe' });
   execFileSync(process.execPath, [cli, 'blend', '--from-d', 'M4 4H28V28H4Z', join(CARBON, 'locked.svg'), '-o', join(app, 'app/square.json'), '--quiet'], { stdio: 'pipe' });
   lock = JSON.parse(readFileSync(join(app, 'app/lock.json'), 'utf8')) as BlendDocumentV1;
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'shapeblend-next-app', private: true, type: 'module' }));
