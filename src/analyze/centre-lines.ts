@@ -14,6 +14,7 @@
 import fitCurveModule from 'fit-curve';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkLattice, type InkSpans, type InkStroke } from './ink-raster.js';
 import { lineWeight } from './line-weight.js';
+import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js';
 import { buildShape } from '../shape/build-shape.js';
 import type { CubicContour, FillRule } from '../shape/types.js';
 
@@ -158,7 +159,8 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   const byCap = new Map<InkStroke['cap'], CubicContour[]>();
   return STYLES.map((style) => {
     let lines = byCap.get(style.cap);
-    if (!lines) byCap.set(style.cap, (lines = [...centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep)), ...rings]));
+    // (A stroke of no length, which no fit makes a segment of, is left out.)
+    if (!lines) byCap.set(style.cap, (lines = [...centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep)).filter((l) => l.points.length >= 8), ...rings]));
     return { lines, width, cap: style.cap, join: style.join, fidelity: judge(lines, style) };
   }).sort((a, b) => b.fidelity - a.fidelity);
 }
@@ -579,13 +581,10 @@ function outlineSegments(outline: readonly { closed: boolean; vertices: readonly
 function clearance(segs: Float64Array, x: number, y: number): number {
   let best = Infinity;
   for (let k = 0; k < segs.length; k += 4) {
-    const ax = segs[k], ay = segs[k + 1], ex = segs[k + 2] - ax, ey = segs[k + 3] - ay;
-    const L2 = ex * ex + ey * ey;
-    const u = L2 > 0 ? Math.max(0, Math.min(1, ((x - ax) * ex + (y - ay) * ey) / L2)) : 0;
-    const d = Math.hypot(ax + u * ex - x, ay + u * ey - y);
-    if (d < best) best = d;
+    const d2 = pointSegmentDistanceSquared(x, y, segs[k], segs[k + 1], segs[k + 2], segs[k + 3]);
+    if (d2 < best) best = d2;
   }
-  return best;
+  return Math.sqrt(best);
 }
 
 /** Distance along the ray from (x, y) in direction (dx, dy) to the nearest outline edge, or Infinity. */

@@ -11,7 +11,8 @@ import { DEFAULT_DOCUMENT_LIMITS, documentNumbers } from '../format/check-size.j
 import { BlendInputError } from '../shape/blend-input-error.js';
 import { PARSE_SLACK, readError, resolveBlendOptions, type BlendOptions, type ResolvedBlendOptions } from './blend-options.js';
 import { SvgPathError } from '../svg/svg-path-error.js';
-import { canonicalFrame, toCanonical, type CanonicalFrame } from './canonical-frame.js';
+import { canonicalFrame, fromCanonical, toCanonical, type CanonicalFrame } from './canonical-frame.js';
+import type { CentreLines } from '../analyze/centre-lines.js';
 import { encodeBlend, encodePairs } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
@@ -93,8 +94,13 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   // Line icons whose filled blend lets the weight drift or crosses: their centre lines, as one
   // stroke document at the bands' width (band-blend.ts), where both ends are such bands.
   if (opts.guard && opts.centreLines && opts.paint === 'fill' && opts.anchors.length === 0 && wantsBands(kept.doc)) {
-    const lines = bandInputs(inA.contours, inA.fillRule, inB.contours, inB.fillRule);
-    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget), endsNearlyAlike(first, extras));
+    // Read in the canonical frame (the tolerances mean the same at any scale or offset), then
+    // written back in the inputs' coordinates.
+    const canonical = bandInputs(toCanonical(inA.contours, frame), inA.fillRule, toCanonical(inB.contours, frame), inB.fillRule);
+    const back = (c: CentreLines): CentreLines => ({ ...c, width: c.width / frame.scale, lines: c.lines.map((l) => ({ closed: l.closed, points: fromCanonical(l.points, frame) })) });
+    const lines = canonical ? { a: back(canonical.a), b: back(canonical.b) } : null;
+    // The stroke blend's guard has half the budget (the filled guard had its whole one).
+    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget / 2), endsNearlyAlike(first, extras));
   }
   // The box the inputs are drawn in, for players and exports (it changes no frame).
   const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;

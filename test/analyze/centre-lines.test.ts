@@ -1,7 +1,6 @@
 // Centre lines of filled bands (src/analyze/centre-lines.ts): closed forms (a bar, a ring, a
 // plus, a chevron), a round trip (lines stroked and outlined by Clipper, read back, stroked
 // again: the same ink), real outlined icons of five sets, and what is not a band.
-import ClipperLib from 'clipper-lib';
 import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -11,6 +10,7 @@ import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkS
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
+import { outlineOfStroke } from '../helpers/stroke-outline.js';
 
 fc.configureGlobal({ seed: 20261224, numRuns: 40 });
 
@@ -40,18 +40,6 @@ function repaint(outline: readonly CubicContour[], lines: readonly CubicContour[
   const s = scanEdges(strokeEdges(inkPolylines(lines, h / 8), width / 2, style, true), lattice, 0, 1026, 'nonzero', false, 1e-9);
   const both = overlapArea(f, s, h);
   return both / (f.area + s.area - both);
-}
-
-/** The filled outline Clipper draws for lines stroked at `width` (integer units ×1000). */
-function outlineOfStroke(lines: readonly (readonly (readonly [number, number])[])[], width: number, style: InkStroke): CubicContour[] {
-  const S = 1000;
-  const end = style.cap === 'butt' ? ClipperLib.EndType.etOpenButt : style.cap === 'round' ? ClipperLib.EndType.etOpenRound : ClipperLib.EndType.etOpenSquare;
-  const join = style.join === 'miter' ? ClipperLib.JoinType.jtMiter : ClipperLib.JoinType.jtRound;
-  const off = new ClipperLib.ClipperOffset(4, 0.05 * S);
-  off.AddPaths(lines.map((l) => l.map(([x, y]) => ({ X: Math.round(x * S), Y: Math.round(y * S) }))), join, end);
-  const out: ClipperLib.Paths = [];
-  off.Execute(out, (width / 2) * S);
-  return out.map((path) => fill(`M${path.map((q) => `${q.X / S} ${q.Y / S}`).join('L')}Z`)[0]);
 }
 
 describe('closed forms', () => {
@@ -196,6 +184,22 @@ describe('real line icons drawn as filled outlines', () => {
 });
 
 describe('degenerate input', () => {
+  test('random fills, self-crossing and tiny parts included: never a throw, a NaN or a fidelity outside [0, 1] (seeded)', () => {
+    const point = fc.tuple(fc.integer({ min: 0, max: 1000 }), fc.integer({ min: 0, max: 1000 }));
+    const ring = fc.array(point, { minLength: 3, maxLength: 9 });
+    fc.assert(fc.property(fc.array(ring, { minLength: 1, maxLength: 4 }), fc.constantFrom<'nonzero' | 'evenodd'>('nonzero', 'evenodd'), (rings, rule) => {
+      const contours = fill(rings.map((r) => `M${r.map(([x, y]) => `${x} ${y}`).join('L')}Z`).join(' '));
+      const styles = centreLineStyles(contours, rule);
+      if (styles === null) return;
+      for (const c of styles) {
+        expect(c.fidelity >= 0 && c.fidelity <= 1).toBe(true);
+        expect(c.width > 0 && Number.isFinite(c.width)).toBe(true);
+        for (const [x, y] of pointsOf(c.lines)) expect(Number.isFinite(x) && Number.isFinite(y)).toBe(true);
+        for (const l of c.lines) expect((l.points.length - 2) % 6).toBe(0);
+      }
+    }), { numRuns: 60 });
+  });
+
   test('nothing, a point, a hairline in a big box: no centre lines', () => {
     expect(centreLines([], 'nonzero')).toBeNull();
     expect(centreLines([{ closed: true, points: [5, 5, 5, 5, 5, 5, 5, 5] }], 'nonzero')).toBeNull();

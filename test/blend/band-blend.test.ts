@@ -1,6 +1,7 @@
 // Line icons blended by their centre lines (src/blend/band-blend.ts, docs/design.md §6.9): the
 // guard's stroke document for filled bands keeps the line weight, its ends repaint the inputs,
 // it is tried only where the filled blend drifts or crosses, and it can be turned off.
+import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, test } from 'vitest';
@@ -16,6 +17,9 @@ import type { BlendDocumentV1 } from '../../src/format/types.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import { pathAt } from '../../src/player/index.js';
 import type { Shape } from '../../src/shape/types.js';
+import type { InkStroke } from '../../src/analyze/ink-raster.js';
+import { intrinsic } from '../../src/player/intrinsic.js';
+import { outlineOfStroke } from '../helpers/stroke-outline.js';
 import { pathPaint } from '../../src/player/attach-blend.js';
 
 const nodeRequire = createRequire(import.meta.url);
@@ -128,6 +132,42 @@ describe('when the centre lines are tried, and when not', () => {
     expect(doc.stroke).toBeUndefined();
     expect(doc.options.centreLines).toBe(false);
     expect(() => blend(locked, unlocked, { centreLines: 'yes' as unknown as boolean })).toThrow(/option "centreLines" must be true or false/);
+  });
+});
+
+describe('any scale, any place (seeded)', () => {
+  test('random line drawings outlined as icon sets do, blended at scales 1e-3 … 1e6 and far from the origin: valid documents, finite frames, ends that repaint the inputs', () => {
+    const style = fc.constantFrom<InkStroke>({ cap: 'butt', join: 'miter' }, { cap: 'round', join: 'round' });
+    // A zigzag of two or three legs in a 0 … 1000 box, 60 wide.
+    const zigzag = fc.record({
+      x: fc.integer({ min: 150, max: 400 }), y: fc.integer({ min: 150, max: 400 }), a: fc.double({ min: 0, max: 6.28, noNaN: true }),
+      turn: fc.double({ min: 0.5, max: 1.8, noNaN: true }), legs: fc.integer({ min: 2, max: 3 }),
+    }).map(({ x, y, a, turn, legs }) => {
+      const pts: [number, number][] = [[x, y]];
+      for (let i = 0; i < legs; i++) {
+        const [px, py] = pts[pts.length - 1];
+        pts.push([px + 400 * Math.cos(a), py + 400 * Math.sin(a)]);
+        a += i % 2 ? -turn : turn;
+      }
+      return pts;
+    });
+    fc.assert(fc.property(zigzag, zigzag, style, fc.constantFrom(1e-3, 1, 1e6), fc.constantFrom(0, 1e9), (za, zb, st, scale, offset) => {
+      const shape = (z: [number, number][]): Shape => ({
+        fillRule: 'nonzero',
+        contours: outlineOfStroke([z.map(([x, y]) => [x * scale + offset, y * scale + offset] as const)], 60 * scale, st)
+          .map((c) => ({ ...c, area: 0, depth: 0, parent: -1 })),
+      });
+      const a = shape(za), b = shape(zb);
+      const doc = blend(a, b);
+      expect(() => decodeDocument(JSON.stringify(doc))).not.toThrow();
+      for (const t of [0, 0.25, 0.5, 0.75, 1]) expect(pathAt(doc, t, { intrinsic })).not.toMatch(/NaN|Infinity/);
+      if (doc.stroke) {
+        expect(doc.stroke.width[0] / scale).toBeCloseTo(60, 0);
+        expect(Math.min(...doc.quality!.centreLines!.fidelity)).toBeGreaterThanOrEqual(0.95);
+        expect(repaints(doc, 0, a)).toBeGreaterThanOrEqual(0.93);
+        expect(repaints(doc, 1, b)).toBeGreaterThanOrEqual(0.93);
+      }
+    }), { numRuns: 12, seed: 20261224 });
   });
 });
 
