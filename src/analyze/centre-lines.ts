@@ -42,6 +42,12 @@ export interface CentreLines {
 const CELLS_PER_WIDTH = 14;
 /** Most cells across the shape's box (bounds the work for hairlines in a large box). */
 const MAX_CELLS = 1200;
+/**
+ * Most ray tests (samples × outline edges) a reading may take, about 0.2 s: a 24-unit icon takes
+ * about 10⁵. Past it (tens of thousands of edges, or lines a few cells wide across a huge box)
+ * there are no centre lines, and the filled blend stays.
+ */
+const MAX_RAY_WORK = 4e7;
 /** Lines of the lattice on which the repainted ink is compared with the input's. */
 export const FIDELITY_RESOLUTION = 256;
 /** Edges from an end to a junction shorter than this many widths are spurs (a medial axis's branch into a convex corner). */
@@ -142,6 +148,10 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   simplifyGraph(graph, w0 / s, W, (p) => clearance(segs, ...toUser(p)) / s);
   const strokes = joinStrokes(graph, toUser, w0);
   if (strokes.length === 0) return null;
+  // Bounded work: every sample casts its rays against every outline edge.
+  let length = 0;
+  for (const st of strokes) for (let i = 1; i < st.points.length; i++) length += Math.hypot(st.points[i][0] - st.points[i - 1][0], st.points[i][1] - st.points[i - 1][1]);
+  if ((length / (w0 / 4)) * (segs.length / 4) > MAX_RAY_WORK) return null;
   // Each stroke's points moved to the middle of its band; the width measured across it.
   const widths: number[] = [];
   const centred = strokes.map((st) => centre(st, segs, w0, widths));

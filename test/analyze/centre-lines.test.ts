@@ -200,6 +200,18 @@ describe('degenerate input', () => {
     }), { numRuns: 60 });
   });
 
+  test('work is bounded: bars 8 wide in a grid are read while few, and not read (the filled blend stays) when 2,400 of them make samples × edges pass the budget', () => {
+    const grid = (rows: number, cols: number) => {
+      const parts: string[] = [];
+      for (let i = 0; i < rows; i++) for (let k = 0; k < cols; k++) parts.push(rect(k * 25, i * 16.6, 24, 8));
+      // One far corner fixes the box, so that the cells are as large in both.
+      parts.push(rect(992, 992, 8, 8));
+      return fill(parts.join(' '));
+    };
+    expect(centreLines(grid(4, 4), 'nonzero')).not.toBeNull();
+    expect(centreLines(grid(60, 40), 'nonzero')).toBeNull();
+  });
+
   test('nothing, a point, a hairline in a big box: no centre lines', () => {
     expect(centreLines([], 'nonzero')).toBeNull();
     expect(centreLines([{ closed: true, points: [5, 5, 5, 5, 5, 5, 5, 5] }], 'nonzero')).toBeNull();
