@@ -5,7 +5,10 @@
 // construction, however the lines bend, turn over or part.
 
 import { centreLineStyles, type CentreLines } from '../analyze/centre-lines.js';
+import { resolveTimes } from '../analyze/analyze-options.js';
+import { judgeInk } from '../analyze/ink.js';
 import type { BlendDocumentV1 } from '../format/types.js';
+import { frameContours } from '../frame/frame-contours.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import type { BlendOptions } from './blend-options.js';
 import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
@@ -66,15 +69,21 @@ export function bandInputs(
  * fragments under a band that swells: the morph a designer draws wins there. Its record lists
  * what the filled blend tried, then this change, and how well its ends repaint the inputs.
  *
+ * Both blends are judged as a viewer compares them, by `viewedInk`: their frames against the
+ * ink the filled inputs paint (a stroke document's own ends repaint the inputs only to within
+ * their fidelity, so its guard's record, judged against those ends, is not the figure to
+ * compare), over the 19 frames of the analysis; `quality.ink` of a kept band blend is that.
+ *
  * @param filled - the guard's filled blend
  * @param lines - the inputs' centre lines (bandInputs)
  * @param reblend - blends two stroke shapes with extra options
  * @param nearlyAlike - the ends are drawn one from the other (quality-guard.ts endsNearlyAlike)
+ * @param inputs - the filled inputs, in the documents' coordinates, and the rule they fill with
  * @returns the band blend, or the filled one with the attempt recorded
  */
 export function bandBlend(
   filled: PlannedBlend, lines: { a: CentreLines; b: CentreLines }, reblend: (a: Shape, b: Shape, o: BlendOptions) => PlannedBlend,
-  nearlyAlike: boolean,
+  nearlyAlike: boolean, inputs: { readonly a: readonly CubicContour[]; readonly b: readonly CubicContour[]; readonly fillRule: FillRule },
 ): PlannedBlend {
   const shape = (c: CentreLines): Shape => ({ fillRule: 'nonzero', contours: c.lines.map((l) => ({ ...l, area: 0, depth: 0, parent: -1 })) });
   const banded = reblend(shape(lines.a), shape(lines.b), {
@@ -87,9 +96,10 @@ export function bandBlend(
     ...(q?.tried ?? []).map((t) => ({ ...t, change: `${BAND_CHANGE}, ${t.change}` })),
   ];
   const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
-  const drift = q?.ink?.weightDrift ?? null;
-  const filledDrift = fq.ink?.weightDrift ?? Infinity;
-  const shared = q?.ink?.sharedKept ?? null, filledShared = fq.ink?.sharedKept ?? null;
+  const seen = q ? viewedInk(banded.doc, inputs) : null, filledSeen = viewedInk(filled.doc, inputs);
+  const drift = seen?.weightDrift ?? null;
+  const filledDrift = filledSeen.weightDrift ?? Infinity;
+  const shared = seen?.sharedKept ?? null, filledShared = filledSeen.sharedKept;
   const keepsInk = !nearlyAlike || filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
   const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || (!fq.clean && drift < filledDrift));
   const orderly = q !== undefined && q.clean && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
@@ -100,8 +110,34 @@ export function bandBlend(
   const doc = record(banded.doc, chosen);
   return {
     ...banded,
-    doc: { ...doc, quality: { ...doc.quality!, centreLines: { fidelity: [round4(lines.a.fidelity), round4(lines.b.fidelity)] } } },
+    doc: {
+      ...doc,
+      quality: {
+        ...doc.quality!,
+        ink: { sharedKept: shared === null ? null : round4(shared), weightDrift: round4(drift!) },
+        centreLines: { fidelity: [round4(lines.a.fidelity), round4(lines.b.fidelity)] },
+      },
+    },
   };
+}
+
+/** Frames of the viewer's judgement: the analysis's 19 (t = 0.05 … 0.95). */
+const VIEW_TIMES = resolveTimes({});
+/** Lattice lines of the viewer's judgement: the guard's (a 2-unit line of a 24-unit icon about 10 lines wide). */
+const VIEW_RESOLUTION = 128;
+
+/**
+ * A document's ink as a viewer compares it with the filled inputs (judgeInk; stroked frames
+ * with `filledEnds`): the least share of the inputs' common ink kept and the largest weight
+ * drift, null where a measure does not apply.
+ */
+function viewedInk(doc: BlendDocumentV1, inputs: { readonly a: readonly CubicContour[]; readonly b: readonly CubicContour[]; readonly fillRule: FillRule }): { sharedKept: number | null; weightDrift: number | null } {
+  const s = doc.stroke;
+  const j = judgeInk(inputs.a, inputs.b, (t) => frameContours(doc, t), {
+    fillRule: inputs.fillRule, times: VIEW_TIMES, resolution: VIEW_RESOLUTION,
+    ...(s ? { stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true } : {}),
+  });
+  return { sharedKept: j.sharedApplies ? j.minSharedKept : null, weightDrift: j.lineLike ? j.maxWeightDrift : null };
 }
 
 const round4 = (x: number) => Number(x.toPrecision(4));

@@ -17,7 +17,8 @@ import { encodeBlend, encodePairs } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
 import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
-import { sharedOutlineShares } from '../pair/shared-boundary.js';
+import { linePieces, sharedOutlineShares } from '../pair/shared-boundary.js';
+import { lineToCubic } from '../svg/line-to-cubic.js';
 import { bandBlend, bandInputs, wantsBands } from './band-blend.js';
 
 /**
@@ -100,7 +101,8 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     const back = (c: CentreLines): CentreLines => ({ ...c, width: c.width / frame.scale, lines: c.lines.map((l) => ({ closed: l.closed, points: fromCanonical(l.points, frame) })) });
     const lines = canonical ? { a: back(canonical.a), b: back(canonical.b) } : null;
     // The stroke blend's guard has half the budget (the filled guard had its whole one).
-    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget / 2), endsNearlyAlike(first, extras));
+    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget / 2), endsNearlyAlike(first, extras),
+      { a: inA.contours, b: inB.contours, fillRule: inA.fillRule });
   }
   // The box the inputs are drawn in, for players and exports (it changes no frame).
   const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;
@@ -144,7 +146,7 @@ function inkSteps(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, fram
     sharedInk: once(() => (fill ? sharedInkShape(shapeA, shapeB) : sharedLineShape(first.plan.from, first.plan.to, first.plan.extent))),
     pinned: () => encoded(planBlend(shapeA, shapeB, opts, frame, { sharedRuns: true })),
     pieces: () => {
-      const p = fill ? inkPieces(shapeA, shapeB) : null;
+      const p = fill ? inkPieces(shapeA, shapeB) : strokePieces(first.plan.from, first.plan.to, first.plan.extent);
       if (!p) return null;
       // Only the shared pieces pair, each with its twin; every own piece vanishes or appears in place.
       const only = Array.from({ length: p.shared }, (_, k) => [k, k] as [number, number]);
@@ -153,6 +155,23 @@ function inkSteps(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, fram
     },
     outlineShares: once(() => sharedOutlineShares(first.plan.from, first.plan.to, first.plan.extent)),
   };
+}
+
+/**
+ * Stroked centre lines cut into pieces (linePieces: the runs both draw, and each one's own), as
+ * the shapes the pieces step blends: the shared runs first, in the same order in both, each an
+ * open line of straight segments through its samples (knot removal thins them out, §5.6).
+ */
+function strokePieces(A: Parameters<typeof linePieces>[0], B: Parameters<typeof linePieces>[1], extent: number): { a: Shape; b: Shape; shared: number } | null {
+  const p = linePieces(A, B, extent);
+  if (!p) return null;
+  const line = (pts: ReadonlyArray<readonly [number, number]>) => {
+    const points: number[] = [pts[0][0], pts[0][1]];
+    for (let k = 1; k < pts.length; k++) lineToCubic(points, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
+    return { closed: false, points, area: 0, depth: 0, parent: -1 };
+  };
+  const shape = (runs: ReadonlyArray<ReadonlyArray<readonly [number, number]>>): Shape => ({ fillRule: 'nonzero', contours: runs.map(line) });
+  return { a: shape([...p.shared, ...p.ownA]), b: shape([...p.shared, ...p.ownB]), shared: p.shared.length };
 }
 
 /**

@@ -102,6 +102,61 @@ export function sharedLineRuns(A: readonly PreparedContour[], B: readonly Prepar
 }
 
 /**
+ * Two stroked shapes' lines cut into pieces (the stroke analogue of the filled ink pieces,
+ * docs/design.md §6.8): every line of each shape, sampled every SAMPLE_STEP × extent, is cut
+ * where it stops or starts lying on a line of the other (within ON_EDGE × extent, runs of at
+ * least MIN_RUN × extent). The runs A draws on B's lines are the shared pieces; what lies off
+ * the other's lines is each shape's own. Neighbouring pieces share their end samples, so the
+ * pieces stroked together paint the line. Null where nothing is shared or nothing is own.
+ */
+export function linePieces(
+  A: readonly PreparedContour[], B: readonly PreparedContour[], extent: number,
+): { shared: Array<Array<readonly [number, number]>>; ownA: Array<Array<readonly [number, number]>>; ownB: Array<Array<readonly [number, number]>> } | null {
+  if (!(extent > 0)) return null;
+  const flat = (c: PreparedContour) => flattenContour(c.cubics, extent * FLATNESS).vertices;
+  const tol = extent * ON_EDGE;
+  /** Each line of X cut into its runs on Y's lines and off them. */
+  const cut = (X: readonly PreparedContour[], Y: readonly PreparedContour[]) => {
+    const grids = Y.map((y) => ({ y, grid: edgeGrid(flat(y)) }));
+    const on: Array<Array<readonly [number, number]>> = [], off: Array<Array<readonly [number, number]>> = [];
+    for (const x of X) {
+      const samples = resample(flat(x), extent * SAMPLE_STEP);
+      // A closed line's samples end where they began (the seam sample again).
+      if (x.closed && samples.length > 1) samples.push(samples[0]);
+      const n = samples.length;
+      if (n < 2) continue;
+      const near = samples.map((p) => grids.some(({ y, grid }) => boxesMeet(x.bounds, y.bounds, tol) && nearestOnGrid(grid, p[0], p[1], tol) !== null));
+      // Runs on the other's lines shorter than MIN_RUN (a crossing, a tangency) are off them.
+      const minSamples = Math.ceil(MIN_RUN / SAMPLE_STEP);
+      for (let i = 0; i < n;) {
+        let j = i;
+        while (j + 1 < n && near[j + 1] === near[i]) j++;
+        if (near[i] && j - i < minSamples) for (let k = i; k <= j; k++) near[k] = false;
+        i = j + 1;
+      }
+      if (near.every(Boolean)) { on.push(samples); continue; }
+      if (!near.some(Boolean)) { off.push(samples); continue; }
+      // A closed line is read from a change of state, so that no piece is cut by the seam.
+      const start = x.closed ? near.findIndex((v, k) => k > 0 && v !== near[k - 1]) : 0;
+      const order = x.closed ? [...samples.slice(start, n - 1), ...samples.slice(0, start + 1)] : samples;
+      const state = x.closed ? [...near.slice(start, n - 1), ...near.slice(0, start + 1)] : near;
+      for (let i = 0; i < order.length - 1;) {
+        let j = i;
+        while (j + 1 < order.length && state[j + 1] === state[i]) j++;
+        // The piece runs to the first sample of the next one (pieces meet).
+        const piece = order.slice(i, Math.min(order.length, j + 2));
+        if (piece.length >= 2) (state[i] ? on : off).push(piece);
+        i = j + 1;
+      }
+    }
+    return { on, off };
+  };
+  const a = cut(A, B), b = cut(B, A);
+  if (a.on.length === 0 || a.off.length + b.off.length === 0) return null;
+  return { shared: a.on, ownA: a.off, ownB: b.off };
+}
+
+/**
  * The share of each shape's outline that lies on the other's (within ON_EDGE × extent, sampled
  * every SAMPLE_STEP × extent), [share of A's, share of B's]. Toggles drawn from one base share
  * most of their outlines (wifi-off → wifi, a bell and the bell with a badge); two silhouettes
