@@ -49,7 +49,7 @@ const MAX_CELLS = 1200;
  */
 const MAX_RAY_WORK = 4e7;
 /** Lines of the lattice on which the repainted ink is compared with the input's. */
-export const FIDELITY_RESOLUTION = 256;
+const FIDELITY_RESOLUTION = 256;
 /** Edges from an end to a junction shorter than this many widths are spurs (a medial axis's branch into a convex corner). */
 const SPUR_WIDTHS = 0.9;
 /**
@@ -59,13 +59,13 @@ const SPUR_WIDTHS = 0.9;
  * about half a width inside its cap.
  */
 const CORNER_SPUR_WIDTHS = 3;
+const CORNER_CLEARANCE = 0.3;
 /**
  * A corner is made sharp only where the sharp corner lies inside the ink at least this many
  * widths from the outline (a mitred corner's lies half a width in; a rounded corner's, the
  * centre line itself turning on an arc, lies outside the ink or near its edge).
  */
 const CORNER_DEPTH = 0.35;
-const CORNER_CLEARANCE = 0.3;
 /** Junctions joined by an edge shorter than this many widths are one (an X thins to two junctions a little apart). */
 const JUNCTION_WIDTHS = 0.6;
 /** Two edges at a junction continue each other when they turn by less than this (radians). */
@@ -79,16 +79,18 @@ const STYLES: readonly InkStroke[] = [
 ];
 
 /**
- * The centre lines of a filled shape drawn in bands of one width, or null where the ink is not
- * such bands (no skeleton, or a width of no cells).
+ * The centre lines of a filled shape drawn in bands of one width, in the stroke style that
+ * repaints it best, or null where there is nothing to read: no ink, nothing but dots, a width
+ * under four of the at most MAX_CELLS cells across, no skeleton, or more ray tests than
+ * MAX_RAY_WORK. How well the lines repaint the ink is `fidelity`: whether they are bands of one
+ * width at all is the caller's to judge (band-blend.ts asks for 0.95).
  *
  * @param contours - the filled contours (closed), in any coordinates
  * @param fillRule - how they fill
- * @param widthHint - the bands' width if known (e.g. the ink's line weight), else measured
  * @returns the lines, their stroke and how well they repaint the ink
  */
-export function centreLines(contours: readonly CubicContour[], fillRule: FillRule, widthHint?: number): CentreLines | null {
-  return centreLineStyles(contours, fillRule, widthHint)?.[0] ?? null;
+export function centreLines(contours: readonly CubicContour[], fillRule: FillRule): CentreLines | null {
+  return centreLineStyles(contours, fillRule)?.[0] ?? null;
 }
 
 /**
@@ -96,7 +98,7 @@ export function centreLines(contours: readonly CubicContour[], fillRule: FillRul
  * caps and joins, …), the best repainting first: two shapes blended as one stroke document
  * share one style, the one both repaint best.
  */
-export function centreLineStyles(contours: readonly CubicContour[], fillRule: FillRule, widthHint?: number): CentreLines[] | null {
+export function centreLineStyles(contours: readonly CubicContour[], fillRule: FillRule): CentreLines[] | null {
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (const c of contours) {
     const p = c.points;
@@ -117,14 +119,10 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   const bands = round.length === 0 ? outline : outline.filter((_, i) => !round.some((d) => d.index === i));
   if (bands.length === 0) return null;
   const bandEdges = round.length === 0 ? edges : fillEdges(bands);
-  // The width: the hint, or the mean local thickness of the bands on a 512-line lattice.
-  let w0 = widthHint ?? 0;
-  if (!(w0 > 0)) {
-    const h = size / 512;
-    const lattice: InkLattice = { ox: minX - 2 * h, oy: minY - 2 * h, h };
-    const spans = scanEdges(bandEdges, lattice, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12);
-    w0 = lineWeight(spans, lattice, 2);
-  }
+  // A first width: the mean local thickness of the bands on a 512-line lattice (the rays measure it exactly below).
+  const h = size / 512;
+  const wl: InkLattice = { ox: minX - 2 * h, oy: minY - 2 * h, h };
+  const w0 = lineWeight(scanEdges(bandEdges, wl, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12), wl, 2);
   if (!(w0 > 0)) return null;
   const s = Math.max(w0 / CELLS_PER_WIDTH, size / MAX_CELLS);
   if (w0 / s < 4) return null;
