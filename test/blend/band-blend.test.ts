@@ -21,6 +21,7 @@ import type { InkStroke } from '../../src/analyze/ink-raster.js';
 import { intrinsic } from '../../src/player/intrinsic.js';
 import { outlineOfStroke } from '../helpers/stroke-outline.js';
 import { pathPaint } from '../../src/player/attach-blend.js';
+import { parsePath } from '../../src/svg/parse-path.js';
 
 const nodeRequire = createRequire(import.meta.url);
 /** An icon file as a Shape (its filled contours, read as the command line reads them). */
@@ -108,6 +109,18 @@ describe('when the centre lines are tried, and when not', () => {
     const doc = blend(a, b);
     expect(doc.stroke).toBeDefined();
     expect(viewedInk(doc, a, b).maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+  });
+
+  test('menu → close (three bars, one X outline): two bars become the X\'s strokes at their own width', () => {
+    const shape = (d: string): Shape => ({ fillRule: 'nonzero', contours: parsePath(d, { closeSubpaths: true }).map((c) => ({ ...c, area: 0, depth: 0, parent: -1 })) });
+    const menu = shape('M3 6h18v2H3zM3 11h18v2H3zM3 16h18v2H3z');
+    const close = shape('M5.41 4L4 5.41 10.59 12 4 18.59 5.41 20 12 13.41 18.59 20 20 18.59 13.41 12 20 5.41 18.59 4 12 10.59z');
+    const doc = blend(menu, close);
+    expect(doc.stroke).toBeDefined();
+    expect(doc.stroke!.width[0]).toBeCloseTo(2, 1);
+    expect(viewedInk(doc, menu, close).maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+    // Three lines, one of them with no partner (it shrinks away), and the X's two strokes.
+    expect(doc.contours.filter((c) => c.source.from !== null && c.source.to !== null)).toHaveLength(2);
   });
 
   test('a filled blend that holds its weight is not touched: the same document with the option on or off', () => {

@@ -149,7 +149,9 @@ describe('the guard keeps what both ends share still', () => {
     const plainInk = analyzeBlend(plain).ink!;
     expect(plainInk.sharedArea / Math.max(plainInk.areaFrom, plainInk.areaTo)).toBeLessThan(0.6);
     expect(plainInk.minSharedKept).toBeLessThan(0.9);
-    const doc = blend(menu, close);
+    // As fills (by default these bars and this X, bands of one width, are blended by their centre
+    // lines: test/blend/band-blend.test.ts).
+    const doc = blend(menu, close, { centreLines: false });
     expect(doc.quality!.chosen).toBe('shared ink kept still');
     // The moving contours are the least-work blend's; the still ones are the common ink.
     expect(doc.contours.filter((c) => c.ink !== 'shared')).toEqual(plain.contours);
