@@ -16,6 +16,7 @@ import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkL
 import { lineWeight } from './line-weight.js';
 import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js';
 import { buildShape } from '../shape/build-shape.js';
+import { contoursBounds } from '../shape/control-bounds.js';
 import type { CubicContour, FillRule } from '../shape/types.js';
 
 type FitCubic = (points: number[][], left: number[], right: number[], error: number) => number[][][];
@@ -99,16 +100,7 @@ export function centreLines(contours: readonly CubicContour[], fillRule: FillRul
  * share one style, the one both repaint best.
  */
 export function centreLineStyles(contours: readonly CubicContour[], fillRule: FillRule): CentreLines[] | null {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (const c of contours) {
-    const p = c.points;
-    for (let i = 0; i + 1 < p.length; i += 2) {
-      if (p[i] < minX) minX = p[i];
-      if (p[i] > maxX) maxX = p[i];
-      if (p[i + 1] < minY) minY = p[i + 1];
-      if (p[i + 1] > maxY) maxY = p[i + 1];
-    }
-  }
+  const { minX, minY, maxX, maxY } = contoursBounds(contours);
   const size = Math.max(maxX - minX, maxY - minY);
   if (!(size > 0) || !Number.isFinite(size)) return null;
   const outline = inkPolylines(contours, size / 8000);

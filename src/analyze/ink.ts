@@ -9,6 +9,7 @@ import {
 } from './ink-raster.js';
 import { lineWeight } from './line-weight.js';
 import type { Polyline } from '../shape/polyline.js';
+import { contoursBounds } from '../shape/control-bounds.js';
 import type { CubicContour } from '../shape/types.js';
 
 /**
@@ -261,16 +262,7 @@ export function inkContext(from: readonly CubicContour[], to: readonly CubicCont
     if (join !== 'miter' && join !== 'round' && join !== 'bevel') throw new RangeError(`option "stroke.join" must be "miter", "round" or "bevel", got ${String(join)}`);
     stroke = { cap, join };
   }
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (const c of [...from, ...to]) {
-    const p = c.points;
-    for (let i = 0; i + 1 < p.length; i += 2) {
-      if (p[i] < minX) minX = p[i];
-      if (p[i] > maxX) maxX = p[i];
-      if (p[i + 1] < minY) minY = p[i + 1];
-      if (p[i + 1] > maxY) maxY = p[i + 1];
-    }
-  }
+  let { minX, minY, maxX, maxY } = contoursBounds([...from, ...to]);
   if (stroke && options.stroke) {
     const reach = Math.max(...options.stroke.width) / 2;
     minX -= reach; minY -= reach; maxX += reach; maxY += reach;

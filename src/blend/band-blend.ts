@@ -96,16 +96,17 @@ export function bandBlend(
     ...(q?.tried ?? []).map((t) => ({ ...t, change: `${BAND_CHANGE}, ${t.change}` })),
   ];
   const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
-  const seen = q ? viewedInk(banded.doc, inputs) : null, filledSeen = viewedInk(filled.doc, inputs);
-  const drift = seen?.weightDrift ?? null;
+  const kept = { ...filled, doc: record(filled.doc, fq.chosen) };
+  // The ink is judged (two judgements, 19 frames each) only for an orderly stroke blend.
+  const orderly = q !== undefined && q.clean && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
+  if (!q || !orderly) return kept;
+  const seen = viewedInk(banded.doc, inputs), filledSeen = viewedInk(filled.doc, inputs);
+  const drift = seen.weightDrift;
   const filledDrift = filledSeen.weightDrift ?? Infinity;
-  const shared = seen?.sharedKept ?? null, filledShared = filledSeen.sharedKept;
+  const shared = seen.sharedKept, filledShared = filledSeen.sharedKept;
   const keepsInk = !nearlyAlike || filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
   const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || (!fq.clean && drift < filledDrift));
-  const orderly = q !== undefined && q.clean && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
-  if (!q || !orderly || !keepsInk || !holds) {
-    return { ...filled, doc: record(filled.doc, fq.chosen) };
-  }
+  if (!keepsInk || !holds) return kept;
   const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;
   const doc = record(banded.doc, chosen);
   return {

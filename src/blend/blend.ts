@@ -16,9 +16,8 @@ import type { CentreLines } from '../analyze/centre-lines.js';
 import { encodeBlend, encodePairs } from './encode-blend.js';
 import { planBlend, withPairs, type BlendPlan } from './plan-blend.js';
 import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type PlannedBlend } from './quality-guard.js';
-import { inkPieces, sharedInkShape, sharedLineShape } from './shared-ink.js';
+import { inkPieces, openLine, sharedInkShape, sharedLineShape } from './shared-ink.js';
 import { linePieces, sharedOutlineShares } from '../pair/shared-boundary.js';
-import { lineToCubic } from '../svg/line-to-cubic.js';
 import { bandBlend, bandInputs, wantsBands } from './band-blend.js';
 
 /**
@@ -165,12 +164,7 @@ function inkSteps(shapeA: Shape, shapeB: Shape, opts: ResolvedBlendOptions, fram
 function strokePieces(A: Parameters<typeof linePieces>[0], B: Parameters<typeof linePieces>[1], extent: number): { a: Shape; b: Shape; shared: number } | null {
   const p = linePieces(A, B, extent);
   if (!p) return null;
-  const line = (pts: ReadonlyArray<readonly [number, number]>) => {
-    const points: number[] = [pts[0][0], pts[0][1]];
-    for (let k = 1; k < pts.length; k++) lineToCubic(points, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
-    return { closed: false, points, area: 0, depth: 0, parent: -1 };
-  };
-  const shape = (runs: ReadonlyArray<ReadonlyArray<readonly [number, number]>>): Shape => ({ fillRule: 'nonzero', contours: runs.map(line) });
+  const shape = (runs: ReadonlyArray<ReadonlyArray<readonly [number, number]>>): Shape => ({ fillRule: 'nonzero', contours: runs.map(openLine) });
   return { a: shape([...p.shared, ...p.ownA]), b: shape([...p.shared, ...p.ownB]), shared: p.shared.length };
 }
 

@@ -630,16 +630,19 @@ function sharedInkCandidate(
  */
 export function endsNearlyAlike(b: PlannedBlend, extras: GuardExtras): boolean {
   const ink = inkOf(b);
-  if (!ink || !nearlyAlike(ink)) return false;
+  return ink !== null && drawnOneFromOther(ink, extras);
+}
+
+/** endsNearlyAlike on a judged ink: NEAR_SHARE of the ink, then OUTLINE_SHARE of the outline (read only if the first holds). */
+function drawnOneFromOther(ink: GuardInk, extras: GuardExtras): boolean {
+  if (!nearlyAlike(ink)) return false;
   const shares = extras.outlineShares?.();
   return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
 }
 
 /** Whether the ends are nearly alike (NEAR_SHARE) but a frame keeps too little of their common ink, and the guard can lay it still. */
 function needsInk(ink: GuardInk, extras: GuardExtras): boolean {
-  if (extras.sharedInk === undefined || !nearlyAlike(ink) || ink.minSharedKept >= TRY_BELOW) return false;
-  const shares = extras.outlineShares?.();
-  return shares === undefined || Math.max(shares[0], shares[1]) >= OUTLINE_SHARE;
+  return extras.sharedInk !== undefined && ink.minSharedKept < TRY_BELOW && drawnOneFromOther(ink, extras);
 }
 
 /**

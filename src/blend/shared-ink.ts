@@ -20,7 +20,7 @@ import { buildShape } from '../shape/build-shape.js';
 import { boundsExtent, controlBounds } from '../shape/control-bounds.js';
 import { flattenContour } from '../shape/flatten-contour.js';
 import { paintedDepths } from '../shape/painted-depths.js';
-import type { CubicContour, Shape } from '../shape/types.js';
+import type { Contour, CubicContour, Shape } from '../shape/types.js';
 import { lineToCubic } from '../svg/line-to-cubic.js';
 import { encodePairs } from './encode-blend.js';
 import type { BlendDocumentV1 } from '../format/types.js';
@@ -337,12 +337,14 @@ function ringContour(ring: Ring): CubicContour {
 export function sharedLineShape(A: readonly PreparedContour[], B: readonly PreparedContour[], extent: number): Shape | null {
   const runs = sharedLineRuns(A, B, extent);
   if (runs.length === 0) return null;
-  const contours = runs.map((pts) => {
-    const points: number[] = [pts[0][0], pts[0][1]];
-    for (let k = 1; k < pts.length; k++) lineToCubic(points, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
-    return { closed: false, points, area: 0, depth: 0, parent: -1 };
-  });
-  return { contours, fillRule: 'nonzero' };
+  return { contours: runs.map(openLine), fillRule: 'nonzero' };
+}
+
+/** A run of samples as an open centre line of straight segments (a contour at depth 0). */
+export function openLine(pts: ReadonlyArray<readonly [number, number]>): Contour {
+  const points: number[] = [pts[0][0], pts[0][1]];
+  for (let k = 1; k < pts.length; k++) lineToCubic(points, pts[k - 1][0], pts[k - 1][1], pts[k][0], pts[k][1]);
+  return { closed: false, points, area: 0, depth: 0, parent: -1 };
 }
 
 /**

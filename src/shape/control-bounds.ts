@@ -33,6 +33,25 @@ export function controlBounds(points: readonly number[]): Bounds {
 }
 
 /**
+ * Bounding box of the control points of several contours (controlBounds of them all, without
+ * concatenating them).
+ *
+ * @param contours - anything with interleaved x,y `points`
+ * @returns a new box; min = +∞ and max = −∞ when there are no points
+ */
+export function contoursBounds(contours: readonly { readonly points: readonly number[] }[]): Bounds {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const c of contours) {
+    const b = controlBounds(c.points);
+    if (b.minX < minX) minX = b.minX;
+    if (b.maxX > maxX) maxX = b.maxX;
+    if (b.minY < minY) minY = b.minY;
+    if (b.maxY > maxY) maxY = b.maxY;
+  }
+  return { minX, minY, maxX, maxY };
+}
+
+/**
  * Larger side of a box (0 for an empty or degenerate box): the "extent" that relative
  * tolerances are multiplied by.
  *
