@@ -447,6 +447,8 @@ const probe = frameJudge([], [], { fillRule: FILL_RULE }) as { fillRule?: string
 const cleanRule = probe.fillRule === FILL_RULE ? `${FILL_RULE}: overlaps of outlines winding alike are not crossings` : 'strict: every crossing is a defect (analyzeFrame took no fill rule)';
 console.log(`"clean" judged ${cleanRule}.\n`);
 
+// One half alone (tuning): every pair's outcome, for reading which pairs fail and why.
+if (ONLY_HALF) writeFileSync(`bench/.out/toggles-${ONLY_HALF}.json`, `${JSON.stringify(records.map((r) => ({ ...r, analysisMinSharedKept: analysisInk.get(r.name) ?? null })), null, 1)}\n`);
 if (!ONLY_HALF) writeResults('toggles', {
   cleanRule,
   times: TIMES,

@@ -97,15 +97,22 @@ export function bandBlend(
   ];
   const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
   const kept = { ...filled, doc: record(filled.doc, fq.chosen) };
-  // The ink is judged (two judgements, 19 frames each) only for an orderly stroke blend.
-  const orderly = q !== undefined && q.clean && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
+  // The ink is judged (two judgements, 19 frames each) only for an orderly stroke blend: no
+  // ring turned inside out, no collapse. Its lines may cross themselves or each other on the
+  // way: a stroke paints wherever its line passes, so a crossing adds a little overlap of ink
+  // and unpaints nothing (no fill rule is involved). Such a blend is kept only where it holds
+  // the weight and the filled blend does not (below).
+  const orderly = q !== undefined && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
   if (!q || !orderly) return kept;
   const seen = viewedInk(banded.doc, inputs), filledSeen = viewedInk(filled.doc, inputs);
   const drift = seen.weightDrift;
   const filledDrift = filledSeen.weightDrift ?? Infinity;
   const shared = seen.sharedKept, filledShared = filledSeen.sharedKept;
   const keepsInk = !nearlyAlike || filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
-  const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || (!fq.clean && drift < filledDrift));
+  // The weight holds, or drifts at most half as far as the filled blend's (a blend whose bands
+  // swell into a blob or melt into a wedge is the worse picture, however clean its outlines).
+  const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || drift <= filledDrift / 2)
+    && (q.clean || (drift <= MAX_WEIGHT_DRIFT && (!fq.clean || filledDrift > MAX_WEIGHT_DRIFT)));
   if (!keepsInk || !holds) return kept;
   const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;
   const doc = record(banded.doc, chosen);

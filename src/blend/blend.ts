@@ -19,6 +19,8 @@ import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type Plann
 import { inkPieces, openLine, sharedInkShape, sharedLineShape } from './shared-ink.js';
 import { linePieces, sharedOutlineShares } from '../pair/shared-boundary.js';
 import { bandBlend, bandInputs, wantsBands } from './band-blend.js';
+import { partedLines, type PartedShape } from '../pair/part-lines.js';
+import { pairingCost } from '../pair/pair-contours.js';
 
 /**
  * Blends two outlines: finds the least-work correspondence of every pair of contours and
@@ -80,17 +82,28 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   const inB = inputContours(to, opts, 'to');
   // The core works in one canonical frame of both shapes; the document is written back in theirs.
   const frame = canonicalFrame(inA.contours, inB.contours);
-  const shapeA = toShape(toCanonical(inA.contours, frame), inA.fillRule, opts);
-  const shapeB = toShape(toCanonical(inB.contours, frame), inB.fillRule, opts);
+  let shapeA = toShape(toCanonical(inA.contours, frame), inA.fillRule, opts);
+  let shapeB = toShape(toCanonical(inB.contours, frame), inB.fillRule, opts);
   const once = (o: ResolvedBlendOptions): PlannedBlend => {
     const plan: BlendPlan = planBlend(shapeA, shapeB, o, frame);
     return { plan, doc: encodeBlend(plan) };
   };
-  const first = once(opts);
+  let first = once(opts);
+  // Stroked lines where one drawing has lines the other does not: the least-work pairing of
+  // lines parted at their corners, where it costs less (part-lines.ts); the guard then blends
+  // the parted drawings.
+  const parting = opts.paint === 'stroke' && opts.anchors.length === 0 ? partedPlan(first.plan, shapeA, shapeB, opts, frame) : null;
+  if (parting) {
+    [shapeA, shapeB] = [parting.a.shape, parting.b.shape];
+    first = { plan: parting.plan, doc: encodeBlend(parting.plan) };
+  }
   // The caller's anchors say what must correspond: the ink steps, which pin and cut by
   // themselves, are not tried then.
   const extras = opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first);
   let kept = opts.guard ? guardBlend(first, once, guardBudget, extras) : first;
+  // A part of a parted line names the input line it is part of (a piece of the guard's ink
+  // decomposition keeps its own numbering, as it says with `ink`).
+  if (parting) kept = { ...kept, doc: { ...kept.doc, contours: kept.doc.contours.map((c) => (c.ink ? c : { ...c, source: { from: originOf(parting.a, c.source.from), to: originOf(parting.b, c.source.to) } })) } };
   // Line icons whose filled blend lets the weight drift or crosses: their centre lines, as one
   // stroke document at the bands' width (band-blend.ts), where both ends are such bands.
   if (opts.guard && opts.centreLines && opts.paint === 'fill' && opts.anchors.length === 0 && wantsBands(kept.doc)) {
@@ -107,6 +120,30 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   const framed = opts.viewBox ? { ...kept, doc: { ...kept.doc, viewBox: [...opts.viewBox] as [number, number, number, number] } } : kept;
   return withinDocumentLimits(framed);
 }
+
+/**
+ * The plan of stroked drawings with lines parted at corners (partedLines), when it costs less
+ * than `plan` (pairingCost): where `plan` leaves lines of one drawing without a partner, the
+ * other's lines are parted into that many more. Null when no parting costs less.
+ */
+function partedPlan(plan: BlendPlan, a: Shape, b: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame): { plan: BlendPlan; a: PartedShape; b: PartedShape } | null {
+  const lonelyA = plan.pairs.filter((p) => p.a && !p.b).length;
+  const lonelyB = plan.pairs.filter((p) => !p.a && p.b).length;
+  const whole = (s: Shape): PartedShape => ({ shape: s, origin: s.contours.map((_, i) => i) });
+  let best: { plan: BlendPlan; a: PartedShape; b: PartedShape } | null = null;
+  let cost = pairingCost(plan.pairs, plan.pairing);
+  const offer = (x: PartedShape, y: PartedShape) => {
+    const p = planBlend(x.shape, y.shape, opts, frame);
+    const c = pairingCost(p.pairs, p.pairing);
+    if (c < cost) [best, cost] = [{ plan: p, a: x, b: y }, c];
+  };
+  if (lonelyB > 0) for (const s of partedLines(a, lonelyB)) offer(s, whole(b));
+  if (lonelyA > 0) for (const s of partedLines(b, lonelyA)) offer(whole(a), s);
+  return best;
+}
+
+/** The input line a contour of a parted shape is (part of), or null for none. */
+const originOf = (p: PartedShape, k: number | null): number | null => (k === null ? null : p.origin[k] ?? k);
 
 /**
  * A whole shape that vanishes (side 'from') or appears (side 'to') in place, as the contour

@@ -3,7 +3,8 @@
 
 import { solveAssignment } from '../correspond/solve-assignment.js';
 import { correspondPair, type PairCorrespondence, type PairSearchSettings } from '../correspond/correspond-pair.js';
-import { prepareContour, type PreparedContour } from '../prepare/prepare-contour.js';
+import { normalizedKnotPositions, prepareContour, reverseContour, type PreparedContour } from '../prepare/prepare-contour.js';
+import { buildSpanTable } from '../bspline/build-span-table.js';
 import { rotateClosedSpline } from '../bspline/rotate-closed-spline.js';
 import { splineToCubics } from '../bspline/spline-to-cubics.js';
 import type { Bounds } from '../shape/control-bounds.js';
@@ -142,6 +143,11 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
       if (ga[i].closed !== gb[j].closed) {
         // (Never anchored: locateAnchors refuses an anchor joining an open and a closed contour.)
         const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
+        ends[i][j] = [m.a, m.b];
+        corr[i][j] = m.corr;
+      } else if (ctx.paint === 'stroke' && !f) {
+        // A stroke has no direction: its pairs are searched both ways (eitherWay).
+        const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;
       } else {
@@ -291,6 +297,57 @@ function sameSettings(x: PairSearchSettings, y: PairSearchSettings): boolean {
   const ax = x.anchors ?? [], ay = y.anchors ?? [];
   return ax.length === ay.length && ax.every((p, k) => p.a === ay[k].a && p.b === ay[k].b);
 }
+
+/**
+ * A pair of centre lines (strokes only) searched both ways: `b` as drawn and `b` traversed the
+ * other way, the one needing less work (the travel term included) kept. A stroke paints the
+ * same ink whichever way it runs, so nothing fixes its direction: a chevron turned the other way
+ * is reached by flipping it through a straight line, its arms crossing where the two chevrons
+ * cross, rather than by a half turn that sweeps them away. Cached like any pair.
+ */
+function eitherWay(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
+  const key = `${a.index}:${b.index}`;
+  const hit = cache?.get(key);
+  if (hit) return { a, b: wayOf.get(hit) ?? b, corr: hit };
+  const forward = searchedPair(a, b, s, undefined);
+  const back = reversedPrepared(b);
+  const backward = searchedPair(a, back, s, undefined);
+  const best = backward.work.total < forward.work.total ? { a, b: back, corr: backward } : { a, b, corr: forward };
+  wayOf.set(best.corr, best.b);
+  cache?.set(key, best.corr);
+  return best;
+}
+
+/** The second contour a stroke pair's correspondence was searched with (as drawn or reversed), per correspondence. */
+const wayOf = new WeakMap<PairCorrespondence, PreparedContour>();
+
+/**
+ * A prepared contour traversed the other way: its spline reversed (knots reflected about the
+ * domain, control points in reverse order: the same curve, the same soft knots), its measures
+ * and knot positions taken again, made once per contour. Its orientation is not restored (a
+ * closed centre line has none to keep).
+ */
+function reversedPrepared(c: PreparedContour): PreparedContour {
+  const hit = reversals.get(c);
+  if (hit) return hit;
+  const { knots, points } = c.spline;
+  const n = knots.length;
+  // The domain [knots[3], knots[n − 4]] maps onto itself: u → knots[3] + knots[n − 4] − u.
+  const lo = knots[3], hi = knots[n - 4];
+  const spline = {
+    knots: knots.map((_, k) => lo + hi - knots[n - 1 - k]),
+    points: reverseContour({ closed: c.closed, points }).points,
+  };
+  const table = buildSpanTable(spline, c.closed);
+  const r: PreparedContour = {
+    ...c, cubics: reverseContour(c.cubics), reversed: !c.reversed, spline, table,
+    knotPositions: normalizedKnotPositions(spline, table, c.centroid),
+  };
+  reversals.set(c, r);
+  return r;
+}
+
+const reversals = new WeakMap<PreparedContour, PreparedContour>();
 
 /** Most cuts tried when a closed centre line pairs with an open one. */
 const CUTS = 8;
@@ -508,6 +565,17 @@ function byDepthThenIndex(x: ContourPairing, y: ContourPairing): number {
 }
 
 /** Work of carrying a contour from one place to another (for pairing only). */
+/**
+ * What a pairing costs as the assignment counts it: every pair's least work plus the work of
+ * carrying it (carryWork), every contour without a partner its collapse. Pairings of different
+ * contours of the same drawings (lines parted at corners, part-lines.ts) compare by it.
+ */
+export function pairingCost(pairs: readonly ContourPairing[], ctx: PairingContext): number {
+  let sum = 0;
+  for (const p of pairs) sum += p.work.total + (p.a && p.b ? carryWork(p.a, p.b, ctx.settings, ctx.diag) : 0);
+  return sum;
+}
+
 function carryWork(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, diag: number): number {
   const d = Math.hypot(a.centroid[0] - b.centroid[0], a.centroid[1] - b.centroid[1]) / diag;
   return s.work.stretch * d * ((a.length + b.length) / 2 / s.scale);

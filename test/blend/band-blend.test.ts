@@ -123,6 +123,19 @@ describe('when the centre lines are tried, and when not', () => {
     expect(doc.contours.filter((c) => c.source.from !== null && c.source.to !== null)).toHaveLength(2);
   });
 
+  test('cat → dog (Fluent): the filled blend\'s bands melt into a blob; the centre lines hold the weight though a line crosses itself on the way', () => {
+    const a = icon('@fluentui/svg-icons/icons/animal_cat_24_regular.svg'), b = icon('@fluentui/svg-icons/icons/animal_dog_24_regular.svg');
+    const filled = blend(a, b, { centreLines: false });
+    const fillDrift = judgeInk(a.contours, b.contours, (t) => frameContours(filled, t), { fillRule: a.fillRule, times: TIMES }).maxWeightDrift;
+    expect(fillDrift).toBeGreaterThan(2 * MAX_WEIGHT_DRIFT);
+    const doc = blend(a, b);
+    expect(doc.stroke).toBeDefined();
+    expect(viewedInk(doc, a, b).maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+    // Its ends repaint the inputs.
+    expect(repaints(doc, 0, a)).toBeGreaterThan(0.8);
+    expect(repaints(doc, 1, b)).toBeGreaterThan(0.8);
+  });
+
   test('a filled blend that holds its weight is not touched: the same document with the option on or off', () => {
     const a = icon('@material-symbols/svg-400/outlined/add.svg'), b = icon('@material-symbols/svg-400/outlined/remove.svg');
     const on = blend(a, b), off = blend(a, b, { centreLines: false });

@@ -10,6 +10,7 @@ import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
 import { alternativePairings, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
 import { correspondPair } from '../../src/correspond/correspond-pair.js';
+import type { CubicContour } from '../../src/shape/types.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
 import { flattenContour } from '../../src/shape/flatten-contour.js';
 import { paintedDepths } from '../../src/shape/painted-depths.js';
@@ -266,10 +267,10 @@ describe('parts that appear and vanish', () => {
       .filter(({ pts }) => new Set(pts.map(String)).size >= 2)
       .map(({ closed, pts }) => `M${pts.map(([x, y]) => `${x} ${y}`).join('L')}${closed ? 'Z' : ''}`);
     const icon = fc.array(line, { minLength: 1, maxLength: 3 }).map((ls) => ls.join(''));
-    // Distance from (x, y) to the input's segments.
-    const dist = (d: string, x: number, y: number) => {
+    // Distance from (x, y) to the segments of contours (the input's, or a frame's).
+    const dist = (d: string | readonly CubicContour[], x: number, y: number) => {
       let best = Infinity;
-      for (const c of shapeFromPathData(d, 'nonzero').contours) {
+      for (const c of typeof d === 'string' ? shapeFromPathData(d, 'nonzero').contours : d) {
         const v = flattenContour(c, 1e-3).vertices;
         for (let i = 0; i + 3 < v.length; i += 2) {
           const dx = v[i + 2] - v[i], dy = v[i + 3] - v[i + 1], l2 = dx * dx + dy * dy;
@@ -294,8 +295,12 @@ describe('parts that appear and vanish', () => {
       if (doc.contours.some((c) => c.source.from !== null && c.source.to !== null && closed(a, c.source.from) !== closed(b, c.source.to))) mixed++;
       for (const [t, d] of [[0, a], [1, b]] as const) {
         const drawn = frameContours(doc, t).filter((_, k) => doc.contours[k].source[t ? 'to' : 'from'] !== null);
-        expect(drawn.length).toBe(shapeFromPathData(d, 'nonzero').contours.length);
+        // As many lines as the input, or more where lines were parted at corners (part-lines.ts):
+        // either way they run on the input's lines and cover every point of them.
+        const input = shapeFromPathData(d, 'nonzero').contours;
+        expect(drawn.length).toBeGreaterThanOrEqual(input.length);
         for (const c of drawn) for (let i = 0; i < c.points.length; i += 2) expect(dist(d, c.points[i], c.points[i + 1])).toBeLessThan(1e-2);
+        for (const c of input) for (let i = 0; i < c.points.length; i += 6) expect(dist(drawn, c.points[i], c.points[i + 1])).toBeLessThan(1e-2);
       }
     }), { numRuns: 60 });
     // Not vacuous: most draws blend, and some pair an open line with a closed one.
