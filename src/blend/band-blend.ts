@@ -60,9 +60,10 @@ export function bandInputs(
 /**
  * The blend of two filled band shapes by their centre lines: `reblend` makes the stroke
  * document (the whole pipeline and its guard, paint 'stroke' at the bands' widths), kept when
- * it is orderly (no line crosses itself, the painted area stays above a quarter of the ends')
- * and holds the weight (MAX_WEIGHT_DRIFT, or less drift than the filled blend where that one
- * is not clean). Where the ends are drawn one from the other (`nearlyAlike`: a toggle's body),
+ * it is orderly (no ring turned inside out, the painted area stays above a quarter of the
+ * ends') and holds the weight (MAX_WEIGHT_DRIFT, or at most half the filled blend's drift);
+ * one whose lines cross on the way only where it holds the weight and the filled blend does
+ * not, or crosses (docs/design.md §6.9). Where the ends are drawn one from the other (`nearlyAlike`: a toggle's body),
  * it must also keep their common ink as the filled blend does (MIN_SHARED_KEPT, or within
  * SHARED_SLACK of it). Elsewhere the common ink is incidental overlap (two chevrons crossing,
  * the bars of a menu where the X crosses them), which the filled blend kept only as still

@@ -120,15 +120,22 @@ export function sampleSequence(seq: BlendSequenceV1, o: ResolvedOptions): Sampli
     const lead = i > 0 ? JUNCTION : 0;
     const runAt = (x: number) => (x <= 0 ? start : x >= 1 ? end : start + x * span);
     const used = closed.map(() => false);
+    // At the junction itself an engine draws the previous step's last keyframe, so a slot is
+    // shown there as the previous step shows it. A stretch this step hides from its start
+    // begins at the junction where the previous step hides the slot too (the two are one
+    // stretch), else with this step's first keyframe, JUNCTION later. Begun at the junction
+    // regardless, a slot that carries the shape there in the previous step but is unused in
+    // this one was hidden at that instant, as was the slot this step carries it in (the
+    // previous step hid it): nothing was drawn.
+    const from = (at: number) => (lead > 0 && !hiddenRuns[at].some(([a, b]) => a <= start && start <= b) ? start + lead : start);
     s.hidden.forEach((h, j) => {
       const at = slot(per[i][j]);
       used[at] = true;
-      // Hidden from the step's start (the junction itself: the player draws this step there).
-      if (h.until !== null) hiddenRuns[at].push([start, runAt(h.until)]);
+      if (h.until !== null) hiddenRuns[at].push([from(at), Math.max(from(at), runAt(h.until))]);
       if (h.from !== null) hiddenRuns[at].push([runAt(h.from), end]);
     });
     used.forEach((u, at) => {
-      if (!u) hiddenRuns[at].push([start, end]);
+      if (!u) hiddenRuns[at].push([from(at), end]);
     });
     // A slot the step does not use: a point where the step's view begins (it paints nothing).
     const px = viewBox![0], py = viewBox![1];

@@ -13,6 +13,7 @@ import { readSvg } from '../../src/cli/input/read-svg.js';
 import { controlBounds } from '../../src/shape/control-bounds.js';
 import { flattenContour } from '../../src/shape/flatten-contour.js';
 import { signedArea } from '../../src/shape/signed-area.js';
+import type { CubicContour } from '../../src/shape/types.js';
 import { cli, courierWoff, ensureBuilt, fixtures, root, tempDir, tinosWoff } from './run-cli.js';
 
 beforeAll(ensureBuilt, 120_000);
@@ -326,12 +327,21 @@ describe('stroke icons from whole files', () => {
       // decodeDocument rejects any number that is not finite (JSON writes NaN as null).
       const d = doc(r.stdout);
       expect(d.options.paint).toBe('stroke');
-      // t = 0 is the first file's centre lines: as many contours, each where its source is.
+      // t = 0 is the first file's centre lines: every line drawn, each where its source is; a
+      // line parted at corners (docs/design.md §6.5) is drawn by its parts, open lines as long
+      // as it is.
       const outline = cli(['outline', a]);
       const input = parsePath(outline.stdout);
       const live = d.contours.filter((c) => c.source.from !== null);
-      expect(live.length).toBe(input.length);
-      for (const c of live) {
+      expect(new Set(live.map((c) => c.source.from))).toEqual(new Set(input.map((_, k) => k)));
+      const length = (x: CubicContour) => { const v = flattenContour(x, 1e-4).vertices; let l = 0; for (let i = 2; i < v.length; i += 2) l += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]); return l; };
+      const parted = new Set(live.filter((c, k) => live.findIndex((o) => o.source.from === c.source.from) !== k).map((c) => c.source.from!));
+      for (const k of parted) {
+        const parts = live.filter((c) => c.source.from === k).map((c) => frameContours({ ...d, contours: [c] }, 0)[0]);
+        expect(parts.every((x) => !x.closed)).toBe(true);
+        expect(parts.reduce((l, x) => l + length(x), 0)).toBeCloseTo(length(input[k]), 1);
+      }
+      for (const c of live.filter((x) => !parted.has(x.source.from!))) {
         const got = frameContours({ ...d, contours: [c] }, 0)[0];
         const want = input[c.source.from!];
         // A closed line paired with an open one is drawn open, cut where it is paired: its two
@@ -340,7 +350,6 @@ describe('stroke icons from whole files', () => {
         else expect(got.closed).toBe(want.closed);
         // Same curve: an open line keeps its end points; a closed one (re-cut at another seam)
         // its area and box; both their length, to the document's 3 decimals.
-        const length = (x: typeof got) => { const v = flattenContour(x, 1e-4).vertices; let l = 0; for (let i = 2; i < v.length; i += 2) l += Math.hypot(v[i] - v[i - 2], v[i + 1] - v[i - 1]); return l; };
         expect(length(got)).toBeCloseTo(length(want), 1);
         if (want.closed) {
           expect(Math.abs(signedArea({ ...got, closed: true }))).toBeCloseTo(Math.abs(signedArea(want)), 0);

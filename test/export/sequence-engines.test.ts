@@ -97,7 +97,9 @@ describe('sequences in Skia (CanvasKit), against the sequence player', () => {
     const r = toSkia(c.seq, { steps: c.steps });
     const h = r.sampling.hidden.map(hiddenIntervals);
     // Steps: [0, 1/3], [1/3, 1/2], [1/2, 1] of the run (500, 250, 750 ms). Step 1 draws one stroke only.
-    const slot = h.findIndex((list) => list.some(([a, b]) => a <= 1 / 3 + 1e-12 && b >= 0.5 - 1e-12 && a > 0 && b < 1));
+    // (Hidden from the step's first keyframe, JUNCTION after the junction, where the step before
+    // shows the slot: at the junction itself an engine draws that step's last keyframe.)
+    const slot = h.findIndex((list) => list.some(([a, b]) => a <= 1 / 3 + 2e-6 && b >= 0.5 - 1e-12 && a > 0 && b < 1));
     expect(slot).toBeGreaterThanOrEqual(0);
     expect(r.visible[slot].length).toBe(4); // drawn before and after the middle step
     for (const s of [0.34, 0.4, 0.49]) expect(shownAt(r.visible[slot], s)).toBe(false);

@@ -120,8 +120,9 @@ describe('createPlayer', () => {
   });
 
   test('a stroke document is stroked: width interpolated per frame, caps and joins, no fill', () => {
-    // Two open centre lines and a line that vanishes: 2 contours at t = 0 and in between, 1 at t = 1.
-    const sdoc = blend('M0 0L10 0M0 5L10 5', 'M0 0L5 5L10 0', { paint: 'stroke', stroke: { width: [1, 3], cap: 'square', join: 'bevel' } });
+    // Two open centre lines and a line that vanishes: 2 contours at t = 0 and in between, 1 at t = 1
+    // (into a smooth arc, which has no corner to part at: docs/design.md §6.5).
+    const sdoc = blend('M0 0L10 0M0 5L10 5', 'M0 0Q5 5 10 0', { paint: 'stroke', stroke: { width: [1, 3], cap: 'square', join: 'bevel' } });
     expect(sdoc.stroke).toEqual({ width: [1, 3], cap: 'square', join: 'bevel' });
     const c = clock();
     const attrs: Record<string, string> = {};
