@@ -271,27 +271,32 @@ function extentOf(...ds: string[]): number {
  * largest distance from a point of one, 64 per segment, to the other's flattening, both ways):
  * t = 0 and t = 1 must reproduce the inputs. A contour that grows from a point is skipped at
  * its collapsed end, and a piece of the guard's ink everywhere; every input contour must be some
- * contour's source.
+ * contour's source, and the parts of a parted line are measured together against it.
  */
 function endError(doc: BlendDocumentV1, end: 'from' | 'to', d: string): number {
   const input = parsePath(d);
   let worst = 0;
-  const used = new Set<number>();
+  // The contours drawn from each input contour: one, or the parts of a line parted at corners
+  // (docs/design.md §6.5), which together must be the line.
+  const drawn = new Map<number, CubicContour[]>();
   for (const c of doc.contours) {
     const k = c.source[end];
     // A piece of the guard's ink (a still run of the centre line both ends draw) is no input's
     // contour: its source numbers the pieces (docs/design.md §6.8).
     if (k === null || c.ink !== undefined) continue;
-    used.add(k);
-    const got = splineToCubics(c[end], c.closed);
-    worst = Math.max(worst, oneWay(got, input[k]), oneWay(input[k], got));
+    const list = drawn.get(k) ?? drawn.set(k, []).get(k)!;
+    list.push(splineToCubics(c[end], c.closed));
   }
-  return used.size === input.length ? worst : Infinity;
+  for (const [k, got] of drawn) {
+    for (const g of got) worst = Math.max(worst, oneWay(g, [input[k]]));
+    worst = Math.max(worst, oneWay(input[k], got));
+  }
+  return drawn.size === input.length ? worst : Infinity;
 }
 
-/** The largest distance from a sampled point of `a` to the flattening of `b`. */
-function oneWay(a: CubicContour, b: CubicContour): number {
-  const poly = flattenContour(b, 1e-3).vertices;
+/** The largest distance from a sampled point of `a` to the flattenings of `bs`. */
+function oneWay(a: CubicContour, bs: readonly CubicContour[]): number {
+  const polys = bs.map((b) => flattenContour(b, 1e-3).vertices);
   let worst = 0;
   const p = a.points;
   for (let o = 0; o + 7 < p.length; o += 6) {
@@ -299,7 +304,7 @@ function oneWay(a: CubicContour, b: CubicContour): number {
     for (let k = 0; k <= 64; k++) {
       const [x, y] = cubicPoint(cubic, k / 64);
       let best = Infinity;
-      for (let i = 0; i + 3 < poly.length; i += 2) best = Math.min(best, pointSegmentDistanceSquared(x, y, poly[i], poly[i + 1], poly[i + 2], poly[i + 3]));
+      for (const poly of polys) for (let i = 0; i + 3 < poly.length; i += 2) best = Math.min(best, pointSegmentDistanceSquared(x, y, poly[i], poly[i + 1], poly[i + 2], poly[i + 3]));
       worst = Math.max(worst, Math.sqrt(best));
     }
   }
