@@ -320,24 +320,51 @@ export function scanEdges(
   return { r0, rows, offsets, xs: Float64Array.from(out), area: area * h, boundary };
 }
 
-/** Sorts the crossings s … t − 1 of one line by position (parallel arrays). */
-function sortLine(cx: Float64Array, cd: Int8Array, cw: Float64Array, s: number, t: number): void {
-  if (t - s <= 32) {
-    for (let i = s + 1; i < t; i++) {
+/** Crossings of a line sorted by insertion; longer lines are sorted in runs of this many, then merged. */
+const SORT_RUN = 32;
+// Scratch for the merges, grown as needed (one line at a time).
+let scratchX = new Float64Array(256), scratchD = new Int8Array(256), scratchW = new Float64Array(256);
+
+/**
+ * Sorts the crossings s … t − 1 of one line by position (parallel arrays), stably: crossings
+ * at the same position keep their order (the first one's weight is the boundary's). Insertion
+ * sort in runs of SORT_RUN, then bottom-up merges through a scratch copy: no allocation and no
+ * comparator calls (a line of a stroked frame can hold hundreds of crossings). Exported for
+ * its test.
+ * @internal
+ */
+export function sortLine(cx: Float64Array, cd: Int8Array, cw: Float64Array, s: number, t: number): void {
+  for (let lo = s; lo < t; lo += SORT_RUN) {
+    const hi = Math.min(t, lo + SORT_RUN);
+    for (let i = lo + 1; i < hi; i++) {
       const x = cx[i], d = cd[i], w = cw[i];
       let j = i - 1;
-      while (j >= s && cx[j] > x) {
+      while (j >= lo && cx[j] > x) {
         cx[j + 1] = cx[j]; cd[j + 1] = cd[j]; cw[j + 1] = cw[j];
         j--;
       }
       cx[j + 1] = x; cd[j + 1] = d; cw[j + 1] = w;
     }
-    return;
   }
-  const idx = Array.from({ length: t - s }, (_, i) => s + i).sort((p, q) => cx[p] - cx[q]);
-  const x = idx.map((k) => cx[k]), d = idx.map((k) => cd[k]), w = idx.map((k) => cw[k]);
-  for (let i = 0; i < idx.length; i++) {
-    cx[s + i] = x[i]; cd[s + i] = d[i]; cw[s + i] = w[i];
+  const n = t - s;
+  if (n <= SORT_RUN) return;
+  if (scratchX.length < n) {
+    const size = Math.max(n, 2 * scratchX.length);
+    scratchX = new Float64Array(size); scratchD = new Int8Array(size); scratchW = new Float64Array(size);
+  }
+  for (let width = SORT_RUN; width < n; width *= 2) {
+    scratchX.set(cx.subarray(s, t)); scratchD.set(cd.subarray(s, t)); scratchW.set(cw.subarray(s, t));
+    for (let lo = 0; lo < n; lo += 2 * width) {
+      const mid = Math.min(n, lo + width), hi = Math.min(n, lo + 2 * width);
+      let i = lo, j = mid, k = s + lo;
+      // The left run first on ties: stable.
+      while (i < mid && j < hi) {
+        if (scratchX[i] <= scratchX[j]) { cx[k] = scratchX[i]; cd[k] = scratchD[i]; cw[k++] = scratchW[i++]; }
+        else { cx[k] = scratchX[j]; cd[k] = scratchD[j]; cw[k++] = scratchW[j++]; }
+      }
+      while (i < mid) { cx[k] = scratchX[i]; cd[k] = scratchD[i]; cw[k++] = scratchW[i++]; }
+      while (j < hi) { cx[k] = scratchX[j]; cd[k] = scratchD[j]; cw[k++] = scratchW[j++]; }
+    }
   }
 }
 
