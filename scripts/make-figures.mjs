@@ -316,7 +316,7 @@ function lineIcons() {
     ['@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/unlocked.svg', 'Carbon locked → unlocked'],
     ['@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/chevron_up_24_regular.svg', 'Fluent chevron down → up'],
     ['@material-symbols/svg-400/outlined/menu.svg', '@material-symbols/svg-400/outlined/close.svg', 'Material Symbols menu → close'],
-    ['@fluentui/svg-icons/icons/next_24_regular.svg', '@fluentui/svg-icons/icons/previous_24_regular.svg', 'Fluent next → previous'],
+    ['@fluentui/svg-icons/icons/checkmark_24_regular.svg', '@fluentui/svg-icons/icons/dismiss_24_regular.svg', 'Fluent checkmark → dismiss'],
   ];
   const size = 76, gap = 6, pad = 18, n = 5, colGap = 34;
   const colW = n * size + (n - 1) * gap;
