@@ -129,6 +129,9 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
 function partedPlan(plan: BlendPlan, a: Shape, b: Shape, opts: ResolvedBlendOptions, frame: CanonicalFrame): { plan: BlendPlan; a: PartedShape; b: PartedShape } | null {
   const lonelyA = plan.pairs.filter((p) => p.a && !p.b).length;
   const lonelyB = plan.pairs.filter((p) => !p.a && p.b).length;
+  // Bounded: at most MAX_PARTINGS plans, and only for drawings of icon size (a plan of two
+  // drawings of hundreds of lines each is no small price to pay eight times).
+  if (a.contours.length > PARTING_LINES || b.contours.length > PARTING_LINES || lonelyA + lonelyB > PARTING_LINES / 4) return null;
   const whole = (s: Shape): PartedShape => ({ shape: s, origin: s.contours.map((_, i) => i) });
   let best: { plan: BlendPlan; a: PartedShape; b: PartedShape } | null = null;
   let cost = pairingCost(plan.pairs, plan.pairing);
@@ -141,6 +144,9 @@ function partedPlan(plan: BlendPlan, a: Shape, b: Shape, opts: ResolvedBlendOpti
   if (lonelyA > 0) for (const s of partedLines(b, lonelyA)) offer(whole(a), s);
   return best;
 }
+
+/** Lines parted at corners are tried only where each drawing has at most this many lines. */
+const PARTING_LINES = 16;
 
 /** The input line a contour of a parted shape is (part of), or null for none. */
 const originOf = (p: PartedShape, k: number | null): number | null => (k === null ? null : p.origin[k] ?? k);

@@ -117,6 +117,16 @@ describe('lines part at their corners', () => {
     for (const [x, y] of at0) expect(Math.min(Math.abs(y - (26 - x)), Math.abs(y - (x + 8)))).toBeLessThan(1e-6);
   });
 
+  test('bounded: drawings of more than 16 lines are not parted (each parting costs a plan)', () => {
+    const bars = (n: number) => Array.from({ length: n }, (_, k) => `M${40 + 3 * k} 0L${40 + 3 * k} 10`).join('');
+    const v = 'M0 10L5 0L10 10', arms = 'M0 10L5 0M5 0L10 10';
+    const parted = (n: number) => blend(v + bars(n), arms + bars(n), { ...stroke, guard: false }).contours.every((c) => c.source.from !== null && c.source.to !== null);
+    // With 14 bars (the arms' drawing has 16 lines) the V parts into the two arms; with 15 (17
+    // lines) one arm grows from a point.
+    expect(parted(14)).toBe(true);
+    expect(parted(15)).toBe(false);
+  });
+
   test('a minus with a tick above it into a minus: nothing to part (the tick shrinks onto the minus, as before)', () => {
     const doc = blend('M5 12L19 12M12 2L12 6', 'M5 12L19 12', stroke);
     expect(doc.contours.filter((c) => c.source.to === null)).toHaveLength(1);
