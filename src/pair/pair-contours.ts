@@ -146,10 +146,16 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;
       } else if (ctx.paint === 'stroke' && !f) {
-        // A stroke has no direction: its pairs are searched both ways (eitherWay).
-        const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
-        ends[i][j] = [m.a, m.b];
-        corr[i][j] = m.corr;
+        // A stroke has no direction: its pairs are searched both ways (eitherWay), on demand as
+        // below, with a bound that holds either way until then.
+        if (ctx.searched?.has(`${ga[i].index}:${gb[j].index}`) || !lazy || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) {
+          const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
+          ends[i][j] = [m.a, m.b];
+          corr[i][j] = m.corr;
+        } else {
+          cost[i][j] = Math.min(pairWorkBound(ga[i], gb[j], s), pairWorkBound(ga[i], reversedPrepared(gb[j]), s)) + carryWork(ga[i], gb[j], s, ctx.diag);
+          continue;
+        }
       } else {
         // Searched only if the assignment wants the pair (below): until then, a bound of its work.
         const known = knownPair(ga[i], gb[j], settings, ctx.searched);
@@ -179,7 +185,12 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     for (let i = 0; i < na; i++) {
       const j = p[i];
       if (j >= nb || corr[i][j]) continue;
-      const c = (corr[i][j] = searchedPair(ga[i], gb[j], s, ctx.searched));
+      let c: PairCorrespondence;
+      if (ctx.paint === 'stroke') {
+        const m = eitherWay(ga[i], gb[j], s, ctx.searched);
+        ends[i][j] = [m.a, m.b];
+        c = corr[i][j] = m.corr;
+      } else c = corr[i][j] = searchedPair(ga[i], gb[j], s, ctx.searched);
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
       more = true;
     }
@@ -303,9 +314,11 @@ function sameSettings(x: PairSearchSettings, y: PairSearchSettings): boolean {
  * other way, the one needing less work (the travel term included) kept. A stroke paints the
  * same ink whichever way it runs, so nothing fixes its direction: a chevron turned the other way
  * is reached by flipping it through a straight line, its arms crossing where the two chevrons
- * cross, rather than by a half turn that sweeps them away. Cached like any pair.
+ * cross, rather than by a half turn that sweeps them away. Cached like any pair. Exported for
+ * its test.
+ * @internal
  */
-function eitherWay(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
+export function eitherWay(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
   const key = `${a.index}:${b.index}`;
   const hit = cache?.get(key);
   if (hit) return { a, b: wayOf.get(hit) ?? b, corr: hit };

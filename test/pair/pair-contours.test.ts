@@ -8,7 +8,7 @@ import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
-import { alternativePairings, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
+import { alternativePairings, eitherWay, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
 import { correspondPair } from '../../src/correspond/correspond-pair.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
@@ -118,6 +118,41 @@ describe('next-best pairings', () => {
       const lazyAlts = alternativePairings(p.from, p.to, p.pairing, p.pairs, 6), eagerAlts = alternativePairings(p.from, p.to, eager, p.pairs, 6);
       expect(lazyAlts.map((x) => sig(x.pairs))).toEqual(eagerAlts.map((x) => sig(x.pairs)));
     }), { seed: 20261224, numRuns: 40 });
+  });
+
+  test('strokes: pairs searched on demand (both ways, a bound that holds either way) give the pairing that searching every pair first gives (seeded property: open and closed polylines)', () => {
+    const pt = fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 }));
+    const line = fc.record({ closed: fc.boolean(), pts: fc.uniqueArray(pt, { minLength: 3, maxLength: 5, selector: String }) })
+      .map(({ closed, pts }) => `M${pts.map(([x, y]) => `${x} ${y}`).join('L')}${closed ? 'Z' : ''}`);
+    const drawing = fc.array(line, { minLength: 1, maxLength: 4 }).map((ls) => ls.join(''));
+    const strokes = (d: string) => { const sh = shapeFromPathData(d, 'nonzero'); return { ...sh, contours: sh.contours.map((c) => ({ ...c, depth: 0, parent: -1 })) }; };
+    let lazySearches = 0, eagerSearches = 0, forwardOnlyFails = 0;
+    fc.assert(fc.property(drawing, drawing, (a, b) => {
+      let p;
+      try {
+        p = planBlend(strokes(a), strokes(b), resolveBlendOptions({ paint: 'stroke' }));
+      } catch (e) {
+        expect(e).toBeInstanceOf(RangeError); // a line of zero length
+        return;
+      }
+      lazySearches += p.pairing.searched!.size;
+      // Every pair of the same closedness searched both ways up front (mixed pairs always are).
+      const eager = { ...p.pairing, searched: new Map(p.pairing.searched) };
+      for (const x of p.from) for (const y of p.to) {
+        if (x.closed !== y.closed) continue;
+        const m = eitherWay(x, y, p.settings, eager.searched);
+        // The bound holds for the direction kept; as drawn alone it may not (a chevron flipped).
+        expect(Math.min(pairWorkBound(x, y, p.settings), pairWorkBound(x, m.b, p.settings))).toBeLessThanOrEqual(m.corr.work.total);
+        if (pairWorkBound(x, y, p.settings) > m.corr.work.total) forwardOnlyFails++;
+      }
+      eagerSearches += eager.searched.size;
+      const sig = (pairs: typeof p.pairs) => pairs.map((x) => `${x.a?.index}:${x.b?.index}:${x.work.total}`).join(',');
+      expect(sig(p.pairs)).toBe(sig(pairContours(p.from, p.to, eager)));
+    }), { seed: 20261224, numRuns: 60 });
+    // Not vacuous: the bound spared some searches, and the bound of the pair as drawn alone
+    // would have been too high for some pairs kept reversed.
+    expect(lazySearches).toBeLessThan(eagerSearches);
+    expect(forwardOnlyFails).toBeGreaterThan(0);
   });
 
   test('collapse points kept in the context are the points a fresh context finds, for every next-best pairing', () => {
