@@ -112,8 +112,10 @@ export function bandBlend(
   const keepsInk = !nearlyAlike || filledShared === null || (shared !== null && (shared >= MIN_SHARED_KEPT || shared >= filledShared - SHARED_SLACK));
   // The weight holds, or drifts at most half as far as the filled blend's (a blend whose bands
   // swell into a blob or melt into a wedge is the worse picture, however clean its outlines).
-  const holds = drift !== null && (drift <= MAX_WEIGHT_DRIFT || drift <= filledDrift / 2)
-    && (q.clean || (drift <= MAX_WEIGHT_DRIFT && (!fq.clean || filledDrift > MAX_WEIGHT_DRIFT)));
+  // Lines that cross on the way must hold it, and replace only a filled blend that fails.
+  const held = drift !== null && drift <= MAX_WEIGHT_DRIFT, halved = drift !== null && drift <= filledDrift / 2;
+  const filledFails = !fq.clean || filledDrift > MAX_WEIGHT_DRIFT;
+  const holds = q.clean ? held || halved : held && filledFails;
   if (!keepsInk || !holds) return kept;
   const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;
   const doc = record(banded.doc, chosen);

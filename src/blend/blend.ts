@@ -82,21 +82,20 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   const inB = inputContours(to, opts, 'to');
   // The core works in one canonical frame of both shapes; the document is written back in theirs.
   const frame = canonicalFrame(inA.contours, inB.contours);
-  let shapeA = toShape(toCanonical(inA.contours, frame), inA.fillRule, opts);
-  let shapeB = toShape(toCanonical(inB.contours, frame), inB.fillRule, opts);
+  const wholeA = toShape(toCanonical(inA.contours, frame), inA.fillRule, opts);
+  const wholeB = toShape(toCanonical(inB.contours, frame), inB.fillRule, opts);
+  const leastWork = planBlend(wholeA, wholeB, opts, frame);
+  // Stroked lines where one drawing has lines the other does not: the least-work pairing of
+  // lines parted at their corners, where it costs less (part-lines.ts). The guard then blends
+  // the parted drawings, and its alternatives plan them again.
+  const parting = opts.paint === 'stroke' && opts.anchors.length === 0 ? partedPlan(leastWork, wholeA, wholeB, opts, frame) : null;
+  const [shapeA, shapeB] = parting ? [parting.a.shape, parting.b.shape] : [wholeA, wholeB];
   const once = (o: ResolvedBlendOptions): PlannedBlend => {
     const plan: BlendPlan = planBlend(shapeA, shapeB, o, frame);
     return { plan, doc: encodeBlend(plan) };
   };
-  let first = once(opts);
-  // Stroked lines where one drawing has lines the other does not: the least-work pairing of
-  // lines parted at their corners, where it costs less (part-lines.ts); the guard then blends
-  // the parted drawings.
-  const parting = opts.paint === 'stroke' && opts.anchors.length === 0 ? partedPlan(first.plan, shapeA, shapeB, opts, frame) : null;
-  if (parting) {
-    [shapeA, shapeB] = [parting.a.shape, parting.b.shape];
-    first = { plan: parting.plan, doc: encodeBlend(parting.plan) };
-  }
+  const firstPlan = parting ? parting.plan : leastWork;
+  const first: PlannedBlend = { plan: firstPlan, doc: encodeBlend(firstPlan) };
   // The caller's anchors say what must correspond: the ink steps, which pin and cut by
   // themselves, are not tried then.
   const extras = opts.anchors.length > 0 ? {} : inkSteps(shapeA, shapeB, opts, frame, first);
@@ -149,7 +148,7 @@ function partedPlan(plan: BlendPlan, a: Shape, b: Shape, opts: ResolvedBlendOpti
 const PARTING_LINES = 16;
 
 /** The input line a contour of a parted shape is (part of), or null for none. */
-const originOf = (p: PartedShape, k: number | null): number | null => (k === null ? null : p.origin[k] ?? k);
+const originOf = (p: PartedShape, k: number | null): number | null => (k === null ? null : p.origin[k]);
 
 /**
  * A whole shape that vanishes (side 'from') or appears (side 'to') in place, as the contour

@@ -132,6 +132,18 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
   // The contours as paired: themselves, or for an open line with a closed one the closed one cut open.
   const ends: Array<Array<[PreparedContour, PreparedContour]>> = ga.map((a) => gb.map((b) => [a, b]));
   const cost: number[][] = Array.from({ length: n }, () => new Array<number>(n).fill(Infinity));
+  // Centre lines not anchored have no direction: searched both ways (eitherWay), bounded by the
+  // smaller of the two ways' bounds until then. Anchored contours and fills as drawn.
+  const bothWays = (i: number) => ctx.paint === 'stroke' && !forced.has(ga[i].index);
+  const search = (i: number, j: number, settings: PairSearchSettings): PairCorrespondence => {
+    if (!bothWays(i)) return searchedPair(ga[i], gb[j], settings, ctx.searched);
+    const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
+    ends[i][j] = [m.a, m.b];
+    return m.corr;
+  };
+  const bound = (i: number, j: number) => (bothWays(i)
+    ? Math.min(pairWorkBound(ga[i], gb[j], s), pairWorkBound(ga[i], reversedPrepared(gb[j]), s))
+    : pairWorkBound(ga[i], gb[j], s));
   for (let i = 0; i < na; i++) {
     const f = forced.get(ga[i].index);
     for (let j = 0; j < nb; j++) {
@@ -145,23 +157,13 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
         const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
         ends[i][j] = [m.a, m.b];
         corr[i][j] = m.corr;
-      } else if (ctx.paint === 'stroke' && !f) {
-        // A stroke has no direction: its pairs are searched both ways (eitherWay), on demand as
-        // below, with a bound that holds either way until then.
-        if (ctx.searched?.has(`${ga[i].index}:${gb[j].index}`) || !lazy || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) {
-          const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
-          ends[i][j] = [m.a, m.b];
-          corr[i][j] = m.corr;
-        } else {
-          cost[i][j] = Math.min(pairWorkBound(ga[i], gb[j], s), pairWorkBound(ga[i], reversedPrepared(gb[j]), s)) + carryWork(ga[i], gb[j], s, ctx.diag);
-          continue;
-        }
       } else {
         // Searched only if the assignment wants the pair (below): until then, a bound of its work.
-        const known = knownPair(ga[i], gb[j], settings, ctx.searched);
-        if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = known ?? searchedPair(ga[i], gb[j], settings, ctx.searched);
+        // (A pair searched as drawn is no answer for one that goes both ways: only this context's.)
+        const known = bothWays(i) ? ctx.searched?.get(`${ga[i].index}:${gb[j].index}`) : knownPair(ga[i], gb[j], settings, ctx.searched);
+        if (known || !lazy || f || latticeOf(ga[i], gb[j]) > (s.maxLattice ?? Infinity)) corr[i][j] = search(i, j, settings);
         else {
-          cost[i][j] = pairWorkBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
+          cost[i][j] = bound(i, j) + carryWork(ga[i], gb[j], s, ctx.diag);
           continue;
         }
       }
@@ -185,12 +187,7 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
     for (let i = 0; i < na; i++) {
       const j = p[i];
       if (j >= nb || corr[i][j]) continue;
-      let c: PairCorrespondence;
-      if (ctx.paint === 'stroke') {
-        const m = eitherWay(ga[i], gb[j], s, ctx.searched);
-        ends[i][j] = [m.a, m.b];
-        c = corr[i][j] = m.corr;
-      } else c = corr[i][j] = searchedPair(ga[i], gb[j], s, ctx.searched);
+      const c = (corr[i][j] = search(i, j, s));
       cost[i][j] = c.work.total + carryWork(ga[i], gb[j], s, ctx.diag);
       more = true;
     }

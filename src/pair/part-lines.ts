@@ -4,6 +4,7 @@
 // The parts paint what the whole line painted (a stroke has no inside: cut at a corner it draws
 // the same ink, its caps meeting there), so the ends stay the inputs' ink.
 
+import { cubicTangent } from '../geom/cubic-turning.js';
 import type { Contour, Shape } from '../shape/types.js';
 
 /** A corner sharp enough to part a line at: its tangents turn by at least this (radians, 60°). */
@@ -50,7 +51,7 @@ export function partedLines(shape: Shape, cuts: number): PartedShape[] {
       }
     }
   }
-  return out.slice(0, MAX_PARTINGS);
+  return out;
 }
 
 const bySharpness = (x: Corner, y: Corner) => y.turn - x.turn || x.contour - y.contour || x.joint - y.joint;
@@ -59,38 +60,16 @@ const bySharpness = (x: Corner, y: Corner) => y.turn - x.turn || x.contour - y.c
 function cornersOf(c: Contour, index: number): Corner[] {
   const p = c.points;
   const segs = (p.length - 2) / 6;
+  const cubic = (s: number) => p.slice(6 * s, 6 * s + 8);
   const out: Corner[] = [];
   for (let j = c.closed ? 0 : 1; j < segs; j++) {
     // Joint j: the end of segment j − 1 (the last one for a closed contour's seam) and the start of segment j.
-    const prev = j === 0 ? segs - 1 : j - 1;
-    const into = tangentAtEnd(p, prev), out0 = tangentAtStart(p, j);
-    if (!into || !out0) continue;
-    const turn = Math.abs(Math.atan2(into[0] * out0[1] - into[1] * out0[0], into[0] * out0[0] + into[1] * out0[1]));
+    const into = cubicTangent(cubic(j === 0 ? segs - 1 : j - 1), 1, 'left'), from = cubicTangent(cubic(j), 0, 'right');
+    if (!into || !from) continue;
+    const turn = Math.abs(Math.atan2(into[0] * from[1] - into[1] * from[0], into[0] * from[0] + into[1] * from[1]));
     if (turn >= PART_CORNER) out.push({ contour: index, joint: j, turn });
   }
   return out;
-}
-
-/** The direction a cubic segment ends in (from its last distinct control point), or null if it is a point. */
-function tangentAtEnd(p: readonly number[], s: number): [number, number] | null {
-  const o = 6 * s;
-  const x = p[o + 6], y = p[o + 7];
-  for (const k of [4, 2, 0]) {
-    const dx = x - p[o + k], dy = y - p[o + k + 1];
-    if (dx * dx + dy * dy > 0) return [dx, dy];
-  }
-  return null;
-}
-
-/** The direction a cubic segment starts in (to its first distinct control point), or null if it is a point. */
-function tangentAtStart(p: readonly number[], s: number): [number, number] | null {
-  const o = 6 * s;
-  const x = p[o], y = p[o + 1];
-  for (const k of [2, 4, 6]) {
-    const dx = p[o + k] - x, dy = p[o + k + 1] - y;
-    if (dx * dx + dy * dy > 0) return [dx, dy];
-  }
-  return null;
 }
 
 /** `shape` with its lines cut at these corners (an open line's at one or more, a closed line's at two or more). */

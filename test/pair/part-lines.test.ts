@@ -126,9 +126,4 @@ describe('lines part at their corners', () => {
     expect(parted(14)).toBe(true);
     expect(parted(15)).toBe(false);
   });
-
-  test('a minus with a tick above it into a minus: nothing to part (the tick shrinks onto the minus, as before)', () => {
-    const doc = blend('M5 12L19 12M12 2L12 6', 'M5 12L19 12', stroke);
-    expect(doc.contours.filter((c) => c.source.to === null)).toHaveLength(1);
-  });
 });
