@@ -18,6 +18,7 @@ import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js
 import { buildShape } from '../shape/build-shape.js';
 import { contoursBounds } from '../shape/control-bounds.js';
 import type { CubicContour, FillRule } from '../shape/types.js';
+import type { Polyline } from '../shape/polyline.js';
 
 type FitCubic = (points: number[][], left: number[], right: number[], error: number) => number[][][];
 // fit-curve is a UMD module: its functions hang off the default export (CommonJS interop).
@@ -98,8 +99,27 @@ export function centreLines(contours: readonly CubicContour[], fillRule: FillRul
  * {@link centreLines} in every stroke style tried (STYLES: butt caps and miter joins, round
  * caps and joins, …), the best repainting first: two shapes blended as one stroke document
  * share one style, the one both repaint best.
+ *
+ * @param atLeast - where given, null also when no style could repaint the ink this well: the
+ * unfitted lines of every style repaint it less well than `atLeast − SCREEN_MARGIN` (no fit is
+ * made then, most of the cost of a shape that is no bands)
  */
-export function centreLineStyles(contours: readonly CubicContour[], fillRule: FillRule): CentreLines[] | null {
+export function centreLineStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast?: number): CentreLines[] | null {
+  return readStyles(contours, fillRule, atLeast);
+}
+
+/**
+ * The screen's fidelity (screenFidelity) and the best fitted style's, on the same reading, or
+ * null where there is nothing to read. For tests and benchmarks of SCREEN_MARGIN.
+ * @internal
+ */
+export function screenAndFitted(contours: readonly CubicContour[], fillRule: FillRule): { screen: number; fitted: number } | null {
+  let screen = NaN;
+  const styles = readStyles(contours, fillRule, undefined, (f) => (screen = f));
+  return styles ? { screen, fitted: styles[0].fidelity } : null;
+}
+
+function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
   const { minX, minY, maxX, maxY } = contoursBounds(contours);
   const size = Math.max(maxX - minX, maxY - minY);
   if (!(size > 0) || !Number.isFinite(size)) return null;
@@ -155,14 +175,50 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
   };
   // Stable order on ties: the commonest style first.
   const rings = round.flatMap((d) => dotRings(d, width));
-  // The lines depend on the cap only (where the ends stop), so each cap's are fitted once.
+  // The lines depend on the cap only (where the ends stop), so each cap's are cut and fitted once.
+  const piecesByCap = new Map<InkStroke['cap'], StrokePieces[]>();
+  const piecesOf = (cap: InkStroke['cap']): StrokePieces[] => {
+    let p = piecesByCap.get(cap);
+    if (!p) piecesByCap.set(cap, (p = centred.map((st) => strokePieces(extendEnds(st, segs, width, cap), width, deep))));
+    return p;
+  };
+  if (atLeast !== undefined || probe) {
+    const screen = screenFidelity(piecesOf, rings, judge);
+    probe?.(screen);
+    if (atLeast !== undefined && screen < atLeast - SCREEN_MARGIN) return null;
+  }
   const byCap = new Map<InkStroke['cap'], CubicContour[]>();
   return STYLES.map((style) => {
     let lines = byCap.get(style.cap);
     // (A stroke of no length, which no fit makes a segment of, is left out.)
-    if (!lines) byCap.set(style.cap, (lines = [...centred.map((st) => fitStroke(extendEnds(st, segs, width, style.cap), width, deep)).filter((l) => l.points.length >= 8), ...rings]));
-    return { lines, width, cap: style.cap, join: style.join, fidelity: judge(lines, style) };
+    if (!lines) byCap.set(style.cap, (lines = [...piecesOf(style.cap).map((p) => fitPieces(p, width)).filter((l) => l.points.length >= 8), ...rings]));
+    return { lines, width, cap: style.cap, join: style.join, fidelity: judge.lines(lines, style) };
   }).sort((a, b) => b.fidelity - a.fidelity);
+}
+
+/**
+ * Fidelity the fitted lines may lose or gain against the polylines they are fitted to
+ * (screenFidelity), with room to spare: the fit follows its points to within a fortieth of the
+ * width, so the stroked band moves by at most 5 % of its area, and the cubics run smoothly
+ * between points a quarter width apart.
+ */
+export const SCREEN_MARGIN = 0.08;
+
+/**
+ * The best fidelity over the stroke styles of the polylines the fits would follow (the same
+ * pieces, not fitted): a screen, within SCREEN_MARGIN of the fitted lines' own (a property
+ * test holds it to that on icons and glyphs), that costs no fit.
+ */
+function screenFidelity(
+  piecesOf: (cap: InkStroke['cap']) => StrokePieces[], rings: readonly CubicContour[], judge: ReturnType<typeof fidelityJudge>,
+): number {
+  const ringLines = inkPolylines(rings, judge.tolerance);
+  let best = 0;
+  for (const style of STYLES) {
+    const lines = piecesOf(style.cap).map(piecesPolyline).filter((l) => l.vertices.length >= 4);
+    best = Math.max(best, judge.polylines([...lines, ...ringLines], style));
+  }
+  return best;
 }
 
 /**
@@ -734,14 +790,15 @@ function sharpenCorners(
 }
 
 /**
- * A stroke as cubic Béziers: split at its corners (a turn over ± half a width above
- * CORNER_TURN, the sharpest point of each run), each piece fitted to within a fortieth of the
- * width.
+ * A stroke cut into the pieces its cubic Béziers are fitted to: split at its corners (a turn
+ * over ± half a width above CORNER_TURN, the sharpest point of each run), the corners made
+ * sharp (sharpenCorners). A closed stroke without corners is one piece round to its first point,
+ * with one tangent at the seam.
  */
-function fitStroke(st: Stroke, w: number, deep: (x: number, y: number) => boolean): CubicContour {
+function strokePieces(st: Stroke, w: number, deep: (x: number, y: number) => boolean): StrokePieces {
   let pts = st.points;
   let n = pts.length;
-  if (n === 1) return { closed: false, points: [pts[0][0], pts[0][1]] };
+  if (n === 1) return { closed: false, pieces: [], point: pts[0] };
   const k = 2;
   const turn = (i: number): number => {
     if (!st.closed && (i - k < 0 || i + k > n - 1)) return 0;
@@ -763,11 +820,41 @@ function fitStroke(st: Stroke, w: number, deep: (x: number, y: number) => boolea
   }
   ({ pts, corners } = sharpenCorners(pts, corners, st.closed, w, deep));
   n = pts.length;
+  const pieces: Array<StrokePieces['pieces'][number]> = [];
+  if (!st.closed) {
+    const cuts = [0, ...corners, n - 1];
+    for (let i = 0; i + 1 < cuts.length; i++) pieces.push({ pts: pts.slice(cuts[i], cuts[i + 1] + 1) });
+  } else if (corners.length === 0) {
+    const a = pts[n - 1], b = pts[1];
+    const d = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
+    const t = [(b[0] - a[0]) / d, (b[1] - a[1]) / d];
+    pieces.push({ pts: [...pts, pts[0]], left: t, right: [-t[0], -t[1]] });
+  } else {
+    const cuts = [...corners, corners[0] + n];
+    for (let i = 0; i + 1 < cuts.length; i++) {
+      const piece: [number, number][] = [];
+      for (let q = cuts[i]; q <= cuts[i + 1]; q++) piece.push(pts[q % n]);
+      pieces.push({ pts: piece });
+    }
+  }
+  return { closed: st.closed, pieces };
+}
+
+/** A stroke's pieces (strokePieces): each a run of points fitted by Béziers, with its end tangents where given; `point` for a stroke of one point. */
+interface StrokePieces {
+  readonly closed: boolean;
+  readonly pieces: ReadonlyArray<{ readonly pts: [number, number][]; readonly left?: number[]; readonly right?: number[] }>;
+  readonly point?: [number, number];
+}
+
+/** A stroke's pieces as cubic Béziers, each fitted to within a fortieth of the width (Schneider's fit). */
+function fitPieces(sp: StrokePieces, w: number): CubicContour {
+  if (sp.point) return { closed: false, points: [sp.point[0], sp.point[1]] };
   const error = (w / 40) ** 2;
   const out: number[] = [];
-  const fit = (piece: [number, number][], left?: number[], right?: number[]) => {
+  for (const { pts: piece, left, right } of sp.pieces) {
     const clean = piece.filter((p, i) => i === 0 || p[0] !== piece[i - 1][0] || p[1] !== piece[i - 1][1]);
-    if (clean.length < 2) return;
+    if (clean.length < 2) continue;
     const m = clean.length;
     const unit = (x: number, y: number) => { const d = Math.hypot(x, y) || 1; return [x / d, y / d]; };
     const lt = left ?? unit(clean[Math.min(m - 1, 2)][0] - clean[0][0], clean[Math.min(m - 1, 2)][1] - clean[0][1]);
@@ -777,32 +864,26 @@ function fitStroke(st: Stroke, w: number, deep: (x: number, y: number) => boolea
       if (out.length === 0) out.push(c[0][0], c[0][1]);
       out.push(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1]);
     }
-  };
-  if (!st.closed) {
-    const cuts = [0, ...corners, n - 1];
-    for (let i = 0; i + 1 < cuts.length; i++) fit(pts.slice(cuts[i], cuts[i + 1] + 1));
-    return { closed: false, points: out };
   }
-  if (corners.length === 0) {
-    // A smooth ring: one fit from point 0 round to itself, with one tangent at the seam.
-    const a = pts[n - 1], b = pts[1];
-    const d = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
-    const t = [(b[0] - a[0]) / d, (b[1] - a[1]) / d];
-    fit([...pts, pts[0]], t, [-t[0], -t[1]]);
-  } else {
-    const cuts = [...corners, corners[0] + n];
-    for (let i = 0; i + 1 < cuts.length; i++) {
-      const piece: [number, number][] = [];
-      for (let q = cuts[i]; q <= cuts[i + 1]; q++) piece.push(pts[q % n]);
-      fit(piece);
-    }
-  }
+  if (!sp.closed) return { closed: false, points: out };
   // Closed exactly.
   if (out.length >= 4) {
     out[out.length - 2] = out[0];
     out[out.length - 1] = out[1];
   }
   return { closed: true, points: out };
+}
+
+/** A stroke's pieces as one polyline through their points (what the fit follows to within a fortieth of the width). */
+function piecesPolyline(sp: StrokePieces): Polyline {
+  if (sp.point) return { closed: false, vertices: [sp.point[0], sp.point[1]] };
+  const v: number[] = [];
+  for (const { pts } of sp.pieces) {
+    for (let i = v.length === 0 ? 0 : 1; i < pts.length; i++) v.push(pts[i][0], pts[i][1]);
+  }
+  // A closed stroke's last point repeats its first.
+  if (sp.closed && v.length >= 4) v.length -= 2;
+  return { closed: sp.closed, vertices: v };
 }
 
 const lerp = (a: readonly number[], b: readonly number[], t: number): number[] => [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
@@ -820,16 +901,17 @@ function median(xs: readonly number[]): number {
  */
 function fidelityJudge(
   edges: ReturnType<typeof fillEdges>, fillRule: FillRule, minX: number, minY: number, size: number, width: number,
-): (lines: readonly CubicContour[], style: InkStroke) => number {
+): { lines: (lines: readonly CubicContour[], style: InkStroke) => number; polylines: (lines: readonly Polyline[], style: InkStroke) => number; tolerance: number } {
   const h = (size + 2 * width) / FIDELITY_RESOLUTION;
   const lattice: InkLattice = { ox: minX - width, oy: minY - width, h };
   const rows = FIDELITY_RESOLUTION + 2;
   const eps = size * 1e-12;
   const filled: InkSpans = scanEdges(edges, lattice, 0, rows, fillRule, false, eps);
-  return (lines, style) => {
-    const stroked = scanEdges(strokeEdges(inkPolylines(lines, h / 8), width / 2, style, true), lattice, 0, rows, 'nonzero', false, eps);
+  const polylines = (lines: readonly Polyline[], style: InkStroke) => {
+    const stroked = scanEdges(strokeEdges(lines, width / 2, style, true), lattice, 0, rows, 'nonzero', false, eps);
     const both = overlapArea(filled, stroked, h);
     const union = filled.area + stroked.area - both;
     return union > 0 ? both / union : 0;
   };
+  return { lines: (lines, style) => polylines(inkPolylines(lines, h / 8), style), polylines, tolerance: h / 8 };
 }

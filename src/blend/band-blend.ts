@@ -44,9 +44,9 @@ export function wantsBands(doc: BlendDocumentV1): boolean {
 export function bandInputs(
   a: readonly CubicContour[], ruleA: FillRule, b: readonly CubicContour[], ruleB: FillRule,
 ): { a: CentreLines; b: CentreLines } | null {
-  const sa = centreLineStyles(a, ruleA);
+  const sa = centreLineStyles(a, ruleA, MIN_FIDELITY);
   if (!sa || sa[0].fidelity < MIN_FIDELITY) return null;
-  const sb = centreLineStyles(b, ruleB);
+  const sb = centreLineStyles(b, ruleB, MIN_FIDELITY);
   if (!sb || sb[0].fidelity < MIN_FIDELITY) return null;
   let best: { a: CentreLines; b: CentreLines } | null = null;
   for (const x of sa) {

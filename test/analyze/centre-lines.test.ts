@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, test } from 'vitest';
-import { centreLines, centreLineStyles } from '../../src/analyze/centre-lines.js';
+import { centreLines, centreLineStyles, SCREEN_MARGIN, screenAndFitted } from '../../src/analyze/centre-lines.js';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkStroke } from '../../src/analyze/ink-raster.js';
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import type { CubicContour } from '../../src/shape/types.js';
@@ -180,6 +180,41 @@ describe('real line icons drawn as filled outlines', () => {
     // Material Symbols' videocam has a filled lens, a triangle no stroke of the lines' width draws.
     const cam = iconOf('@material-symbols/svg-400/outlined/videocam.svg');
     expect(centreLines(cam.contours, cam.rule)!.fidelity).toBeLessThan(0.95);
+  });
+});
+
+describe('the screen before the fits (centreLineStyles with atLeast)', () => {
+  // Bands of five sets, solid silhouettes, and glyphs of a monoline and a serif face.
+  const glyphs = (f: string) => JSON.parse(readFileSync(`test/fixtures/glyphs/${f}`, 'utf8')).glyphs as Array<{ char: string; d: string }>;
+  const shapes: Array<[string, CubicContour[], 'nonzero' | 'evenodd']> = [
+    ...['@carbon/icons/svg/32/bicycle.svg', '@fluentui/svg-icons/icons/animal_cat_24_regular.svg', '@material-symbols/svg-400/outlined/lock.svg',
+      '@coreui/icons/svg/free/cil-envelope-open.svg', 'bootstrap-icons/icons/sun.svg', '@mdi/svg/svg/bell.svg', '@mdi/svg/svg/cat.svg',
+      '@fortawesome/fontawesome-free/svgs/solid/kiwi-bird.svg', '@tabler/icons/filled/spider.svg', 'heroicons/24/solid/key.svg',
+      '@material-symbols/svg-400/outlined/videocam.svg'].map((f) => { const i = iconOf(f); return [f, i.contours, i.rule] as [string, CubicContour[], 'nonzero' | 'evenodd']; }),
+    ...['a', 'g', 'N', '8'].flatMap((ch) => [['courier-prime.json', ch], ['tinos.json', ch]] as const).map(([f, ch]) => [`${f} ${ch}`, fill(glyphs(f).find((g) => g.char === ch)!.d), 'nonzero'] as [string, CubicContour[], 'nonzero']),
+  ];
+  test.each(shapes)('%s: the unfitted lines repaint within half the margin of the fitted ones, and the screen refuses only what the fits would', (_, contours, rule) => {
+    const r = screenAndFitted(contours, rule)!;
+    expect(r).not.toBeNull();
+    expect(Math.abs(r.fitted - r.screen)).toBeLessThan(SCREEN_MARGIN / 2);
+    const full = centreLineStyles(contours, rule)!;
+    const screened = centreLineStyles(contours, rule, 0.95);
+    if (screened === null) expect(full[0].fidelity).toBeLessThan(0.95);
+    else expect(screened).toEqual(full);
+    // Where the fitted lines repaint it well, the screen lets them through, whatever atLeast up to their own fidelity.
+    if (full[0].fidelity >= 0.95) expect(centreLineStyles(contours, rule, full[0].fidelity)).toEqual(full);
+  });
+
+  test('random fills: screened, the reading is the same or refused, and refused only below atLeast (seeded)', () => {
+    const point = fc.tuple(fc.integer({ min: 0, max: 1000 }), fc.integer({ min: 0, max: 1000 }));
+    const ring = fc.array(point, { minLength: 3, maxLength: 7 });
+    fc.assert(fc.property(fc.array(ring, { minLength: 1, maxLength: 3 }), fc.double({ min: 0.5, max: 1, noNaN: true }), (rings, atLeast) => {
+      const contours = fill(rings.map((r) => `M${r.map(([x, y]) => `${x} ${y}`).join('L')}Z`).join(' '));
+      const full = centreLineStyles(contours, 'nonzero');
+      const screened = centreLineStyles(contours, 'nonzero', atLeast);
+      if (screened !== null) expect(screened).toEqual(full);
+      else if (full !== null) expect(full[0].fidelity).toBeLessThan(atLeast);
+    }), { numRuns: 30 });
   });
 });
 
