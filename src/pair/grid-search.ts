@@ -28,6 +28,55 @@ export function bestGridPoint(b: Bounds, score: (x: number, y: number) => number
   return best;
 }
 
+/**
+ * {@link bestGridPoint} for a score with a cheap lower bound: `bound(x, y, k)` is null where
+ * point k (in bestGridPoint's scan order) is skipped, else at most `exact(x, y, k)`, the score.
+ * Points are scored in increasing order of their bounds (scan order on ties), and the search
+ * stops at the first bound above the best score so far: no point left can reach it. The same
+ * point as `bestGridPoint(b, (x, y) => bound(x, y) === null ? null : exact(x, y))`, the least
+ * score first in scan order, with `exact` called for far fewer points where the bound is tight.
+ */
+export function bestGridPointBounded(
+  b: Bounds, bound: (x: number, y: number, k: number) => number | null, exact: (x: number, y: number, k: number) => number,
+): [number, number] | null {
+  const n = (GRID + 1) * (GRID + 1);
+  const xs = new Float64Array(n), ys = new Float64Array(n), lbs = new Float64Array(n);
+  const order: number[] = [];
+  for (let i = 0, k = 0; i <= GRID; i++) {
+    for (let j = 0; j <= GRID; j++, k++) {
+      const x = b.minX + ((b.maxX - b.minX) * (i + 0.5)) / (GRID + 1);
+      const y = b.minY + ((b.maxY - b.minY) * (j + 0.5)) / (GRID + 1);
+      xs[k] = x;
+      ys[k] = y;
+      const lb = bound(x, y, k);
+      if (lb === null) continue;
+      lbs[k] = lb;
+      order.push(k);
+    }
+  }
+  order.sort((p, q) => lbs[p] - lbs[q] || p - q);
+  let best = -1, bestScore = Infinity;
+  for (const k of order) {
+    if (lbs[k] > bestScore) break;
+    const v = exact(xs[k], ys[k], k);
+    if (v < bestScore || (v === bestScore && k < best)) {
+      bestScore = v;
+      best = k;
+    }
+  }
+  return best < 0 ? null : [xs[best], ys[best]];
+}
+
+/**
+ * An upper bound of the clearance of a point inside a closed polyline whose vertices lie in `b`
+ * (its distance to the nearest side of `b`: the way there leaves the polyline), grown by a
+ * billionth so that rounding cannot bring it below the clearance as computed.
+ */
+export function clearanceBound(b: Bounds, x: number, y: number): number {
+  const d = Math.min(x - b.minX, b.maxX - x, y - b.minY, b.maxY - y);
+  return Math.max(0, d) * (1 + 1e-9) + 1e-9 * Math.max(b.maxX - b.minX, b.maxY - b.minY);
+}
+
 /** Distance from (x, y) to the nearest edge of any polyline (every polyline closed by its last edge). */
 export function clearance(polys: readonly Polyline[], x: number, y: number): number {
   return nearest(polys, x, y, true).d;

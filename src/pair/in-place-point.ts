@@ -4,7 +4,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import { WindingRows } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-import { bestGridPoint, ClearanceField } from './grid-search.js';
+import { bestGridPointBounded, clearanceBound, ClearanceField, GRID } from './grid-search.js';
 
 /**
  * The point a vanishing (or appearing) part collapses to, chosen inside the part's own outline
@@ -32,9 +32,12 @@ export function inPlacePoint(own: PreparedContour, avoid: readonly PreparedConto
   const field = new ClearanceField([self]);
   const inSelf = new WindingRows(self);
   const inOthers = others.map((o) => new WindingRows(o));
-  return bestGridPoint(b, (x, y) => {
+  // The clearance is at most the distance to the box's nearest side (clearanceBound): points
+  // near the box's sides are not measured.
+  const cover = new Float64Array((GRID + 1) * (GRID + 1));
+  return bestGridPointBounded(b, (x, y, k) => {
     if (inSelf.at(x, y) === 0) return null;
-    const covered = inOthers.some((o) => o.at(x, y) !== 0);
-    return -(field.at(x, y) - (covered ? 2 * size : 0)) + 0.01 * Math.hypot(x - cx, y - cy);
-  });
+    cover[k] = inOthers.some((o) => o.at(x, y) !== 0) ? 2 * size : 0;
+    return -(clearanceBound(b, x, y) - cover[k]) + 0.01 * Math.hypot(x - cx, y - cy);
+  }, (x, y, k) => -(field.at(x, y) - cover[k]) + 0.01 * Math.hypot(x - cx, y - cy));
 }

@@ -3,7 +3,7 @@
 import { flattenContour } from '../shape/flatten-contour.js';
 import { WindingRows } from '../shape/winding-number.js';
 import type { PreparedContour } from '../prepare/prepare-contour.js';
-import { bestGridPoint, ClearanceField, GRID } from './grid-search.js';
+import { bestGridPointBounded, clearanceBound, ClearanceField, GRID } from './grid-search.js';
 
 /**
  * A point of the other shape's solid region (inside `region`, outside every contour in
@@ -31,6 +31,10 @@ export function vanishingPoint(
   if (solid(candidate[0], candidate[1]) && field.at(candidate[0], candidate[1]) >= size / GRID) {
     return [candidate[0], candidate[1]];
   }
-  const best = bestGridPoint(b, (x, y) => (solid(x, y) ? Math.hypot(x - candidate[0], y - candidate[1]) - field.at(x, y) : null));
+  // The clearance is at most the distance to the box's nearest side (clearanceBound).
+  const best = bestGridPointBounded(
+    b, (x, y) => (solid(x, y) ? Math.hypot(x - candidate[0], y - candidate[1]) - clearanceBound(b, x, y) : null),
+    (x, y) => Math.hypot(x - candidate[0], y - candidate[1]) - field.at(x, y),
+  );
   return best ?? [candidate[0], candidate[1]];
 }
