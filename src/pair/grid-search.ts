@@ -35,9 +35,11 @@ export function bestGridPoint(b: Bounds, score: (x: number, y: number) => number
  * stops at the first bound above the best score so far: no point left can reach it. The same
  * point as `bestGridPoint(b, (x, y) => bound(x, y) === null ? null : exact(x, y))`, the least
  * score first in scan order, with `exact` called for far fewer points where the bound is tight.
+ * `exact` is told the best score so far: where it finds the point's score above it before it
+ * has the score, it may return any number above it (Infinity).
  */
 export function bestGridPointBounded(
-  b: Bounds, bound: (x: number, y: number, k: number) => number | null, exact: (x: number, y: number, k: number) => number,
+  b: Bounds, bound: (x: number, y: number, k: number) => number | null, exact: (x: number, y: number, k: number, best: number) => number,
 ): [number, number] | null {
   const n = (GRID + 1) * (GRID + 1);
   const xs = new Float64Array(n), ys = new Float64Array(n), lbs = new Float64Array(n);
@@ -58,7 +60,7 @@ export function bestGridPointBounded(
   let best = -1, bestScore = Infinity;
   for (const k of order) {
     if (lbs[k] > bestScore) break;
-    const v = exact(xs[k], ys[k], k);
+    const v = exact(xs[k], ys[k], k, bestScore);
     if (v < bestScore || (v === bestScore && k < best)) {
       bestScore = v;
       best = k;
