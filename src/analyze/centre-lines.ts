@@ -188,10 +188,11 @@ function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLea
     if (atLeast !== undefined && screen < atLeast - SCREEN_MARGIN) return null;
   }
   const byCap = new Map<InkStroke['cap'], CubicContour[]>();
+  const fits = new Map<string, number[][][]>();
   return STYLES.map((style) => {
     let lines = byCap.get(style.cap);
     // (A stroke of no length, which no fit makes a segment of, is left out.)
-    if (!lines) byCap.set(style.cap, (lines = [...piecesOf(style.cap).map((p) => fitPieces(p, width)).filter((l) => l.points.length >= 8), ...rings]));
+    if (!lines) byCap.set(style.cap, (lines = [...piecesOf(style.cap).map((p) => fitPieces(p, width, fits)).filter((l) => l.points.length >= 8), ...rings]));
     return { lines, width, cap: style.cap, join: style.join, fidelity: judge.lines(lines, style) };
   }).sort((a, b) => b.fidelity - a.fidelity);
 }
@@ -847,8 +848,13 @@ interface StrokePieces {
   readonly point?: [number, number];
 }
 
-/** A stroke's pieces as cubic Béziers, each fitted to within a fortieth of the width (Schneider's fit). */
-function fitPieces(sp: StrokePieces, w: number): CubicContour {
+/**
+ * A stroke's pieces as cubic Béziers, each fitted to within a fortieth of the width (Schneider's
+ * fit). `fits` holds the fits made so far in one reading, by the piece's points and tangents: the
+ * caps change only the pieces at a line's ends (a ring's not at all), and the same piece is
+ * fitted once.
+ */
+function fitPieces(sp: StrokePieces, w: number, fits: Map<string, number[][][]>): CubicContour {
   if (sp.point) return { closed: false, points: [sp.point[0], sp.point[1]] };
   const error = (w / 40) ** 2;
   const out: number[] = [];
@@ -859,7 +865,9 @@ function fitPieces(sp: StrokePieces, w: number): CubicContour {
     const unit = (x: number, y: number) => { const d = Math.hypot(x, y) || 1; return [x / d, y / d]; };
     const lt = left ?? unit(clean[Math.min(m - 1, 2)][0] - clean[0][0], clean[Math.min(m - 1, 2)][1] - clean[0][1]);
     const rt = right ?? unit(clean[Math.max(0, m - 3)][0] - clean[m - 1][0], clean[Math.max(0, m - 3)][1] - clean[m - 1][1]);
-    const curves = m === 2 ? [[clean[0], lerp(clean[0], clean[1], 1 / 3), lerp(clean[0], clean[1], 2 / 3), clean[1]]] : fitCubic(clean, lt, rt, error);
+    const key = m === 2 ? '' : `${lt[0]},${lt[1]};${rt[0]},${rt[1]};${clean.join(';')}`;
+    let curves = m === 2 ? [[clean[0], lerp(clean[0], clean[1], 1 / 3), lerp(clean[0], clean[1], 2 / 3), clean[1]]] : fits.get(key);
+    if (!curves) fits.set(key, (curves = fitCubic(clean, lt, rt, error)));
     for (const c of curves) {
       if (out.length === 0) out.push(c[0][0], c[0][1]);
       out.push(c[1][0], c[1][1], c[2][0], c[2][1], c[3][0], c[3][1]);
