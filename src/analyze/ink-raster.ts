@@ -401,6 +401,75 @@ export function intersectSpans(p: InkSpans, q: InkSpans, h: number): InkSpans {
 }
 
 /**
+ * The counters of a painted set: what it leaves unpainted and encloses (the inside of an "o",
+ * the eye of a lock's keyhole ring), as spans on the same lattice. A row's gaps between its
+ * intervals are joined to the gaps of the rows above and below that they overlap; a gap joined,
+ * however far round, to the unpainted space before a row's first interval or after its last, or
+ * to a row outside the set's rows, is outside, and the rest are counters.
+ *
+ * @param s - a painted set
+ * @param h - the lattice spacing
+ * @returns the counters (rows s.r0 …, the same number), area by the same midpoint rule
+ */
+export function counterSpans(s: InkSpans, h: number): InkSpans {
+  const { rows, offsets, xs } = s;
+  // Row i's gaps (one fewer than its intervals) are numbered from start[i]; node OUT is the outside.
+  const start = new Int32Array(rows + 1);
+  for (let i = 0; i < rows; i++) start[i + 1] = start[i] + Math.max(0, offsets[i + 1] - offsets[i] - 1);
+  const OUT = start[rows];
+  const first = (i: number) => start[i];
+  const parent = new Int32Array(OUT + 1);
+  for (let g = 0; g <= OUT; g++) parent[g] = g;
+  const find = (g: number): number => {
+    while (parent[g] !== g) g = parent[g] = parent[parent[g]];
+    return g;
+  };
+  // The outside stays its own root.
+  const union = (a: number, b: number) => {
+    const x = find(a), y = find(b);
+    if (x === y) return;
+    if (y === OUT) parent[x] = OUT;
+    else parent[y] = x;
+  };
+  // Row i's unpainted pieces from left to right: [lo, hi, node], the outer two the outside.
+  const pieces = (i: number): number[] => {
+    const k0 = offsets[i], k1 = offsets[i + 1];
+    if (k1 <= k0) return [-Infinity, Infinity, OUT];
+    const out = [-Infinity, xs[2 * k0], OUT];
+    for (let k = k0; k + 1 < k1; k++) out.push(xs[2 * k + 1], xs[2 * k + 2], first(i) + (k - k0));
+    out.push(xs[2 * k1 - 1], Infinity, OUT);
+    return out;
+  };
+  for (let i = 0; i < rows; i++) {
+    // The rows before the first and after the last are unpainted.
+    if (i === 0 || i === rows - 1) for (let g = start[i]; g < start[i + 1]; g++) union(g, OUT);
+    if (i + 1 >= rows) break;
+    const p = pieces(i), q = pieces(i + 1);
+    for (let a = 0, b = 0; a < p.length && b < q.length;) {
+      // Pieces meet where their open intervals overlap.
+      if (Math.min(p[a + 1], q[b + 1]) > Math.max(p[a], q[b])) union(p[a + 2], q[b + 2]);
+      if (p[a + 1] < q[b + 1]) a += 3;
+      else b += 3;
+    }
+  }
+  const out: number[] = [];
+  const rowOffsets = new Int32Array(rows + 1);
+  let area = 0;
+  const outside = find(OUT);
+  for (let i = 0; i < rows; i++) {
+    for (let k = offsets[i]; k + 1 < offsets[i + 1]; k++) {
+      const lo = xs[2 * k + 1], hi = xs[2 * k + 2];
+      if (hi > lo && find(first(i) + (k - offsets[i])) !== outside) {
+        out.push(lo, hi);
+        area += hi - lo;
+      }
+    }
+    rowOffsets[i + 1] = out.length >> 1;
+  }
+  return { r0: s.r0, rows, offsets: rowOffsets, xs: Float64Array.from(out), area: area * h, boundary: 0 };
+}
+
+/**
  * The area of the intersection of two painted sets on the same lattice, without building it.
  *
  * @param p - one set

@@ -4,7 +4,7 @@
 
 import { resolveTimes } from './analyze-options.js';
 import {
-  fillEdges, inkPolylines, intersectSpans, overlapArea, scanEdges, strokeEdges,
+  counterSpans, fillEdges, inkPolylines, intersectSpans, overlapArea, scanEdges, strokeEdges,
   type InkEdges, type InkLattice, type InkSpans, type InkStroke,
 } from './ink-raster.js';
 import { lineWeight } from './line-weight.js';
@@ -90,6 +90,8 @@ export interface InkFrameJudgement {
   readonly weightDrift: number | null;
   /** The frame's painted area, user units². */
   readonly area: number;
+  /** 1 − |F(t) ∩ C| / |C|, C the counters both ends enclose: the share of them still unpainted (1 when the measure does not apply). */
+  readonly countersKept: number;
 }
 
 /** What {@link judgeInk} finds. */
@@ -111,6 +113,17 @@ export interface InkJudgement {
   readonly minSharedKept: number;
   /** Time of that frame (NaN when !sharedApplies or no frame). */
   readonly minSharedKeptAt: number;
+  /**
+   * |C|, C = the counters both ends enclose (counterSpans: unpainted space the ink surrounds, the
+   * inside of an "o" or of a ring), user units².
+   */
+  readonly countersArea: number;
+  /** |C| ≥ SHARED_INK_MIN_FRACTION · min(|A|, |B|), and > 0. */
+  readonly countersApply: boolean;
+  /** min over the frames of countersKept (1 when !countersApply or no frame): a counter both ends keep open that a frame fills closes. */
+  readonly minCountersKept: number;
+  /** Time of that frame (NaN when !countersApply or no frame). */
+  readonly minCountersKeptAt: number;
   /** Both ends band-like (see BAND_MAX_SLENDERNESS). */
   readonly lineLike: boolean;
   /** Line weight of each end's ink (mean local thickness), user units (NaN when an end paints nothing). */
@@ -157,6 +170,11 @@ export interface InkContext {
  *   |F(t) ∩ S| / |S|, and minSharedKept its minimum. A blend that moves what both ends agree on
  *   loses it; a blend of a shape with itself keeps 1 everywhere. Only judged when |S| is at
  *   least SHARED_INK_MIN_FRACTION of the smaller end's ink (`sharedApplies`);
+ * - counters: C = the unpainted space both ends enclose (the inside of an "o", of a ring,
+ *   of a lock's shackle; counterSpans); for each frame countersKept = 1 − |F(t) ∩ C| / |C|, and
+ *   minCountersKept its minimum: a blend that melts a line icon into a blob, or lets the bowl
+ *   of a letter fill, closes them. Judged when |C| is at least SHARED_INK_MIN_FRACTION of the
+ *   smaller end's ink (`countersApply`);
  * - line weight: where both ends are band-like (`lineLike`: 2·area/perimeter small against
  *   √area), w = the mean local thickness of the painted set (line-weight.ts: w for a band of
  *   width w, whatever its length, ends and cuts; D over a blob of diameter D), weightDrift =
@@ -364,9 +382,20 @@ export function weighJudgement(p: PaintedInk): InkJudgement {
   const weightFrom = a.area > 0 ? weightOf(a, slenderFrom) : NaN;
   const weightTo = b.area > 0 ? weightOf(b, slenderTo) : NaN;
 
+  // The counters both ends keep open, and how much of them each frame leaves open.
+  const h = ctx.lattice.h;
+  const counters = intersectSpans(counterSpans(a.spans, h), counterSpans(b.spans, h), h);
+  const countersArea = counters.area;
+  const countersApply = countersArea > 0 && countersArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
+  let minCountersKept = 1, minCountersKeptAt = NaN;
   const frames: InkFrameJudgement[] = [];
   let maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
   for (const { t, ink: f, sharedKept } of p.frames) {
+    const countersKept = countersApply ? Math.max(0, 1 - overlapArea(f.spans, counters, h) / countersArea) : 1;
+    if (countersApply && (countersKept < minCountersKept || Number.isNaN(minCountersKeptAt))) {
+      minCountersKept = Math.min(minCountersKept, countersKept);
+      minCountersKeptAt = t;
+    }
     let weight: number | null = null, weightDrift: number | null = null;
     if (lineLike) {
       const slender = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
@@ -378,12 +407,13 @@ export function weighJudgement(p: PaintedInk): InkJudgement {
         maxWeightDriftAt = t;
       }
     }
-    frames.push({ t, sharedKept, weight, weightDrift, area: f.area });
+    frames.push({ t, sharedKept, weight, weightDrift, area: f.area, countersKept });
   }
   return {
     fillRule: ctx.rule, resolution, cell: ctx.lattice.h,
     areaFrom: a.area, areaTo: b.area,
     sharedArea: p.sharedArea, sharedApplies: p.sharedApplies, minSharedKept: p.minSharedKept, minSharedKeptAt: p.minSharedKeptAt,
+    countersArea, countersApply, minCountersKept, minCountersKeptAt,
     lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift,
     frames,
   };

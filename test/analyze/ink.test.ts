@@ -134,6 +134,49 @@ describe('judgeInk: closed forms', () => {
   });
 });
 
+describe('judgeInk: counters', () => {
+  // A 20 × 20 square with a 10 × 10 hole (an "o" of straight sides), nonzero (the hole reversed).
+  const o = [rectContour(0, 0, 20, 20), rectContour(5, 5, 15, 15, false)];
+  const hole = 10 * 10;
+  test('a shape with itself keeps its counter open in every frame; a frame that fills it keeps none', () => {
+    const j = judgeInk(o, o, still(o), NZ);
+    expect(j.countersApply).toBe(true);
+    expect(Math.abs(j.countersArea - hole)).toBeLessThanOrEqual(2 * 10 * cell(j) + 1e-9);
+    expect(j.minCountersKept).toBe(1);
+    expect(j.frames.every((f) => f.countersKept === 1)).toBe(true);
+    const filled = judgeInk(o, o, () => [rectContour(0, 0, 20, 20)], { ...NZ, times: [0.5] });
+    expect(filled.minCountersKept).toBe(0);
+    expect(filled.minCountersKeptAt).toBe(0.5);
+    // The ink all kept: the shared-ink measure alone does not see a counter that closes.
+    expect(filled.minSharedKept).toBe(1);
+  });
+
+  test('a hole shrunk to half its side leaves a quarter of the counter open (closed form, to a lattice row)', () => {
+    const j = judgeInk(o, o, () => [rectContour(0, 0, 20, 20), rectContour(7.5, 7.5, 12.5, 12.5, false)], { ...NZ, times: [0.5] });
+    expect(Math.abs(j.minCountersKept - 0.25)).toBeLessThanOrEqual((4 * 10 * cell(j)) / hole);
+  });
+
+  test('ends whose counters do not meet, or that have none, are not judged by them', () => {
+    const c = [polygonContour([0, 0, 20, 0, 20, 20, 0, 20, 0, 15, 15, 15, 15, 5, 0, 5])];
+    const j = judgeInk(c, c, still(c), NZ);
+    expect(j.countersArea).toBe(0);
+    expect(j.countersApply).toBe(false);
+    expect(j.minCountersKept).toBe(1);
+    expect(Number.isNaN(j.minCountersKeptAt)).toBe(true);
+    // An "o" and the same "o" moved clear of its own counter: their counters do not overlap.
+    const far = o.map((k) => translateContour(k, 40, 0));
+    expect(judgeInk(o, far, still(o), NZ).countersApply).toBe(false);
+  });
+
+  test('under evenodd a nested square is a counter whichever way it winds', () => {
+    const eo = [rectContour(0, 0, 20, 20), rectContour(5, 5, 15, 15)];
+    const j = judgeInk(eo, eo, still(eo), { fillRule: 'evenodd' });
+    expect(Math.abs(j.countersArea - hole)).toBeLessThanOrEqual(2 * 10 * cell(j) + 1e-9);
+    // Under nonzero the same contours paint it: no counter.
+    expect(judgeInk(eo, eo, still(eo), NZ).countersArea).toBe(0);
+  });
+});
+
 describe('judgeInk: fill rules and sharing', () => {
   test('two overlapping squares of one orientation: nonzero paints the union, evenodd leaves the overlap out', () => {
     const two = [rectContour(0, 0, 10, 10), rectContour(5, 0, 15, 10)];
