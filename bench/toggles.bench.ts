@@ -7,6 +7,9 @@
 //    relative difference over the frames between a frame's line weight (the mean local
 //    thickness, src/analyze/line-weight.ts) and the weight interpolated between the ends (a pair
 //    passes within 15 %); the same by the earlier measure, 2·area/perimeter, on its own line;
+//  - counters kept: the share of the unpainted space both ends enclose (an "o"'s inside, a
+//    ring's) that a frame leaves unpainted, least over the frames (a pair passes at ≥ 90 %):
+//    a line icon that melts into a blob closes them while keeping all its ink;
 //  - clean: no crossing in any frame under the fill rule (under nonzero, outlines of the same
 //    orientation overlapping are overlaps, not crossings), for pairs whose ends are clean;
 //  - blend() median ms against GSAP's preparation (tween creation and first render).
@@ -52,6 +55,8 @@ type Method = (typeof METHODS)[number];
 const HALVES: ToggleHalf[] = ['tune', 'held-out'];
 /** A pair keeps its shared ink when every frame keeps at least this share of it. */
 const INK_KEPT = 0.9;
+/** A pair keeps its counters open when every frame leaves at least this share of the counters both ends enclose unpainted. */
+const COUNTERS_KEPT = 0.9;
 /** A line icon keeps its weight when no frame's weight is off the interpolated one by more than this. */
 const WEIGHT_DRIFT = 0.15;
 /** One timed call per measurement, after one untimed: 2 cores shared by several jobs. */
@@ -101,6 +106,9 @@ interface Outcome {
   minSharedKept: number;
   minSharedKeptAt: number;
   sharedApplies: boolean;
+  /** The share of the counters both ends enclose left open, least over the frames (judgeInk's minCountersKept). */
+  minCountersKept: number;
+  countersApply: boolean;
   lineLike: boolean;
   maxWeightDrift: number;
   maxWeightDriftAt: number;
@@ -119,12 +127,12 @@ interface Outcome {
 }
 
 const failedOutcome = (failed: string | null, declined: string | null = null): Outcome => ({
-  ok: false, declined, failed, minSharedKept: NaN, minSharedKeptAt: NaN, sharedApplies: false, lineLike: false,
+  ok: false, declined, failed, minSharedKept: NaN, minSharedKeptAt: NaN, sharedApplies: false, minCountersKept: NaN, countersApply: false, lineLike: false,
   maxWeightDrift: NaN, maxWeightDriftAt: NaN, maxPerimeterWeightDrift: NaN, clean: null, crossingFrames: null, overlaps: null, prepMs: NaN,
 });
 
-function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt' | 'maxPerimeterWeightDrift'> {
-  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift };
+function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'minCountersKept' | 'countersApply' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt' | 'maxPerimeterWeightDrift'> {
+  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, minCountersKept: j.minCountersKept, countersApply: j.countersApply, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift };
 }
 
 /** Crossings over frames given as contours (the peers), each frame's depths by containment. */
@@ -284,13 +292,16 @@ const inkApplies = (r: ToggleRecord) => METHODS.some((m) => r.results[m].ok && r
 /** Whether the pair's line weight is judged: a line icon (by its set; outlined or stroked) whose ends the judge finds line-like. */
 const weightApplies = (r: ToggleRecord) => r.lineIcon && METHODS.some((m) => r.results[m].ok && r.results[m].lineLike);
 const cleanApplies = (r: ToggleRecord) => r.paint === 'fill' && r.endsClean === true;
+/** Whether the pair's counters are judged: the ends enclose counters that overlap (the same for every method). */
+const countersApply = (r: ToggleRecord) => METHODS.some((m) => r.results[m].ok && r.results[m].countersApply);
 
 const inkOk = (o: Outcome) => o.ok && o.minSharedKept >= INK_KEPT;
 const weightOk = (o: Outcome) => o.ok && o.maxWeightDrift <= WEIGHT_DRIFT;
 const cleanOk = (o: Outcome) => o.ok && o.clean === true;
+const countersOk = (o: Outcome) => o.ok && o.minCountersKept >= COUNTERS_KEPT;
 
 function summary(rs: ToggleRecord[], m: Method) {
-  const ink = rs.filter(inkApplies), weight = rs.filter(weightApplies), clean = rs.filter(cleanApplies);
+  const ink = rs.filter(inkApplies), weight = rs.filter(weightApplies), clean = rs.filter(cleanApplies), counters = rs.filter(countersApply);
   const ran = rs.filter((r) => r.results[m].ok);
   return {
     pairs: rs.length,
@@ -301,6 +312,8 @@ function summary(rs: ToggleRecord[], m: Method) {
     weightKept: weight.filter((r) => weightOk(r.results[m])).length,
     weightKeptByPerimeter: weight.filter((r) => r.results[m].ok && r.results[m].maxPerimeterWeightDrift <= WEIGHT_DRIFT).length,
     medianMaxWeightDrift: median(weight.filter((r) => r.results[m].ok).map((r) => r.results[m].maxWeightDrift)),
+    countersPairs: counters.length,
+    countersKept: counters.filter((r) => countersOk(r.results[m])).length,
     cleanPairs: clean.length,
     clean: clean.filter((r) => cleanOk(r.results[m])).length,
     declined: rs.filter((r) => r.results[m].declined !== null).length,
@@ -353,6 +366,7 @@ for (const h of printed) {
     [`line weight within ${100 * WEIGHT_DRIFT}% in every frame (line-icon pairs)`, ...METHODS.map((m) => `${frac(s[m].weightKept, s[m].weightPairs)} (${pct(s[m].weightKept, s[m].weightPairs)})`)],
     ['largest weight drift, median over line-icon pairs', ...METHODS.map((m) => s[m].medianMaxWeightDrift.toFixed(3))],
     [`line weight within ${100 * WEIGHT_DRIFT}% by 2·area/perimeter (the earlier measure: cuts and short pieces read as thin)`, ...METHODS.map((m) => `${frac(s[m].weightKeptByPerimeter, s[m].weightPairs)} (${pct(s[m].weightKeptByPerimeter, s[m].weightPairs)})`)],
+    [`counters both ends enclose ≥ ${100 * COUNTERS_KEPT}% open in every frame (pairs whose ends' counters overlap)`, ...METHODS.map((m) => `${frac(s[m].countersKept, s[m].countersPairs)} (${pct(s[m].countersKept, s[m].countersPairs)})`)],
     ['clean under the ink rules (filled pairs with clean ends; target ≥ 95%)', ...METHODS.map((m) => `${frac(s[m].clean, s[m].cleanPairs)} (${pct(s[m].clean, s[m].cleanPairs)})`)],
     ['declined / failed', ...METHODS.map((m) => `${s[m].declined} / ${s[m].failed}`)],
     ['preparation, median ms (all / filled pairs)', ...METHODS.map((m) => `${s[m].prepMs.toFixed(1)} / ${s[m].prepMsFilled.toFixed(1)}`)],
@@ -453,7 +467,7 @@ if (!ONLY_HALF) writeResults('toggles', {
   cleanRule,
   times: TIMES,
   timing: { runs: RUNS, warmup: WARMUP },
-  thresholds: { inkKept: INK_KEPT, weightDrift: WEIGHT_DRIFT },
+  thresholds: { inkKept: INK_KEPT, weightDrift: WEIGHT_DRIFT, countersKept: COUNTERS_KEPT },
   fillRule: FILL_RULE,
   gsap: GSAP_VERSION,
   provenance,

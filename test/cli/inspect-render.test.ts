@@ -56,6 +56,8 @@ describe('shapeblend inspect DOC.json', () => {
     const report = JSON.parse(cli(['inspect', squareToRing, '--json', '--frames', '3']).stdout);
     expect(report.contours[1]).toMatchObject({ kind: 'hole', event: 'appears', source: { from: null, to: 1 } });
     expect(report.quality.perFrame.map((f: { t: number }) => f.t)).toEqual([0.25, 0.5, 0.75]);
+    expect(report.quality.ink).toMatchObject({ countersArea: 0, countersApply: false, minCountersKept: 1 });
+    expect(report.quality.perFrame.every((f: { countersKept: number }) => f.countersKept === 1)).toBe(true);
   });
 
   test('the text report names the pairing, the work and the quality check; reads stdin', () => {
@@ -72,6 +74,8 @@ describe('shapeblend inspect DOC.json', () => {
     expect(r.stdout).toMatch(/clean: +(yes|no): .*judged under nonzero/);
     expect(r.stdout).toMatch(/\n {2}shared ink: +(\d[\d.]* % kept at least, at t = 0\.\d+|n\/a)/);
     expect(r.stdout).toMatch(/\n {2}line weight: +(drifts at most|n\/a)/);
+    // A ring's hole closes into a square: the ends enclose no space in common.
+    expect(r.stdout).toMatch(/\n {2}counters: +n\/a: the ends enclose 0 units² in common/);
   });
 
   test('a damaged document is bad input, named by its JSON path (exit 2)', () => {

@@ -97,10 +97,12 @@ function jsonReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
         fillRule: q.ink.fillRule, resolution: q.ink.resolution, cell: q.ink.cell, areaFrom: q.ink.areaFrom, areaTo: q.ink.areaTo,
         sharedArea: q.ink.sharedArea, sharedApplies: q.ink.sharedApplies, minSharedKept: q.ink.minSharedKept, minSharedKeptAt: q.ink.minSharedKeptAt,
         lineLike: q.ink.lineLike, weightFrom: q.ink.weightFrom, weightTo: q.ink.weightTo, maxWeightDrift: q.ink.maxWeightDrift, maxWeightDriftAt: q.ink.maxWeightDriftAt,
+        countersArea: q.ink.countersArea, countersApply: q.ink.countersApply, minCountersKept: q.ink.minCountersKept, minCountersKeptAt: q.ink.minCountersKeptAt,
       },
       perFrame: q.frames.map((f, k) => ({
         t: f.t, clean: f.clean, selfCrossings: f.selfCrossings, mutualCrossings: f.mutualCrossings, overlaps: f.overlaps, areaRatio: f.areaRatio, flipped: f.flipped,
         sharedKept: q.ink?.frames[k].sharedKept ?? null, weight: q.ink?.frames[k].weight ?? null, weightDrift: q.ink?.frames[k].weightDrift ?? null,
+        countersKept: q.ink?.frames[k].countersKept ?? null,
       })),
     },
   };
@@ -184,6 +186,9 @@ function textReport(name: string, doc: BlendDocumentV1, contours: ContourReport[
     lines.push(`  line weight:      ${ink.lineLike
       ? `drifts at most ${pct(ink.maxWeightDrift)} from the ends' ${num(ink.weightFrom, 3)} → ${num(ink.weightTo, 3)}, at t = ${t2(ink.maxWeightDriftAt)}`
       : `n/a: the ends are not line-like (weights ${num(ink.weightFrom, 3)}, ${num(ink.weightTo, 3)})`}`);
+    lines.push(`  counters:         ${ink.countersApply
+      ? `${pct(ink.minCountersKept)} left open at least, at t = ${t2(ink.minCountersKeptAt)} (of ${num(ink.countersArea, 4)} units² both ends enclose)`
+      : `n/a: the ends enclose ${num(ink.countersArea, 3)} units² in common, too little to judge`}`);
   }
   return `${lines.join('\n')}\n`;
 }

@@ -102,14 +102,16 @@ export function contactSheet(doc: BlendDocumentV1, o: ContactSheetOptions): stri
 
 /**
  * The pair's ink in one line: "shared ink kept ≥ 97.3 % (t = 0.45) · weight drift ≤ 4.1 % (t = 0.55)",
- * with "n/a" and the reason where a measure does not apply.
+ * with "n/a" and the reason where a measure does not apply, and the counters left open where
+ * the ends enclose some in common.
  */
 export function inkLabel(ink: InkJudgement): string {
   const pct = (x: number) => `${Number((100 * x).toFixed(1))} %`;
   const at = (t: number) => (Number.isFinite(t) ? ` (t = ${Number(t.toFixed(3))})` : '');
   const shared = ink.sharedApplies ? `shared ink kept ≥ ${pct(ink.minSharedKept)}${at(ink.minSharedKeptAt)}` : 'shared ink n/a (the ends share little)';
   const weight = ink.lineLike ? `weight drift ≤ ${pct(ink.maxWeightDrift)}${at(ink.maxWeightDriftAt)}` : 'weight drift n/a (not line-like)';
-  return `${shared} · ${weight}`;
+  const counters = ink.countersApply ? ` · counters open ≥ ${pct(ink.minCountersKept)}${at(ink.minCountersKeptAt)}` : '';
+  return `${shared} · ${weight}${counters}`;
 }
 
 const CAP_NAMES = ['butt', 'round', 'square'] as const;
