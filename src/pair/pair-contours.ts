@@ -364,23 +364,36 @@ const CUTS = 8;
 
 /**
  * An open centre line paired with a closed one (strokes only): the closed one is cut open at
- * one of its knots, at most CUTS of them spread evenly by arc length, and the cut needing the
- * least work is kept. Drawn open, the closed line looks the same at its end (the stroke's caps
- * meet where it was cut); in between its two ends part to become the open line's. Cached like
- * any pair (the cut is chosen once).
+ * one of its knots, at most CUTS of them spread evenly by arc length, and the cut and the open
+ * line's direction needing the least work are kept. Drawn open, the closed line looks the same
+ * at its end (the stroke's caps meet where it was cut); in between its two ends part to become
+ * the open line's. Each cut is searched at the closed line's own soft knots, as finely as any
+ * other pair (until 2026-12-24 without them: a 100-unit square prepared with 40 spans was
+ * searched cut open with 5, and the open line only as drawn). 2·CUTS searches, once per pair
+ * (the cut and the direction are chosen once, and cached like any pair).
  */
 function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
   const key = `${a.index}:${b.index}`;
   const closed = a.closed ? a : b;
   const hit = cache?.get(key);
-  const cut = hit && cutOf.get(hit);
+  const line = a.closed ? b : a;
+  const pair = (open: PreparedContour, w: PreparedContour) => (a.closed ? [open, w] : [w, open]) as [PreparedContour, PreparedContour];
+  if (hit) {
+    const [x, y] = pair(cutOpen(closed, cutOf.get(hit)!, closed.softKnotLength), wayOf.get(hit) ?? line);
+    return { a: x, b: y, corr: hit };
+  }
+  // Every cut, with the open line as drawn and reversed (a stroke has no direction, see
+  // eitherWay), searched at the closed line's own soft knots; the least work is kept.
   let best: { a: PreparedContour; b: PreparedContour; corr: PairCorrespondence } | undefined;
-  for (const u of cut !== undefined ? [cut] : cutCandidates(closed)) {
-    const open = cutOpen(closed, u);
-    const [x, y] = a.closed ? [open, b] : [a, open];
-    const corr = hit ?? correspondPair(x, y, s);
-    cutOf.set(corr, u);
-    if (!best || corr.work.total < best.corr.work.total) best = { a: x, b: y, corr };
+  for (const u of cutCandidates(closed)) {
+    const open = cutOpen(closed, u, closed.softKnotLength);
+    for (const w of [line, reversedPrepared(line)]) {
+      const [x, y] = pair(open, w);
+      const corr = correspondPair(x, y, s);
+      cutOf.set(corr, u);
+      wayOf.set(corr, w);
+      if (!best || corr.work.total < best.corr.work.total) best = { a: x, b: y, corr };
+    }
   }
   cache?.set(key, best!.corr);
   return best!;
@@ -403,12 +416,24 @@ function cutCandidates(c: PreparedContour): number[] {
   return [...out];
 }
 
-/** A closed prepared contour as an open one starting (and ending) at knot u. */
-function cutOpen(c: PreparedContour, u: number): PreparedContour {
+/**
+ * A closed prepared contour as an open one starting (and ending) at knot u, prepared again with
+ * soft knots `softKnotLength` apart (0: none), made once per contour, knot and length.
+ */
+function cutOpen(c: PreparedContour, u: number, softKnotLength: number): PreparedContour {
+  let list = cuts.get(c);
+  const hit = list?.find((e) => e.u === u && e.soft === softKnotLength);
+  if (hit) return hit.open;
   const spline = u === c.table.u[0] ? c.spline : rotateClosedSpline(c.spline, u);
   const cubics = splineToCubics(spline, false);
-  return prepareContour({ closed: false, points: cubics.points, area: 0, depth: c.depth, parent: c.parent }, c.index, 0);
+  const open = prepareContour({ closed: false, points: cubics.points, area: 0, depth: c.depth, parent: c.parent }, c.index, softKnotLength);
+  if (!list) cuts.set(c, (list = []));
+  list.push({ u, soft: softKnotLength, open });
+  return open;
 }
+
+/** cutOpen's contours, per closed contour (the guard's plans meet the same pair again). */
+const cuts = new WeakMap<PreparedContour, Array<{ u: number; soft: number; open: PreparedContour }>>();
 
 /**
  * Makes every collapse cost more than any assignment that pairs one more contour: the surplus

@@ -38,6 +38,8 @@ export interface PreparedContour {
    * independent of the contour's place and size (for the travel term).
    */
   readonly knotPositions: Float64Array;
+  /** The soft-knot length it was prepared with (0: none). */
+  readonly softKnotLength: number;
 }
 
 /**
@@ -66,7 +68,7 @@ export function prepareContour(c: Contour, index: number, softKnotLength: number
   return {
     index, closed: c.closed, depth: c.depth, parent: c.parent, cubics, reversed, spline, table, length,
     centroid, bounds: controlBounds(cubics.points), area: Math.abs(c.area),
-    knotPositions: normalizedKnotPositions(spline, table, centroid),
+    knotPositions: normalizedKnotPositions(spline, table, centroid), softKnotLength,
   };
 }
 

@@ -295,6 +295,23 @@ describe('parts that appear and vanish', () => {
     expect(blend(circle, check).contours.every((x) => x.closed)).toBe(true);
   });
 
+  test('strokes: the closed line is cut open at its own soft knots, and the open line tried both ways (drawing it backwards changes nothing)', () => {
+    const stroke = (d: string) => { const s = shapeFromPathData(d, 'nonzero'); return { ...s, contours: s.contours.map((c) => ({ ...c, depth: 0, parent: -1 })) }; };
+    const o = resolveBlendOptions({ paint: 'stroke' });
+    const square = sq(0, 0, 100), zig = 'M0 120L40 160L80 120L120 160', gaz = 'M120 160L80 120L40 160L0 120';
+    const plan = planBlend(stroke(square), stroke(zig), o);
+    const [p] = plan.pairs;
+    const closedSpans = plan.from[0].table.spanLength.length;
+    // The cut line keeps (about) the closed line's spans: as finely searched as the closed line
+    // (it was searched with the five of its corners and seam before).
+    expect(closedSpans).toBeGreaterThan(20);
+    expect(p.a!.closed).toBe(false);
+    expect(p.a!.table.spanLength.length).toBeGreaterThanOrEqual(closedSpans - 2);
+    // The open line drawn backwards: the same least work, within rounding (both ways are searched).
+    const back = planBlend(stroke(square), stroke(gaz), o).pairs[0];
+    expect(back.work.total).toBeCloseTo(p.work.total, 6);
+  });
+
   test('strokes, property: random open and closed centre lines (degenerate ones included) blend with the inputs at the ends', () => {
     // Points on a small integer grid: repeats, collinear runs and zero-length segments are common.
     const pt = fc.tuple(fc.integer({ min: 0, max: 6 }), fc.integer({ min: 0, max: 6 }));
