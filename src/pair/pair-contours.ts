@@ -136,6 +136,11 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
   // smaller of the two ways' bounds until then. Anchored contours and fills as drawn.
   const bothWays = (i: number) => ctx.paint === 'stroke' && !forced.has(ga[i].index);
   const search = (i: number, j: number, settings: PairSearchSettings): PairCorrespondence => {
+    if (ga[i].closed !== gb[j].closed) {
+      const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
+      ends[i][j] = [m.a, m.b];
+      return m.corr;
+    }
     if (!bothWays(i)) return searchedPair(ga[i], gb[j], settings, ctx.searched);
     const m = eitherWay(ga[i], gb[j], settings, ctx.searched);
     ends[i][j] = [m.a, m.b];
@@ -154,9 +159,13 @@ function assignGroup(ga: readonly PreparedContour[], gb: readonly PreparedContou
       const settings = f ? { ...s, anchors: f.anchors } : s;
       if (ga[i].closed !== gb[j].closed) {
         // (Never anchored: locateAnchors refuses an anchor joining an open and a closed contour.)
-        const m = mixedPair(ga[i], gb[j], settings, ctx.searched);
-        ends[i][j] = [m.a, m.b];
-        corr[i][j] = m.corr;
+        // Searched (every cut, both ways) only if the assignment wants the pair: until then the
+        // least of the bounds of its cuts and ways.
+        if (ctx.searched?.get(`${ga[i].index}:${gb[j].index}`) || !lazy) corr[i][j] = search(i, j, settings);
+        else {
+          cost[i][j] = mixedPairBound(ga[i], gb[j], s) + carryWork(ga[i], gb[j], s, ctx.diag);
+          continue;
+        }
       } else {
         // Searched only if the assignment wants the pair (below): until then, a bound of its work.
         // (A pair searched as drawn is no answer for one that goes both ways: only this context's.)
@@ -370,9 +379,11 @@ const CUTS = 8;
  * the open line's. Each cut is searched at the closed line's own soft knots, as finely as any
  * other pair (until 2026-12-24 without them: a 100-unit square prepared with 40 spans was
  * searched cut open with 5, and the open line only as drawn). 2·CUTS searches, once per pair
- * (the cut and the direction are chosen once, and cached like any pair).
+ * (the cut and the direction are chosen once, and cached like any pair), and only where the
+ * assignment wants the pair (mixedPairBound until then). Exported for its test.
+ * @internal
  */
-function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
+export function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, cache: Map<string, PairCorrespondence> | undefined) {
   const key = `${a.index}:${b.index}`;
   const closed = a.closed ? a : b;
   const hit = cache?.get(key);
@@ -389,6 +400,8 @@ function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings
     const open = cutOpen(closed, u, closed.softKnotLength);
     for (const w of [line, reversedPrepared(line)]) {
       const [x, y] = pair(open, w);
+      // One whose bound is no less than the best work found cannot need less (the first kept on a tie).
+      if (best && pairWorkBound(x, y, s) >= best.corr.work.total) continue;
       const corr = correspondPair(x, y, s);
       cutOf.set(corr, u);
       wayOf.set(corr, w);
@@ -397,6 +410,23 @@ function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchSettings
   }
   cache?.set(key, best!.corr);
   return best!;
+}
+
+/**
+ * A lower bound of mixedPair's work: the least pairWorkBound over the cuts it tries and both
+ * ways of the open line (each a bound of its own search, so the least is one of the best).
+ * Exported for its test.
+ * @internal
+ */
+export function mixedPairBound(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
+  const closed = a.closed ? a : b;
+  const line = a.closed ? b : a;
+  let least = Infinity;
+  for (const u of cutCandidates(closed)) {
+    const open = cutOpen(closed, u, closed.softKnotLength);
+    for (const w of [line, reversedPrepared(line)]) least = Math.min(least, a.closed ? pairWorkBound(open, w, s) : pairWorkBound(w, open, s));
+  }
+  return least;
 }
 
 /** The knot a mixed pair's closed line was cut at, per correspondence (for the cache). */

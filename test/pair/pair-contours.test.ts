@@ -8,7 +8,7 @@ import { analyzeBlend } from '../../src/analyze/analyze-blend.js';
 import { blend, blendWithPlan } from '../../src/blend/blend.js';
 import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { planBlend } from '../../src/blend/plan-blend.js';
-import { alternativePairings, eitherWay, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
+import { alternativePairings, eitherWay, mixedPair, mixedPairBound, pairContours, pairWorkBound } from '../../src/pair/pair-contours.js';
 import { correspondPair } from '../../src/correspond/correspond-pair.js';
 import type { CubicContour } from '../../src/shape/types.js';
 import { courier, glyph, tinos } from '../helpers/fixtures.js';
@@ -120,7 +120,7 @@ describe('next-best pairings', () => {
     }), { seed: 20261224, numRuns: 40 });
   });
 
-  test('strokes: pairs searched on demand (both ways, a bound that holds either way) give the pairing that searching every pair first gives (seeded property: open and closed polylines)', () => {
+  test('strokes: pairs searched on demand (both ways, a bound that holds either way; a closed line with an open one, the least bound of its cuts) give the pairing that searching every pair first gives (seeded property: open and closed polylines)', () => {
     const pt = fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 }));
     const line = fc.record({ closed: fc.boolean(), pts: fc.uniqueArray(pt, { minLength: 3, maxLength: 5, selector: String }) })
       .map(({ closed, pts }) => `M${pts.map(([x, y]) => `${x} ${y}`).join('L')}${closed ? 'Z' : ''}`);
@@ -136,10 +136,14 @@ describe('next-best pairings', () => {
         return;
       }
       lazySearches += p.pairing.searched!.size;
-      // Every pair of the same closedness searched both ways up front (mixed pairs always are).
+      // Every pair searched up front: both ways, and a closed line with an open one at every cut.
       const eager = { ...p.pairing, searched: new Map(p.pairing.searched) };
       for (const x of p.from) for (const y of p.to) {
-        if (x.closed !== y.closed) continue;
+        if (x.closed !== y.closed) {
+          const m = mixedPair(x, y, p.settings, eager.searched);
+          expect(mixedPairBound(x, y, p.settings)).toBeLessThanOrEqual(m.corr.work.total);
+          continue;
+        }
         const m = eitherWay(x, y, p.settings, eager.searched);
         // The bound holds for the direction kept; as drawn alone it may not (a chevron flipped).
         expect(Math.min(pairWorkBound(x, y, p.settings), pairWorkBound(x, m.b, p.settings))).toBeLessThanOrEqual(m.corr.work.total);
