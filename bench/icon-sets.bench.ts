@@ -161,6 +161,8 @@ for (const [i, p] of RUN_PAIRS.entries()) {
 }
 
 const frac = (n: number, d: number) => `${n}/${d}`;
+/** A pair keeps its counters when every frame leaves at least this share of the counters both ends enclose open. */
+const COUNTERS_KEPT = 0.9;
 const share = (n: number, d: number) => (d ? `${((100 * n) / d).toFixed(0)}%` : '–');
 
 /** One row of figures for a method over some pairs. */
@@ -170,7 +172,11 @@ function summary(rs: FilledRecord[], m: Method) {
   const clean = endsClean.filter(({ v }) => v.ok && v.clean).length;
   const withHoles = o.filter(({ r }) => r.hasHoles);
   const single = o.filter(({ r }) => r.singleContour);
+  // Pairs whose ends' counters overlap: the ends decide (shapeblend judges every pair it blends).
+  const withCounters = o.filter(({ r }) => r.results.shapeblend.countersKept != null);
   return {
+    countersPairs: withCounters.length,
+    countersKept: withCounters.filter(({ v }) => v.ok && v.countersKept != null && v.countersKept >= COUNTERS_KEPT).length,
     pairs: rs.length,
     endsClean: endsClean.length,
     clean,
@@ -196,10 +202,10 @@ table(['set', 'kind', 'tune', 'held-out', 'fresh', 'total'], sets.map((s) => {
 for (const h of HALVES) {
   const rs = filled.filter((r) => r.half === h);
   console.log(`FILLED pairs, ${h === 'fresh' ? 'fresh set' : `${h} half`}: ${rs.length} pairs (${rs.filter((r) => r.endsClean).length} with clean ends), 19 frames t = 0.05 … 0.95, icons in a 0 … 1000 box.\n`);
-  table(['method', 'pairs', 'clean (ends-clean pairs)', 'share', 'holes keep winding (pairs with holes)', 'area ≥ 0.5 (single-contour pairs)', 'declined', 'failed', 'prepare ms (median)'],
+  table(['method', 'pairs', 'clean (ends-clean pairs)', 'share', 'holes keep winding (pairs with holes)', 'area ≥ 0.5 (single-contour pairs)', 'counters ≥ 90 % open (pairs whose ends share counters)', 'declined', 'failed', 'prepare ms (median)'],
     METHODS.map((m) => {
       const s = summaries[h][m];
-      return [m, s.pairs, frac(s.clean, s.endsClean), share(s.clean, s.endsClean), frac(s.holesKept, s.holesPairs), frac(s.areaKept, s.singlePairs), s.declined, s.failed, s.prepMs];
+      return [m, s.pairs, frac(s.clean, s.endsClean), share(s.clean, s.endsClean), frac(s.holesKept, s.holesPairs), frac(s.areaKept, s.singlePairs), frac(s.countersKept, s.countersPairs), s.declined, s.failed, s.prepMs];
     }));
 }
 

@@ -3,11 +3,14 @@
 // arc-length-resample-and-rotate baseline, as
 // docs/design.md §9.1 judges it: across t = 0.05 … 0.95 no contour crosses itself or another
 // (for pairs whose ends are clean), the smallest area relative to the ends, holes keeping their
-// winding.
+// winding, and the counters both ends enclose left open (the ink rule of §9.1, on a 256-line
+// lattice, against the input ends).
 import type { BlendDocumentV1 } from '../src/format/types.js';
 import flubber from 'flubber';
 import { analyzeBlend } from '../src/analyze/analyze-blend.js';
 import { analyzeFrame } from '../src/analyze/analyze-frame.js';
+import { judgeInk } from '../src/analyze/ink.js';
+import { frameContours } from '../src/frame/frame-contours.js';
 import type { BlendAnalysis } from '../src/analyze/types.js';
 import { blend } from '../src/blend/blend.js';
 import { pathAt } from '../src/player/index.js';
@@ -26,7 +29,31 @@ export const TIMES = Array.from({ length: 19 }, (_, i) => (i + 1) / 20);
 /** The two outlines of a pair, as SVG path data. */
 export interface Ends { from: string; to: string }
 
-export interface Verdict { ok: boolean; clean: boolean; minArea: number; holesKept: boolean; prepMs: number; frameUs: number; note?: string }
+export interface Verdict {
+  ok: boolean; clean: boolean; minArea: number; holesKept: boolean; prepMs: number; frameUs: number; note?: string;
+  /**
+   * The counters both input ends enclose (judgeInk, docs/design.md §9.1): the least share of
+   * them a frame leaves open, or null where the ends' counters do not overlap enough to judge.
+   */
+  countersKept?: number | null;
+}
+
+/** Counters are judged on a lattice of this many lines (the toggle bench's 512 costs 4× as much). */
+const COUNTERS_RESOLUTION = 256;
+
+/**
+ * The least share of the counters both inputs enclose that the frames leave open, every method
+ * judged against the same input ends under nonzero (a shapeblend document blended by its centre
+ * lines as the strokes it paints), or null where the measure does not apply.
+ */
+export function countersOf(p: Ends, frameAt: (t: number) => CubicContour[], doc?: BlendDocumentV1): number | null {
+  const s = doc?.stroke;
+  const j = judgeInk(parsePath(p.from, { closeSubpaths: true }), parsePath(p.to, { closeSubpaths: true }), frameAt, {
+    fillRule: 'nonzero', times: TIMES, resolution: COUNTERS_RESOLUTION,
+    ...(s ? { stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true } : {}),
+  });
+  return j.countersApply ? j.minCountersKept : null;
+}
 
 /** How often the prepare and frame times are measured: `runs` timed calls after `warmup` untimed ones. */
 export interface Timing { runs: number; warmup: number }
@@ -66,7 +93,8 @@ export function shapeblendJudged(p: Ends, timing: Timing = TIMING): { verdict: V
   // only a line crossing itself is a crossing, and the area is what the strokes paint (the
   // guard's record: length × width), centre lines enclosing none.
   const minArea = doc.stroke ? (doc.quality?.minAreaRatio ?? NaN) : q.minAreaRatio;
-  return { verdict: { ok: true, clean: q.clean, minArea, holesKept: q.holesKeepWinding, prepMs, frameUs }, analysis: q, doc };
+  const countersKept = countersOf(p, (t) => frameContours(doc, t), doc);
+  return { verdict: { ok: true, clean: q.clean, minArea, holesKept: q.holesKeepWinding, prepMs, frameUs, countersKept }, analysis: q, doc };
 }
 
 export function shapeblend(p: Ends, timing: Timing = TIMING): Verdict {
@@ -99,7 +127,7 @@ export function flubberBlend(p: Ends, timing: Timing = TIMING): Verdict {
   const frameAt = (t: number) => fs.flatMap((g) => parsePath(g(t)));
   const frameUs = timeMs(() => { for (let i = 0; i < 20; i++) fs.forEach((g) => g(i / 19)); }, timing.runs, timing.warmup) * 50;
   const hasHoles = A.contours.some((c) => c.depth % 2) || B.contours.some((c) => c.depth % 2);
-  return { ok: true, ...judgeFrames(frameAt, hasHoles ? null : fs.map(() => 0), shapeArea(A), shapeArea(B)), prepMs, frameUs };
+  return { ok: true, ...judgeFrames(frameAt, hasHoles ? null : fs.map(() => 0), shapeArea(A), shapeArea(B)), prepMs, frameUs, countersKept: countersOf(p, frameAt) };
 }
 
 /**
@@ -118,7 +146,7 @@ export function gsapBlend(p: Ends, timing: Timing = TIMING): Verdict {
   m.kill();
   // Each frame's depths by containment.
   const depths = (cs: CubicContour[]) => buildShape(cs).contours.map((c) => c.depth);
-  return { ok: true, ...judgeFrames((t) => frames.get(t)!, depths, shapeArea(A), shapeArea(B)), prepMs, frameUs };
+  return { ok: true, ...judgeFrames((t) => frames.get(t)!, depths, shapeArea(A), shapeArea(B)), prepMs, frameUs, countersKept: countersOf(p, (t) => frames.get(t)!) };
 }
 
 /** Points at equal arc-length steps of a contour (dense polyline sampling). */
@@ -173,7 +201,7 @@ export function naiveBlend(p: Ends, timing: Timing = TIMING): Verdict {
   make();
   const prepMs = timeMs(make, timing.runs, timing.warmup);
   const frameAt = (t: number) => pairs.map(([a, b]) => polygon(a.map((x, k) => (1 - t) * x + t * b[k])));
-  return { ok: true, ...judgeFrames(frameAt, A.contours.map((c) => c.depth), shapeArea(A), shapeArea(B)), prepMs, frameUs: NaN };
+  return { ok: true, ...judgeFrames(frameAt, A.contours.map((c) => c.depth), shapeArea(A), shapeArea(B)), prepMs, frameUs: NaN, countersKept: countersOf(p, frameAt) };
 }
 
 function reverse(p: readonly number[]): number[] {

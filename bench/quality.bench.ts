@@ -11,6 +11,14 @@ import { median, table, writeResults } from './harness.js';
 import { flubberBlend, gsapBlend, naiveBlend, shapeblend, TIMES, type Verdict } from './judge.js';
 
 const methods = { shapeblend, gsap: gsapBlend, flubber: flubberBlend, 'resample+rotate': naiveBlend } as const;
+/** Pairs that leave ≥ 90 % of the counters both ends enclose open in every frame, of those whose ends' counters overlap (a declined pair counts as failing). */
+const COUNTERS_KEPT = 0.9;
+/** The pairs whose ends' counters overlap decide (shapeblend always judges them; the ends, not the method, decide), keyed like `results`. */
+function countersCell(name: string, kind: string): string {
+  const keys = Object.keys(results.shapeblend).filter((k) => k.startsWith(kind) && results.shapeblend[k].endsClean && results.shapeblend[k].countersKept != null);
+  const kept = keys.filter((k) => { const r = results[name][k]; return r.ok && r.countersKept != null && r.countersKept >= COUNTERS_KEPT; });
+  return `${kept.length}/${keys.length}`;
+}
 const results: Record<string, Record<string, Verdict & { pair: string; endsClean: boolean }>> = {};
 for (const p of [...GLYPH_PAIRS, ...ICON_PAIRS]) {
   const ends = analyzeBlend(blend(p.from, p.to), { times: [] });
@@ -22,11 +30,11 @@ const rows = (kind: string) => Object.entries(methods).map(([name]) => {
   const v = Object.entries(results[name]).filter(([k, r]) => k.startsWith(kind) && r.endsClean).map(([, r]) => r);
   const done = v.filter((r) => r.ok);
   return [name, `${v.filter((r) => r.ok && r.clean).length}/${v.length}`, `${((100 * v.filter((r) => r.ok && r.clean).length) / v.length).toFixed(0)}%`,
-    median(done.map((r) => r.minArea)), `${done.filter((r) => r.holesKept).length}/${v.length}`, `${v.length - done.length}`, median(done.map((r) => r.prepMs)), median(done.filter((r) => Number.isFinite(r.frameUs)).map((r) => r.frameUs))];
+    median(done.map((r) => r.minArea)), `${done.filter((r) => r.holesKept).length}/${v.length}`, countersCell(name, kind), `${v.length - done.length}`, median(done.map((r) => r.prepMs)), median(done.filter((r) => Number.isFinite(r.frameUs)).map((r) => r.frameUs))];
 });
 for (const kind of ['glyph', 'icon']) {
   console.log(`${kind === 'glyph' ? 'Glyph pairs: Courier Prime → Tinos, A–Z a–z 0–9' : 'Icon pairs: mdi ↔ bootstrap-icons'} (pairs whose ends are clean), 19 frames each.\n`);
-  table(['method', 'clean blends', 'share', 'min area ratio (median)', 'holes kept', 'declined', 'prepare ms (median)', 'frame µs (median)'], rows(kind));
+  table(['method', 'clean blends', 'share', 'min area ratio (median)', 'holes kept', 'counters ≥ 90 % open (pairs whose ends share counters)', 'declined', 'prepare ms (median)', 'frame µs (median)'], rows(kind));
 }
 const unclean = Object.values(results.shapeblend).filter((r) => r.endsClean && !r.clean).map((r) => r.pair);
 console.log(`shapeblend blends with crossings: ${unclean.join(' ') || 'none'}\n`);
