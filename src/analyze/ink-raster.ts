@@ -417,7 +417,6 @@ export function counterSpans(s: InkSpans, h: number): InkSpans {
   const start = new Int32Array(rows + 1);
   for (let i = 0; i < rows; i++) start[i + 1] = start[i] + Math.max(0, offsets[i + 1] - offsets[i] - 1);
   const OUT = start[rows];
-  const first = (i: number) => start[i];
   const parent = new Int32Array(OUT + 1);
   for (let g = 0; g <= OUT; g++) parent[g] = g;
   const find = (g: number): number => {
@@ -436,7 +435,7 @@ export function counterSpans(s: InkSpans, h: number): InkSpans {
     const k0 = offsets[i], k1 = offsets[i + 1];
     if (k1 <= k0) return [-Infinity, Infinity, OUT];
     const out = [-Infinity, xs[2 * k0], OUT];
-    for (let k = k0; k + 1 < k1; k++) out.push(xs[2 * k + 1], xs[2 * k + 2], first(i) + (k - k0));
+    for (let k = k0; k + 1 < k1; k++) out.push(xs[2 * k + 1], xs[2 * k + 2], start[i] + (k - k0));
     out.push(xs[2 * k1 - 1], Infinity, OUT);
     return out;
   };
@@ -459,7 +458,7 @@ export function counterSpans(s: InkSpans, h: number): InkSpans {
   for (let i = 0; i < rows; i++) {
     for (let k = offsets[i]; k + 1 < offsets[i + 1]; k++) {
       const lo = xs[2 * k + 1], hi = xs[2 * k + 2];
-      if (hi > lo && find(first(i) + (k - offsets[i])) !== outside) {
+      if (hi > lo && find(start[i] + (k - offsets[i])) !== outside) {
         out.push(lo, hi);
         area += hi - lo;
       }

@@ -390,14 +390,14 @@ export function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchS
   const line = a.closed ? b : a;
   const pair = (open: PreparedContour, w: PreparedContour) => (a.closed ? [open, w] : [w, open]) as [PreparedContour, PreparedContour];
   if (hit) {
-    const [x, y] = pair(cutOpen(closed, cutOf.get(hit)!, closed.softKnotLength), wayOf.get(hit) ?? line);
+    const [x, y] = pair(cutOpen(closed, cutOf.get(hit)!), wayOf.get(hit) ?? line);
     return { a: x, b: y, corr: hit };
   }
   // Every cut, with the open line as drawn and reversed (a stroke has no direction, see
   // eitherWay), searched at the closed line's own soft knots; the least work is kept.
   let best: { a: PreparedContour; b: PreparedContour; corr: PairCorrespondence } | undefined;
   for (const u of cutCandidates(closed)) {
-    const open = cutOpen(closed, u, closed.softKnotLength);
+    const open = cutOpen(closed, u);
     for (const w of [line, reversedPrepared(line)]) {
       const [x, y] = pair(open, w);
       // One whose bound is no less than the best work found cannot need less (the first kept on a tie).
@@ -423,7 +423,7 @@ export function mixedPairBound(a: PreparedContour, b: PreparedContour, s: PairSe
   const line = a.closed ? b : a;
   let least = Infinity;
   for (const u of cutCandidates(closed)) {
-    const open = cutOpen(closed, u, closed.softKnotLength);
+    const open = cutOpen(closed, u);
     for (const w of [line, reversedPrepared(line)]) least = Math.min(least, a.closed ? pairWorkBound(open, w, s) : pairWorkBound(w, open, s));
   }
   return least;
@@ -447,23 +447,24 @@ function cutCandidates(c: PreparedContour): number[] {
 }
 
 /**
- * A closed prepared contour as an open one starting (and ending) at knot u, prepared again with
- * soft knots `softKnotLength` apart (0: none), made once per contour, knot and length.
+ * A closed prepared contour as an open one starting (and ending) at knot u, prepared again at
+ * the closed one's soft-knot length (so that it is searched as finely), made once per contour
+ * and knot.
  */
-function cutOpen(c: PreparedContour, u: number, softKnotLength: number): PreparedContour {
-  let list = cuts.get(c);
-  const hit = list?.find((e) => e.u === u && e.soft === softKnotLength);
-  if (hit) return hit.open;
+function cutOpen(c: PreparedContour, u: number): PreparedContour {
+  let byKnot = cuts.get(c);
+  const hit = byKnot?.get(u);
+  if (hit) return hit;
   const spline = u === c.table.u[0] ? c.spline : rotateClosedSpline(c.spline, u);
   const cubics = splineToCubics(spline, false);
-  const open = prepareContour({ closed: false, points: cubics.points, area: 0, depth: c.depth, parent: c.parent }, c.index, softKnotLength);
-  if (!list) cuts.set(c, (list = []));
-  list.push({ u, soft: softKnotLength, open });
+  const open = prepareContour({ closed: false, points: cubics.points, area: 0, depth: c.depth, parent: c.parent }, c.index, c.softKnotLength);
+  if (!byKnot) cuts.set(c, (byKnot = new Map()));
+  byKnot.set(u, open);
   return open;
 }
 
-/** cutOpen's contours, per closed contour (the guard's plans meet the same pair again). */
-const cuts = new WeakMap<PreparedContour, Array<{ u: number; soft: number; open: PreparedContour }>>();
+/** cutOpen's contours, per closed contour and knot (the guard's plans meet the same pairs again). */
+const cuts = new WeakMap<PreparedContour, Map<number, PreparedContour>>();
 
 /**
  * Makes every collapse cost more than any assignment that pairs one more contour: the surplus
