@@ -368,8 +368,45 @@ export function paintJudgement(
   return { ctx, resolution, from: a, to: b, sharedArea, sharedApplies, slenderFrom, slenderTo, lineLike, minSharedKept, minSharedKeptAt, frames };
 }
 
-/** The weighing half of judgeInkPrepared: the line weights of a painted judgement, and the whole judgement. */
+/** The weighing half of judgeInkPrepared: the line weights and the counters of a painted judgement, and the whole judgement. */
 export function weighJudgement(p: PaintedInk): InkJudgement {
+  const { ctx, resolution, from: a, to: b } = p;
+  const w = weighFrames(p);
+  // The counters both ends keep open, and how much of them each frame leaves open.
+  const h = ctx.lattice.h;
+  const counters = intersectSpans(counterSpans(a.spans, h), counterSpans(b.spans, h), h);
+  const countersArea = counters.area;
+  const countersApply = countersArea > 0 && countersArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
+  let minCountersKept = 1, minCountersKeptAt = NaN;
+  const frames: InkFrameJudgement[] = p.frames.map(({ t, ink: f, sharedKept }, k) => {
+    const countersKept = countersApply ? Math.max(0, 1 - overlapArea(f.spans, counters, h) / countersArea) : 1;
+    if (countersApply && (countersKept < minCountersKept || Number.isNaN(minCountersKeptAt))) {
+      minCountersKept = Math.min(minCountersKept, countersKept);
+      minCountersKeptAt = t;
+    }
+    return { t, sharedKept, weight: w.frames[k].weight, weightDrift: w.frames[k].weightDrift, area: f.area, countersKept };
+  });
+  return {
+    fillRule: ctx.rule, resolution, cell: ctx.lattice.h,
+    areaFrom: a.area, areaTo: b.area,
+    sharedArea: p.sharedArea, sharedApplies: p.sharedApplies, minSharedKept: p.minSharedKept, minSharedKeptAt: p.minSharedKeptAt,
+    countersArea, countersApply, minCountersKept, minCountersKeptAt,
+    lineLike: p.lineLike, weightFrom: w.weightFrom, weightTo: w.weightTo, maxWeightDrift: w.maxWeightDrift, maxWeightDriftAt: w.maxWeightDriftAt,
+    maxPerimeterWeightDrift: w.maxPerimeterWeightDrift,
+    frames,
+  };
+}
+
+/**
+ * The largest weight drift of a painted judgement (weighJudgement's `maxWeightDrift`, the same
+ * number), without the rest of the judgement: the quality guard reads only this.
+ */
+export function maxWeightDriftOf(p: PaintedInk): number {
+  return weighFrames(p).maxWeightDrift;
+}
+
+/** The line weights of a painted judgement: its ends', each frame's and the drifts (a distance transform per painted set, where lineLike). */
+function weighFrames(p: PaintedInk) {
   const { ctx, resolution, from: a, to: b, lineLike, slenderFrom, slenderTo } = p;
   const thickness = ctx.lineWeight === 'thickness';
   const step = Math.max(1, Math.round(resolution / THICKNESS_CELLS));
@@ -381,21 +418,8 @@ export function weighJudgement(p: PaintedInk): InkJudgement {
   const driftOf = (w: number, expected: number) => (expected > 0 ? Math.abs(w / expected - 1) : w > 0 ? Infinity : 0);
   const weightFrom = a.area > 0 ? weightOf(a, slenderFrom) : NaN;
   const weightTo = b.area > 0 ? weightOf(b, slenderTo) : NaN;
-
-  // The counters both ends keep open, and how much of them each frame leaves open.
-  const h = ctx.lattice.h;
-  const counters = intersectSpans(counterSpans(a.spans, h), counterSpans(b.spans, h), h);
-  const countersArea = counters.area;
-  const countersApply = countersArea > 0 && countersArea >= SHARED_INK_MIN_FRACTION * Math.min(a.area, b.area);
-  let minCountersKept = 1, minCountersKeptAt = NaN;
-  const frames: InkFrameJudgement[] = [];
   let maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
-  for (const { t, ink: f, sharedKept } of p.frames) {
-    const countersKept = countersApply ? Math.max(0, 1 - overlapArea(f.spans, counters, h) / countersArea) : 1;
-    if (countersApply && (countersKept < minCountersKept || Number.isNaN(minCountersKeptAt))) {
-      minCountersKept = Math.min(minCountersKept, countersKept);
-      minCountersKeptAt = t;
-    }
+  const frames = p.frames.map(({ t, ink: f }) => {
     let weight: number | null = null, weightDrift: number | null = null;
     if (lineLike) {
       const slender = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
@@ -407,16 +431,9 @@ export function weighJudgement(p: PaintedInk): InkJudgement {
         maxWeightDriftAt = t;
       }
     }
-    frames.push({ t, sharedKept, weight, weightDrift, area: f.area, countersKept });
-  }
-  return {
-    fillRule: ctx.rule, resolution, cell: ctx.lattice.h,
-    areaFrom: a.area, areaTo: b.area,
-    sharedArea: p.sharedArea, sharedApplies: p.sharedApplies, minSharedKept: p.minSharedKept, minSharedKeptAt: p.minSharedKeptAt,
-    countersArea, countersApply, minCountersKept, minCountersKeptAt,
-    lineLike, weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift,
-    frames,
-  };
+    return { weight, weightDrift };
+  });
+  return { weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift, frames };
 }
 
 /** Whether ink of this area and thickness is band-like. */

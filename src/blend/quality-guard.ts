@@ -11,7 +11,7 @@ import { MIN_SOFT_KNOTS, type ResolvedBlendOptions } from './blend-options.js';
 import { encodeBlend } from './encode-blend.js';
 import { candidatePairs, type ContourPairing } from '../pair/pair-contours.js';
 import { nextBestPairings, pairAllPairing, pairingWithout, withPairs, type BlendPlan } from './plan-blend.js';
-import { paintSharedInk, weighJudgement, type InkJudgement } from '../analyze/ink.js';
+import { maxWeightDriftOf, paintSharedInk } from '../analyze/ink.js';
 import { frameContours } from '../frame/frame-contours.js';
 import { flattenContour } from '../shape/flatten-contour.js';
 import type { CubicContour, Shape } from '../shape/types.js';
@@ -712,12 +712,12 @@ function inkJudgement(b: PlannedBlend): GuardInk | null {
   // Null as soon as the ends are found to share too little (before any weight or frame).
   const p = paintSharedInk(from, to, frameAt, { ...options, times: SCREEN_TIMES });
   if (!p) return null;
-  let weighed: InkJudgement | undefined;
+  let drift: number | undefined;
   return {
     sharedApplies: p.sharedApplies, sharedArea: p.sharedArea, areaFrom: p.from.area, areaTo: p.to.area,
     minSharedKept: p.minSharedKept, lineLike: p.lineLike,
     get maxWeightDrift() {
-      return (weighed ??= weighJudgement(p)).maxWeightDrift;
+      return (drift ??= maxWeightDriftOf(p));
     },
   };
 }

@@ -378,7 +378,7 @@ const CUTS = 8;
  * at its end (the stroke's caps meet where it was cut); in between its two ends part to become
  * the open line's. Each cut is searched at the closed line's own soft knots, as finely as any
  * other pair (until 2026-12-24 without them: a 100-unit square prepared with 40 spans was
- * searched cut open with 5, and the open line only as drawn). 2·CUTS searches, once per pair
+ * searched cut open with 5, and the open line only as drawn). At most 2·CUTS searches, once per pair
  * (the cut and the direction are chosen once, and cached like any pair), and only where the
  * assignment wants the pair (mixedPairBound until then). Exported for its test.
  * @internal
@@ -387,30 +387,42 @@ export function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchS
   const key = `${a.index}:${b.index}`;
   const closed = a.closed ? a : b;
   const hit = cache?.get(key);
-  const line = a.closed ? b : a;
-  const pair = (open: PreparedContour, w: PreparedContour) => (a.closed ? [open, w] : [w, open]) as [PreparedContour, PreparedContour];
   if (hit) {
-    const [x, y] = pair(cutOpen(closed, cutOf.get(hit)!), wayOf.get(hit) ?? line);
+    const line = a.closed ? b : a;
+    const [x, y] = ordered(a, cutOpen(closed, cutOf.get(hit)!), wayOf.get(hit) ?? line);
     return { a: x, b: y, corr: hit };
   }
-  // Every cut, with the open line as drawn and reversed (a stroke has no direction, see
-  // eitherWay), searched at the closed line's own soft knots; the least work is kept.
   let best: { a: PreparedContour; b: PreparedContour; corr: PairCorrespondence } | undefined;
-  for (const u of cutCandidates(closed)) {
-    const open = cutOpen(closed, u);
-    for (const w of [line, reversedPrepared(line)]) {
-      const [x, y] = pair(open, w);
-      // One whose bound is no less than the best work found cannot need less (the first kept on a tie).
-      if (best && pairWorkBound(x, y, s) >= best.corr.work.total) continue;
-      const corr = correspondPair(x, y, s);
-      cutOf.set(corr, u);
-      wayOf.set(corr, w);
-      if (!best || corr.work.total < best.corr.work.total) best = { a: x, b: y, corr };
-    }
+  for (const { u, w, x, y } of mixedWays(a, b)) {
+    // One whose bound is no less than the best work found cannot need less (the first kept on a tie).
+    if (best && pairWorkBound(x, y, s) >= best.corr.work.total) continue;
+    const corr = correspondPair(x, y, s);
+    cutOf.set(corr, u);
+    wayOf.set(corr, w);
+    if (!best || corr.work.total < best.corr.work.total) best = { a: x, b: y, corr };
   }
   cache?.set(key, best!.corr);
   return best!;
 }
+
+/**
+ * The ways a closed line and an open one may pair: every cut of the closed one (cutCandidates,
+ * prepared at its own soft knots), with the open line as drawn and reversed (a stroke has no
+ * direction, see eitherWay); `x`, `y` in the pair's order (a's contour first).
+ */
+function mixedWays(a: PreparedContour, b: PreparedContour): Array<{ u: number; w: PreparedContour; x: PreparedContour; y: PreparedContour }> {
+  const closed = a.closed ? a : b, line = a.closed ? b : a;
+  return cutCandidates(closed).flatMap((u) => {
+    const open = cutOpen(closed, u);
+    return [line, reversedPrepared(line)].map((w) => {
+      const [x, y] = ordered(a, open, w);
+      return { u, w, x, y };
+    });
+  });
+}
+
+/** The cut closed line and the open line in the pair's order (a's contour first). */
+const ordered = (a: PreparedContour, open: PreparedContour, line: PreparedContour): [PreparedContour, PreparedContour] => (a.closed ? [open, line] : [line, open]);
 
 /**
  * A lower bound of mixedPair's work: the least pairWorkBound over the cuts it tries and both
@@ -419,13 +431,8 @@ export function mixedPair(a: PreparedContour, b: PreparedContour, s: PairSearchS
  * @internal
  */
 export function mixedPairBound(a: PreparedContour, b: PreparedContour, s: PairSearchSettings): number {
-  const closed = a.closed ? a : b;
-  const line = a.closed ? b : a;
   let least = Infinity;
-  for (const u of cutCandidates(closed)) {
-    const open = cutOpen(closed, u);
-    for (const w of [line, reversedPrepared(line)]) least = Math.min(least, a.closed ? pairWorkBound(open, w, s) : pairWorkBound(w, open, s));
-  }
+  for (const { x, y } of mixedWays(a, b)) least = Math.min(least, pairWorkBound(x, y, s));
   return least;
 }
 
@@ -630,7 +637,6 @@ function byDepthThenIndex(x: ContourPairing, y: ContourPairing): number {
   return cx.depth - cy.depth || (x.a?.index ?? Infinity) - (y.a?.index ?? Infinity) || (x.b?.index ?? Infinity) - (y.b?.index ?? Infinity);
 }
 
-/** Work of carrying a contour from one place to another (for pairing only). */
 /**
  * What a pairing costs as the assignment counts it: every pair's least work plus the work of
  * carrying it (carryWork), every contour without a partner its collapse. Pairings of different
@@ -642,6 +648,7 @@ export function pairingCost(pairs: readonly ContourPairing[], ctx: PairingContex
   return sum;
 }
 
+/** Work of carrying a contour from one place to another (for pairing only). */
 function carryWork(a: PreparedContour, b: PreparedContour, s: PairSearchSettings, diag: number): number {
   const d = Math.hypot(a.centroid[0] - b.centroid[0], a.centroid[1] - b.centroid[1]) / diag;
   return s.work.stretch * d * ((a.length + b.length) / 2 / s.scale);

@@ -8,7 +8,7 @@
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { judgeInk, SHARED_INK_MIN_FRACTION, type InkJudgeOptions } from '../../src/analyze/ink.js';
+import { judgeInk, maxWeightDriftOf, paintSharedInk, SHARED_INK_MIN_FRACTION, weighJudgement, type InkJudgeOptions } from '../../src/analyze/ink.js';
 import { blend } from '../../src/blend/blend.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
 import { containsPoint } from '../../src/shape/contains-point.js';
@@ -225,6 +225,23 @@ describe('judgeInk: fill rules and sharing', () => {
     const j = judgeInk(a, a, () => [], { ...NZ, times: [0.3] });
     expect(j.minSharedKept).toBe(0);
     expect(j.frames[0].area).toBe(0);
+  });
+});
+
+describe('maxWeightDriftOf (what the guard reads)', () => {
+  test('the drift weighJudgement reports, on line-like ends and on ends that are not', () => {
+    // A ring blended to a thicker ring (line-like) and a square to a moved square (not).
+    const ring = (r: number, w: number) => [circleContour(50, 50, r), reverseContour(circleContour(50, 50, r - w))];
+    const cases: Array<[CubicContour[], CubicContour[], CubicContour[]]> = [
+      [ring(40, 4), ring(40, 8), ring(38, 12)],
+      [[rectContour(0, 0, 10, 10)], [rectContour(3, 0, 13, 10)], [rectContour(1, 2, 11, 12)]],
+    ];
+    for (const [a, b, mid] of cases) {
+      const p = paintSharedInk(a, b, () => mid, { ...NZ, times: [0.3, 0.5, 0.7] })!;
+      expect(p).not.toBeNull();
+      expect(maxWeightDriftOf(p)).toBe(weighJudgement(p).maxWeightDrift);
+    }
+    expect(weighJudgement(paintSharedInk(cases[0][0], cases[0][1], () => cases[0][2], { ...NZ, times: [0.5] })!).maxWeightDrift).toBeGreaterThan(0.2);
   });
 });
 
