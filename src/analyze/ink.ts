@@ -220,6 +220,17 @@ export function paintSharedInk(
   return paintWhere(from, to, frameAt, options, true);
 }
 
+/**
+ * {@link judgeInk} painted but not weighed, never null (see {@link paintSharedInk}):
+ * weighJudgement and maxWeightDriftOf complete it with judgeInk's very numbers.
+ */
+export function paintInk(
+  from: readonly CubicContour[], to: readonly CubicContour[],
+  frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions,
+): PaintedInk {
+  return paintWhere(from, to, frameAt, options, false)!;
+}
+
 function paintWhere(
   from: readonly CubicContour[], to: readonly CubicContour[],
   frameAt: (t: number) => readonly CubicContour[], options: InkJudgeOptions, sharedOnly: boolean,

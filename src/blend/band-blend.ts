@@ -6,8 +6,11 @@
 
 import { centreLineStyles, type CentreLines } from '../analyze/centre-lines.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
-import { judgeInk } from '../analyze/ink.js';
+import { maxWeightDriftOf, paintInk } from '../analyze/ink.js';
 import type { BlendDocumentV1 } from '../format/types.js';
+import { crossingAnchors } from '../pair/line-crossings.js';
+import { BlendInputError } from '../shape/blend-input-error.js';
+import { DEFAULT_LIMITS } from './blend-options.js';
 import { frameContours } from '../frame/frame-contours.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import type { BlendOptions } from './blend-options.js';
@@ -21,6 +24,16 @@ import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, type Pl
  * speaker cone or bands of two widths bring an icon below it.
  */
 export const MIN_FIDELITY = 0.95;
+
+/** What the guard's record calls the band blend with the lines' crossings pinned. */
+const CROSSINGS_CHANGE = `${BAND_CHANGE}, crossings kept still`;
+
+/**
+ * Least gain in the kept share of the common ink for which the band blend with its crossings
+ * pinned replaces the band blend (tune half of the toggle corpus: CoreUI's hollow chevron
+ * 0.27 → 0.80; the gains elsewhere were 0.01–0.10, with frames no better to look at).
+ */
+const PIN_GAIN = 0.2;
 
 /** Largest loss of the common ink's kept share a band blend may bring against the filled blend it replaces. */
 const SHARED_SLACK = 0.02;
@@ -83,19 +96,20 @@ export function bandInputs(
  * @returns the band blend, or the filled one with the attempt recorded
  */
 export function bandBlend(
-  filled: PlannedBlend, lines: { a: CentreLines; b: CentreLines }, reblend: (a: Shape, b: Shape, o: BlendOptions) => PlannedBlend,
+  filled: PlannedBlend, lines: { a: CentreLines; b: CentreLines }, reblend: (a: Shape, b: Shape, o: BlendOptions, budget?: number) => PlannedBlend,
   nearlyAlike: boolean, inputs: { readonly a: readonly CubicContour[]; readonly b: readonly CubicContour[]; readonly fillRule: FillRule },
 ): PlannedBlend {
   const shape = (c: CentreLines): Shape => ({ fillRule: 'nonzero', contours: c.lines.map((l) => ({ ...l, area: 0, depth: 0, parent: -1 })) });
-  const banded = reblend(shape(lines.a), shape(lines.b), {
-    paint: 'stroke', stroke: { width: [lines.a.width, lines.b.width], cap: lines.a.cap, join: lines.a.join },
-  });
-  const q = banded.doc.quality, fq = filled.doc.quality!;
+  const stroke = { width: [lines.a.width, lines.b.width] as [number, number], cap: lines.a.cap, join: lines.a.join };
+  let banded = reblend(shape(lines.a), shape(lines.b), { paint: 'stroke', stroke });
+  let q = banded.doc.quality;
+  const fq = filled.doc.quality!;
   const tried = [
     ...fq.tried,
     { change: BAND_CHANGE, clean: banded.doc.quality?.clean ?? false, minAreaRatio: banded.doc.quality?.minAreaRatio ?? null },
     ...(q?.tried ?? []).map((t) => ({ ...t, change: `${BAND_CHANGE}, ${t.change}` })),
   ];
+  let pinnedChange = false;
   const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
   const kept = { ...filled, doc: record(filled.doc, fq.chosen) };
   // The ink is judged (two judgements, 19 frames each) only for an orderly stroke blend: no
@@ -103,9 +117,40 @@ export function bandBlend(
   // way: a stroke paints wherever its line passes, so a crossing adds a little overlap of ink
   // and unpaints nothing (no fill rule is involved). Such a blend is kept only where it holds
   // the weight and the filled blend does not (below).
-  const orderly = q !== undefined && q.holesKeepWinding && (q.minAreaRatio === null || q.minAreaRatio >= MIN_AREA_RATIO);
-  if (!q || !orderly) return kept;
-  const seen = viewedInk(banded.doc, inputs), filledSeen = viewedInk(filled.doc, inputs);
+  const orderlyQ = (x: typeof q) => x !== undefined && x.holesKeepWinding && (x.minAreaRatio === null || x.minAreaRatio >= MIN_AREA_RATIO);
+  if (!q || !orderlyQ(q)) return kept;
+  let seen = viewedInk(banded.doc, inputs);
+  const filledSeen = viewedInk(filled.doc, inputs);
+  // Ends that only cross here and there (a hollow chevron and the same chevron turned over, a
+  // check and an X) lose the ink both paint where their lines cross when the lines spin past
+  // each other. The crossings pinned to themselves (crossingAnchors) keep those spots still and
+  // turn the lines about them: kept where that keeps at least PIN_GAIN more of the common ink,
+  // holds the weight and crosses nothing (one more stroke blend and judgement, only here).
+  if (!nearlyAlike && seen.sharedKept !== null && seen.sharedKept < MIN_SHARED_KEPT) {
+    const anchors = crossingAnchors(lines.a.lines, lines.b.lines, extentOf(lines), DEFAULT_LIMITS.anchors);
+    let pinned: PlannedBlend | null = null;
+    if (anchors.length > 0) {
+      try {
+        pinned = reblend(shape(lines.a), shape(lines.b), { paint: 'stroke', stroke, anchors }, 0);
+      } catch (e) {
+        // Crossings in another order along the two lines cannot all be pinned: no such blend.
+        if (!(e instanceof BlendInputError)) throw e;
+      }
+    }
+    const pq = pinned?.doc.quality;
+    tried.push({ change: CROSSINGS_CHANGE, clean: pq?.clean ?? false, minAreaRatio: pq?.minAreaRatio ?? null });
+    // Judged first at the frame where the band blend keeps least (the pinned blend's least is
+    // no more than its share there), then at every frame.
+    const worst = seen.sharedKeptAt, least = seen.sharedKept;
+    const gains = (x: { sharedKept: number | null }) => x.sharedKept !== null && x.sharedKept >= least + PIN_GAIN;
+    if (pinned && pq && pq.clean && orderlyQ(pq) && (worst === null || gains(viewedInk(pinned.doc, inputs, [worst])))) {
+      const pseen = viewedInk(pinned.doc, inputs);
+      if (gains(pseen) && pseen.weightDrift !== null && pseen.weightDrift <= MAX_WEIGHT_DRIFT) {
+        [banded, q, seen] = [pinned, pq, pseen];
+        pinnedChange = true;
+      }
+    }
+  }
   const drift = seen.weightDrift;
   const filledDrift = filledSeen.weightDrift ?? Infinity;
   const shared = seen.sharedKept, filledShared = filledSeen.sharedKept;
@@ -117,7 +162,8 @@ export function bandBlend(
   const filledFails = !fq.clean || filledDrift > MAX_WEIGHT_DRIFT;
   const holds = q.clean ? held || halved : held && filledFails;
   if (!keepsInk || !holds) return kept;
-  const chosen = q.chosen === null ? BAND_CHANGE : `${BAND_CHANGE}, ${q.chosen}`;
+  const band = pinnedChange ? CROSSINGS_CHANGE : BAND_CHANGE;
+  const chosen = q.chosen === null ? band : `${band}, ${q.chosen}`;
   const doc = record(banded.doc, chosen);
   return {
     ...banded,
@@ -140,15 +186,38 @@ const VIEW_RESOLUTION = 128;
 /**
  * A document's ink as a viewer compares it with the filled inputs (judgeInk; stroked frames
  * with `filledEnds`): the least share of the inputs' common ink kept and the largest weight
- * drift, null where a measure does not apply.
+ * drift, null where a measure does not apply. The weight (a distance transform per frame) is
+ * measured when first read; `times` are the frames painted (VIEW_TIMES unless told).
  */
-function viewedInk(doc: BlendDocumentV1, inputs: { readonly a: readonly CubicContour[]; readonly b: readonly CubicContour[]; readonly fillRule: FillRule }): { sharedKept: number | null; weightDrift: number | null } {
+function viewedInk(
+  doc: BlendDocumentV1, inputs: { readonly a: readonly CubicContour[]; readonly b: readonly CubicContour[]; readonly fillRule: FillRule },
+  times: readonly number[] = VIEW_TIMES,
+): { readonly sharedKept: number | null; readonly sharedKeptAt: number | null; readonly weightDrift: number | null } {
   const s = doc.stroke;
-  const j = judgeInk(inputs.a, inputs.b, (t) => frameContours(doc, t), {
-    fillRule: inputs.fillRule, times: VIEW_TIMES, resolution: VIEW_RESOLUTION,
+  const p = paintInk(inputs.a, inputs.b, (t) => frameContours(doc, t), {
+    fillRule: inputs.fillRule, times, resolution: VIEW_RESOLUTION,
     ...(s ? { stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true } : {}),
   });
-  return { sharedKept: j.sharedApplies ? j.minSharedKept : null, weightDrift: j.lineLike ? j.maxWeightDrift : null };
+  let drift: number | null | undefined;
+  return {
+    sharedKept: p.sharedApplies ? p.minSharedKept : null,
+    sharedKeptAt: p.sharedApplies ? p.minSharedKeptAt : null,
+    get weightDrift() {
+      return drift === undefined ? (drift = p.lineLike ? maxWeightDriftOf(p) : null) : drift;
+    },
+  };
+}
+
+/** The larger side of the box of both drawings' control points. */
+function extentOf(lines: { a: CentreLines; b: CentreLines }): number {
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const c of [...lines.a.lines, ...lines.b.lines]) {
+    for (let k = 0; k + 1 < c.points.length; k += 2) {
+      minX = Math.min(minX, c.points[k]); maxX = Math.max(maxX, c.points[k]);
+      minY = Math.min(minY, c.points[k + 1]); maxY = Math.max(maxY, c.points[k + 1]);
+    }
+  }
+  return Math.max(maxX - minX, maxY - minY);
 }
 
 const round4 = (x: number) => Number(x.toPrecision(4));

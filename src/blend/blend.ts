@@ -112,7 +112,7 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
     const back = (c: CentreLines): CentreLines => ({ ...c, width: c.width / frame.scale, lines: c.lines.map((l) => ({ closed: l.closed, points: fromCanonical(l.points, frame) })) });
     const lines = canonical ? { a: back(canonical.a), b: back(canonical.b) } : null;
     // The stroke blend's guard has half the budget (the filled guard had its whole one).
-    if (lines) kept = bandBlend(kept, lines, (a, b, o) => blendWithPlan(a, b, { ...options, ...o }, guardBudget / 2), endsNearlyAlike(first, extras),
+    if (lines) kept = bandBlend(kept, lines, (a, b, o, budget = guardBudget / 2) => blendWithPlan(a, b, { ...options, ...o }, budget), endsNearlyAlike(first, extras),
       { a: inA.contours, b: inB.contours, fillRule: inA.fillRule });
   }
   // The box the inputs are drawn in, for players and exports (it changes no frame).

@@ -22,6 +22,8 @@ import { intrinsic } from '../../src/player/intrinsic.js';
 import { outlineOfStroke } from '../helpers/stroke-outline.js';
 import { pathPaint } from '../../src/player/attach-blend.js';
 import { parsePath } from '../../src/svg/parse-path.js';
+import { crossingAnchors } from '../../src/pair/line-crossings.js';
+import { flattenContour } from '../../src/shape/flatten-contour.js';
 
 const nodeRequire = createRequire(import.meta.url);
 /** An icon file as a Shape (its filled contours, read as the command line reads them). */
@@ -102,6 +104,51 @@ describe('a lock that opens (Carbon, outlined strokes): its shackle as a line', 
     for (const t of [0, ...TIMES, 1]) expect(pathAt(doc, t)).not.toMatch(/NaN|Infinity/);
   });
 });
+
+describe('a hollow chevron turned over (CoreUI): the lines turn about their crossings', () => {
+  const a = icon('@coreui/icons/svg/free/cil-chevron-bottom.svg'), b = icon('@coreui/icons/svg/free/cil-chevron-top.svg');
+  const doc = blend(a, b);
+
+  test('the crossings of the two rings are pinned, and the ink both ends paint there stays painted', () => {
+    expect(doc.quality!.chosen).toBe(`${BAND_CHANGE}, crossings kept still`);
+    expect(doc.quality!.tried.some((t) => t.change === BAND_CHANGE)).toBe(true);
+    // The blend the crossings replace spun the ring and kept 0.27 of the common ink; this one
+    // flattens it to a bar and back, keeping most of it, at the lines' own weight.
+    const ink = viewedInk(doc, a, b);
+    expect(ink.minSharedKept).toBeGreaterThanOrEqual(0.7);
+    expect(ink.maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+  });
+
+  test('every crossing stays painted: within a quarter of the line width of its line (which paints half the width either side), in every frame', () => {
+    const ends = [...frameContours(doc, 0), ...frameContours(doc, 1)];
+    const xs = ends.flatMap((c) => c.points.filter((_, i) => i % 2 === 0)), ys = ends.flatMap((c) => c.points.filter((_, i) => i % 2 === 1));
+    const extent = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
+    const anchors = crossingAnchors(frameContours(doc, 0), frameContours(doc, 1), extent, 64);
+    // The two rings cross at six points.
+    expect(anchors).toHaveLength(6);
+    const w = doc.stroke!.width[0];
+    for (const t of TIMES) {
+      const lines = frameContours(doc, t).map((c) => flattenContour(c, w / 100).vertices);
+      for (const { from: [x, y] } of anchors) {
+        let d = Infinity;
+        for (const v of lines) for (let k = 0; k + 3 < v.length; k += 2) d = Math.min(d, segmentDistance(x, y, v[k], v[k + 1], v[k + 2], v[k + 3]));
+        expect(d).toBeLessThan(w / 4);
+      }
+    }
+  });
+
+  test('its ends repaint the inputs', () => {
+    expect(repaints(doc, 0, a)).toBeGreaterThanOrEqual(0.95);
+    expect(repaints(doc, 1, b)).toBeGreaterThanOrEqual(0.95);
+  });
+});
+
+/** Distance from (px, py) to the segment (ax, ay)–(bx, by). */
+function segmentDistance(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
+  const dx = bx - ax, dy = by - ay, L = dx * dx + dy * dy;
+  const u = L > 0 ? Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / L)) : 0;
+  return Math.hypot(ax + u * dx - px, ay + u * dy - py);
+}
 
 describe('when the centre lines are tried, and when not', () => {
   test('chevrons turned over (Fluent): the line turns at its own width, though the incidental overlap is not kept still', () => {
