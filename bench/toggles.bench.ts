@@ -114,6 +114,8 @@ interface Outcome {
   maxWeightDriftAt: number;
   /** The drift by 2·area/perimeter (the measure of earlier runs). */
   maxPerimeterWeightDrift: number;
+  /** The drift against the weight interpolated between the ends (the thickness measure of earlier runs). */
+  maxInterpolatedWeightDrift: number;
   /** No crossing in any frame under the fill rule (null for stroke pairs: not judged). */
   clean: boolean | null;
   /** Frames with a crossing (null for stroke pairs). */
@@ -128,11 +130,11 @@ interface Outcome {
 
 const failedOutcome = (failed: string | null, declined: string | null = null): Outcome => ({
   ok: false, declined, failed, minSharedKept: NaN, minSharedKeptAt: NaN, sharedApplies: false, minCountersKept: NaN, countersApply: false, lineLike: false,
-  maxWeightDrift: NaN, maxWeightDriftAt: NaN, maxPerimeterWeightDrift: NaN, clean: null, crossingFrames: null, overlaps: null, prepMs: NaN,
+  maxWeightDrift: NaN, maxWeightDriftAt: NaN, maxPerimeterWeightDrift: NaN, maxInterpolatedWeightDrift: NaN, clean: null, crossingFrames: null, overlaps: null, prepMs: NaN,
 });
 
-function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'minCountersKept' | 'countersApply' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt' | 'maxPerimeterWeightDrift'> {
-  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, minCountersKept: j.minCountersKept, countersApply: j.countersApply, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift };
+function fromInk(j: InkJudgement): Pick<Outcome, 'minSharedKept' | 'minSharedKeptAt' | 'sharedApplies' | 'minCountersKept' | 'countersApply' | 'lineLike' | 'maxWeightDrift' | 'maxWeightDriftAt' | 'maxPerimeterWeightDrift' | 'maxInterpolatedWeightDrift'> {
+  return { minSharedKept: j.minSharedKept, minSharedKeptAt: j.minSharedKeptAt, sharedApplies: j.sharedApplies, minCountersKept: j.minCountersKept, countersApply: j.countersApply, lineLike: j.lineLike, maxWeightDrift: j.maxWeightDrift, maxWeightDriftAt: j.maxWeightDriftAt, maxPerimeterWeightDrift: j.maxPerimeterWeightDrift, maxInterpolatedWeightDrift: j.maxInterpolatedWeightDrift };
 }
 
 /** Crossings over frames given as contours (the peers), each frame's depths by containment. */
@@ -311,6 +313,7 @@ function summary(rs: ToggleRecord[], m: Method) {
     weightPairs: weight.length,
     weightKept: weight.filter((r) => weightOk(r.results[m])).length,
     weightKeptByPerimeter: weight.filter((r) => r.results[m].ok && r.results[m].maxPerimeterWeightDrift <= WEIGHT_DRIFT).length,
+    weightKeptInterpolated: weight.filter((r) => r.results[m].ok && r.results[m].maxInterpolatedWeightDrift <= WEIGHT_DRIFT).length,
     medianMaxWeightDrift: median(weight.filter((r) => r.results[m].ok).map((r) => r.results[m].maxWeightDrift)),
     countersPairs: counters.length,
     countersKept: counters.filter((r) => countersOk(r.results[m])).length,
@@ -363,8 +366,9 @@ for (const h of printed) {
   table(['', 'shapeblend', gsapName, 'flubber 0.4.2'], [
     [`shared ink ≥ ${100 * INK_KEPT}% in every frame (pairs whose ends share ink; target ≥ 90%)`, ...METHODS.map((m) => `${frac(s[m].inkKept, s[m].inkPairs)} (${pct(s[m].inkKept, s[m].inkPairs)})`)],
     ['least shared ink kept, median over pairs', ...METHODS.map((m) => s[m].medianMinSharedKept.toFixed(3))],
-    [`line weight within ${100 * WEIGHT_DRIFT}% in every frame (line-icon pairs)`, ...METHODS.map((m) => `${frac(s[m].weightKept, s[m].weightPairs)} (${pct(s[m].weightKept, s[m].weightPairs)})`)],
+    [`line weight within ${100 * WEIGHT_DRIFT}% of the ends' weights in every frame (line-icon pairs)`, ...METHODS.map((m) => `${frac(s[m].weightKept, s[m].weightPairs)} (${pct(s[m].weightKept, s[m].weightPairs)})`)],
     ['largest weight drift, median over line-icon pairs', ...METHODS.map((m) => s[m].medianMaxWeightDrift.toFixed(3))],
+    [`line weight within ${100 * WEIGHT_DRIFT}% of the weight interpolated between the ends (the earlier rule: a badge's dot read as drift)`, ...METHODS.map((m) => `${frac(s[m].weightKeptInterpolated, s[m].weightPairs)} (${pct(s[m].weightKeptInterpolated, s[m].weightPairs)})`)],
     [`line weight within ${100 * WEIGHT_DRIFT}% by 2·area/perimeter (the earlier measure: cuts and short pieces read as thin)`, ...METHODS.map((m) => `${frac(s[m].weightKeptByPerimeter, s[m].weightPairs)} (${pct(s[m].weightKeptByPerimeter, s[m].weightPairs)})`)],
     [`counters both ends enclose ≥ ${100 * COUNTERS_KEPT}% open in every frame (pairs whose ends' counters overlap)`, ...METHODS.map((m) => `${frac(s[m].countersKept, s[m].countersPairs)} (${pct(s[m].countersKept, s[m].countersPairs)})`)],
     ['clean under the ink rules (filled pairs with clean ends; target ≥ 95%)', ...METHODS.map((m) => `${frac(s[m].clean, s[m].cleanPairs)} (${pct(s[m].clean, s[m].cleanPairs)})`)],

@@ -86,7 +86,11 @@ export interface InkFrameJudgement {
   readonly sharedKept: number;
   /** Line weight of the frame's ink (mean local thickness, line-weight.ts), user units; null unless `lineLike` (not measured). */
   readonly weight: number | null;
-  /** |weight / ((1 − t)·w₀ + t·w₁) − 1|; null unless `lineLike`. */
+  /**
+   * How far the weight lies outside the ends' weights, relative to the nearer one:
+   * 1 − weight / min(w₀, w₁) below them, weight / max(w₀, w₁) − 1 above them, 0 between them
+   * (weightDriftOf); null unless `lineLike`.
+   */
   readonly weightDrift: number | null;
   /** The frame's painted area, user units². */
   readonly area: number;
@@ -134,6 +138,13 @@ export interface InkJudgement {
   /** Time of that frame (NaN when !lineLike or no frame). */
   readonly maxWeightDriftAt: number;
   /**
+   * The drift of the measure before it, against the weight interpolated between the ends,
+   * max |w(t) / ((1 − t)·w₀ + t·w₁) − 1| over the same frames (0 when !lineLike): ends of
+   * different weights (a badge's dot, a filled pupil read as thick ink) made lines that keep
+   * their width read as drifting. Kept so that figures measured with it can be compared.
+   */
+  readonly maxInterpolatedWeightDrift: number;
+  /**
    * The drift of the earlier measure, thickness 2·area/perimeter, in the same frames (0 when
    * !lineLike): it reads a w × L bar as w·L/(L + w), so short pieces and cuts count as thinning.
    * Kept so that figures measured with it can be compared.
@@ -177,9 +188,10 @@ export interface InkContext {
  *   smaller end's ink (`countersApply`);
  * - line weight: where both ends are band-like (`lineLike`: 2·area/perimeter small against
  *   √area), w = the mean local thickness of the painted set (line-weight.ts: w for a band of
- *   width w, whatever its length, ends and cuts; D over a blob of diameter D), weightDrift =
- *   |w(t) / ((1 − t)·w₀ + t·w₁) − 1| per frame, and maxWeightDrift its maximum: a line icon
- *   whose lines fatten or thin in between.
+ *   width w, whatever its length, ends and cuts; D over a blob of diameter D), weightDrift per
+ *   frame = how far w(t) lies outside [min(w₀, w₁), max(w₀, w₁)], relative to the nearer end
+ *   (weightDriftOf), and maxWeightDrift its maximum: a line icon whose lines fatten or thin in
+ *   between beyond either end's weight.
  *
  * The painted sets are scanned on one lattice for the whole judgement: horizontal lines through
  * cell centres, spacing h = (larger side of the ends' control box) / resolution, each line
@@ -403,7 +415,7 @@ export function weighJudgement(p: PaintedInk): InkJudgement {
     sharedArea: p.sharedArea, sharedApplies: p.sharedApplies, minSharedKept: p.minSharedKept, minSharedKeptAt: p.minSharedKeptAt,
     countersArea, countersApply, minCountersKept, minCountersKeptAt,
     lineLike: p.lineLike, weightFrom: w.weightFrom, weightTo: w.weightTo, maxWeightDrift: w.maxWeightDrift, maxWeightDriftAt: w.maxWeightDriftAt,
-    maxPerimeterWeightDrift: w.maxPerimeterWeightDrift,
+    maxPerimeterWeightDrift: w.maxPerimeterWeightDrift, maxInterpolatedWeightDrift: w.maxInterpolatedWeightDrift,
     frames,
   };
 }
@@ -429,13 +441,14 @@ function weighFrames(p: PaintedInk) {
   const driftOf = (w: number, expected: number) => (expected > 0 ? Math.abs(w / expected - 1) : w > 0 ? Infinity : 0);
   const weightFrom = a.area > 0 ? weightOf(a, slenderFrom) : NaN;
   const weightTo = b.area > 0 ? weightOf(b, slenderTo) : NaN;
-  let maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0;
+  let maxWeightDrift = 0, maxWeightDriftAt = NaN, maxPerimeterWeightDrift = 0, maxInterpolatedWeightDrift = 0;
   const frames = p.frames.map(({ t, ink: f }) => {
     let weight: number | null = null, weightDrift: number | null = null;
     if (lineLike) {
       const slender = f.perimeter > 0 ? (2 * f.area) / f.perimeter : 0;
       weight = f.area > 0 ? weightOf(f, slender) : 0;
-      weightDrift = driftOf(weight, (1 - t) * weightFrom + t * weightTo);
+      weightDrift = weightDriftOf(weight, weightFrom, weightTo);
+      maxInterpolatedWeightDrift = Math.max(maxInterpolatedWeightDrift, driftOf(weight, (1 - t) * weightFrom + t * weightTo));
       maxPerimeterWeightDrift = Math.max(maxPerimeterWeightDrift, driftOf(slender, (1 - t) * slenderFrom + t * slenderTo));
       if (weightDrift > maxWeightDrift || Number.isNaN(maxWeightDriftAt)) {
         maxWeightDrift = Math.max(maxWeightDrift, weightDrift);
@@ -444,7 +457,20 @@ function weighFrames(p: PaintedInk) {
     }
     return { weight, weightDrift };
   });
-  return { weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift, frames };
+  return { weightFrom, weightTo, maxWeightDrift, maxWeightDriftAt, maxPerimeterWeightDrift, maxInterpolatedWeightDrift, frames };
+}
+
+/**
+ * The drift of a frame's line weight w from the ends' weights a and b: how far w lies outside
+ * [min(a, b), max(a, b)], relative to the nearer end (1 − w / min below, w / max − 1 above, 0
+ * between). A frame whose lines keep either end's width has not drifted: a badge's dot or a
+ * filled part that appears late raises the end's mean thickness, not the lines'. Infinity where
+ * an end has no weight and the frame has some.
+ */
+export function weightDriftOf(w: number, a: number, b: number): number {
+  const lo = Math.min(a, b), hi = Math.max(a, b);
+  if (!(lo > 0)) return w > 0 ? Infinity : 0;
+  return w < lo ? 1 - w / lo : w > hi ? w / hi - 1 : 0;
 }
 
 /** Whether ink of this area and thickness is band-like. */

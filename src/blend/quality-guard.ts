@@ -71,7 +71,8 @@ const PIECES_CHANGE = 'parts that differ vanish and appear in place';
 
 /**
  * Largest drift of the line weight an ink-keeping candidate may add, for band-like ends (line
- * icons): |w(t) / ((1 − t)·w₀ + t·w₁) − 1| in every judged frame.
+ * icons): how far w(t) lies outside the ends' weights, relative to the nearer one, in every
+ * judged frame (src/analyze/ink.ts weightDriftOf).
  */
 export const MAX_WEIGHT_DRIFT = 0.15;
 

@@ -103,18 +103,30 @@ describe('judgeInk: closed forms', () => {
     }
   });
 
-  test('line weight drift: a bar that fattens in between, measured against the ends\' weights at t', () => {
+  test('line weight drift: a bar that fattens past both ends, or thins below both, measured from the nearer end', () => {
     const thin = [rectContour(0, 0, 40, 2)], thick = [rectContour(0, 0, 40, 4)];
-    // Ends 2 and 4 wide; the frame at 0.5 is 6 wide where 3 was expected.
-    const j = judgeInk(thin, thick, (t) => [rectContour(0, 0, 40, t === 0.5 ? 6 : 2 + 2 * t)], { ...NZ, times: [0.25, 0.5] });
+    // Ends 2 and 4 wide. At 0.25 the bar is 2.5 wide (between the ends: no drift, though the
+    // weight interpolated at t is 2.5 too); at 0.5 it is 6 wide (past the thicker end: 6 / 4 − 1);
+    // at 0.75 it is 2 wide, the thin end's width (no drift; against the interpolated 3.5 the
+    // earlier rule read 1 − 2 / 3.5); at 0.9 it is 1.5 wide (below the thinner end: 1 − 1.5 / 2).
+    const width = (t: number) => (t === 0.5 ? 6 : t === 0.75 ? 2 : t === 0.9 ? 1.5 : 2 + 2 * t);
+    const j = judgeInk(thin, thick, (t) => [rectContour(0, 0, 40, width(t))], { ...NZ, times: [0.25, 0.5, 0.75, 0.9] });
     expect(j.lineLike).toBe(true);
-    const at = (t: number) => (1 - t) * j.weightFrom + t * j.weightTo;
-    // 2.5 wide where 2.5 is expected: within half a cell of each of the three bands (16 cells wide).
-    expect(j.frames[0].weightDrift).toBeLessThan((3 * 0.5 * 2 * j.cell) / 2.5);
+    // Within half a cell of each band (16 cells wide).
+    const cell = (3 * 0.5 * 2 * j.cell) / 2;
+    expect(j.frames[0].weightDrift).toBeLessThan(cell / 2);
     expect(Math.abs(j.frames[1].weight! - 6)).toBeLessThanOrEqual(4 * j.cell);
-    expect(j.maxWeightDrift).toBeCloseTo(j.frames[1].weight! / at(0.5) - 1, 12);
-    expect(j.maxWeightDrift).toBeGreaterThan(0.9);
+    expect(j.frames[1].weightDrift).toBeCloseTo(j.frames[1].weight! / j.weightTo - 1, 12);
+    expect(j.frames[1].weightDrift!).toBeGreaterThan(0.4);
+    expect(j.frames[2].weightDrift).toBeLessThan(cell / 2);
+    expect(j.frames[3].weightDrift).toBeCloseTo(1 - j.frames[3].weight! / j.weightFrom, 12);
+    expect(j.frames[3].weightDrift!).toBeGreaterThan(0.15);
+    expect(j.maxWeightDrift).toBe(j.frames[1].weightDrift);
     expect(j.maxWeightDriftAt).toBe(0.5);
+    // The earlier rule, against (1 − t)·w₀ + t·w₁: 6 / 3 − 1 at 0.5.
+    const at = (t: number) => (1 - t) * j.weightFrom + t * j.weightTo;
+    expect(j.maxInterpolatedWeightDrift).toBeCloseTo(j.frames[1].weight! / at(0.5) - 1, 12);
+    expect(j.maxInterpolatedWeightDrift).toBeGreaterThan(0.9);
     // A band that swells into a blob: a 2-wide ring whose middle frame is a disc of its size.
     const ring = [circleContour(0, 0, 10), reverseContour(circleContour(0, 0, 8))];
     const blob = judgeInk(ring, ring, (t) => (t === 0.5 ? [circleContour(0, 0, 10)] : ring), { ...NZ, times: [0.25, 0.5] });
