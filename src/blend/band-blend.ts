@@ -14,7 +14,7 @@ import { DEFAULT_LIMITS } from './blend-options.js';
 import { frameContours } from '../frame/frame-contours.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
 import type { BlendOptions } from './blend-options.js';
-import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
+import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, SHARED_INK_FIRST, type PlannedBlend } from './quality-guard.js';
 
 /**
  * Least share of an input's ink the stroked centre lines must repaint, |S ∩ F| / |S ∪ F| on a
@@ -40,14 +40,17 @@ const SHARED_SLACK = 0.02;
 
 /**
  * Whether the guard's filled blend is one that centre lines may do better: its ends are band-like
- * (the guard measured their weight), and it lets the weight drift past MAX_WEIGHT_DRIFT or
- * is not clean.
+ * (the guard measured their weight), and it lets the weight drift past MAX_WEIGHT_DRIFT, is not
+ * clean, or (where the ends only overlap here and there, not `nearlyAlike()`) keeps their common
+ * ink as still fragments under the morph: the lines a designer would turn through those patches
+ * are tried first (docs/design.md §6.9).
  */
-export function wantsBands(doc: BlendDocumentV1): boolean {
+export function wantsBands(doc: BlendDocumentV1, nearlyAlike: () => boolean = () => true): boolean {
   const q = doc.quality;
   const drift = q?.ink?.weightDrift;
   if (!q || drift === null || drift === undefined || doc.stroke) return false;
-  return drift > MAX_WEIGHT_DRIFT || !q.clean;
+  const fragments = q.chosen !== null && (q.chosen === SHARED_INK_FIRST || q.chosen.endsWith(`, ${SHARED_INK_FIRST}`));
+  return drift > MAX_WEIGHT_DRIFT || !q.clean || (fragments && !nearlyAlike());
 }
 
 /**

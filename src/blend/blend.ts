@@ -105,14 +105,16 @@ export function blendWithPlan(from: string | Shape, to: string | Shape, options:
   if (parting) kept = { ...kept, doc: { ...kept.doc, contours: kept.doc.contours.map((c) => (c.ink ? c : { ...c, source: { from: originOf(parting.a, c.source.from), to: originOf(parting.b, c.source.to) } })) } };
   // Line icons whose filled blend lets the weight drift or crosses: their centre lines, as one
   // stroke document at the bands' width (band-blend.ts), where both ends are such bands.
-  if (opts.guard && opts.centreLines && opts.paint === 'fill' && opts.anchors.length === 0 && wantsBands(kept.doc)) {
+  let nearlyAlike: boolean | undefined;
+  const alike = () => (nearlyAlike ??= endsNearlyAlike(first, extras));
+  if (opts.guard && opts.centreLines && opts.paint === 'fill' && opts.anchors.length === 0 && wantsBands(kept.doc, alike)) {
     // Read in the canonical frame (the tolerances mean the same at any scale or offset), then
     // written back in the inputs' coordinates.
     const canonical = bandInputs(toCanonical(inA.contours, frame), inA.fillRule, toCanonical(inB.contours, frame), inB.fillRule);
     const back = (c: CentreLines): CentreLines => ({ ...c, width: c.width / frame.scale, lines: c.lines.map((l) => ({ closed: l.closed, points: fromCanonical(l.points, frame) })) });
     const lines = canonical ? { a: back(canonical.a), b: back(canonical.b) } : null;
     // The stroke blend's guard has half the budget (the filled guard had its whole one).
-    if (lines) kept = bandBlend(kept, lines, (a, b, o, budget = guardBudget / 2) => blendWithPlan(a, b, { ...options, ...o }, budget), endsNearlyAlike(first, extras),
+    if (lines) kept = bandBlend(kept, lines, (a, b, o, budget = guardBudget / 2) => blendWithPlan(a, b, { ...options, ...o }, budget), alike(),
       { a: inA.contours, b: inB.contours, fillRule: inA.fillRule });
   }
   // The box the inputs are drawn in, for players and exports (it changes no frame).

@@ -80,7 +80,7 @@ export const MAX_WEIGHT_DRIFT = 0.15;
 const PINNED_CHANGE = 'shared outline pinned';
 
 /** What the ink-keeping step appends to the change it was laid under (or names alone). */
-const SHARED_INK_FIRST = 'shared ink kept still';
+export const SHARED_INK_FIRST = 'shared ink kept still';
 const SHARED_INK = `, ${SHARED_INK_FIRST}`;
 
 /**

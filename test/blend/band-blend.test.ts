@@ -11,6 +11,7 @@ import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { blendSequence } from '../../src/blend/blend-sequence.js';
 import { blend } from '../../src/blend/blend.js';
 import { BAND_CHANGE, MAX_WEIGHT_DRIFT, optionsAfterChange } from '../../src/blend/quality-guard.js';
+import { wantsBands } from '../../src/blend/band-blend.js';
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import { decodeDocument } from '../../src/format/decode.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
@@ -43,23 +44,30 @@ function viewedInk(doc: BlendDocumentV1, a: Shape, b: Shape) {
   return judgeInk(a.contours, b.contours, (t) => frameContours(doc, t), { fillRule: a.fillRule, times: TIMES, stroke: { width: s.width, cap: s.cap, join: s.join }, filledEnds: true });
 }
 
-/** |S ∩ F| / |S ∪ F| of a stroke document's frame at t and a filled shape, on 1,024 lines. */
+/**
+ * |S ∩ F| / |S ∪ F| of a stroke document's frame at t and a filled shape, on 1,024 lines. Both
+ * are moved to the box's corner first: a shape a thousandth of a unit wide a billion units out
+ * would be flattened and scanned at steps near the coordinates' own rounding.
+ */
 function repaints(doc: BlendDocumentV1, t: number, shape: Shape): number {
   const s = doc.stroke!;
   const width = (1 - t) * s.width[0] + t * s.width[1];
   const pts = shape.contours.flatMap((c) => c.points.filter((_, i) => i % 2 === 0));
   const ys = shape.contours.flatMap((c) => c.points.filter((_, i) => i % 2 === 1));
-  const size = Math.max(Math.max(...pts) - Math.min(...pts), Math.max(...ys) - Math.min(...ys)) + 2 * width;
+  const x0 = Math.min(...pts), y0 = Math.min(...ys);
+  const moved = <C extends { points: readonly number[] }>(c: C): C => ({ ...c, points: c.points.map((v, i) => v - (i % 2 === 0 ? x0 : y0)) });
+  const size = Math.max(Math.max(...pts) - x0, Math.max(...ys) - y0) + 2 * width;
   const h = size / 1024;
-  const lattice = { ox: Math.min(...pts) - width, oy: Math.min(...ys) - width, h };
-  const f = scanEdges(fillEdges(inkPolylines(shape.contours, h / 8)), lattice, 0, 1026, shape.fillRule, false, 1e-12);
-  const lines = frameContours(doc, t);
+  const lattice = { ox: -width, oy: -width, h };
+  const f = scanEdges(fillEdges(inkPolylines(shape.contours.map(moved), h / 8)), lattice, 0, 1026, shape.fillRule, false, 1e-12);
+  const lines = frameContours(doc, t).map(moved);
   const k = scanEdges(strokeEdges(inkPolylines(lines, h / 8), width / 2, s, true), lattice, 0, 1026, 'nonzero', false, 1e-12);
   const both = overlapArea(f, k, h);
   return both / (f.area + k.area - both);
 }
 
 const locked = icon('@carbon/icons/svg/32/locked.svg'), unlocked = icon('@carbon/icons/svg/32/unlocked.svg');
+const a0 = locked;
 
 describe('a lock that opens (Carbon, outlined strokes): its shackle as a line', () => {
   const doc = blend(locked, unlocked);
@@ -151,6 +159,40 @@ function segmentDistance(px: number, py: number, ax: number, ay: number, bx: num
 }
 
 describe('when the centre lines are tried, and when not', () => {
+  test('plus → x (Material Symbols): no still fragments of the crossing under a turning cross, the bars turn at their width', () => {
+    const a = icon('@material-symbols/svg-400/outlined/add.svg'), b = icon('@material-symbols/svg-400/outlined/close.svg');
+    const doc = blend(a, b);
+    // The filled guard's blend laid the patch where the bars cross still under the turning
+    // bars, and did not let the weight drift: that alone no longer keeps the centre lines away.
+    const filled = blend(a, b, { centreLines: false });
+    expect(filled.quality!.chosen).toBe('shared ink kept still');
+    expect(filled.quality!.ink!.weightDrift!).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+    expect(doc.stroke).toBeDefined();
+    expect(doc.quality!.chosen!.startsWith(BAND_CHANGE)).toBe(true);
+    // Two lines, turning: no contour of the document stays still.
+    expect(doc.contours).toHaveLength(2);
+    for (const c of doc.contours) expect(c.from.points).not.toEqual(c.to.points);
+    const ink = viewedInk(doc, a, b);
+    expect(ink.maxWeightDrift).toBeLessThanOrEqual(MAX_WEIGHT_DRIFT);
+    expect(repaints(doc, 0, a)).toBeGreaterThanOrEqual(0.95);
+    expect(repaints(doc, 1, b)).toBeGreaterThanOrEqual(0.95);
+  });
+
+  test('wantsBands: a blend that drifts or crosses, or keeps an incidental overlap as still fragments', () => {
+    const base = blend(a0, a0);
+    const withQ = (chosen: string | null, drift: number, clean = true): BlendDocumentV1 => ({ ...base, quality: { ...base.quality!, chosen, clean, ink: { sharedKept: 1, weightDrift: drift } } });
+    const alike = () => true, apart = () => false;
+    expect(wantsBands(withQ(null, 0.2), alike)).toBe(true);
+    expect(wantsBands(withQ(null, 0.05, false), alike)).toBe(true);
+    expect(wantsBands(withQ(null, 0.05), apart)).toBe(false);
+    expect(wantsBands(withQ('shared ink kept still', 0.05), alike)).toBe(false);
+    expect(wantsBands(withQ('shared ink kept still', 0.05), apart)).toBe(true);
+    expect(wantsBands(withQ('pairing: pair every contour that can pair, shared ink kept still', 0.05), apart)).toBe(true);
+    expect(wantsBands(withQ('parts that differ vanish and appear in place', 0.05), apart)).toBe(false);
+    // Not band-like (no weight measured): never.
+    expect(wantsBands({ ...base, quality: { ...base.quality!, chosen: 'shared ink kept still', ink: { sharedKept: 1, weightDrift: null } } }, apart)).toBe(false);
+  });
+
   test('chevrons turned over (Fluent): the line turns at its own width, though the incidental overlap is not kept still', () => {
     const a = icon('@fluentui/svg-icons/icons/chevron_down_24_regular.svg'), b = icon('@fluentui/svg-icons/icons/chevron_up_24_regular.svg');
     const doc = blend(a, b);
