@@ -1,5 +1,6 @@
 // warmUp(): one blend of a tiny built-in pair before an app's first real blend(). What it must
 // run (the guard's ink path, not only the search) and what it must not do (change any result).
+import { BAND_CHANGE } from '../../src/blend/quality-guard.js';
 import { describe, expect, test, vi } from 'vitest';
 import { blend } from '../../src/blend/blend.js';
 import { WARM_UP_PAIR } from '../../src/blend/warm-up.js';
@@ -19,19 +20,22 @@ const PAIRS: Array<[string, string]> = [
 ];
 
 describe('warmUp', () => {
-  test('its built-in pair runs the whole guard: the analysis, the ink judgement with its line weight, and the common ink laid still', () => {
+  test('its built-in pair runs the whole guard: the analysis, the ink judgement with its line weight, the common ink laid still, and the centre lines', () => {
     const doc = blend(WARM_UP_PAIR.from, WARM_UP_PAIR.to, WARM_UP_PAIR.options);
     const q = doc.quality!;
-    // Clean from the start (both screening passes of the analysis ran), then the ink step.
+    // Clean from the start (both screening passes of the analysis ran), then the ink step; the
+    // two rings only overlap, so the still fragments of their common ink send them to their
+    // centre lines (band-blend.ts wantsBands), which are read and blended as strokes.
     expect(q.clean).toBe(true);
-    expect(q.tried.map((t) => t.change)).toEqual(['shared ink kept still']);
-    expect(q.chosen).toBe('shared ink kept still');
+    expect(q.tried.map((t) => t.change)).toEqual(['shared ink kept still', BAND_CHANGE]);
+    expect(q.chosen).toBe(BAND_CHANGE);
+    expect(doc.stroke).toBeDefined();
     // The ink was judged on band-like ends: the line weight was measured.
     expect(q.ink?.sharedKept).toBeGreaterThan(0.9);
     expect(typeof q.ink?.weightDrift).toBe('number');
-    // Two moving pairs (outline, hole) and the common ink's still contours.
-    expect(doc.contours.filter((c) => c.ink === 'shared').length).toBeGreaterThan(0);
-    expect(doc.contours.length).toBeGreaterThan(2);
+    // Each end is one square band (an outline and its hole): one closed centre line.
+    expect(doc.contours).toHaveLength(1);
+    expect(doc.contours[0].closed).toBe(true);
   });
 
   test('warm-up changes no result: blends after warmUp() are the JSON of blends in a fresh instance without it', async () => {
