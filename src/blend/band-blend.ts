@@ -9,12 +9,12 @@ import { resolveTimes } from '../analyze/analyze-options.js';
 import { maxWeightDriftOf, paintInk } from '../analyze/ink.js';
 import type { BlendDocumentV1 } from '../format/types.js';
 import { crossingAnchors } from '../pair/line-crossings.js';
+import { boundsExtent, contoursBounds } from '../shape/control-bounds.js';
 import { BlendInputError } from '../shape/blend-input-error.js';
-import { DEFAULT_LIMITS } from './blend-options.js';
 import { frameContours } from '../frame/frame-contours.js';
 import type { CubicContour, FillRule, Shape } from '../shape/types.js';
-import type { BlendOptions } from './blend-options.js';
-import { BAND_CHANGE, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, SHARED_INK_FIRST, type PlannedBlend } from './quality-guard.js';
+import { DEFAULT_LIMITS, type BlendOptions } from './blend-options.js';
+import { BAND_CHANGE, laysCommonInkStill, MAX_WEIGHT_DRIFT, MIN_AREA_RATIO, MIN_SHARED_KEPT, type PlannedBlend } from './quality-guard.js';
 
 /**
  * Least share of an input's ink the stroked centre lines must repaint, |S ∩ F| / |S ∪ F| on a
@@ -31,7 +31,7 @@ const CROSSINGS_CHANGE = `${BAND_CHANGE}, crossings kept still`;
 /**
  * Least gain in the kept share of the common ink for which the band blend with its crossings
  * pinned replaces the band blend (tune half of the toggle corpus: CoreUI's hollow chevron
- * 0.27 → 0.80; the gains elsewhere were 0.01–0.10, with frames no better to look at).
+ * 0.27 → 0.79; the gains elsewhere were 0.01–0.10, with frames no better to look at).
  */
 const PIN_GAIN = 0.2;
 
@@ -49,8 +49,7 @@ export function wantsBands(doc: BlendDocumentV1, nearlyAlike: () => boolean = ()
   const q = doc.quality;
   const drift = q?.ink?.weightDrift;
   if (!q || drift === null || drift === undefined || doc.stroke) return false;
-  const fragments = q.chosen !== null && (q.chosen === SHARED_INK_FIRST || q.chosen.endsWith(`, ${SHARED_INK_FIRST}`));
-  return drift > MAX_WEIGHT_DRIFT || !q.clean || (fragments && !nearlyAlike());
+  return drift > MAX_WEIGHT_DRIFT || !q.clean || (laysCommonInkStill(q.chosen) && !nearlyAlike());
 }
 
 /**
@@ -114,14 +113,15 @@ export function bandBlend(
   ];
   let pinnedChange = false;
   const record = (doc: BlendDocumentV1, chosen: string | null): BlendDocumentV1 => ({ ...doc, quality: { ...doc.quality!, tried, chosen } });
-  const kept = { ...filled, doc: record(filled.doc, fq.chosen) };
+  /** The filled blend, its record listing every attempt made so far. */
+  const kept = (): PlannedBlend => ({ ...filled, doc: record(filled.doc, fq.chosen) });
   // The ink is judged (two judgements, 19 frames each) only for an orderly stroke blend: no
   // ring turned inside out, no collapse. Its lines may cross themselves or each other on the
   // way: a stroke paints wherever its line passes, so a crossing adds a little overlap of ink
   // and unpaints nothing (no fill rule is involved). Such a blend is kept only where it holds
   // the weight and the filled blend does not (below).
   const orderlyQ = (x: typeof q) => x !== undefined && x.holesKeepWinding && (x.minAreaRatio === null || x.minAreaRatio >= MIN_AREA_RATIO);
-  if (!q || !orderlyQ(q)) return kept;
+  if (!q || !orderlyQ(q)) return kept();
   let seen = viewedInk(banded.doc, inputs);
   const filledSeen = viewedInk(filled.doc, inputs);
   // Ends that only cross here and there (a hollow chevron and the same chevron turned over, a
@@ -130,7 +130,7 @@ export function bandBlend(
   // turn the lines about them: kept where that keeps at least PIN_GAIN more of the common ink,
   // holds the weight and crosses nothing (one more stroke blend and judgement, only here).
   if (!nearlyAlike && seen.sharedKept !== null && seen.sharedKept < MIN_SHARED_KEPT) {
-    const anchors = crossingAnchors(lines.a.lines, lines.b.lines, extentOf(lines), DEFAULT_LIMITS.anchors);
+    const anchors = crossingAnchors(lines.a.lines, lines.b.lines, boundsExtent(contoursBounds([...lines.a.lines, ...lines.b.lines])), DEFAULT_LIMITS.anchors);
     let pinned: PlannedBlend | null = null;
     if (anchors.length > 0) {
       try {
@@ -164,7 +164,7 @@ export function bandBlend(
   const held = drift !== null && drift <= MAX_WEIGHT_DRIFT, halved = drift !== null && drift <= filledDrift / 2;
   const filledFails = !fq.clean || filledDrift > MAX_WEIGHT_DRIFT;
   const holds = q.clean ? held || halved : held && filledFails;
-  if (!keepsInk || !holds) return kept;
+  if (!keepsInk || !holds) return kept();
   const band = pinnedChange ? CROSSINGS_CHANGE : BAND_CHANGE;
   const chosen = q.chosen === null ? band : `${band}, ${q.chosen}`;
   const doc = record(banded.doc, chosen);
@@ -209,18 +209,6 @@ function viewedInk(
       return drift === undefined ? (drift = p.lineLike ? maxWeightDriftOf(p) : null) : drift;
     },
   };
-}
-
-/** The larger side of the box of both drawings' control points. */
-function extentOf(lines: { a: CentreLines; b: CentreLines }): number {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (const c of [...lines.a.lines, ...lines.b.lines]) {
-    for (let k = 0; k + 1 < c.points.length; k += 2) {
-      minX = Math.min(minX, c.points[k]); maxX = Math.max(maxX, c.points[k]);
-      minY = Math.min(minY, c.points[k + 1]); maxY = Math.max(maxY, c.points[k + 1]);
-    }
-  }
-  return Math.max(maxX - minX, maxY - minY);
 }
 
 const round4 = (x: number) => Number(x.toPrecision(4));

@@ -80,8 +80,13 @@ export const MAX_WEIGHT_DRIFT = 0.15;
 const PINNED_CHANGE = 'shared outline pinned';
 
 /** What the ink-keeping step appends to the change it was laid under (or names alone). */
-export const SHARED_INK_FIRST = 'shared ink kept still';
+const SHARED_INK_FIRST = 'shared ink kept still';
 const SHARED_INK = `, ${SHARED_INK_FIRST}`;
+
+/** Whether a guard's `chosen` change lays the common ink still under a blend (alone or after another change). */
+export function laysCommonInkStill(chosen: string | null): boolean {
+  return chosen !== null && (chosen === SHARED_INK_FIRST || chosen.endsWith(SHARED_INK));
+}
 
 /**
  * Least share of the ink both ends paint that every frame must keep (docs/design.md §9.1): a
