@@ -19,7 +19,7 @@ import { endsNearlyAlike, GUARD_BUDGET, guardBlend, type GuardExtras, type Plann
 import { inkPieces, openLine, sharedInkShape, sharedLineShape } from './shared-ink.js';
 import { linePieces, sharedOutlineShares } from '../pair/shared-boundary.js';
 import { bandBlend, bandInputs, wantsBands } from './band-blend.js';
-import { partedLines, type PartedShape } from '../pair/part-lines.js';
+import { partedByNearest, partedLines, type PartedShape } from '../pair/part-lines.js';
 import { pairingCost } from '../pair/pair-contours.js';
 
 /**
@@ -143,6 +143,10 @@ function partedPlan(plan: BlendPlan, a: Shape, b: Shape, opts: ResolvedBlendOpti
   };
   if (lonelyB > 0) for (const s of partedLines(a, lonelyB)) offer(s, whole(b));
   if (lonelyA > 0) for (const s of partedLines(b, lonelyA)) offer(whole(a), s);
+  // One line more: a closed line may also part where the other drawing's line nearest to it
+  // changes (a play triangle over two pause bars splits down the middle).
+  if (lonelyB === 1) for (const s of partedByNearest(a, b)) offer(s, whole(b));
+  if (lonelyA === 1) for (const s of partedByNearest(b, a)) offer(whole(a), s);
   return best;
 }
 

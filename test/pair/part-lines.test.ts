@@ -6,7 +6,8 @@ import { describe, expect, test } from 'vitest';
 import { judgeInk } from '../../src/analyze/ink.js';
 import { blend } from '../../src/blend/blend.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
-import { partedLines, PART_CORNER } from '../../src/pair/part-lines.js';
+import { closedRun, partedByNearest, partedLines, PART_CORNER, subCubic, twoRunCuts } from '../../src/pair/part-lines.js';
+import { cubicPoint } from '../../src/geom/cubic.js';
 import type { Contour, CubicContour, Shape } from '../../src/shape/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
 
@@ -125,5 +126,96 @@ describe('lines part at their corners', () => {
     // lines) one arm grows from a point.
     expect(parted(14)).toBe(true);
     expect(parted(15)).toBe(false);
+  });
+});
+
+describe('closed lines part where the nearest line of the other drawing changes', () => {
+  // Feather's play and pause (24 × 24): a triangle over two bars.
+  const tri = 'M5 3L19 12L5 21Z', bars = 'M6 4H10V20H6ZM14 4H18V20H14Z';
+
+  test('subCubic traces the cubic between its parameters (the closed form at every parameter)', () => {
+    const num = fc.double({ min: -10, max: 10, noNaN: true });
+    fc.assert(fc.property(fc.array(num, { minLength: 8, maxLength: 8 }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (c, x, y) => {
+      const [t0, t1] = x < y ? [x, y] : [y, x];
+      if (t1 - t0 < 1e-6) return;
+      const part = subCubic(c, t0, t1);
+      for (const s of [0, 0.25, 0.5, 0.8, 1]) {
+        const [px, py] = cubicPoint(part, s), [qx, qy] = cubicPoint(c, t0 + s * (t1 - t0));
+        expect(Math.hypot(px - qx, py - qy)).toBeLessThan(1e-9 * (1 + Math.hypot(qx, qy)));
+      }
+    }), { numRuns: 300, seed: 21 });
+  });
+
+  test('closedRun: once round from the seam is the contour itself; two runs that meet trace it all', () => {
+    const c = parsePath(tri)[0];
+    const segs = (c.points.length - 2) / 6;
+    const whole = closedRun(c.points, segs, 0, segs);
+    for (let i = 0; i < c.points.length; i++) expect(whole[i]).toBeCloseTo(c.points[i], 12);
+    const a = closedRun(c.points, segs, 0.5, 2.25), b = closedRun(c.points, segs, 2.25, 3.5);
+    // Each run ends where the other starts, and their cubics are 2 + 1 and 1 + 1 pieces.
+    expect(a.slice(-2)).toEqual(b.slice(0, 2));
+    expect(b.slice(-2).map((v, i) => v - a[i])).toEqual([0, 0]);
+    expect([(a.length - 2) / 6, (b.length - 2) / 6]).toEqual([3, 2]);
+  });
+
+  test('twoRunCuts: two long runs give their two starts; short runs merge away; one label or three long runs give none', () => {
+    const seq = (...runs: Array<[number, number]>) => runs.flatMap(([label, n]) => Array.from({ length: n }, () => label));
+    expect(twoRunCuts(seq([0, 10], [1, 10]), 3)).toEqual([0, 10]);
+    expect(twoRunCuts(seq([1, 4], [0, 10], [1, 6]), 3)).toEqual([4, 14]);
+    // A blip of two samples of label 2 joins the run before it.
+    expect(twoRunCuts(seq([0, 10], [2, 2], [0, 3], [1, 10]), 3)).toEqual([0, 15]);
+    expect(twoRunCuts(seq([0, 20]), 3)).toBeNull();
+    expect(twoRunCuts(seq([0, 10], [1, 10], [2, 10]), 3)).toBeNull();
+    expect(twoRunCuts(seq([0, 10], [1, 10], [0, 10], [1, 10]), 3)).toBeNull();
+  });
+
+  test('property: whenever twoRunCuts answers, the labels just after each cut differ and each long stretch between cuts is mostly one label', () => {
+    fc.assert(fc.property(fc.array(fc.integer({ min: 0, max: 2 }), { minLength: 2, maxLength: 40 }), fc.integer({ min: 1, max: 6 }), (labels, minRun) => {
+      const cuts = twoRunCuts(labels, minRun);
+      if (!cuts) return;
+      const [a, b] = cuts;
+      expect(a).toBeLessThan(b);
+      expect(labels[a]).not.toBe(labels[b]);
+      expect(labels[a]).not.toBe(labels[(a - 1 + labels.length) % labels.length]);
+      expect(labels[b]).not.toBe(labels[b - 1]);
+      expect(b - a).toBeGreaterThanOrEqual(minRun);
+      expect(labels.length - (b - a)).toBeGreaterThanOrEqual(minRun);
+    }), { numRuns: 500, seed: 7 });
+  });
+
+  test('a triangle over two bars parts across its slanted sides, half-way between the bars (x = 12)', () => {
+    const parted = partedByNearest(lines(tri), lines(bars));
+    expect(parted).toHaveLength(1);
+    const [p] = parted;
+    expect(p.origin).toEqual([0, 0]);
+    expect(p.shape.contours.every((c) => !c.closed)).toBe(true);
+    const [a, b] = p.shape.contours;
+    // The two parts meet at both ends, and the meeting points lie on the slanted sides at x ≈ 12
+    // (to within the sampling: a sixteenth of a side).
+    expect(a.points.slice(-2)).toEqual(b.points.slice(0, 2));
+    expect(b.points.slice(-2)).toEqual(a.points.slice(0, 2));
+    for (const [x, y] of [a.points.slice(0, 2), b.points.slice(0, 2)]) {
+      expect(Math.abs(x - 12)).toBeLessThan(1);
+      expect(Math.min(Math.abs(y - (3 + ((x - 5) * 9) / 14)), Math.abs(y - (21 - ((x - 5) * 9) / 14)))).toBeLessThan(1e-9);
+    }
+    // Lines with one nearest line, or a drawing of one line, part nowhere.
+    expect(partedByNearest(lines(tri), lines('M6 4H18V20H6Z'))).toEqual([]);
+    expect(partedByNearest(lines('M6 4H18V20H6Z'), lines(bars)).length).toBeLessThanOrEqual(1);
+  });
+
+  test('play → pause splits the triangle: each half becomes a bar, nothing grows from a point, and more of the ink both paint stays', () => {
+    const doc = blend(tri, bars, stroke);
+    expect(doc.contours).toHaveLength(2);
+    expect(doc.contours.map((c) => c.source.from)).toEqual([0, 0]);
+    expect(doc.contours.map((c) => c.source.to).sort()).toEqual([0, 1]);
+    // t = 0 runs on the triangle, t = 1 on the bars' outlines.
+    const onTri = ([x, y]: [number, number]) => Math.min(Math.abs(x - 5), Math.abs(y - (3 + ((x - 5) * 9) / 14)), Math.abs(y - (21 - ((x - 5) * 9) / 14)));
+    for (const c of frameContours(doc, 0)) for (const p of joints(c)) expect(onTri(p)).toBeLessThan(1e-4);
+    const onBars = ([x, y]: [number, number]) => Math.min(...[6, 10, 14, 18].map((v) => Math.abs(x - v)), ...[4, 20].map((v) => Math.abs(y - v)));
+    for (const c of frameContours(doc, 1)) for (const p of joints(c)) expect(onBars(p)).toBeLessThan(1e-4);
+    const judge = (d: typeof doc) => judgeInk(parsePath(tri), parsePath(bars), (t) => frameContours(d, t), { fillRule: 'nonzero', times: TIMES, stroke: { width: [2, 2], cap: 'round', join: 'round' } });
+    const ink = judge(doc);
+    expect(ink.sharedApplies).toBe(true);
+    expect(ink.minSharedKept).toBeGreaterThanOrEqual(0.8);
   });
 });
