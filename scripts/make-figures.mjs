@@ -20,7 +20,7 @@
 //                            cloudy → sunny, as blendSequence makes it and the sequence player draws it
 //   toggles.svg/.png         four @mdi/svg toggles, the least-work blend over the guard's (which
 //                            keeps the ink both ends share still), with the shared ink kept
-//   line-icons.svg/.png      four line icons drawn as filled outlines (Carbon, Fluent, Material
+//   line-icons.svg/.png      five line icons drawn as filled outlines (Carbon, Fluent, Material
 //                            Symbols): the filled blend, and the guard's blend of their centre lines
 //                            (docs/design.md §6.9), with each one's largest line-weight drift
 //   text-morph.svg/.png      words blended letter by letter across two typefaces (shapeblend/text:
@@ -317,6 +317,7 @@ function lineIcons() {
     ['@fluentui/svg-icons/icons/chevron_down_24_regular.svg', '@fluentui/svg-icons/icons/chevron_up_24_regular.svg', 'Fluent chevron down → up'],
     ['@material-symbols/svg-400/outlined/menu.svg', '@material-symbols/svg-400/outlined/close.svg', 'Material Symbols menu → close'],
     ['@fluentui/svg-icons/icons/checkmark_24_regular.svg', '@fluentui/svg-icons/icons/dismiss_24_regular.svg', 'Fluent checkmark → dismiss'],
+    ['@fluentui/svg-icons/icons/play_24_regular.svg', '@fluentui/svg-icons/icons/pause_24_regular.svg', 'Fluent play → pause'],
   ];
   const size = 76, gap = 6, pad = 18, n = 5, colGap = 34;
   const colW = n * size + (n - 1) * gap;
