@@ -109,6 +109,24 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
 }
 
 /**
+ * A shape's centre lines read in two stages: `screen` is the best fidelity of the unfitted
+ * lines over the stroke styles (what centreLineStyles' `atLeast` is compared with, less
+ * SCREEN_MARGIN), `styles()` fits them and returns what centreLineStyles returns (made once).
+ * Two shapes blended as one stroke document can then both be screened before either is
+ * fitted: a fit is most of the reading's cost, and it is wasted when the other end is no band.
+ * Null where centreLineStyles is null before its screen.
+ */
+export interface StagedCentreLines {
+  readonly screen: number;
+  styles(): CentreLines[];
+}
+
+/** {@link StagedCentreLines} of a shape, or null where it has no lines to read. */
+export function stagedCentreLines(contours: readonly CubicContour[], fillRule: FillRule): StagedCentreLines | null {
+  return readStages(contours, fillRule);
+}
+
+/**
  * The screen's fidelity (screenFidelity) and the best fitted style's, on the same reading, or
  * null where there is nothing to read. For tests and benchmarks of SCREEN_MARGIN.
  * @internal
@@ -120,6 +138,17 @@ export function screenAndFitted(contours: readonly CubicContour[], fillRule: Fil
 }
 
 function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
+  const staged = readStages(contours, fillRule, atLeast === undefined && !probe);
+  if (!staged) return null;
+  if (atLeast !== undefined || probe) {
+    probe?.(staged.screen);
+    if (atLeast !== undefined && staged.screen < atLeast - SCREEN_MARGIN) return null;
+  }
+  return staged.styles();
+}
+
+/** The reading up to the screen, and the fits when asked for; `noScreen`: the screen is not wanted (NaN). */
+function readStages(contours: readonly CubicContour[], fillRule: FillRule, noScreen = false): StagedCentreLines | null {
   const { minX, minY, maxX, maxY } = contoursBounds(contours);
   const size = Math.max(maxX - minX, maxY - minY);
   if (!(size > 0) || !Number.isFinite(size)) return null;
@@ -182,19 +211,22 @@ function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLea
     if (!p) piecesByCap.set(cap, (p = centred.map((st) => strokePieces(extendEnds(st, segs, width, cap), width, deep))));
     return p;
   };
-  if (atLeast !== undefined || probe) {
-    const screen = screenFidelity(piecesOf, rings, judge);
-    probe?.(screen);
-    if (atLeast !== undefined && screen < atLeast - SCREEN_MARGIN) return null;
-  }
-  const byCap = new Map<InkStroke['cap'], CubicContour[]>();
-  const fits = new Map<string, number[][][]>();
-  return STYLES.map((style) => {
-    let lines = byCap.get(style.cap);
-    // (A stroke of no length, which no fit makes a segment of, is left out.)
-    if (!lines) byCap.set(style.cap, (lines = [...piecesOf(style.cap).map((p) => fitPieces(p, width, fits)).filter((l) => l.points.length >= 8), ...rings]));
-    return { lines, width, cap: style.cap, join: style.join, fidelity: judge.lines(lines, style) };
-  }).sort((a, b) => b.fidelity - a.fidelity);
+  const screen = noScreen ? NaN : screenFidelity(piecesOf, rings, judge);
+  let styles: CentreLines[] | undefined;
+  return {
+    screen,
+    styles: () => {
+      if (styles) return styles;
+      const byCap = new Map<InkStroke['cap'], CubicContour[]>();
+      const fits = new Map<string, number[][][]>();
+      return (styles = STYLES.map((style) => {
+        let lines = byCap.get(style.cap);
+        // (A stroke of no length, which no fit makes a segment of, is left out.)
+        if (!lines) byCap.set(style.cap, (lines = [...piecesOf(style.cap).map((p) => fitPieces(p, width, fits)).filter((l) => l.points.length >= 8), ...rings]));
+        return { lines, width, cap: style.cap, join: style.join, fidelity: judge.lines(lines, style) };
+      }).sort((a, b) => b.fidelity - a.fidelity));
+    },
+  };
 }
 
 /**

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, test } from 'vitest';
-import { centreLines, centreLineStyles, SCREEN_MARGIN, screenAndFitted } from '../../src/analyze/centre-lines.js';
+import { centreLines, centreLineStyles, SCREEN_MARGIN, screenAndFitted, stagedCentreLines } from '../../src/analyze/centre-lines.js';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkStroke } from '../../src/analyze/ink-raster.js';
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import type { CubicContour } from '../../src/shape/types.js';
@@ -203,6 +203,11 @@ describe('the screen before the fits (centreLineStyles with atLeast)', () => {
     else expect(screened).toEqual(full);
     // Where the fitted lines repaint it well, the screen lets them through, whatever atLeast up to their own fidelity.
     if (full[0].fidelity >= 0.95) expect(centreLineStyles(contours, rule, full[0].fidelity)).toEqual(full);
+    // Read in stages (band-blend.ts screens both ends before fitting either): the same screen and the same lines, made once.
+    const staged = stagedCentreLines(contours, rule)!;
+    expect(staged.screen).toBe(r.screen);
+    expect(staged.styles()).toEqual(full);
+    expect(staged.styles()).toBe(staged.styles());
   });
 
   test('random fills: screened, the reading is the same or refused, and refused only below atLeast (seeded)', () => {
