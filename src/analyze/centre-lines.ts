@@ -13,7 +13,7 @@
 
 import fitCurveModule from 'fit-curve';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkLattice, type InkSpans, type InkStroke } from './ink-raster.js';
-import { lineWeight } from './line-weight.js';
+import { lineWeight, type ThicknessSpread } from './line-weight.js';
 import { pointSegmentDistanceSquared } from './point-segment-distance-squared.js';
 import { buildShape } from '../shape/build-shape.js';
 import { contoursBounds } from '../shape/control-bounds.js';
@@ -109,22 +109,43 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
 }
 
 /**
- * A shape's centre lines read in two stages: `screen` is the best fidelity of the unfitted
- * lines over the stroke styles (what centreLineStyles' `atLeast` is compared with, less
- * SCREEN_MARGIN), `styles()` fits them and returns what centreLineStyles returns (made once).
- * Two shapes blended as one stroke document can then both be screened before either is
- * fitted: a fit is most of the reading's cost, and it is wasted when the other end is no band.
- * Null where centreLineStyles is null before its screen.
+ * A shape's centre lines read in stages: what it costs least to refuse first. Made, the
+ * reading has measured the bands' first width and the spread of their thickness; `screen()` is
+ * the best fidelity of the unfitted lines over the stroke styles (what centreLineStyles'
+ * `atLeast` is compared with, less SCREEN_MARGIN), null where no lines can be read; `styles()`
+ * fits them and returns what centreLineStyles returns. Each stage runs once, when first asked
+ * for. Two shapes blended as one stroke document are then both measured, then both screened,
+ * before either is fitted: a fit is most of a reading's cost, and it is wasted when the other
+ * end is no band.
  */
 export interface StagedCentreLines {
-  readonly screen: number;
-  styles(): CentreLines[];
+  screen(): number | null;
+  styles(): CentreLines[] | null;
 }
 
-/** {@link StagedCentreLines} of a shape, or null where it has no lines to read. */
-export function stagedCentreLines(contours: readonly CubicContour[], fillRule: FillRule): StagedCentreLines | null {
-  return readStages(contours, fillRule);
+/**
+ * {@link StagedCentreLines} of a shape, or null where it has no bands to read, or, with
+ * `atLeast` of MIN_SPREAD_FIDELITY or more, where its thickness spreads too far for one stroke
+ * width to repaint it that well (MAX_SPREAD).
+ */
+export function stagedCentreLines(contours: readonly CubicContour[], fillRule: FillRule, atLeast?: number): StagedCentreLines | null {
+  return readStages(contours, fillRule, atLeast);
 }
+
+/**
+ * Most the thickness of a shape that one stroke width may repaint at MIN_SPREAD_FIDELITY may
+ * spread: its 90th percentile over its 10th, over the painted cells (lineWeight's `spread`).
+ * Where a tenth of the ink is more than twice as thick as another tenth, a stroke of the thin
+ * part's width leaves half of the thick part across unpainted, and one of the thick part's
+ * width paints the thin part twice over, so no width repaints it at 0.95 (about 5 % of the ink
+ * is lost or added either way). Of 591 filled shapes the benchmarks read (the toggles, the icon
+ * sets, the glyph and icon pairs), the 196 that repaint at 0.95 spread at most 1.55; the 181
+ * that spread past 2 repaint at most 0.916 (a serif face's glyphs spread 2–4, its stems being
+ * thick and its hairlines thin).
+ */
+export const MAX_SPREAD = 2;
+/** Least `atLeast` for which the spread refuses a shape before its lines are read. */
+export const MIN_SPREAD_FIDELITY = 0.95;
 
 /**
  * The screen's fidelity (screenFidelity) and the best fitted style's, on the same reading, or
@@ -138,17 +159,19 @@ export function screenAndFitted(contours: readonly CubicContour[], fillRule: Fil
 }
 
 function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
-  const staged = readStages(contours, fillRule, atLeast === undefined && !probe);
+  const staged = readStages(contours, fillRule, atLeast);
   if (!staged) return null;
   if (atLeast !== undefined || probe) {
-    probe?.(staged.screen);
-    if (atLeast !== undefined && staged.screen < atLeast - SCREEN_MARGIN) return null;
+    const screen = staged.screen();
+    if (screen === null) return null;
+    probe?.(screen);
+    if (atLeast !== undefined && screen < atLeast - SCREEN_MARGIN) return null;
   }
   return staged.styles();
 }
 
-/** The reading up to the screen, and the fits when asked for; `noScreen`: the screen is not wanted (NaN). */
-function readStages(contours: readonly CubicContour[], fillRule: FillRule, noScreen = false): StagedCentreLines | null {
+/** The reading's stages (StagedCentreLines): the first width and the spread now, the lines, their screen and their fits when asked for. */
+function readStages(contours: readonly CubicContour[], fillRule: FillRule, atLeast?: number): StagedCentreLines | null {
   const { minX, minY, maxX, maxY } = contoursBounds(contours);
   const size = Math.max(maxX - minX, maxY - minY);
   if (!(size > 0) || !Number.isFinite(size)) return null;
@@ -163,10 +186,24 @@ function readStages(contours: readonly CubicContour[], fillRule: FillRule, noScr
   // A first width: the mean local thickness of the bands on a 512-line lattice (the rays measure it exactly below).
   const h = size / 512;
   const wl: InkLattice = { ox: minX - 2 * h, oy: minY - 2 * h, h };
-  const w0 = lineWeight(scanEdges(bandEdges, wl, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12), wl, 2);
+  const spread: ThicknessSpread = { p10: 0, p90: 0 };
+  const w0 = lineWeight(scanEdges(bandEdges, wl, 0, Math.ceil((maxY - minY) / h) + 4, fillRule, false, size * 1e-12), wl, 2, spread);
   if (!(w0 > 0)) return null;
+  if (atLeast !== undefined && atLeast >= MIN_SPREAD_FIDELITY && spread.p90 > MAX_SPREAD * spread.p10) return null;
   const s = Math.max(w0 / CELLS_PER_WIDTH, size / MAX_CELLS);
   if (w0 / s < 4) return null;
+  let read: { screen: () => number; styles: () => CentreLines[] } | null | undefined;
+  const lines = () => (read === undefined ? (read = readLines(contours, fillRule, { minX, minY, maxX, maxY, size }, outline, edges, round, bandEdges, w0, s)) : read);
+  return { screen: () => lines()?.screen() ?? null, styles: () => lines()?.styles() ?? null };
+}
+
+/** The centre lines of bands whose first width is w0, read on a grid of cells s wide: the skeleton, the strokes centred, their screen and their fits (each once). */
+function readLines(
+  contours: readonly CubicContour[], fillRule: FillRule, box: { minX: number; minY: number; maxX: number; maxY: number; size: number },
+  outline: ReturnType<typeof inkPolylines>, edges: ReturnType<typeof fillEdges>, round: ReturnType<typeof roundDots>, bandEdges: ReturnType<typeof fillEdges>,
+  w0: number, s: number,
+): { screen: () => number; styles: () => CentreLines[] } | null {
+  const { minX, minY, maxX, maxY, size } = box;
   // The grid: cell (c, r) has centre (ox + (c + ½)s, oy + (r + ½)s); two empty cells of margin.
   const ox = minX - 2 * s, oy = minY - 2 * s;
   const W = Math.ceil((maxX - minX) / s) + 4, H = Math.ceil((maxY - minY) / s) + 4;
@@ -211,10 +248,10 @@ function readStages(contours: readonly CubicContour[], fillRule: FillRule, noScr
     if (!p) piecesByCap.set(cap, (p = centred.map((st) => strokePieces(extendEnds(st, segs, width, cap), width, deep))));
     return p;
   };
-  const screen = noScreen ? NaN : screenFidelity(piecesOf, rings, judge);
+  let screen: number | undefined;
   let styles: CentreLines[] | undefined;
   return {
-    screen,
+    screen: () => (screen ??= screenFidelity(piecesOf, rings, judge)),
     styles: () => {
       if (styles) return styles;
       const byCap = new Map<InkStroke['cap'], CubicContour[]>();

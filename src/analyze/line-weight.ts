@@ -32,11 +32,14 @@ import type { InkLattice, InkSpans } from './ink-raster.js';
  * @param spans - the painted set
  * @param lattice - its lattice
  * @param step - cell size in lattice spacings (an integer ≥ 1): rows step apart are read
+ * @param spread - where given, receives the 10th and 90th percentiles of the thickness over the
+ *   painted cells (user units; 0 when none is painted): how far the ink is from one width
  * @returns the weight in user units, 0 when no cell centre is painted
  */
-export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): number {
+export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number, spread?: ThicknessSpread): number {
   const { h, ox } = lattice;
   const s = h * step;
+  if (spread) spread.p10 = spread.p90 = 0;
   // The painted columns' range, over the rows read.
   let minX = Infinity, maxX = -Infinity;
   for (let i = 0; i < spans.rows; i += step) {
@@ -81,6 +84,8 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
   for (let y = Math.ceil(spans.rows / step) + 2; y <= H; y++) rowRuns[y] = r / 2;
   if (n === 0) return 0;
   const d2 = squaredDistances(runs, rowRuns, W, H, buf.g);
+  // Cells per thickness (in cells: one value per depth of the ridges the cells climb to).
+  const byThickness = spread ? new Map<number, number>() : null;
   // Each cell climbs the distance to the medial axis: it takes the thickness of its deepest
   // neighbour when that one lies deeper (the first such in a fixed order), and a ridge cell
   // (no deeper neighbour) twice its inscribed radius. The climb strictly deepens, so it ends;
@@ -105,10 +110,29 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number): 
         const t = tau[p];
         for (let k = 0; k < len; k++) tau[path[k]] = t;
         sum += t;
+        if (byThickness) byThickness.set(t, (byThickness.get(t) ?? 0) + 1);
       }
     }
   }
+  if (spread && byThickness) {
+    // The percentiles by the cells' cumulative count over the thicknesses, thinnest first.
+    const values = [...byThickness.keys()].sort((a, b) => a - b);
+    let seen = 0, p10 = -1, p90 = -1;
+    for (const v of values) {
+      seen += byThickness.get(v)!;
+      if (p10 < 0 && seen >= 0.1 * n) p10 = v;
+      if (p90 < 0 && seen >= 0.9 * n) p90 = v;
+    }
+    spread.p10 = p10 * s;
+    spread.p90 = p90 * s;
+  }
   return (sum / n) * s;
+}
+
+/** The 10th and 90th percentiles of a painted set's thickness over its cells (lineWeight's `spread`). */
+export interface ThicknessSpread {
+  p10: number;
+  p90: number;
 }
 
 /** Buffers reused from call to call (a judgement measures 20 frames of one size). */

@@ -4,7 +4,7 @@
 // at the bands' width, which the player strokes: the weight then stays the ends' by
 // construction, however the lines bend, turn over or part.
 
-import { SCREEN_MARGIN, stagedCentreLines, type CentreLines } from '../analyze/centre-lines.js';
+import { SCREEN_MARGIN, stagedCentreLines, type CentreLines, type StagedCentreLines } from '../analyze/centre-lines.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
 import { maxWeightDriftOf, paintInk } from '../analyze/ink.js';
 import type { BlendDocumentV1 } from '../format/types.js';
@@ -59,16 +59,20 @@ export function wantsBands(doc: BlendDocumentV1, nearlyAlike: () => boolean = ()
 export function bandInputs(
   a: readonly CubicContour[], ruleA: FillRule, b: readonly CubicContour[], ruleB: FillRule,
 ): { a: CentreLines; b: CentreLines } | null {
-  // Both ends are screened before either is fitted (a fit costs most of a reading, and most
-  // shapes that are no bands, a glyph of a serif face, fail at the screen).
-  const ra = stagedCentreLines(a, ruleA);
-  if (!ra || ra.screen < MIN_FIDELITY - SCREEN_MARGIN) return null;
-  const rb = stagedCentreLines(b, ruleB);
-  if (!rb || rb.screen < MIN_FIDELITY - SCREEN_MARGIN) return null;
+  // Each stage of both ends' readings before the next of either (stagedCentreLines): their
+  // first widths and spreads, then their screens, then their fits. Most shapes that are no
+  // bands of one width (a glyph of a serif face) are refused by the first, the costliest stage
+  // is the last.
+  const ra = stagedCentreLines(a, ruleA, MIN_FIDELITY);
+  if (!ra) return null;
+  const rb = stagedCentreLines(b, ruleB, MIN_FIDELITY);
+  if (!rb) return null;
+  const screened = (r: StagedCentreLines) => { const x = r.screen(); return x !== null && x >= MIN_FIDELITY - SCREEN_MARGIN; };
+  if (!screened(ra) || !screened(rb)) return null;
   const sa = ra.styles();
-  if (sa[0].fidelity < MIN_FIDELITY) return null;
+  if (!sa || sa[0].fidelity < MIN_FIDELITY) return null;
   const sb = rb.styles();
-  if (sb[0].fidelity < MIN_FIDELITY) return null;
+  if (!sb || sb[0].fidelity < MIN_FIDELITY) return null;
   let best: { a: CentreLines; b: CentreLines } | null = null;
   for (const x of sa) {
     const y = sb.find((s) => s.cap === x.cap && s.join === x.join);

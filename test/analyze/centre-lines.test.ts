@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, expect, test } from 'vitest';
-import { centreLines, centreLineStyles, SCREEN_MARGIN, screenAndFitted, stagedCentreLines } from '../../src/analyze/centre-lines.js';
+import { centreLines, centreLineStyles, MIN_SPREAD_FIDELITY, SCREEN_MARGIN, screenAndFitted, stagedCentreLines } from '../../src/analyze/centre-lines.js';
 import { fillEdges, inkPolylines, overlapArea, scanEdges, strokeEdges, type InkStroke } from '../../src/analyze/ink-raster.js';
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import type { CubicContour } from '../../src/shape/types.js';
@@ -205,9 +205,21 @@ describe('the screen before the fits (centreLineStyles with atLeast)', () => {
     if (full[0].fidelity >= 0.95) expect(centreLineStyles(contours, rule, full[0].fidelity)).toEqual(full);
     // Read in stages (band-blend.ts screens both ends before fitting either): the same screen and the same lines, made once.
     const staged = stagedCentreLines(contours, rule)!;
-    expect(staged.screen).toBe(r.screen);
+    expect(staged.screen()).toBe(r.screen);
     expect(staged.styles()).toEqual(full);
     expect(staged.styles()).toBe(staged.styles());
+    // Asked for MIN_SPREAD_FIDELITY, the spread refuses only shapes that no fit repaints that well.
+    if (stagedCentreLines(contours, rule, MIN_SPREAD_FIDELITY) === null) expect(full[0].fidelity).toBeLessThan(MIN_SPREAD_FIDELITY);
+  });
+
+  test('the spread refuses a serif face\'s glyphs (thick stems, thin hairlines) before their lines are read, not a monoline face\'s', () => {
+    const glyph = (f: string, ch: string) => fill(glyphs(f).find((g) => g.char === ch)!.d);
+    for (const ch of ['a', 'g', 'N', 'x', 'O']) {
+      expect(stagedCentreLines(glyph('tinos.json', ch), 'nonzero', MIN_SPREAD_FIDELITY)).toBeNull();
+      // Without the fidelity asked for, the same glyph is read (its lines repaint it at under 0.95).
+      expect(stagedCentreLines(glyph('tinos.json', ch), 'nonzero')!.styles()![0].fidelity).toBeLessThan(0.95);
+    }
+    for (const ch of ['I', 'O', 'o', '0']) expect(stagedCentreLines(glyph('courier-prime.json', ch), 'nonzero', MIN_SPREAD_FIDELITY)).not.toBeNull();
   });
 
   test('random fills: screened, the reading is the same or refused, and refused only below atLeast (seeded)', () => {

@@ -7,12 +7,12 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { InkLattice, InkSpans } from '../../src/analyze/ink-raster.js';
-import { lineWeight } from '../../src/analyze/line-weight.js';
+import { lineWeight, type ThicknessSpread } from '../../src/analyze/line-weight.js';
 
 fc.configureGlobal({ seed: 20261224, numRuns: 300 });
 
 /** lineWeight's definition, computed the slow way. */
-function oracle(spans: InkSpans, lattice: InkLattice, step: number): number {
+function oracle(spans: InkSpans, lattice: InkLattice, step: number, taus?: number[]): number {
   const { h, ox } = lattice;
   const s = h * step;
   let minX = Infinity, maxX = -Infinity;
@@ -71,6 +71,7 @@ function oracle(spans: InkSpans, lattice: InkLattice, step: number): number {
     }
     for (const x of path) tau[x] = tau[p];
     sum += tau[p];
+    taus?.push(tau[p] * s);
   }
   return (sum / order.length) * s;
 }
@@ -102,6 +103,35 @@ describe('lineWeight', () => {
       const spans = spansOf(rows);
       expect(lineWeight(spans, lattice, step)).toBe(oracle(spans, lattice, step));
     }));
+  });
+
+  test('spread: the 10th and 90th percentiles of the brute-force thickness over the cells, at steps 1–3 (seeded property)', () => {
+    fc.assert(fc.property(fc.array(row, { minLength: 1, maxLength: 24 }), fc.integer({ min: 1, max: 3 }), (rows, step) => {
+      const lattice = { ox: 0, oy: 0, h: 1 };
+      const spans = spansOf(rows);
+      const taus: number[] = [];
+      oracle(spans, lattice, step, taus);
+      const spread: ThicknessSpread = { p10: -1, p90: -1 };
+      lineWeight(spans, lattice, step, spread);
+      if (taus.length === 0) return void expect(spread).toEqual({ p10: 0, p90: 0 });
+      taus.sort((a, b) => a - b);
+      // The first thickness at which the cells counted so far, thinnest first, reach the share.
+      const at = (share: number) => taus[taus.findIndex((_, i) => i + 1 >= share * taus.length)];
+      expect(spread.p10).toBeCloseTo(at(0.1), 5);
+      expect(spread.p90).toBeCloseTo(at(0.9), 5);
+    }));
+  });
+
+  test('spread: a bar has one thickness; a bar beside one three times as thick (and a third as long) spreads about threefold', () => {
+    const lattice = { ox: 0, oy: 0, h: 1 };
+    const one: ThicknessSpread = { p10: 0, p90: 0 };
+    lineWeight(spansOf(Array.from({ length: 9 }, () => [0, 90])), lattice, 1, one);
+    expect(one.p10).toBe(one.p90);
+    const two: ThicknessSpread = { p10: 0, p90: 0 };
+    // Rows 0–26: a 27-cell bar 30 long; rows 0–8 also a 9-cell bar 90 long, far to its right.
+    lineWeight(spansOf(Array.from({ length: 27 }, (_, y) => (y < 9 ? [0, 30, 100, 190] : [0, 30]))), lattice, 1, two);
+    expect(two.p90 / two.p10).toBeGreaterThan(2.7);
+    expect(two.p90 / two.p10).toBeLessThan(3.3);
   });
 
   test('a w-cell bar reads about w, a disc about its diameter (closed forms, half a cell)', () => {
