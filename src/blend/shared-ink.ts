@@ -250,7 +250,16 @@ function grownWithin(pieces: MultiPolygon, within: MultiPolygon, d: number, tol:
 }
 
 function unite(polygons: Ring[][]): MultiPolygon {
-  return polygons.length === 0 ? [] : polygonClipping.union(polygons[0], ...polygons.slice(1));
+  if (polygons.length === 0) return [];
+  // One polygon (a glyph's outline and its counters, a ring) has nothing to unite with, and
+  // the union was half the common ink's cost of a glyph pair. The boolean steps after this give
+  // the same rings from it as from its union where its rings are simple (their output is made
+  // from the region's boundary, not from the input's start points or turning: a seeded property
+  // test in test/blend/shared-ink.test.ts), and the same region where a ring crosses itself.
+  // Rings closed as the library's output is. The 461 benchmark documents are the same byte for
+  // byte either way.
+  if (polygons.length === 1) return [polygons[0].map((r) => [...r, r[0]])];
+  return polygonClipping.union(polygons[0], ...polygons.slice(1));
 }
 
 /** Painted area of a multipolygon (outer rings minus holes, by the shoelace formula). */

@@ -293,3 +293,36 @@ describe('analyzeOverStill: the analysis of a blend with the common ink laid und
     expect(analyzeOverStill({ ...doc, contours: moved }, plain, base)).toBeNull();
   });
 });
+
+describe('one polygon is not united with itself (shared-ink.ts unite)', () => {
+  // polygon-clipping, as the common ink calls it.
+  const clip = createRequire(import.meta.url)('polygon-clipping') as {
+    union: (...p: unknown[]) => Array<Array<Array<[number, number]>>>;
+    intersection: (...p: unknown[]) => Array<Array<Array<[number, number]>>>;
+  };
+  const closed = (rings: Array<Array<[number, number]>>) => rings.map((r) => [...r, r[0]]);
+  // Simple rings round a centre (points sorted by angle), a hole reversed inside the outline.
+  const star = (cx: number, cy: number, lo: number, hi: number) => fc.array(fc.tuple(fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }), fc.integer({ min: lo, max: hi })), { minLength: 3, maxLength: 12 })
+    .map((ps) => ps.sort((a, b) => a[0] - b[0]).map(([t, d]) => [Math.round(cx + d * Math.cos(t)), Math.round(cy + d * Math.sin(t))] as [number, number]));
+  const area = (mp: Array<Array<Array<[number, number]>>>) => mp.reduce((s, poly) => s + poly.reduce((t, r, k) => {
+    let a = 0;
+    for (let i = 1; i < r.length; i++) a += r[i - 1][0] * r[i][1] - r[i][0] * r[i - 1][1];
+    return t + (k === 0 ? 1 : -1) * Math.abs(a / 2);
+  }, 0), 0);
+
+  test('simple rings: the intersection of the polygon itself is the intersection of its union, ring for ring (seeded property)', () => {
+    fc.assert(fc.property(star(50, 50, 30, 45), fc.boolean(), star(50, 50, 5, 20), star(60, 40, 10, 40), (outer, withHole, hole, other) => {
+      const P = withHole ? [outer, [...hole].reverse()] : [outer];
+      expect(clip.intersection(closed(P), [other])).toEqual(clip.intersection(clip.union(P), [other]));
+    }), { numRuns: 500, seed: 20261224 });
+  });
+
+  test('rings that cross themselves: the same region (areas equal), if not the same rings', () => {
+    const pt = fc.tuple(fc.integer({ min: 0, max: 40 }), fc.integer({ min: 0, max: 40 }));
+    const ring = fc.array(pt, { minLength: 3, maxLength: 9 });
+    fc.assert(fc.property(ring, fc.array(ring, { maxLength: 2 }), ring, (outer, holes, other) => {
+      const P = [outer, ...holes];
+      expect(area(clip.intersection(closed(P), [other]))).toBeCloseTo(area(clip.intersection(clip.union(P), [other])), 9);
+    }), { numRuns: 500, seed: 20261224 });
+  });
+});
