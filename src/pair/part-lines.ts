@@ -111,6 +111,8 @@ function parted(shape: Shape, at: readonly Corner[]): PartedShape {
 const NEAREST_SAMPLES = 16;
 /** Runs of one nearest line shorter than this share of a closed line's samples join their neighbours. */
 const MIN_RUN = 0.1;
+/** Most sample-to-sample distances partedByNearest computes (an icon's lines need some 10⁴–10⁵); past it, none is offered. */
+export const MAX_NEAREST_WORK = 4e6;
 
 /**
  * Closed lines of `shape` parted where the line of `other` nearest to them changes (a play
@@ -124,8 +126,11 @@ const MIN_RUN = 0.1;
  * most MAX_PARTINGS; deterministic.
  */
 export function partedByNearest(shape: Shape, other: Shape): PartedShape[] {
+  if (other.contours.length < 2) return [];
+  // Bounded work: every sample of the closed lines is compared with every sample of the other drawing.
+  const samples = (s: Shape, closedOnly: boolean) => s.contours.reduce((n, c) => n + (closedOnly && !c.closed ? 0 : ((c.points.length - 2) / 6) * NEAREST_SAMPLES), 0);
+  if (samples(shape, true) * samples(other, false) > MAX_NEAREST_WORK) return [];
   const targets = other.contours.map((c) => sampleContour(c, NEAREST_SAMPLES));
-  if (targets.length < 2) return [];
   const out: PartedShape[] = [];
   for (let i = 0; i < shape.contours.length && out.length < MAX_PARTINGS; i++) {
     const c = shape.contours[i];

@@ -6,7 +6,10 @@ import { describe, expect, test } from 'vitest';
 import { judgeInk } from '../../src/analyze/ink.js';
 import { blend } from '../../src/blend/blend.js';
 import { frameContours } from '../../src/frame/frame-contours.js';
-import { closedRun, partedByNearest, partedLines, PART_CORNER, subCubic, twoRunCuts } from '../../src/pair/part-lines.js';
+import { closedRun, MAX_NEAREST_WORK, partedByNearest, partedLines, PART_CORNER, subCubic, twoRunCuts } from '../../src/pair/part-lines.js';
+
+/** Samples per cubic of partedByNearest. */
+const NEAREST = 16;
 import { cubicPoint } from '../../src/geom/cubic.js';
 import type { Contour, CubicContour, Shape } from '../../src/shape/types.js';
 import { parsePath } from '../../src/svg/parse-path.js';
@@ -198,6 +201,22 @@ describe('closed lines part where the nearest line of the other drawing changes'
       expect(Math.abs(x - 12)).toBeLessThan(1);
       expect(Math.min(Math.abs(y - (3 + ((x - 5) * 9) / 14)), Math.abs(y - (21 - ((x - 5) * 9) / 14)))).toBeLessThan(1e-9);
     }
+    // Bounded: a triangle of 700 cubics over bars of 400 each would pass MAX_NEAREST_WORK, and is offered nothing.
+    const fine = (d: string, n: number) => lines(d).contours.map((c) => {
+      const pts = [c.points[0], c.points[1]];
+      for (let s = 0; s < (c.points.length - 2) / 6; s++) {
+        const q = c.points.slice(6 * s, 6 * s + 8);
+        for (let k = 1; k <= n; k++) {
+          const [x0, y0] = cubicPoint(q, (k - 1) / n), [x1, y1] = cubicPoint(q, k / n);
+          pts.push(x0 + (x1 - x0) / 3, y0 + (y1 - y0) / 3, x0 + (2 * (x1 - x0)) / 3, y0 + (2 * (y1 - y0)) / 3, x1, y1);
+        }
+      }
+      return { ...c, points: pts };
+    });
+    const big = (d: string, n: number): Shape => ({ fillRule: 'nonzero', contours: fine(d, n) });
+    expect(partedByNearest(big(tri, 10), big(bars, 10))).toHaveLength(1);
+    expect(3 * 250 * NEAREST * 8 * 100 * NEAREST).toBeGreaterThan(MAX_NEAREST_WORK);
+    expect(partedByNearest(big(tri, 250), big(bars, 100))).toEqual([]);
     // Lines with one nearest line, or a drawing of one line, part nowhere.
     expect(partedByNearest(lines(tri), lines('M6 4H18V20H6Z'))).toEqual([]);
     expect(partedByNearest(lines('M6 4H18V20H6Z'), lines(bars)).length).toBeLessThanOrEqual(1);
