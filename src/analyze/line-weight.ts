@@ -86,6 +86,7 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number, s
   const d2 = squaredDistances(runs, rowRuns, W, H, buf.g);
   // Cells per thickness (in cells: one value per depth of the ridges the cells climb to).
   const byThickness = spread ? new Map<number, number>() : null;
+  let runT = NaN, runN = 0;
   // Each cell climbs the distance to the medial axis: it takes the thickness of its deepest
   // neighbour when that one lies deeper (the first such in a fixed order), and a ridge cell
   // (no deeper neighbour) twice its inscribed radius. The climb strictly deepens, so it ends;
@@ -110,10 +111,19 @@ export function lineWeight(spans: InkSpans, lattice: InkLattice, step: number, s
         const t = tau[p];
         for (let k = 0; k < len; k++) tau[path[k]] = t;
         sum += t;
-        if (byThickness) byThickness.set(t, (byThickness.get(t) ?? 0) + 1);
+        if (byThickness) {
+          // Neighbouring cells mostly share a thickness: counted in runs, put in the map at a change.
+          if (t === runT) runN++;
+          else {
+            if (runN > 0) byThickness.set(runT, (byThickness.get(runT) ?? 0) + runN);
+            runT = t;
+            runN = 1;
+          }
+        }
       }
     }
   }
+  if (byThickness && runN > 0) byThickness.set(runT, (byThickness.get(runT) ?? 0) + runN);
   if (spread && byThickness) {
     // The percentiles by the cells' cumulative count over the thicknesses, thinnest first.
     const values = [...byThickness.keys()].sort((a, b) => a - b);
