@@ -120,6 +120,8 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
  */
 export interface StagedCentreLines {
   screen(): number | null;
+  /** Whether the screen lets the lines through to their fits: it read some, no less than `atLeast` − SCREEN_MARGIN (any, made without `atLeast`). */
+  passes(): boolean;
   styles(): CentreLines[] | null;
 }
 
@@ -161,13 +163,12 @@ export function screenAndFitted(contours: readonly CubicContour[], fillRule: Fil
 function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
   const staged = readStages(contours, fillRule, atLeast);
   if (!staged) return null;
-  if (atLeast !== undefined || probe) {
+  if (probe) {
     const screen = staged.screen();
     if (screen === null) return null;
-    probe?.(screen);
-    if (atLeast !== undefined && screen < atLeast - SCREEN_MARGIN) return null;
+    probe(screen);
   }
-  return staged.styles();
+  return atLeast === undefined || staged.passes() ? staged.styles() : null;
 }
 
 /** The reading's stages (StagedCentreLines): the first width and the spread now, the lines, their screen and their fits when asked for. */
@@ -192,18 +193,37 @@ function readStages(contours: readonly CubicContour[], fillRule: FillRule, atLea
   if (atLeast !== undefined && atLeast >= MIN_SPREAD_FIDELITY && spread.p90 > MAX_SPREAD * spread.p10) return null;
   const s = Math.max(w0 / CELLS_PER_WIDTH, size / MAX_CELLS);
   if (w0 / s < 4) return null;
-  let read: { screen: () => number; styles: () => CentreLines[] } | null | undefined;
-  const lines = () => (read === undefined ? (read = readLines(contours, fillRule, { minX, minY, maxX, maxY, size }, outline, edges, round, bandEdges, w0, s)) : read);
-  return { screen: () => lines()?.screen() ?? null, styles: () => lines()?.styles() ?? null };
+  let read: ReturnType<typeof readLines> | undefined;
+  const lines = () => (read === undefined ? (read = readLines(fillRule, { minX, minY, maxX, maxY, size, outline, edges, round, bandEdges, w0, s })) : read);
+  const screen = () => lines()?.screen() ?? null;
+  return {
+    screen,
+    passes: () => {
+      const x = screen();
+      return x !== null && (atLeast === undefined || x >= atLeast - SCREEN_MARGIN);
+    },
+    styles: () => lines()?.styles() ?? null,
+  };
 }
 
-/** The centre lines of bands whose first width is w0, read on a grid of cells s wide: the skeleton, the strokes centred, their screen and their fits (each once). */
-function readLines(
-  contours: readonly CubicContour[], fillRule: FillRule, box: { minX: number; minY: number; maxX: number; maxY: number; size: number },
-  outline: ReturnType<typeof inkPolylines>, edges: ReturnType<typeof fillEdges>, round: ReturnType<typeof roundDots>, bandEdges: ReturnType<typeof fillEdges>,
-  w0: number, s: number,
-): { screen: () => number; styles: () => CentreLines[] } | null {
-  const { minX, minY, maxX, maxY, size } = box;
+/** What readStages measured before the lines: the box, the outline and its edges (all, and the bands' without the dots), the first width w0 and the grid's cell size s. */
+interface FirstReading {
+  readonly minX: number;
+  readonly minY: number;
+  readonly maxX: number;
+  readonly maxY: number;
+  readonly size: number;
+  readonly outline: ReturnType<typeof inkPolylines>;
+  readonly edges: ReturnType<typeof fillEdges>;
+  readonly round: ReturnType<typeof roundDots>;
+  readonly bandEdges: ReturnType<typeof fillEdges>;
+  readonly w0: number;
+  readonly s: number;
+}
+
+/** The centre lines of the bands of a first reading, on a grid of its cells: the skeleton, the strokes centred, their screen and their fits (each once). */
+function readLines(fillRule: FillRule, first: FirstReading): { screen: () => number; styles: () => CentreLines[] } | null {
+  const { minX, minY, maxX, maxY, size, outline, edges, round, bandEdges, w0, s } = first;
   // The grid: cell (c, r) has centre (ox + (c + ½)s, oy + (r + ½)s); two empty cells of margin.
   const ox = minX - 2 * s, oy = minY - 2 * s;
   const W = Math.ceil((maxX - minX) / s) + 4, H = Math.ceil((maxY - minY) / s) + 4;

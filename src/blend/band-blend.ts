@@ -4,7 +4,7 @@
 // at the bands' width, which the player strokes: the weight then stays the ends' by
 // construction, however the lines bend, turn over or part.
 
-import { SCREEN_MARGIN, stagedCentreLines, type CentreLines, type StagedCentreLines } from '../analyze/centre-lines.js';
+import { stagedCentreLines, type CentreLines } from '../analyze/centre-lines.js';
 import { resolveTimes } from '../analyze/analyze-options.js';
 import { maxWeightDriftOf, paintInk } from '../analyze/ink.js';
 import type { BlendDocumentV1 } from '../format/types.js';
@@ -67,8 +67,7 @@ export function bandInputs(
   if (!ra) return null;
   const rb = stagedCentreLines(b, ruleB, MIN_FIDELITY);
   if (!rb) return null;
-  const screened = (r: StagedCentreLines) => { const x = r.screen(); return x !== null && x >= MIN_FIDELITY - SCREEN_MARGIN; };
-  if (!screened(ra) || !screened(rb)) return null;
+  if (!ra.passes() || !rb.passes()) return null;
   const sa = ra.styles();
   if (!sa || sa[0].fidelity < MIN_FIDELITY) return null;
   const sb = rb.styles();

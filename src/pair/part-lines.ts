@@ -138,16 +138,19 @@ export function partedByNearest(shape: Shape, other: Shape): PartedShape[] {
     const segs = (c.points.length - 2) / 6;
     const n = segs * NEAREST_SAMPLES;
     const labels: number[] = [];
-    for (let k = 0; k < n; k++) {
-      const [x, y] = cubicPoint(c.points.slice(6 * Math.floor(k / NEAREST_SAMPLES), 6 * Math.floor(k / NEAREST_SAMPLES) + 8), ((k % NEAREST_SAMPLES) + 0.5) / NEAREST_SAMPLES);
-      let best = -1, bestD = Infinity;
-      targets.forEach((pts, j) => {
-        for (let m = 0; m < pts.length; m += 2) {
-          const d = (pts[m] - x) ** 2 + (pts[m + 1] - y) ** 2;
-          if (d < bestD) [bestD, best] = [d, j];
-        }
-      });
-      labels.push(best);
+    for (let seg = 0; seg < segs; seg++) {
+      const cubic = c.points.slice(6 * seg, 6 * seg + 8);
+      for (let k = 0; k < NEAREST_SAMPLES; k++) {
+        const [x, y] = cubicPoint(cubic, (k + 0.5) / NEAREST_SAMPLES);
+        let best = -1, bestD = Infinity;
+        targets.forEach((pts, j) => {
+          for (let m = 0; m < pts.length; m += 2) {
+            const d = (pts[m] - x) ** 2 + (pts[m + 1] - y) ** 2;
+            if (d < bestD) [bestD, best] = [d, j];
+          }
+        });
+        labels.push(best);
+      }
     }
     const cuts = twoRunCuts(labels, Math.ceil(MIN_RUN * n));
     if (!cuts) continue;

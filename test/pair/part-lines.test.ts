@@ -201,7 +201,8 @@ describe('closed lines part where the nearest line of the other drawing changes'
       expect(Math.abs(x - 12)).toBeLessThan(1);
       expect(Math.min(Math.abs(y - (3 + ((x - 5) * 9) / 14)), Math.abs(y - (21 - ((x - 5) * 9) / 14)))).toBeLessThan(1e-9);
     }
-    // Bounded: a triangle of 700 cubics over bars of 400 each would pass MAX_NEAREST_WORK, and is offered nothing.
+    // Bounded: samples of the closed lines times samples of the other drawing, (3n·16)·(8m·16),
+    // at most MAX_NEAREST_WORK: n = 21, m = 31 make 3,999,744 and part; m = 32 makes 4,128,768 and does not.
     const fine = (d: string, n: number) => lines(d).contours.map((c) => {
       const pts = [c.points[0], c.points[1]];
       for (let s = 0; s < (c.points.length - 2) / 6; s++) {
@@ -214,9 +215,10 @@ describe('closed lines part where the nearest line of the other drawing changes'
       return { ...c, points: pts };
     });
     const big = (d: string, n: number): Shape => ({ fillRule: 'nonzero', contours: fine(d, n) });
-    expect(partedByNearest(big(tri, 10), big(bars, 10))).toHaveLength(1);
-    expect(3 * 250 * NEAREST * 8 * 100 * NEAREST).toBeGreaterThan(MAX_NEAREST_WORK);
-    expect(partedByNearest(big(tri, 250), big(bars, 100))).toEqual([]);
+    expect(3 * 21 * NEAREST * 8 * 31 * NEAREST).toBeLessThanOrEqual(MAX_NEAREST_WORK);
+    expect(3 * 21 * NEAREST * 8 * 32 * NEAREST).toBeGreaterThan(MAX_NEAREST_WORK);
+    expect(partedByNearest(big(tri, 21), big(bars, 31))).toHaveLength(1);
+    expect(partedByNearest(big(tri, 21), big(bars, 32))).toEqual([]);
     // Lines with one nearest line, or a drawing of one line, part nowhere.
     expect(partedByNearest(lines(tri), lines('M6 4H18V20H6Z'))).toEqual([]);
     expect(partedByNearest(lines('M6 4H18V20H6Z'), lines(bars)).length).toBeLessThanOrEqual(1);
