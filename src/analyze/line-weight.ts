@@ -182,7 +182,7 @@ function deeper(d2: Int32Array, p: number, W: number): number {
  * columns, no two touching). Along a column the distance is the nearer of the unpainted cells
  * above and below (two sweeps); along a row, the lower envelope of parabolas is taken over each
  * painted run and the unpainted cell at either end of it (any cell farther out is no nearer
- * than those).
+ * than those), or, over a run of at most SHORT_RUN cells, the same minimum by direct search.
  */
 function squaredDistances(runs: Int32Array, rowRuns: Int32Array, W: number, H: number, g: Int32Array): Int32Array {
   g.fill(0, 0, W * H);
@@ -204,6 +204,10 @@ function squaredDistances(runs: Int32Array, rowRuns: Int32Array, W: number, H: n
   for (let y = 1; y < H - 1; y++) {
     for (let j = rowRuns[y]; j < rowRuns[y + 1]; j++) {
       const xs = y * W + runs[2 * j], x = y * W + runs[2 * j + 1];
+      if (x - xs <= SHORT_RUN) {
+        shortRun(g, xs, x - xs, f);
+        continue;
+      }
       // f over xs − 1 … x: zero at both unpainted ends.
       const m = x - xs + 2;
       f[0] = 0;
@@ -214,6 +218,32 @@ function squaredDistances(runs: Int32Array, rowRuns: Int32Array, W: number, H: n
     }
   }
   return g;
+}
+
+/** Runs at most this long take the row pass by direct search (shortRun), longer ones by the lower envelope. */
+const SHORT_RUN = 32;
+
+/**
+ * The row pass over one short run, g[xs] … g[xs + m − 1] (column distances in, squared distances
+ * out), by direct search: a cell's squared distance is at most its own column distance squared
+ * and its squared distance to either unpainted end of the run, and a cell o columns away can
+ * only be nearer if o² is below the best found so far, so the search stops there. The same
+ * integers as the envelope (both are the exact minimum), in O(m · min(m, depth)) steps without
+ * divisions: the lines of an icon or a glyph are a few cells deep.
+ */
+function shortRun(g: Int32Array, xs: number, m: number, f: Float64Array): void {
+  for (let k = 0; k < m; k++) f[k] = g[xs + k] * g[xs + k];
+  for (let k = 0; k < m; k++) {
+    let best = f[k];
+    const l = (k + 1) * (k + 1), r = (m - k) * (m - k);
+    if (l < best) best = l;
+    if (r < best) best = r;
+    for (let o = 1, oo = 1; oo < best; o++, oo = o * o) {
+      if (k >= o && oo + f[k - o] < best) best = oo + f[k - o];
+      if (k + o < m && oo + f[k + o] < best) best = oo + f[k + o];
+    }
+    g[xs + k] = best;
+  }
 }
 
 /** d[q] = min over p of (q − p)² + f[p], for q < n (Felzenszwalb & Huttenlocher's algorithm). */

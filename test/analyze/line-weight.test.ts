@@ -1,6 +1,7 @@
 // lineWeight against a brute-force oracle: the same cells, each cell's squared distance to the
 // nearest unpainted cell found by trying every cell, the same climb to the medial axis. The
-// fast transform (painted runs only, the lower envelope of parabolas per run) must give the
+// fast transform (painted runs only; the lower envelope of parabolas per long run, a direct
+// search over short ones) must give the
 // very same number, on random painted sets biased toward what breaks run bookkeeping: spans
 // whose cells touch (two intervals less than a cell apart make one run), empty rows, one-cell
 // runs, rows read at a step.
@@ -103,6 +104,22 @@ describe('lineWeight', () => {
       const spans = spansOf(rows);
       expect(lineWeight(spans, lattice, step)).toBe(oracle(spans, lattice, step));
     }));
+  });
+
+  test('runs both sides of SHORT_RUN (the direct search and the lower envelope) equal the brute force (seeded property)', () => {
+    // Intervals 20–60 cells wide with narrow gaps: a row holds runs under and over 32 cells.
+    const wide = fc.array(fc.tuple(fc.double({ min: 0.2, max: 2, noNaN: true }), fc.double({ min: 20, max: 60, noNaN: true })), { minLength: 1, maxLength: 3 })
+      .map((ps) => {
+        const cuts: number[] = [];
+        let x = 0;
+        for (const [gap, len] of ps) cuts.push((x += gap), (x += len));
+        return cuts;
+      });
+    fc.assert(fc.property(fc.array(fc.oneof(wide, row), { minLength: 1, maxLength: 30 }), (rows) => {
+      const lattice = { ox: 0, oy: 0, h: 1 };
+      const spans = spansOf(rows);
+      expect(lineWeight(spans, lattice, 1)).toBe(oracle(spans, lattice, 1));
+    }), { numRuns: 60 });
   });
 
   test('spread: the 10th and 90th percentiles of the brute-force thickness over the cells, at steps 1–3 (seeded property)', () => {
