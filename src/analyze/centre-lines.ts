@@ -119,6 +119,12 @@ export function centreLineStyles(contours: readonly CubicContour[], fillRule: Fi
  * end is no band.
  */
 export interface StagedCentreLines {
+  /**
+   * How far the bands' thickness spreads: its 90th percentile over its 10th (lineWeight's
+   * `spread`, at least 1). Of two ends where one screen fails, the one that spreads more is the
+   * one that fails, mostly (5 of the 6 such pairs in the benchmarks): bandInputs screens it first.
+   */
+  readonly spread: number;
   screen(): number | null;
   /** Whether the screen lets the lines through to their fits: it read some, no less than `atLeast` − SCREEN_MARGIN (any, made without `atLeast`). */
   passes(): boolean;
@@ -197,6 +203,7 @@ function readStages(contours: readonly CubicContour[], fillRule: FillRule, atLea
   const lines = () => (read === undefined ? (read = readLines(fillRule, { minX, minY, maxX, maxY, size, outline, edges, round, bandEdges, w0, s })) : read);
   const screen = () => lines()?.screen() ?? null;
   return {
+    spread: spread.p90 / spread.p10,
     screen,
     passes: () => {
       const x = screen();

@@ -62,12 +62,15 @@ export function bandInputs(
   // Each stage of both ends' readings before the next of either (stagedCentreLines): their
   // first widths and spreads, then their screens, then their fits. Most shapes that are no
   // bands of one width (a glyph of a serif face) are refused by the first, the costliest stage
-  // is the last.
+  // is the last. The end whose thickness spreads more is screened first: where one screen
+  // fails it is mostly that one's, and the other's is then not made (either order gives the
+  // same answer).
   const ra = stagedCentreLines(a, ruleA, MIN_FIDELITY);
   if (!ra) return null;
   const rb = stagedCentreLines(b, ruleB, MIN_FIDELITY);
   if (!rb) return null;
-  if (!ra.passes() || !rb.passes()) return null;
+  const [first, second] = rb.spread > ra.spread ? [rb, ra] : [ra, rb];
+  if (!first.passes() || !second.passes()) return null;
   const sa = ra.styles();
   if (!sa || sa[0].fidelity < MIN_FIDELITY) return null;
   const sb = rb.styles();

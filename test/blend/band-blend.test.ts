@@ -11,7 +11,8 @@ import { resolveBlendOptions } from '../../src/blend/blend-options.js';
 import { blendSequence } from '../../src/blend/blend-sequence.js';
 import { blend } from '../../src/blend/blend.js';
 import { BAND_CHANGE, MAX_WEIGHT_DRIFT, optionsAfterChange } from '../../src/blend/quality-guard.js';
-import { wantsBands } from '../../src/blend/band-blend.js';
+import { bandInputs, wantsBands } from '../../src/blend/band-blend.js';
+import { stagedCentreLines } from '../../src/analyze/centre-lines.js';
 import { readSvg } from '../../src/cli/input/read-svg.js';
 import { decodeDocument } from '../../src/format/decode.js';
 import type { BlendDocumentV1 } from '../../src/format/types.js';
@@ -159,6 +160,29 @@ function segmentDistance(px: number, py: number, ax: number, ay: number, bx: num
 }
 
 describe('when the centre lines are tried, and when not', () => {
+  test('bandInputs gives the same lines, or none, whichever end comes first (it screens the end that spreads more first)', () => {
+    const pairs: Array<[string, string]> = [
+      ['@carbon/icons/svg/32/locked.svg', '@carbon/icons/svg/32/unlocked.svg'],
+      // The outlined heart passes its screen, the filled one (spread 1.07 against 1.02) does not.
+      ['@mdi/svg/svg/heart-outline.svg', '@mdi/svg/svg/heart.svg'],
+      ['@mdi/svg/svg/bell.svg', '@mdi/svg/svg/bell-off.svg'],
+    ];
+    const read = (f: string) => icon(f);
+    const staged = (s: Shape) => stagedCentreLines(s.contours, s.fillRule, 0.95);
+    const outline = read(pairs[1][0]), filled = read(pairs[1][1]);
+    expect(staged(outline)!.passes()).toBe(true);
+    expect(staged(filled)!.passes()).toBe(false);
+    expect(staged(filled)!.spread).toBeGreaterThan(staged(outline)!.spread);
+    for (const [fa, fb] of pairs) {
+      const a = read(fa), b = read(fb);
+      const ab = bandInputs(a.contours, a.fillRule, b.contours, b.fillRule);
+      const ba = bandInputs(b.contours, b.fillRule, a.contours, a.fillRule);
+      expect(ba === null ? null : { a: ba.b, b: ba.a }).toEqual(ab);
+    }
+    const [la, ul] = pairs[0].map(read);
+    expect(bandInputs(la.contours, la.fillRule, ul.contours, ul.fillRule)).not.toBeNull();
+  });
+
   test('plus → x (Material Symbols): no still fragments of the crossing under a turning cross, the bars turn at their width', () => {
     const a = icon('@material-symbols/svg-400/outlined/add.svg'), b = icon('@material-symbols/svg-400/outlined/close.svg');
     const doc = blend(a, b);
