@@ -19,7 +19,10 @@
 // then addPath with the cell's DOMMatrix: the canvas API's way of placing a path, the morph's
 // coordinates stay the document's); and 'placed', shapeblend/player/batch (drawPlacedAt moves
 // each point in JS straight into the frame's path, with close: false since the path is only
-// filled). Not timed: drawAt into the frame's path through a sink that places the points but
+// filled); and 'calls', the placed frame's moveTo and bezierCurveTo calls recorded first (not
+// timed) and replayed alone into the frame's path: what the browser's path calls cost by
+// themselves, the least script time any player could take for these segments. Not timed: drawAt
+// into the frame's path through a sink that places the points but
 // keeps closePath, which in Chromium 156 costs time in proportion to the path's length
 // (measured: 180 ms per frame at 500 morphs, 660 ms at 1,000).
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -122,15 +125,39 @@ try {
     window.batch = (n, frames, mode) => new Promise((done) => {
       const mats = Array.from({ length: n }, (_, i) => place(i)).map((p) => new DOMMatrix([p.s, 0, 0, p.s, p.e, p.f]));
       const o = { intrinsic: SB.intrinsic }, placed = { intrinsic: SB.intrinsic, close: false };
+      // A sink that records a frame's calls as numbers (0 x y for moveTo, 1 and six for bezierCurveTo).
+      const rec = {
+        q: new Float64Array(1 << 20), n: 0, segments: 0,
+        grow() { if (this.n + 7 > this.q.length) { const g = new Float64Array(2 * this.q.length); g.set(this.q); this.q = g; } },
+        moveTo(x, y) { this.grow(); const q = this.q; q[this.n] = 0; q[this.n + 1] = x; q[this.n + 2] = y; this.n += 3; },
+        bezierCurveTo(a, b, c, d, e, f) { this.grow(); const q = this.q; q[this.n] = 1; q[this.n + 1] = a; q[this.n + 2] = b; q[this.n + 3] = c; q[this.n + 4] = d; q[this.n + 5] = e; q[this.n + 6] = f; this.n += 7; this.segments++; },
+        closePath() {},
+      };
       const warm = 15, script = [], raster = [];
       let f = 0;
       const frame = () => {
         try {
           // Frame f of a 60 Hz clock, so that every run draws the same frames.
           const sec = f / 60;
+          // 'calls': the same frame as 'placed', its path calls recorded first (not timed), then
+          // replayed alone into the frame's Path2D: what Chromium's own moveTo and
+          // bezierCurveTo cost, the least script time any player could take for these segments.
+          let ops = 0;
+          if (mode === 'calls') {
+            rec.n = 0;
+            rec.segments = 0;
+            for (let i = 0; i < n; i++) SB.drawPlacedAt(rec, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
+            ops = rec.n;
+          }
           const s0 = performance.now();
           const path = new Path2D();
-          if (mode === 'addPath') {
+          if (mode === 'calls') {
+            const q = rec.q;
+            for (let k = 0; k < ops; ) {
+              if (q[k] === 0) path.moveTo(q[k + 1], q[k + 2]), (k += 3);
+              else path.bezierCurveTo(q[k + 1], q[k + 2], q[k + 3], q[k + 4], q[k + 5], q[k + 6]), (k += 7);
+            }
+          } else if (mode === 'addPath') {
             for (let i = 0; i < n; i++) {
               const one = new Path2D();
               SB.drawAt(one, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), o);
@@ -149,7 +176,7 @@ try {
           const s2 = performance.now();
           if (f >= warm) script.push(s1 - s0), raster.push(s2 - s1);
           if (++f < warm + frames) requestAnimationFrame(frame);
-          else done({ scriptMs: median(script), rasterMs: median(raster) });
+          else done({ scriptMs: median(script), rasterMs: median(raster), segments: mode === 'calls' ? rec.segments : undefined });
         } catch (e) {
           done({ error: String(e) });
         }
@@ -209,17 +236,22 @@ try {
     };
     await batch(100, 'addPath');
     await batch(100, 'placed');
-    const counts = [500, 1000], modes = ['addPath', 'placed'];
+    await batch(100, 'calls');
+    const counts = [500, 1000], modes = ['addPath', 'placed', 'calls'];
     const runs = {};
     for (let k = 0; k < 3; k++) for (const n of counts) for (const mode of modes) (runs[`${n} ${mode}`] ??= []).push(await batch(n, mode));
     const mid = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
     const rows = counts.flatMap((n) => modes.map((mode) => {
       const r = runs[`${n} ${mode}`];
-      return { n, placement: mode, scriptMs: +mid(r.map((x) => x.scriptMs)).toFixed(2), rasterMs: +mid(r.map((x) => x.rasterMs)).toFixed(2), scriptRuns: r.map((x) => +x.scriptMs.toFixed(2)) };
+      return { n, placement: mode, ...(mode === 'calls' ? { segments: r[0].segments } : {}), scriptMs: +mid(r.map((x) => x.scriptMs)).toFixed(2), rasterMs: +mid(r.map((x) => x.rasterMs)).toFixed(2), scriptRuns: r.map((x) => +x.scriptMs.toFixed(2)) };
     }));
-    console.log(`\nOne Path2D per frame holding N morphs (placed by drawAt + addPath with a DOMMatrix, or by drawPlacedAt), ${SIZE} px tall; median ms/frame over ${FRAMES} frames, median of 3 runs:`);
+    console.log(`\nOne Path2D per frame holding N morphs (placed by drawAt + addPath with a DOMMatrix, or by drawPlacedAt; 'calls': the placed frame's moveTo and bezierCurveTo calls alone, replayed from a record), ${SIZE} px tall; median ms/frame over ${FRAMES} frames, median of 3 runs:`);
     console.log('    N  placement  script ms  raster ms   (script, each run)');
     for (const r of rows) console.log(`${String(r.n).padStart(5)}  ${r.placement.padEnd(9)}  ${r.scriptMs.toFixed(2).padStart(9)}  ${r.rasterMs.toFixed(2).padStart(9)}   (${r.scriptRuns.join(', ')})`);
+    for (const n of counts) {
+      const placedMs = rows.find((r) => r.n === n && r.placement === 'placed').scriptMs, calls = rows.find((r) => r.n === n && r.placement === 'calls');
+      console.log(`N = ${n}: ${calls.segments} curve segments a frame; the path calls alone ${calls.scriptMs.toFixed(2)} ms, the player's own script ${(placedMs - calls.scriptMs).toFixed(2)} ms of the placed frame's ${placedMs.toFixed(2)}`);
+    }
     console.log(`load average ${loadavg()[0].toFixed(1)}`);
     result = { ...result, batch: { frames: FRAMES, load: loadavg()[0], rows } };
   }
