@@ -16,7 +16,7 @@ let buf = new Float64Array(0);
  * document's frames reuse it (keys must not change after their first frame, as the player's
  * documents must not).
  */
-const keys = new WeakMap<object, { pb: object; closed: boolean; b: Float64Array; dmax: number; turns: number }>();
+const keys = new WeakMap<object, { pb: object; closed: boolean; b: Float64Array; w: Float64Array; turns: number }>();
 
 /**
  * The intrinsic vertex path: control points at t ∈ (0, 1) into `out`. Import it from
@@ -38,7 +38,7 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
   const E = closed ? N : N - 1;
   let m = keys.get(pa);
   if (!m || m.pb !== pb || m.closed !== closed) keys.set(pa, (m = { pb, closed, ...edges(pa, pb, N, E, closed) }));
-  const { b, dmax, turns } = m;
+  const { b, w, turns } = m;
   if (buf.length < 3 * N) buf = new Float64Array(3 * N);
   // q[3i…3i+2] = the edge's direction at t, its cosine and sine.
   const q = buf;
@@ -49,11 +49,9 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
     q[3 * i + 1] = cos(d);
     q[3 * i + 2] = sin(d);
   }
-  const w = (o: number) => (dmax ? max(abs(b[o] - b[o + 1]), 1e-4 * dmax) : 1) ** 2;
-  const len = (o: number) => s * b[o] + t * b[o + 1];
   if (closed) {
     for (let i = 0; i < E; i++) {
-      const c = q[3 * i + 1], n = q[3 * i + 2], wi = w(4 * i), l = len(4 * i);
+      const c = q[3 * i + 1], n = q[3 * i + 2], wi = w[i], l = s * b[4 * i] + t * b[4 * i + 1];
       e += wi * c * c;
       f += wi * c * n;
       g += wi * n * n;
@@ -73,7 +71,7 @@ export const intrinsic: VertexPathFn = (out, pa, pb, t, closed) => {
     dy += s * pa[2 * i + 1] + t * pb[2 * i + 1] - y;
     if (i < E) {
       const c = q[3 * i + 1], n = q[3 * i + 2];
-      const l = max(0, len(4 * i) - 0.5 * w(4 * i) * (l1 * c + l2 * n));
+      const l = max(0, s * b[4 * i] + t * b[4 * i + 1] - 0.5 * w[i] * (l1 * c + l2 * n));
       x += l * c;
       y += l * n;
     }
@@ -130,7 +128,10 @@ function edges(pa: ArrayLike<number>, pb: ArrayLike<number>, N: number, E: numbe
   // The whole-shape rotation: whole turns taken off so the length-weighted mean lies in [−π, π].
   let sw = 0, sr = 0;
   for (let o = 0; o < 4 * E; o += 4) (sw += b[o] + b[o + 1]), (sr += (b[o] + b[o + 1]) * b[o + 3]);
-  return { b, dmax, turns: 2 * PI * round(sw ? sr / sw / (2 * PI) : 0) };
+  // Each edge's weight in the closing tweak, ΔL_i² (see intrinsic).
+  const w = new Float64Array(E);
+  for (let i = 0; i < E; i++) w[i] = (dmax ? max(abs(b[4 * i] - b[4 * i + 1]), 1e-4 * dmax) : 1) ** 2;
+  return { b, w, turns: 2 * PI * round(sw ? sr / sw / (2 * PI) : 0) };
 }
 
 /** Angle wrapped to [−π, π]. */
