@@ -255,7 +255,8 @@ export function scanEdges(
   const m = edges.count;
   // Crossings per line: count, then place (a counting sort by line).
   const count = new Int32Array(rows + 1);
-  const first = new Int32Array(m), last = new Int32Array(m);
+  const kept = scratchFor(m, 0);
+  const first = kept.first, last = kept.last;
   const a = vertical ? 0 : 1, b = vertical ? 1 : 0;
   let total = 0;
   for (let e = 0; e < m; e++) {
@@ -270,7 +271,7 @@ export function scanEdges(
     total += rb - ra;
   }
   for (let i = 1; i <= rows; i++) count[i] += count[i - 1];
-  const cx = new Float64Array(total), cd = new Int8Array(total), cw = new Float64Array(total);
+  const { cx, cd, cw } = scratchFor(0, total);
   const fill = count.slice(0, rows);
   for (let e = 0; e < m; e++) {
     const ra = first[e], rb = last[e];
@@ -318,6 +319,28 @@ export function scanEdges(
     offsets[i + 1] = out.length >> 1;
   }
   return { r0, rows, offsets, xs: Float64Array.from(out), area: area * h, boundary };
+}
+
+/**
+ * scanEdges' scratch: per edge its first and last line, per crossing its place, direction and
+ * weight. Reused from scan to scan (a judgement paints a few dozen sets of the same size, and
+ * the allocations had been a good part of its collector's work); grown as needed up to
+ * SCRATCH_KEPT entries, beyond which a scan gets arrays of its own (so that one huge scan does
+ * not keep megabytes alive). Nothing in it outlives a call.
+ */
+let scan = { first: new Int32Array(256), last: new Int32Array(256), cx: new Float64Array(1024), cd: new Int8Array(1024), cw: new Float64Array(1024) };
+const SCRATCH_KEPT = 1 << 18;
+
+/** Scratch arrays with room for `edges` edges and `crossings` crossings (contents undefined). */
+function scratchFor(edges: number, crossings: number): typeof scan {
+  if (edges <= scan.first.length && crossings <= scan.cx.length) return scan;
+  const e = Math.max(edges, scan.first.length), c = Math.max(crossings, scan.cx.length);
+  const grown = {
+    first: e > scan.first.length ? new Int32Array(e) : scan.first, last: e > scan.first.length ? new Int32Array(e) : scan.last,
+    cx: c > scan.cx.length ? new Float64Array(c) : scan.cx, cd: c > scan.cx.length ? new Int8Array(c) : scan.cd, cw: c > scan.cx.length ? new Float64Array(c) : scan.cw,
+  };
+  if (e <= SCRATCH_KEPT && c <= SCRATCH_KEPT) scan = grown;
+  return grown;
 }
 
 /** Crossings of a line sorted by insertion; longer lines are sorted in runs of this many, then merged. */

@@ -3,7 +3,7 @@
 // (insertion) and long (runs merged through scratch, grown as needed).
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { counterSpans, overlapArea, sortLine, type InkSpans } from '../../src/analyze/ink-raster.js';
+import { counterSpans, fillEdges, overlapArea, scanEdges, sortLine, type InkSpans } from '../../src/analyze/ink-raster.js';
 
 describe('sortLine', () => {
   test('property: the same order as a stable sort by position, ties (many) in their first order, outside the range untouched', () => {
@@ -129,5 +129,26 @@ describe('counterSpans', () => {
       // Counters are unpainted: none overlaps the set.
       expect(overlapArea(c, s, 0.5)).toBe(0);
     }), { seed: 20261224, numRuns: 400 });
+  });
+});
+
+describe('scanEdges', () => {
+  /** Edges of closed polygons given as flat vertex lists. */
+  const edgesOf = (polys: number[][]) => fillEdges(polys.map((v) => ({ closed: true, vertices: v })));
+  const lattice = { ox: 0, oy: 0, h: 1 };
+
+  test('a scan is the same whatever was scanned before it: after small scans, and after one past the scratch it keeps (40 bars over 4,096 lines: 327,680 crossings)', () => {
+    const square = edgesOf([[1, 1, 9, 1, 9, 9, 1, 9]]);
+    // 40 bars one unit wide and 4,096 tall: each of the 4,096 lines crosses 80 edges.
+    const big = edgesOf(Array.from({ length: 40 }, (_, k) => [2 * k, 0, 2 * k + 1, 0, 2 * k + 1, 4096, 2 * k, 4096]));
+    const first = scanEdges(square, lattice, 0, 12, 'nonzero', false, 1e-12);
+    expect(first.area).toBe(64);
+    const wide = scanEdges(big, lattice, 0, 4100, 'nonzero', false, 1e-12);
+    expect(wide.area).toBe(40 * 4096);
+    expect(wide.xs.length).toBe(2 * 40 * 4096);
+    expect(scanEdges(square, lattice, 0, 12, 'nonzero', false, 1e-12)).toEqual(first);
+    const vertical = scanEdges(square, lattice, 0, 12, 'nonzero', true, 1e-12);
+    expect(scanEdges(big, lattice, 0, 100, 'evenodd', true, 1e-12).rows).toBe(100);
+    expect(scanEdges(square, lattice, 0, 12, 'nonzero', true, 1e-12)).toEqual(vertical);
   });
 });
