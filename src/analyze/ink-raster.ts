@@ -291,7 +291,7 @@ export function scanEdges(
       cw[k] = w;
     }
   }
-  const out: number[] = [];
+  let out = spanScratch, n = 0;
   const offsets = new Int32Array(rows + 1);
   let area = 0, boundary = 0;
   const evenodd = rule === 'evenodd';
@@ -312,13 +312,15 @@ export function scanEdges(
       painted = now;
       if (now) start = x;
       else if (!vertical) {
-        out.push(start, x);
+        if (n + 2 > out.length) out = grownSpans(out, n + 2);
+        out[n++] = start;
+        out[n++] = x;
         area += x - start;
       }
     }
-    offsets[i + 1] = out.length >> 1;
+    offsets[i + 1] = n >> 1;
   }
-  return { r0, rows, offsets, xs: Float64Array.from(out), area: area * h, boundary };
+  return { r0, rows, offsets, xs: out.slice(0, n), area: area * h, boundary };
 }
 
 /**
@@ -330,6 +332,20 @@ export function scanEdges(
  */
 let scan = { first: new Int32Array(256), last: new Int32Array(256), cx: new Float64Array(1024), cd: new Int8Array(1024), cw: new Float64Array(1024) };
 const SCRATCH_KEPT = 1 << 18;
+
+/**
+ * Where scanEdges and intersectSpans write a set's interval ends before copying them out (one
+ * array of the result's size, not a growing list and a copy of it); kept up to SCRATCH_KEPT.
+ */
+let spanScratch: Float64Array = new Float64Array(4096);
+
+/** A copy of `out` (spanScratch, or one grown from it) with room for at least n numbers. */
+function grownSpans(out: Float64Array, n: number): Float64Array {
+  const grown = new Float64Array(Math.max(n, 2 * out.length));
+  grown.set(out);
+  if (grown.length <= SCRATCH_KEPT) spanScratch = grown;
+  return grown;
+}
 
 /** Scratch arrays with room for `edges` edges and `crossings` crossings (contents undefined). */
 function scratchFor(edges: number, crossings: number): typeof scan {
@@ -402,7 +418,7 @@ export function sortLine(cx: Float64Array, cd: Int8Array, cw: Float64Array, s: n
 export function intersectSpans(p: InkSpans, q: InkSpans, h: number): InkSpans {
   const r0 = Math.max(p.r0, q.r0), r1 = Math.min(p.r0 + p.rows, q.r0 + q.rows);
   const rows = Math.max(0, r1 - r0);
-  const out: number[] = [];
+  let out = spanScratch, n = 0;
   const offsets = new Int32Array(rows + 1);
   let area = 0;
   for (let i = 0; i < rows; i++) {
@@ -412,15 +428,17 @@ export function intersectSpans(p: InkSpans, q: InkSpans, h: number): InkSpans {
     while (a < ae && b < be) {
       const lo = Math.max(p.xs[2 * a], q.xs[2 * b]), hi = Math.min(p.xs[2 * a + 1], q.xs[2 * b + 1]);
       if (hi > lo) {
-        out.push(lo, hi);
+        if (n + 2 > out.length) out = grownSpans(out, n + 2);
+        out[n++] = lo;
+        out[n++] = hi;
         area += hi - lo;
       }
       if (p.xs[2 * a + 1] < q.xs[2 * b + 1]) a++;
       else b++;
     }
-    offsets[i + 1] = out.length >> 1;
+    offsets[i + 1] = n >> 1;
   }
-  return { r0, rows, offsets, xs: Float64Array.from(out), area: area * h, boundary: 0 };
+  return { r0, rows, offsets, xs: out.slice(0, n), area: area * h, boundary: 0 };
 }
 
 /**
