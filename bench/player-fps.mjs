@@ -14,7 +14,8 @@
 // the search): for N = 500 and 1,000 morphs, every frame builds ONE Path2D holding all N and
 // times with performance.now() the script part (building the path) apart from the raster part
 // (clearRect, fill, and a 1 × 1 getImageData, which waits for the raster to finish): medians
-// over --frames frames after a warm-up, median of 3 runs. Two ways of placing each morph in its
+// over --frames frames after a warm-up, median of 3 runs, each run in a fresh page (as an app
+// draws one way, not three in turn). Two ways of placing each morph in its
 // cell: 'addPath', the plain player as a real app would use it (drawAt into a Path2D of its own,
 // then addPath with the cell's DOMMatrix: the canvas API's way of placing a path, the morph's
 // coordinates stay the document's); and 'placed', shapeblend/player/batch (drawPlacedAt moves
@@ -70,120 +71,126 @@ const context = await chromium.launchPersistentContext(profile, {
   args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-frame-rate-limit', '--disable-gpu-vsync'],
 });
 try {
-  const page = context.pages()[0] ?? (await context.newPage());
-  await page.setContent('<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><canvas id="c" width="1280" height="720"></canvas></body></html>');
-  await page.addScriptTag({ content: playerJs });
-  await page.evaluate(({ docs, size }) => {
-    const ctx = document.getElementById('c').getContext('2d');
-    // Fit each document's both-ends control-point box into a size × size cell.
-    const cells = docs.map((d) => {
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (const c of d.contours) for (const p of [c.from.points, c.to.points]) for (let i = 0; i < p.length; i += 2) {
-        x0 = Math.min(x0, p[i]); x1 = Math.max(x1, p[i]); y0 = Math.min(y0, p[i + 1]); y1 = Math.max(y1, p[i + 1]);
-      }
-      const s = size / Math.max(x1 - x0, y1 - y0);
-      return { s, x0, y0 };
-    });
-    const cols = Math.floor(1280 / size), rows = Math.floor(720 / size);
-    window.run = (n, ms) => new Promise((done) => {
-      let frames = 0, start = 0, work = 0;
-      const frame = (now) => {
-        try { draw(now); } catch (e) { done({ fps: NaN, scriptMsPerFrame: NaN, error: String(e) }); }
-      };
-      const draw = (now) => {
-        const w0 = performance.now();
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.clearRect(0, 0, 1280, 720);
-        ctx.fillStyle = '#000';
-        for (let i = 0; i < n; i++) {
-          const k = i % docs.length, c = cells[k], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
-          const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
-          const t = 0.5 - 0.5 * Math.cos(2 * Math.PI * (now / 1000 + i / n));
-          ctx.setTransform(c.s, 0, 0, c.s, ox - c.x0 * c.s, oy - c.y0 * c.s);
-          ctx.beginPath();
-          SB.drawAt(ctx, docs[k], t, { intrinsic: SB.intrinsic });
-          ctx.fill(docs[k].fillRule);
+  // A page with the canvas, the player and the documents. Each batch run below gets a fresh
+  // one: the JIT's record of which kinds of sink a call site has seen is per page, and a page
+  // that drew through a recording sink would slow the next mode's path calls.
+  const setUp = async (page) => {
+    await page.setContent('<!doctype html><html><head><link rel="icon" href="data:,"></head><body style="margin:0"><canvas id="c" width="1280" height="720"></canvas></body></html>');
+    await page.addScriptTag({ content: playerJs });
+    await page.evaluate(({ docs, size }) => {
+      const ctx = document.getElementById('c').getContext('2d');
+      // Fit each document's both-ends control-point box into a size × size cell.
+      const cells = docs.map((d) => {
+        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+        for (const c of d.contours) for (const p of [c.from.points, c.to.points]) for (let i = 0; i < p.length; i += 2) {
+          x0 = Math.min(x0, p[i]); x1 = Math.max(x1, p[i]); y0 = Math.min(y0, p[i + 1]); y1 = Math.max(y1, p[i + 1]);
         }
-        work += performance.now() - w0;
-        if (!start) start = now;
-        else frames++;
-        if (now - start < ms) requestAnimationFrame(frame);
-        else done({ fps: (frames * 1000) / (now - start), scriptMsPerFrame: work / (frames + 1) });
-      };
-      requestAnimationFrame(frame);
-    });
-    // The script-time measurement: cell i's placement as a DOMMatrix, made once (a real app
-    // keeps its layout between frames).
-    const place = (i) => {
-      const c = cells[i % docs.length], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
-      const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
-      return { s: c.s, e: ox - c.x0 * c.s, f: oy - c.y0 * c.s };
-    };
-    const rule = docs[0].fillRule;
-    if (docs.some((d) => d.fillRule !== rule)) throw new Error('one Path2D per frame needs one fill rule');
-    const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
-    window.batch = (n, frames, mode) => new Promise((done) => {
-      const mats = Array.from({ length: n }, (_, i) => place(i)).map((p) => new DOMMatrix([p.s, 0, 0, p.s, p.e, p.f]));
-      const o = { intrinsic: SB.intrinsic }, placed = { intrinsic: SB.intrinsic, close: false };
-      // A sink that records a frame's calls as numbers (0 x y for moveTo, 1 and six for bezierCurveTo).
-      const rec = {
-        q: new Float64Array(1 << 20), n: 0, segments: 0,
-        grow() { if (this.n + 7 > this.q.length) { const g = new Float64Array(2 * this.q.length); g.set(this.q); this.q = g; } },
-        moveTo(x, y) { this.grow(); const q = this.q; q[this.n] = 0; q[this.n + 1] = x; q[this.n + 2] = y; this.n += 3; },
-        bezierCurveTo(a, b, c, d, e, f) { this.grow(); const q = this.q; q[this.n] = 1; q[this.n + 1] = a; q[this.n + 2] = b; q[this.n + 3] = c; q[this.n + 4] = d; q[this.n + 5] = e; q[this.n + 6] = f; this.n += 7; this.segments++; },
-        closePath() {},
-      };
-      const warm = 15, script = [], raster = [];
-      let f = 0;
-      const frame = () => {
-        try {
-          // Frame f of a 60 Hz clock, so that every run draws the same frames.
-          const sec = f / 60;
-          // 'calls': the same frame as 'placed', its path calls recorded first (not timed), then
-          // replayed alone into the frame's Path2D: what Chromium's own moveTo and
-          // bezierCurveTo cost, the least script time any player could take for these segments.
-          let ops = 0;
-          if (mode === 'calls') {
-            rec.n = 0;
-            rec.segments = 0;
-            for (let i = 0; i < n; i++) SB.drawPlacedAt(rec, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
-            ops = rec.n;
-          }
-          const s0 = performance.now();
-          const path = new Path2D();
-          if (mode === 'calls') {
-            const q = rec.q;
-            for (let k = 0; k < ops; ) {
-              if (q[k] === 0) path.moveTo(q[k + 1], q[k + 2]), (k += 3);
-              else path.bezierCurveTo(q[k + 1], q[k + 2], q[k + 3], q[k + 4], q[k + 5], q[k + 6]), (k += 7);
-            }
-          } else if (mode === 'addPath') {
-            for (let i = 0; i < n; i++) {
-              const one = new Path2D();
-              SB.drawAt(one, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), o);
-              path.addPath(one, mats[i]);
-            }
-          } else {
-            for (let i = 0; i < n; i++) SB.drawPlacedAt(path, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
-          }
-          const s1 = performance.now();
+        const s = size / Math.max(x1 - x0, y1 - y0);
+        return { s, x0, y0 };
+      });
+      const cols = Math.floor(1280 / size), rows = Math.floor(720 / size);
+      window.run = (n, ms) => new Promise((done) => {
+        let frames = 0, start = 0, work = 0;
+        const frame = (now) => {
+          try { draw(now); } catch (e) { done({ fps: NaN, scriptMsPerFrame: NaN, error: String(e) }); }
+        };
+        const draw = (now) => {
+          const w0 = performance.now();
           ctx.setTransform(1, 0, 0, 1, 0, 0);
           ctx.clearRect(0, 0, 1280, 720);
           ctx.fillStyle = '#000';
-          ctx.fill(path, rule);
-          // Reading a pixel back makes the canvas finish its raster first.
-          ctx.getImageData(0, 0, 1, 1);
-          const s2 = performance.now();
-          if (f >= warm) script.push(s1 - s0), raster.push(s2 - s1);
-          if (++f < warm + frames) requestAnimationFrame(frame);
-          else done({ scriptMs: median(script), rasterMs: median(raster), segments: mode === 'calls' ? rec.segments : undefined });
-        } catch (e) {
-          done({ error: String(e) });
-        }
+          for (let i = 0; i < n; i++) {
+            const k = i % docs.length, c = cells[k], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
+            const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
+            const t = 0.5 - 0.5 * Math.cos(2 * Math.PI * (now / 1000 + i / n));
+            ctx.setTransform(c.s, 0, 0, c.s, ox - c.x0 * c.s, oy - c.y0 * c.s);
+            ctx.beginPath();
+            SB.drawAt(ctx, docs[k], t, { intrinsic: SB.intrinsic });
+            ctx.fill(docs[k].fillRule);
+          }
+          work += performance.now() - w0;
+          if (!start) start = now;
+          else frames++;
+          if (now - start < ms) requestAnimationFrame(frame);
+          else done({ fps: (frames * 1000) / (now - start), scriptMsPerFrame: work / (frames + 1) });
+        };
+        requestAnimationFrame(frame);
+      });
+      // The script-time measurement: cell i's placement as a DOMMatrix, made once (a real app
+      // keeps its layout between frames).
+      const place = (i) => {
+        const c = cells[i % docs.length], slot = i % (cols * rows), layer = Math.floor(i / (cols * rows));
+        const ox = (slot % cols) * size + (layer % 4) * 3, oy = Math.floor(slot / cols) * size + (layer % 3) * 3;
+        return { s: c.s, e: ox - c.x0 * c.s, f: oy - c.y0 * c.s };
       };
-      requestAnimationFrame(frame);
-    });
-  }, { docs, size: SIZE });
+      const rule = docs[0].fillRule;
+      if (docs.some((d) => d.fillRule !== rule)) throw new Error('one Path2D per frame needs one fill rule');
+      const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
+      window.batch = (n, frames, mode) => new Promise((done) => {
+        const mats = Array.from({ length: n }, (_, i) => place(i)).map((p) => new DOMMatrix([p.s, 0, 0, p.s, p.e, p.f]));
+        const o = { intrinsic: SB.intrinsic }, placed = { intrinsic: SB.intrinsic, close: false };
+        // A sink that records a frame's calls as numbers (0 x y for moveTo, 1 and six for bezierCurveTo).
+        const rec = {
+          q: new Float64Array(1 << 20), n: 0, segments: 0,
+          grow() { if (this.n + 7 > this.q.length) { const g = new Float64Array(2 * this.q.length); g.set(this.q); this.q = g; } },
+          moveTo(x, y) { this.grow(); const q = this.q; q[this.n] = 0; q[this.n + 1] = x; q[this.n + 2] = y; this.n += 3; },
+          bezierCurveTo(a, b, c, d, e, f) { this.grow(); const q = this.q; q[this.n] = 1; q[this.n + 1] = a; q[this.n + 2] = b; q[this.n + 3] = c; q[this.n + 4] = d; q[this.n + 5] = e; q[this.n + 6] = f; this.n += 7; this.segments++; },
+          closePath() {},
+        };
+        const warm = 15, script = [], raster = [];
+        let f = 0;
+        const frame = () => {
+          try {
+            // Frame f of a 60 Hz clock, so that every run draws the same frames.
+            const sec = f / 60;
+            // 'calls': the same frame as 'placed', its path calls recorded first (not timed), then
+            // replayed alone into the frame's Path2D: what Chromium's own moveTo and
+            // bezierCurveTo cost, the least script time any player could take for these segments.
+            let ops = 0;
+            if (mode === 'calls') {
+              rec.n = 0;
+              rec.segments = 0;
+              for (let i = 0; i < n; i++) SB.drawPlacedAt(rec, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
+              ops = rec.n;
+            }
+            const s0 = performance.now();
+            const path = new Path2D();
+            if (mode === 'calls') {
+              const q = rec.q;
+              for (let k = 0; k < ops; ) {
+                if (q[k] === 0) path.moveTo(q[k + 1], q[k + 2]), (k += 3);
+                else path.bezierCurveTo(q[k + 1], q[k + 2], q[k + 3], q[k + 4], q[k + 5], q[k + 6]), (k += 7);
+              }
+            } else if (mode === 'addPath') {
+              for (let i = 0; i < n; i++) {
+                const one = new Path2D();
+                SB.drawAt(one, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), o);
+                path.addPath(one, mats[i]);
+              }
+            } else {
+              for (let i = 0; i < n; i++) SB.drawPlacedAt(path, docs[i % docs.length], 0.5 - 0.5 * Math.cos(2 * Math.PI * (sec + i / n)), mats[i], placed);
+            }
+            const s1 = performance.now();
+            ctx.setTransform(1, 0, 0, 1, 0, 0);
+            ctx.clearRect(0, 0, 1280, 720);
+            ctx.fillStyle = '#000';
+            ctx.fill(path, rule);
+            // Reading a pixel back makes the canvas finish its raster first.
+            ctx.getImageData(0, 0, 1, 1);
+            const s2 = performance.now();
+            if (f >= warm) script.push(s1 - s0), raster.push(s2 - s1);
+            if (++f < warm + frames) requestAnimationFrame(frame);
+            else done({ scriptMs: median(script), rasterMs: median(raster), segments: mode === 'calls' ? rec.segments : undefined });
+          } catch (e) {
+            done({ error: String(e) });
+          }
+        };
+        requestAnimationFrame(frame);
+      });
+    }, { docs, size: SIZE });
+  };
+  const page = context.pages()[0] ?? (await context.newPage());
+  await setUp(page);
 
   const measure = async (n) => {
     const r = await page.evaluate(({ n, ms }) => window.run(n, ms), { n, ms: SECONDS * 1000 });
@@ -230,13 +237,16 @@ try {
     // runs of both ways and both counts interleaved so that a busy spell of the machine does not
     // fall on one of them only.
     const batch = async (n, mode) => {
-      const r = await page.evaluate(({ n, frames, mode }) => window.batch(n, frames, mode), { n, frames: FRAMES, mode });
-      if (r.error) throw new Error(`a frame threw in the page: ${r.error}`);
-      return r;
+      const fresh = await context.newPage();
+      try {
+        await setUp(fresh);
+        const r = await fresh.evaluate(({ n, frames, mode }) => window.batch(n, frames, mode), { n, frames: FRAMES, mode });
+        if (r.error) throw new Error(`a frame threw in the page: ${r.error}`);
+        return r;
+      } finally {
+        await fresh.close();
+      }
     };
-    await batch(100, 'addPath');
-    await batch(100, 'placed');
-    await batch(100, 'calls');
     const counts = [500, 1000], modes = ['addPath', 'placed', 'calls'];
     const runs = {};
     for (let k = 0; k < 3; k++) for (const n of counts) for (const mode of modes) (runs[`${n} ${mode}`] ??= []).push(await batch(n, mode));
