@@ -137,48 +137,6 @@ export interface StagedCentreLines {
  * width to repaint it that well (MAX_SPREAD).
  */
 export function stagedCentreLines(contours: readonly CubicContour[], fillRule: FillRule, atLeast?: number): StagedCentreLines | null {
-  return readStages(contours, fillRule, atLeast);
-}
-
-/**
- * Most the thickness of a shape that one stroke width may repaint at MIN_SPREAD_FIDELITY may
- * spread: its 90th percentile over its 10th, over the painted cells (lineWeight's `spread`).
- * Where a tenth of the ink is more than twice as thick as another tenth, a stroke of the thin
- * part's width leaves half of the thick part across unpainted, and one of the thick part's
- * width paints the thin part twice over, so no width repaints it at 0.95 (about 5 % of the ink
- * is lost or added either way). Of 591 filled shapes the benchmarks read (the toggles, the icon
- * sets, the glyph and icon pairs), the 196 that repaint at 0.95 spread at most 1.55; the 181
- * that spread past 2 repaint at most 0.916 (a serif face's glyphs spread 2–4, its stems being
- * thick and its hairlines thin).
- */
-export const MAX_SPREAD = 2;
-/** Least `atLeast` for which the spread refuses a shape before its lines are read. */
-export const MIN_SPREAD_FIDELITY = 0.95;
-
-/**
- * The screen's fidelity (screenFidelity) and the best fitted style's, on the same reading, or
- * null where there is nothing to read. For tests and benchmarks of SCREEN_MARGIN.
- * @internal
- */
-export function screenAndFitted(contours: readonly CubicContour[], fillRule: FillRule): { screen: number; fitted: number } | null {
-  let screen = NaN;
-  const styles = readStyles(contours, fillRule, undefined, (f) => (screen = f));
-  return styles ? { screen, fitted: styles[0].fidelity } : null;
-}
-
-function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
-  const staged = readStages(contours, fillRule, atLeast);
-  if (!staged) return null;
-  if (probe) {
-    const screen = staged.screen();
-    if (screen === null) return null;
-    probe(screen);
-  }
-  return atLeast === undefined || staged.passes() ? staged.styles() : null;
-}
-
-/** The reading's stages (StagedCentreLines): the first width and the spread now, the lines, their screen and their fits when asked for. */
-function readStages(contours: readonly CubicContour[], fillRule: FillRule, atLeast?: number): StagedCentreLines | null {
   const { minX, minY, maxX, maxY } = contoursBounds(contours);
   const size = Math.max(maxX - minX, maxY - minY);
   if (!(size > 0) || !Number.isFinite(size)) return null;
@@ -213,7 +171,44 @@ function readStages(contours: readonly CubicContour[], fillRule: FillRule, atLea
   };
 }
 
-/** What readStages measured before the lines: the box, the outline and its edges (all, and the bands' without the dots), the first width w0 and the grid's cell size s. */
+/**
+ * Most the thickness of a shape that one stroke width may repaint at MIN_SPREAD_FIDELITY may
+ * spread: its 90th percentile over its 10th, over the painted cells (lineWeight's `spread`).
+ * Where a tenth of the ink is more than twice as thick as another tenth, a stroke of the thin
+ * part's width leaves half of the thick part across unpainted, and one of the thick part's
+ * width paints the thin part twice over, so no width repaints it at 0.95 (about 5 % of the ink
+ * is lost or added either way). Of 591 filled shapes the benchmarks read (the toggles, the icon
+ * sets, the glyph and icon pairs), the 196 that repaint at 0.95 spread at most 1.55; the 181
+ * that spread past 2 repaint at most 0.916 (a serif face's glyphs spread 2–4, its stems being
+ * thick and its hairlines thin).
+ */
+export const MAX_SPREAD = 2;
+/** Least `atLeast` for which the spread refuses a shape before its lines are read. */
+export const MIN_SPREAD_FIDELITY = 0.95;
+
+/**
+ * The screen's fidelity (screenFidelity) and the best fitted style's, on the same reading, or
+ * null where there is nothing to read. For tests and benchmarks of SCREEN_MARGIN.
+ * @internal
+ */
+export function screenAndFitted(contours: readonly CubicContour[], fillRule: FillRule): { screen: number; fitted: number } | null {
+  let screen = NaN;
+  const styles = readStyles(contours, fillRule, undefined, (f) => (screen = f));
+  return styles ? { screen, fitted: styles[0].fidelity } : null;
+}
+
+function readStyles(contours: readonly CubicContour[], fillRule: FillRule, atLeast: number | undefined, probe?: (screen: number) => void): CentreLines[] | null {
+  const staged = stagedCentreLines(contours, fillRule, atLeast);
+  if (!staged) return null;
+  if (probe) {
+    const screen = staged.screen();
+    if (screen === null) return null;
+    probe(screen);
+  }
+  return atLeast === undefined || staged.passes() ? staged.styles() : null;
+}
+
+/** What stagedCentreLines measured before the lines: the box, the outline and its edges (all, and the bands' without the dots), the first width w0 and the grid's cell size s. */
 interface FirstReading {
   readonly minX: number;
   readonly minY: number;

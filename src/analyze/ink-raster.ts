@@ -255,8 +255,7 @@ export function scanEdges(
   const m = edges.count;
   // Crossings per line: count, then place (a counting sort by line).
   const count = new Int32Array(rows + 1);
-  const kept = scratchFor(m, 0);
-  const first = kept.first, last = kept.last;
+  const { first, last } = edgeScratch(m);
   const a = vertical ? 0 : 1, b = vertical ? 1 : 0;
   let total = 0;
   for (let e = 0; e < m; e++) {
@@ -271,7 +270,7 @@ export function scanEdges(
     total += rb - ra;
   }
   for (let i = 1; i <= rows; i++) count[i] += count[i - 1];
-  const { cx, cd, cw } = scratchFor(0, total);
+  const { cx, cd, cw } = crossingScratch(total);
   const fill = count.slice(0, rows);
   for (let e = 0; e < m; e++) {
     const ra = first[e], rb = last[e];
@@ -324,38 +323,39 @@ export function scanEdges(
 }
 
 /**
- * scanEdges' scratch: per edge its first and last line, per crossing its place, direction and
- * weight. Reused from scan to scan (a judgement paints a few dozen sets of the same size, and
- * the allocations had been a good part of its collector's work); grown as needed up to
- * SCRATCH_KEPT entries, beyond which a scan gets arrays of its own (so that one huge scan does
- * not keep megabytes alive). Nothing in it outlives a call.
+ * scanEdges' scratch, reused from scan to scan (a judgement paints a few dozen sets of the same
+ * size, and the allocations had been a good part of its collector's work): per edge its first
+ * and last line, per crossing its place, direction and weight, and the interval ends written
+ * before they are copied out. Each is grown as needed and kept up to SCRATCH_KEPT entries;
+ * a larger scan gets arrays of its own (so that one huge scan does not keep megabytes alive).
+ * Nothing in them outlives a call.
  */
-let scan = { first: new Int32Array(256), last: new Int32Array(256), cx: new Float64Array(1024), cd: new Int8Array(1024), cw: new Float64Array(1024) };
 const SCRATCH_KEPT = 1 << 18;
-
-/**
- * Where scanEdges and intersectSpans write a set's interval ends before copying them out (one
- * array of the result's size, not a growing list and a copy of it); kept up to SCRATCH_KEPT.
- */
+let edgeBuf = { first: new Int32Array(256), last: new Int32Array(256) };
+let crossingBuf = { cx: new Float64Array(1024), cd: new Int8Array(1024), cw: new Float64Array(1024) };
 let spanScratch: Float64Array = new Float64Array(4096);
+
+/** Per-edge scratch for at least n edges (contents undefined). */
+function edgeScratch(n: number): typeof edgeBuf {
+  if (n <= edgeBuf.first.length) return edgeBuf;
+  const grown = { first: new Int32Array(n), last: new Int32Array(n) };
+  if (n <= SCRATCH_KEPT) edgeBuf = grown;
+  return grown;
+}
+
+/** Per-crossing scratch for at least n crossings (contents undefined). */
+function crossingScratch(n: number): typeof crossingBuf {
+  if (n <= crossingBuf.cx.length) return crossingBuf;
+  const grown = { cx: new Float64Array(n), cd: new Int8Array(n), cw: new Float64Array(n) };
+  if (n <= SCRATCH_KEPT) crossingBuf = grown;
+  return grown;
+}
 
 /** A copy of `out` (spanScratch, or one grown from it) with room for at least n numbers. */
 function grownSpans(out: Float64Array, n: number): Float64Array {
   const grown = new Float64Array(Math.max(n, 2 * out.length));
   grown.set(out);
   if (grown.length <= SCRATCH_KEPT) spanScratch = grown;
-  return grown;
-}
-
-/** Scratch arrays with room for `edges` edges and `crossings` crossings (contents undefined). */
-function scratchFor(edges: number, crossings: number): typeof scan {
-  if (edges <= scan.first.length && crossings <= scan.cx.length) return scan;
-  const e = Math.max(edges, scan.first.length), c = Math.max(crossings, scan.cx.length);
-  const grown = {
-    first: e > scan.first.length ? new Int32Array(e) : scan.first, last: e > scan.first.length ? new Int32Array(e) : scan.last,
-    cx: c > scan.cx.length ? new Float64Array(c) : scan.cx, cd: c > scan.cx.length ? new Int8Array(c) : scan.cd, cw: c > scan.cx.length ? new Float64Array(c) : scan.cw,
-  };
-  if (e <= SCRATCH_KEPT && c <= SCRATCH_KEPT) scan = grown;
   return grown;
 }
 

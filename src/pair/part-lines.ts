@@ -191,8 +191,7 @@ export function twoRunCuts(labels: readonly number[], minRun: number): [number, 
     else runs.push({ at, len: 1, label: labels[at] });
   }
   // Merge the shortest short run into its predecessor, joining equal neighbours, until none is short.
-  for (;;) {
-    if (runs.length <= 2) break;
+  while (runs.length > 2) {
     let s = -1;
     for (let k = 0; k < runs.length; k++) if (runs[k].len < minRun && (s < 0 || runs[k].len < runs[s].len)) s = k;
     if (s < 0) break;
